@@ -1,0 +1,116 @@
+"""Command line and Snakemake entry points.
+
+``vibreport validate [CONFIG]``
+    validate a config file against ``config/schema.yaml`` and the studies' checks;
+``vibreport run STUDY [--config CONFIG] [--out DIR]``
+    run one study outside Snakemake;
+``vibreport report [--results DIR] [--config CONFIG]``
+    render the HTML and Markdown reports from existing study results.
+
+Snakemake rules call :func:`run_from_snakemake` and :func:`report_from_snakemake`
+through the shims in ``workflow/scripts/``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import logging
+import sys
+from pathlib import Path
+
+from vibreport.config import ConfigError, load_yaml, validate_config
+
+__all__ = ["main", "report_from_snakemake", "run_from_snakemake"]
+
+log = logging.getLogger("vibreport")
+
+
+@contextlib.contextmanager
+def _logging_to(path: str | None):
+    """Send log records (and warnings) to ``path`` for the duration of a job."""
+    handler = logging.FileHandler(path, mode="w") if path else logging.StreamHandler()
+    handler.setFormatter(logging.Formatter("%(levelname)s %(name)s: %(message)s"))
+    root = logging.getLogger()
+    root.addHandler(handler)
+    root.setLevel(logging.INFO)
+    logging.captureWarnings(True)
+    try:
+        yield
+    except Exception:
+        log.exception("job failed")
+        raise
+    finally:
+        root.removeHandler(handler)
+        handler.close()
+
+
+def run_from_snakemake(smk) -> None:
+    """Entry point of every study rule: the rule's name is the study id."""
+    from vibreport.study import run_study
+
+    with _logging_to(smk.log[0] if smk.log else None):
+        log.info("study %s, code %s", smk.rule, smk.params.code)
+        manifest = run_study(smk.rule, dict(smk.params.cfg), smk.output[0])
+        log.info("wrote %d tables, %d figures", len(manifest["tables"]), len(manifest["figures"]))
+
+
+def report_from_snakemake(smk) -> None:
+    """Entry point of the report rule."""
+    from vibreport.report import build_report
+
+    with _logging_to(smk.log[0] if smk.log else None):
+        build_report(
+            studies=list(smk.params.studies),
+            results_dir=Path(smk.params.results_dir),
+            out_dir=Path(smk.output.index).parent,
+            template_dir=Path(smk.params.template_dir),
+            config=dict(smk.config),
+        )
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="vibreport", description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="cmd", required=True)
+    p_val = sub.add_parser("validate", help="validate a config file")
+    p_val.add_argument("config", nargs="?", default="config/config.yaml")
+    p_val.add_argument("--schema", default="config/schema.yaml")
+    p_run = sub.add_parser("run", help="run one study without Snakemake")
+    p_run.add_argument("study")
+    p_run.add_argument("--config", default="config/config.yaml")
+    p_run.add_argument("--schema", default="config/schema.yaml")
+    p_run.add_argument("--out", default=None, help="default: results/<study>")
+    p_rep = sub.add_parser("report", help="render the reports from existing results")
+    p_rep.add_argument("--config", default="config/config.yaml")
+    p_rep.add_argument("--results", default="results")
+    p_rep.add_argument("--templates", default="templates")
+    args = parser.parse_args(argv)
+
+    config = load_yaml(args.config)
+    try:
+        if args.cmd in ("validate", "run"):
+            validate_config(config, args.schema)
+    except ConfigError as err:
+        print(f"vibreport: {err}", file=sys.stderr)
+        return 2
+    if args.cmd == "validate":
+        print(f"{args.config}: valid")
+        return 0
+    if args.cmd == "run":
+        from vibreport.study import run_study
+
+        with _logging_to(None):
+            run_study(args.study, config[args.study], args.out or f"results/{args.study}")
+        return 0
+    from vibreport.report import build_report
+    from vibreport.studies import available_studies
+
+    studies = [s for s in config if s in available_studies() and config[s].get("enabled")]
+    build_report(studies=studies, results_dir=Path(args.results),
+                 out_dir=Path(args.results) / "report", template_dir=Path(args.templates),
+                 config=config)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,136 @@
+"""Config validation: the JSON schema first, then each study's own checks.
+
+A rejected config raises :class:`ConfigError` with one message that names the
+key path, the bad value and what is allowed, e.g.::
+
+    config error at central_difference.cases[0].dt: -0.04 is not allowed; must be > 0
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import yaml
+from jsonschema import Draft202012Validator
+from jsonschema.exceptions import ValidationError
+
+__all__ = ["ConfigError", "config_digest", "format_path", "load_yaml", "validate_config"]
+
+
+class ConfigError(ValueError):
+    """A config value that the workflow cannot use.
+
+    Parameters
+    ----------
+    path : str
+        Dotted key path (``central_difference.system.M``).
+    value : object
+        The offending value, as given by the user.
+    allowed : str
+        What would be accepted, in words.
+    """
+
+    def __init__(self, path: str, value: Any, allowed: str):
+        self.path, self.value, self.allowed = path, value, allowed
+        shown = json.dumps(value) if _jsonable(value) else repr(value)
+        if len(shown) > 200:
+            shown = shown[:197] + "..."
+        super().__init__(f"config error at {path}: {shown} is not allowed; {allowed}")
+
+
+def _jsonable(value: Any) -> bool:
+    try:
+        json.dumps(value)
+    except (TypeError, ValueError):
+        return False
+    return True
+
+
+def format_path(parts) -> str:
+    """Render a key path as ``a.b[0].c``."""
+    out = ""
+    for p in parts:
+        if isinstance(p, int):
+            out += f"[{p}]"
+        else:
+            out += f".{p}" if out else str(p)
+    return out or "<root>"
+
+
+def load_yaml(path: str | Path) -> Any:
+    with Path(path).open(encoding="utf-8") as fh:
+        return yaml.safe_load(fh)
+
+
+def _allowed(err: ValidationError) -> str:
+    """Translate a jsonschema error into 'what is allowed'."""
+    v, kw = err.validator_value, err.validator
+    texts = {
+        "minimum": f"must be >= {v}",
+        "exclusiveMinimum": f"must be > {v}",
+        "maximum": f"must be <= {v}",
+        "exclusiveMaximum": f"must be < {v}",
+        "type": f"must be of type {v if isinstance(v, str) else ' or '.join(v)}",
+        "enum": "must be one of " + ", ".join(json.dumps(x) for x in v) if kw == "enum" else "",
+        "minItems": f"must have at least {v} item(s)",
+        "maxItems": f"must have at most {v} item(s)",
+        "minLength": f"must have at least {v} character(s)",
+        "pattern": f"must match the pattern {v}",
+        "const": f"must be {json.dumps(v)}",
+        "uniqueItems": "items must be unique",
+    }
+    if kw == "additionalProperties":
+        allowed = sorted((err.schema.get("properties") or {}).keys())
+        return "unknown key; allowed keys here: " + ", ".join(allowed)
+    if kw == "required":
+        return err.message
+    return texts.get(kw, err.message)
+
+
+def _schema_error(err: ValidationError) -> ConfigError:
+    path = list(err.absolute_path)
+    value = err.instance
+    if err.validator == "additionalProperties":
+        known = set((err.schema.get("properties") or {}).keys())
+        extra = sorted(set(err.instance) - known)
+        if extra:
+            path.append(extra[0])
+            value = err.instance[extra[0]]
+    if err.validator == "required":
+        return ConfigError(format_path(path), value, err.message)
+    return ConfigError(format_path(path), value, _allowed(err))
+
+
+def _error_rank(err: ValidationError):
+    # deepest error first (most specific key), then a stable order
+    return (-len(err.absolute_path), format_path(err.absolute_path), err.validator)
+
+
+def validate_config(config: Mapping[str, Any], schema: str | Path | Mapping) -> None:
+    """Validate a whole workflow config; raise :class:`ConfigError` on the first problem.
+
+    The schema check runs first (types, ranges, unknown keys). Then every
+    enabled study's ``validate(section)`` runs the checks a schema cannot express
+    (matrix shapes, symmetry, definiteness, consistent vector lengths).
+    """
+    from vibreport.studies import load_study
+
+    if not isinstance(schema, Mapping):
+        schema = load_yaml(schema)
+    validator = Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(config), key=_error_rank)
+    if errors:
+        raise _schema_error(errors[0])
+    for study_id, section in config.items():
+        if isinstance(section, Mapping) and section.get("enabled", False):
+            load_study(study_id).validate(section)
+
+
+def config_digest(config: Any) -> str:
+    """SHA-256 (first 16 hex digits) of the canonical JSON form of a config."""
+    blob = json.dumps(config, sort_keys=True, separators=(",", ":"), default=str)
+    return hashlib.sha256(blob.encode()).hexdigest()[:16]

@@ -1,0 +1,1 @@
+"""Generic numerical methods, independent of any one study."""

@@ -1,0 +1,44 @@
+"""One way to make and save figures.
+
+Figures are built on :class:`matplotlib.figure.Figure` directly (no pyplot
+state machine, no global rcParams change) inside :func:`new_figure`, which
+applies the project style. :func:`save_figure` writes SVG and PNG with fixed
+metadata and hash salt, so reruns give identical SVG bytes.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib as mpl
+import matplotlib.style
+from matplotlib.figure import Figure
+
+__all__ = ["STYLE", "new_figure", "save_figure", "mark_source_value"]
+
+STYLE = str(Path(__file__).with_name("vibreport.mplstyle"))
+
+
+def new_figure(nrows: int = 1, ncols: int = 1, **kwargs):
+    """A styled ``(Figure, axes)`` pair; kwargs go to ``Figure.subplots``."""
+    figsize = kwargs.pop("figsize", None)
+    with mpl.style.context(STYLE):
+        fig = Figure(figsize=figsize or mpl.rcParams["figure.figsize"], layout="constrained")
+        axes = fig.subplots(nrows, ncols, **kwargs)
+    return fig, axes
+
+
+def save_figure(fig: Figure, stem: str | Path) -> None:
+    """Save ``stem.svg`` and ``stem.png`` deterministically."""
+    stem = Path(stem)
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    with mpl.style.context(STYLE), mpl.rc_context({"svg.hashsalt": "vibreport"}):
+        fig.savefig(stem.with_suffix(".svg"), format="svg", metadata={"Date": None})
+        fig.savefig(stem.with_suffix(".png"), format="png", metadata={"Software": None})
+
+
+def mark_source_value(ax, x, y, label: str = "source value", **kwargs) -> None:
+    """Mark a value printed by the source (black open diamond) on ``ax``."""
+    style = {"marker": "D", "mfc": "none", "mec": "black", "ms": 7, "ls": "none", "zorder": 5}
+    style.update(kwargs)
+    ax.plot(x, y, label=label, **style)

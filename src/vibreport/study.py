@@ -1,0 +1,397 @@
+"""The study runner and the contract every study module follows.
+
+A study module ``vibreport.studies.<id>`` defines
+
+``STUDY``
+    a :class:`StudyInfo` (id, title, source document);
+``validate(cfg)``
+    raise :class:`vibreport.config.ConfigError` for what the schema cannot
+    express (shapes, symmetry, definiteness ...);
+``run(cfg, out)``
+    compute and write everything through the :class:`StudyOutput` ``out``.
+
+Its package data lives in ``vibreport/data/<id>/``:
+
+``inputs.yaml``
+    one entry per config key: ``key``, ``default``, ``unit``, ``origin``
+    (``source`` / ``inferred`` / ``assumed``) and ``note`` (where the value
+    comes from). The report marks every input that differs from its default as
+    changed by the user.
+``printed.yaml``
+    every number the source prints: ``id``, ``quantity``, ``unit``, ``value``
+    (scalar, vector or matrix), ``where``, optional ``depends_on`` (config key
+    prefixes; default: every input) and ``note``.
+
+:func:`run_study` writes into a temporary sibling directory and renames it onto
+``results/<id>`` only when the study finished, so a killed or failed run never
+leaves a half-written study directory behind.
+"""
+
+from __future__ import annotations
+
+import importlib.metadata
+import json
+import math
+import os
+import shutil
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from vibreport.config import ConfigError, config_digest
+from vibreport.tables import write_csv
+
+__all__ = [
+    "ORIGINS",
+    "STATUSES",
+    "StudyInfo",
+    "StudyOutput",
+    "classify",
+    "get_path",
+    "load_inputs",
+    "load_printed",
+    "run_study",
+]
+
+#: Status of a source number (see the README and ``studies/README.md``).
+STATUSES = ("reproduced", "close", "source_error", "not_reproducible", "not_applicable")
+#: Where an input value comes from.
+ORIGINS = ("source", "inferred", "assumed")
+REPRODUCED_REL = 0.005
+CLOSE_REL = 0.05
+
+COMPARISON_COLUMNS = [
+    "id", "quantity", "unit", "source_value", "computed_value", "rel_deviation", "status", "note",
+]
+CHECK_COLUMNS = ["id", "description", "expected", "computed", "tolerance", "passed"]
+
+
+@dataclass(frozen=True)
+class StudyInfo:
+    """Identity of a study, shown on the report's cards and pages."""
+
+    id: str
+    title: str
+    source: str  #: seed file name of the source document
+    source_title: str  #: bibliographic description of the source
+    summary: str = ""  #: one sentence for the index card
+
+
+# --------------------------------------------------------------------------- data
+
+
+def _data_file(study_id: str, name: str) -> Path:
+    return Path(__file__).parent / "data" / study_id / name
+
+
+def load_inputs(study_id: str) -> list[dict[str, Any]]:
+    """The input metadata of a study (``data/<id>/inputs.yaml``)."""
+    entries = yaml.safe_load(_data_file(study_id, "inputs.yaml").read_text(encoding="utf-8"))
+    for e in entries:
+        if e.get("origin") not in ORIGINS:
+            raise ValueError(f"{study_id} input {e.get('key')}: origin must be one of {ORIGINS}")
+    return entries
+
+
+def load_printed(study_id: str) -> dict[str, dict[str, Any]]:
+    """The source's printed values of a study (``data/<id>/printed.yaml``), by id."""
+    path = _data_file(study_id, "printed.yaml")
+    entries = yaml.safe_load(path.read_text(encoding="utf-8")) or []
+    out: dict[str, dict[str, Any]] = {}
+    for e in entries:
+        if e["id"] in out:
+            raise ValueError(f"{path}: duplicate printed id {e['id']}")
+        out[e["id"]] = e
+    return out
+
+
+def get_path(cfg: Any, key: str) -> Any:
+    """Value at a dotted key path (``system.M``) of a config section."""
+    node = cfg
+    for part in key.split("."):
+        node = node[part]
+    return node
+
+
+def _same(a: Any, b: Any) -> bool:
+    """Structural equality that treats 1 and 1.0 alike."""
+    if isinstance(a, bool) or isinstance(b, bool):
+        return a is b or a == b
+    if isinstance(a, int | float) and isinstance(b, int | float):
+        return float(a) == float(b)
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
+    if isinstance(a, list | tuple) and isinstance(b, list | tuple):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b, strict=True))
+    return a == b
+
+
+def classify(rel_deviation: float) -> str:
+    """Default status from the relative deviation: reproduced / close / not_reproducible."""
+    if not math.isfinite(rel_deviation):
+        return "not_reproducible"
+    if abs(rel_deviation) <= REPRODUCED_REL:
+        return "reproduced"
+    if abs(rel_deviation) <= CLOSE_REL:
+        return "close"
+    return "not_reproducible"
+
+
+def _rel_dev(printed: float, computed: float) -> float:
+    if printed == 0.0:
+        return 0.0 if abs(computed) < 1e-12 else math.inf
+    return (computed - printed) / printed
+
+
+def _flat(value: Any) -> list[tuple[str, float]]:
+    arr = np.asarray(value, dtype=float)
+    if arr.ndim == 0:
+        return [("", float(arr))]
+    return [
+        ("[" + ",".join(str(i) for i in idx) + "]", float(arr[idx]))
+        for idx in np.ndindex(arr.shape)
+    ]
+
+
+# --------------------------------------------------------------------------- output
+
+
+@dataclass
+class StudyOutput:
+    """Collects and writes everything one study run produces.
+
+    All paths are below ``root`` (``results/<id>`` once the run is committed).
+    """
+
+    info: StudyInfo
+    cfg: dict[str, Any]
+    root: Path
+    inputs: list[dict[str, Any]] = field(init=False)
+    printed: dict[str, dict[str, Any]] = field(init=False)
+    changed: set[str] = field(init=False)
+    results: dict[str, Any] = field(default_factory=dict)
+    _tables: list[dict[str, Any]] = field(default_factory=list)
+    _figures: list[dict[str, Any]] = field(default_factory=list)
+    _comparison: list[dict[str, Any]] = field(default_factory=list)
+    _checks: list[dict[str, Any]] = field(default_factory=list)
+    _compared: set[str] = field(default_factory=set)
+
+    def __post_init__(self) -> None:
+        self.inputs = load_inputs(self.info.id)
+        self.printed = load_printed(self.info.id)
+        self.changed = set()
+        known = {e["key"] for e in self.inputs}
+        for key in _leaf_keys(self.cfg):
+            if key != "enabled" and not any(key == k or key.startswith(k + ".") for k in known):
+                raise ValueError(f"{self.info.id}: config key {key} has no entry in inputs.yaml")
+        for e in self.inputs:
+            if not _same(get_path(self.cfg, e["key"]), e["default"]):
+                self.changed.add(e["key"])
+
+    # -- source comparison ----------------------------------------------------
+    def depends_changed(self, depends_on: list[str] | None) -> list[str]:
+        """Changed input keys among ``depends_on`` prefixes (all inputs if ``None``)."""
+        if depends_on is None:
+            return sorted(self.changed)
+        return sorted(k for k in self.changed if any(
+            k == d or k.startswith(d + ".") or d.startswith(k + ".") for d in depends_on))
+
+    def compare(self, pid: str, computed: Any, *, status: str | None = None,
+                note: str | None = None) -> list[dict[str, Any]]:
+        """Compare a printed value with ours and record one row per component.
+
+        Parameters
+        ----------
+        pid : str
+            Id of the entry in ``printed.yaml``.
+        computed : float or array_like
+            Our value, same shape as the printed one.
+        status : str, optional
+            Override of the default status from the deviation; ``source_error``
+            and ``not_reproducible`` need a note (here or in ``printed.yaml``).
+        note : str, optional
+            Appended to the entry's note.
+        """
+        entry = self.printed[pid]
+        if pid in self._compared:
+            raise ValueError(f"{self.info.id}: printed value {pid} compared twice")
+        self._compared.add(pid)
+        printed = _flat(entry["value"])
+        ours = _flat(computed)
+        if len(printed) != len(ours):
+            raise ValueError(f"{pid}: printed has {len(printed)} values, computed {len(ours)}")
+        notes = " ".join(x for x in (entry.get("note"), note) if x)
+        changed = self.depends_changed(entry.get("depends_on"))
+        rows = []
+        for (suffix, pv), (_, cv) in zip(printed, ours, strict=True):
+            rel = _rel_dev(pv, cv)
+            st = status or classify(rel)
+            row_note = notes
+            if changed:
+                st = "not_applicable"
+                row_note = "inputs changed by the user: " + ", ".join(changed)
+            _check_status(pid, st, rel, row_note)
+            rows.append({
+                "id": pid + suffix, "quantity": entry["quantity"], "unit": entry.get("unit", "-"),
+                "source_value": pv, "computed_value": cv,
+                "rel_deviation": rel if math.isfinite(rel) else float("nan"),
+                "status": st, "note": row_note,
+            })
+        self._comparison.extend(rows)
+        return rows
+
+    # -- checks ---------------------------------------------------------------
+    def check(self, cid: str, description: str, expected: float, computed: float,
+              tolerance: float, *, rel: bool = False) -> bool:
+        """Record an independent check; ``passed`` is ``|computed - expected| <= tol``.
+
+        With ``rel=True`` the tolerance is relative to ``|expected|``.
+        """
+        expected, computed, tolerance = float(expected), float(computed), float(tolerance)
+        bound = tolerance * abs(expected) if rel else tolerance
+        passed = bool(abs(computed - expected) <= bound)
+        kind = "relative tolerance" if rel else "absolute tolerance"
+        if any(c["id"] == cid for c in self._checks):
+            raise ValueError(f"{self.info.id}: check {cid} recorded twice")
+        self._checks.append({
+            "id": cid, "description": f"{description} [{kind}]", "expected": expected,
+            "computed": computed, "tolerance": tolerance, "passed": passed,
+        })
+        return passed
+
+    # -- tables and figures ---------------------------------------------------
+    def table(self, name: str, df: pd.DataFrame, caption: str, *, show: int | bool = 30) -> Path:
+        """Write ``tables/<name>.csv``; ``show`` = rows shown in the report (False: link only)."""
+        path = write_csv(df, self.root / "tables" / f"{name}.csv")
+        self._tables.append({"name": name, "file": f"tables/{name}.csv", "caption": caption,
+                             "show": int(show) if show is not True else 30,
+                             "columns": list(df.columns), "rows": len(df)})
+        return path
+
+    def figure(self, name: str, fig, caption: str, *, data: list[str] | None = None) -> None:
+        """Write ``figures/<name>.svg`` and ``.png``; ``data`` names the tables behind it."""
+        from vibreport.plotting import save_figure
+
+        save_figure(fig, self.root / "figures" / name)
+        self._figures.append({"name": name, "caption": caption,
+                              "svg": f"figures/{name}.svg", "png": f"figures/{name}.png",
+                              "data": [f"tables/{d}.csv" for d in (data or [])]})
+
+    # -- commit ---------------------------------------------------------------
+    def finish(self, code: str = "") -> dict[str, Any]:
+        missing = sorted(set(self.printed) - self._compared)
+        if missing:
+            raise ValueError(f"{self.info.id}: printed values without a comparison: {missing}")
+        for t in self._tables + self._figures:
+            for d in t.get("data", []):
+                if not (self.root / d).exists():
+                    raise ValueError(f"{self.info.id}: figure {t['name']} cites missing {d}")
+        write_csv(pd.DataFrame(self._comparison, columns=COMPARISON_COLUMNS),
+                  self.root / "source_comparison.csv")
+        write_csv(pd.DataFrame(self._checks, columns=CHECK_COLUMNS), self.root / "checks.csv")
+        inputs = []
+        for e in self.inputs:
+            inputs.append({"key": e["key"], "value": get_path(self.cfg, e["key"]),
+                           "default": e["default"], "unit": e.get("unit", "-"),
+                           "origin": e["origin"], "note": e.get("note", ""),
+                           "changed": e["key"] in self.changed})
+        manifest = {
+            "study": self.info.id, "title": self.info.title, "source": self.info.source,
+            "source_title": self.info.source_title, "summary": self.info.summary,
+            "code": code, "config_digest": config_digest(self.cfg), "inputs": inputs,
+            "tables": self._tables, "figures": self._figures,
+            "results": _plain(self.results),
+        }
+        (self.root / "manifest.json").write_text(
+            json.dumps(manifest, indent=1, sort_keys=True, allow_nan=False) + "\n",
+            encoding="utf-8")
+        return manifest
+
+
+def _check_status(pid: str, status: str, rel: float, note: str) -> None:
+    if status not in STATUSES:
+        raise ValueError(f"{pid}: unknown status {status}")
+    if status == "reproduced" and not abs(rel) <= REPRODUCED_REL:
+        raise ValueError(f"{pid}: marked reproduced with deviation {rel:.3g}")
+    if status == "close" and not abs(rel) <= CLOSE_REL:
+        raise ValueError(f"{pid}: marked close with deviation {rel:.3g}")
+    if status in ("close", "source_error", "not_reproducible", "not_applicable") and not note:
+        raise ValueError(f"{pid}: status {status} needs a note")
+
+
+def _leaf_keys(cfg: dict[str, Any], prefix: str = "") -> list[str]:
+    out = []
+    for k, v in cfg.items():
+        key = f"{prefix}{k}"
+        if isinstance(v, dict) and v:
+            out.extend(_leaf_keys(v, key + "."))
+        else:
+            out.append(key)
+    return out
+
+
+def _plain(obj: Any) -> Any:
+    """numpy scalars/arrays to JSON-ready Python objects; NaN/inf to None."""
+    if isinstance(obj, dict):
+        return {str(k): _plain(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_plain(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return _plain(obj.tolist())
+    if isinstance(obj, np.generic):
+        obj = obj.item()
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    return obj
+
+
+# --------------------------------------------------------------------------- runner
+
+
+def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path) -> dict[str, Any]:
+    """Validate ``cfg``, run the study and commit ``outdir`` atomically.
+
+    Returns the manifest written to ``outdir/manifest.json``.
+    """
+    from vibreport import code_digest
+    from vibreport.studies import load_study, study_code_parts
+
+    module = load_study(study_id)
+    module.validate(cfg)
+    outdir = Path(outdir)
+    tmp = outdir.with_name(f".{outdir.name}.partial")
+    if tmp.exists():
+        shutil.rmtree(tmp)
+    tmp.mkdir(parents=True)
+    try:
+        out = StudyOutput(module.STUDY, cfg, tmp)
+        module.run(cfg, out)
+        manifest = out.finish(code=code_digest(*study_code_parts(study_id)))
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    if outdir.exists():
+        shutil.rmtree(outdir)
+    os.replace(tmp, outdir)
+    return manifest
+
+
+def package_versions() -> dict[str, str]:
+    """Versions of the packages a result depends on, for provenance."""
+    import platform
+
+    out = {"python": platform.python_version()}
+    for name in ("vibreport", "numpy", "scipy", "pandas", "matplotlib", "numba", "jinja2",
+                 "snakemake"):
+        try:
+            out[name] = importlib.metadata.version(name)
+        except importlib.metadata.PackageNotFoundError:
+            out[name] = "not installed"
+    return out
+
+
+__all__ += ["package_versions", "ConfigError"]
