@@ -11,4 +11,6 @@ $defs:
   vector: {type: array, items: {type: number}, minItems: 1}
   matrix: {type: array, items: {$ref: "#/$defs/vector"}, minItems: 1}
   id: {type: string, pattern: "^[A-Za-z0-9_.-]+$"}
-properties: {}
+properties:
+  # Study sections, in the order of config/config.yaml. Add a section above this line.
+  # <<< end of study sections >>>
