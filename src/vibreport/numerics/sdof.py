@@ -150,3 +150,77 @@ def harmonic_steady_state(m: float, c: float, k: float, F0: float,
     amplitude = float(F0 / np.hypot(re, im))
     phase = float(-np.arctan2(im, re))
     return amplitude, phase
+
+
+# --- appended for the feeder_bowl study -----------------------------------------------
+
+
+def receptance(m: float, c: float, k: float, omega):
+    """Complex receptance ``H(omega) = 1 / (k - m omega^2 + i c omega)``, m/N.
+
+    Parameters
+    ----------
+    m, c, k : float
+        Mass (kg), viscous damping (N s/m), stiffness (N/m).
+    omega : float or array_like
+        Circular frequency, rad/s.
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        ``X = F0 |H|`` is the steady amplitude and ``-angle(H)`` the phase lag.
+        Undamped resonance gives ``inf``.
+    """
+    omega = np.asarray(omega, dtype=float)
+    den = k - m * omega * omega + 1j * c * omega
+    with np.errstate(divide="ignore", invalid="ignore"):
+        h = np.where(den == 0, np.inf + 0j, 1.0 / np.where(den == 0, 1.0, den))
+    return h if h.ndim else complex(h)
+
+
+def harmonic_response_from_rest(m: float, c: float, k: float, F0: float, omega: float, t,
+                                waveform: str = "cos") -> np.ndarray:
+    """Complete response to ``F0 cos(omega t)`` or ``F0 sin(omega t)`` from rest.
+
+    Parameters
+    ----------
+    m, c, k : float
+        Mass (kg), viscous damping (N s/m, >= 0), stiffness (N/m).
+    F0 : float
+        Force amplitude, N.
+    omega : float
+        Forcing circular frequency, rad/s (not an undamped resonance).
+    t : array_like
+        Times, s.
+    waveform : {"cos", "sin"}
+        Shape of the forcing.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``x(t)`` in m with ``x(0) = x'(0) = 0``: the particular solution
+        ``X cos(omega t - phi)`` (or ``X sin(omega t - phi)``), ``X`` and
+        ``phi = atan2(c omega, k - m omega^2)`` as in :func:`harmonic_steady_state`,
+        plus the free response (:func:`free_response`) that cancels its initial
+        displacement and velocity. Undamped, from rest under cos forcing this is
+        ``X (cos omega t - cos omega_n t)``.
+    """
+    if waveform not in ("cos", "sin"):
+        raise ValueError(f"waveform must be 'cos' or 'sin', got {waveform!r}")
+    t = np.asarray(t, dtype=float)
+    re = k - m * omega * omega
+    im = c * omega
+    if re == 0.0 and im == 0.0:
+        raise ValueError("undamped resonance: the response from rest grows without bound")
+    amp = F0 / np.hypot(re, im)
+    phi = np.arctan2(im, re)
+    if waveform == "cos":
+        xp = amp * np.cos(omega * t - phi)
+        x0, v0 = amp * np.cos(phi), amp * omega * np.sin(phi)
+    else:
+        xp = amp * np.sin(omega * t - phi)
+        x0, v0 = -amp * np.sin(phi), amp * omega * np.cos(phi)
+    return xp + free_response(m, c, k, -x0, -v0, t)
+
+
+__all__ += ["harmonic_response_from_rest", "receptance"]
