@@ -21,6 +21,9 @@ from jsonschema.exceptions import ValidationError
 __all__ = ["ConfigError", "config_digest", "format_path", "load_yaml", "validate_config"]
 
 
+MISSING = object()  #: the value of a required key that is absent
+
+
 class ConfigError(ValueError):
     """A config value that the workflow cannot use.
 
@@ -36,7 +39,10 @@ class ConfigError(ValueError):
 
     def __init__(self, path: str, value: Any, allowed: str):
         self.path, self.value, self.allowed = path, value, allowed
-        shown = json.dumps(value) if _jsonable(value) else repr(value)
+        if value is MISSING:
+            shown = "a missing value"
+        else:
+            shown = json.dumps(value) if _jsonable(value) else repr(value)
         if len(shown) > 200:
             shown = shown[:197] + "..."
         super().__init__(f"config error at {path}: {shown} is not allowed; {allowed}")
@@ -69,39 +75,39 @@ def load_yaml(path: str | Path) -> Any:
 def _allowed(err: ValidationError) -> str:
     """Translate a jsonschema error into 'what is allowed'."""
     v, kw = err.validator_value, err.validator
-    texts = {
-        "minimum": f"must be >= {v}",
-        "exclusiveMinimum": f"must be > {v}",
-        "maximum": f"must be <= {v}",
-        "exclusiveMaximum": f"must be < {v}",
-        "type": f"must be of type {v if isinstance(v, str) else ' or '.join(v)}",
-        "enum": "must be one of " + ", ".join(json.dumps(x) for x in v) if kw == "enum" else "",
-        "minItems": f"must have at least {v} item(s)",
-        "maxItems": f"must have at most {v} item(s)",
-        "minLength": f"must have at least {v} character(s)",
-        "pattern": f"must match the pattern {v}",
-        "const": f"must be {json.dumps(v)}",
-        "uniqueItems": "items must be unique",
-    }
+    bounds = {"minimum": ">=", "exclusiveMinimum": ">", "maximum": "<=", "exclusiveMaximum": "<"}
+    if kw in bounds:
+        return f"must be {bounds[kw]} {v}"
+    if kw == "type":
+        return "must be of type " + (v if isinstance(v, str) else " or ".join(v))
+    if kw == "enum":
+        return "must be one of " + ", ".join(json.dumps(x) for x in v)
+    if kw == "minItems":
+        return f"must have at least {v} item(s)"
+    if kw == "maxItems":
+        return f"must have at most {v} item(s)"
+    if kw == "pattern":
+        return f"must match the pattern {v}"
+    if kw == "const":
+        return f"must be {json.dumps(v)}"
     if kw == "additionalProperties":
         allowed = sorted((err.schema.get("properties") or {}).keys())
         return "unknown key; allowed keys here: " + ", ".join(allowed)
-    if kw == "required":
-        return err.message
-    return texts.get(kw, err.message)
+    return err.message
 
 
 def _schema_error(err: ValidationError) -> ConfigError:
     path = list(err.absolute_path)
     value = err.instance
+    if err.validator == "required":
+        missing = [k for k in err.validator_value if k not in err.instance]
+        return ConfigError(format_path([*path, missing[0]]), MISSING, "this key is required")
     if err.validator == "additionalProperties":
         known = set((err.schema.get("properties") or {}).keys())
         extra = sorted(set(err.instance) - known)
         if extra:
             path.append(extra[0])
             value = err.instance[extra[0]]
-    if err.validator == "required":
-        return ConfigError(format_path(path), value, err.message)
     return ConfigError(format_path(path), value, _allowed(err))
 
 

@@ -170,8 +170,8 @@ class StudyOutput:
     info: StudyInfo
     cfg: dict[str, Any]
     root: Path
-    inputs: list[dict[str, Any]] = field(init=False)
-    printed: dict[str, dict[str, Any]] = field(init=False)
+    inputs: list[dict[str, Any]] | None = None  #: default: ``data/<id>/inputs.yaml``
+    printed: dict[str, dict[str, Any]] | None = None  #: default: ``data/<id>/printed.yaml``
     changed: set[str] = field(init=False)
     results: dict[str, Any] = field(default_factory=dict)
     _tables: list[dict[str, Any]] = field(default_factory=list)
@@ -181,8 +181,10 @@ class StudyOutput:
     _compared: set[str] = field(default_factory=set)
 
     def __post_init__(self) -> None:
-        self.inputs = load_inputs(self.info.id)
-        self.printed = load_printed(self.info.id)
+        if self.inputs is None:
+            self.inputs = load_inputs(self.info.id)
+        if self.printed is None:
+            self.printed = load_printed(self.info.id)
         self.changed = set()
         known = {e["key"] for e in self.inputs}
         for key in _leaf_keys(self.cfg):

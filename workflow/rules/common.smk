@@ -7,13 +7,14 @@ bad value and what is allowed.
 """
 
 import sys
+from pathlib import Path
 
 from vibreport import code_digest
-from vibreport.config import ConfigError, validate_config
+from vibreport.config import ConfigError, config_digest, validate_config
 from vibreport.studies import available_studies, study_code_parts
 
 try:
-    validate_config(config, workflow.source_path("../../config/schema.yaml"))
+    validate_config(config, Path(workflow.basedir) / "config" / "schema.yaml")
 except ConfigError as err:
     sys.exit(f"vibreport: {err}")
 
@@ -30,6 +31,13 @@ def study_params(study):
     section does not rerun it; the digest reruns it when its code changes.
     """
     return {"cfg": config[study], "code": code_digest(*study_code_parts(study))}
+
+
+def report_templates():
+    """Templates the report depends on: the page templates and each enabled study's section."""
+    pages = sorted(str(p) for p in Path("templates").glob("*.j2"))
+    sections = [f"templates/studies/{s}.md.j2" for s in ENABLED]
+    return pages + [p for p in sections if Path(p).exists()]
 
 
 def report_outputs():

@@ -1,0 +1,339 @@
+"""Assemble study results into HTML pages and one Markdown report.
+
+One context per study (:func:`study_context`) is rendered by two sets of
+templates: ``templates/*.html.j2`` (autoescaped) and ``templates/report.md.j2``.
+Each study's prose lives in its template section ``templates/studies/<id>.md.j2``:
+Markdown with Jinja, rendered once per output format. In HTML, Markdown becomes
+HTML through markdown-it (raw HTML disabled, so config strings cannot inject
+markup) and LaTeX becomes MathML (latex2mathml), so equations render without
+network access; in Markdown, math stays ``$...$`` for GitHub.
+
+Numbering: studies are numbered 1..n in config order; figures, tables and
+equations are numbered within a study as ``Figure 2.3``, ``Table 2.1``,
+``(2.4)``, identically in both outputs.
+
+Nothing time-dependent is written: two builds from the same commit, config and
+results give identical bytes.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+import subprocess
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import jinja2
+import pandas as pd
+from latex2mathml.converter import convert as latex_to_mathml
+from markdown_it import MarkdownIt
+from markupsafe import Markup
+
+from vibreport.config import config_digest
+from vibreport.study import STATUSES
+
+__all__ = ["build_report", "fmt_number", "git_commit", "study_context"]
+
+#: rows of a long table shown inline; the CSV link always has the full table
+MAX_ROWS = 40
+
+_INLINE_MATH = re.compile(r"(?<![\\$])\$(?!\s)([^$\n]+?)(?<!\s)\$(?!\$)")
+
+
+# ----------------------------------------------------------------------------- formatting
+
+
+def fmt_number(x: Any, digits: int = 6) -> str:
+    """Compact, stable text for a table cell: ints as ints, floats to ``digits`` sig. figs."""
+    if isinstance(x, bool) or x is None:
+        return "" if x is None else str(x)
+    if isinstance(x, int):
+        return str(x)
+    if isinstance(x, float):
+        if math.isnan(x):
+            return ""
+        if math.isinf(x):
+            return "inf" if x > 0 else "-inf"
+        if x == int(x) and abs(x) < 1e15:
+            return str(int(x))
+        return f"{x:.{digits}g}"
+    if isinstance(x, list | tuple):
+        return "[" + ", ".join(fmt_number(v, digits) for v in x) + "]"
+    if isinstance(x, dict):
+        return "{" + ", ".join(f"{k}: {fmt_number(v, digits)}" for k, v in x.items()) + "}"
+    return str(x)
+
+
+def _sig(x: Any, n: int = 4) -> str:
+    return fmt_number(float(x), n) if isinstance(x, int | float) else fmt_number(x, n)
+
+
+def _fixed(x: Any, n: int = 3) -> str:
+    return f"{float(x):.{n}f}"
+
+
+def _pct(x: Any, n: int = 2) -> str:
+    return f"{100 * float(x):.{n}f} %"
+
+
+def _signed_pct(x: Any, n: int = 2) -> str:
+    return f"{100 * float(x):+.{n}f} %"
+
+
+def git_commit(repo: Path) -> str:
+    """``git describe``-like commit id of ``repo`` (``+dirty`` if modified), or ``unknown``."""
+    try:
+        sha = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], cwd=repo,
+                             capture_output=True, text=True, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"],
+                               cwd=repo, capture_output=True, text=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+    return sha + ("+dirty" if dirty.strip() else "")
+
+
+# ----------------------------------------------------------------------------- numbering
+
+
+@dataclass
+class Numbering:
+    """Figure / table / equation numbers of one study (``<study number>.<k>``)."""
+
+    study_no: int
+    figures: dict[str, str] = field(default_factory=dict)
+    tables: dict[str, str] = field(default_factory=dict)
+    equations: dict[str, str] = field(default_factory=dict)
+
+    def add(self, kind: str, name: str) -> str:
+        book = getattr(self, kind)
+        if name not in book:
+            book[name] = f"{self.study_no}.{len(book) + 1}"
+        return book[name]
+
+
+def anchor(kind: str, number: str) -> str:
+    return f"{kind}-{number.replace('.', '-')}"
+
+
+# ----------------------------------------------------------------------------- prose sections
+
+
+class _Prose:
+    """Renders a study's template section for one output format."""
+
+    BLOCKS = ("purpose", "model", "discussion", "ambiguities")
+
+    def __init__(self, env: jinja2.Environment, fmt: str, num: Numbering):
+        self.env, self.fmt, self.num = env, fmt, num
+        self._placeholders: list[str] = []
+        self._md = MarkdownIt("commonmark", {"html": False, "typographer": False}).enable("table")
+
+    # helpers visible in the template section
+    def _hold(self, html: str) -> str:
+        self._placeholders.append(html)
+        return f"@@VRP{len(self._placeholders) - 1}@@"
+
+    def eq(self, name: str, latex: str | None = None, caller=None) -> str:
+        """Numbered display equation; LaTeX as argument or as a ``{% call %}`` body."""
+        if caller is not None:
+            latex = caller()
+        no = self.num.add("equations", name)
+        if self.fmt == "md":
+            return f"\n$$\n{latex.strip()} \\qquad ({no})\n$$\n"
+        mathml = latex_to_mathml(latex.strip(), display="block")
+        return "\n" + self._hold(
+            f'<div class="equation" id="{anchor("eq", no)}">{mathml}'
+            f'<span class="eqno">({no})</span></div>') + "\n"
+
+    def eqref(self, name: str) -> str:
+        no = self.num.equations[name]
+        return f"({no})" if self.fmt == "md" else self._hold(
+            f'<a href="#{anchor("eq", no)}">({no})</a>')
+
+    def _ref(self, kind: str, word: str, name: str) -> str:
+        book = getattr(self.num, kind)
+        if name not in book:
+            raise KeyError(f"{word.lower()} {name!r} is not in the study's results")
+        no = book[name]
+        text = f"{word} {no}"
+        return text if self.fmt == "md" else self._hold(
+            f'<a href="#{anchor(word.lower(), no)}">{text}</a>')
+
+    def fig(self, name: str) -> str:
+        return self._ref("figures", "Figure", name)
+
+    def tab(self, name: str) -> str:
+        return self._ref("tables", "Table", name)
+
+    def render(self, template_name: str, context: dict[str, Any]) -> dict[str, str]:
+        try:
+            tpl = self.env.get_template(template_name)
+        except jinja2.TemplateNotFound:
+            return dict.fromkeys(self.BLOCKS, "")
+        ctx = tpl.new_context({**context, "eq": self.eq, "eqref": self.eqref,
+                               "fig": self.fig, "tab": self.tab})
+        out = {}
+        for block in self.BLOCKS:
+            text = "".join(tpl.blocks[block](ctx)) if block in tpl.blocks else ""
+            out[block] = self._finish(text.strip())
+        return out
+
+    def _finish(self, text: str) -> str:
+        if self.fmt == "md" or not text:
+            return text
+        text = _INLINE_MATH.sub(
+            lambda m: self._hold(latex_to_mathml(m.group(1), display="inline")), text)
+        html = self._md.render(text)
+        html = re.sub(r"<p>(@@VRP\d+@@)</p>", r"\1", html)
+        return re.sub(r"@@VRP(\d+)@@", lambda m: self._placeholders[int(m.group(1))], html)
+
+
+def _prose_env(template_dir: Path) -> jinja2.Environment:
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(template_dir), autoescape=False,
+                             undefined=jinja2.StrictUndefined, keep_trailing_newline=True)
+    env.filters.update(sig=_sig, fixed=_fixed, pct=_pct, signed_pct=_signed_pct)
+    return env
+
+
+# ----------------------------------------------------------------------------- context
+
+
+def _read_csv(path: Path) -> pd.DataFrame:
+    return pd.read_csv(path, keep_default_na=False, na_values=[""])
+
+
+def _rows(df: pd.DataFrame, limit: int | None = None) -> list[list[str]]:
+    sub = df if limit is None else df.head(limit)
+    return [[fmt_number(v.item() if hasattr(v, "item") else v) for v in row]
+            for row in sub.itertuples(index=False)]
+
+
+def study_context(study_id: str, study_no: int, results_dir: Path, template_dir: Path,
+                  fmt: str) -> dict[str, Any]:
+    """Everything one study's page (or Markdown section) shows.
+
+    Keys: ``id, no, title, source, source_title, summary, code, config_digest,
+    inputs, comparison, counts, checks, checks_passed, figures, tables, prose``.
+    Figure and table entries carry their number and paths relative to
+    ``results_dir``.
+    """
+    root = results_dir / study_id
+    manifest = json.loads((root / "manifest.json").read_text(encoding="utf-8"))
+    num = Numbering(study_no)
+    comparison = _read_csv(root / "source_comparison.csv")
+    checks = _read_csv(root / "checks.csv")
+    fixed_tables = {
+        "inputs": ("Inputs. Origin: source = printed in the source; inferred = derived from "
+                   "the source with the evidence in the note; assumed = not in the source. "
+                   "Inputs changed by the user are marked."),
+        "source_comparison": "Source value against our value for every number the source "
+                             "prints.",
+        "checks": "Independent checks (closed forms, second methods, limiting cases).",
+    }
+    for name in fixed_tables:
+        num.add("tables", name)
+    for t in manifest["tables"]:
+        num.add("tables", t["name"])
+    for f in manifest["figures"]:
+        num.add("figures", f["name"])
+
+    prefix = f"{study_id}/"
+    tables = []
+    for t in manifest["tables"]:
+        df = _read_csv(root / t["file"])
+        limit = min(t["show"], MAX_ROWS) if t["show"] else 0
+        tables.append({**t, "number": num.tables[t["name"]], "path": prefix + t["file"],
+                       "header": list(df.columns), "rows": _rows(df, limit) if limit else [],
+                       "n_rows": len(df), "truncated": limit < len(df)})
+    figures = [{**f, "number": num.figures[f["name"]], "svg": prefix + f["svg"],
+                "png": prefix + f["png"], "data": [prefix + d for d in f["data"]]}
+               for f in manifest["figures"]]
+    counts = Counter(comparison["status"]) if len(comparison) else Counter()
+    inputs = [{**i, "value_text": fmt_number(i["value"]),
+               "default_text": fmt_number(i["default"])} for i in manifest["inputs"]]
+    for i in inputs:
+        i["origin_text"] = "changed by the user" if i["changed"] else i["origin"]
+
+    prose_ctx = {"r": manifest["results"], "inputs": inputs, "manifest": manifest}
+    prose = _Prose(_prose_env(template_dir), fmt, num).render(
+        f"studies/{study_id}.md.j2", prose_ctx)
+    return {
+        "id": study_id, "no": study_no, "title": manifest["title"],
+        "source": manifest["source"], "source_title": manifest["source_title"],
+        "summary": manifest["summary"], "code": manifest["code"],
+        "config_digest": manifest["config_digest"],
+        "inputs": inputs, "inputs_number": num.tables["inputs"],
+        "comparison_header": list(comparison.columns), "comparison": _rows(comparison),
+        "comparison_number": num.tables["source_comparison"],
+        "comparison_path": prefix + "source_comparison.csv",
+        "counts": {s: counts.get(s, 0) for s in STATUSES}, "n_compared": len(comparison),
+        "checks_header": list(checks.columns), "checks": _rows(checks),
+        "checks_number": num.tables["checks"], "checks_path": prefix + "checks.csv",
+        "checks_passed": int(checks["passed"].astype(str).eq("True").sum()) if len(checks) else 0,
+        "n_checks": len(checks), "fixed_captions": fixed_tables,
+        "figures": figures, "tables": tables, "prose": prose,
+    }
+
+
+# ----------------------------------------------------------------------------- build
+
+
+def _page_env(template_dir: Path, autoescape: bool) -> jinja2.Environment:
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(template_dir),
+                             autoescape=autoescape, undefined=jinja2.StrictUndefined,
+                             trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True)
+    env.filters.update(num=fmt_number, sig=_sig, pct=_pct, md_cell=_md_cell,
+                       anchor_id=lambda no, kind: anchor(kind, no))
+    return env
+
+
+def _md_cell(x: Any) -> str:
+    return str(x).replace("|", "\\|").replace("\n", " ")
+
+
+def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, template_dir: Path,
+                 config: dict[str, Any], repo: Path | None = None) -> list[Path]:
+    """Render ``index.html``, one ``<study>.html`` per study and ``report.md`` into ``out_dir``.
+
+    Links to figures and CSV files are relative (``../<study>/...``), so the whole
+    ``results/`` folder can be moved or uploaded as one artefact.
+    """
+    from vibreport.study import package_versions
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    provenance = {
+        "versions": package_versions(),
+        "git_commit": git_commit(repo or Path.cwd()),
+        "config_digest": config_digest(config),
+    }
+    written = []
+    html_env = _page_env(template_dir, autoescape=True)
+    md_env = _page_env(template_dir, autoescape=False)
+    html_ctx = [study_context(s, i + 1, results_dir, template_dir, "html")
+                for i, s in enumerate(studies)]
+    for c in html_ctx:
+        c["prose"] = {k: Markup(v) for k, v in c["prose"].items()}
+    nav = [{"id": c["id"], "no": c["no"], "title": c["title"]} for c in html_ctx]
+    common = {"provenance": provenance, "nav": nav, "rel": "../", "statuses": STATUSES}
+
+    index = out_dir / "index.html"
+    index.write_text(html_env.get_template("index.html.j2").render(studies=html_ctx, **common),
+                     encoding="utf-8")
+    written.append(index)
+    for c in html_ctx:
+        page = out_dir / f"{c['id']}.html"
+        page.write_text(html_env.get_template("study.html.j2").render(s=c, **common),
+                        encoding="utf-8")
+        written.append(page)
+
+    md_ctx = [study_context(s, i + 1, results_dir, template_dir, "md")
+              for i, s in enumerate(studies)]
+    md = out_dir / "report.md"
+    md.write_text(md_env.get_template("report.md.j2").render(studies=md_ctx, **common),
+                  encoding="utf-8")
+    written.append(md)
+    return written
