@@ -1,0 +1,114 @@
+"""The report builder on a toy study: numbering, math, escaping, links, determinism."""
+
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from vibreport.plotting import new_figure
+from vibreport.report import build_report, fmt_number
+from vibreport.study import StudyInfo, StudyOutput
+
+SECTION = r"""
+{% block purpose %}Purpose with $\omega_n = \sqrt{k/m}$ and **bold**.{% endblock %}
+{% block model %}
+{% call eq("eom") %}m\ddot{x} + c\dot{x} + kx = \frac{F_0}{2}{% endcall %}
+Equation {{ eqref("eom") }}; see {{ fig("resp") }} and {{ tab("resp") }}.
+{% endblock %}
+{% block discussion %}The value is {{ r.value | sig(3) }} s.{% endblock %}
+{% block ambiguities %}- none{% endblock %}
+"""
+
+
+@pytest.fixture
+def toy_report(tmp_path, repo):
+    results = tmp_path / "results"
+    templates = tmp_path / "templates"
+    shutil.copytree(repo / "templates", templates, ignore=shutil.ignore_patterns("studies"))
+    (templates / "studies").mkdir()
+    (templates / "studies" / "toy.md.j2").write_text(SECTION)
+    info = StudyInfo("toy", "Toy <i>study</i>", "000_toy.txt", "A. Author (2020)", "Toy.")
+    cfg = {"enabled": True, "label": "<script>alert(1)</script>"}
+    inputs = [{"key": "label", "default": "x", "unit": "-", "origin": "assumed", "note": "n"}]
+    out = StudyOutput(info, cfg, results / "toy", inputs=inputs, printed={})
+    out.table("resp", pd.DataFrame({"t_s": [0.0, 0.5], "x_m": [0.0, 0.25]}), "Response.")
+    fig, ax = new_figure()
+    ax.plot([0, 0.5], [0, 0.25])
+    out.figure("resp", fig, "Response figure.", data=["resp"])
+    out.check("c1", "trivial", 1.0, 1.0, 0.0)
+    out.results["value"] = 0.123456
+    out.finish("code")
+
+    def build():
+        return build_report(studies=["toy"], results_dir=results, out_dir=results / "report",
+                            template_dir=templates, config={"toy": cfg}, repo=repo)
+
+    return results, build
+
+
+def test_report_pages_numbering_math_and_escaping(toy_report):
+    results, build = toy_report
+    build()
+    page = (results / "report" / "toy.html").read_text()
+    assert '<math xmlns="http://www.w3.org/1998/Math/MathML" display="block">' in page
+    assert "<mfrac>" in page  # \frac survived the template
+    assert '<span class="eqno">(1.1)</span>' in page
+    assert '<a href="#figure-1-1">Figure 1.1</a>' in page
+    # inputs, source comparison and checks are Tables 1.1-1.3; the study's first table is 1.4
+    assert '<a href="#table-1-4">Table 1.4</a>' in page
+    assert "&lt;script&gt;alert(1)&lt;/script&gt;" in page
+    assert "<script>" not in page
+    assert "Toy &lt;i&gt;study&lt;/i&gt;" in page
+    assert "The value is 0.123 s." in page
+    index = (results / "report" / "index.html").read_text()
+    assert 'href="toy.html"' in index
+
+
+def test_report_links_resolve(toy_report):
+    results, build = toy_report
+    build()
+    report = results / "report"
+    for name in ("toy.html", "index.html"):
+        html = (report / name).read_text()
+        for link in re.findall(r'(?:href|src)="([^"#]+)"', html):
+            assert (report / link).exists(), f"{name} links to missing {link}"
+    md = (report / "report.md").read_text()
+    links = re.findall(r"\]\(([^)#]+)\)", md)
+    assert "../toy/figures/resp.svg" in links
+    for link in links:
+        assert (report / link).exists(), f"report.md links to missing {link}"
+    assert "$\\omega_n = \\sqrt{k/m}$" in md  # GitHub renders $...$
+    assert "\\qquad (1.1)" in md
+
+
+def test_report_is_byte_identical_on_rebuild(toy_report):
+    results, build = toy_report
+    first = {p.name: p.read_bytes() for p in build()}
+    second = {p.name: p.read_bytes() for p in build()}
+    assert first == second
+
+
+def test_unknown_figure_reference_fails(toy_report, tmp_path):
+    results, build = toy_report
+    section = tmp_path / "templates" / "studies" / "toy.md.j2"
+    section.write_text(section.read_text().replace('fig("resp")', 'fig("nope")'))
+    with pytest.raises(KeyError, match="figure 'nope'"):
+        build()
+
+
+@pytest.mark.parametrize(
+    ("value", "text"),
+    [(3, "3"), (2.0, "2"), (0.1234567891, "0.123457"), (1e-7, "1e-07"), (None, ""),
+     (float("nan"), ""), ([1.0, 0.5], "[1, 0.5]"), (True, "True")],
+)
+def test_fmt_number(value, text):
+    assert fmt_number(value) == text
+
+
+def test_templates_exist(repo):
+    for name in ("base.html.j2", "index.html.j2", "study.html.j2", "report.md.j2"):
+        assert (Path(repo) / "templates" / name).is_file()
