@@ -29,3 +29,14 @@ def schema() -> dict:
     from vibreport.config import load_yaml
 
     return load_yaml(REPO / "config" / "schema.yaml")
+
+
+@pytest.fixture(scope="session")
+def built(tmp_path_factory) -> Path:
+    """A temporary copy of the repository after `snakemake --cores 2` (default config)."""
+    from wf_helpers import copy_repo, planned_rules, smk
+
+    wd = copy_repo(REPO, tmp_path_factory.mktemp("wf"))
+    assert planned_rules(wd) >= {"report", "all"}
+    smk(wd, "--cores", "2")
+    return wd
