@@ -86,14 +86,14 @@ def test_report_links_resolve(toy_report):
 
 
 def test_report_is_byte_identical_on_rebuild(toy_report):
-    results, build = toy_report
+    _, build = toy_report
     first = {p.name: p.read_bytes() for p in build()}
     second = {p.name: p.read_bytes() for p in build()}
     assert first == second
 
 
 def test_unknown_figure_reference_fails(toy_report, tmp_path):
-    results, build = toy_report
+    _, build = toy_report
     section = tmp_path / "templates" / "studies" / "toy.md.j2"
     section.write_text(section.read_text().replace('fig("resp")', 'fig("nope")'))
     with pytest.raises(KeyError, match="figure 'nope'"):

@@ -113,7 +113,7 @@ def _fake_module(run):
 
 
 def test_run_study_is_atomic_on_failure(tmp_path, monkeypatch):
-    import vibreport.studies as studies
+    from vibreport import studies
 
     def failing(cfg, out):
         out.table("half", pd.DataFrame({"a": [1]}), "written before the failure")
@@ -133,7 +133,7 @@ def test_run_study_is_atomic_on_failure(tmp_path, monkeypatch):
 
 
 def test_run_study_replaces_previous_result(tmp_path, monkeypatch):
-    import vibreport.studies as studies
+    from vibreport import studies
 
     def ok(cfg, out):
         out.check("c", "trivial", 1.0, 1.0, 0.0)

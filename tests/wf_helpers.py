@@ -35,7 +35,7 @@ def copy_repo(repo: Path, dest: Path) -> Path:
 
 
 def smk(wd: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
-    proc = subprocess.run([*SNAKEMAKE, *args], cwd=wd, capture_output=True, text=True)
+    proc = subprocess.run([*SNAKEMAKE, *args], cwd=wd, capture_output=True, text=True, check=False)
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {' '.join(args)} failed:\n{proc.stdout}\n{proc.stderr}")
     return proc
@@ -48,7 +48,7 @@ def planned_rules(wd: Path) -> set[str]:
     if "Nothing to be done" in text:
         return set()
     stats = text.split("Job stats:", 1)[1]
-    return {m.group(1) for m in re.finditer(r"^(\w+)\s+\d+\s*$", stats, re.M)} - {"total"}
+    return {m.group(1) for m in re.finditer(r"^(\w+)\s+\d+\s*$", stats, re.MULTILINE)} - {"total"}
 
 
 def checksums(results: Path) -> dict[str, str]:

@@ -14,7 +14,7 @@ import matplotlib as mpl
 import matplotlib.style
 from matplotlib.figure import Figure
 
-__all__ = ["STYLE", "new_figure", "save_figure", "mark_source_value"]
+__all__ = ["STYLE", "mark_source_value", "new_figure", "save_figure"]
 
 STYLE = str(Path(__file__).with_name("vibreport.mplstyle"))
 

@@ -32,7 +32,6 @@ from __future__ import annotations
 import importlib.metadata
 import json
 import math
-import os
 import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -378,7 +377,7 @@ def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path) -> dict[st
         raise
     if outdir.exists():
         shutil.rmtree(outdir)
-    os.replace(tmp, outdir)
+    tmp.replace(outdir)
     return manifest
 
 
@@ -396,4 +395,4 @@ def package_versions() -> dict[str, str]:
     return out
 
 
-__all__ += ["package_versions", "ConfigError"]
+__all__ += ["ConfigError", "package_versions"]
