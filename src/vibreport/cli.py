@@ -56,15 +56,20 @@ def run_from_snakemake(smk) -> None:
 
 
 def report_from_snakemake(smk) -> None:
-    """Entry point of the report rule."""
+    """Entry point of the report rule.
+
+    The study results sit next to the report folder (``results/<study>``,
+    ``results/report``); the page templates are the first inputs' folder.
+    """
     from vibreport.report import build_report
 
+    out_dir = Path(smk.output.index).parent
     with _logging_to(smk.log[0] if smk.log else None):
         build_report(
             studies=list(smk.params.studies),
-            results_dir=Path(smk.params.results_dir),
-            out_dir=Path(smk.output.index).parent,
-            template_dir=Path(smk.params.template_dir),
+            results_dir=out_dir.parent,
+            out_dir=out_dir,
+            template_dir=Path(smk.input.templates[0]).parent,
             config=dict(smk.config),
         )
 

@@ -1,4 +1,4 @@
-"""Helpers shared by the rule files: config validation and per-study params.
+"""Helpers shared by the workflow files: config validation and per-study params.
 
 The config is validated once, when the workflow starts: the schema
 (config/schema.yaml), then each enabled study's own checks. A rejected config
@@ -25,7 +25,7 @@ ENABLED = [s for s in STUDIES if config[s]["enabled"]]
 
 
 def study_params(study):
-    """Params of a study rule: its own config section and its code digest.
+    """Params of a study's job, which are its own config section and its code digest.
 
     Only this study's section goes through params, so editing another study's
     section does not rerun it; the digest reruns it when its code changes.

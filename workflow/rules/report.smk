@@ -17,8 +17,6 @@ rule report:
         pages=expand("results/report/{study}.html", study=ENABLED),
     params:
         studies=ENABLED,
-        results_dir="results",
-        template_dir="templates",
         code=code_digest("report.py"),
         config_digest=config_digest(config),
     log:
