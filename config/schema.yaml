@@ -130,4 +130,135 @@ properties:
             minItems: 2
             items: {$ref: "#/$defs/positive"}
           t_end: {$ref: "#/$defs/positive", description: "end time, s"}
+  feeder_bowl:
+    description: "Vibratory feeder bowl: torsional 1-DOF model and spring-plate search (source 004)"
+    type: object
+    additionalProperties: false
+    required: [enabled, bowl, plates, configurations, excitation, air_damping, constraint, time_response, search, frf, assumed_not_from_source]
+    properties:
+      enabled: {type: boolean, description: "run this study"}
+      bowl:
+        description: "the bowl (rigid body rotating about its vertical axis)"
+        type: object
+        additionalProperties: false
+        required: [mass_kg, radius_m, diameter_m, inertia_model]
+        properties:
+          mass_kg: {$ref: "#/$defs/positive", description: "bowl mass, kg"}
+          radius_m: {$ref: "#/$defs/positive", description: "bowl radius = radius of the plate attachment, m"}
+          diameter_m: {$ref: "#/$defs/positive", description: "bowl diameter, m (air-damping checks only)"}
+          inertia_model: {enum: [solid_disc, thin_ring], description: "I_O = 0.5 m R^2 (solid_disc, source eq. 6) or m R^2 (thin_ring)"}
+      plates:
+        description: "the steel leaf-spring plates (all in parallel at the radius)"
+        type: object
+        additionalProperties: false
+        required: [material, youngs_modulus_Pa, length_m, width_m, boundary_condition, types]
+        properties:
+          material: {type: string, description: "material name (label only; strengths are under assumed_not_from_source)"}
+          youngs_modulus_Pa: {$ref: "#/$defs/positive", description: "Young's modulus, Pa"}
+          length_m: {$ref: "#/$defs/positive", description: "free length of a plate, m"}
+          width_m: {$ref: "#/$defs/positive", description: "plate width, m"}
+          boundary_condition: {enum: [cantilever, fixed_guided], description: "cantilever k = 3EI/l^3 (source) or fixed_guided k = 12EI/l^3"}
+          types:
+            description: "the two plate sizes"
+            type: object
+            additionalProperties: false
+            required: [thick, thin]
+            properties:
+              thick: {type: object, additionalProperties: false, required: [thickness_m, inventory], description: "thick plate (code t1)", properties: {thickness_m: {$ref: "#/$defs/positive", description: "plate thickness, m"}, inventory: {type: integer, minimum: 0, description: "plates in stock"}}}
+              thin: {type: object, additionalProperties: false, required: [thickness_m, inventory], description: "thin plate (code t2)", properties: {thickness_m: {$ref: "#/$defs/positive", description: "plate thickness, m"}, inventory: {type: integer, minimum: 0, description: "plates in stock"}}}
+      configurations:
+        description: "the source's plate sets"
+        type: object
+        additionalProperties: false
+        required: [original, one_removed, redesign]
+        properties:
+          original: {type: object, additionalProperties: false, required: [n_thick, n_thin], description: "original set before the redesign (Fig. 3)", properties: {n_thick: {type: integer, minimum: 0, description: "thick plates fitted"}, n_thin: {type: integer, minimum: 0, description: "thin plates fitted"}}}
+          one_removed: {type: object, additionalProperties: false, required: [n_thick, n_thin], description: "first trial: one thick plate removed", properties: {n_thick: {type: integer, minimum: 0, description: "thick plates fitted"}, n_thin: {type: integer, minimum: 0, description: "thin plates fitted"}}}
+          redesign: {type: object, additionalProperties: false, required: [n_thick, n_thin], description: "redesigned set of the code (Fig. 4)", properties: {n_thick: {type: integer, minimum: 0, description: "thick plates fitted"}, n_thin: {type: integer, minimum: 0, description: "thin plates fitted"}}}
+      excitation:
+        description: "harmonic electromagnet excitation"
+        type: object
+        additionalProperties: false
+        required: [frequency_Hz, amplitude, amplitude_kind, forcing_waveform, plotted_waveform]
+        properties:
+          frequency_Hz: {$ref: "#/$defs/positive", description: "drive frequency, Hz"}
+          amplitude: {$ref: "#/$defs/positive", description: "the source's F0: N m (moment) or N (force)"}
+          amplitude_kind: {enum: [moment, force], description: "moment: M0 = amplitude (source code); force: M0 = amplitude * radius"}
+          forcing_waveform: {enum: [cos, sin], description: "shape of the forcing (text: cos), for the start-up transient"}
+          plotted_waveform: {enum: [sin, cos], description: "shape of the curve of Figs. 3/4 (code: sin)"}
+      air_damping:
+        description: "air damping (the source's only damping)"
+        type: object
+        additionalProperties: false
+        required: [viscosity_Pa_s, d_m, h_m, l1_m, formula]
+        properties:
+          viscosity_Pa_s: {$ref: "#/$defs/positive", description: "air viscosity, Pa s"}
+          d_m: {$ref: "#/$defs/positive", description: "code d, air around the bowl (horizontal), m"}
+          h_m: {$ref: "#/$defs/positive", description: "code h, height of the bowl, m"}
+          l1_m: {$ref: "#/$defs/positive", description: "code l1, air around the bowl (vertical), m (> h_m)"}
+          formula: {enum: [source_code, couette, stokes_layer], description: "damping coefficient used in the model"}
+      constraint:
+        description: "the gap limit"
+        type: object
+        additionalProperties: false
+        required: [theta_max_rad, applies_to, x_max_m_code]
+        properties:
+          theta_max_rad: {$ref: "#/$defs/positive", description: "allowed angular amplitude, rad"}
+          applies_to: {enum: [steady_state_amplitude], description: "the amplitude the limit applies to"}
+          x_max_m_code: {$ref: "#/$defs/positive", description: "the code's unused x 'max displacement', m (note only)"}
+      time_response:
+        description: "time grid of Figs. 3/4 and the start-up transient"
+        type: object
+        additionalProperties: false
+        required: [t_start_s, t_step_s, n_points, startup_t_end_s]
+        properties:
+          t_start_s: {$ref: "#/$defs/nonnegative", description: "first time, s"}
+          t_step_s: {$ref: "#/$defs/positive", description: "time step, s"}
+          n_points: {type: integer, minimum: 2, description: "number of samples"}
+          startup_t_end_s: {$ref: "#/$defs/positive", description: "end of the start-up transient, s"}
+      search:
+        description: "enumeration of the plate sets"
+        type: object
+        additionalProperties: false
+        required: [n_thick, n_thin, objective, report_above_resonance, resonance_band_fraction]
+        properties:
+          n_thick: {type: array, minItems: 2, maxItems: 2, items: {type: integer, minimum: 0}, description: "[min, max] thick plates"}
+          n_thin: {type: array, minItems: 2, maxItems: 2, items: {type: integer, minimum: 0}, description: "[min, max] thin plates"}
+          objective: {enum: [max_theta_within_limit], description: "largest steady amplitude within the limit"}
+          report_above_resonance: {type: boolean, description: "keep sets above resonance (flagged)"}
+          resonance_band_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "flag sets with |f_n/f - 1| <= this, -"}
+      frf:
+        description: "frequency-response grid"
+        type: object
+        additionalProperties: false
+        required: [f_min_Hz, f_max_Hz, n_points]
+        properties:
+          f_min_Hz: {$ref: "#/$defs/nonnegative", description: "lowest frequency, Hz"}
+          f_max_Hz: {$ref: "#/$defs/positive", description: "highest frequency, Hz"}
+          n_points: {type: integer, minimum: 2, description: "number of frequencies"}
+      assumed_not_from_source:
+        description: "values the source does not give (labelled assumed in every output)"
+        type: object
+        additionalProperties: false
+        required: [yield_strength_Pa, ultimate_strength_Pa, endurance_limit_Pa, zeta_structural, zeta_frf, zeta_startup, air_density_kg_m3, thickness_tolerance_m, drive_frequency_alt_Hz, design_margin, robustness_step]
+        properties:
+          yield_strength_Pa: {$ref: "#/$defs/positive", description: "plate yield strength, Pa"}
+          ultimate_strength_Pa: {$ref: "#/$defs/positive", description: "plate ultimate strength, Pa"}
+          endurance_limit_Pa: {$ref: "#/$defs/positive", description: "fully reversed endurance limit, Pa"}
+          zeta_structural:
+            description: "structural damping ratios of the damped amplitudes, -"
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          zeta_frf: {type: number, minimum: 0, exclusiveMaximum: 1, description: "damping ratio of the second frequency-response curves, -"}
+          zeta_startup:
+            description: "damping ratios of the start-up transient, -"
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          air_density_kg_m3: {$ref: "#/$defs/positive", description: "air density, kg/m^3"}
+          thickness_tolerance_m: {$ref: "#/$defs/positive", description: "plate thickness tolerance, m"}
+          drive_frequency_alt_Hz: {$ref: "#/$defs/positive", description: "alternative drive frequency, Hz"}
+          design_margin: {type: number, minimum: 0, exclusiveMaximum: 1, description: "required margin of the alternative choice, -"}
+          robustness_step: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "relative input change of the tornado chart, -"}
   # <<< end of study sections >>>

@@ -1,0 +1,84 @@
+"""End-to-end run of the feeder_bowl study into a temporary directory."""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from vibreport.study import run_study
+
+ROOT = Path(__file__).resolve().parents[1]
+REQUIRED = ["n_thick", "n_thin", "k_total_N_m", "omega_n_rad_s", "freq_ratio", "theta_rad",
+            "within_limit", "margin", "stress_MPa"]
+
+
+@pytest.fixture(scope="module")
+def cfg():
+    return yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["feeder_bowl"]
+
+
+@pytest.fixture(scope="module")
+def outdir(cfg, tmp_path_factory):
+    out = tmp_path_factory.mktemp("fb") / "feeder_bowl"
+    run_study("feeder_bowl", copy.deepcopy(cfg), out)
+    return out
+
+
+def test_outputs_follow_the_results_layout(outdir):
+    assert (outdir / "source_comparison.csv").exists() and (outdir / "checks.csv").exists()
+    for fig in ("fig3", "fig4", "frf", "margin_chart", "design_chart", "startup", "plate_stress",
+                "sensitivity", "time_named_sets"):
+        assert (outdir / "figures" / f"{fig}.svg").exists()
+        assert (outdir / "figures" / f"{fig}.png").exists()
+    df = pd.read_csv(outdir / "tables" / "configurations.csv")
+    assert list(df.columns[:len(REQUIRED)]) == REQUIRED
+    assert len(df) == 17
+    chosen = df[df["role"].fillna("").str.split(";").apply(lambda tags: "chosen" in tags)]
+    assert chosen[["n_thick", "n_thin"]].values.tolist() == [[5, 1]]
+
+
+def test_all_checks_pass(outdir):
+    checks = pd.read_csv(outdir / "checks.csv")
+    assert len(checks) >= 25
+    assert checks["passed"].all(), checks[~checks["passed"]]
+
+
+def test_source_comparison_statuses(outdir):
+    sc = pd.read_csv(outdir / "source_comparison.csv").set_index("id")
+    assert sc.loc["redesign.theta", "status"] == "close"  # 0.0856 vs "exactly" 0.09: -4.9 %
+    assert sc.loc["redesign.theta", "rel_deviation"] == pytest.approx(-0.0489, abs=5e-5)
+    for pid in ("original.theta", "claim.one_third.displacement", "claim.transient_ignored",
+                "claim.no_spring_damage", "claim.one_third.stiffness"):
+        assert sc.loc[pid, "status"] == "not_reproducible", pid
+    for pid in ("k1", "k2", "redesign.wn", "redesign.beta", "claim.three_plates",
+                "claim.damping_no_change", "fig.periods"):
+        assert sc.loc[pid, "status"] == "reproduced", pid
+    counts = sc["status"].value_counts().to_dict()
+    assert counts == {"reproduced": 27, "not_reproducible": 5, "close": 1}
+
+
+def test_changed_amplitude_kind_makes_dependent_rows_not_applicable(cfg, tmp_path):
+    c = copy.deepcopy(cfg)
+    c["excitation"]["amplitude_kind"] = "force"
+    run_study("feeder_bowl", c, tmp_path / "fb")
+    sc = pd.read_csv(tmp_path / "fb" / "source_comparison.csv").set_index("id")
+    assert sc.loc["redesign.theta", "status"] == "not_applicable"
+    assert sc.loc["k1", "status"] == "reproduced"  # does not depend on the excitation
+    cf = pd.read_csv(tmp_path / "fb" / "tables" / "configurations.csv")
+    assert set(cf["amplitude_kind"]) == {"force"}
+
+
+def _digests(root: Path) -> dict[str, str]:
+    return {str(f.relative_to(root)): hashlib.sha256(f.read_bytes()).hexdigest()
+            for f in sorted(root.rglob("*")) if f.suffix in (".csv", ".svg", ".json")}
+
+
+@pytest.mark.slow
+def test_rerun_is_byte_identical(cfg, outdir, tmp_path):
+    run_study("feeder_bowl", copy.deepcopy(cfg), tmp_path / "again")
+    assert _digests(outdir) == _digests(tmp_path / "again")
