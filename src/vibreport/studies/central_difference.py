@@ -294,15 +294,15 @@ def _pct(values) -> str:
     return ", ".join(f"{100 * v:+.3g} %" for v in np.atleast_1d(values))
 
 
-def compare_source(sys_: System, out: StudyOutput) -> pd.DataFrame:
-    """Compare every printed entry; return the replay table of the step quantities."""
+def compare_source(sys_: System, out: StudyOutput) -> tuple[pd.DataFrame, list[dict]]:
+    """Compare every printed entry; return the replay table and the comparison rows."""
     printed = out.printed
     parsed = {pid: _PID.match(pid).groups() for pid in printed}
     chains = {}
     for ex, dt in SOURCE_DT.items():
         k_max = max(round(float(t) / dt) for e, t, _ in parsed.values() if e == ex and t)
         chains[ex] = source_chain(sys_, dt, k_max)
-    replay_rows = []
+    replay_rows, rows = [], []
     for pid, (ex, t, kind) in parsed.items():
         chain, entry = chains[ex], printed[pid]
         shape = np.shape(entry["value"])
@@ -323,8 +323,8 @@ def compare_source(sys_: System, out: StudyOutput) -> pd.DataFrame:
                     "dof": d + 1, "printed": pv[d], "full_chain": computed[d],
                     "replay": replay[d], "rel_dev_full_chain": (computed[d] - pv[d]) / pv[d],
                     "rel_dev_replay": rel[d]})
-        out.compare(pid, computed, note=note)
-    return pd.DataFrame(replay_rows)
+        rows += out.compare(pid, computed, note=note)
+    return pd.DataFrame(replay_rows), rows
 
 
 def _replay(chain: SourceChain, printed: dict, ex: str, k: int, kind: str) -> np.ndarray:
@@ -718,7 +718,10 @@ def run(cfg: dict[str, Any], out: StudyOutput) -> None:
                 "and phase relative to sin(omega t) (by DOF).")
 
     # -- source comparison -----------------------------------------------------
-    replay = compare_source(sys_, out)
+    replay, rows = compare_source(sys_, out)
+    r["source_applicable"] = not out.depends_changed(["system", "load", "initial_conditions"])
+    r["source_counts"] = _status_counts(rows)
+    r["displacement_counts"] = _status_counts([row for row in rows if ".x[" in row["id"]])
     if len(replay):
         out.table("source_replay", replay,
                   caption="Each printed step quantity against the full double-precision chain "
@@ -737,7 +740,7 @@ def run(cfg: dict[str, Any], out: StudyOutput) -> None:
     out.table("exact_fine", exact_fine_table(ex, t_fine),
               caption="Exact solution on a 1001-point grid (matrix exponential plus harmonic "
                       "particular solution).", show=False)
-    defaults_unchanged = not out.depends_changed(["system", "load", "initial_conditions"])
+    defaults_unchanged = r["source_applicable"]
     r["cases"] = {}
     for run in runs:
         src_fig = SOURCE_FIGURES.get(run.case_id)
@@ -864,6 +867,15 @@ def run(cfg: dict[str, Any], out: StudyOutput) -> None:
 
     # -- SDOF car -------------------------------------------------------------------
     sdof_part(cfg["sdof_car"], out)
+
+
+def _status_counts(rows: list[dict]) -> dict[str, int]:
+    counts = {s: 0 for s in ("reproduced", "close", "source_error", "not_reproducible",
+                             "not_applicable")}
+    for row in rows:
+        counts[row["status"]] += 1
+    counts["total"] = len(rows)
+    return counts
 
 
 def _printed_points(printed: dict, run: CaseRun) -> list[tuple[np.ndarray, np.ndarray]]:
