@@ -550,7 +550,7 @@ def run(cfg: dict[str, Any], out: StudyOutput) -> None:
     stress_and_fatigue(out, cfg, p, res, confs, chosen)
     robustness(out, cfg, p, chosen)
     variants(out, cfg, p, confs)
-    plausibility(r, p, chosen)
+    plausibility(r, p, chosen, cfg["constraint"]["x_max_m_code"])
     compare_source(out, cfg, p, confs, res, t_fig)
     run_checks(out, cfg, p, res, confs, t_fig)
 
@@ -660,6 +660,10 @@ def continuous_optimum(r: dict[str, Any], p: Params, confs: dict[str, PlateSet])
     r["t_third_plate_m"] = (k3 / plates.plate_stiffness(p.E, p.b, 1.0, p.l, p.boundary)) ** (1 / 3) \
         if k3 > 0 else float("nan")
     # convexity (spec 4.1, C8): first plate's share of a three-plate change in Theta
+    # the rejected alternative: the first trial's set taken as the original (spec 4.1/4.2)
+    two = evaluate(p, one.n_thick - 1, one.n_thin) if one.n_thick >= 1 else None
+    r["share_displacement_alt_original"] = ((two.theta - one.theta) / (p.theta_max - one.theta)
+                                            if two else float("nan"))
     r3 = evaluate(p, o.n_thick - 3, o.n_thin) if o.n_thick >= 3 else None
     r["share_displacement_of_three"] = ((one.theta - o.theta) / (r3.theta - o.theta)
                                         if r3 else float("nan"))
@@ -1130,7 +1134,8 @@ def variants(out, cfg, p, confs) -> None:
     ]
     rows = []
     summary = {}
-    for label, q in cases:
+    keys = ("configured", "amplitude", "boundary", "frequency")
+    for key, (label, q) in zip(keys, cases, strict=True):
         rs = search(q, cfg["search"]["n_thick"], cfg["search"]["n_thin"],
                     design_margin=asm["design_margin"],
                     include_above_resonance=cfg["search"]["report_above_resonance"])
@@ -1147,7 +1152,7 @@ def variants(out, cfg, p, confs) -> None:
                "theta_best_below_rad": rs.best_below.theta if rs.best_below else float("nan"),
                "redesign_is_best": bool(rs.best and rs.best.label == d.label)}
         rows.append(row)
-        summary[label] = row
+        summary[key] = row
         if label.startswith("amplitude read as"):
             df_other = configurations_frame(q, rs, {n: evaluate(q, c.n_thick, c.n_thin)
                                                     for n, c in confs.items()},
@@ -1161,9 +1166,10 @@ def variants(out, cfg, p, confs) -> None:
         "states its own amplitude reading and M0; the rows are separate models, not to be "
         "combined)."), show=True)
     out.results["variants"] = summary
+    out.results["other_reading_table"] = f"configurations_{other_kind}_reading"
 
 
-def plausibility(r, p, s) -> None:
+def plausibility(r, p, s, x_code: float) -> None:
     """Rim velocity and acceleration of the chosen set, and what the gap limit implies."""
     r["plausibility"] = {
         "rim_travel_at_limit_m": p.R * p.theta_max,
@@ -1171,6 +1177,8 @@ def plausibility(r, p, s) -> None:
         "rim_acceleration_g": p.R * s.theta * p.omega**2 / G0,
         "limit_acceleration_g": p.R * p.theta_max * p.omega**2 / G0,
         "mass_controlled_theta_rad": p.M0 / (p.I_O * p.omega**2),
+        "theta_from_code_x_rad": x_code / p.R,
+        "x_code_m": x_code,
     }
 
 
