@@ -8,6 +8,99 @@
 #
 # After an edit, `snakemake --cores 2` reruns only the edited study and the report.
 
+tuned_mass_dampers:
+  enabled: true
+  constants:
+    g_n: 9.81                        # m/s^2, milli-g conversion
+    peak_factor: 3.6                 # -, Gaussian peak factor for a 30 min record (source)
+    zeta2_normalisation: primary     # primary: zeta2 = c/(2 m Omega_O) (source); own: c/(2 m omega_O)
+    zeta_e_with_zeta1: false         # false: zeta_e with zeta1 = 0 (source); true: exact closed form
+  linear_charts:
+    fig2:
+      mu: 0.02                       # -, mass ratio
+      zeta1: 0.0                     # -, primary damping
+      f_min: 0.0                     # -, tuning ratio range
+      f_max: 1.6
+      n_f: 801
+      zeta2_values: [0.01, 0.03, 0.05, 0.0707, 0.10, 0.20, 0.50]   # -, one curve each
+    fig3:
+      mu_values: [0.01, 0.02, 0.04, 0.08]   # -, one curve each (f = 1/(1+mu))
+      zeta2_min: 0.001
+      zeta2_max: 1.0
+      n_zeta2: 400
+      zeta2_axis: log                # log | linear
+    optimum_mu_values: [0.005, 0.01, 0.02, 0.04, 0.05, 0.08, 0.10]   # -, rows of linear_optimum.csv
+  example_v2_250t:                   # source Section 3, Fig. 4
+    m_kg: 250000.0
+    mu: 0.01                         # -, TMD mass / generalised primary mass
+    zeta1: 0.01                      # -, primary damping
+    fO_Hz: 0.16                      # Hz, primary frequency
+    aref_design_mg: 13.0             # milli-g, design level (peak acceleration without TMD)
+    aref_10yr_mg: 13.0               # milli-g
+    aref_1000yr_mg: 45.0             # milli-g
+    f: 0.99                          # -, tuning ratio omega_O/Omega_O
+    zeta2_design: 0.05               # -, design damping of the TMD
+    aref_levels_mg: [2, 5, 10, 13, 20, 30, 45, 60]   # milli-g, Fig. 4 levels
+  building_utube:                    # source Section 4, Fig. 6
+    fO_Hz: 0.20                      # Hz
+    zeta1: 0.01                      # -
+    height_m: 200.0
+    plan_m: [30.0, 30.0]
+    bulk_density_kg_m3: 240.0
+    mode_exponent: 1.228             # -, phi = (z/H)^beta
+    mu: 0.02                         # -
+    m_kg: 250000.0
+    aref_10yr_mg: 20.0               # milli-g
+    a_max_mg: 12.0                   # milli-g, allowed peak acceleration
+    a_design_target_mg: 10.0         # milli-g
+    aref_1000yr_mg: 70.0             # milli-g
+    f: 0.98                          # -, 1/(1+mu) rounded as in the source
+    utube:
+      rho_w: 1000.0                  # kg/m^3
+      gamma_w: 9810.0                # N/m^3
+      D_m: 1.0
+      W_m: 3.0
+      L_m: 25.0
+      B_m: 10.0
+      H_m: 0.90                      # m, air column of the sealed reservoir
+      sealed_reservoirs: 1           # 1 or 2
+      L_over_Le: 0.95                # -
+      K_a_Pa: 121590.0               # Pa, bulk modulus of the air
+      free_space_m: 1.0
+      hole_d_m: 0.048
+      hole_pitch_m: 0.100            # m, square pitch
+      contraction_coeff: 0.62        # -
+    aref_levels_mg: [2, 5, 10, 20, 30, 45, 70, 100]   # milli-g, Fig. 6 levels
+    linearized_points_mg: [20, 70]   # milli-g, linearised markers on Fig. 6
+  simulation:
+    record_s: 1800.0                 # s, recorded length per sample
+    warmup_s: 600.0                  # s, discarded start
+    dt_per_period: 64                # time steps per primary period
+    n_samples: 100                   # per point (20 = quick check)
+    batch_size: 20                   # samples per batch (batch spread shown in the tables)
+    seed: 2001
+    force_band_over_OmegaO: [0.0, 4.0]   # -, flat one-sided force PSD on this band
+    calibration: sample_max          # sample_max | gaussian: basis of Figs 4 and 6
+    run_both_calibrations: true      # also run the other basis (claims table)
+    max_sample_steps: 2.0e+9         # budget: refuse a run whose estimate exceeds it
+    dt_halving_check_samples: 20     # samples of the time-step halving check
+    cases:
+      fig4:
+        system: example_v2_250t
+        dampers:
+          - {type: linear, f: 0.99, zeta2: 0.05}
+          - {type: V2, f: 0.99, C: 110000.0}
+      fig6:
+        system: building_utube
+        dampers:
+          - {type: linear, f: 0.98, zeta2: 0.0707}
+          - {type: V2, f: 0.98, C: 279000.0}
+          - {type: friction, f: 0.98, Fr: 5560.0}
+    optimisation_scans:
+      fig4_C: {aref_mg: 13.0, values: [60000, 80000, 110000, 130000, 150000, 200000]}
+      fig6_C: {aref_mg: 20.0, values: [150000, 200000, 279000, 350000, 450000]}
+      fig6_Fr: {aref_mg: 20.0, values: [4000, 5000, 5560, 6500, 7500, 9000]}
+
 central_difference:
   enabled: true
   # M x'' + C x' + K x = F(t): any number of DOF n; matrices n x n, vectors length n.

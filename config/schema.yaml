@@ -130,6 +130,211 @@ properties:
             minItems: 2
             items: {$ref: "#/$defs/positive"}
           t_end: {$ref: "#/$defs/positive", description: "end time, s"}
+  tuned_mass_dampers:
+    type: object
+    description: "Study tuned_mass_dampers (source 002): linear, V^2 and friction TMDs under random wind load."
+    additionalProperties: false
+    required: [enabled, constants, linear_charts, example_v2_250t, building_utube, simulation]
+    properties:
+      enabled: {type: boolean, description: "Run this study."}
+      constants:
+        type: object
+        description: "Constants and modelling conventions."
+        additionalProperties: false
+        required: [g_n, peak_factor, zeta2_normalisation, zeta_e_with_zeta1]
+        properties:
+          g_n: {$ref: "#/$defs/positive", description: "Standard gravity for milli-g conversion, m/s^2."}
+          peak_factor: {$ref: "#/$defs/positive", description: "Gaussian peak factor g_p of a 30 min record, -."}
+          zeta2_normalisation: {enum: [primary, own], description: "primary: zeta2 = c/(2 m Omega_O) (source); own: c/(2 m omega_O)."}
+          zeta_e_with_zeta1: {type: boolean, description: "false: zeta_e with zeta1 = 0 as in the source; true: exact closed form with zeta1."}
+      linear_charts:
+        type: object
+        description: "Design charts of the linear TMD (Figs 2 and 3) and the optimum table."
+        additionalProperties: false
+        required: [fig2, fig3, optimum_mu_values]
+        properties:
+          fig2:
+            type: object
+            description: "Fig. 2: zeta_e and R against the tuning ratio f."
+            additionalProperties: false
+            required: [mu, zeta1, f_min, f_max, n_f, zeta2_values]
+            properties:
+              mu: {$ref: "#/$defs/positive", description: "Mass ratio m/M, -."}
+              zeta1: {$ref: "#/$defs/nonnegative", description: "Primary damping ratio, -."}
+              f_min: {$ref: "#/$defs/nonnegative", description: "Smallest tuning ratio, -."}
+              f_max: {$ref: "#/$defs/positive", description: "Largest tuning ratio, -."}
+              n_f: {type: integer, minimum: 2, description: "Number of f values."}
+              zeta2_values: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "TMD damping ratios, one curve each, -."}
+          fig3:
+            type: object
+            description: "Fig. 3: zeta_e and R against zeta2 at f = 1/(1+mu)."
+            additionalProperties: false
+            required: [mu_values, zeta2_min, zeta2_max, n_zeta2, zeta2_axis]
+            properties:
+              mu_values: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "Mass ratios, one curve each, -."}
+              zeta2_min: {$ref: "#/$defs/positive", description: "Smallest zeta2, -."}
+              zeta2_max: {$ref: "#/$defs/positive", description: "Largest zeta2, -."}
+              n_zeta2: {type: integer, minimum: 2, description: "Number of zeta2 values."}
+              zeta2_axis: {enum: [log, linear], description: "Scale of the zeta2 axis."}
+          optimum_mu_values:
+            type: array
+            items: {$ref: "#/$defs/positive"}
+            minItems: 1
+            description: "Mass ratios of tables/linear_optimum.csv, -."
+      example_v2_250t:
+        type: object
+        description: "Source Section 3: 250 t V^2 TMD on a 0.16 Hz building (Fig. 4)."
+        additionalProperties: false
+        required: [m_kg, mu, zeta1, fO_Hz, aref_design_mg, aref_10yr_mg, aref_1000yr_mg, f, zeta2_design, aref_levels_mg]
+        properties:
+          m_kg: {$ref: "#/$defs/positive", description: "TMD mass, kg."}
+          mu: {$ref: "#/$defs/positive", description: "Mass ratio m/M, -."}
+          zeta1: {$ref: "#/$defs/positive", description: "Primary damping ratio, -."}
+          fO_Hz: {$ref: "#/$defs/positive", description: "Primary natural frequency, Hz."}
+          aref_design_mg: {$ref: "#/$defs/positive", description: "Design peak acceleration without TMD, milli-g."}
+          aref_10yr_mg: {$ref: "#/$defs/positive", description: "10-year peak acceleration without TMD, milli-g."}
+          aref_1000yr_mg: {$ref: "#/$defs/positive", description: "1000-year peak acceleration without TMD, milli-g."}
+          f: {$ref: "#/$defs/positive", description: "Tuning ratio omega_O/Omega_O, -."}
+          zeta2_design: {$ref: "#/$defs/positive", description: "Design TMD damping ratio, -."}
+          aref_levels_mg: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "Levels of Fig. 4, milli-g."}
+      building_utube:
+        type: object
+        description: "Source Section 4: 0.20 Hz, 200 m building with a U-tube V^2 TMD (Fig. 6)."
+        additionalProperties: false
+        required: [fO_Hz, zeta1, height_m, plan_m, bulk_density_kg_m3, mode_exponent, mu, m_kg, aref_10yr_mg, a_max_mg, a_design_target_mg, aref_1000yr_mg, f, utube, aref_levels_mg, linearized_points_mg]
+        properties:
+          fO_Hz: {$ref: "#/$defs/positive", description: "Primary natural frequency, Hz."}
+          zeta1: {$ref: "#/$defs/positive", description: "Primary damping ratio, -."}
+          height_m: {$ref: "#/$defs/positive", description: "Building height, m."}
+          plan_m: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2, description: "Plan dimensions, m."}
+          bulk_density_kg_m3: {$ref: "#/$defs/positive", description: "Bulk density of the building, kg/m^3."}
+          mode_exponent: {$ref: "#/$defs/nonnegative", description: "beta of the mode shape (z/H)^beta, -."}
+          mu: {$ref: "#/$defs/positive", description: "Mass ratio m/M, -."}
+          m_kg: {$ref: "#/$defs/positive", description: "TMD (water) mass, kg."}
+          aref_10yr_mg: {$ref: "#/$defs/positive", description: "10-year peak acceleration without TMD, milli-g."}
+          a_max_mg: {$ref: "#/$defs/positive", description: "Allowed peak acceleration, milli-g."}
+          a_design_target_mg: {$ref: "#/$defs/positive", description: "Design target peak acceleration, milli-g."}
+          aref_1000yr_mg: {$ref: "#/$defs/positive", description: "1000-year peak acceleration without TMD, milli-g."}
+          f: {$ref: "#/$defs/positive", description: "Tuning ratio omega_O/Omega_O, -."}
+          utube:
+            type: object
+            description: "U-tube (tuned liquid column) damper geometry and fluid."
+            additionalProperties: false
+            required: [rho_w, gamma_w, D_m, W_m, L_m, B_m, H_m, sealed_reservoirs, L_over_Le, K_a_Pa, free_space_m, hole_d_m, hole_pitch_m, contraction_coeff]
+            properties:
+              rho_w: {$ref: "#/$defs/positive", description: "Water density, kg/m^3."}
+              gamma_w: {$ref: "#/$defs/positive", description: "Specific weight of water, N/m^3."}
+              D_m: {$ref: "#/$defs/positive", description: "Tube depth, m."}
+              W_m: {$ref: "#/$defs/positive", description: "Reservoir length, m (A_R = B W)."}
+              L_m: {$ref: "#/$defs/positive", description: "Tube length, m."}
+              B_m: {$ref: "#/$defs/positive", description: "Tube breadth, m."}
+              H_m: {$ref: "#/$defs/positive", description: "Air column of the sealed reservoir, m."}
+              sealed_reservoirs: {enum: [1, 2], description: "Number of sealed reservoirs."}
+              L_over_Le: {$ref: "#/$defs/positive", description: "L/L_e of the one-dimensional model, -."}
+              K_a_Pa: {$ref: "#/$defs/positive", description: "Bulk modulus of the air, Pa."}
+              free_space_m: {$ref: "#/$defs/positive", description: "Free space for the water motion, m."}
+              hole_d_m: {$ref: "#/$defs/positive", description: "Orifice-plate hole diameter, m."}
+              hole_pitch_m: {$ref: "#/$defs/positive", description: "Hole pitch (square), m."}
+              contraction_coeff: {$ref: "#/$defs/positive", description: "Contraction coefficient of a hole, -."}
+          aref_levels_mg: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "Levels of Fig. 6, milli-g."}
+          linearized_points_mg: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "Levels of the linearised markers on Fig. 6, milli-g."}
+      simulation:
+        type: object
+        description: "Time-domain non-linear Monte Carlo behind Figs 4 and 6."
+        additionalProperties: false
+        required: [record_s, warmup_s, dt_per_period, n_samples, batch_size, seed, force_band_over_OmegaO, calibration, run_both_calibrations, max_sample_steps, dt_halving_check_samples, cases, optimisation_scans]
+        properties:
+          record_s: {$ref: "#/$defs/positive", description: "Recorded length per sample, s."}
+          warmup_s: {$ref: "#/$defs/nonnegative", description: "Discarded start of each sample, s."}
+          dt_per_period: {type: integer, minimum: 8, description: "Time steps per primary period."}
+          n_samples: {type: integer, minimum: 2, description: "Samples per point (at least 2)."}
+          batch_size: {type: integer, minimum: 1, description: "Samples per batch for the batch spread."}
+          seed: {type: integer, minimum: 0, description: "Seed of the random force generator."}
+          force_band_over_OmegaO: {type: array, items: {$ref: "#/$defs/nonnegative"}, minItems: 2, maxItems: 2, description: "Band [lo, hi] of the flat force PSD, in units of Omega_O."}
+          calibration: {enum: [sample_max, gaussian], description: "Basis of the figures: sample_max (a_ref = mean 30-min peak without TMD) or gaussian (peak = g_p sigma)."}
+          run_both_calibrations: {type: boolean, description: "Also run the other basis (needed for the claims table)."}
+          max_sample_steps: {$ref: "#/$defs/positive", description: "Budget in sample-steps; a run with a larger estimate is refused before it starts."}
+          dt_halving_check_samples: {type: integer, minimum: 2, description: "Samples of the time-step halving check."}
+          cases:
+            type: object
+            description: "Simulated systems and dampers."
+            additionalProperties: false
+            required: [fig4, fig6]
+            properties:
+              fig4:
+                description: "Fig. 4 case."
+                type: object
+                additionalProperties: false
+                required: [system, dampers]
+                properties:
+                  system: {enum: [example_v2_250t, building_utube], description: "Primary system (a section of tuned_mass_dampers)."}
+                  dampers:
+                    type: array
+                    minItems: 1
+                    description: "Dampers to simulate."
+                    items:
+                      type: object
+                      description: "One damper: type, tuning f and its parameter (zeta2, C or Fr)."
+                      additionalProperties: false
+                      required: [type, f]
+                      properties:
+                        type: {enum: [linear, V2, friction], description: "Damper law."}
+                        f: {$ref: "#/$defs/positive", description: "Tuning ratio, -."}
+                        zeta2: {$ref: "#/$defs/positive", description: "Linear damping ratio, - (linear only)."}
+                        C: {$ref: "#/$defs/positive", description: "V^2 coefficient, N/(m/s)^2 (V2 only)."}
+                        Fr: {$ref: "#/$defs/positive", description: "Friction force, N (friction only)."}
+              fig6:
+                description: "Fig. 6 case."
+                type: object
+                additionalProperties: false
+                required: [system, dampers]
+                properties:
+                  system: {enum: [example_v2_250t, building_utube], description: "Primary system (a section of tuned_mass_dampers)."}
+                  dampers:
+                    type: array
+                    minItems: 1
+                    description: "Dampers to simulate."
+                    items:
+                      type: object
+                      description: "One damper: type, tuning f and its parameter (zeta2, C or Fr)."
+                      additionalProperties: false
+                      required: [type, f]
+                      properties:
+                        type: {enum: [linear, V2, friction], description: "Damper law."}
+                        f: {$ref: "#/$defs/positive", description: "Tuning ratio, -."}
+                        zeta2: {$ref: "#/$defs/positive", description: "Linear damping ratio, - (linear only)."}
+                        C: {$ref: "#/$defs/positive", description: "V^2 coefficient, N/(m/s)^2 (V2 only)."}
+                        Fr: {$ref: "#/$defs/positive", description: "Friction force, N (friction only)."}
+          optimisation_scans:
+            type: object
+            description: "Simulated scans of C (V^2) and F_r (friction) at one level."
+            additionalProperties: false
+            required: [fig4_C, fig6_C, fig6_Fr]
+            properties:
+              fig4_C:
+                description: "C scan of the Fig. 4 V^2 damper, N/(m/s)^2."
+                type: object
+                additionalProperties: false
+                required: [aref_mg, values]
+                properties:
+                  aref_mg: {$ref: "#/$defs/positive", description: "Level of the scan, milli-g."}
+                  values: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "Scanned parameter values."}
+              fig6_C:
+                description: "C scan of the Fig. 6 V^2 damper, N/(m/s)^2."
+                type: object
+                additionalProperties: false
+                required: [aref_mg, values]
+                properties:
+                  aref_mg: {$ref: "#/$defs/positive", description: "Level of the scan, milli-g."}
+                  values: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "Scanned parameter values."}
+              fig6_Fr:
+                description: "F_r scan of the Fig. 6 friction damper, N."
+                type: object
+                additionalProperties: false
+                required: [aref_mg, values]
+                properties:
+                  aref_mg: {$ref: "#/$defs/positive", description: "Level of the scan, milli-g."}
+                  values: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "Scanned parameter values."}
   feeder_bowl:
     description: "Vibratory feeder bowl: torsional 1-DOF model and spring-plate search (source 004)"
     type: object

@@ -1,0 +1,324 @@
+"""tuned_mass_dampers helpers: systems, the linearised response, the Section 3/4 chains.
+
+Everything here is SI; accelerations are converted from milli-g with ``g_n``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import optimize
+
+from vibreport.numerics.linearization import parameter_for_zeta2, zeta2_equivalent
+from vibreport.numerics.monte_carlo import Primary, TmdSpec
+from vibreport.numerics.random_vibration import tmd_h2_closed_form, zeta2_to_primary
+
+MG = 1e-3  #: milli-g in units of g
+
+
+@dataclass(frozen=True)
+class System:
+    """Primary + TMD mass of one source example (SI).
+
+    Attributes
+    ----------
+    name : str
+        Config section of the system.
+    m, mu, M : float
+        TMD mass (kg), mass ratio, generalised primary mass ``m/mu`` (kg).
+    zeta1, fO : float
+        Primary damping ratio and frequency (Hz).
+    g_n, g_p : float
+        Gravity (m/s^2) and Gaussian peak factor.
+    zeta1_in_zeta_e : bool
+        Use the exact ``zeta_e`` with ``zeta1`` (else ``zeta1 = 0`` as the source).
+    normalisation : str
+        ``primary`` or ``own``: how config ``zeta2`` values are read.
+    """
+
+    name: str
+    m: float
+    mu: float
+    M: float
+    zeta1: float
+    fO: float
+    g_n: float
+    g_p: float
+    zeta1_in_zeta_e: bool
+    normalisation: str
+
+    @property
+    def Omega(self) -> float:
+        """Primary circular frequency, rad/s."""
+        return 2 * np.pi * self.fO
+
+    @property
+    def K(self) -> float:
+        return self.M * self.Omega**2
+
+    @property
+    def C(self) -> float:
+        return 2 * self.zeta1 * self.M * self.Omega
+
+    def primary(self) -> Primary:
+        return Primary(self.M, self.K, self.C)
+
+    def k_tmd(self, f: float) -> float:
+        """TMD stiffness for the tuning ratio ``f``, N/m."""
+        return self.m * (f * self.Omega) ** 2
+
+    def zeta2_primary(self, zeta2_cfg: float, f: float) -> float:
+        """A config ``zeta2`` in the primary normalisation."""
+        return zeta2_to_primary(zeta2_cfg, f, self.normalisation)
+
+    def performance(self, f: float, zeta2_p: float) -> tuple[float, float]:
+        """``(zeta_e, R)`` of a linear TMD (primary-normalised ``zeta2_p``)."""
+        h = tmd_h2_closed_form(self.mu, f, zeta2_p, self.zeta1 if self.zeta1_in_zeta_e else 0.0)
+        return float(h.zeta_e), float(h.R)
+
+    def reduction(self, zeta_e: float) -> float:
+        """Peak reduction ``sqrt(zeta1/(zeta1 + zeta_e))``."""
+        return float(np.sqrt(self.zeta1 / (self.zeta1 + zeta_e)))
+
+    def sigma1_ref(self, aref_mg) -> np.ndarray:
+        """rms primary displacement without TMD for a reference peak ``a_ref`` (m)."""
+        return np.asarray(aref_mg) * MG * self.g_n / (self.g_p * self.Omega**2)
+
+    def to_mg(self, x_peak) -> np.ndarray:
+        """Pseudo-acceleration ``Omega_O^2 x`` of a displacement, milli-g."""
+        return np.asarray(x_peak) * self.Omega**2 / (self.g_n * MG)
+
+
+def system_from_cfg(cfg: dict, name: str) -> System:
+    """The :class:`System` of config section ``name`` (example_v2_250t / building_utube)."""
+    sec, const = cfg[name], cfg["constants"]
+    return System(name=name, m=float(sec["m_kg"]), mu=float(sec["mu"]),
+                  M=float(sec["m_kg"]) / float(sec["mu"]), zeta1=float(sec["zeta1"]),
+                  fO=float(sec["fO_Hz"]), g_n=float(const["g_n"]),
+                  g_p=float(const["peak_factor"]),
+                  zeta1_in_zeta_e=bool(const["zeta_e_with_zeta1"]),
+                  normalisation=const["zeta2_normalisation"])
+
+
+@dataclass(frozen=True)
+class Damper:
+    """One configured damper: ``kind`` linear/v2/friction, tuning ``f``, parameter ``p``.
+
+    ``p`` is the primary-normalised ``zeta2`` (linear), ``C`` in N/(m/s)^2 (V^2)
+    or ``F_r`` in N (friction).
+    """
+
+    kind: str
+    f: float
+    p: float
+
+    @property
+    def label(self) -> str:
+        if self.kind == "linear":
+            return f"linear, zeta2 = {self.p:.4g}"
+        if self.kind == "v2":
+            return f"V², C = {self.p:,.0f} N/(m/s)²"
+        return f"friction, F_r = {self.p:,.0f} N"
+
+    def tmd_spec(self, sys: System) -> TmdSpec:
+        """The simulator's :class:`TmdSpec` (linear: ``c = 2 m Omega_O zeta2``)."""
+        p = 2 * sys.m * sys.Omega * self.p if self.kind == "linear" else self.p
+        return TmdSpec(self.kind, sys.m, sys.k_tmd(self.f), p)
+
+
+def damper_from_cfg(sys: System, d: dict) -> Damper:
+    """A config damper entry ``{type, f, zeta2 | C | Fr}`` as :class:`Damper`."""
+    kind = {"linear": "linear", "V2": "v2", "friction": "friction"}[d["type"]]
+    f = float(d["f"])
+    if kind == "linear":
+        return Damper(kind, f, sys.zeta2_primary(float(d["zeta2"]), f))
+    return Damper(kind, f, float(d["C"] if kind == "v2" else d["Fr"]))
+
+
+# --------------------------------------------------------------------------- linearised
+
+
+@dataclass(frozen=True)
+class Linearised:
+    """Linearised (Rayleigh-energy) response at one reference level.
+
+    Attributes
+    ----------
+    aref_mg : float
+        Peak acceleration without TMD, milli-g.
+    zeta2_eq, zeta_e, R : float
+        Equivalent TMD damping (primary normalisation), added damping, rms ratio.
+    sigma_r : float
+        rms relative displacement, m.
+    a_hat_mg, xr_hat_m : float
+        Peak acceleration with TMD (milli-g) and peak relative motion ``g_p sigma_r`` (m).
+    slipping : bool
+        False for a friction TMD locked to the primary (no slipping solution).
+    """
+
+    aref_mg: float
+    zeta2_eq: float
+    zeta_e: float
+    R: float
+    sigma_r: float
+    a_hat_mg: float
+    xr_hat_m: float
+    slipping: bool
+
+
+def friction_lock_mg(sys: System, f: float, Fr: float) -> float:
+    """Level below which the linearised friction TMD has no slipping solution, milli-g.
+
+    As ``sigma_r -> 0``, ``R -> sigma_r/(2 sqrt(1+mu) B_f)`` with
+    ``B_f = F_r f/(sqrt(2 pi) k)``: slipping needs ``sigma1_ref > 2 sqrt(1+mu) B_f``.
+    """
+    B_f = Fr * f / (np.sqrt(2 * np.pi) * sys.k_tmd(f))
+    s1 = 2 * np.sqrt(1 + sys.mu) * B_f
+    return float(s1 * sys.g_p * sys.Omega**2 / (sys.g_n * MG))
+
+
+def linearised_response(sys: System, damper: Damper, aref_mg: float) -> Linearised:
+    """Solve ``R(zeta2_eq(s)) sigma1_ref rho(zeta2_eq(s)) = s`` for ``s = sigma_r``.
+
+    Bracketing on a log grid ``s in [1e-7, 1e2]`` m (400 points), Brent refinement,
+    largest root. Linear dampers need no iteration. A friction damper without a
+    root is locked: ``a_hat = a_ref``, ``x_hat_r = 0``.
+    """
+    s1ref = float(sys.sigma1_ref(aref_mg))
+
+    def at(z2: float) -> tuple[float, float, float]:
+        ze, R = sys.performance(damper.f, z2)
+        return ze, R, sys.reduction(ze)
+
+    if damper.kind == "linear":
+        ze, R, rho = at(damper.p)
+        s = R * s1ref * rho
+        return Linearised(aref_mg, damper.p, ze, R, s, aref_mg * rho, sys.g_p * s, True)
+
+    def z2_of(s: float) -> float:
+        return float(zeta2_equivalent(damper.kind, damper.p, s, sys.m, sys.Omega, damper.f))
+
+    def h(s: float) -> float:
+        _, R, rho = at(z2_of(s))
+        return R * s1ref * rho - s
+
+    grid = np.logspace(-7, 2, 400)
+    hv = np.array([h(s) for s in grid])
+    idx = np.nonzero(np.sign(hv[:-1]) * np.sign(hv[1:]) < 0)[0]
+    if idx.size == 0:
+        if damper.kind == "friction":
+            return Linearised(aref_mg, np.inf, 0.0, 0.0, 0.0, aref_mg, 0.0, False)
+        raise RuntimeError(f"no linearised solution for {damper} at {aref_mg} mg")
+    i = idx[-1]
+    s = optimize.brentq(h, grid[i], grid[i + 1], xtol=1e-15, rtol=1e-13, maxiter=200)
+    z2 = z2_of(s)
+    ze, R, rho = at(z2)
+    return Linearised(aref_mg, z2, ze, R, s, aref_mg * rho, sys.g_p * s, True)
+
+
+# --------------------------------------------------------------------------- chains
+
+
+def davenport_peak_factor(nu: float, T: float) -> float:
+    """Davenport's expected peak factor ``sqrt(2 ln nu T) + 0.5772/sqrt(2 ln nu T)``."""
+    r = np.sqrt(2 * np.log(nu * T))
+    return float(r + 0.5772 / r)
+
+
+def section3_chain(cfg: dict) -> dict[str, float]:
+    """Source Section 3 (250 t V^2 TMD, 0.16 Hz): rule design, a_hat, x_hat, C."""
+    sys = system_from_cfg(cfg, "example_v2_250t")
+    sec = cfg["example_v2_250t"]
+    f = float(sec["f"])
+    z2 = sys.zeta2_primary(float(sec["zeta2_design"]), f)
+    ze, R = sys.performance(f, z2)
+    ze_exact = float(tmd_h2_closed_form(sys.mu, f, z2, sys.zeta1).zeta_e)
+    ze0 = float(tmd_h2_closed_form(sys.mu, f, z2, 0.0).zeta_e)
+    a_hat = float(sec["aref_design_mg"]) * sys.reduction(ze)
+    x_hat = a_hat * MG * sys.g_n / sys.Omega**2
+    x_hat_zeta1 = (float(sec["aref_design_mg"]) * sys.reduction(ze_exact) * MG * sys.g_n
+                   / sys.Omega**2)
+    xr_hat = R * x_hat
+    sigma_r = xr_hat / sys.g_p
+    printed_sigma_r = 0.503 / sys.g_p  # the source's own intermediate (s3.xr_hat)
+    return {
+        "M_kg": sys.M, "Omega_rad_s": sys.Omega, "f": f, "zeta2": z2, "zeta_e": ze,
+        "zeta_e_zeta1_0": ze0, "zeta_e_exact_zeta1": ze_exact, "R": R,
+        "a_hat_mg": a_hat, "reduction": 1 - a_hat / float(sec["aref_design_mg"]),
+        "reduction_exact_zeta1": 1 - sys.reduction(ze_exact),
+        "x_hat_m": x_hat, "x_hat_exact_zeta1_m": x_hat_zeta1, "xr_hat_m": xr_hat,
+        "sigma_r_m": sigma_r, "sigma_r_printed_m": printed_sigma_r,
+        "C_chain": parameter_for_zeta2("v2", z2, sigma_r, sys.m, sys.Omega, f),
+        "C_printed_sigma_r": parameter_for_zeta2("v2", z2, printed_sigma_r, sys.m, sys.Omega, f),
+        "mu_from_printed_f": 1 / 0.99 - 1,
+        "peak_factor_davenport": davenport_peak_factor(sys.fO, float(cfg["simulation"]["record_s"])),
+    }
+
+
+def section4_chain(cfg: dict) -> dict[str, float]:
+    """Source Section 4 (0.20 Hz building, U-tube V^2 TMD): design and U-tube summary."""
+    sys = system_from_cfg(cfg, "building_utube")
+    sec = cfg["building_utube"]
+    u = sec["utube"]
+    f = float(sec["f"])
+    M_total = float(sec["height_m"]) * float(np.prod(sec["plan_m"])) * float(sec["bulk_density_kg_m3"])
+    z2 = sys.zeta2_primary(float(np.sqrt(sys.mu) / 2), f)
+    ze, R = sys.performance(f, z2)
+    rho = sys.reduction(ze)
+    ze_exact = float(tmd_h2_closed_form(sys.mu, f, z2, sys.zeta1).zeta_e)
+    a_hat = float(sec["aref_10yr_mg"]) * rho
+    sigma_1 = a_hat * MG * sys.g_n / sys.g_p / sys.Omega**2
+    sigma_R = R * sigma_1
+    C = parameter_for_zeta2("v2", z2, sigma_R, sys.m, sys.Omega, f)
+    Fr = parameter_for_zeta2("friction", z2, sigma_R, sys.m, sys.Omega, f)
+    # U-tube, one-dimensional model
+    A_o = u["B_m"] * u["D_m"]
+    A_R = u["B_m"] * u["W_m"]
+    LLe = u["L_over_Le"]
+    n_s = u["sealed_reservoirs"]
+    air = n_s * u["K_a_Pa"] / (2 * u["H_m"])
+    geo = 2 * (A_o**2 / A_R) * LLe
+    k_utube = geo * (u["gamma_w"] + air)
+    k_req = sys.k_tmd(f)
+    H_t = n_s * u["K_a_Pa"] / (2 * (k_req / geo - u["gamma_w"]))
+    C_L = 2 * C / (u["rho_w"] * A_o * LLe**2)
+    beta_p = np.pi * u["hole_d_m"] ** 2 / (4 * u["hole_pitch_m"] ** 2)
+    C_L_plate = (1 / (u["contraction_coeff"] * beta_p) - 1) ** 2
+    return {
+        "M_total_kg": M_total, "M_kg": sys.M, "M_over_total": sys.M / M_total,
+        "mode_exponent_implied": (M_total / sys.M - 1) / 2,
+        "M_from_mode_exponent_kg": M_total / (2 * float(sec["mode_exponent"]) + 1),
+        "f": f, "f_rule": 1 / (1 + sys.mu), "zeta2": z2, "zeta_e": ze,
+        "zeta_e_exact_zeta1": ze_exact, "R": R, "reduction": rho,
+        "reduction_exact_zeta1": sys.reduction(ze_exact), "a_hat_mg": a_hat,
+        "a_hat_exact_zeta1_mg": float(sec["aref_10yr_mg"]) * sys.reduction(ze_exact),
+        "sigma_1_m": sigma_1, "sigma_R_m": sigma_R, "C": C, "Fr_N": Fr,
+        "k_required_N_m": k_req, "tmd_frequency_Hz": f * sys.fO,
+        "m_water_kg": u["rho_w"] * u["B_m"] * u["D_m"] * u["L_m"],
+        "A_o_m2": A_o, "A_R_m2": A_R, "C_L": C_L, "k_utube_N_m": k_utube,
+        "f_utube_Hz": float(np.sqrt(k_utube / sys.m) / (2 * np.pi)),
+        "air_share": air / (u["gamma_w"] + air), "H_tuned_m": H_t,
+        "porosity": beta_p, "C_L_plate": C_L_plate,
+        "a_2sigma_m": 2 * sigma_R, "a_over_d": 2 * sigma_R / u["hole_d_m"],
+        "margin": float(sec["a_max_mg"]) / float(sec["a_design_target_mg"]),
+    }
+
+
+def utube_1000yr(cfg: dict, lin: Linearised) -> dict[str, float]:
+    """U-tube motions and pressures at the 1000-year level from the linearised V^2 response."""
+    sys = system_from_cfg(cfg, "building_utube")
+    u = cfg["building_utube"]["utube"]
+    LLe = u["L_over_Le"]
+    A_o, A_R = u["B_m"] * u["D_m"], u["B_m"] * u["W_m"]
+    rise = LLe * (A_o / A_R) * lin.xr_hat_m
+    v_max = LLe * sys.g_p * sys.Omega * lin.sigma_r
+    C_L = 2 * section4_chain(cfg)["C"] / (u["rho_w"] * A_o * LLe**2)
+    return {
+        "sigma_R_1000yr_m": lin.sigma_r, "xr_hat_1000yr_m": lin.xr_hat_m,
+        "zeta2_eq_1000yr": lin.zeta2_eq, "zeta_e_1000yr": lin.zeta_e,
+        "rise_m": rise, "tube_stroke_m": LLe * lin.xr_hat_m, "v_max_m_s": v_max,
+        "p_max_kPa": u["K_a_Pa"] * rise / u["H_m"] / 1e3,
+        "orifice_dp_kPa": C_L * u["rho_w"] * v_max**2 / 2 / 1e3,
+        "free_space_ok": float(max(rise, LLe * lin.xr_hat_m) < u["free_space_m"]),
+    }

@@ -1,0 +1,136 @@
+"""tuned_mass_dampers helpers: the figures (built from the study's tables)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from vibreport.plotting import mark_source_value, new_figure
+
+COLORS = {"none": "0.3", "linear": "tab:blue", "v2": "tab:red", "friction": "tab:green"}
+NAMES = {"none": "no TMD", "linear": "linear TMD", "v2": "V² TMD", "friction": "friction TMD"}
+
+
+def fig2(chart: pd.DataFrame, mu: float, f_opt: float, norm: str):
+    """zeta_e (upper) and R (lower) against f, one curve per zeta2."""
+    fig, (ax1, ax2) = new_figure(2, 1, sharex=True, figsize=(7.0, 6.5))
+    for z, g in chart.groupby("zeta2", sort=True):
+        ax1.plot(g["f"], g["zeta_e"], label=f"ζ₂ = {z:g}")
+        ax2.plot(g["f"], g["R"], label=f"ζ₂ = {z:g}")
+    for ax in (ax1, ax2):
+        ax.axvline(f_opt, color="k", ls="--", lw=0.8, label=f"H2 optimum f = {f_opt:.4f}")
+        ax.axvline(1 / (1 + mu), color="k", ls=":", lw=0.8, label=f"1/(1+μ) = {1 / (1 + mu):.4f}")
+        ax.grid(True, alpha=0.3)
+    mark_source_value(ax1, [1 / (1 + mu)], [np.sqrt(mu) / 4], label="source rule ζₑ = √μ/4")
+    mark_source_value(ax2, [1 / (1 + mu)], [1 / np.sqrt(2 * mu)], label="source rule R = 1/√(2μ)")
+    ax1.set_ylabel("added damping ζₑ (-)")
+    ax2.set_ylabel("rms ratio R = σᵣ/σ₁ (-)")
+    ax2.set_xlabel("tuning ratio f = ω_O/Ω_O (-)")
+    ax1.set_title(f"Fig. 2: linear TMD, μ = {mu:g}, ζ₁ = 0 (ζ₂ {norm}-normalised)")
+    ax1.legend(fontsize=7, ncol=2)
+    return fig
+
+
+def fig3(chart: pd.DataFrame, maxima: pd.DataFrame, den_hartog: pd.DataFrame, log: bool,
+         norm: str):
+    """zeta_e and R against zeta2 at f = 1/(1+mu), one curve per mu; maxima marked."""
+    fig, (ax1, ax2) = new_figure(2, 1, sharex=True, figsize=(7.0, 6.5))
+    for i, (mu, g) in enumerate(chart.groupby("mu", sort=True)):
+        c = f"C{i}"
+        ax1.plot(g["zeta2"], g["zeta_e"], color=c, label=f"μ = {mu:g}")
+        ax2.plot(g["zeta2"], g["R"], color=c, label=f"μ = {mu:g}")
+        m = maxima[maxima["mu"] == mu]
+        ax1.plot(m["zeta2"], m["zeta_e"], "o", color=c, mfc="none")
+        ax2.plot(m["zeta2"], m["R"], "o", color=c, mfc="none")
+    d = den_hartog
+    ax1.plot(d["zeta2"], d["zeta_e"], "x", color="k", label="Den Hartog (harmonic) optimum")
+    mark_source_value(ax1, maxima["zeta2_rule"], maxima["zeta_e_rule"],
+                      label="source rule ζ₂ = √μ/2, ζₑ = √μ/4")
+    mark_source_value(ax2, maxima["zeta2_rule"], maxima["R_rule"], label="source rule R = 1/√(2μ)")
+    for ax in (ax1, ax2):
+        if log:
+            ax.set_xscale("log")
+        ax.grid(True, which="both", alpha=0.3)
+    ax1.set_ylabel("added damping ζₑ (-)")
+    ax2.set_ylabel("rms ratio R (-)")
+    ax2.set_xlabel(f"TMD damping ζ₂ ({norm} normalisation) (-)")
+    ax1.set_title("Fig. 3: performance at f = 1/(1+μ); ○ = maximum ζₑ = √μ/4")
+    ax1.legend(fontsize=7)
+    return fig
+
+
+def response_figure(title: str, mc: pd.DataFrame, lin: pd.DataFrame, basis: str,
+                    markers_at: list[float] | None, marks: list[tuple[float, str]],
+                    source_points: list[tuple[float, float, float]] | None = None):
+    """Peak acceleration (upper) and peak TMD motion (lower) against a_ref (Figs 4 and 6).
+
+    ``mc``: rows of monte_carlo.csv of one case and basis; ``lin``: the linearised
+    curves; ``markers_at``: draw the linearised values only at these levels (Fig. 6).
+    """
+    fig, (ax1, ax2) = new_figure(2, 1, sharex=True, figsize=(7.0, 7.0))
+    amax = float(mc["aref_mg"].max())
+    ax1.plot([0, amax], [0, amax], color=COLORS["none"], lw=1, label="no TMD (a = a_ref)")
+    for kind in ("linear", "v2", "friction"):
+        s = mc[mc["damper"] == kind].sort_values("aref_mg")
+        if s.empty:
+            continue
+        c = COLORS[kind]
+        ax1.errorbar(s["aref_mg"], s["a_peak_mg"], yerr=s["a_peak_ci_mg"], fmt="o-", color=c,
+                     ms=4, capsize=2, label=f"{NAMES[kind]}, simulation")
+        ax2.errorbar(s["aref_mg"], s["xr_peak_m"], yerr=s["xr_peak_ci_m"], fmt="o-", color=c,
+                     ms=4, capsize=2, label=f"{NAMES[kind]}, simulation")
+        li = lin[lin["damper"] == kind].sort_values("aref_mg")
+        if markers_at:
+            li = li[np.isin(li["aref_mg"], markers_at)]
+            ax1.plot(li["aref_mg"], li["a_hat_mg"], "s", color=c, mfc="none", ms=8,
+                     label=f"{NAMES[kind]}, linearised")
+            ax2.plot(li["aref_mg"], li["xr_hat_m"], "s", color=c, mfc="none", ms=8)
+        else:
+            ls = ":" if kind == "linear" else "--"
+            lab = "exact linear theory" if kind == "linear" else "linearised"
+            ax1.plot(li["aref_mg"], li["a_hat_mg"], ls, color=c, label=f"{NAMES[kind]}, {lab}")
+            ax2.plot(li["aref_mg"], li["xr_hat_m"], ls, color=c)
+    if source_points:
+        mark_source_value(ax1, [p[0] for p in source_points], [p[1] for p in source_points],
+                          label="source design point")
+        mark_source_value(ax2, [p[0] for p in source_points], [p[2] for p in source_points],
+                          label="source design point")
+    for x, lab in marks:
+        for ax in (ax1, ax2):
+            ax.axvline(x, color="0.5", ls=":", lw=0.8)
+        ax1.annotate(lab, (x, amax * 0.9), fontsize=7, rotation=90, ha="right")
+    for ax in (ax1, ax2):
+        ax.grid(True, alpha=0.3)
+        ax.set_xlim(0, amax * 1.02)
+        ax.set_ylim(bottom=0)
+    basis_txt = ("peaks = mean of 30-min sample maxima, a_ref = mean peak without TMD"
+                 if basis == "sample_max" else "peaks = g_p σ (Gaussian basis)")
+    ax1.set_title(f"{title}\n({basis_txt}; error bars: 95 % CI)", fontsize=9)
+    ax1.set_ylabel("peak acceleration with TMD (milli-g)")
+    ax2.set_ylabel("peak TMD relative motion x̂ᵣ (m)")
+    ax2.set_xlabel("reference peak acceleration without TMD a_ref (milli-g)")
+    ax1.legend(fontsize=7)
+    ax2.legend(fontsize=7)
+    return fig
+
+
+def scan_figure(scans: pd.DataFrame, basis: str, source_values: dict[str, float]):
+    """Simulated peak acceleration against C or F_r (optimisation scans)."""
+    names = list(dict.fromkeys(scans["scan"]))
+    fig, axes = new_figure(1, len(names), figsize=(3.2 * len(names), 3.6))
+    axes = np.atleast_1d(axes)
+    for ax, name in zip(axes, names, strict=True):
+        s = scans[(scans["scan"] == name) & (scans["method"] == basis)].sort_values("param")
+        kind = s["damper"].iloc[0]
+        unit = "N" if kind == "friction" else "N/(m/s)²"
+        sym = "F_r" if kind == "friction" else "C"
+        ax.errorbar(s["param"], s["a_peak_mg"], yerr=s["a_peak_ci_mg"], fmt="o-",
+                    color=COLORS[kind], ms=4, capsize=2, label="simulation")
+        ax.plot(s["param"], s["a_hat_lin_mg"], "--", color=COLORS[kind], label="linearised")
+        ax.axvline(source_values[name], color="k", ls=":", lw=0.8, label="source value")
+        ax.set_xlabel(f"{sym} ({unit})")
+        ax.set_ylabel("peak acceleration (milli-g)")
+        ax.set_title(f"{name}: a_ref = {s['aref_mg'].iloc[0]:g} milli-g", fontsize=9)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    return fig
