@@ -425,7 +425,9 @@ class LongRun:
     dt: float
     rho: float
     history: itg.TimeHistory
-    observed_growth: float  #: per-step growth of the homogeneous part, last 10 % vs the 10 % before
+    #: per-step growth of the free part, last 10 % of the run against the 10 % before
+    #: (nan once it has decayed to round-off)
+    observed_growth: float
     max_abs_x: float  #: m
     t_first_above_1m: float  #: s, nan if never
 
@@ -449,8 +451,10 @@ def long_run(sys_: System, dt: float, t_end: float) -> LongRun:
         e = np.linalg.norm(h.x - xp, axis=1)
         m = max(2, n // 10)
         late, before = np.max(e[-m:]), np.max(e[-2 * m:-m])
-        growth = float((late / before) ** (1.0 / m)) if before > 0 else math.nan
         absx = np.max(np.abs(h.x), axis=1)
+        # a free part that has decayed to round-off has no measurable growth rate
+        measurable = before > 0 and late > 1e-9 * max(np.max(np.abs(xp)), 1e-300)
+        growth = float((late / before) ** (1.0 / m)) if measurable else math.nan
     above = np.nonzero(absx > 1.0)[0]
     return LongRun(dt, sys_.rho(dt), h, growth if math.isfinite(growth) else math.nan,
                    float(np.max(absx)), float(h.t[above[0]]) if above.size else math.nan)
