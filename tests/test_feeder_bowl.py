@@ -6,7 +6,6 @@ Reference numbers are from the spec (studies/feeder_bowl.md); each tolerance say
 from __future__ import annotations
 
 import copy
-import math
 from pathlib import Path
 
 import numpy as np
@@ -50,7 +49,8 @@ def res(cfg, p):
 def test_source_chain_redesign(p):
     d = fb.evaluate(p, 5, 1)
     assert p.omega == pytest.approx(376.9911, rel=SPEC7)
-    assert p.I_O == pytest.approx(1.045159, rel=SPEC7)
+    inertia = p.I_O
+    assert inertia == pytest.approx(1.045159, rel=SPEC7)
     assert p.c_air == pytest.approx(2.628292e-7, rel=SPEC7)
     assert d.k_total == pytest.approx(7.313550e6, rel=SPEC7)
     assert d.k_eq == pytest.approx(3.821912e5, rel=SPEC7)
@@ -75,7 +75,8 @@ def test_source_chain_original_and_first_trial(p):
 
 def test_force_reading_scales_every_amplitude_by_the_radius(p):
     q = fb.Params(**{**p.__dict__, "amplitude_kind": "force"})
-    assert q.M0 == pytest.approx(4572.0, rel=1e-12)
+    moment = q.M0
+    assert moment == pytest.approx(4572.0, rel=1e-12)
     for n in [(8, 1), (5, 1), (1, 1)]:
         assert fb.evaluate(q, *n).theta == pytest.approx(0.2286 * fb.evaluate(p, *n).theta,
                                                          rel=1e-12)

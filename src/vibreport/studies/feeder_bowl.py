@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from itertools import product
+from itertools import pairwise, product
 from typing import Any
 
 import numpy as np
@@ -661,10 +661,12 @@ def continuous_optimum(r: dict[str, Any], p: Params, confs: dict[str, PlateSet])
         if k3 > 0 else float("nan")
     # convexity (spec 4.1, C8): first plate's share of a three-plate change in Theta
     # the rejected alternative: the first trial's set taken as the original (spec 4.1/4.2)
-    two = evaluate(p, one.n_thick - 1, one.n_thin) if one.n_thick >= 1 else None
+    two = (evaluate(p, one.n_thick - 1, one.n_thin)
+           if one.n_thick >= 1 and one.n_thick - 1 + one.n_thin > 0 else None)
     r["share_displacement_alt_original"] = ((two.theta - one.theta) / (p.theta_max - one.theta)
                                             if two else float("nan"))
-    r3 = evaluate(p, o.n_thick - 3, o.n_thin) if o.n_thick >= 3 else None
+    r3 = (evaluate(p, o.n_thick - 3, o.n_thin)
+          if o.n_thick >= 3 and o.n_thick - 3 + o.n_thin > 0 else None)
     r["share_displacement_of_three"] = ((one.theta - o.theta) / (r3.theta - o.theta)
                                         if r3 else float("nan"))
 
@@ -883,7 +885,7 @@ def fig_design_and_margin(out, p, res, confs) -> None:
             label="(k_eq - I_O omega^2)/M0")
     kk = np.linspace(0.0, df["k_total_N_m"].max() * 1.05, 50)
     a2.plot(kk, (kk * p.R**2 - p.I_O * p.omega**2) / p.M0, "-", color="C0", lw=0.8,
-            label=f"slope R^2/M0, intercept -I_O omega^2/M0")
+            label="slope R^2/M0, intercept -I_O omega^2/M0")
     a2.axhline(1 / p.theta_max, color="red", lw=1, label="+-1/theta_max")
     a2.axhline(-1 / p.theta_max, color="red", lw=1)
     a2.set_xlabel("total plate stiffness k_T (N/m)")
@@ -978,7 +980,8 @@ def startup(out, cfg, p, s) -> None:
     ax.axhline(-s.theta, color="k", lw=0.8, ls="--")
     ax.set_xlabel("t (s)")
     ax.set_ylabel("theta (rad)")
-    ax.legend(loc="lower right", fontsize="x-small", ncols=2)
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", fontsize="x-small",
+               ncols=3)
     out.figure("startup", fig, caption=(
         f"Start-up transient of the chosen set {s.label} from rest ({wf} forcing), undamped and "
         "with assumed structural damping, against the gap limit band."), data=["startup"])
@@ -1008,8 +1011,8 @@ def stress_and_fatigue(out, cfg, p, res, confs, chosen) -> None:
     sy, se = asm["yield_strength_Pa"], asm["endurance_limit_Pa"]
     rows = []
     for s in res.sets:
-        for typ, n, sig, t in (("thick", s.n_thick, s.sigma_thick, p.t1),
-                               ("thin", s.n_thin, s.sigma_thin, p.t2)):
+        for typ, n, sig in (("thick", s.n_thick, s.sigma_thick),
+                            ("thin", s.n_thin, s.sigma_thin)):
             if n:
                 rows.append({"set": s.label, "plate": typ, "sigma_MPa": sig / 1e6,
                              "yield_factor_of_safety": sy / sig,
@@ -1075,11 +1078,12 @@ def robustness(out, cfg, p, s) -> None:
                      "elasticity": elasticity(p, field, s.n_thick, s.n_thin),
                      "theta_low_rad": lo, "theta_high_rad": hi,
                      "within_limit_both": bool(max(lo, hi) <= p.theta_max)})
-    lo = theta_of(replace(p, t1=p.t1 - tol, t2=p.t2 - tol), s.n_thick, s.n_thin)
-    hi = theta_of(replace(p, t1=p.t1 + tol, t2=p.t2 + tol), s.n_thick, s.n_thin)
+    th_thinner = theta_of(replace(p, t1=p.t1 - tol, t2=p.t2 - tol), s.n_thick, s.n_thin)
+    th_thicker = theta_of(replace(p, t1=p.t1 + tol, t2=p.t2 + tol), s.n_thick, s.n_thin)
     rows.append({"input": "both plate thicknesses", "case": f"+-{tol * 1e3:g} mm (assumed)",
-                 "elasticity": float("nan"), "theta_low_rad": lo, "theta_high_rad": hi,
-                 "within_limit_both": bool(max(lo, hi) <= p.theta_max)})
+                 "elasticity": float("nan"), "theta_low_rad": th_thinner,
+                 "theta_high_rad": th_thicker,
+                 "within_limit_both": bool(max(th_thinner, th_thicker) <= p.theta_max)})
     df = pd.DataFrame(rows)
     out.table("sensitivity", df, caption=(
         f"Robustness of the chosen set {s.label}: elasticity d ln Theta / d ln x, Theta at "
@@ -1110,8 +1114,8 @@ def robustness(out, cfg, p, s) -> None:
     m_lim = added_mass_at_limit(p, s)
     out.results["robustness"] = {
         "set": s.label, "elasticities": {lab: e for lab, e in zip(df["input"], df["elasticity"],
-                                                                   strict=True) if e == e},
-        "tol_mm": tol * 1e3, "theta_tol_low_rad": hi, "theta_tol_high_rad": lo,
+                                                                   strict=True) if math.isfinite(e)},
+        "tol_mm": tol * 1e3, "theta_tol_low_rad": th_thicker, "theta_tol_high_rad": th_thinner,
         "f_at_limit_Hz": f_lim, "f_at_limit_rel": f_lim / p.f - 1,
         "added_mass_at_limit_kg": m_lim,
     }
@@ -1330,7 +1334,7 @@ def run_checks(out, cfg, p, res, confs, t) -> None:
     below = [s for s in res.sets if not s.above_resonance]
     for nthin in sorted({s.n_thin for s in below}):
         row = sorted((s for s in below if s.n_thin == nthin), key=lambda s: s.n_thick)
-        mono = all(a.theta > b.theta for a, b in zip(row, row[1:], strict=False))
+        mono = all(a.theta > b.theta for a, b in pairwise(row))
         out.check(f"C7.monotonic_thin{nthin}", f"below resonance Theta falls with every added "
                   f"thick plate (n_thin = {nthin}; 1 = true)", 1.0, float(mono), 0.0)
     if len(below) >= 2:
