@@ -112,3 +112,16 @@ def test_fmt_number(value, text):
 def test_templates_exist(repo):
     for name in ("base.html.j2", "index.html.j2", "study.html.j2", "report.md.j2"):
         assert (Path(repo) / "templates" / name).is_file()
+
+
+def test_collapse_notes_keeps_first_and_non_reproduced():
+    from vibreport.report import _collapse_notes
+
+    rows = [
+        ["P[0,0]", "q", "u", "1", "1", "0", "reproduced", "typo in P[1,1]"],
+        ["P[0,1]", "q", "u", "1", "1", "0", "reproduced", "typo in P[1,1]"],
+        ["P[1,1]", "q", "u", "1", "1.02", "0.02", "close", "typo in P[1,1]"],
+        ["Q", "q", "u", "1", "1", "0", "reproduced", "typo in P[1,1]"],
+    ]
+    assert [r[7] for r in _collapse_notes(rows)] == [
+        "typo in P[1,1]", "", "typo in P[1,1]", "typo in P[1,1]"]

@@ -212,6 +212,21 @@ def _rows(df: pd.DataFrame, limit: int | None = None) -> list[list[str]]:
             for row in sub.itertuples(index=False)]
 
 
+def _collapse_notes(rows: list[list[str]]) -> list[list[str]]:
+    """Show a printed entry's note once: on its first component and on non-reproduced rows.
+
+    The CSV keeps the note on every row; the pages drop the repeats of a reproduced
+    vector or matrix entry, which would otherwise fill the table with copies.
+    """
+    out, previous = [], (None, None)
+    for row in rows:
+        base, status, note = row[0].split("[", 1)[0], row[6], row[7]
+        shown = note if (base, note) != previous or status != "reproduced" else ""
+        previous = (base, note)
+        out.append([*row[:7], shown])
+    return out
+
+
 def study_context(study_id: str, study_no: int, results_dir: Path, template_dir: Path,
                   fmt: str) -> dict[str, Any]:
     """Everything one study's page (or Markdown section) shows.
@@ -267,7 +282,8 @@ def study_context(study_id: str, study_no: int, results_dir: Path, template_dir:
         "summary": manifest["summary"], "code": manifest["code"],
         "config_digest": manifest["config_digest"],
         "inputs": inputs, "inputs_number": num.tables["inputs"],
-        "comparison_header": list(comparison.columns), "comparison": _rows(comparison),
+        "comparison_header": list(comparison.columns),
+        "comparison": _collapse_notes(_rows(comparison)),
         "comparison_number": num.tables["source_comparison"],
         "comparison_path": prefix + "source_comparison.csv",
         "counts": {s: counts.get(s, 0) for s in STATUSES}, "n_compared": len(comparison),
