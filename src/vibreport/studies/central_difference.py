@@ -516,22 +516,21 @@ def _dof_colors(n: int) -> list[str]:
 
 
 def fig_response(run: CaseRun, t_fine, x_fine, printed_pts, source_fig):
+    from matplotlib.lines import Line2D
+
     from vibreport.plotting import mark_source_value, new_figure
 
-    fig, ax = new_figure(figsize=(7.0, 4.6))
+    fig, ax = new_figure(figsize=(7.0, 5.0))
     n = run.exact.shape[1]
+    colors = _dof_colors(n)
     with _style():
-        for d, col in enumerate(_dof_colors(n)):
-            lab = f"x{d + 1}"
-            ax.plot(t_fine, x_fine[:, d], color=col, lw=1.0, alpha=0.6,
-                    label=f"{lab} exact")
-            ax.plot(run.t, run.source.x[:, d], color=col, ls="-", marker="o", ms=3.5,
-                    label=f"{lab} source convention (as plotted by the source)")
+        for d, col in enumerate(colors):
+            ax.plot(t_fine, x_fine[:, d], color=col, lw=1.0, alpha=0.6)
+            ax.plot(run.t, run.source.x[:, d], color=col, ls="-", marker="o", ms=3.5)
             ax.plot(run.t, run.textbook.x[:, d], color=col, ls="none", marker="s", ms=4.5,
-                    mfc="none", label=f"{lab} textbook central difference")
-        for k, (pts_t, pts_x) in enumerate(printed_pts):
-            mark_source_value(ax, pts_t, pts_x,
-                              label="printed by the source (pp. 40-50)" if k == 0 else None)
+                    mfc="none")
+        for pts_t, pts_x in printed_pts:
+            mark_source_value(ax, pts_t, pts_x, label=None)
         if source_fig:
             number, title, xlabel, _ = source_fig
             ax.set_title(f"{number} (regenerated): {title}")
@@ -547,7 +546,18 @@ def fig_response(run: CaseRun, t_fine, x_fine, printed_pts, source_fig):
             ax.set_yticks(np.arange(-0.25, 0.2501, 0.05))
         ax.set_xlim(0, run.t[-1])
         ax.axhline(0, color="0.5", lw=0.6)
-        ax.legend(fontsize=7, ncol=2, loc="lower left")
+        grey = "0.25"
+        styles = [Line2D([], [], color=grey, lw=1.0, alpha=0.6, label="exact"),
+                  Line2D([], [], color=grey, marker="o", ms=3.5,
+                         label="central difference, source convention (as the source plots)"),
+                  Line2D([], [], color=grey, ls="none", marker="s", ms=4.5, mfc="none",
+                         label="central difference, textbook")]
+        if printed_pts:
+            styles.append(Line2D([], [], ls="none", marker="D", mfc="none", mec="black", ms=7,
+                                 label="printed by the source (pp. 40-50)"))
+        dofs = [Line2D([], [], color=col, lw=2, label=f"x{d + 1}")
+                for d, col in enumerate(colors)]
+        fig.legend(handles=styles + dofs, loc="outside lower center", ncol=2, fontsize=7)
     return fig
 
 
@@ -590,6 +600,9 @@ def fig_convergence(conv: pd.DataFrame, orders: dict):
         for slope, ls in ((1, ":"), (2, "--")):
             ax.loglog(dts, ref * (dts / dts[-1]) ** slope * 0.5, color="0.4", ls=ls,
                       label=f"slope {slope} guide")
+        ax.set_xticks(dts, [f"{d:g}" for d in dts], minor=False)
+        ax.set_xticks([], minor=True)
+        ax.tick_params(axis="x", labelrotation=30)
         ax.set_xlabel("time step dt (s)")
         ax.set_ylabel("max |x - x_exact| over grid and DOFs (m)")
         ax.set_title("Convergence against the exact solution")
@@ -611,7 +624,7 @@ def fig_stability(curve: pd.DataFrame, dt_crit: float, runs: list[CaseRun],
         for run in runs:
             a1.plot(run.dt, run.rho, "o", ms=6, mfc="none", mec="k")
             a1.annotate(run.case_id, (run.dt, run.rho), textcoords="offset points",
-                        xytext=(4, -12), fontsize=7)
+                        xytext=(0, 8), fontsize=7, rotation=90, ha="center", va="bottom")
         a1.set_xlabel("time step dt (s)")
         a1.set_ylabel("spectral radius rho (per-step growth factor)")
         a1.set_title("Stability of central difference")
@@ -624,6 +637,7 @@ def fig_stability(curve: pd.DataFrame, dt_crit: float, runs: list[CaseRun],
                 a2.semilogy(lr.history.t, np.where(y > 0, y, np.nan), lw=0.8,
                             label=f"dt = {lr.dt:g} s ({lr.dt / dt_crit:.3f} dt_crit, {tag})")
         a2.axhline(1.0, color="0.4", lw=0.8, ls=":")
+        a2.set_ylim(1e-2, 1e8)
         a2.set_xlabel("time t (s)")
         a2.set_ylabel("max over DOFs of |x| (m)")
         a2.set_title("Long runs, textbook central difference")
