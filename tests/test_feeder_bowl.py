@@ -311,8 +311,10 @@ def _full(section):
 
 @pytest.mark.parametrize(("path", "value", "key"), [
     (("configurations", "original", "n_thick"), -1, "feeder_bowl.configurations.original.n_thick"),
-    (("plates", "types", "thick", "thickness_m"), 0.0, "feeder_bowl.plates.types.thick.thickness_m"),
-    (("plates", "types", "thin", "thickness_m"), -0.001, "feeder_bowl.plates.types.thin.thickness_m"),
+    (("plates", "types", "thick", "thickness_m"), 0.0,
+     "feeder_bowl.plates.types.thick.thickness_m"),
+    (("plates", "types", "thin", "thickness_m"), -0.001,
+     "feeder_bowl.plates.types.thin.thickness_m"),
     (("excitation", "frequency_Hz"), 0.0, "feeder_bowl.excitation.frequency_Hz"),
     (("plates", "types", "thick", "inventory"), -2, "feeder_bowl.plates.types.thick.inventory"),
     (("search", "n_thick"), [0, 9], "feeder_bowl.search.n_thick"),

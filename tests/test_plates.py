@@ -36,7 +36,8 @@ def test_finite_elements_reproduce_closed_form(t, boundary):
 
 
 def test_fixed_guided_is_four_times_cantilever():
-    ratio = plates.plate_stiffness(E, B, T1, L, "fixed_guided") / plates.plate_stiffness(E, B, T1, L)
+    ratio = (plates.plate_stiffness(E, B, T1, L, "fixed_guided")
+             / plates.plate_stiffness(E, B, T1, L))
     assert ratio == pytest.approx(4.0, rel=1e-15)  # exact factors 12/3
 
 
