@@ -124,3 +124,18 @@ def test_exact_energy_balance_at_one_second(exact):
     assert y[4] == pytest.approx(341.905, abs=5e-4)
     assert y[5] == pytest.approx(181.908, abs=5e-4)
     assert abs(e_kin + e_pot - y[4] + y[5]) < 1e-8
+
+
+@pytest.mark.parametrize("zeta", [0.25, 1.0, 2.0])
+def test_expm_action_both_paths_against_sdof_closed_form(zeta):
+    """Critical damping makes A defective (eigenvector fallback to scipy expm); the other
+    regimes use the eigendecomposition. Both reproduce the SDOF closed form."""
+    from vibreport.numerics import sdof
+
+    m, k = 250.0, 17000.0
+    c = zeta * 2 * np.sqrt(k * m)
+    t = np.linspace(0.0, 2.0, 41)
+    A = linear.state_matrix([[m]], [[c]], [[k]])
+    x = linear.expm_action(A, t, np.array([0.05, 0.5]))[:, 0]
+    # round-off of either evaluation: far below 1e-12 m on a 0.05 m response
+    np.testing.assert_allclose(x, sdof.free_response(m, c, k, 0.05, 0.5, t), atol=1e-12)

@@ -24,6 +24,7 @@ from scipy.integrate import solve_ivp
 __all__ = [
     "HarmonicExact",
     "critical_time_step",
+    "expm_action",
     "harmonic_exact",
     "harmonic_steady_state_amplitude",
     "natural_frequencies",
@@ -83,6 +84,32 @@ def harmonic_steady_state_amplitude(M, C, K, F0, omega: float) -> np.ndarray:
     return np.linalg.solve(K - omega**2 * M + 1j * omega * C, np.asarray(F0, complex))
 
 
+#: largest eigenvector condition number for which expm(A t) z is evaluated by the
+#: eigendecomposition (error ~ cond * eps); above it, scipy.linalg.expm is used
+EIG_COND_MAX = 1e6
+
+
+def expm_action(A, t, z) -> np.ndarray:
+    """``expm(A t_k) z`` for every time ``t_k``, shape ``(len(t), len(z))``.
+
+    For a diagonalisable ``A`` with well-conditioned eigenvectors
+    (``cond(V) <= EIG_COND_MAX``) this is ``V diag(exp(lambda t_k)) V^{-1} z``,
+    one eigendecomposition for all times. Defective or nearly defective ``A``
+    (e.g. critical damping) falls back to ``scipy.linalg.expm`` per time, which
+    is exact but about a millisecond per 4x4 matrix.
+    """
+    A = np.asarray(A, float)
+    t = np.atleast_1d(np.asarray(t, float))
+    z = np.asarray(z, float)
+    lam, V = np.linalg.eig(A)
+    if np.linalg.cond(V) <= EIG_COND_MAX:
+        c = np.linalg.solve(V, z.astype(complex))
+        out = (np.exp(np.outer(t, lam)) * c[None, :]) @ V.T
+        return out.real
+    E = sla.expm(t[:, None, None] * A[None, :, :])
+    return np.einsum("kij,j->ki", E, z)
+
+
 @dataclass(frozen=True)
 class HarmonicExact:
     """Exact response of ``M x'' + C x' + K x = F0 sin(omega t)``.
@@ -122,8 +149,7 @@ class HarmonicExact:
         """Exact state ``[x, x']`` (m, m/s) at times ``t`` (s), shape ``(len(t), 2n)``."""
         t = np.atleast_1d(np.asarray(t, float))
         z0 = self.y0 - self.particular(0.0)[0]
-        E = sla.expm(t[:, None, None] * self.A[None, :, :])
-        return np.einsum("kij,j->ki", E, z0) + self.particular(t)
+        return expm_action(self.A, t, z0) + self.particular(t)
 
     def displacement(self, t) -> np.ndarray:
         """Exact ``x(t)`` in m, shape ``(len(t), n)``."""
