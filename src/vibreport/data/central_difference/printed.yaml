@@ -25,7 +25,7 @@
   value: [[32150, 0], [0, 62500]]
   where: "p. 38, L1516-1530"
   depends_on: [system.M]
-  note: "a M[0,0] = 625 x 50 = 31250 is printed 32150, a digit transposition; P uses the correct 31250."
+  note: "a M[0,0] = 625 x 50 = 31250 is printed 32150, a digit transposition, twice (L1524 for P and L1607 for R); P and R use the correct 31250."
 - id: ex1.bC
   quantity: "b C, Example 1"
   unit: N/m
@@ -397,11 +397,11 @@
   value: [1969.8549, 402.5772]
   where: "p. 50"
   depends_on: [system, load, initial_conditions]
-  note: "the x2 product line of the next step copies 402.7965 for 402.5772 by mistake; no visible effect on x2(0.15)."
+  note: "printed correctly, but both product lines of x(0.15) then use 402.7965 instead of 402.5772 (L2895, L3049; a copying slip, cf. Example 1's 542.7965); no visible effect at the printed digits of x(0.15)."
 - id: ex2.t0.15.x
   quantity: "x(0.15), Example 2"
   unit: m
   value: [0.09188, 0.01825]
   where: "p. 50, L3027"
   depends_on: [system, load, initial_conditions]
-  note: ""
+  note: "the product lines use 402.7965 for 402.5772; with either value the result rounds to the printed digits."
