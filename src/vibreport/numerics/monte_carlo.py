@@ -58,6 +58,8 @@ __all__ = [
 DAMPER_CODES = {"none": 0, "linear": 0, "v2": 1, "friction": 2}
 #: samples interleaved per thread
 LANES = 8
+#: sub-steps of a friction step with a stick/slip event
+FRICTION_SUBSTEPS = 16
 
 
 @dataclass(frozen=True)
@@ -147,9 +149,34 @@ def synthesize_unit_forces(n_samples: int, n_steps: int, dt: float, omega_lo: fl
     return F
 
 
+def _stick_maps(primary: Primary, tmd: TmdSpec, dt: float):
+    """Locked-TMD map and the friction-free relative acceleration (friction sticking).
+
+    While the friction TMD sticks, ``x_r`` is frozen and ``(x1, x1')`` follows the
+    primary with mass ``M + m`` (exact first-order-hold map ``lock``, columns
+    ``Phi | G0 | G1``). The force needed to keep it stuck is ``m_red |g|`` with
+    ``g = -(F - C x1' - K x1 + k x_r)/M - k x_r/m`` (``gcoef = [dg/dF, dg/dx1,
+    dg/dx1', dg/dx_r]``); sticking ends when it exceeds ``F_r``.
+    """
+    Ml = primary.M + tmd.m
+    Z = np.zeros((4, 4))
+    Z[0, 1] = dt
+    Z[1, 0], Z[1, 1], Z[1, 2] = -primary.K / Ml * dt, -primary.C / Ml * dt, dt / Ml
+    Z[2, 3] = 1.0
+    E = linalg.expm(Z)
+    lock = np.zeros((2, 4))
+    lock[:, :2] = E[:2, :2]
+    lock[:, 3] = E[:2, 3]
+    lock[:, 2] = E[:2, 2] - E[:2, 3]
+    M, m = primary.M, tmd.m
+    gcoef = np.array([-1 / M, primary.K / M, primary.C / M, -tmd.k / M - tmd.k / m])
+    return lock, gcoef
+
+
 @njit(cache=True, parallel=True)
 def _kernel(phi, g0, g1, forces, lane_sample, lane_scale, lane_beta, code, mfrac, n_warm,
             out):  # pragma: no cover - compiled
+    """Linear and V^2 dampers; damper half steps merged (positions as Strang)."""
     n_lanes = lane_sample.shape[0]
     n_steps = forces.shape[1] - 1
     n_chunks = (n_lanes + LANES - 1) // LANES
@@ -168,11 +195,7 @@ def _kernel(phi, g0, g1, forces, lane_sample, lane_scale, lane_beta, code, mfrac
         sc = np.zeros(LANES)
         bt = np.zeros(LANES)
         smp = np.zeros(LANES, dtype=np.int64)
-        mx1 = np.zeros(LANES)
-        mxr = np.zeros(LANES)
-        s1 = np.zeros(LANES)
-        s11 = np.zeros(LANES)
-        srr = np.zeros(LANES)
+        acc = np.zeros((5, LANES))
         for j in range(LANES):
             lane = min(lo + j, n_lanes - 1)
             sc[j] = lane_scale[lane]
@@ -188,37 +211,139 @@ def _kernel(phi, g0, g1, forces, lane_sample, lane_scale, lane_beta, code, mfrac
                 z1 = p10 * y0 + p11 * y1 + p12 * y2 + p13 * y3 + a1 * fa + b1 * fb
                 z2 = p20 * y0 + p21 * y1 + p22 * y2 + p23 * y3 + a2 * fa + b2 * fb
                 z3 = p30 * y0 + p31 * y1 + p32 * y2 + p33 * y3 + a3 * fa + b3 * fb
-                # damper sub-flow over dt (the merged halves of two Strang steps)
-                if code == 1:
+                if code == 1:  # V^2 sub-flow over dt (two merged half steps), exact
                     w = z3 / (1.0 + bt[j] * abs(z3))
-                    z1 -= mfrac * (w - z3)
-                    z3 = w
-                elif code == 2:
-                    av = abs(z3) - bt[j]
-                    w = 0.0
-                    if av > 0.0:
-                        w = av if z3 > 0.0 else -av
                     z1 -= mfrac * (w - z3)
                     z3 = w
                 x1[j], v1[j], xr[j], vr[j] = z0, z1, z2, z3
                 if rec:
-                    a = abs(z0)
-                    if a > mx1[j]:
-                        mx1[j] = a
-                    r = abs(z2)
-                    if r > mxr[j]:
-                        mxr[j] = r
-                    s1[j] += z0
-                    s11[j] += z0 * z0
-                    srr[j] += z2 * z2
+                    _record(acc, j, z0, z2)
+        _store(out, acc, lo, n_lanes)
+
+
+@njit(cache=True, inline="always")
+def _record(acc, j, x1, xr):  # pragma: no cover - compiled
+    a = abs(x1)
+    if a > acc[0, j]:
+        acc[0, j] = a
+    r = abs(xr)
+    if r > acc[1, j]:
+        acc[1, j] = r
+    acc[2, j] += x1
+    acc[3, j] += x1 * x1
+    acc[4, j] += xr * xr
+
+
+@njit(cache=True)
+def _store(out, acc, lo, n_lanes):  # pragma: no cover - compiled
+    for j in range(acc.shape[1]):
+        if lo + j < n_lanes:
+            for q in range(5):
+                out[lo + j, q] = acc[q, j]
+
+
+@njit(cache=True, inline="always")
+def _kick(v1, vr, dv, mfrac):  # pragma: no cover - compiled
+    """Exact friction sub-flow: |v_r| drops by dv (not below 0); momentum conserved."""
+    av = abs(vr) - dv
+    w = 0.0
+    if av > 0.0:
+        w = av if vr > 0.0 else -av
+    return v1 - mfrac * (w - vr), w, av <= 0.0
+
+
+@njit(cache=True, inline="always")
+def _friction_step(P, G0, G1, Lk, e, y0, y1, y2, y3, stuck, fa, fb, thr, h, mfrac):
+    """One step of length h: locked flow while stuck, else Strang D(h/2) L(h) D(h/2).
+
+    Returns the new state, the new stick flag and whether a stick/slip event
+    (a clipped kick or the end of sticking) happened in the step.
+    """  # pragma: no cover - compiled
+    c1 = False
+    if not stuck:
+        dv = 0.5 * thr * h
+        c1 = abs(y3) <= dv
+        if c1:
+            # the relative velocity reaches zero in the first half kick: stick if friction
+            # can hold the TMD, else slip on in the direction of the demand g with the
+            # rest of the impulse (friction acts at full force from the start of a slip)
+            g = e[0] * fa + e[1] * y0 + e[2] * y1 + e[3] * y2
+            if abs(g) <= thr:
+                y1 += mfrac * y3
+                y3 = 0.0
+                stuck = True
+            else:
+                w = -(dv - abs(y3)) * (1.0 if g > 0.0 else -1.0)
+                y1 -= mfrac * (w - y3)
+                y3 = w
+        else:
+            y1, y3, _ = _kick(y1, y3, dv, mfrac)
+    if stuck:
+        z0 = Lk[0, 0] * y0 + Lk[0, 1] * y1 + Lk[0, 2] * fa + Lk[0, 3] * fb
+        z1 = Lk[1, 0] * y0 + Lk[1, 1] * y1 + Lk[1, 2] * fa + Lk[1, 3] * fb
+        g = e[0] * fb + e[1] * z0 + e[2] * z1 + e[3] * y2
+        if abs(g) > thr:
+            return z0, z1, y2, 0.0, False, True
+        return z0, z1, y2, 0.0, True, c1
+    z0 = P[0, 0] * y0 + P[0, 1] * y1 + P[0, 2] * y2 + P[0, 3] * y3 + G0[0] * fa + G1[0] * fb
+    z1 = P[1, 0] * y0 + P[1, 1] * y1 + P[1, 2] * y2 + P[1, 3] * y3 + G0[1] * fa + G1[1] * fb
+    z2 = P[2, 0] * y0 + P[2, 1] * y1 + P[2, 2] * y2 + P[2, 3] * y3 + G0[2] * fa + G1[2] * fb
+    z3 = P[3, 0] * y0 + P[3, 1] * y1 + P[3, 2] * y2 + P[3, 3] * y3 + G0[3] * fa + G1[3] * fb
+    z1, z3, c2 = _kick(z1, z3, 0.5 * thr * h, mfrac)
+    now_stuck = False
+    if c2:
+        g = e[0] * fb + e[1] * z0 + e[2] * z1 + e[3] * z2
+        now_stuck = abs(g) <= thr
+    return z0, z1, z2, z3, now_stuck, c1 or c2
+
+
+@njit(cache=True, parallel=True)
+def _kernel_friction(P, G0, G1, Lk, Ps, G0s, G1s, Lks, e, n_sub, forces, lane_sample,
+                     lane_scale, lane_thr, mfrac, dt, n_warm, out):  # pragma: no cover
+    """Friction damper with stick-slip.
+
+    Slip steps use Strang splitting with exact sub-flows; sticking steps use the
+    exact locked map. A step with a stick/slip event is redone with ``n_sub``
+    sub-steps (force interpolated linearly), which locates the transition to
+    ``dt/n_sub``.
+    """
+    n_lanes = lane_sample.shape[0]
+    n_steps = forces.shape[1] - 1
+    n_chunks = (n_lanes + LANES - 1) // LANES
+    hs = dt / n_sub
+    for ci in prange(n_chunks):
+        lo = ci * LANES
+        y = np.zeros((4, LANES))
+        stuck = np.zeros(LANES, dtype=np.bool_)
+        acc = np.zeros((5, LANES))
+        sc = np.zeros(LANES)
+        th = np.zeros(LANES)
+        smp = np.zeros(LANES, dtype=np.int64)
         for j in range(LANES):
-            lane = lo + j
-            if lane < n_lanes:
-                out[lane, 0] = mx1[j]
-                out[lane, 1] = mxr[j]
-                out[lane, 2] = s1[j]
-                out[lane, 3] = s11[j]
-                out[lane, 4] = srr[j]
+            lane = min(lo + j, n_lanes - 1)
+            sc[j], smp[j], th[j] = lane_scale[lane], lane_sample[lane], lane_thr[lane]
+        for n in range(n_steps):
+            rec = n >= n_warm
+            for j in range(LANES):
+                thr = th[j]
+                fa = sc[j] * forces[smp[j], n]
+                fb = sc[j] * forces[smp[j], n + 1]
+                z0, z1, z2, z3, st, ev = _friction_step(P, G0, G1, Lk, e, y[0, j], y[1, j],
+                                                        y[2, j], y[3, j], stuck[j], fa, fb,
+                                                        thr, dt, mfrac)
+                if ev:
+                    z0, z1, z2, z3, st = y[0, j], y[1, j], y[2, j], y[3, j], stuck[j]
+                    for i in range(n_sub):
+                        f0 = fa + (fb - fa) * i / n_sub
+                        f1 = fa + (fb - fa) * (i + 1) / n_sub
+                        z0, z1, z2, z3, st, _ = _friction_step(Ps, G0s, G1s, Lks, e, z0, z1,
+                                                               z2, z3, st, f0, f1, thr, hs,
+                                                               mfrac)
+                y[0, j], y[1, j], y[2, j], y[3, j] = z0, z1, z2, z3
+                stuck[j] = st
+                if rec:
+                    _record(acc, j, z0, z2)
+        _store(out, acc, lo, n_lanes)
 
 
 @dataclass(frozen=True)
@@ -283,14 +408,24 @@ def simulate(primary: Primary, tmd: TmdSpec, forces: np.ndarray, dt: float, n_wa
     code = DAMPER_CODES[tmd.kind]
     n_lanes = lane_sample.shape[0]
     lane_p = np.full(n_lanes, tmd.p) if lane_p is None else np.asarray(lane_p, dtype=float)
-    beta, mfrac = np.zeros(n_lanes), 0.0
-    if code:
-        m_red = tmd.m * primary.M / (tmd.m + primary.M)
-        beta = np.ascontiguousarray(lane_p * dt / m_red)
-        mfrac = tmd.m / (tmd.m + primary.M)
     out = np.zeros((n_lanes, 5))
-    _kernel(Phi, G0, G1, np.ascontiguousarray(forces), lane_sample, lane_scale, beta, code,
-            mfrac, int(n_warm), out)
+    forces = np.ascontiguousarray(forces)
+    if code == 2:
+        m_red = tmd.m * primary.M / (tmd.m + primary.M)
+        thr = np.ascontiguousarray(lane_p / m_red)  # friction deceleration of v_r, m/s^2
+        lock, gcoef = _stick_maps(primary, tmd, dt)
+        Ps, G0s, G1s = discretize(primary, tmd, dt / FRICTION_SUBSTEPS)
+        locks, _ = _stick_maps(primary, tmd, dt / FRICTION_SUBSTEPS)
+        _kernel_friction(Phi, G0, G1, lock, Ps, G0s, G1s, locks, gcoef, FRICTION_SUBSTEPS,
+                         forces, lane_sample, lane_scale, thr, tmd.m / (tmd.m + primary.M), dt,
+                         int(n_warm), out)
+    else:
+        beta, mfrac = np.zeros(n_lanes), 0.0
+        if code == 1:
+            m_red = tmd.m * primary.M / (tmd.m + primary.M)
+            beta = np.ascontiguousarray(lane_p * dt / m_red)
+            mfrac = tmd.m / (tmd.m + primary.M)
+        _kernel(Phi, G0, G1, forces, lane_sample, lane_scale, beta, code, mfrac, int(n_warm), out)
     n_rec = n_steps - n_warm
     mean1 = out[:, 2] / n_rec
     var1 = np.maximum(out[:, 3] / n_rec - mean1**2, 0.0)
