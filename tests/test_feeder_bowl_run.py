@@ -82,3 +82,33 @@ def _digests(root: Path) -> dict[str, str]:
 def test_rerun_is_byte_identical(cfg, outdir, tmp_path):
     run_study("feeder_bowl", copy.deepcopy(cfg), tmp_path / "again")
     assert _digests(outdir) == _digests(tmp_path / "again")
+
+
+EDGE_CASES = {
+    "none_feasible": {("constraint", "theta_max_rad"): 0.001},
+    "force_reading": {("excitation", "amplitude_kind"): "force"},
+    "fixed_guided_stokes": {("plates", "boundary_condition"): "fixed_guided",
+                            ("air_damping", "formula"): "stokes_layer"},
+    "small_inventory": {("plates", "types", "thick", "inventory"): 3, ("search", "n_thick"): [0, 3],
+                        ("configurations", "original"): {"n_thick": 3, "n_thin": 1},
+                        ("configurations", "one_removed"): {"n_thick": 2, "n_thin": 1},
+                        ("configurations", "redesign"): {"n_thick": 1, "n_thin": 1}},
+    "ring_120Hz_no_above": {("bowl", "inertia_model"): "thin_ring",
+                            ("excitation", "frequency_Hz"): 120.0,
+                            ("search", "report_above_resonance"): False},
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", sorted(EDGE_CASES))
+def test_changed_inputs_run_and_every_check_still_passes(cfg, tmp_path, case):
+    # the checks compare independent methods, so they must hold for any valid input
+    c = copy.deepcopy(cfg)
+    for path, value in EDGE_CASES[case].items():
+        node = c
+        for part in path[:-1]:
+            node = node[part]
+        node[path[-1]] = value
+    run_study("feeder_bowl", c, tmp_path / "fb")
+    checks = pd.read_csv(tmp_path / "fb" / "checks.csv")
+    assert checks["passed"].all(), checks.loc[~checks["passed"], "id"].tolist()

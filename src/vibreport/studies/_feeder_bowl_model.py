@@ -291,23 +291,22 @@ def search(p: Params, n_thick_range, n_thin_range, *, design_margin: float = 0.0
     design_margin : float
         Required margin ``(theta_max - Theta)/theta_max`` for ``best_margin``.
     include_above_resonance : bool
-        Keep sets with ``beta > 1`` (flagged) in the result and the choice.
+        Let sets with ``beta > 1`` be chosen. They are evaluated (and shown in the
+        figures) either way; the configurations table drops them when this is false.
     """
     sets = []
     for n1, n2 in product(range(n_thick_range[1], n_thick_range[0] - 1, -1),
                           range(n_thin_range[1], n_thin_range[0] - 1, -1)):
         if n1 == 0 and n2 == 0:
             continue
-        s = evaluate(p, n1, n2)
-        if s.above_resonance and not include_above_resonance:
-            continue
-        sets.append(s)
+        sets.append(evaluate(p, n1, n2))
 
     def pick(cands):
         cands = [s for s in cands if math.isfinite(s.theta)]
         return max(cands, key=lambda s: s.theta) if cands else None
 
-    feasible = [s for s in sets if s.within_limit]
+    feasible = [s for s in sets if s.within_limit
+                and (include_above_resonance or not s.above_resonance)]
     return SearchResult(
         sets=tuple(sets), best=pick(feasible),
         best_below=pick([s for s in feasible if not s.above_resonance]),

@@ -94,12 +94,17 @@ def configurations_frame(p: Params, res: SearchResult, confs: dict[str, PlateSet
 def write_configurations(out, cfg, p, res, confs) -> None:
     band = cfg["search"]["resonance_band_fraction"]
     df = configurations_frame(p, res, confs, band, cfg["assumed_not_from_source"]["design_margin"])
+    above = ""
+    if not cfg["search"]["report_above_resonance"]:
+        df = df[~df["above_resonance"]].reset_index(drop=True)
+        above = " Sets above resonance are left out (search.report_above_resonance: false)."
     out.table("configurations", df,
               caption=("Every plate set of the inventory at the drive frequency (undamped "
                        f"steady amplitude, {amplitude_label(p)}). margin = (theta_max - Theta)/"
                        "theta_max; stress_MPa is the largest plate bending stress (thick plates "
                        f"when fitted); near_resonance: f_n within +-{100 * band:.0f} % of the "
-                       "drive; role marks the source's sets and the chosen ones."), show=40)
+                       "drive; role marks the source's sets and the chosen ones." + above),
+              show=40)
 
 
 def continuous_optimum(r: dict[str, Any], p: Params, confs: dict[str, PlateSet]) -> None:
@@ -128,10 +133,14 @@ def continuous_optimum(r: dict[str, Any], p: Params, confs: dict[str, PlateSet])
            if one.n_thick >= 1 and one.n_thick - 1 + one.n_thin > 0 else None)
     r["share_displacement_alt_original"] = ((two.theta - one.theta) / (p.theta_max - one.theta)
                                             if two else float("nan"))
-    r3 = (evaluate(p, o.n_thick - 3, o.n_thin)
-          if o.n_thick >= 3 and o.n_thick - 3 + o.n_thin > 0 else None)
-    r["share_displacement_of_three"] = ((one.theta - o.theta) / (r3.theta - o.theta)
-                                        if r3 else float("nan"))
+    # (original minus 1 and minus 3 thick plates; the closed form needs all below resonance)
+    share3 = float("nan")
+    if o.n_thick >= 3 and o.n_thick - 3 + o.n_thin > 0:
+        r1 = evaluate(p, o.n_thick - 1, o.n_thin)
+        r3 = evaluate(p, o.n_thick - 3, o.n_thin)
+        if not (o.above_resonance or r3.above_resonance):
+            share3 = (r1.theta - o.theta) / (r3.theta - o.theta)
+    r["share_displacement_of_three"] = share3
 
 
 def damping_tables(out, cfg, p, res, chosen) -> None:

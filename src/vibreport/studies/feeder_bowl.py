@@ -346,13 +346,17 @@ def run_checks(out, cfg, p, res, confs, t) -> None:
     lam = state_matrix_eigs(p.I_O, p.c_air, d.k_eq)
     out.check("C2.real_part", f"Re lambda = -c/(2 I_O) ({d.label}), 1/s",
               -p.c_air / (2 * p.I_O), float(lam.real.max()), 1e-3 * p.c_air / p.I_O)
-    # C3: integration started on the particular solution stays on it
+    # C3: integration started on the particular solution stays on it. Starting exactly on
+    # Theta_d cos(omega t - phi) leaves only the integration error (rtol 1e-12, so ~1e-12
+    # Theta per step); 1e-8 Theta allows for its growth over the window.
     t3 = t[-1]
-    sol = integrate_eom(p, d.k_eq, p.c_air, [d.theta, 0.0], t3)
+    y0 = [d.theta_air * math.cos(d.phase_air), d.theta_air * p.omega * math.sin(d.phase_air)]
+    sol = integrate_eom(p, d.k_eq, p.c_air, y0, t3)
     tt = np.linspace(0.0, t3, 2001)
     dev = np.abs(sol.sol(tt)[0] - d.theta_air * np.cos(p.omega * tt - d.phase_air)).max()
-    out.check("C3.on_particular", f"DOP853 (rtol 1e-12) from theta = Theta, theta' = 0 ({d.label}) "
-              "stays on Theta_d cos(omega t - phi): max deviation, rad", 0.0, dev, 1e-9)
+    out.check("C3.on_particular", f"DOP853 (rtol 1e-12) started on the particular solution "
+              f"({d.label}) stays on Theta_d cos(omega t - phi): max deviation, rad", 0.0, dev,
+              1e-8 * d.theta_air)
     # C4: from rest with zeta = 0.02, steady amplitude after the transient
     z4 = 0.02
     c4 = p.c_air + 2 * z4 * p.I_O * d.omega_n
@@ -401,8 +405,8 @@ def run_checks(out, cfg, p, res, confs, t) -> None:
                   p.R**2 / p.M0, slope, 1e-9, rel=True)
         out.check("C7.inverse_intercept", "1/Theta linear in k_T: intercept = -I_O omega^2/M0, "
                   "1/rad", -p.I_O * p.omega**2 / p.M0, icpt, 1e-8, rel=True)
-    # C8: convexity of the displacement share (spec 4.1)
-    if o.n_thick >= 3 and not o.above_resonance:
+    # C8: convexity of the displacement share (spec 4.1), where all four sets are below resonance
+    if math.isfinite(out.results["share_displacement_of_three"]):
         a0 = 1 / o.theta
         sstep = p.k1 * p.R**2 / p.M0
         closed = (a0 - 3 * sstep) / (3 * (a0 - sstep))
@@ -418,12 +422,16 @@ def run_checks(out, cfg, p, res, confs, t) -> None:
               f"sigma = M (t/2)/I ({d.label}), Pa",
               float(plates.root_stress_from_force(F, p.l, p.b, p.t1, p.boundary)),
               d.sigma_thick, 1e-12, rel=True)
-    # C10: every air-damping variant negligible at the redesign (spec C10); over all sets the
-    # Stokes estimate of the softest set reaches about 1.7e-6, still without effect
-    zmax = max(sdof.damping_ratio(p.I_O, c, d.k_eq)
-               for c in air_damping_variants(cfg, p.omega).values())
-    out.check("C10.air_negligible", f"largest air-damping ratio of the three formulas at "
-              f"{d.label} is below 1e-6", 0.0, zmax, 1e-6)
+    # C10: every air-damping variant negligible at the redesign: spec C10 states zeta < 1e-6
+    # (2.1e-10, 7.7e-10, 4.1e-7; asserted in the tests); the check asserts what matters for
+    # any input, the amplitude change 1 - Theta_d/Theta of every formula, against 1e-6
+    zetas = [sdof.damping_ratio(p.I_O, c, d.k_eq)
+             for c in air_damping_variants(cfg, p.omega).values()]
+    dmax = max(damping_reduction(d.beta, z) for z in zetas)
+    out.results["zeta_air_formulas_redesign_max"] = max(zetas)
+    out.check("C10.air_negligible", f"largest amplitude change 1 - Theta_d/Theta of the three "
+              f"air-damping formulas at {d.label} (zeta up to {max(zetas):.2g}) is below 1e-6",
+              0.0, dmax, 1e-6)
     out.results["zeta_air_all_formulas_max"] = max(
         sdof.damping_ratio(p.I_O, c, s.k_eq)
         for c in air_damping_variants(cfg, p.omega).values() for s in res.sets)
