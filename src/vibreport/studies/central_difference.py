@@ -709,34 +709,79 @@ def fig_sdof(free: pd.DataFrame, wn: float):
 # =========================================================================== run
 
 
+@dataclass(frozen=True)
+class Setup:
+    """What every part of the run needs: the system, its exact solution and the settings."""
+
+    sys: System
+    exact: linear.HarmonicExact
+    cases: list[dict[str, Any]]
+    chk: dict[str, Any]  #: the ``checks`` section
+    nm: dict[str, float]  #: Newmark gamma, beta
+    dt_crit: float  #: s
+
+    @classmethod
+    def from_cfg(cls, cfg: dict[str, Any]) -> Setup:
+        sys_ = System.from_cfg(cfg)
+        return cls(sys_, sys_.exact(), cfg["cases"], cfg["checks"],
+                   cfg["comparison_methods"]["newmark_average_acceleration"],
+                   linear.critical_time_step(sys_.M, sys_.K))
+
+
+@dataclass(frozen=True)
+class Reference:
+    """The exact solution on the fine grid of the case window."""
+
+    t: np.ndarray  #: s
+    x: np.ndarray  #: m
+
+    @property
+    def t_max(self) -> float:
+        return float(self.t[-1])
+
+    @property
+    def peak(self) -> float:
+        """Largest exact |x| over the window and all DOFs, m."""
+        return float(np.max(np.abs(self.x)))
+
+
 def run(cfg: dict[str, Any], out: StudyOutput) -> None:
     """Compute everything and write it through ``out``."""
-    sys_ = System.from_cfg(cfg)
-    nm = cfg["comparison_methods"]["newmark_average_acceleration"]
-    chk = cfg["checks"]
-    ex = sys_.exact()
-    r = out.results
+    s = Setup.from_cfg(cfg)
+    system_part(s, out)
+    source_part(s, out)
+    runs, ref = cases_part(s, out)
+    convergence_part(s, out, ref)
+    exact_checks_part(s, out, runs, ref)
+    stability_part(s, out, runs)
+    energy_part(s, out, runs)
+    steady_state_part(s, out, runs, ref)
+    sdof_part(cfg["sdof_car"], out)
 
-    # -- system properties ---------------------------------------------------
+
+def system_part(s: Setup, out: StudyOutput) -> None:
+    """Natural frequencies, dt_crit, state eigenvalues, exact steady state."""
+    sys_ = s.sys
     omega_n, _modes = linear.natural_frequencies(sys_.M, sys_.K)
-    dt_crit = linear.critical_time_step(sys_.M, sys_.K)
     lam = linear.state_eigenvalues(sys_.M, sys_.C, sys_.K)
-    X_exact = ex.steady_amplitude
-    r.update(n_dof=sys_.n, omega_n_rad_s=omega_n, f_n_Hz=omega_n / (2 * np.pi),
-             dt_crit_s=dt_crit, state_eigenvalues_real=lam.real, state_eigenvalues_imag=lam.imag,
-             steady_amplitude_m=np.abs(X_exact),
-             steady_phase_deg=np.degrees(np.angle(X_exact)),
-             load_phase_lead_deg={c["id"]: math.degrees(sys_.omega * c["dt"])
-                                  for c in cfg["cases"]})
+    X = s.exact.steady_amplitude
+    out.results.update(
+        n_dof=sys_.n, omega_n_rad_s=omega_n, f_n_Hz=omega_n / (2 * np.pi), dt_crit_s=s.dt_crit,
+        state_eigenvalues_real=lam.real, state_eigenvalues_imag=lam.imag,
+        steady_amplitude_m=np.abs(X), steady_phase_deg=np.degrees(np.angle(X)),
+        load_phase_lead_deg={c["id"]: math.degrees(sys_.omega * c["dt"]) for c in s.cases})
     out.table("system", pd.DataFrame({
         "dof_or_mode": np.arange(1, sys_.n + 1), "omega_n_rad_s": omega_n,
-        "f_n_Hz": omega_n / (2 * np.pi), "steady_amplitude_m": np.abs(X_exact),
-        "steady_phase_deg": np.degrees(np.angle(X_exact))}),
+        "f_n_Hz": omega_n / (2 * np.pi), "steady_amplitude_m": np.abs(X),
+        "steady_phase_deg": np.degrees(np.angle(X))}),
         caption="Undamped natural frequencies (by mode) and the exact steady-state amplitude "
                 "and phase relative to sin(omega t) (by DOF).")
 
-    # -- source comparison -----------------------------------------------------
-    replay, rows = compare_source(sys_, out)
+
+def source_part(s: Setup, out: StudyOutput) -> None:
+    """Every printed number, and the step replay that locates the slips."""
+    replay, rows = compare_source(s.sys, out)
+    r = out.results
     r["source_applicable"] = not out.depends_changed(["system", "load", "initial_conditions"])
     r["source_counts"] = _status_counts(rows)
     r["displacement_counts"] = _status_counts([row for row in rows if ".x[" in row["id"]])
@@ -746,26 +791,27 @@ def run(cfg: dict[str, Any], out: StudyOutput) -> None:
                           "and against a replay of that step from the source's own printed "
                           "predecessors and rounded P^-1 (locates the hand slips).", show=False)
 
-    # -- cases -------------------------------------------------------------------
-    runs = [run_case(sys_, ex, c, nm) for c in cfg["cases"]]
-    t_max = max(run.t[-1] for run in runs)
-    t_fine = np.linspace(0.0, t_max, 1001)
-    x_fine = ex.displacement(t_fine)
+
+def cases_part(s: Setup, out: StudyOutput) -> tuple[list[CaseRun], Reference]:
+    """All methods for every case: the response table and the regenerated figures."""
+    runs = [run_case(s.sys, s.exact, c, s.nm) for c in s.cases]
+    t_fine = np.linspace(0.0, max(run.t[-1] for run in runs), 1001)
+    ref = Reference(t_fine, s.exact.displacement(t_fine))
     out.table("response", response_table(runs),
               caption="Displacements at the grid points t_n = n dt of every case: source "
                       "convention, textbook central difference, Newmark average acceleration, "
                       "exact.", show=False)
-    out.table("exact_fine", exact_fine_table(ex, t_fine),
+    out.table("exact_fine", exact_fine_table(s.exact, t_fine),
               caption="Exact solution on a 1001-point grid (matrix exponential plus harmonic "
                       "particular solution).", show=False)
-    defaults_unchanged = r["source_applicable"]
+    r = out.results
     r["cases"] = {}
     for run in runs:
         src_fig = SOURCE_FIGURES.get(run.case_id)
-        if src_fig and not (math.isclose(run.dt, src_fig[3]) and defaults_unchanged):
+        if src_fig and not (math.isclose(run.dt, src_fig[3]) and r["source_applicable"]):
             src_fig = None
         pts = _printed_points(out.printed, run) if src_fig else []
-        out.figure(f"response_{run.case_id}", fig_response(run, t_fine, x_fine, pts, src_fig),
+        out.figure(f"response_{run.case_id}", fig_response(run, ref.t, ref.x, pts, src_fig),
                    caption=(f"{src_fig[0]} of the source regenerated ({src_fig[1]}): "
                             if src_fig else f"Case {run.case_id}: ")
                    + f"dt = {run.dt:g} s, source convention (lines with dots), textbook "
@@ -778,19 +824,21 @@ def run(cfg: dict[str, Any], out: StudyOutput) -> None:
                            "The source convention's error follows dt times the velocity.",
                    data=["response", "exact_fine"])
         r["cases"][run.case_id] = _case_summary(run)
-    if sys_.n == 2:  # the classic verdict numbers the template quotes, x1 at 0.20 s etc.
-        r["x1_exact_peak_m"] = float(np.max(x_fine[:, 0]))
+    r["x1_exact_peak_m"] = float(np.max(ref.x[:, 0]))
+    return runs, ref
 
-    # -- convergence ---------------------------------------------------------------
-    conv, orders = convergence(sys_, ex, chk["convergence_dt"], t_max, nm)
+
+def convergence_part(s: Setup, out: StudyOutput, ref: Reference) -> None:
+    """Max error against dt for the three methods, fitted orders."""
+    dts = s.chk["convergence_dt"]
+    conv, orders = convergence(s.sys, s.exact, dts, ref.t_max, s.nm)
     out.table("convergence", conv,
-              caption=f"Max error over the grid points in [0, {t_max:g}] s and all DOFs.")
+              caption=f"Max error over the grid points in [0, {ref.t_max:g}] s and all DOFs.")
     out.figure("convergence", fig_convergence(conv, orders),
                caption="Log-log convergence with slope-1 and slope-2 guides.", data=["convergence"])
-    r["orders"] = orders
-    small = sorted(chk["convergence_dt"])[: min(4, len(chk["convergence_dt"]))]
-    r["order_fit_dt_s"] = small
-    peak = float(np.max(np.abs(x_fine)))
+    small = sorted(dts)[: min(4, len(dts))]
+    out.results["orders"] = orders
+    out.results["order_fit_dt_s"] = small
     for method, expected in (("central_difference", 2.0), ("source_convention", 1.0),
                              ("newmark_average", 2.0)):
         out.check(f"order_{method}", f"fitted convergence order of {METHOD_LABELS[method]} "
@@ -799,27 +847,34 @@ def run(cfg: dict[str, Any], out: StudyOutput) -> None:
     cd_small = conv[(conv.method == "central_difference") & (conv.dt_s == small[0])]
     out.check("cd_error_small", f"textbook central-difference max error at dt = {small[0]:g} s "
               "relative to the peak exact |x|", 0.0,
-              float(cd_small.max_abs_error_m.iloc[0]) / peak, 1e-3)
+              float(cd_small.max_abs_error_m.iloc[0]) / ref.peak, 1e-3)
 
-    # -- exact solution cross-check -------------------------------------------------
+
+def exact_checks_part(s: Setup, out: StudyOutput, runs: list[CaseRun], ref: Reference) -> None:
+    """The exact solution against solve_ivp; the exact one-step lead of the source convention."""
+    sys_ = s.sys
     x_ivp = linear.solve_ivp_reference(sys_.M, sys_.C, sys_.K, sys_.load, sys_.x0, sys_.v0,
-                                       t_fine)
+                                       ref.t)
     out.check("exact_vs_solve_ivp", "matrix-exponential exact solution against solve_ivp "
               "DOP853 (rtol 1e-13), max |difference| relative to peak |x|", 0.0,
-              float(np.max(np.abs(x_ivp - x_fine))) / peak, 1e-9)
-    if not (np.any(sys_.x0) or np.any(sys_.v0)):
-        for run in runs:
+              float(np.max(np.abs(x_ivp - ref.x))) / ref.peak, 1e-9)
+    if np.any(sys_.x0) or np.any(sys_.v0):
+        return  # the identity needs x(dt) = 0 of the textbook scheme, i.e. a start from rest
+    for run in runs:
+        with np.errstate(invalid="ignore"):
             shift = np.max(np.abs(run.source.x[:-1] - run.textbook.x[1:]))
-            out.check(f"one_step_lead_{run.case_id}", "source convention equals textbook "
-                      "central difference one step later, x_src(t_n) = x_cd(t_n+1), max "
-                      "|difference| relative to peak |x|", 0.0, float(shift) / peak, 1e-12)
+        out.check(f"one_step_lead_{run.case_id}", "source convention equals textbook central "
+                  "difference one step later, x_src(t_n) = x_cd(t_n+1), max |difference| "
+                  "relative to peak |x|", 0.0, float(shift) / ref.peak, 1e-12)
 
-    # -- stability -------------------------------------------------------------------
-    dt_unit = dt_at_unit_rho(sys_, dt_crit)
+
+def stability_part(s: Setup, out: StudyOutput, runs: list[CaseRun]) -> None:
+    """dt_crit two ways, spectral radius against dt, long runs around the limit."""
+    sys_, dt_crit = s.sys, s.dt_crit
     out.check("dt_crit", "dt at which the amplification-matrix spectral radius exceeds 1 "
               "(bisection) against 2/omega_max from the eigenvalues of M^-1 K (s)",
-              dt_crit, dt_unit, 1e-8, rel=True)
-    long_runs = [long_run(sys_, dt, chk["stability_t_end"]) for dt in chk["stability_dt"]]
+              dt_crit, dt_at_unit_rho(sys_, dt_crit), 1e-8, rel=True)
+    long_runs = [long_run(sys_, dt, s.chk["stability_t_end"]) for dt in s.chk["stability_dt"]]
     out.table("stability", stability_table(runs, long_runs, dt_crit),
               caption="Spectral radius (per-step growth factor) of each case and stability run.")
     out.table("stability_long_run", _long_run_table(long_runs),
@@ -835,19 +890,21 @@ def run(cfg: dict[str, Any], out: StudyOutput) -> None:
                        "long runs around the limit; above it the solution grows without "
                        "bound, slowly just above the limit.",
                data=["stability_curve", "stability_histories"])
-    r["unstable_runs"] = []
+    out.results["unstable_runs"] = []
     for lr in long_runs:
-        if not lr.stable:
-            out.check(f"growth_dt_{lr.dt:g}", f"dt = {lr.dt:g} s above the limit: observed "
-                      "per-step growth of the free part of the long run against the spectral "
-                      "radius", lr.rho, lr.observed_growth, 1e-3, rel=True)
-            r["unstable_runs"].append({"dt_s": lr.dt, "rho": lr.rho,
-                                       "e_folding_s": lr.dt / math.log(lr.rho),
-                                       "t_first_above_1m_s": lr.t_first_above_1m,
-                                       "max_abs_x_m": lr.max_abs_x})
+        if lr.stable:
+            continue
+        out.check(f"growth_dt_{lr.dt:g}", f"dt = {lr.dt:g} s above the limit: observed "
+                  "per-step growth of the free part of the long run against the spectral "
+                  "radius", lr.rho, lr.observed_growth, 1e-3, rel=True)
+        out.results["unstable_runs"].append({
+            "dt_s": lr.dt, "rho": lr.rho, "e_folding_s": lr.dt / math.log(lr.rho),
+            "t_first_above_1m_s": lr.t_first_above_1m, "max_abs_x_m": lr.max_abs_x})
 
-    # -- energy ------------------------------------------------------------------------
-    energy, rel = energy_table(sys_, runs)
+
+def energy_part(s: Setup, out: StudyOutput, runs: list[CaseRun]) -> None:
+    """The discrete energy identity of every case run, both conventions."""
+    energy, rel = energy_table(s.sys, runs)
     out.table("energy", energy, caption="Discrete energy identity of central difference: "
               "stored energy, input work, dissipation and the residual (J).", show=False)
     out.figure("energy", fig_energy(energy, runs[0].case_id),
@@ -856,35 +913,37 @@ def run(cfg: dict[str, Any], out: StudyOutput) -> None:
     for (case_id, method), value in rel.items():
         out.check(f"energy_{case_id}_{method}", f"discrete energy identity, {case_id}, "
                   f"{METHOD_LABELS[method]}: max |residual| / energy scale", 0.0, value, 1e-10)
-    r["energy_relative_residual_max"] = max(rel.values())
+    out.results["energy_relative_residual_max"] = max(rel.values())
 
-    # -- steady state and dt sweep -----------------------------------------------------------
-    ss_sim, ss_curve, sweep = steady_state(sys_, ex, chk, cfg["cases"], dt_crit, t_max, nm)
+
+def steady_state_part(s: Setup, out: StudyOutput, runs: list[CaseRun], ref: Reference) -> None:
+    """Steady-state amplitude against dt (the time-step claim) and the dt sweep table."""
+    chk = s.chk
+    ss_sim, ss_curve, sweep = steady_state(s.sys, s.exact, chk, s.cases, s.dt_crit, ref.t_max,
+                                           s.nm)
+    t0, t1 = chk["steady_state_window"]
     out.table("steady_state", ss_sim,
               caption="Steady-state amplitude per DOF: discrete closed form and simulated "
-                      f"(harmonic fit over {chk['steady_state_window'][0]:g}-"
-                      f"{chk['steady_state_window'][1]:g} s), against the exact amplitude.")
+                      f"(harmonic fit over {t0:g}-{t1:g} s), against the exact amplitude.")
     out.table("steady_state_curve", ss_curve, caption="Closed-form discrete amplitude ratios.",
               show=False)
     out.table("dt_sweep", sweep, caption="Time-step sweep: stability, max error on the "
-              f"[0, {t_max:g}] s grid, positive peak of x1, steady-state amplitude error of x1.")
+              f"[0, {ref.t_max:g}] s grid, positive peak of x1, steady-state amplitude error "
+              "of x1.")
     out.figure("steady_state", fig_steady_state(ss_curve, ss_sim),
                caption="Steady-state amplitude ratio against dt: central difference "
                        "overestimates, Newmark average acceleration underestimates, both by "
                        "O(dt^2).", data=["steady_state_curve", "steady_state"])
+    closed = ss_sim[ss_sim.basis == "closed_form"].set_index(["method", "dt_s", "dof"])
     for row in ss_sim[ss_sim.basis == "simulation"].itertuples():
-        cf = ss_sim[(ss_sim.basis == "closed_form") & (ss_sim.method == row.method)
-                    & (ss_sim.dt_s == row.dt_s) & (ss_sim.dof == row.dof)].amplitude_m.iloc[0]
+        cf = closed.loc[(row.method, row.dt_s, row.dof), "amplitude_m"]
         out.check(f"steady_{row.method}_dt_{row.dt_s:g}_x{row.dof}",
                   f"simulated steady-state amplitude of x{row.dof}, {METHOD_LABELS[row.method]}, "
                   f"dt = {row.dt_s:g} s, against the discrete closed form (m)", cf,
                   row.amplitude_m, 1e-3, rel=True)
-    r["steady"] = _steady_summary(ss_sim, cfg["cases"])
-    r["sweep"] = sweep.to_dict(orient="records")
-    r["early_time"] = _early_time(runs, ex)
-
-    # -- SDOF car -------------------------------------------------------------------
-    sdof_part(cfg["sdof_car"], out)
+    out.results["steady"] = _steady_summary(ss_sim, s.cases)
+    out.results["sweep"] = sweep.to_dict(orient="records")
+    out.results["early_time"] = _early_time(runs, s.exact)
 
 
 def _status_counts(rows: list[dict]) -> dict[str, int]:
