@@ -355,3 +355,10 @@ def test_validate_alone_catches_what_the_schema_also_would(cfg):
 
 def test_default_config_is_valid(cfg, schema):
     validate_config(_full(cfg), schema)
+
+
+def test_assumed_endurance_limit_follows_from_the_assumed_ultimate_strength():
+    from vibreport.studies._feeder_bowl_outputs import marin_endurance_hot_rolled
+
+    # spec 3: 0.5 Su k_a with k_a = 57.7 Su^-0.718 at Su = 400 MPa gives about 156 MPa
+    assert marin_endurance_hot_rolled(4.0e8) / 1e6 == pytest.approx(156.29, abs=5e-3)

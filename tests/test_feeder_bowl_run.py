@@ -73,6 +73,19 @@ def test_changed_amplitude_kind_makes_dependent_rows_not_applicable(cfg, tmp_pat
     assert set(cf["amplitude_kind"]) == {"force"}
 
 
+def test_report_section_renders(outdir, tmp_path):
+    from vibreport.report import build_report
+
+    build_report(studies=["feeder_bowl"], results_dir=outdir.parent, out_dir=tmp_path / "report",
+                 template_dir=ROOT / "templates", config={})
+    md = (tmp_path / "report" / "report.md").read_text(encoding="utf-8")
+    assert "The set with the largest feasible amplitude is **5+1**" in md
+    assert "exactly the source's redesign" in md
+    assert "None" not in md
+    html = (tmp_path / "report" / "feeder_bowl.html").read_text(encoding="utf-8")
+    assert html.count('class="equation"') == 4
+
+
 def _digests(root: Path) -> dict[str, str]:
     return {str(f.relative_to(root)): hashlib.sha256(f.read_bytes()).hexdigest()
             for f in sorted(root.rglob("*")) if f.suffix in (".csv", ".svg", ".json")}

@@ -37,6 +37,11 @@ from vibreport.study import StudyOutput
 G0 = 9.80665  #: standard gravity, m/s^2 (only to express accelerations in g)
 
 
+def label_excitation(fig, p: Params) -> None:
+    """State on the figure how the excitation amplitude is applied (moment or force reading)."""
+    fig.suptitle(amplitude_label(p), fontsize="x-small", color="0.35")
+
+
 # ---------------------------------------------------------------------------- tables
 
 
@@ -231,6 +236,7 @@ def figures_3_4(out, cfg, p, confs, t) -> None:
         ax.set_ylim(-1.25 * max(s.theta, 0.09), 1.6 * max(s.theta, 0.09))
         ax.legend(loc="upper center", fontsize="small", ncols=2)
         extra = " The original set is inferred as 8 thick + 1 thin." if name == "original" else ""
+        label_excitation(fig, p)
         out.figure(fig_name, fig, caption=(
             f"Fig. {3 if name == 'original' else 4} of the source regenerated (reconstructed "
             f"from the source code): {title} {s.label}, Theta = {s.theta:.5f} rad, plotted as "
@@ -260,6 +266,7 @@ def fig_time_comparison(out, cfg, p, confs, t) -> None:
     ax.legend(loc="lower left", fontsize="small", ncols=2)
     ax.set_ylim(-1.35 * max(p.theta_max, *(s.theta for s in confs.values())),
                 1.35 * max(p.theta_max, *(s.theta for s in confs.values())))
+    label_excitation(fig, p)
     out.figure("time_named_sets", fig, caption=(
         "Steady response of the named sets on one axis, with the gap limit band "
         f"({amplitude_label(p)})."), data=["theta_named_sets"])
@@ -322,6 +329,7 @@ def fig_frf(out, cfg, p, res, confs) -> None:
     ax.set_xlabel("drive frequency f (Hz)")
     ax.set_ylabel("steady amplitude Theta (rad)")
     ax.legend(loc="upper left", fontsize="x-small", ncols=2)
+    label_excitation(fig, p)
     out.figure("frf", fig, caption=(
         "Frequency response of the candidate sets: Theta(f) with the source's air damping "
         f"(resonance peaks clipped at {clip:g} rad; analytically Theta_st/(2 zeta) ~ 1e8 rad) "
@@ -363,6 +371,7 @@ def fig_design_and_margin(out, p, res, confs) -> None:
     a2.set_xlabel("total plate stiffness k_T (N/m)")
     a2.set_ylabel("signed 1/Theta (1/rad)")
     a2.legend(fontsize="x-small", loc="upper left")
+    label_excitation(fig, p)
     out.figure("design_chart", fig, caption=(
         "Design chart: Theta at the drive frequency for every set (left) and the signed inverse "
         "amplitude, linear in k_T (right); feasible between the red lines in the right panel. "
@@ -385,6 +394,7 @@ def fig_design_and_margin(out, p, res, confs) -> None:
         ax.plot([x[i]], [100 * res.best.margin], "*", color="k", ms=10, label="chosen")
     ax.set_ylim(-105, 100)
     ax.legend(fontsize="small", loc="lower left")
+    label_excitation(fig, p)
     out.figure("margin_chart", fig, caption=(
         "Margin (theta_max - Theta)/theta_max of every set (green: within the limit; bars "
         "clipped at -100 %), named sets annotated. " + amplitude_label(p) + "."),
@@ -455,6 +465,7 @@ def startup(out, cfg, p, s) -> None:
     ax.set_ylabel("theta (rad)")
     fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", fontsize="x-small",
                ncols=3)
+    label_excitation(fig, p)
     out.figure("startup", fig, caption=(
         f"Start-up transient of the chosen set {s.label} from rest ({wf} forcing), undamped and "
         "with assumed structural damping, against the gap limit band."), data=["startup"])
@@ -510,6 +521,7 @@ def stress_and_fatigue(out, cfg, p, res, confs, chosen) -> None:
     ax.set_xlabel("plate set n_thick+n_thin")
     ax.set_ylabel("bending stress amplitude (MPa)")
     ax.legend(fontsize="small", loc="upper left")
+    label_excitation(fig, p)
     out.figure("plate_stress", fig, caption=(
         "Plate bending stress at the steady amplitude of every set (log scale) against assumed "
         "mild-steel yield and endurance limits."), data=["plate_stress"])
@@ -529,7 +541,19 @@ def stress_and_fatigue(out, cfg, p, res, confs, chosen) -> None:
         "thick_endurance_theta_rad": thick_e / p.R,
         "cycles_per_hour": 3600 * p.f, "hours_to_1e6_cycles": 1e6 / (3600 * p.f),
         "n_sets_below_yield": int(sum(s.stress_max <= sy for s in res.sets)),
+        "ultimate_MPa": asm["ultimate_strength_Pa"] / 1e6,
+        "endurance_marin_MPa": marin_endurance_hot_rolled(asm["ultimate_strength_Pa"]) / 1e6,
     }
+
+
+def marin_endurance_hot_rolled(su: float) -> float:
+    """Endurance limit ``0.5 Su k_a`` with the hot-rolled surface factor, Pa.
+
+    ``k_a = 57.7 Su[MPa]^-0.718`` (Shigley); no size, load, reliability or
+    stress-concentration factors. Used only to show where the assumed value comes from.
+    """
+    su_mpa = su / 1e6
+    return 0.5 * su * 57.7 * su_mpa**-0.718
 
 
 # ---------------------------------------------------------------------------- robustness
@@ -581,6 +605,7 @@ def robustness(out, cfg, p, s) -> None:
     handles += [Patch(color="C1", label="input decreased"),
                 Patch(color="C0", label="input increased")]
     fig.legend(handles=handles, fontsize="x-small", loc="outside lower center", ncols=2)
+    label_excitation(fig, p)
     out.figure("sensitivity", fig, caption=(
         f"Tornado chart: Theta of the chosen set {s.label} for +-{100 * step:g} % in each input "
         f"and for the assumed +-{tol * 1e3:g} mm thickness tolerance."), data=["sensitivity"])
