@@ -180,3 +180,23 @@ def test_three_dof_user_system(cfg, tmp_path):
     # the source's figure titles are not used for a user's case
     assert not any("Figure 2" in f["caption"] for f in manifest["figures"])
     assert "one_step_lead_user" not in set(checks.id)  # x0 != 0: no exact one-step lead
+
+
+def test_stiff_system_blows_up_without_crashing(cfg, tmp_path):
+    """K x 100: dt_crit = 0.00885 s, so every configured step is unstable and the long runs
+    overflow to inf. The run still finishes (no warnings: pytest turns them into errors),
+    marks the cases unstable and records failing convergence checks instead of raising."""
+    cfg = _small(cfg)
+    cfg["system"]["K"] = [[300000.0, -120000.0], [-120000.0, 5100000.0]]
+    cfg["checks"]["stability_t_end"] = 60.0
+    _run(cfg, tmp_path / P)
+    root = tmp_path / P
+    st = pd.read_csv(root / "tables" / "stability.csv")
+    assert not st.stable.any()
+    lr = pd.read_csv(root / "tables" / "stability_long_run.csv")
+    assert np.isinf(lr.max_abs_x_m).all()
+    # growth measured on the finite part of the run still equals rho
+    np.testing.assert_allclose(lr.observed_growth_factor, lr.spectral_radius, rtol=1e-6)
+    checks = pd.read_csv(root / "checks.csv").set_index("id")
+    assert not checks.loc["order_central_difference", "passed"]
+    assert checks.loc["growth_dt_0.1", "passed"]

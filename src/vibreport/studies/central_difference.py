@@ -449,15 +449,21 @@ def long_run(sys_: System, dt: float, t_end: float) -> LongRun:
     xp = np.imag(np.exp(1j * sys_.omega * h.t)[:, None] * X[None, :])
     with np.errstate(over="ignore", invalid="ignore"):
         e = np.linalg.norm(h.x - xp, axis=1)
-        m = max(2, n // 10)
-        late, before = np.max(e[-m:]), np.max(e[-2 * m:-m])
         absx = np.max(np.abs(h.x), axis=1)
+    blown = np.nonzero(~(e <= 1e200))[0]
+    e = e[: blown[0]] if blown.size else e  # the finite part of a blown-up run
+    growth = math.nan
+    if len(e) >= 4:
+        m = len(e) // 10 if len(e) >= 20 else len(e) // 2
+        late, before = np.max(e[-m:]), np.max(e[-2 * m:-m])
         # a free part that has decayed to round-off has no measurable growth rate
-        measurable = before > 0 and late > 1e-9 * max(np.max(np.abs(xp)), 1e-300)
-        growth = float((late / before) ** (1.0 / m)) if measurable else math.nan
+        if before > 0 and late > 1e-9 * max(float(np.max(np.abs(xp))), 1e-300):
+            growth = float((late / before) ** (1.0 / m))
     above = np.nonzero(absx > 1.0)[0]
-    return LongRun(dt, sys_.rho(dt), h, growth if math.isfinite(growth) else math.nan,
-                   float(np.max(absx)), float(h.t[above[0]]) if above.size else math.nan)
+    finite = absx[np.isfinite(absx)]
+    max_abs = float(np.max(absx)) if len(finite) == len(absx) else math.inf
+    return LongRun(dt, sys_.rho(dt), h, growth, max_abs,
+                   float(h.t[above[0]]) if above.size else math.nan)
 
 
 # =========================================================================== tables
@@ -510,6 +516,14 @@ def _style():
     return mpl.style.context(STYLE)
 
 
+def _plottable(y, limit: float = 1e100) -> np.ndarray:
+    """``y`` with non-finite or astronomically large values (blown-up runs) masked as nan."""
+    y = np.array(y, dtype=float)
+    with np.errstate(invalid="ignore"):
+        y[~(np.abs(y) <= limit)] = np.nan
+    return y
+
+
 def _dof_colors(n: int) -> list[str]:
     base = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"]
     return [base[i % len(base)] for i in range(n)]
@@ -526,9 +540,9 @@ def fig_response(run: CaseRun, t_fine, x_fine, printed_pts, source_fig):
     with _style():
         for d, col in enumerate(colors):
             ax.plot(t_fine, x_fine[:, d], color=col, lw=1.0, alpha=0.6)
-            ax.plot(run.t, run.source.x[:, d], color=col, ls="-", marker="o", ms=3.5)
-            ax.plot(run.t, run.textbook.x[:, d], color=col, ls="none", marker="s", ms=4.5,
-                    mfc="none")
+            ax.plot(run.t, _plottable(run.source.x[:, d]), color=col, ls="-", marker="o", ms=3.5)
+            ax.plot(run.t, _plottable(run.textbook.x[:, d]), color=col, ls="none", marker="s",
+                    ms=4.5, mfc="none")
         for pts_t, pts_x in printed_pts:
             mark_source_value(ax, pts_t, pts_x, label=None)
         if source_fig:
@@ -572,7 +586,7 @@ def fig_error(run: CaseRun):
             for method, style in (("source_convention", {"color": "#D55E00", "marker": "o"}),
                                   ("central_difference", {"color": "#0072B2", "marker": "s"}),
                                   ("newmark_average", {"color": "#009E73", "marker": "^"})):
-                ax.plot(run.t, run.x(method)[:, d] - run.exact[:, d], ms=3,
+                ax.plot(run.t, _plottable(run.x(method)[:, d] - run.exact[:, d]), ms=3,
                         label=METHOD_LABELS[method], **style)
             ax.plot(run.t, run.dt * run.exact_v[:, d], color="k", ls="--", lw=1.0,
                     label="dt * exact velocity (the one-step lead)")
@@ -616,7 +630,7 @@ def fig_stability(curve: pd.DataFrame, dt_crit: float, runs: list[CaseRun],
 
     fig, (a1, a2) = new_figure(1, 2, figsize=(10.0, 4.2))
     with _style():
-        a1.plot(curve.dt_s, curve.spectral_radius, color="#0072B2",
+        a1.plot(curve.dt_s, _plottable(curve.spectral_radius), color="#0072B2",
                 label="central difference (with damping)")
         a1.axvline(dt_crit, color="#D55E00", ls="--",
                    label=f"dt_crit = 2/omega_max = {dt_crit:.6g} s")
@@ -628,14 +642,18 @@ def fig_stability(curve: pd.DataFrame, dt_crit: float, runs: list[CaseRun],
         a1.set_xlabel("time step dt (s)")
         a1.set_ylabel("spectral radius rho (per-step growth factor)")
         a1.set_title("Stability of central difference")
-        a1.set_ylim(0.8, min(2.0, float(curve.spectral_radius.max()) * 1.02))
+        a1.set_ylim(min(0.8, float(curve.spectral_radius.min()) * 0.98),
+                    min(2.0, float(curve.spectral_radius.max()) * 1.02))
         a1.legend(fontsize=7, loc="upper left")
-        with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        a2.set_yscale("log")
+        a2.set_ylim(1e-2, 1e8)
+        with np.errstate(invalid="ignore"):
             for lr in long_runs:
-                y = np.max(np.abs(lr.history.x), axis=1)
+                y = _plottable(np.max(np.abs(lr.history.x), axis=1), limit=1e9)
+                y[~(y > 0)] = np.nan
                 tag = "stable" if lr.stable else "unstable"
-                a2.semilogy(lr.history.t, np.where(y > 0, y, np.nan), lw=0.8,
-                            label=f"dt = {lr.dt:g} s ({lr.dt / dt_crit:.3f} dt_crit, {tag})")
+                a2.plot(lr.history.t, y, lw=0.8,
+                        label=f"dt = {lr.dt:g} s ({lr.dt / dt_crit:.3f} dt_crit, {tag})")
         a2.axhline(1.0, color="0.4", lw=0.8, ls=":")
         a2.set_ylim(1e-2, 1e8)
         a2.set_xlabel("time t (s)")
