@@ -228,12 +228,14 @@ def figures_3_4(out, cfg, p, confs, t) -> None:
                 label=f"Theta {wf}(omega t), {s.label}, Theta = {s.theta:.4g} rad")
         if name == "redesign":
             t_peak = t[int(np.argmax(sub["theta_rad"].to_numpy()))]
-            mark_source_value(ax, [t_peak], [0.09], label="source: 'exactly' 0.09 rad")
+            src = out.printed["redesign.theta"]["value"]
+            mark_source_value(ax, [t_peak], [src], label=f"source: 'exactly' {src:g} rad")
         ax.set_xlabel("t (s)")
         ax.set_ylabel("theta (rad)")
         ax.set_title(f"{'Fig. 3' if name == 'original' else 'Fig. 4'}: {title} "
                      f"{s.label} (reconstructed from the source code)", fontsize="medium")
-        ax.set_ylim(-1.25 * max(s.theta, 0.09), 1.6 * max(s.theta, 0.09))
+        top = max(s.theta, p.theta_max)  # the same scale for Figs. 3 and 4
+        ax.set_ylim(-1.25 * top, 1.6 * top)
         ax.legend(loc="upper center", fontsize="small", ncols=2)
         extra = " The original set is inferred as 8 thick + 1 thin." if name == "original" else ""
         label_excitation(fig, p)
@@ -357,7 +359,7 @@ def fig_design_and_margin(out, p, res, confs) -> None:
     a1.semilogy(df.loc[~ok, "k_total_N_m"], df.loc[~ok, "theta_rad"], "x", color="C3",
                 label="exceeds limit")
     a1.axhline(p.theta_max, color="red", lw=1, label=f"{p.theta_max:g} rad limit")
-    _mark_named(a1, confs, res, y="theta")
+    _mark_named(a1, confs, res, out.printed["redesign.theta"]["value"])
     a1.set_xlabel("total plate stiffness k_T (N/m)")
     a1.set_ylabel("steady amplitude Theta (rad)")
     a1.legend(fontsize="x-small", loc="upper right")
@@ -401,12 +403,14 @@ def fig_design_and_margin(out, p, res, confs) -> None:
         data=["design_chart"])
 
 
-def _mark_named(ax, confs, res, y="theta") -> None:
+def _mark_named(ax, confs, res, source_theta: float) -> None:
+    """Mark the source's redesign value, the inferred original and the chosen set."""
     from vibreport.plotting import mark_source_value
 
     r = confs["redesign"]
     o = confs["original"]
-    mark_source_value(ax, [r.k_total], [0.09], label=f"source: redesign {r.label} 'exactly' 0.09")
+    mark_source_value(ax, [r.k_total], [source_theta],
+                      label=f"source: redesign {r.label} 'exactly' {source_theta:g} rad")
     ax.plot([o.k_total], [o.theta], "s", mfc="none", mec="k", ms=8,
             label=f"original {o.label} (inferred)")
     if res.best is not None:
