@@ -237,7 +237,8 @@ def figures_3_4(out, cfg, p, confs, t) -> None:
         top = max(s.theta, p.theta_max)  # the same scale for Figs. 3 and 4
         ax.set_ylim(-1.25 * top, 1.6 * top)
         ax.legend(loc="upper center", fontsize="small", ncols=2)
-        extra = " The original set is inferred as 8 thick + 1 thin." if name == "original" else ""
+        extra = (f" The original set is inferred as {s.n_thick} thick + {s.n_thin} thin."
+                 if name == "original" else "")
         label_excitation(fig, p)
         out.figure(fig_name, fig, caption=(
             f"Fig. {3 if name == 'original' else 4} of the source regenerated (reconstructed "
