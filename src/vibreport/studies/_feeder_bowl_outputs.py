@@ -84,10 +84,12 @@ def configurations_frame(p: Params, res: SearchResult, confs: dict[str, PlateSet
             "within_limit": s.within_limit, "margin": s.margin,
             "stress_MPa": s.stress_max / 1e6,
             "k_eq_N_m_rad": s.k_eq, "f_n_Hz": s.f_n, "fn_over_f": 1.0 / s.beta,
+            "resonance_margin": 1.0 / s.beta - 1.0,
             "DAF": s.daf, "zeta_air": s.zeta_air, "theta_air_rad": s.theta_air,
             "sigma_thick_MPa": s.sigma_thick / 1e6 if s.n_thick else float("nan"),
             "sigma_thin_MPa": s.sigma_thin / 1e6 if s.n_thin else float("nan"),
             "startup_peak_bound_rad": 2.0 * s.theta,
+            "startup_within_limit": bool(2.0 * s.theta <= p.theta_max),
             "above_resonance": s.above_resonance,
             "near_resonance": bool(abs(1.0 / s.beta - 1.0) <= band),
             "M0_N_m": p.M0, "amplitude_kind": p.amplitude_kind,
@@ -99,6 +101,7 @@ def configurations_frame(p: Params, res: SearchResult, confs: dict[str, PlateSet
 def write_configurations(out, cfg, p, res, confs) -> None:
     band = cfg["search"]["resonance_band_fraction"]
     df = configurations_frame(p, res, confs, band, cfg["assumed_not_from_source"]["design_margin"])
+    out.results["startup_ok_sets"] = [s.label for s in res.sets if 2.0 * s.theta <= p.theta_max]
     above = ""
     if not cfg["search"]["report_above_resonance"]:
         df = df[~df["above_resonance"]].reset_index(drop=True)
@@ -107,8 +110,10 @@ def write_configurations(out, cfg, p, res, confs) -> None:
               caption=("Every plate set of the inventory at the drive frequency (undamped "
                        f"steady amplitude, {amplitude_label(p)}). margin = (theta_max - Theta)/"
                        "theta_max; stress_MPa is the largest plate bending stress (thick plates "
-                       f"when fitted); near_resonance: f_n within +-{100 * band:.0f} % of the "
-                       "drive; role marks the source's sets and the chosen ones." + above),
+                       f"when fitted); resonance_margin = f_n/f - 1; near_resonance: f_n within "
+                       f"+-{100 * band:.0f} % of the drive; startup_peak_bound_rad = 2 Theta, the "
+                       "undamped start-up peak from rest; role marks the source's sets and the "
+                       "chosen ones." + above),
               show=40)
 
 
