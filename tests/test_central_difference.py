@@ -313,4 +313,16 @@ def test_figures_are_declared(cd):
     names = {f["name"] for f in cd["manifest"]["figures"]}
     assert names == {"response_example_1", "response_example_2", "error_example_1",
                      "error_example_2", "convergence", "stability", "energy", "steady_state",
-                     "sdof_regimes"}
+                     "frequency_response", "sdof_regimes"}
+
+
+def test_frequency_response_table(cd):
+    """At the load frequency the curves equal the steady-state amplitudes (spec 6.1, 6.4)."""
+    fr = cd["table"]("frequency_response")
+    at = fr[np.isclose(fr.omega_rad_s, 12.5)].set_index(["method", "dt_s", "dof"]).amplitude_m
+    # |X| = 0.145006, 0.032551 m exact (6 digits); CD at dt = 0.04 s is 0.15173 m (5 digits)
+    assert at.loc[("exact", 0.0, 1)] == pytest.approx(0.145006, abs=5e-7)
+    assert at.loc[("exact", 0.0, 2)] == pytest.approx(0.032551, abs=5e-7)
+    assert at.loc[("central_difference", 0.04, 1)] == pytest.approx(0.15173, abs=5e-6)
+    assert at.loc[("newmark_average", 0.05, 1)] / 0.145006 - 1 == pytest.approx(-0.1301,
+                                                                                  abs=5e-5)

@@ -774,6 +774,7 @@ def run(cfg: dict[str, Any], out: StudyOutput) -> None:
     stability_part(s, out, runs)
     energy_part(s, out, runs)
     steady_state_part(s, out, runs, ref)
+    frequency_response_part(s, out)
     sdof_part(cfg["sdof_car"], out)
 
 
@@ -1123,6 +1124,69 @@ def _early_time(runs: list[CaseRun], ex) -> dict[str, Any]:
         if k.size:
             out[run.case_id] = {m: float(run.x(m)[k[0], 0]) for m in METHODS}
     return out
+
+
+def frequency_response(s: Setup) -> pd.DataFrame:
+    """Steady-state amplitude against the load frequency: exact and, per stable case dt, the
+    discrete closed forms of central difference and Newmark average acceleration."""
+    w_max = float(linear.natural_frequencies(s.sys.M, s.sys.K)[0][-1])
+    omegas = np.unique(np.concatenate([np.linspace(0.02, 2.0, 400) * w_max, [s.sys.omega]]))
+    rows = []
+    M, C, K, F0 = s.sys.M, s.sys.C, s.sys.K, s.sys.F0
+    stable_dts = sorted({float(c["dt"]) for c in s.cases if s.sys.rho(c["dt"]) <= 1 + STABLE_TOL})
+    for w in omegas:
+        amps = {("exact", 0.0): linear.harmonic_steady_state_amplitude(M, C, K, F0, w)}
+        for dt in stable_dts:
+            if w * dt < np.pi:  # beyond, the sampled load aliases
+                amps[("central_difference", dt)] = itg.central_difference_harmonic_amplitude(
+                    M, C, K, F0, w, dt)
+                amps[("newmark_average", dt)] = itg.newmark_harmonic_amplitude(M, C, K, F0, w,
+                                                                               dt)
+        for (method, dt), X in amps.items():
+            for d in range(s.sys.n):
+                rows.append({"method": method, "dt_s": dt, "omega_rad_s": float(w), "dof": d + 1,
+                             "amplitude_m": float(np.abs(X[d]))})
+    return pd.DataFrame(rows)
+
+
+def fig_frequency_response(fr: pd.DataFrame, omega_f: float):
+    from vibreport.plotting import new_figure
+
+    n = int(fr.dof.max())
+    fig, axes = new_figure(n, 1, figsize=(7.0, 2.0 + 1.8 * n), sharex=True, squeeze=False)
+    dashes = ["--", ":", "-."]
+    with _style():
+        for d in range(1, n + 1):
+            ax = axes[d - 1, 0]
+            g = fr[fr.dof == d]
+            ex = g[g.method == "exact"]
+            ax.semilogy(ex.omega_rad_s, ex.amplitude_m, color="k", lw=1.6, label="exact")
+            for k, dt in enumerate(sorted(g[g.method != "exact"].dt_s.unique())):
+                for method, col in (("central_difference", "#0072B2"),
+                                    ("newmark_average", "#009E73")):
+                    h = g[(g.method == method) & (g.dt_s == dt)]
+                    ax.semilogy(h.omega_rad_s, h.amplitude_m, color=col,
+                                ls=dashes[k % len(dashes)],
+                                label=f"{METHOD_LABELS[method]}, dt = {dt:g} s")
+            ax.axvline(omega_f, color="#D55E00", lw=0.8, label=f"load frequency {omega_f:g} rad/s")
+            ax.set_ylabel(f"steady amplitude |X{d}| (m)")
+        axes[-1, 0].set_xlabel("load circular frequency omega_f (rad/s)")
+        axes[0, 0].set_title("Frequency response: exact and discrete steady states")
+        axes[0, 0].legend(fontsize=6)
+    return fig
+
+
+def frequency_response_part(s: Setup, out: StudyOutput) -> None:
+    """The steady state against the load frequency (spec section 7 extension)."""
+    fr = frequency_response(s)
+    out.table("frequency_response", fr, caption="Steady-state amplitude per DOF against the "
+              "load frequency: exact, and the discrete closed forms at each stable case dt.",
+              show=False)
+    out.figure("frequency_response", fig_frequency_response(fr, s.sys.omega),
+               caption="Frequency response. Central difference sees the load at the lower "
+                       "frequency (2/dt) sin(omega_f dt/2), so its resonance peaks appear at a "
+                       "higher load frequency; Newmark sees (2/dt) tan(omega_f dt/2) and the "
+                       "opposite shift.", data=["frequency_response"])
 
 
 # =========================================================================== SDOF
