@@ -562,6 +562,19 @@ def _monte_carlo(cfg: dict, out: StudyOutput, lin: dict, s3: dict, s4: dict) -> 
     _claims(cfg, out, table, lin, scan_df, basis)
     out.results["mc_sample_steps"] = int(sum(r.sample_steps for r in runs.values()))
     out.results["mc_basis"] = basis
+    out.results["mc_n_samples"] = int(sim["n_samples"])
+    out.results["force_band_hi"] = float(sim["force_band_over_OmegaO"][1])
+    out.results["mc"] = {
+        f"{p.case}_{p.damper}_{p.aref_mg:g}_{p.calibration}": {
+            "a": p.a_peak_mg, "a_ci": p.a_peak_ci_mg, "xr": p.xr_peak_m, "xr_ci": p.xr_peak_ci_m,
+            "pf1": p.peak_factor_x1, "pfr": p.peak_factor_xr} for p in points}
+    out.results["lin"] = {f"{k[0]}_{k[1]}_{k[2]:g}": {"a": v.a_hat_mg, "xr": v.xr_hat_m,
+                                                       "slip": v.slipping}
+                          for k, v in lin.items()}
+    out.results["dt_halving_max_rel"] = float(max(
+        abs(g.sort_values("dt_s")[q].iloc[0] / g.sort_values("dt_s")[q].iloc[1] - 1)
+        for _, g in pd.DataFrame(halving).groupby(["damper", "calibration"])
+        for q in ("a_peak_mg", "xr_peak_m")))
 
 
 def _scan_f(run: mc.CaseRun, kind: str) -> float:
@@ -672,3 +685,5 @@ def _claims(cfg: dict, out: StudyOutput, table: pd.DataFrame, lin: dict, scans: 
                      f"{values['min_reduction_G']:.1%} (G); linearised theory "
                      f"{values['min_reduction_lin']:.1%}.")
     out.results["claims"] = values
+    out.results["claims_rows"] = claims[["id", "verdict", "sim_S", "ci_S", "sim_G", "ci_G",
+                                         "finding"]].to_dict("records")

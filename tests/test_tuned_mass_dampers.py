@@ -1,0 +1,302 @@
+"""Study tuned_mass_dampers: chains, linearised curves, bad input, statuses, claims (spec 2-6)."""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from vibreport.config import ConfigError, validate_config
+from vibreport.studies import _tmd_chain as ch
+from vibreport.studies import _tmd_mc as mc
+from vibreport.studies import tuned_mass_dampers as study
+from vibreport.study import run_study
+
+ID = "tuned_mass_dampers"
+
+
+@pytest.fixture(scope="module")
+def cfg(default_config):
+    return copy.deepcopy(default_config[ID])
+
+
+@pytest.fixture(scope="module")
+def default_run(cfg, tmp_path_factory):
+    out = tmp_path_factory.mktemp("tmd") / ID
+    run_study(ID, copy.deepcopy(cfg), out)
+    return out
+
+
+def _small(cfg, n=20):
+    c = copy.deepcopy(cfg)
+    c["simulation"]["n_samples"] = n
+    c["simulation"]["dt_halving_check_samples"] = min(n, 20)
+    c["simulation"]["batch_size"] = min(n, 20)
+    return c
+
+
+# --------------------------------------------------------------------------- chains
+
+
+def test_section3_chain_spec_2_8(cfg):
+    s3 = ch.section3_chain(cfg)
+    assert s3["zeta_e"] == pytest.approx(0.025, abs=5e-6)  # rule value sqrt(mu)/4
+    assert s3["R"] == pytest.approx(7.0709, abs=5e-4)
+    assert s3["a_hat_mg"] == pytest.approx(6.95, abs=5e-3)
+    assert s3["x_hat_m"] == pytest.approx(0.0674, abs=6e-5)  # 0.067453: printed rounded down
+    assert s3["x_hat_exact_zeta1_m"] == pytest.approx(0.0697, abs=5e-5)
+    assert s3["xr_hat_m"] == pytest.approx(0.477, abs=5e-4)
+    assert s3["C_chain"] == pytest.approx(119400, rel=1e-3)  # spec 4.1 #20
+    assert s3["C_printed_sigma_r"] == pytest.approx(113260, rel=1e-4)
+    assert s3["peak_factor_davenport"] == pytest.approx(3.54, abs=5e-3)
+
+
+def test_section4_chain_spec_2_9(cfg):
+    s4 = ch.section4_chain(cfg)
+    assert s4["M_total_kg"] == pytest.approx(43.2e6)
+    assert s4["M_over_total"] == pytest.approx(0.289, abs=5e-4)
+    assert s4["mode_exponent_implied"] == pytest.approx(1.228, abs=5e-4)
+    assert s4["reduction"] == pytest.approx(0.470, abs=5e-4)
+    assert s4["a_hat_mg"] == pytest.approx(9.39, abs=5e-3)
+    assert s4["a_hat_exact_zeta1_mg"] == pytest.approx(9.64, abs=5e-3)
+    # spec: 0.01622 from the rounded a_hat = 9.4 milli-g; unrounded 9.393 gives 0.016209
+    assert s4["sigma_1_m"] == pytest.approx(0.01622, rel=1e-3)
+    assert s4["sigma_R_m"] == pytest.approx(0.0811, rel=1e-3)  # same rounding of a_hat
+    # spec 278 750 uses the rounded sigma_R = 0.0811; unrounded 279 030 (source 279 000)
+    assert s4["C"] == pytest.approx(279000, rel=5e-4)
+    assert s4["Fr_N"] == pytest.approx(5560, rel=1e-3)
+    assert s4["C_L"] == pytest.approx(61.8, abs=0.05)
+    assert s4["k_utube_N_m"] == pytest.approx(490e3, rel=1e-3)
+    assert s4["f_utube_Hz"] == pytest.approx(0.223, abs=5e-4)
+    assert s4["air_share"] == pytest.approx(0.873, abs=5e-4)
+    assert s4["H_tuned_m"] == pytest.approx(1.21, abs=5e-3)
+    assert s4["porosity"] == pytest.approx(0.181, abs=5e-4)
+    assert s4["C_L_plate"] == pytest.approx(62.6, abs=0.05)
+
+
+def test_utube_1000yr_spec_2_9(cfg):
+    sys = ch.system_from_cfg(cfg, "building_utube")
+    r = ch.linearised_response(sys, ch.Damper("v2", 0.98, 279000.0), 70.0)
+    u = ch.utube_1000yr(cfg, r)
+    assert r.zeta2_eq == pytest.approx(0.159, abs=5e-4)
+    assert r.zeta_e == pytest.approx(0.0259, abs=5e-5)
+    assert u["sigma_R_1000yr_m"] == pytest.approx(0.182, abs=5e-4)
+    assert u["xr_hat_1000yr_m"] == pytest.approx(0.655, abs=5e-4)
+    assert u["v_max_m_s"] == pytest.approx(0.782, abs=5e-4)
+    assert u["orifice_dp_kPa"] == pytest.approx(18.9, abs=0.05)
+
+
+FIG4 = [(5, 2.894, 0.253, 0.0244), (10, 5.392, 0.411, 0.0396), (13, 6.952, 0.490, 0.0473),
+        (20, 10.799, 0.652, 0.0629), (30, 16.728, 0.846, 0.0817), (45, 26.315, 1.092, 0.1054),
+        (60, 36.491, 1.303, 0.1258)]
+FIG6 = [(5, 2.712, 0.112, 5.000, 0.0), (10, 4.877, 0.182, 6.806, 0.050),
+        (20, 9.393, 0.292, 9.393, 0.291), (30, 14.312, 0.381, 15.464, 0.618),
+        (45, 22.329, 0.495, 27.536, 1.184), (70, 36.935, 0.655, 50.336, 2.212),
+        (100, 55.879, 0.818, 79.123, 3.496)]
+
+
+@pytest.mark.parametrize(("a", "ahat", "xr", "z2"), FIG4)
+def test_fig4_linearised_check_values(cfg, a, ahat, xr, z2):
+    sys = ch.system_from_cfg(cfg, "example_v2_250t")
+    r = ch.linearised_response(sys, ch.Damper("v2", 0.99, 110000.0), a)
+    # printed to 3 (a_hat, x_hat_r) and 4 (zeta2) decimals
+    assert (r.a_hat_mg, r.xr_hat_m, r.zeta2_eq) == pytest.approx((ahat, xr, z2), abs=6e-4)
+    lin = ch.linearised_response(sys, ch.Damper("linear", 0.99, 0.05), a)
+    assert lin.a_hat_mg / a == pytest.approx(0.5345, abs=6e-5)  # 0.534551
+    assert lin.xr_hat_m / a == pytest.approx(0.03669, abs=5e-6)
+
+
+@pytest.mark.parametrize(("a", "v_a", "v_x", "f_a", "f_x"), FIG6)
+def test_fig6_linearised_check_values(cfg, a, v_a, v_x, f_a, f_x):
+    sys = ch.system_from_cfg(cfg, "building_utube")
+    v = ch.linearised_response(sys, ch.Damper("v2", 0.98, 279000.0), a)
+    fr = ch.linearised_response(sys, ch.Damper("friction", 0.98, 5560.0), a)
+    assert (v.a_hat_mg, v.xr_hat_m) == pytest.approx((v_a, v_x), abs=6e-4)
+    assert (fr.a_hat_mg, fr.xr_hat_m) == pytest.approx((f_a, f_x), abs=6e-4)
+    assert fr.slipping == (f_x > 0)  # locked ("no slip") below 6.71 mg, never NaN
+    assert np.isfinite(fr.a_hat_mg) and np.isfinite(fr.xr_hat_m)
+    lin = ch.linearised_response(sys, ch.Damper("linear", 0.98, 0.0707), a)
+    assert lin.a_hat_mg / a == pytest.approx(0.4697, abs=5e-5)
+    assert lin.xr_hat_m / a == pytest.approx(0.01459, abs=5e-6)
+
+
+def test_friction_lockup_threshold_spec_6_13(cfg):
+    sys = ch.system_from_cfg(cfg, "building_utube")
+    a_lock = ch.friction_lock_mg(sys, 0.98, 5560.0)
+    assert a_lock == pytest.approx(6.71, abs=5e-3)
+    d = ch.Damper("friction", 0.98, 5560.0)
+    assert not ch.linearised_response(sys, d, 0.99 * a_lock).slipping
+    assert ch.linearised_response(sys, d, 1.01 * a_lock).slipping
+
+
+def test_normalisation_options(cfg):
+    c = copy.deepcopy(cfg)
+    c["constants"]["zeta2_normalisation"] = "own"
+    s4, s4p = ch.section4_chain(c), ch.section4_chain(cfg)
+    # spec 2.11 finds -2.1 % / -1.9 % against the printed C and F_r when only the c <-> zeta2
+    # conversion changes (C scales with f); reading the rule zeta2 = sqrt(mu)/2 as own-normalised
+    # also changes R and sigma_R, and the whole chain moves by about -3 %: either way the
+    # printed values select the primary normalisation
+    assert s4["C"] / 279000 - 1 == pytest.approx(-0.0298, abs=1e-3)
+    assert s4["Fr_N"] / 5560 - 1 == pytest.approx(-0.0107, abs=1e-3)
+    assert s4p["C"] / 279000 - 1 == pytest.approx(0.0, abs=5e-4)
+    c = copy.deepcopy(cfg)
+    c["constants"]["zeta_e_with_zeta1"] = True
+    assert ch.section4_chain(c)["a_hat_mg"] == pytest.approx(9.64, abs=5e-3)
+
+
+def test_cost_estimate_matches_the_run(cfg):
+    c = _small(cfg, n=4)
+    est = mc.estimate_cost(c)
+    runs = {case: mc.run_case(c, case) for case in mc.CASES}
+    done = {case: r.sample_steps for case, r in runs.items()}
+    assert done == {case: est[case] for case in mc.CASES}
+    before = runs["fig4"].sample_steps
+    mc.run_scan(c, "fig4_C", runs["fig4"])
+    assert runs["fig4"].sample_steps - before == est["fig4_C"]
+    before = runs["fig6"].sample_steps
+    mc.dt_halving(c, runs["fig6"], 70.0)
+    assert runs["fig6"].sample_steps - before == est["dt_halving"]
+
+
+# --------------------------------------------------------------------------- bad input
+
+
+@pytest.mark.parametrize(("edit", "path", "text"), [
+    (lambda c: c["example_v2_250t"].update(mu=0.0), "tuned_mass_dampers.example_v2_250t.mu",
+     "> 0"),
+    (lambda c: c["building_utube"].update(mu=-0.02), "tuned_mass_dampers.building_utube.mu",
+     "> 0"),
+    (lambda c: c["linear_charts"]["fig2"].update(zeta1=-0.01),
+     "tuned_mass_dampers.linear_charts.fig2.zeta1", ">= 0"),
+    (lambda c: c["building_utube"].update(zeta1=-0.01), "tuned_mass_dampers.building_utube.zeta1",
+     "> 0"),
+    (lambda c: c["simulation"]["cases"]["fig6"]["dampers"][0].update(zeta2=-0.05),
+     "tuned_mass_dampers.simulation.cases.fig6.dampers[0].zeta2", "> 0"),
+    (lambda c: c["simulation"].update(n_samples=1), "tuned_mass_dampers.simulation.n_samples",
+     ">= 2"),
+])
+def test_bad_values_rejected_by_schema_and_validate(default_config, schema, edit, path, text):
+    full = copy.deepcopy(default_config)
+    edit(full[ID])
+    with pytest.raises(ConfigError) as err:
+        validate_config(full, schema)
+    assert err.value.path == path and text in str(err.value)
+    with pytest.raises(ConfigError) as err:  # the study's own checks say the same
+        study.validate(full[ID])
+    assert err.value.path == path
+
+
+def test_friction_that_never_slips_is_rejected(cfg):
+    c = copy.deepcopy(cfg)
+    c["simulation"]["cases"]["fig6"]["dampers"][2]["Fr"] = 2.0e5
+    with pytest.raises(ConfigError, match="no slip") as err:
+        study.validate(c)
+    assert err.value.path == "tuned_mass_dampers.simulation.cases.fig6.dampers[2].Fr"
+    c = copy.deepcopy(cfg)
+    c["simulation"]["optimisation_scans"]["fig6_Fr"]["values"] = [5560, 9.0e4]
+    with pytest.raises(ConfigError, match="no slip") as err:
+        study.validate(c)
+    assert err.value.path == "tuned_mass_dampers.simulation.optimisation_scans.fig6_Fr.values[1]"
+
+
+def test_damper_without_its_parameter(cfg):
+    c = copy.deepcopy(cfg)
+    del c["simulation"]["cases"]["fig4"]["dampers"][1]["C"]
+    with pytest.raises(ConfigError, match="needs the key C") as err:
+        study.validate(c)
+    assert err.value.path == "tuned_mass_dampers.simulation.cases.fig4.dampers[1]"
+
+
+def test_monte_carlo_over_budget_refused_before_running(cfg):
+    c = copy.deepcopy(cfg)
+    c["simulation"]["max_sample_steps"] = 1.0e8
+    with pytest.raises(ConfigError, match="estimated 2.5") as err:
+        study.validate(c)
+    assert err.value.path == "tuned_mass_dampers.simulation.n_samples"
+    assert "use n_samples <=" in str(err.value)
+
+
+def test_band_above_nyquist(cfg):
+    c = copy.deepcopy(cfg)
+    c["simulation"]["force_band_over_OmegaO"] = [0.0, 40.0]
+    with pytest.raises(ConfigError, match="Nyquist"):
+        study.validate(c)
+
+
+def test_default_config_valid(default_config, schema):
+    validate_config({ID: default_config[ID]}, {**schema, "required": []})
+    study.validate(copy.deepcopy(default_config[ID]))
+
+
+# --------------------------------------------------------------------------- the run
+
+
+def test_status_counts_and_diagnoses(default_run):
+    comp = pd.read_csv(default_run / "source_comparison.csv", keep_default_na=False)
+    assert len(comp) == 45
+    counts = comp["status"].value_counts().to_dict()
+    assert counts == {"reproduced": 30, "close": 12, "not_reproducible": 3}
+    nr = set(comp.loc[comp["status"] == "not_reproducible", "id"])
+    assert nr == {"s3.xr_hat", "s4.tuned_frequency", "s4.a_over_d"}
+    row = comp.set_index("id")
+    assert row.loc["s3.xr_hat", "computed_value"] == pytest.approx(0.477, abs=5e-4)
+    assert row.loc["s4.tuned_frequency", "computed_value"] == pytest.approx(0.2228, abs=5e-4)
+    assert row.loc["s3.C", "status"] == "close"
+    assert row.loc["s4.C", "status"] == "reproduced"
+
+
+def test_tables_and_claims(default_run):
+    mcdf = pd.read_csv(default_run / "tables" / "monte_carlo.csv")
+    assert set(mcdf["damper"]) == {"none", "linear", "v2", "friction"}
+    assert set(mcdf["method"]) == {"sample_max", "gaussian"}
+    assert (mcdf["n_samples"] >= 100).all()
+    s = mcdf[(mcdf["method"] == "sample_max") & (mcdf["damper"] == "none")]
+    assert np.allclose(s["a_peak_mg"], s["aref_mg"])  # a_ref is the mean peak without TMD
+    assert (mcdf["a_peak_ci_mg"] > 0).all()
+    claims = pd.read_csv(default_run / "tables" / "claims.csv").set_index("id")
+    # spec 4.2: (iii) and (iv) hold on the sample-max basis; (v) only there
+    assert claims.loc["fig4_iii", "verdict"].startswith("reproduced on the sample-max")
+    assert claims.loc["fig4_iv", "verdict"].startswith("reproduced on the sample-max")
+    assert claims.loc["fig4_v", "verdict"].startswith("reproduced on the sample-max")
+    assert 0.40 <= claims.loc["fig4_v", "sim_S"] <= 0.60
+    assert 0.25 <= claims.loc["fig4_v", "sim_G"] <= 0.35  # spec: V2/linear = 0.69-0.70 (G)
+    assert claims.loc["fig6_margin", "sim_S"] <= 12.0
+    opt = pd.read_csv(default_run / "tables" / "linear_optimum.csv")
+    assert opt.loc[opt["mu"] == 0.02, "f_opt"].item() == pytest.approx(0.985282, abs=5e-7)
+    lin = pd.read_csv(default_run / "tables" / "linearised.csv")
+    locked = lin[(lin["damper"] == "friction") & (lin["aref_mg"] < 6.71)]
+    assert (locked["state"] == "no slip").all() and len(locked) > 0
+    assert np.isfinite(locked["a_hat_mg"]).all()
+
+
+@pytest.fixture(scope="module")
+def small_runs(cfg, tmp_path_factory):
+    """Two identical runs with 8 samples (a changed input: simulation.n_samples)."""
+    outs = []
+    for i in range(2):
+        out = tmp_path_factory.mktemp(f"small{i}") / ID
+        run_study(ID, _small(cfg, n=8), out)
+        outs.append(out)
+    return outs
+
+
+def test_changed_input_gives_not_applicable_only_where_it_matters(small_runs):
+    comp = pd.read_csv(small_runs[0] / "source_comparison.csv", keep_default_na=False)
+    comp = comp.set_index("id")
+    na = set(comp.index[comp["status"] == "not_applicable"])
+    assert na == {"s3.min_reduction"}  # the only printed value that depends on the simulation
+    assert "simulation.n_samples" in comp.loc["s3.min_reduction", "note"]
+
+
+def test_rerun_is_byte_identical(small_runs):
+    digests = []
+    for out in small_runs:
+        files = sorted(p for p in out.rglob("*") if p.suffix in (".csv", ".svg", ".json"))
+        digests.append({p.relative_to(out).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
+                        for p in files})
+    assert len(digests[0]) > 20
+    assert digests[0] == digests[1]
