@@ -180,6 +180,23 @@ def test_convergence_table(cd):
     assert 2.0 < ratio < 2.5
 
 
+def test_velocity_convergence(cd):
+    """Centred CD velocities and Newmark velocities converge at second order (spec section 7)."""
+    v = cd["table"]("velocity_convergence").set_index(["method", "dt_s"]).max_abs_error_m_s
+    for method in ("central_difference", "newmark_average"):
+        ratios = [v.loc[(method, dt)] / v.loc[(method, dt / 2)] for dt in (0.01, 0.005, 0.0025)]
+        # halving dt divides the error by 4 (asymptotic regime: within 1 %)
+        np.testing.assert_allclose(ratios, 4.0, rtol=0.01)
+    assert cd["r"]["velocity_orders"]["central_difference"] == pytest.approx(2.0, abs=0.05)
+
+
+def test_fitted_order_is_nan_for_a_diverged_run():
+    from vibreport.studies.central_difference import fitted_order
+
+    assert fitted_order([0.1, 0.05], [1e-3, 2.5e-4]) == pytest.approx(2.0, rel=1e-12)
+    assert np.isnan(fitted_order([0.1, 0.05], [np.inf, 1e-3]))
+
+
 def test_dt_sweep_table(cd):
     """Spec section 7 sweep table (printed to 4-5 significant digits)."""
     s = cd["table"]("dt_sweep").set_index("dt_s")
