@@ -125,3 +125,11 @@ def test_collapse_notes_keeps_first_and_non_reproduced():
     ]
     assert [r[7] for r in _collapse_notes(rows)] == [
         "typo in P[1,1]", "", "typo in P[1,1]", "typo in P[1,1]"]
+
+
+@pytest.mark.parametrize("bad", [None, float("nan"), "text"])
+def test_prose_number_filters_fail_loudly(bad):
+    from vibreport.report import _sig
+
+    with pytest.raises(ValueError, match="guard missing values"):
+        _sig(bad)

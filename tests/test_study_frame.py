@@ -148,3 +148,24 @@ def test_run_study_replaces_previous_result(tmp_path, monkeypatch):
     study_mod.run_study("toy", {"enabled": True, "m": 1.0, "k": [1, 2]}, target)
     assert not (target / "stale.csv").exists()
     assert (target / "checks.csv").exists()
+
+
+def test_printed_zero_uses_abs_tol_and_nan_is_not_reproducible(tmp_path):
+    printed = {
+        "zero": {"id": "zero", "quantity": "damping effect", "unit": "rad", "value": 0.0,
+                 "abs_tol": 1e-9},
+        "lost": {"id": "lost", "quantity": "lost in OCR", "unit": "rad", "value": float("nan"),
+                 "note": "the OCR lost the number"},
+    }
+    out = _out(tmp_path, printed=printed)
+    assert out.compare("zero", 4e-10)[0]["status"] == "reproduced"
+    (lost,) = out.compare("lost", 0.0856)
+    assert lost["status"] == "not_reproducible"
+    assert np.isnan(lost["rel_deviation"])
+
+
+def test_printed_zero_beyond_abs_tol_is_not_reproduced(tmp_path):
+    printed = {"zero": {"id": "zero", "quantity": "q", "unit": "-", "value": 0.0,
+                        "note": "not zero after all"}}
+    (row,) = _out(tmp_path, printed=printed).compare("zero", 1e-6)
+    assert row["status"] == "not_reproducible"

@@ -94,7 +94,8 @@ def main(argv: list[str] | None = None) -> int:
     config = load_yaml(args.config)
     try:
         if args.cmd in ("validate", "run"):
-            validate_config(config, args.schema)
+            validate_config(config, args.schema,
+                            studies=[args.study] if args.cmd == "run" else None)
     except ConfigError as err:
         print(f"vibreport: {err}", file=sys.stderr)
         return 2

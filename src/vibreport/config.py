@@ -116,12 +116,14 @@ def _error_rank(err: ValidationError):
     return (-len(err.absolute_path), format_path(err.absolute_path), err.validator)
 
 
-def validate_config(config: Mapping[str, Any], schema: str | Path | Mapping) -> None:
-    """Validate a whole workflow config; raise :class:`ConfigError` on the first problem.
+def validate_config(config: Mapping[str, Any], schema: str | Path | Mapping,
+                    studies: list[str] | None = None) -> None:
+    """Validate a workflow config; raise :class:`ConfigError` on the first problem.
 
-    The schema check runs first (types, ranges, unknown keys). Then every
-    enabled study's ``validate(section)`` runs the checks a schema cannot express
-    (matrix shapes, symmetry, definiteness, consistent vector lengths).
+    The schema check runs first (types, ranges, unknown keys) on the whole
+    config. Then each enabled study's ``validate(section)`` runs the checks a
+    schema cannot express (matrix shapes, symmetry, definiteness, consistent
+    vector lengths): every enabled study, or only those in ``studies``.
     """
     from vibreport.studies import load_study
 
@@ -132,7 +134,8 @@ def validate_config(config: Mapping[str, Any], schema: str | Path | Mapping) -> 
     if errors:
         raise _schema_error(errors[0])
     for study_id, section in config.items():
-        if isinstance(section, Mapping) and section.get("enabled", False):
+        wanted = studies is None or study_id in studies
+        if wanted and isinstance(section, Mapping) and section.get("enabled", False):
             load_study(study_id).validate(section)
 
 

@@ -68,20 +68,29 @@ def fmt_number(x: Any, digits: int = 6) -> str:
     return str(x)
 
 
+def _number(x: Any) -> float:
+    """A finite number for the prose filters; anything else is a template error."""
+    if isinstance(x, bool) or not isinstance(x, int | float) or not math.isfinite(x):
+        raise ValueError(f"a number filter got {x!r}; guard missing values in the template")
+    return float(x)
+
+
 def _sig(x: Any, n: int = 4) -> str:
-    return fmt_number(float(x), n) if isinstance(x, int | float) else fmt_number(x, n)
+    if isinstance(x, list | tuple):
+        return fmt_number([_number(v) for v in x], n)
+    return fmt_number(_number(x), n)
 
 
 def _fixed(x: Any, n: int = 3) -> str:
-    return f"{float(x):.{n}f}"
+    return f"{_number(x):.{n}f}"
 
 
 def _pct(x: Any, n: int = 2) -> str:
-    return f"{100 * float(x):.{n}f} %"
+    return f"{100 * _number(x):.{n}f} %"
 
 
 def _signed_pct(x: Any, n: int = 2) -> str:
-    return f"{100 * float(x):+.{n}f} %"
+    return f"{100 * _number(x):+.{n}f} %"
 
 
 def git_commit(repo: Path) -> str:

@@ -130,7 +130,10 @@ def _same(a: Any, b: Any) -> bool:
 
 
 def classify(rel_deviation: float) -> str:
-    """Default status from the relative deviation: reproduced / close / not_reproducible."""
+    """Default status from the relative deviation: reproduced / close / not_reproducible.
+
+    NaN (no printed number to compare with) is not_reproducible.
+    """
     if not math.isfinite(rel_deviation):
         return "not_reproducible"
     if abs(rel_deviation) <= REPRODUCED_REL:
@@ -140,9 +143,16 @@ def classify(rel_deviation: float) -> str:
     return "not_reproducible"
 
 
-def _rel_dev(printed: float, computed: float) -> float:
+def _rel_dev(printed: float, computed: float, abs_tol: float = 1e-12) -> float:
+    """``(computed - printed)/printed``; against a printed 0, 0 within ``abs_tol``, else inf.
+
+    A printed NaN (a number the source states but the OCR lost, or a claim with
+    no number) gives NaN: such a row is never reproduced.
+    """
+    if math.isnan(printed):
+        return math.nan
     if printed == 0.0:
-        return 0.0 if abs(computed) < 1e-12 else math.inf
+        return 0.0 if abs(computed) <= abs_tol else math.inf
     return (computed - printed) / printed
 
 
@@ -229,7 +239,7 @@ class StudyOutput:
         changed = self.depends_changed(entry.get("depends_on"))
         rows = []
         for (suffix, pv), (_, cv) in zip(printed, ours, strict=True):
-            rel = _rel_dev(pv, cv)
+            rel = _rel_dev(pv, cv, float(entry.get("abs_tol", 1e-12)))
             st = status or classify(rel)
             row_note = notes
             if changed:
