@@ -343,3 +343,17 @@ def test_frequency_response_table(cd):
     assert at.loc[("central_difference", 0.04, 1)] == pytest.approx(0.15173, abs=5e-6)
     assert at.loc[("newmark_average", 0.05, 1)] / 0.145006 - 1 == pytest.approx(-0.1301,
                                                                                   abs=5e-5)
+
+
+@pytest.mark.parametrize("fmt", ["md", "html"])
+def test_prose_renders_with_the_findings(cd, repo, fmt):
+    from vibreport.report import study_context
+
+    ctx = study_context("central_difference", 1, cd["out"].parent, repo / "templates", fmt)
+    text = " ".join(ctx["prose"].values())
+    for phrase in ("0.0885061", "load at the new time", "It is not a physical effect",
+                   "+4.64 %", "-8.55 %", "ASSUMED mass", "0.02680 for 0.02660", "1.4112",
+                   "Missing pages"):
+        assert phrase in text, phrase
+    if fmt == "html":
+        assert "<math" in text and "$" not in ctx["prose"]["model"]
