@@ -298,7 +298,9 @@ def source_chain(sys_: System, dt: float, n_steps: int) -> SourceChain:
 
 
 def _pct(values) -> str:
-    return ", ".join(f"{100 * v:+.3g} %" for v in np.atleast_1d(values))
+    """Relative deviations as percent, 3 significant digits; round-off shown as 0."""
+    return ", ".join("0 %" if abs(v) < 1e-12 else f"{100 * v:+.3g} %"
+                     for v in np.atleast_1d(values))
 
 
 def compare_source(sys_: System, out: StudyOutput) -> tuple[pd.DataFrame, list[dict]]:
