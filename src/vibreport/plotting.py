@@ -1,8 +1,8 @@
 """One way to make and save figures.
 
 Figures are built on :class:`matplotlib.figure.Figure` directly (no pyplot
-state machine, no global rcParams change) inside :func:`new_figure`, which
-applies the project style. :func:`save_figure` writes SVG and PNG with fixed
+state machine, no global rcParams change) by :func:`new_figure`, inside the
+project style (:func:`style_context`). :func:`save_figure` writes SVG and PNG with fixed
 metadata and hash salt, so reruns give identical SVG bytes.
 """
 
@@ -14,15 +14,24 @@ import matplotlib as mpl
 import matplotlib.style
 from matplotlib.figure import Figure
 
-__all__ = ["STYLE", "mark_source_value", "new_figure", "save_figure"]
+__all__ = ["STYLE", "mark_source_value", "new_figure", "save_figure", "style_context"]
 
 STYLE = str(Path(__file__).with_name("vibreport.mplstyle"))
+
+
+def style_context():
+    """Context manager applying the project style; rcParams are restored on exit.
+
+    :func:`vibreport.study.run_study` runs every study inside it, so artists a
+    study draws after :func:`new_figure` returns get the style too.
+    """
+    return matplotlib.style.context(STYLE)
 
 
 def new_figure(nrows: int = 1, ncols: int = 1, **kwargs):
     """A styled ``(Figure, axes)`` pair; kwargs go to ``Figure.subplots``."""
     figsize = kwargs.pop("figsize", None)
-    with mpl.style.context(STYLE):
+    with style_context():
         fig = Figure(figsize=figsize or mpl.rcParams["figure.figsize"], layout="constrained")
         axes = fig.subplots(nrows, ncols, **kwargs)
     return fig, axes
@@ -32,7 +41,7 @@ def save_figure(fig: Figure, stem: str | Path) -> None:
     """Save ``stem.svg`` and ``stem.png`` deterministically."""
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
-    with mpl.style.context(STYLE), mpl.rc_context({"svg.hashsalt": "vibreport"}):
+    with style_context(), mpl.rc_context({"svg.hashsalt": "vibreport"}):
         fig.savefig(stem.with_suffix(".svg"), format="svg", metadata={"Date": None})
         fig.savefig(stem.with_suffix(".png"), format="png", metadata={"Software": None})
 

@@ -369,6 +369,7 @@ def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path) -> dict[st
     Returns the manifest written to ``outdir/manifest.json``.
     """
     from vibreport import code_digest
+    from vibreport.plotting import style_context
     from vibreport.studies import load_study, study_code_parts
 
     module = load_study(study_id)
@@ -380,7 +381,8 @@ def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path) -> dict[st
     tmp.mkdir(parents=True)
     try:
         out = StudyOutput(module.STUDY, cfg, tmp)
-        module.run(cfg, out)
+        with style_context():  # every figure of the study gets the project style
+            module.run(cfg, out)
         manifest = out.finish(code=code_digest(*study_code_parts(study_id)))
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
