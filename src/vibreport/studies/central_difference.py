@@ -521,11 +521,11 @@ def energy_table(sys_: System, runs: list[CaseRun]) -> tuple[pd.DataFrame, dict]
 
 
 def _style():
-    import matplotlib as mpl
+    # run_study already applies the style; this keeps the figure functions styled
+    # when they are called on their own (tests, notebooks)
+    from vibreport.plotting import style_context
 
-    from vibreport.plotting import STYLE
-
-    return mpl.style.context(STYLE)
+    return style_context()
 
 
 def _plottable(y, limit: float = 1e100) -> np.ndarray:
