@@ -67,7 +67,7 @@ def test_zeta2_equivalent_and_inversion_section4():
     sR = 0.0811  # spec 2.9 (rounded sigma_R)
     C = lz.parameter_for_zeta2("v2", zeta2, sR, m, Om, f)
     Fr = lz.parameter_for_zeta2("friction", zeta2, sR, m, Om, f)
-    assert C == pytest.approx(278750, rel=5e-4)  # spec 2.9: 278 750
+    assert pytest.approx(278750, rel=5e-4) == C  # spec 2.9: 278 750
     # spec 2.9 prints 5 566 with k from f = 1/1.02 but f = 0.98 in the formula; with f = 0.98
     # throughout it is 5 561.4 (source: 5 560)
     assert Fr == pytest.approx(5561.4, rel=5e-5)

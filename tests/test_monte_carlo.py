@@ -97,7 +97,7 @@ def _reference_stick_slip(prim, m, k, Fr, F0, w, T, dt):
     """Event-driven stick-slip reference (solve_ivp per phase) on the grid n dt."""
     M, K, C = prim.M, prim.K, prim.C
     m_red = m * M / (m + M)
-    force = lambda t: F0 * np.sin(w * t)  # noqa: E731
+    force = lambda t: F0 * np.sin(w * t)
 
     def g(t, y):  # relative acceleration demand without friction
         x1, v1, xr, _ = y
@@ -112,21 +112,21 @@ def _reference_stick_slip(prim, m, k, Fr, F0, w, T, dt):
         return rhs
 
     def stick(t, y):
-        x1, v1, xr, _ = y
+        x1, v1, _, _ = y
         a1 = (force(t) - C * v1 - K * x1) / (M + m)
         return [v1, a1, 0.0, 0.0]
 
-    t_grid = np.arange(int(round(T / dt)) + 1) * dt
+    t_grid = np.arange(round(T / dt) + 1) * dt
     out = np.zeros((t_grid.size, 4))
     t, y, mode = 0.0, np.zeros(4), 0  # mode 0 = stick, +-1 = slip direction
     while t < T - 1e-12:
         if mode == 0:
-            ev = lambda t, y: abs(g(t, y)) - Fr / m_red  # noqa: E731
+            ev = lambda t, y: abs(g(t, y)) - Fr / m_red
             ev.terminal, ev.direction = True, 1
             sol = integrate.solve_ivp(stick, (t, T), y, events=ev, dense_output=True,
                                       rtol=1e-11, atol=1e-14, max_step=dt)
         else:
-            ev = lambda t, y: y[3]  # noqa: E731
+            ev = lambda t, y: y[3]
             ev.terminal, ev.direction = True, -mode
             sol = integrate.solve_ivp(slip(mode), (t, T), y, events=ev, dense_output=True,
                                       rtol=1e-11, atol=1e-14, max_step=dt)
@@ -154,9 +154,9 @@ def test_friction_stick_slip_against_event_driven_reference():
     assert np.mean(np.abs(vr) > 1e-6) > 0.3  # ... and slips
     errs = []
     for dt in (1 / 64, 1 / 128, 1 / 256):
-        n = int(round(T / dt))
+        n = round(T / dt)
         st = simulate(PRIM, TmdSpec("friction", m, k, Fr), _harmonic(n, dt, F0), dt, n // 2)
-        r = ref[:: int(round(dt / ref_dt))][n // 2 + 1:]
+        r = ref[:: round(dt / ref_dt)][n // 2 + 1:]
         errs.append((st.max_x1[0] / np.abs(r[:, 0]).max() - 1,
                      st.max_xr[0] / np.abs(r[:, 2]).max() - 1))
     # T_O/64: peak x1 within 0.1 %, peak x_r within 1 % (x_r is small here: 65 % sticking)

@@ -29,23 +29,23 @@ def test_closed_form_against_quadrature_and_lyapunov(mu, f, z2, z1):
     ly = tmd_h2_lyapunov(mu, f, z2, z1)
     # 1e-9: quadrature at epsrel 1e-13 on split intervals; Lyapunov is a direct solve
     for other in (qd, ly):
-        assert other.I1 == pytest.approx(cf.I1, rel=1e-9)
+        assert pytest.approx(cf.I1, rel=1e-9) == other.I1
         assert other.Ir == pytest.approx(cf.Ir, rel=1e-9)
         assert other.zeta_e == pytest.approx(cf.zeta_e, rel=1e-9)
-        assert other.R == pytest.approx(cf.R, rel=1e-9)
+        assert pytest.approx(cf.R, rel=1e-9) == other.R
 
 
 def test_spec_values_6_1():
     h = tmd_h2_closed_form(0.02, 0.9, 0.03)
     assert h.zeta_e == pytest.approx(0.011981204, abs=5e-10)  # spec prints 9 decimals
-    assert h.R == pytest.approx(4.468632, abs=5e-7)
+    assert pytest.approx(4.468632, abs=5e-7) == h.R
 
 
 def test_zeta1_zero_forms():
     mu, f, z = 0.02, 0.9, 0.03
     Q = ((1 + mu) * f**2 - 1) ** 2 + mu * f**2 + 4 * (1 + mu) * z**2
     h = tmd_h2_closed_form(mu, f, z)
-    assert h.I1 == pytest.approx(np.pi * Q / (4 * mu * z), rel=1e-13)
+    assert pytest.approx(np.pi * Q / (4 * mu * z), rel=1e-13) == h.I1
     assert h.Ir == pytest.approx(np.pi / (4 * mu * z), rel=1e-13)
 
 
@@ -68,9 +68,9 @@ def test_limits_spec_6_5():
     fr = 1 / 1.02
     small, big = tmd_h2_closed_form(0.02, fr, 1e-4), tmd_h2_closed_form(0.02, fr, 10.0)
     assert small.zeta_e / 1e-4 == pytest.approx(1.0200, abs=5e-5)
-    assert small.R == pytest.approx(7.141, abs=5e-4)
+    assert pytest.approx(7.141, abs=5e-4) == small.R
     assert big.zeta_e == pytest.approx(4.9017e-4, abs=5e-8)
-    assert big.R == pytest.approx(0.049506, abs=5e-7)
+    assert pytest.approx(0.049506, abs=5e-7) == big.R
 
 
 def test_exact_zeta1_spec_6_12():
@@ -100,7 +100,7 @@ def test_oracle_variance_formula_4_2():
     k = m * w**2
     sigma2 = 2 * S0 * w / k**2 * h.I1  # one-sided S = 2 S0; sigma^2 = S w I1/K^2
     assert sigma2 == pytest.approx(2 * np.pi * S0 / (m**2 * w**3) * V, rel=1e-12)
-    assert V == pytest.approx(4.44544, abs=5e-5)  # oracle: V_opt(0.05)
+    assert pytest.approx(4.44544, abs=5e-5) == V  # oracle: V_opt(0.05)
 
 
 def test_normalisation_roundtrip():

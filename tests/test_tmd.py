@@ -20,7 +20,7 @@ def test_numerical_optimum_matches_asami(mu):
     # the closed-form zeta_e and R are those of the closed-form design point
     h = tmd_h2_closed_form(mu, cl.f, cl.zeta2)
     assert h.zeta_e == pytest.approx(cl.zeta_e, rel=1e-12)
-    assert h.R == pytest.approx(cl.R, rel=1e-12)
+    assert pytest.approx(cl.R, rel=1e-12) == h.R
 
 
 @pytest.mark.parametrize(("mu", "f", "z_own"), [(0.01, 0.992571, 0.049814),
@@ -37,10 +37,10 @@ def test_spec_6_2_values():
     o = tmd.h2_optimum(0.02)
     assert (o.f, o.zeta2, o.zeta2_own, o.zeta_e) == pytest.approx(
         (0.985282, 0.069154, 0.070187, 0.035442), abs=5e-7)
-    assert o.R == pytest.approx(5.0622, abs=5e-5)
+    assert pytest.approx(5.0622, abs=5e-5) == o.R
     o = tmd.h2_optimum(0.01)
     assert (o.f, o.zeta2, o.zeta_e) == pytest.approx((0.992571, 0.049444, 0.025031), abs=5e-7)
-    assert o.R == pytest.approx(7.1151, abs=5e-5)
+    assert pytest.approx(7.1151, abs=5e-5) == o.R
 
 
 @pytest.mark.parametrize("mu", [0.01, 0.02, 0.04, 0.08])
@@ -49,22 +49,22 @@ def test_sqrt_mu_over_4_identity(mu):
     assert b.zeta_e == pytest.approx(np.sqrt(mu) / 4, rel=1e-13)
     assert b.zeta2 == pytest.approx(np.sqrt(mu) / (2 * (1 + mu)), rel=1e-13)
     assert b.zeta2_own == pytest.approx(np.sqrt(mu) / 2, rel=1e-13)
-    assert b.R == pytest.approx(np.sqrt((1 + mu) / (2 * mu)), rel=1e-12)
+    assert pytest.approx(np.sqrt((1 + mu) / (2 * mu)), rel=1e-12) == b.R
 
 
 def test_rule_point_spec_6_3():
     for mu, ze, R in ((0.01, 0.0249988, 7.07089), (0.02, 0.0353484, 4.99951)):
         p = tmd.tmd_performance(mu, *tmd.rule_design(mu))
         assert p.zeta_e == pytest.approx(ze, abs=5e-8)
-        assert p.R == pytest.approx(R, abs=5e-6)
+        assert pytest.approx(R, abs=5e-6) == p.R
         # spec 2.5 closed forms at the rule point
         assert p.zeta_e == pytest.approx(np.sqrt(mu) / (4 + 2 * mu**2 / (1 + mu)), rel=1e-12)
-        assert p.R == pytest.approx(np.sqrt((1 + mu) / (mu * (2 + 2 * mu + mu**2))), rel=1e-12)
+        assert pytest.approx(np.sqrt((1 + mu) / (mu * (2 + 2 * mu + mu**2))), rel=1e-12) == p.R
     for mu in (0.005, 0.01, 0.02):  # rules within 2e-4 for mu <= 0.02 (spec 2.5)
         p = tmd.tmd_performance(mu, *tmd.rule_design(mu))
         r = tmd.rule_formulas(mu)
         assert p.zeta_e == pytest.approx(r["zeta_e_opt"], rel=2e-4)
-        assert p.R == pytest.approx(r["R_opt"], rel=2e-4)
+        assert pytest.approx(r["R_opt"], rel=2e-4) == p.R
 
 
 def test_den_hartog_convention():
@@ -96,7 +96,7 @@ def test_fig2_check_values(z2):
     for f, ze, R in FIG2[z2]:
         h = tmd_h2_closed_form(0.02, f, z2)
         assert h.zeta_e == pytest.approx(ze, abs=5e-6)  # 5 decimals printed
-        assert h.R == pytest.approx(R, abs=5e-4)  # 3 decimals printed
+        assert pytest.approx(R, abs=5e-4) == h.R  # 3 decimals printed
 
 
 FIG3 = {  # spec section 5, Fig. 3 check values at f = 1/(1+mu); zeta2 -> (zeta_e, R)
@@ -118,8 +118,8 @@ def test_fig3_check_values(mu):
     for z2, ze, R in FIG3[mu]:
         h = tmd_h2_closed_form(mu, 1 / (1 + mu), z2)
         assert h.zeta_e == pytest.approx(ze, abs=5e-6)
-        assert h.R == pytest.approx(R, abs=5e-4)
+        assert pytest.approx(R, abs=5e-4) == h.R
     b = tmd.max_zeta_e_at_f(mu, 1 / (1 + mu))
     ze, R, z = FIG3_MAX[mu]
     assert (b.zeta_e, b.zeta2) == pytest.approx((ze, z), abs=5e-6)
-    assert b.R == pytest.approx(R, abs=5e-4)
+    assert pytest.approx(R, abs=5e-4) == b.R

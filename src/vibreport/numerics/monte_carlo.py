@@ -223,12 +223,8 @@ def _kernel(phi, g0, g1, forces, lane_sample, lane_scale, lane_beta, code, mfrac
 
 @njit(cache=True, inline="always")
 def _record(acc, j, x1, xr):  # pragma: no cover - compiled
-    a = abs(x1)
-    if a > acc[0, j]:
-        acc[0, j] = a
-    r = abs(xr)
-    if r > acc[1, j]:
-        acc[1, j] = r
+    acc[0, j] = max(acc[0, j], abs(x1))
+    acc[1, j] = max(acc[1, j], abs(xr))
     acc[2, j] += x1
     acc[3, j] += x1 * x1
     acc[4, j] += xr * xr

@@ -20,6 +20,7 @@ Vickery et al. 2001). Convert with :func:`zeta2_to_primary` at the input boundar
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -35,8 +36,8 @@ __all__ = [
     "tmd_h2_lyapunov",
     "tmd_h2_quadrature",
     "tmd_state_space",
-    "zeta2_to_primary",
     "zeta2_from_primary",
+    "zeta2_to_primary",
 ]
 
 
@@ -225,7 +226,7 @@ def tmd_h2_quadrature(mu: float, f: float, zeta2: float, zeta1: float = 0.0) -> 
 
     def integral(k: int) -> float:
         total = 0.0
-        for a, b in zip(edges[:-1], edges[1:], strict=True):
+        for a, b in itertools.pairwise(edges):
             total += integrate.quad(lambda g: _h_sq(mu, f, zeta2, zeta1, g)[k], a, b,
                                     limit=400, epsabs=0.0, epsrel=1e-13)[0]
         # tail g in (2, inf): g = 2/u, dg = 2/u^2 du, u in (0, 1)

@@ -61,11 +61,13 @@ def fig3(chart: pd.DataFrame, maxima: pd.DataFrame, den_hartog: pd.DataFrame, lo
 
 def response_figure(title: str, mc: pd.DataFrame, lin: pd.DataFrame, basis: str,
                     markers_at: list[float] | None, marks: list[tuple[float, str]],
-                    source_points: list[tuple[float, float, float]] | None = None):
+                    source_points: list[tuple[float, float, float]] | None = None,
+                    mc_other: pd.DataFrame | None = None):
     """Peak acceleration (upper) and peak TMD motion (lower) against a_ref (Figs 4 and 6).
 
     ``mc``: rows of monte_carlo.csv of one case and basis; ``lin``: the linearised
-    curves; ``markers_at``: draw the linearised values only at these levels (Fig. 6).
+    curves; ``markers_at``: draw the linearised values only at these levels (Fig. 6);
+    ``mc_other``: the other calibration basis, drawn thin and dash-dotted.
     """
     fig, (ax1, ax2) = new_figure(2, 1, sharex=True, figsize=(7.0, 7.0))
     amax = float(mc["aref_mg"].max())
@@ -79,6 +81,12 @@ def response_figure(title: str, mc: pd.DataFrame, lin: pd.DataFrame, basis: str,
                      ms=4, capsize=2, label=f"{NAMES[kind]}, simulation")
         ax2.errorbar(s["aref_mg"], s["xr_peak_m"], yerr=s["xr_peak_ci_m"], fmt="o-", color=c,
                      ms=4, capsize=2, label=f"{NAMES[kind]}, simulation")
+        if mc_other is not None and not mc_other.empty:
+            o = mc_other[mc_other["damper"] == kind].sort_values("aref_mg")
+            other = "Gaussian" if basis == "sample_max" else "sample-max"
+            ax1.plot(o["aref_mg"], o["a_peak_mg"], "-.", color=c, lw=0.9, alpha=0.8,
+                     label=f"{NAMES[kind]}, simulation ({other} basis)")
+            ax2.plot(o["aref_mg"], o["xr_peak_m"], "-.", color=c, lw=0.9, alpha=0.8)
         li = lin[lin["damper"] == kind].sort_values("aref_mg")
         if markers_at:
             li = li[np.isin(li["aref_mg"], markers_at)]
@@ -87,7 +95,7 @@ def response_figure(title: str, mc: pd.DataFrame, lin: pd.DataFrame, basis: str,
             ax2.plot(li["aref_mg"], li["xr_hat_m"], "s", color=c, mfc="none", ms=8)
         else:
             ls = ":" if kind == "linear" else "--"
-            lab = "exact linear theory" if kind == "linear" else "linearised"
+            lab = "linear theory (source method)" if kind == "linear" else "linearised"
             ax1.plot(li["aref_mg"], li["a_hat_mg"], ls, color=c, label=f"{NAMES[kind]}, {lab}")
             ax2.plot(li["aref_mg"], li["xr_hat_m"], ls, color=c)
     if source_points:

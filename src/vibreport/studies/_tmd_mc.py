@@ -52,9 +52,9 @@ def case_grid(sim: dict, sys: System) -> Grid:
     """``dt = T_O/dt_per_period``; period ``warmup + record`` (exactly ``n_steps dt``)."""
     dt_nom = 1.0 / (sys.fO * sim["dt_per_period"])
     P = sim["warmup_s"] + sim["record_s"]
-    n_steps = int(round(P / dt_nom))
+    n_steps = round(P / dt_nom)
     dt = P / n_steps
-    return Grid(dt, n_steps, int(round(sim["warmup_s"] / dt)))
+    return Grid(dt, n_steps, round(sim["warmup_s"] / dt))
 
 
 def calibrations(sim: dict) -> tuple[str, ...]:

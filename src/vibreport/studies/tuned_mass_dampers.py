@@ -213,7 +213,31 @@ def _linear_charts(cfg: dict, out: StudyOutput, norm: str) -> None:
         "Fig. 3 regenerated: performance at f = 1/(1+mu). Circles: maxima (zeta_e = sqrt(mu)/4); "
         "diamonds: the source's rule point; crosses: Den Hartog's harmonic optimum evaluated "
         "under random load (extension)."), data=["fig3_chart", "fig3_maxima"])
+    _check_value_tables(out)
     _optimum_table(cfg, out, norm)
+
+
+#: the spec's check grids of Figs 2 and 3 (section 5)
+FIG2_CHECK = {"mu": 0.02, "zeta2": (0.01, 0.0707, 0.30), "f": (0.0, 0.5, 0.9, 0.9853, 1.0, 1.1, 1.6)}
+FIG3_CHECK = {"mu": (0.01, 0.02, 0.04, 0.08), "zeta2": (0.01, 0.05, 0.1, 0.2, 0.5, 1.0)}
+
+
+def _check_value_tables(out: StudyOutput) -> None:
+    """zeta_e and R at the spec's check points of Figs 2 and 3 (primary normalisation)."""
+    rows = [{"mu": FIG2_CHECK["mu"], "zeta2": z, "f": f,
+             "zeta_e": tmd_h2_closed_form(FIG2_CHECK["mu"], f, z).zeta_e,
+             "R": tmd_h2_closed_form(FIG2_CHECK["mu"], f, z).R}
+            for z in FIG2_CHECK["zeta2"] for f in FIG2_CHECK["f"]]
+    out.table("fig2_check_values", pd.DataFrame(rows), caption=(
+        "Fig. 2 check values (mu = 0.02, zeta1 = 0, primary normalisation) at the spec's grid."),
+        show=False)
+    rows = [{"mu": mu, "zeta2": z, "f": 1 / (1 + mu),
+             "zeta_e": tmd_h2_closed_form(mu, 1 / (1 + mu), z).zeta_e,
+             "R": tmd_h2_closed_form(mu, 1 / (1 + mu), z).R}
+            for mu in FIG3_CHECK["mu"] for z in FIG3_CHECK["zeta2"]]
+    out.table("fig3_check_values", pd.DataFrame(rows), caption=(
+        "Fig. 3 check values at f = 1/(1+mu) (primary normalisation) at the spec's grid."),
+        show=False)
 
 
 def _optimum_table(cfg: dict, out: StudyOutput, norm: str) -> None:
@@ -585,14 +609,18 @@ def _scan_f(run: mc.CaseRun, kind: str) -> float:
 def _mc_figures(cfg, out, table, lin_df, scan_df, basis) -> None:
     e3, e4 = cfg["example_v2_250t"], cfg["building_utube"]
     t4 = table[(table["case"] == "fig4") & (table["method"] == basis)]
+    o4 = table[(table["case"] == "fig4") & (table["method"] != basis)]
+    o6 = table[(table["case"] == "fig6") & (table["method"] != basis)]
     l4 = lin_df[lin_df["case"] == "fig4"]
     out.figure("fig4", figs.response_figure(
         f"Fig. 4: 250 t V² TMD, μ = {e3['mu']:g}, f_O = {e3['fO_Hz']:g} Hz", t4, l4, basis, None,
         [(e3["aref_10yr_mg"], "10 yr"), (e3["aref_1000yr_mg"], "1000 yr")],
-        [(e3["aref_design_mg"], 6.95, 0.503)]), caption=(
+        [(e3["aref_design_mg"], 6.95, 0.503)], o4), caption=(
         "Fig. 4 regenerated: peak building acceleration (upper) and peak TMD motion (lower) of "
-        "the V^2 and the linear TMD; lines: linearised / exact linear theory, markers: "
-        "simulation with 95 % CI; diamonds: the source's design point (6.95 milli-g, 0.503 m)."),
+        "the V^2 and the linear TMD; dashed/dotted: linearised / linear theory (zeta1 = 0 in zeta_e as "
+        "in the source), markers: "
+        "simulation with 95 % CI (dash-dotted: the other calibration basis); diamonds: the "
+        "source's design point (6.95 milli-g, 0.503 m)."),
         data=["monte_carlo", "linearised"])
     t6 = table[(table["case"] == "fig6") & (table["method"] == basis)]
     l6 = lin_df[lin_df["case"] == "fig6"]
@@ -600,7 +628,7 @@ def _mc_figures(cfg, out, table, lin_df, scan_df, basis) -> None:
         f"Fig. 6: linear, friction and V² TMDs, μ = {e4['mu']:g}, f_O = {e4['fO_Hz']:g} Hz", t6,
         l6, basis, [float(a) for a in e4["linearized_points_mg"]],
         [(e4["aref_10yr_mg"], "10 yr"), (e4["aref_1000yr_mg"], "1000 yr")],
-        [(e4["aref_1000yr_mg"], np.nan, 0.648)]), caption=(
+        [(e4["aref_1000yr_mg"], np.nan, 0.648)], o6), caption=(
         "Fig. 6 regenerated: simulated peak acceleration and TMD motion (lines with 95 % CI) "
         "and the linearised predictions at 20 and 70 milli-g (squares), as in the source; "
         "diamond: the source's 1000-year x_hat_r = 0.648 m."), data=["monte_carlo", "linearised"])
@@ -680,10 +708,10 @@ def _claims(cfg: dict, out: StudyOutput, table: pd.DataFrame, lin: dict, scans: 
         "The source's claims about Figs 4 and 6 against the simulation (S = sample-max basis, "
         "G = Gaussian basis; ci = 95 % half-width by the delta method, treating the ratio's "
         "terms as independent, which is conservative under common random numbers)."))
+    got = {k: values.get(f"min_reduction_{k}", float("nan")) for k in ("S", "G", "lin")}
     out.compare("s3.min_reduction", values["min_reduction_holds"],
-                note=f"simulated V^2 reduction {values['min_reduction_S']:.1%} (S), "
-                     f"{values['min_reduction_G']:.1%} (G); linearised theory "
-                     f"{values['min_reduction_lin']:.1%}.")
+                note=f"simulated V^2 reduction {got['S']:.1%} (S), {got['G']:.1%} (G); "
+                     f"linearised theory {got['lin']:.1%}.")
     out.results["claims"] = values
     out.results["claims_rows"] = claims[["id", "verdict", "sim_S", "ci_S", "sim_G", "ci_G",
                                          "finding"]].to_dict("records")

@@ -106,7 +106,7 @@
   unit: "-"
   value: 1
   where: "Section 3, p. 696"
-  depends_on: [example_v2_250t, simulation, constants]
+  depends_on: [example_v2_250t, constants, simulation.record_s, simulation.warmup_s, simulation.dt_per_period, simulation.n_samples, simulation.seed, simulation.force_band_over_OmegaO, simulation.calibration, simulation.run_both_calibrations, simulation.cases.fig4]
   note: ""
 - id: s3.x_hat
   quantity: "peak primary displacement x_hat = a_hat g_n/Omega_O^2, Section 3"
