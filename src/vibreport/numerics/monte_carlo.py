@@ -57,7 +57,7 @@ __all__ = [
 #: numeric codes of the damper laws in the kernel
 DAMPER_CODES = {"none": 0, "linear": 0, "v2": 1, "friction": 2}
 #: samples interleaved per thread
-LANES = 8
+LANES = 16
 #: sub-steps of a friction step with a stick/slip event
 FRICTION_SUBSTEPS = 16
 
