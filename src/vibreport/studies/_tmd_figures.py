@@ -98,15 +98,15 @@ def response_figure(title: str, mc: pd.DataFrame, lin: pd.DataFrame, basis: str,
             lab = "linear theory (source method)" if kind == "linear" else "linearised"
             ax1.plot(li["aref_mg"], li["a_hat_mg"], ls, color=c, label=f"{NAMES[kind]}, {lab}")
             ax2.plot(li["aref_mg"], li["xr_hat_m"], ls, color=c)
-    if source_points:
-        mark_source_value(ax1, [p[0] for p in source_points], [p[1] for p in source_points],
-                          label="source design point")
-        mark_source_value(ax2, [p[0] for p in source_points], [p[2] for p in source_points],
-                          label="source design point")
-    for x, lab in marks:
+    for ax, i in ((ax1, 1), (ax2, 2)):
+        pts = [(p[0], p[i]) for p in source_points or [] if np.isfinite(p[i])]
+        if pts:
+            mark_source_value(ax, [p[0] for p in pts], [p[1] for p in pts],
+                              label="source value")
+    for (x, lab), ls in zip(marks, (":", (0, (6, 3))), strict=False):
         for ax in (ax1, ax2):
-            ax.axvline(x, color="0.5", ls=":", lw=0.8)
-        ax1.annotate(lab, (x, amax * 0.9), fontsize=7, rotation=90, ha="right")
+            ax.axvline(x, color="0.45", ls=ls, lw=0.9,
+                       label=f"{lab} level ({x:g} milli-g)" if ax is ax2 else None)
     for ax in (ax1, ax2):
         ax.grid(True, alpha=0.3)
         ax.set_xlim(0, amax * 1.02)
@@ -117,8 +117,8 @@ def response_figure(title: str, mc: pd.DataFrame, lin: pd.DataFrame, basis: str,
     ax1.set_ylabel("peak acceleration with TMD (milli-g)")
     ax2.set_ylabel("peak TMD relative motion x̂ᵣ (m)")
     ax2.set_xlabel("reference peak acceleration without TMD a_ref (milli-g)")
-    ax1.legend(fontsize=7)
-    ax2.legend(fontsize=7)
+    ax1.legend(fontsize=7, loc="upper left", frameon=True, framealpha=0.9)
+    ax2.legend(fontsize=7, loc="upper left")
     return fig
 
 

@@ -581,6 +581,10 @@ def _monte_carlo(cfg: dict, out: StudyOutput, lin: dict, s3: dict, s4: dict) -> 
     out.table("dt_halving", pd.DataFrame(halving), caption=(
         "Time-step halving (same continuous forces): nonlinear Fig. 6 dampers at the 1000-year "
         "level, dt = T_O/dt_per_period and half of it."), show=False)
+    out.table("linearised_vs_simulated", _side_by_side(table, lin), caption=(
+        "Linearised predictions against the simulation at every level (spec 4.2 tables): peak "
+        "acceleration and TMD motion, sample-max (S) and Gaussian (G) basis with 95 % "
+        "half-widths."), show=60)
     _mc_figures(cfg, out, table, lin_df, scan_df, basis)
     _mc_checks(cfg, out, runs, halving)
     _claims(cfg, out, table, lin, scan_df, basis)
@@ -599,6 +603,23 @@ def _monte_carlo(cfg: dict, out: StudyOutput, lin: dict, s3: dict, s4: dict) -> 
         abs(g.sort_values("dt_s")[q].iloc[0] / g.sort_values("dt_s")[q].iloc[1] - 1)
         for _, g in pd.DataFrame(halving).groupby(["damper", "calibration"])
         for q in ("a_peak_mg", "xr_peak_m")))
+
+
+def _side_by_side(table: pd.DataFrame, lin: dict) -> pd.DataFrame:
+    rows = []
+    for (case, damper, aref), r in sorted(lin.items()):
+        row = {"case": case, "damper": damper, "aref_mg": aref, "a_lin_mg": r.a_hat_mg,
+               "xr_lin_m": r.xr_hat_m}
+        for method, tag in (("sample_max", "S"), ("gaussian", "G")):
+            t = table[(table["case"] == case) & (table["damper"] == damper)
+                      & np.isclose(table["aref_mg"], aref) & (table["method"] == method)]
+            ok = not t.empty
+            row[f"a_{tag}_mg"] = float(t["a_peak_mg"].iloc[0]) if ok else np.nan
+            row[f"a_{tag}_ci_mg"] = float(t["a_peak_ci_mg"].iloc[0]) if ok else np.nan
+            row[f"xr_{tag}_m"] = float(t["xr_peak_m"].iloc[0]) if ok else np.nan
+            row[f"xr_{tag}_ci_m"] = float(t["xr_peak_ci_m"].iloc[0]) if ok else np.nan
+        rows.append(row)
+    return pd.DataFrame(rows)
 
 
 def _scan_f(run: mc.CaseRun, kind: str) -> float:
@@ -635,7 +656,9 @@ def _mc_figures(cfg, out, table, lin_df, scan_df, basis) -> None:
     out.figure("optimisation_scans", figs.scan_figure(scan_df, basis, {
         "fig4_C": 110000.0, "fig6_C": 279000.0, "fig6_Fr": 5560.0}), caption=(
         "Simulated optimisation of C and F_r with the linearised prediction; dotted: the "
-        "source's values."), data=["optimisation_scans"])
+        "source's values. Error bars: 95 % CI of each mean; the differences between scan "
+        "values are much more precise, since every value uses the same forces (common random "
+        "numbers)."), data=["optimisation_scans"])
 
 
 def _mc_checks(cfg: dict, out: StudyOutput, runs: dict, halving: list[dict]) -> None:
