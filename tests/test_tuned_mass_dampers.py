@@ -300,3 +300,43 @@ def test_rerun_is_byte_identical(small_runs):
                         for p in files})
     assert len(digests[0]) > 20
     assert digests[0] == digests[1]
+
+
+def test_rayleigh_moments_check_11():
+    from scipy import integrate
+
+    for n, ref in ((1, np.sqrt(np.pi / 2)), (2, 2.0), (3, 3 * np.sqrt(np.pi / 2))):
+        val = integrate.quad(lambda x, n=n: x**n * x * np.exp(-x * x / 2), 0, np.inf,
+                             epsabs=0, epsrel=1e-13)[0]
+        assert val == pytest.approx(ref, rel=1e-12)
+
+
+def test_dt_halving_small(cfg):
+    # check 6.8 on 4 samples: same continuous forces at dt and dt/2, < 0.5 % change
+    c = _small(cfg, n=4)
+    run = mc.run_case(c, "fig6")
+    rows = pd.DataFrame(mc.dt_halving(c, run, 70.0))
+    for _, g in rows.groupby(["damper", "calibration"]):
+        g = g.sort_values("dt_s")
+        for q in ("a_peak_mg", "xr_peak_m"):
+            assert g[q].iloc[0] == pytest.approx(g[q].iloc[1], rel=5e-3)
+
+
+def test_v2_feedback_check_6_6(cfg):
+    # simulated sigma_r -> equivalent zeta2 -> exact linear rms x1 reproduces the simulated rms
+    # x1: the spec finds <= 1.5 %; with 20 samples the MC half-width of sigma_1 is ~2.5 %
+    from vibreport.numerics import linearization as lz
+    from vibreport.numerics.monte_carlo import system_matrices
+    from vibreport.numerics.random_vibration import band_variance
+
+    c = _small(cfg, n=20)
+    run = mc.run_case(c, "fig4")
+    d = next(x for x in run.dampers if x.kind == "v2")
+    p = next(p for p in run.points if p.damper == "v2" and p.aref_mg == 45.0
+             and p.calibration == "gaussian")
+    z2 = float(lz.zeta2_equivalent("v2", d.p, p.sigma_r_m, run.sys.m, run.sys.Omega, d.f))
+    A, b = system_matrices(run.sys.primary(), ch.Damper("linear", d.f, z2).tmd_spec(run.sys))
+    sc = run.scale_for("gaussian", 45.0)
+    pred = np.sqrt(band_variance(A, b, np.eye(4)[0], sc**2, 0.0, 4 * run.sys.Omega,
+                                 points=[run.sys.Omega]))
+    assert pred == pytest.approx(p.sigma_1_m, abs=0.015 * p.sigma_1_m + 1.5 * p.sigma_1_ci_m)
