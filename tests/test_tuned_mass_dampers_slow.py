@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import itertools
 
 import numpy as np
 import pytest
@@ -38,7 +39,7 @@ def _peaks(cfg, per_period, band_hi, n, kind, p, aref, cal="gaussian"):
 def test_time_step_32_64_128(cfg, kind, p, aref):
     # same continuous forces at every dt (same seed, same bins): differences are discretisation
     vals = [_peaks(cfg, k, 4.0, 20, kind, p, aref, "sample_max") for k in (32, 64, 128)]
-    for a, b in zip(vals[:-1], vals[1:], strict=True):
+    for a, b in itertools.pairwise(vals):
         assert b[0] == pytest.approx(a[0], rel=5e-3) and b[1] == pytest.approx(a[1], rel=5e-3)
 
 
@@ -70,3 +71,25 @@ def test_unit_force_variance_over_many_samples():
     d_omega = 2 * np.pi / (8192 * 0.05)
     target = np.floor(4.0 / d_omega) * d_omega
     assert F[:, :-1].var() == pytest.approx(target, rel=0.01)  # SE ~ 0.3 %
+
+
+@pytest.mark.parametrize("variant", ["own", "zeta1", "gaussian_only", "no_friction"])
+def test_option_variants_run_cleanly(cfg, tmp_path, variant):
+    """The study's options run end to end with all checks passing (8 samples)."""
+    import pandas as pd
+
+    from vibreport.study import run_study
+
+    c = copy.deepcopy(cfg)
+    c["simulation"].update(n_samples=8, batch_size=8, dt_halving_check_samples=8)
+    if variant == "own":
+        c["constants"]["zeta2_normalisation"] = "own"
+    elif variant == "zeta1":
+        c["constants"]["zeta_e_with_zeta1"] = True
+    elif variant == "gaussian_only":
+        c["simulation"].update(calibration="gaussian", run_both_calibrations=False)
+    else:
+        c["simulation"]["cases"]["fig6"]["dampers"] = c["simulation"]["cases"]["fig6"]["dampers"][:2]
+    run_study("tuned_mass_dampers", c, tmp_path / "tuned_mass_dampers")
+    checks = pd.read_csv(tmp_path / "tuned_mass_dampers" / "checks.csv")
+    assert checks["passed"].all(), checks.loc[~checks["passed"], "id"].tolist()

@@ -172,7 +172,9 @@ def _linear_charts(cfg: dict, out: StudyOutput, norm: str) -> None:
     rows = []
     for z in c2["zeta2_values"]:
         zp = zeta2_to_primary(z, f, norm)
-        h = tmd_h2_closed_form(mu, f, zp, c2["zeta1"])
+        # own normalisation at f = 0: no TMD spring and no damper; R is 0/0 there (NaN)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            h = tmd_h2_closed_form(mu, f, zp, c2["zeta1"])
         rows.append(pd.DataFrame({"mu": mu, "zeta2": z, "zeta2_primary": zp, "f": f,
                                   "zeta_e": h.zeta_e, "R": h.R}))
     chart2 = pd.concat(rows, ignore_index=True)

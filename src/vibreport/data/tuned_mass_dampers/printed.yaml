@@ -197,7 +197,7 @@
   unit: "-"
   value: 5.0
   where: "Section 4, p. 699"
-  depends_on: [building_utube.mu, building_utube.f, constants.zeta2_normalisation]
+  depends_on: [building_utube.mu, building_utube.f, constants]
   note: ""
 - id: s4.sigma_R
   quantity: "sigma_R = R sigma_1 at the design point (a_hat = 9.4 milli-g)"
@@ -218,7 +218,7 @@
   unit: "-"
   value: 62
   where: "Section 4, p. 699"
-  depends_on: [building_utube]
+  depends_on: [building_utube, constants]
   note: "L/L_e = 0.95 is inferred (lost in the OCR) from this value and the reservoir rise."
 - id: s4.tmd_frequency
   quantity: "TMD frequency f_O 0.20/1.02"
