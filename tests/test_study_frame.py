@@ -169,3 +169,21 @@ def test_printed_zero_beyond_abs_tol_is_not_reproduced(tmp_path):
                         "note": "not zero after all"}}
     (row,) = _out(tmp_path, printed=printed).compare("zero", 1e-6)
     assert row["status"] == "not_reproducible"
+
+
+@pytest.mark.parametrize(
+    ("printed", "computed", "digits", "agrees"),
+    [(0.16, 0.162, 2, True), (0.16, 0.1651, 2, False), (0.3, 0.289, 1, True),
+     (110000.0, 113258.0, 2, True), (110000.0, 116000.0, 2, False), (0.0, 0.0, 2, False)],
+)
+def test_agrees_to_digits(printed, computed, digits, agrees):
+    from vibreport.study import agrees_to_digits
+
+    assert agrees_to_digits(printed, computed, digits) is agrees
+
+
+def test_compare_with_printed_digits(tmp_path):
+    printed = {"a": {"id": "a", "quantity": "q", "unit": "m", "value": 0.16, "digits": 2}}
+    (row,) = _out(tmp_path, printed=printed).compare("a", 0.162)
+    assert row["status"] == "reproduced"
+    assert row["note"].startswith("agrees to the 2 significant digit(s) printed")

@@ -239,13 +239,16 @@ def test_status_counts_and_diagnoses(default_run):
     comp = pd.read_csv(default_run / "source_comparison.csv", keep_default_na=False)
     assert len(comp) == 45
     counts = comp["status"].value_counts().to_dict()
-    assert counts == {"reproduced": 30, "close": 12, "not_reproducible": 3}
+    # four 'close' by deviation agree to the digits printed (digits: in printed.yaml)
+    assert counts == {"reproduced": 34, "close": 8, "not_reproducible": 3}
     nr = set(comp.loc[comp["status"] == "not_reproducible", "id"])
     assert nr == {"s3.xr_hat", "s4.tuned_frequency", "s4.a_over_d"}
     row = comp.set_index("id")
     assert row.loc["s3.xr_hat", "computed_value"] == pytest.approx(0.477, abs=5e-4)
     assert row.loc["s4.tuned_frequency", "computed_value"] == pytest.approx(0.2228, abs=5e-4)
-    assert row.loc["s3.C", "status"] == "close"
+    assert row.loc["s3.C", "status"] == "reproduced"  # 113 258 to two digits is 110 000
+    assert row.loc["s3.C", "note"].startswith("agrees to the 2 significant digit(s) printed")
+    assert row.loc["s3.x_hat", "status"] == "close"
     assert row.loc["s4.C", "status"] == "reproduced"
 
 

@@ -49,6 +49,7 @@ __all__ = [
     "STATUSES",
     "StudyInfo",
     "StudyOutput",
+    "agrees_to_digits",
     "classify",
     "get_path",
     "load_inputs",
@@ -156,6 +157,18 @@ def _rel_dev(printed: float, computed: float, abs_tol: float = 1e-12) -> float:
     return (computed - printed) / printed
 
 
+def agrees_to_digits(printed: float, computed: float, digits: int) -> bool:
+    """True if ``computed`` rounded to ``digits`` significant figures equals ``printed``.
+
+    This is the convention's "agrees to the significant digits the source
+    prints": 0.162 agrees with a printed 0.16 (two digits), 0.289 with 0.3 (one).
+    """
+    if not (math.isfinite(printed) and math.isfinite(computed)) or printed == 0.0:
+        return False
+    exponent = math.floor(math.log10(abs(printed))) - digits + 1
+    return abs(computed - printed) <= 0.5 * 10.0**exponent * (1 + 1e-12)
+
+
 def _flat(value: Any) -> list[tuple[str, float]]:
     arr = np.asarray(value, dtype=float)
     if arr.ndim == 0:
@@ -237,15 +250,19 @@ class StudyOutput:
             raise ValueError(f"{pid}: printed has {len(printed)} values, computed {len(ours)}")
         notes = " ".join(x for x in (entry.get("note"), note) if x)
         changed = self.depends_changed(entry.get("depends_on"))
+        digits = entry.get("digits")
         rows = []
         for (suffix, pv), (_, cv) in zip(printed, ours, strict=True):
             rel = _rel_dev(pv, cv, float(entry.get("abs_tol", 1e-12)))
-            st = status or classify(rel)
+            to_digits = digits is not None and agrees_to_digits(pv, cv, int(digits))
+            st = status or ("reproduced" if to_digits else classify(rel))
             row_note = notes
+            if to_digits and abs(rel) > REPRODUCED_REL:
+                row_note = f"agrees to the {digits} significant digit(s) printed. {notes}".strip()
             if changed:
                 st = "not_applicable"
                 row_note = "inputs changed by the user: " + ", ".join(changed)
-            _check_status(pid, st, rel, row_note)
+            _check_status(pid, st, rel, row_note, to_digits)
             rows.append({
                 "id": pid + suffix, "quantity": entry["quantity"], "unit": entry.get("unit", "-"),
                 "source_value": pv, "computed_value": cv,
@@ -323,10 +340,10 @@ class StudyOutput:
         return manifest
 
 
-def _check_status(pid: str, status: str, rel: float, note: str) -> None:
+def _check_status(pid: str, status: str, rel: float, note: str, to_digits: bool = False) -> None:
     if status not in STATUSES:
         raise ValueError(f"{pid}: unknown status {status}")
-    if status == "reproduced" and not abs(rel) <= REPRODUCED_REL:
+    if status == "reproduced" and not (abs(rel) <= REPRODUCED_REL or to_digits):
         raise ValueError(f"{pid}: marked reproduced with deviation {rel:.3g}")
     if status == "close" and not abs(rel) <= CLOSE_REL:
         raise ValueError(f"{pid}: marked close with deviation {rel:.3g}")

@@ -9,6 +9,7 @@
   value: 0.30
   where: "Section 2, p. 693: 'typically about 30 %'"
   depends_on: [building_utube.m_kg, building_utube.mu, building_utube.height_m, building_utube.plan_m, building_utube.bulk_density_kg_m3]
+  digits: 1
   note: "a 'typical' value (one significant digit); M = m/mu = 12.5e6 kg against 43.2e6 kg gives 0.289, which rounds to the printed 0.3 (spec: R)."
 - id: s2.f_opt_below_one
   quantity: "optimum tuning ratio 'slightly lower than unity', mu = 0.02 (1 = holds)"
@@ -142,6 +143,7 @@
   value: 110000
   where: "Section 3, p. 696"
   depends_on: [example_v2_250t, constants]
+  digits: 2
   note: "two significant figures; the inverted ratio omega_O/Omega_O gives 111 000 (+0.9 %), no ratio 112 100 (+1.9 %), the recomputed chain sigma_r 119 400 (+8.6 %). Section 4 fixes the ratio to f. The simulated optimum is flat around 110-130 k (optimisation scan)."
 - id: s3.aref_1000yr
   quantity: "reference acceleration of the 1000-year return period, Fig. 4 building"
@@ -254,6 +256,7 @@
   value: 0.16
   where: "Section 4, p. 699"
   depends_on: [building_utube.mu, building_utube.f, building_utube.zeta1, building_utube.aref_10yr_mg, building_utube.fO_Hz, constants]
+  digits: 2
   note: "agrees to the two digits printed (0.162 m)."
 - id: s4.a_over_d
   quantity: "a/d of the orifice plate"
@@ -268,6 +271,7 @@
   value: 0.18
   where: "Section 4, p. 699"
   depends_on: [building_utube, simulation.cases.fig6, constants]
+  digits: 2
   note: "agrees to the two digits printed (zeta2_eq = 0.159, zeta_e = 0.0259)."
 - id: s4.xr_hat_1000yr
   quantity: "peak relative motion x_hat_r at the 1000-year level"
