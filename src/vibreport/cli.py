@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import logging
+import os
 import sys
 from pathlib import Path
 
@@ -46,7 +47,12 @@ def _logging_to(path: str | None):
 
 
 def run_from_snakemake(smk) -> None:
-    """Entry point of every study rule: the rule's name is the study id."""
+    """Entry point of every study rule: the rule's name is the study id.
+
+    Compiled kernels (numba) use the rule's ``threads``, not every core: the
+    script runs in a fresh interpreter, so the variable is set before numba loads.
+    """
+    os.environ.setdefault("NUMBA_NUM_THREADS", str(max(1, int(smk.threads))))
     from vibreport.study import run_study
 
     with _logging_to(smk.log[0] if smk.log else None):
