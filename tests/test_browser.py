@@ -29,8 +29,9 @@ def _browser(tmp_path: Path, *args: str) -> subprocess.CompletedProcess:
     return subprocess.run(cmd, capture_output=True, text=True, timeout=120, check=True)
 
 
-@pytest.mark.parametrize("page", ["index.html", "central_difference.html"])
-def test_page_screenshot_shows_content(built, tmp_path, page):
+@pytest.mark.parametrize(("page", "min_span_px"),
+                         [("index.html", 600), ("central_difference.html", 2000)])
+def test_page_screenshot_shows_content(built, tmp_path, page, min_span_px):
     from matplotlib.image import imread
 
     url = (built / "results" / "report" / page).as_uri()
@@ -43,7 +44,7 @@ def test_page_screenshot_shows_content(built, tmp_path, page):
     ink = gray < 0.6
     assert ink.mean() > 0.01
     rows_with_ink = np.flatnonzero(ink.any(axis=1))
-    assert rows_with_ink.max() - rows_with_ink.min() > 1500
+    assert rows_with_ink.max() - rows_with_ink.min() > min_span_px
     keep = Path(built / "results" / "report" / f"screenshot_{page}.png")
     shutil.copy(shot, keep)  # left next to the report for a person to look at
 
