@@ -7,27 +7,19 @@ digits the spec prints: half a unit of the last printed digit, stated per test.
 
 from __future__ import annotations
 
-import copy
+import json
 
 import numpy as np
 import pandas as pd
 import pytest
 
 from vibreport.numerics import integrators as itg
-from vibreport.study import run_study
-
-
-def run_without_figure_files(cfg, out):
-    """Run the study; figures are built but not written (saves a few seconds)."""
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setattr("vibreport.plotting.save_figure", lambda fig, stem: None)
-        return run_study("central_difference", cfg, out)
 
 
 @pytest.fixture(scope="module")
-def cd(default_config, tmp_path_factory):
-    out = tmp_path_factory.mktemp("cd") / "central_difference"
-    manifest = run_without_figure_files(copy.deepcopy(default_config["central_difference"]), out)
+def cd(default_results):
+    out = default_results("central_difference")
+    manifest = json.loads((out / "manifest.json").read_text())
 
     def table(name):
         return pd.read_csv(out / "tables" / f"{name}.csv")

@@ -23,10 +23,8 @@ def cfg():
 
 
 @pytest.fixture(scope="module")
-def outdir(cfg, tmp_path_factory):
-    out = tmp_path_factory.mktemp("fb") / "feeder_bowl"
-    run_study("feeder_bowl", copy.deepcopy(cfg), out)
-    return out
+def outdir(default_results):
+    return default_results("feeder_bowl")
 
 
 def test_outputs_follow_the_results_layout(outdir):

@@ -33,11 +33,10 @@ TABLE_CONTRACTS = {
 
 
 @pytest.fixture(scope="module", params=available_studies())
-def result(request, default_config, tmp_path_factory):
+def result(request, default_results):
     study = request.param
-    out = tmp_path_factory.mktemp(study) / study
-    manifest = run_study(study, default_config[study], out)
-    return study, out, manifest
+    out = default_results(study)
+    return study, out, json.loads((out / "manifest.json").read_text())
 
 
 def test_contract_files(result):

@@ -24,10 +24,8 @@ def cfg(default_config):
 
 
 @pytest.fixture(scope="module")
-def default_run(cfg, tmp_path_factory):
-    out = tmp_path_factory.mktemp("tmd") / ID
-    run_study(ID, copy.deepcopy(cfg), out)
-    return out
+def default_run(default_results):
+    return default_results(ID)
 
 
 def _small(cfg, n=20):
