@@ -215,7 +215,14 @@ def test_monte_carlo_over_budget_refused_before_running(cfg):
     with pytest.raises(ConfigError, match="estimated 2.5") as err:
         study.validate(c)
     assert err.value.path == "tuned_mass_dampers.simulation.n_samples"
-    assert "use n_samples <=" in str(err.value)
+    assert "use n_samples <= 39 or raise the budget" in str(err.value)  # 1e8 / 2.53e6 per sample
+
+
+def test_monte_carlo_budget_below_two_samples(cfg):
+    c = copy.deepcopy(cfg)
+    c["simulation"]["max_sample_steps"] = 1.0e6
+    with pytest.raises(ConfigError, match=r"raise the budget \(n_samples = 2 needs 5.0"):
+        study.validate(c)
 
 
 def test_band_above_nyquist(cfg):

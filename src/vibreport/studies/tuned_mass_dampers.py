@@ -140,11 +140,13 @@ def _validate_simulation(cfg: dict) -> None:
     budget = float(sim["max_sample_steps"])
     if total > budget:
         per_sample = total / sim["n_samples"]
+        largest = int(budget // per_sample)
+        fix = (f"use n_samples <= {largest} or raise the budget" if largest >= 2 else
+               f"raise the budget (n_samples = 2 needs {2 * per_sample:.3g})")
         raise ConfigError(
             f"{P}.simulation.n_samples", sim["n_samples"],
             f"the Monte Carlo would cost an estimated {total:.3g} sample-steps, above the budget "
-            f"simulation.max_sample_steps = {budget:.3g}; use n_samples <= "
-            f"{int(budget // per_sample)} or raise the budget")
+            f"simulation.max_sample_steps = {budget:.3g}; {fix}")
 
 
 # =========================================================================== run
