@@ -24,9 +24,12 @@ jobs:
         with:
           python-version: "3.11"
       - name: Install
-        run: python -m pip install -e .
-      - name: Lint the workflow
-        run: snakemake --lint
+        run: python -m pip install -e ".[dev]"
+      - name: Lint the workflow and the package
+        run: |
+          snakemake --lint
+          snakefmt --check Snakefile workflow/rules
+          ruff check src tests benchmarks
       - name: Build every study and the reports
         run: snakemake --cores 2
       - name: Nothing left to do

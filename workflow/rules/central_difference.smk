@@ -1,22 +1,21 @@
-"""Study central_difference: the automobile central-difference examples (source 000).
-
-REQUIRED INPUTS: config section `central_difference`.
-OUTPUTS: results/central_difference/ (tables/, figures/, source_comparison.csv,
-checks.csv, manifest.json).
-"""
+# Study central_difference: the automobile central-difference examples (source 000).
+#
+# REQUIRED INPUTS: config section `central_difference`.
+# OUTPUTS: results/central_difference/ (tables/, figures/, source_comparison.csv,
+# checks.csv, manifest.json).
 
 
 rule central_difference:
     """Examples 1 and 2 by central difference, exact reference, stability, convergence."""
     output:
         directory("results/central_difference"),
-    params:
-        **study_params("central_difference"),
     log:
         "logs/central_difference.log",
     benchmark:
         "results/benchmarks/central_difference.tsv"
     conda:
         "../envs/vibreport.yaml"
+    params:
+        **study_params("central_difference"),
     script:
         "../scripts/run_study.py"

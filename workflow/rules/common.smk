@@ -1,10 +1,10 @@
-"""Helpers shared by the workflow files: config validation and per-study params.
+# Helpers shared by the workflow files: config validation and per-study params.
+#
+# The config is validated once, when the workflow starts: the schema
+# (config/schema.yaml), then each enabled study's own checks. A rejected config
+# stops the run before any job starts, with one message naming the key path, the
+# bad value and what is allowed.
 
-The config is validated once, when the workflow starts: the schema
-(config/schema.yaml), then each enabled study's own checks. A rejected config
-stops the run before any job starts, with one message naming the key path, the
-bad value and what is allowed.
-"""
 
 import sys
 from pathlib import Path

@@ -1,22 +1,21 @@
-"""Study feeder_bowl: vibratory feeder bowl, spring-plate reconfiguration (source 004).
-
-REQUIRED INPUTS: config section `feeder_bowl`.
-OUTPUTS: results/feeder_bowl/ (tables/, figures/, source_comparison.csv,
-checks.csv, manifest.json).
-"""
+# Study feeder_bowl: vibratory feeder bowl, spring-plate reconfiguration (source 004).
+#
+# REQUIRED INPUTS: config section `feeder_bowl`.
+# OUTPUTS: results/feeder_bowl/ (tables/, figures/, source_comparison.csv,
+# checks.csv, manifest.json).
 
 
 rule feeder_bowl:
     """Torsional 1-DOF feeder bowl: source chain, plate-set search, damping, stress, robustness."""
     output:
         directory("results/feeder_bowl"),
-    params:
-        **study_params("feeder_bowl"),
     log:
         "logs/feeder_bowl.log",
     benchmark:
         "results/benchmarks/feeder_bowl.tsv"
     conda:
         "../envs/vibreport.yaml"
+    params:
+        **study_params("feeder_bowl"),
     script:
         "../scripts/run_study.py"

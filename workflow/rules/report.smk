@@ -1,9 +1,8 @@
-"""The reports: HTML pages and one Markdown file from every enabled study.
-
-REQUIRED INPUTS: results/<study>/ of every enabled study; templates/.
-OUTPUTS: results/report/index.html, results/report/<study>.html,
-results/report/report.md.
-"""
+# The reports: HTML pages and one Markdown file from every enabled study.
+#
+# REQUIRED INPUTS: results/<study>/ of every enabled study; templates/.
+# OUTPUTS: results/report/index.html, results/report/<study>.html,
+# results/report/report.md.
 
 
 rule report:
@@ -15,15 +14,15 @@ rule report:
         index="results/report/index.html",
         markdown="results/report/report.md",
         pages=expand("results/report/{study}.html", study=ENABLED),
-    params:
-        studies=ENABLED,
-        code=code_digest("report.py"),
-        config_digest=config_digest(config),
     log:
         "logs/report.log",
     benchmark:
         "results/benchmarks/report.tsv"
     conda:
         "../envs/vibreport.yaml"
+    params:
+        studies=ENABLED,
+        code=code_digest("report.py"),
+        config_digest=config_digest(config),
     script:
         "../scripts/render_report.py"
