@@ -20,7 +20,7 @@ __all__ = ["__version__", "code_digest"]
 _SHARED = ("__init__.py", "study.py", "config.py", "plotting.py", "tables.py", "vibreport.mplstyle")
 
 
-def code_digest(*parts: str) -> str:
+def code_digest(*parts: str, root: str | Path | None = None) -> str:
     """Digest of the package code a workflow job depends on.
 
     Parameters
@@ -29,6 +29,8 @@ def code_digest(*parts: str) -> str:
         Paths relative to the package root (``"studies/central_difference.py"``,
         ``"numerics"``, ``"data/central_difference"``). A directory contributes
         every file below it. The shared modules are always included.
+    root : path, optional
+        The package directory (default: this installed package).
 
     Returns
     -------
@@ -36,7 +38,7 @@ def code_digest(*parts: str) -> str:
         ``"<version>+<sha256 prefix>"``. Snakemake receives it through
         ``params:``, so a fix to a study's code reruns that study.
     """
-    root = Path(__file__).parent
+    root = Path(root) if root is not None else Path(__file__).parent
     h = hashlib.sha256()
     for rel in sorted({*_SHARED, *parts}):
         node = root / rel

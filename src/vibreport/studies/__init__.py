@@ -1,7 +1,8 @@
 """One module per documented study.
 
 A study plugs in by adding, under its id: this package's module
-``<id>.py`` (``STUDY``, ``validate``, ``run`` and optionally ``CODE_DEPENDS``),
+``<id>.py`` (``STUDY``, ``validate``, ``run``; optionally ``CODE_DEPENDS``, package
+files the study reads that it does not import),
 ``vibreport/data/<id>/{inputs,printed}.yaml``, the rule file
 ``workflow/rules/<id>.smk``, the template section ``templates/studies/<id>.md.j2``,
 and its sections of ``config/config.yaml`` and ``config/schema.yaml``.
@@ -10,8 +11,10 @@ Nothing in the frame needs to change.
 
 from __future__ import annotations
 
+import ast
 import importlib
 import pkgutil
+from pathlib import Path
 from types import ModuleType
 
 __all__ = ["available_studies", "load_study", "study_code_parts"]
@@ -33,6 +36,45 @@ def load_study(study_id: str) -> ModuleType:
 
 
 def study_code_parts(study_id: str) -> tuple[str, ...]:
-    """Package paths whose content determines a study's results (for the rerun digest)."""
+    """Package paths whose content determines a study's results (for the rerun digest).
+
+    The study module, its package data, every ``vibreport`` module it imports
+    (followed transitively through the source, so the list cannot go stale) and
+    anything extra it names in ``CODE_DEPENDS``.
+    """
     module = load_study(study_id)
-    return (f"studies/{study_id}.py", f"data/{study_id}", *getattr(module, "CODE_DEPENDS", ()))
+    imported = sorted(_imported_files(f"studies/{study_id}.py"))
+    extra = getattr(module, "CODE_DEPENDS", ())
+    return tuple(dict.fromkeys([f"studies/{study_id}.py", f"data/{study_id}", *imported, *extra]))
+
+
+_ROOT = Path(__file__).resolve().parents[1]
+
+
+def _module_file(name: str) -> str | None:
+    """Package-relative file of module ``vibreport.x.y``, or None if it is not one."""
+    parts = name.split(".")[1:]
+    for candidate in (Path(*parts).with_suffix(".py") if parts else None,
+                      Path(*parts, "__init__.py")):
+        if candidate is not None and (_ROOT / candidate).is_file():
+            return candidate.as_posix()
+    return None
+
+
+def _imported_files(rel: str, seen: set[str] | None = None) -> set[str]:
+    """Files of the ``vibreport`` modules imported by ``rel``, transitively."""
+    seen = set() if seen is None else seen
+    tree = ast.parse((_ROOT / rel).read_text(encoding="utf-8"))
+    names = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            names += [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            names += [node.module, *(f"{node.module}.{a.name}" for a in node.names)]
+    for name in names:
+        if name == "vibreport" or name.startswith("vibreport."):
+            path = _module_file(name)
+            if path and path not in seen:
+                seen.add(path)
+                _imported_files(path, seen)
+    return seen

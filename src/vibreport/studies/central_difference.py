@@ -48,8 +48,6 @@ STUDY = StudyInfo(
              "printed digit, with the exact solution, convergence, stability limit and the "
              "time-step claim tested."),
 )
-CODE_DEPENDS = ("numerics/integrators.py", "numerics/linear.py", "numerics/sdof.py")
-
 KEY = "central_difference"
 #: Time steps of the source's worked examples (s); they are source data, not config.
 SOURCE_DT = {"ex1": 0.04, "ex2": 0.05}

@@ -89,9 +89,6 @@ STUDY = StudyInfo(
              "inventory under its own model; damping negligible, but start-up overshoot and "
              "plate stress break the limits."),
 )
-CODE_DEPENDS = ("studies/_feeder_bowl_model.py", "studies/_feeder_bowl_outputs.py",
-                "numerics/sdof.py", "numerics/plates.py", "numerics/air_damping.py")
-
 STUDY_ID = STUDY.id
 N_FE_ELEMENTS = 10  #: beam elements of the finite-element stiffness check (spec C1)
 PLATE_TYPES = ("thick", "thin")

@@ -43,16 +43,6 @@ STUDY = StudyInfo(
     summary=("Linear, V² and friction TMDs on a wind-excited building: exact H2 design charts, "
              "Rayleigh-energy linearisation and a compiled Monte Carlo of 30-minute records."),
 )
-CODE_DEPENDS = (
-    "studies/_tmd_chain.py",
-    "studies/_tmd_mc.py",
-    "studies/_tmd_figures.py",
-    "studies/_tmd_claims.py",
-    "numerics/random_vibration.py",
-    "numerics/tmd.py",
-    "numerics/linearization.py",
-    "numerics/monte_carlo.py",
-)
 P = STUDY.id  # key-path prefix of error messages
 #: statistical Monte Carlo checks sharing the 5 % family-wise error (4 linear + 3 V^2)
 N_MC_CHECKS = 7
