@@ -152,7 +152,7 @@ class _Prose:
             latex = caller()
         no = self.num.add("equations", name)
         if self.fmt == "md":
-            return f"\n$$\n{latex.strip()} \\qquad ({no})\n$$\n"
+            return f"\n\n$$\n{latex.strip()} \\qquad ({no})\n$$\n\n"
         mathml = latex_to_mathml(latex.strip(), display="block")
         return "\n" + self._hold(
             f'<div class="equation" id="{anchor("eq", no)}">{mathml}'
