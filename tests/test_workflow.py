@@ -3,14 +3,20 @@
 Covers the frame issue's "done when" list: a dry run, a real run, nothing to do
 afterwards, an edit of one study's input reruns only that study and the report,
 a bad value is rejected before anything runs and leaves results/ untouched,
-`snakemake --lint` is clean, and two clean builds are byte-identical.
+`snakemake --lint` is clean, two clean builds are byte-identical, and a killed
+run leaves nothing a rerun would accept.
 """
 
 from __future__ import annotations
 
+import os
+import signal
+import subprocess
+import time
+
 import pytest
 import yaml
-from wf_helpers import checksums, copy_repo, edit_config, planned_rules, smk
+from wf_helpers import SNAKEMAKE, checksums, copy_repo, edit_config, planned_rules, smk
 
 pytestmark = [pytest.mark.slow, pytest.mark.workflow]
 
@@ -95,3 +101,33 @@ def test_two_clean_builds_are_byte_identical(built, repo, tmp_path):
     first, second = checksums(built / "results"), checksums(wd / "results")
     assert first.keys() == second.keys()
     assert [k for k in first if first[k] != second[k]] == []
+
+
+def test_killed_run_leaves_nothing_a_rerun_would_accept(repo, tmp_path):
+    """SIGKILL in the middle of a study: no results/<study>, and the rerun redoes it."""
+
+    def only_central_difference(cfg):
+        for study, section in cfg.items():
+            section["enabled"] = study == "central_difference"
+
+    wd = copy_repo(repo, tmp_path)
+    edit_config(wd, only_central_difference)
+    partial = wd / "results" / ".central_difference.partial"
+    proc = subprocess.Popen([*SNAKEMAKE, "--cores", "1"], cwd=wd, start_new_session=True,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 120
+        while not (partial / "tables").exists():  # the study has started writing
+            assert proc.poll() is None, "the run ended before it could be killed"
+            assert time.monotonic() < deadline, "the study never started"
+            time.sleep(0.02)
+        os.killpg(proc.pid, signal.SIGKILL)
+    finally:
+        proc.wait(timeout=60)
+    assert not (wd / "results" / "central_difference").exists()
+    smk(wd, "--unlock")
+    assert "central_difference" in planned_rules(wd)
+    smk(wd, "--cores", "2")
+    assert (wd / "results" / "central_difference" / "manifest.json").is_file()
+    assert not partial.exists()
+    assert planned_rules(wd) == set()
