@@ -193,7 +193,7 @@ class _Prose:
 
     def _finish(self, text: str) -> str:
         if self.fmt == "md" or not text:
-            return text
+            return re.sub(r"\n{3,}", "\n\n", text)
         text = _INLINE_MATH.sub(
             lambda m: self._hold(latex_to_mathml(m.group(1), display="inline")), text)
         html = self._md.render(text)
