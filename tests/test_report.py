@@ -121,10 +121,13 @@ def test_collapse_notes_keeps_first_and_non_reproduced():
         ["P[0,0]", "q", "u", "1", "1", "0", "reproduced", "typo in P[1,1]"],
         ["P[0,1]", "q", "u", "1", "1", "0", "reproduced", "typo in P[1,1]"],
         ["P[1,1]", "q", "u", "1", "1.02", "0.02", "close", "typo in P[1,1]"],
-        ["Q", "q", "u", "1", "1", "0", "reproduced", "typo in P[1,1]"],
+        ["Q", "q", "u", "1", "1", "-0.0518296", "reproduced", "typo in P[1,1]"],
+        ["L", "q", "u", "", "1", "", "not_reproducible", "lost in the OCR"],
     ]
-    assert [r[7] for r in _collapse_notes(rows)] == [
-        "typo in P[1,1]", "", "typo in P[1,1]", "typo in P[1,1]"]
+    shown = _collapse_notes(rows)
+    assert [r[7] for r in shown] == [
+        "typo in P[1,1]", "", "typo in P[1,1]", "typo in P[1,1]", "lost in the OCR"]
+    assert [r[5] for r in shown] == ["0 %", "0 %", "+2 %", "-5.18 %", ""]
 
 
 @pytest.mark.parametrize("bad", [None, float("nan"), "text"])

@@ -224,6 +224,7 @@ def _rows(df: pd.DataFrame, limit: int | None = None) -> list[list[str]]:
 def _collapse_notes(rows: list[list[str]]) -> list[list[str]]:
     """Show a printed entry's note once: on its first component and on non-reproduced rows.
 
+    The relative deviation is shown in percent.
     The CSV keeps the note on every row; the pages drop the repeats of a reproduced
     vector or matrix entry, which would otherwise fill the table with copies.
     """
@@ -232,8 +233,19 @@ def _collapse_notes(rows: list[list[str]]) -> list[list[str]]:
         base, status, note = row[0].split("[", 1)[0], row[6], row[7]
         shown = note if (base, note) != previous or status != "reproduced" else ""
         previous = (base, note)
-        out.append([*row[:7], shown])
+        out.append([*row[:5], _rel_text(row[5]), row[6], shown])
     return out
+
+
+def _rel_text(cell: str) -> str:
+    """Relative deviation as a signed percentage (``-5.18 %``) for the pages."""
+    try:
+        value = float(cell)
+    except ValueError:
+        return cell
+    if value == 0:
+        return "0 %"
+    return f"{100 * value:+.3g} %"
 
 
 def study_context(study_id: str, study_no: int, results_dir: Path, template_dir: Path,

@@ -257,7 +257,7 @@
   where: "Section 4, p. 699"
   depends_on: [building_utube.mu, building_utube.f, building_utube.zeta1, building_utube.aref_10yr_mg, building_utube.fO_Hz, constants]
   digits: 2
-  note: "agrees to the two digits printed (0.162 m)."
+  note: "ours 0.162 m."
 - id: s4.a_over_d
   quantity: "a/d of the orifice plate"
   unit: "-"
@@ -272,7 +272,7 @@
   where: "Section 4, p. 699"
   depends_on: [building_utube, simulation.cases.fig6, constants]
   digits: 2
-  note: "agrees to the two digits printed (zeta2_eq = 0.159, zeta_e = 0.0259)."
+  note: "zeta2_eq = 0.159, zeta_e = 0.0259."
 - id: s4.xr_hat_1000yr
   quantity: "peak relative motion x_hat_r at the 1000-year level"
   unit: "m"
