@@ -341,11 +341,11 @@ def test_frequency_response_table(cd):
 def test_prose_renders_with_the_findings(cd, repo, fmt):
     from vibreport.report import study_context
 
-    ctx = study_context("central_difference", 1, cd["out"].parent, repo / "templates", fmt)
-    text = " ".join(ctx["prose"].values())
+    prose = study_context("central_difference", 1, cd["out"].parent, repo / "templates")["prose"]
+    text = " ".join(prose[fmt].values())
     for phrase in ("0.0885061", "load at the new time", "It is not a physical effect",
                    "+4.64 %", "-8.55 %", "ASSUMED mass", "0.02680 for 0.02660", "1.4112",
                    "Missing pages"):
         assert phrase in text, phrase
     if fmt == "html":
-        assert "<math" in text and "$" not in ctx["prose"]["model"]
+        assert "<math" in text and "$" not in prose["html"]["model"]

@@ -248,14 +248,15 @@ def _rel_text(cell: str) -> str:
     return f"{100 * value:+.3g} %"
 
 
-def study_context(study_id: str, study_no: int, results_dir: Path, template_dir: Path,
-                  fmt: str) -> dict[str, Any]:
-    """Everything one study's page (or Markdown section) shows.
+def study_context(study_id: str, study_no: int, results_dir: Path,
+                  template_dir: Path) -> dict[str, Any]:
+    """Everything one study's page and Markdown section show, read once for both.
 
     Keys: ``id, no, title, source, source_title, summary, code, config_digest,
-    inputs, comparison, counts, checks, checks_passed, figures, tables, prose``.
-    Figure and table entries carry their number and paths relative to
-    ``results_dir``.
+    inputs, comparison, counts, checks, checks_passed, figures, tables, prose``;
+    ``prose`` maps each output format (``html``, ``md``) to the rendered blocks of
+    the study's template section. Figure and table entries carry their number and
+    paths relative to ``results_dir``.
     """
     root = results_dir / study_id
     manifest = json.loads((root / "manifest.json").read_text(encoding="utf-8"))
@@ -295,8 +296,11 @@ def study_context(study_id: str, study_no: int, results_dir: Path, template_dir:
         i["origin_text"] = "changed by the user" if i["changed"] else i["origin"]
 
     prose_ctx = {"r": manifest["results"], "inputs": inputs, "manifest": manifest}
-    prose = _Prose(_prose_env(template_dir), fmt, num).render(
-        f"studies/{study_id}.md.j2", prose_ctx)
+    env = _prose_env(template_dir)
+    section = f"studies/{study_id}.md.j2"
+    prose = {"html": {k: Markup(v) for k, v in
+                      _Prose(env, "html", num).render(section, prose_ctx).items()},
+             "md": _Prose(env, "md", num).render(section, prose_ctx)}
     return {
         "id": study_id, "no": study_no, "title": manifest["title"],
         "source": manifest["source"], "source_title": manifest["source_title"],
@@ -350,10 +354,10 @@ def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, templa
     written = []
     html_env = _page_env(template_dir, autoescape=True)
     md_env = _page_env(template_dir, autoescape=False)
-    html_ctx = [study_context(s, i + 1, results_dir, template_dir, "html")
+    contexts = [study_context(s, i + 1, results_dir, template_dir)
                 for i, s in enumerate(studies)]
-    for c in html_ctx:
-        c["prose"] = {k: Markup(v) for k, v in c["prose"].items()}
+    html_ctx = [{**c, "prose": c["prose"]["html"]} for c in contexts]
+    md_ctx = [{**c, "prose": c["prose"]["md"]} for c in contexts]
     nav = [{"id": c["id"], "no": c["no"], "title": c["title"]} for c in html_ctx]
     common = {"provenance": provenance, "nav": nav, "rel": "../", "statuses": STATUSES}
 
@@ -367,8 +371,6 @@ def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, templa
                         encoding="utf-8")
         written.append(page)
 
-    md_ctx = [study_context(s, i + 1, results_dir, template_dir, "md")
-              for i, s in enumerate(studies)]
     md = out_dir / "report.md"
     md.write_text(md_env.get_template("report.md.j2").render(studies=md_ctx, **common),
                   encoding="utf-8")

@@ -41,7 +41,7 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from vibreport.config import ConfigError, config_digest
+from vibreport.config import config_digest
 from vibreport.tables import write_csv
 
 __all__ = [
@@ -54,6 +54,7 @@ __all__ = [
     "get_path",
     "load_inputs",
     "load_printed",
+    "package_versions",
     "run_study",
 ]
 
@@ -423,5 +424,3 @@ def package_versions() -> dict[str, str]:
             out[name] = "not installed"
     return out
 
-
-__all__ += ["ConfigError", "package_versions"]
