@@ -86,7 +86,10 @@ class StudyInfo:
 
 
 def _data_file(study_id: str, name: str) -> Path:
-    return Path(__file__).parent / "data" / study_id / name
+    """A study's package data: beside its code (``studies/<id>/``), else ``data/<id>/``."""
+    root = Path(__file__).parent
+    beside = root / "studies" / study_id / name
+    return beside if beside.is_file() else root / "data" / study_id / name
 
 
 def load_inputs(study_id: str) -> list[dict[str, Any]]:

@@ -42,6 +42,14 @@ def study_code_parts(study_id: str) -> tuple[str, ...]:
     (followed transitively through the source, so the list cannot go stale) and
     anything extra it names in ``CODE_DEPENDS``.
     """
+    if (_ROOT / "studies" / study_id / "__init__.py").is_file():
+        # a study package: its folder (code and package data) and what its modules import
+        own = f"studies/{study_id}"
+        imported: set[str] = set()
+        for f in sorted((_ROOT / own).rglob("*.py")):
+            imported |= _imported_files(f.relative_to(_ROOT).as_posix())
+        inside = sorted(p for p in imported if not p.startswith(own + "/"))
+        return tuple(dict.fromkeys([own, *inside]))
     module = load_study(study_id)
     imported = sorted(_imported_files(f"studies/{study_id}.py"))
     extra = getattr(module, "CODE_DEPENDS", ())
@@ -69,8 +77,14 @@ def _imported_files(rel: str, seen: set[str] | None = None) -> set[str]:
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             names += [a.name for a in node.names]
-        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
             names += [node.module, *(f"{node.module}.{a.name}" for a in node.names)]
+        elif isinstance(node, ast.ImportFrom) and node.level > 0:
+            # relative import inside a package: resolve against this file's package
+            pkg = ["vibreport", *Path(rel).parent.parts]
+            base = pkg[: len(pkg) - (node.level - 1)]
+            mod = ".".join(base + ([node.module] if node.module else []))
+            names += [mod, *(f"{mod}.{a.name}" for a in node.names)]
     for name in names:
         if name == "vibreport" or name.startswith("vibreport."):
             path = _module_file(name)
