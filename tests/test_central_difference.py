@@ -183,7 +183,7 @@ def test_velocity_convergence(cd):
 
 
 def test_fitted_order_is_nan_for_a_diverged_run():
-    from vibreport.studies.central_difference import fitted_order
+    from vibreport.studies.central_difference.model import fitted_order
 
     assert fitted_order([0.1, 0.05], [1e-3, 2.5e-4]) == pytest.approx(2.0, rel=1e-12)
     assert np.isnan(fitted_order([0.1, 0.05], [np.inf, 1e-3]))
