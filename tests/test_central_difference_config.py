@@ -14,9 +14,9 @@ import pandas as pd
 import pytest
 from scipy.linalg import eigh
 
-from vibreport.config import ConfigError, validate_config
+from vibreport.config import ConfigError
 from vibreport.studies import central_difference as cdmod
-from vibreport.study import run_study
+from vibreport.study import run_study, validate_config
 
 P = "central_difference"
 

@@ -6,7 +6,8 @@ import copy
 
 import pytest
 
-from vibreport.config import ConfigError, config_digest, format_path, validate_config
+from vibreport.config import ConfigError, config_digest, format_path
+from vibreport.study import validate_config
 
 SCHEMA = {
     "type": "object",

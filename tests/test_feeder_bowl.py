@@ -14,9 +14,10 @@ import yaml
 from scipy.integrate import solve_ivp
 from scipy.linalg import eig
 
-from vibreport.config import ConfigError, validate_config
+from vibreport.config import ConfigError
 from vibreport.numerics import sdof
 from vibreport.studies import feeder_bowl as fb
+from vibreport.study import validate_config
 
 ROOT = Path(__file__).resolve().parents[1]
 SPEC7 = 1e-6  # spec values printed to ~7 significant digits

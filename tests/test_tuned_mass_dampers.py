@@ -9,11 +9,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from vibreport.config import ConfigError, validate_config
+from vibreport.config import ConfigError
 from vibreport.studies import _tmd_chain as ch
 from vibreport.studies import _tmd_mc as mc
 from vibreport.studies import tuned_mass_dampers as study
-from vibreport.study import run_study
+from vibreport.study import run_study, validate_config
 
 ID = "tuned_mass_dampers"
 

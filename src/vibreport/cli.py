@@ -20,7 +20,7 @@ import os
 import sys
 from pathlib import Path
 
-from vibreport.config import ConfigError, load_yaml, validate_config
+from vibreport.config import ConfigError, load_yaml
 
 __all__ = ["main", "report_from_snakemake", "run_from_snakemake"]
 
@@ -100,6 +100,8 @@ def main(argv: list[str] | None = None) -> int:
     config = load_yaml(args.config)
     try:
         if args.cmd in ("validate", "run"):
+            from vibreport.study import validate_config
+
             validate_config(config, args.schema,
                             studies=[args.study] if args.cmd == "run" else None)
     except ConfigError as err:

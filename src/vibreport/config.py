@@ -1,9 +1,14 @@
-"""Config validation: the JSON schema first, then each study's own checks.
+"""Config errors, loading, digests and the JSON-schema check (a leaf: no vibreport imports).
 
 A rejected config raises :class:`ConfigError` with one message that names the
 key path, the bad value and what is allowed, e.g.::
 
     config error at central_difference.cases[0].dt: -0.04 is not allowed; must be > 0
+
+:func:`validate_schema` checks a config against ``config/schema.yaml``; the study
+runner's :func:`vibreport.study.validate_config` adds each study's own checks.
+Importing this module is cheap (``yaml`` only; ``jsonschema`` when a schema is
+checked), so studies and the workflow's start-up can use :class:`ConfigError`.
 """
 
 from __future__ import annotations
@@ -12,13 +17,14 @@ import hashlib
 import json
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import yaml
-from jsonschema import Draft202012Validator
-from jsonschema.exceptions import ValidationError
 
-__all__ = ["ConfigError", "config_digest", "format_path", "load_yaml", "validate_config"]
+if TYPE_CHECKING:
+    from jsonschema.exceptions import ValidationError
+
+__all__ = ["ConfigError", "config_digest", "format_path", "load_yaml", "validate_schema"]
 
 
 MISSING = object()  #: the value of a required key that is absent
@@ -116,16 +122,12 @@ def _error_rank(err: ValidationError):
     return (-len(err.absolute_path), format_path(err.absolute_path), err.validator)
 
 
-def validate_config(config: Mapping[str, Any], schema: str | Path | Mapping,
-                    studies: list[str] | None = None) -> None:
-    """Validate a workflow config; raise :class:`ConfigError` on the first problem.
+def validate_schema(config: Mapping[str, Any], schema: str | Path | Mapping) -> None:
+    """Check ``config`` against a JSON schema; raise :class:`ConfigError` on the first problem.
 
-    The schema check runs first (types, ranges, unknown keys) on the whole
-    config. Then each enabled study's ``validate(section)`` runs the checks a
-    schema cannot express (matrix shapes, symmetry, definiteness, consistent
-    vector lengths): every enabled study, or only those in ``studies``.
+    The deepest (most specific) error is reported: types, ranges, unknown keys.
     """
-    from vibreport.studies import load_study
+    from jsonschema import Draft202012Validator
 
     if not isinstance(schema, Mapping):
         schema = load_yaml(schema)
@@ -133,10 +135,6 @@ def validate_config(config: Mapping[str, Any], schema: str | Path | Mapping,
     errors = sorted(validator.iter_errors(config), key=_error_rank)
     if errors:
         raise _schema_error(errors[0])
-    for study_id, section in config.items():
-        wanted = studies is None or study_id in studies
-        if wanted and isinstance(section, Mapping) and section.get("enabled", False):
-            load_study(study_id).validate(section)
 
 
 def config_digest(config: Any) -> str:

@@ -33,16 +33,18 @@ import importlib.metadata
 import json
 import math
 import shutil
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import pandas as pd
 import yaml
 
-from vibreport.config import config_digest
-from vibreport.tables import write_csv
+from vibreport.config import config_digest, validate_schema
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 __all__ = [
     "ORIGINS",
@@ -56,6 +58,7 @@ __all__ = [
     "load_printed",
     "package_versions",
     "run_study",
+    "validate_config",
 ]
 
 #: Status of a source number (see the README and ``studies/README.md``).
@@ -298,6 +301,8 @@ class StudyOutput:
     # -- tables and figures ---------------------------------------------------
     def table(self, name: str, df: pd.DataFrame, caption: str, *, show: int | bool = 30) -> Path:
         """Write ``tables/<name>.csv``; ``show`` = rows shown in the report (False: link only)."""
+        from vibreport.tables import write_csv
+
         path = write_csv(df, self.root / "tables" / f"{name}.csv")
         self._tables.append({"name": name, "file": f"tables/{name}.csv", "caption": caption,
                              "show": int(show) if show is not True else 30,
@@ -315,6 +320,10 @@ class StudyOutput:
 
     # -- commit ---------------------------------------------------------------
     def finish(self, code: str = "") -> dict[str, Any]:
+        import pandas as pd
+
+        from vibreport.tables import write_csv
+
         missing = sorted(set(self.printed) - self._compared)
         if missing:
             raise ValueError(f"{self.info.id}: printed values without a comparison: {missing}")
@@ -382,6 +391,26 @@ def _plain(obj: Any) -> Any:
 
 
 # --------------------------------------------------------------------------- runner
+
+
+def validate_config(config: Mapping[str, Any], schema: str | Path | Mapping,
+                    studies: list[str] | None = None) -> None:
+    """Validate a workflow config; raise :class:`ConfigError` on the first problem.
+
+    The schema check runs first (types, ranges, unknown keys) on the whole
+    config. Then each enabled study's ``validate(section)`` runs the checks a
+    schema cannot express (matrix shapes, symmetry, definiteness, consistent
+    vector lengths): every enabled study, or only those in ``studies``. Only the
+    studies' light ``__init__``/``inputs`` modules are imported (no numba, scipy,
+    matplotlib or pandas).
+    """
+    from vibreport.studies import load_study
+
+    validate_schema(config, schema)
+    for study_id, section in config.items():
+        wanted = studies is None or study_id in studies
+        if wanted and isinstance(section, Mapping) and section.get("enabled", False):
+            load_study(study_id).validate(section)
 
 
 def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path) -> dict[str, Any]:

@@ -10,8 +10,9 @@ import sys
 from pathlib import Path
 
 from vibreport import code_digest
-from vibreport.config import ConfigError, config_digest, validate_config
+from vibreport.config import ConfigError, config_digest
 from vibreport.studies import available_studies, study_code_parts
+from vibreport.study import validate_config
 
 try:
     validate_config(config, Path(workflow.basedir) / "config" / "schema.yaml")
