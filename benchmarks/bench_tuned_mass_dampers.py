@@ -32,8 +32,9 @@ from scipy import integrate
 
 from vibreport.config import load_yaml
 from vibreport.numerics.monte_carlo import simulate, synthesize_unit_forces
-from vibreport.studies import _tmd_chain as ch
-from vibreport.studies import _tmd_mc as mc
+from vibreport.studies.tuned_mass_dampers import chain as ch
+from vibreport.studies.tuned_mass_dampers import inputs as tin
+from vibreport.studies.tuned_mass_dampers import simulation as mc
 from vibreport.study import run_study
 
 REPO = Path(__file__).resolve().parents[1]
@@ -41,8 +42,8 @@ REPO = Path(__file__).resolve().parents[1]
 
 def _setup(cfg):
     sim = cfg["simulation"]
-    sys = ch.system_from_cfg(cfg, "building_utube")
-    grid = mc.case_grid(sim, sys)
+    sys = tin.system_of(tin.parse(cfg), "building_utube")
+    grid = tin.case_grid(tin.parse(cfg).simulation, sys)
     n = sim["n_samples"]
     F = synthesize_unit_forces(n, grid.n_steps, grid.dt, 0.0, 4 * sys.Omega, [sim["seed"], 1])
     dampers = {"linear": ch.Damper("linear", 0.98, 0.0707), "v2": ch.Damper("v2", 0.98, 279000.0),
@@ -111,10 +112,10 @@ def bench_study(cfg) -> None:
         run_study("tuned_mass_dampers", copy.deepcopy(cfg), Path(tmp) / "tmd")
         el = time.perf_counter() - t0
     t0 = time.perf_counter()
-    runs = {case: mc.run_case(cfg, case) for case in mc.CASES}
-    for name, (case, _) in mc.SCANS.items():
-        mc.run_scan(cfg, name, runs[case])
-    mc.dt_halving(cfg, runs["fig6"], 70.0)
+    runs = {case: mc.run_case(tin.parse(cfg), case) for case in tin.CASES}
+    for name, (case, _) in tin.SCANS.items():
+        mc.run_scan(tin.parse(cfg), name, runs[case])
+    mc.dt_halving(tin.parse(cfg), runs["fig6"], 70.0)
     mc_el = time.perf_counter() - t0
     steps = sum(r.sample_steps for r in runs.values())
     print(f"whole study at the default config: {el:.2f} s wall "

@@ -10,8 +10,9 @@ import pandas as pd
 import pytest
 
 from vibreport.config import ConfigError
-from vibreport.studies import _tmd_chain as ch
-from vibreport.studies import _tmd_mc as mc
+from vibreport.studies.tuned_mass_dampers import chain as ch
+from vibreport.studies.tuned_mass_dampers import inputs as tin
+from vibreport.studies.tuned_mass_dampers import simulation as mc
 from vibreport.studies import tuned_mass_dampers as study
 from vibreport.study import run_study, validate_config
 
@@ -40,7 +41,7 @@ def _small(cfg, n=20):
 
 
 def test_section3_chain_spec_2_8(cfg):
-    s3 = ch.section3_chain(cfg)
+    s3 = ch.section3_chain(tin.parse(cfg))
     assert s3["zeta_e"] == pytest.approx(0.025, abs=5e-6)  # rule value sqrt(mu)/4
     assert s3["R"] == pytest.approx(7.0709, abs=5e-4)
     assert s3["a_hat_mg"] == pytest.approx(6.95, abs=5e-3)
@@ -53,7 +54,7 @@ def test_section3_chain_spec_2_8(cfg):
 
 
 def test_section4_chain_spec_2_9(cfg):
-    s4 = ch.section4_chain(cfg)
+    s4 = ch.section4_chain(tin.parse(cfg))
     assert s4["M_total_kg"] == pytest.approx(43.2e6)
     assert s4["M_over_total"] == pytest.approx(0.289, abs=5e-4)
     assert s4["mode_exponent_implied"] == pytest.approx(1.228, abs=5e-4)
@@ -76,9 +77,9 @@ def test_section4_chain_spec_2_9(cfg):
 
 
 def test_utube_1000yr_spec_2_9(cfg):
-    sys = ch.system_from_cfg(cfg, "building_utube")
+    sys = tin.system_of(tin.parse(cfg), "building_utube")
     r = ch.linearised_response(sys, ch.Damper("v2", 0.98, 279000.0), 70.0)
-    u = ch.utube_1000yr(cfg, r)
+    u = ch.utube_1000yr(tin.parse(cfg), r)
     assert r.zeta2_eq == pytest.approx(0.159, abs=5e-4)
     assert r.zeta_e == pytest.approx(0.0259, abs=5e-5)
     assert u["sigma_R_1000yr_m"] == pytest.approx(0.182, abs=5e-4)
@@ -98,7 +99,7 @@ FIG6 = [(5, 2.712, 0.112, 5.000, 0.0), (10, 4.877, 0.182, 6.806, 0.050),
 
 @pytest.mark.parametrize(("a", "ahat", "xr", "z2"), FIG4)
 def test_fig4_linearised_check_values(cfg, a, ahat, xr, z2):
-    sys = ch.system_from_cfg(cfg, "example_v2_250t")
+    sys = tin.system_of(tin.parse(cfg), "example_v2_250t")
     r = ch.linearised_response(sys, ch.Damper("v2", 0.99, 110000.0), a)
     # printed to 3 (a_hat, x_hat_r) and 4 (zeta2) decimals
     assert (r.a_hat_mg, r.xr_hat_m, r.zeta2_eq) == pytest.approx((ahat, xr, z2), abs=6e-4)
@@ -109,7 +110,7 @@ def test_fig4_linearised_check_values(cfg, a, ahat, xr, z2):
 
 @pytest.mark.parametrize(("a", "v_a", "v_x", "f_a", "f_x"), FIG6)
 def test_fig6_linearised_check_values(cfg, a, v_a, v_x, f_a, f_x):
-    sys = ch.system_from_cfg(cfg, "building_utube")
+    sys = tin.system_of(tin.parse(cfg), "building_utube")
     v = ch.linearised_response(sys, ch.Damper("v2", 0.98, 279000.0), a)
     fr = ch.linearised_response(sys, ch.Damper("friction", 0.98, 5560.0), a)
     assert (v.a_hat_mg, v.xr_hat_m) == pytest.approx((v_a, v_x), abs=6e-4)
@@ -122,8 +123,8 @@ def test_fig6_linearised_check_values(cfg, a, v_a, v_x, f_a, f_x):
 
 
 def test_friction_lockup_threshold_spec_6_13(cfg):
-    sys = ch.system_from_cfg(cfg, "building_utube")
-    a_lock = ch.friction_lock_mg(sys, 0.98, 5560.0)
+    sys = tin.system_of(tin.parse(cfg), "building_utube")
+    a_lock = tin.friction_lock_mg(sys, 0.98, 5560.0)
     assert a_lock == pytest.approx(6.71, abs=5e-3)
     d = ch.Damper("friction", 0.98, 5560.0)
     assert not ch.linearised_response(sys, d, 0.99 * a_lock).slipping
@@ -133,7 +134,7 @@ def test_friction_lockup_threshold_spec_6_13(cfg):
 def test_normalisation_options(cfg):
     c = copy.deepcopy(cfg)
     c["constants"]["zeta2_normalisation"] = "own"
-    s4, s4p = ch.section4_chain(c), ch.section4_chain(cfg)
+    s4, s4p = ch.section4_chain(tin.parse(c)), ch.section4_chain(tin.parse(cfg))
     # spec 2.11 finds -2.1 % / -1.9 % against the printed C and F_r when only the c <-> zeta2
     # conversion changes (C scales with f); reading the rule zeta2 = sqrt(mu)/2 as own-normalised
     # also changes R and sigma_R, and the whole chain moves by about -3 %: either way the
@@ -143,20 +144,20 @@ def test_normalisation_options(cfg):
     assert s4p["C"] / 279000 - 1 == pytest.approx(0.0, abs=5e-4)
     c = copy.deepcopy(cfg)
     c["constants"]["zeta_e_with_zeta1"] = True
-    assert ch.section4_chain(c)["a_hat_mg"] == pytest.approx(9.64, abs=5e-3)
+    assert ch.section4_chain(tin.parse(c))["a_hat_mg"] == pytest.approx(9.64, abs=5e-3)
 
 
 def test_cost_estimate_matches_the_run(cfg):
     c = _small(cfg, n=4)
-    est = mc.estimate_cost(c)
-    runs = {case: mc.run_case(c, case) for case in mc.CASES}
+    est = tin.estimate_cost(tin.parse(c))
+    runs = {case: mc.run_case(tin.parse(c), case) for case in tin.CASES}
     done = {case: r.sample_steps for case, r in runs.items()}
-    assert done == {case: est[case] for case in mc.CASES}
+    assert done == {case: est[case] for case in tin.CASES}
     before = runs["fig4"].sample_steps
-    mc.run_scan(c, "fig4_C", runs["fig4"])
+    mc.run_scan(tin.parse(c), "fig4_C", runs["fig4"])
     assert runs["fig4"].sample_steps - before == est["fig4_C"]
     before = runs["fig6"].sample_steps
-    mc.dt_halving(c, runs["fig6"], 70.0)
+    mc.dt_halving(tin.parse(c), runs["fig6"], 70.0)
     assert runs["fig6"].sample_steps - before == est["dt_halving"]
 
 
@@ -322,8 +323,8 @@ def test_rayleigh_moments_check_11():
 def test_dt_halving_small(cfg):
     # check 6.8 on 4 samples: same continuous forces at dt and dt/2, < 0.5 % change
     c = _small(cfg, n=4)
-    run = mc.run_case(c, "fig6")
-    rows = pd.DataFrame(mc.dt_halving(c, run, 70.0))
+    run = mc.run_case(tin.parse(c), "fig6")
+    rows = pd.DataFrame(mc.dt_halving(tin.parse(c), run, 70.0))
     for _, g in rows.groupby(["damper", "calibration"]):
         g = g.sort_values("dt_s")
         for q in ("a_peak_mg", "xr_peak_m"):
@@ -338,12 +339,12 @@ def test_v2_feedback_check_6_6(cfg):
     from vibreport.numerics.random_vibration import band_variance
 
     c = _small(cfg, n=20)
-    run = mc.run_case(c, "fig4")
+    run = mc.run_case(tin.parse(c), "fig4")
     d = next(x for x in run.dampers if x.kind == "v2")
     p = next(p for p in run.points if p.damper == "v2" and p.aref_mg == 45.0
              and p.calibration == "gaussian")
     z2 = float(lz.zeta2_equivalent("v2", d.p, p.sigma_r_m, run.sys.m, run.sys.Omega, d.f))
-    A, b = system_matrices(run.sys.primary(), ch.Damper("linear", d.f, z2).tmd_spec(run.sys))
+    A, b = system_matrices(ch.primary(run.sys), ch.Damper("linear", d.f, z2).tmd_spec(run.sys))
     sc = run.scale_for("gaussian", 45.0)
     pred = np.sqrt(band_variance(A, b, np.eye(4)[0], sc**2, 0.0, 4 * run.sys.Omega,
                                  points=[run.sys.Omega]))

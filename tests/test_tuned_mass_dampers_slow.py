@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from vibreport.numerics.monte_carlo import simulate, synthesize_unit_forces
-from vibreport.studies import _tmd_chain as ch
-from vibreport.studies import _tmd_mc as mc
+from vibreport.studies.tuned_mass_dampers import chain as ch
+from vibreport.studies.tuned_mass_dampers import inputs as tin
+from vibreport.studies.tuned_mass_dampers import simulation as mc
 
 pytestmark = pytest.mark.slow
 
@@ -24,10 +25,10 @@ def _peaks(cfg, per_period, band_hi, n, kind, p, aref, cal="gaussian"):
     c = copy.deepcopy(cfg)
     c["simulation"].update(dt_per_period=per_period, n_samples=n, batch_size=min(n, 20),
                            force_band_over_OmegaO=[0.0, band_hi])
-    run = mc.run_case(c, "fig6")
+    run = mc.run_case(tin.parse(c), "fig6")
     d = ch.Damper(kind, 0.98, p)
     sc = np.full(n, run.scale_for(cal, aref))
-    st = simulate(run.sys.primary(), d.tmd_spec(run.sys), run.forces, run.grid.dt,
+    st = simulate(ch.primary(run.sys), d.tmd_spec(run.sys), run.forces, run.grid.dt,
                   run.grid.n_warm, None, sc)
     if cal == "gaussian":
         return np.sqrt(np.mean(st.sigma_1**2)), np.sqrt(np.mean(st.sigma_r**2))
@@ -59,7 +60,7 @@ def test_seed_spread_of_100_sample_means(cfg):
     for seed in (5, 6):
         c = copy.deepcopy(cfg)
         c["simulation"]["seed"] = seed
-        run = mc.run_case(c, "fig6")
+        run = mc.run_case(tin.parse(c), "fig6")
         p = next(p for p in run.points if p.damper == "v2" and p.aref_mg == 20.0
                  and p.calibration == "sample_max")
         out.append(p.a_peak_mg)

@@ -1,4 +1,4 @@
-"""tuned_mass_dampers helpers: the table of the source's claims about Figs 4 and 6.
+"""tuned_mass_dampers claims: the table of the source's claims about Figs 4 and 6.
 
 Each claim gets a metric on the sample-max (S) and the Gaussian (G) basis with a
 95 % half-width, the linearised value where one exists, an explicit criterion
@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from vibreport.studies._tmd_mc import calibrations
+from .inputs import Inputs, calibrations
 
 Value = tuple[float, float]  #: (value, 95 % half-width)
 NAN2: Value = (float("nan"), float("nan"))
@@ -97,9 +97,9 @@ class _Claims:
                           "finding": finding})
 
 
-def _fig4_claims(cl: _Claims, d: _Data, cfg: dict) -> dict[str, float]:
-    e3 = cfg["example_v2_250t"]
-    levels = [float(a) for a in e3["aref_levels_mg"] if a >= 5]
+def _fig4_claims(cl: _Claims, d: _Data, inp: Inputs) -> dict[str, float]:
+    e3 = inp.example_v2_250t
+    levels = [float(a) for a in e3.aref_levels_mg if a >= 5]
     first = cl.cals[0]
     values: dict[str, float] = {}
     if not d.has("fig4", "v2"):
@@ -113,13 +113,13 @@ def _fig4_claims(cl: _Claims, d: _Data, cfg: dict) -> dict[str, float]:
                "max over 5-60 mg of a_peak(V2)/a_peak(linear)", "'favourably'",
                cl.metric(lambda c: max(acc_ratio(c))), np.nan, "<= 1.15", lambda x: x <= 1.15,
                "ratio range (S): " + _span(acc_ratio(first)))
-    C4 = next((x["C"] for x in cfg["simulation"]["cases"]["fig4"]["dampers"]
-               if x["type"] == "V2"), None)
+    C4 = next((x.C for x in inp.simulation.cases["fig4"].dampers
+               if x.type == "V2"), None)
     if C4 is not None:
         best = ", ".join(f"{d.scan_best('fig4_C', c):,.0f} ({c[0].upper()})" for c in cl.cals)
         cl.add("fig4_C", f"C = {C4:,.0f} N/(m/s)^2 was confirmed by the non-linear simulation",
                f"a_peak(C = {C4:,.0f})/min over the scan - 1 at "
-               f"{cfg['simulation']['optimisation_scans']['fig4_C']['aref_mg']:g} mg",
+               f"{inp.simulation.optimisation_scans['fig4_C'].aref_mg:g} mg",
                f"{C4:,.0f}", cl.metric(lambda c: d.scan_excess("fig4_C", C4, c)), np.nan,
                "<= 0.01 (within 1 % of the scan minimum)", lambda x: x <= 0.01,
                f"scan minimum at C = {best}")
@@ -144,7 +144,7 @@ def _fig4_claims(cl: _Claims, d: _Data, cfg: dict) -> dict[str, float]:
            "higher than the simulated ones", "mean over 5-60 mg of xr_lin/xr_sim - 1 (V2)",
            "0.20", cl.metric(over), np.nan, "0.10 to 0.30", lambda x: 0.10 <= x <= 0.30,
            "xr_lin/xr_sim range (S): " + _span(lin_sim(first, "xr_peak_m", "xr_hat_m")))
-    a1000 = float(e3["aref_1000yr_mg"])
+    a1000 = float(e3.aref_1000yr_mg)
     if d.has("fig4", "linear") and ("fig4", "linear", a1000) in d.lin:
         def motion_cut(c):
             r = _ratio(d.sim("fig4", "v2", a1000, c, "xr_peak_m"),
@@ -156,7 +156,7 @@ def _fig4_claims(cl: _Claims, d: _Data, cfg: dict) -> dict[str, float]:
                "lower than those of the optimised linear TMD",
                f"1 - xr(V2)/xr(linear) at {a1000:g} mg", "0.50", cl.metric(motion_cut), lin_cut,
                "0.40 to 0.60", lambda x: 0.40 <= x <= 0.60)
-    ad = float(e3["aref_design_mg"])
+    ad = float(e3.aref_design_mg)
 
     def reduction(c):
         a = d.sim("fig4", "v2", ad, c, "a_peak_mg")
@@ -173,15 +173,15 @@ def _fig4_claims(cl: _Claims, d: _Data, cfg: dict) -> dict[str, float]:
     return values
 
 
-def _fig6_claims(cl: _Claims, d: _Data, cfg: dict) -> None:
-    e4 = cfg["building_utube"]
-    a10, a70 = float(e4["aref_10yr_mg"]), float(e4["aref_1000yr_mg"])
-    d6 = {x["type"]: x for x in cfg["simulation"]["cases"]["fig6"]["dampers"]}
+def _fig6_claims(cl: _Claims, d: _Data, inp: Inputs) -> None:
+    e4 = inp.building_utube
+    a10, a70 = float(e4.aref_10yr_mg), float(e4.aref_1000yr_mg)
+    d6 = {x.type: x for x in inp.simulation.cases["fig6"].dampers}
     first = cl.cals[0]
     for name, key, par, sym in (("fig6_C", "V2", "C", "C"), ("fig6_Fr", "friction", "Fr", "F_r")):
         if key not in d6:
             continue
-        x0 = float(d6[key][par])
+        x0 = float(getattr(d6[key], par))
         best = ", ".join(f"{d.scan_best(name, c):,.0f} ({c[0].upper()})" for c in cl.cals)
         cl.add(f"{name}_opt", f"the linearised theory closely predicts the optimum {sym}",
                f"a_peak({sym} = {x0:,.0f})/min over the scan - 1", f"{x0:,.0f}",
@@ -224,14 +224,14 @@ def _fig6_claims(cl: _Claims, d: _Data, cfg: dict) -> None:
                "from the design point", f"a/a_ref at {a70:g} mg minus a/a_ref at {a10:g} mg",
                "'quickly'", cl.metric(falloff), lin_fall, ">= 0.15", lambda x: x >= 0.15)
     if d.has("fig6", "v2"):
-        a_max = float(e4["a_max_mg"])
+        a_max = float(e4.a_max_mg)
         cl.add("fig6_margin", "the 20 % margin (10 milli-g design) keeps the peak at or below "
                "12 milli-g at the 10-year level", f"a_peak(V2) at {a10:g} mg (milli-g)",
                f"<= {a_max:g}", cl.metric(lambda c: d.sim("fig6", "v2", a10, c, "a_peak_mg")),
                d.lin[("fig6", "v2", a10)].a_hat_mg, f"<= {a_max:g}", lambda x: x <= a_max)
 
 
-def build_claims(cfg: dict, table: pd.DataFrame, lin: dict, scans: pd.DataFrame):
+def build_claims(inp: Inputs, table: pd.DataFrame, lin: dict, scans: pd.DataFrame):
     """The claims table and the values the template and the source comparison need.
 
     Returns
@@ -243,10 +243,10 @@ def build_claims(cfg: dict, table: pd.DataFrame, lin: dict, scans: pd.DataFrame)
         ``min_reduction_S/G/lin`` and ``min_reduction_holds`` (1 = the simulated V^2 TMD
         reduces the design-level peak by at least 35 %, sample-max basis if run).
     """
-    cl = _Claims(calibrations(cfg["simulation"]))
+    cl = _Claims(calibrations(inp.simulation))
     data = _Data(table, lin, scans)
-    values = _fig4_claims(cl, data, cfg)
-    _fig6_claims(cl, data, cfg)
+    values = _fig4_claims(cl, data, inp)
+    _fig6_claims(cl, data, inp)
     s, g = values.get("min_reduction_S", np.nan), values.get("min_reduction_G", np.nan)
     values["min_reduction_holds"] = float((s if np.isfinite(s) else g) >= 0.35)
     return pd.DataFrame(cl.rows), values

@@ -1,4 +1,4 @@
-"""tuned_mass_dampers helpers: the Monte Carlo plan, its cost, and the runs behind Figs 4 and 6.
+"""tuned_mass_dampers simulation: the Monte Carlo runs behind Figs 4 and 6 (cost: :mod:`.inputs`).
 
 Two calibrations of the force level (spec 2.10):
 
@@ -18,6 +18,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+import pandas as pd
 
 from vibreport.numerics.monte_carlo import (
     LaneStats,
@@ -28,69 +29,22 @@ from vibreport.numerics.monte_carlo import (
     system_matrices,
 )
 from vibreport.numerics.random_vibration import band_variance
-from vibreport.studies._tmd_chain import Damper, System, damper_from_cfg, system_from_cfg
 
-CALIBRATIONS = ("sample_max", "gaussian")
-CASES = ("fig4", "fig6")
-SCANS = {"fig4_C": ("fig4", "v2"), "fig6_C": ("fig6", "v2"), "fig6_Fr": ("fig6", "friction")}
+from .chain import Damper, damper_of, primary
+from .inputs import (
+    CASES,
+    SCANS,
+    Grid,
+    Inputs,
+    Simulation,
+    System,
+    calibrations,
+    case_grid,
+    case_levels,
+    system_of,
+)
+
 METHOD = {"sample_max": "mean_of_sample_max", "gaussian": "gaussian_peak_factor"}
-
-
-@dataclass(frozen=True)
-class Grid:
-    """Time grid of one case: ``n_steps`` steps of ``dt`` s, ``n_warm`` discarded."""
-
-    dt: float
-    n_steps: int
-    n_warm: int
-
-    def halved(self) -> Grid:
-        return Grid(self.dt / 2, 2 * self.n_steps, 2 * self.n_warm)
-
-
-def case_grid(sim: dict, sys: System) -> Grid:
-    """``dt = T_O/dt_per_period``; period ``warmup + record`` (exactly ``n_steps dt``)."""
-    dt_nom = 1.0 / (sys.fO * sim["dt_per_period"])
-    P = sim["warmup_s"] + sim["record_s"]
-    n_steps = round(P / dt_nom)
-    dt = P / n_steps
-    return Grid(dt, n_steps, round(sim["warmup_s"] / dt))
-
-
-def calibrations(sim: dict) -> tuple[str, ...]:
-    """Calibrations to run: the figure basis first, the other one if asked."""
-    first = sim["calibration"]
-    other = [c for c in CALIBRATIONS if c != first]
-    return (first, *other) if sim["run_both_calibrations"] else (first,)
-
-
-def case_levels(cfg: dict, case: str) -> list[float]:
-    return [float(a) for a in cfg[cfg["simulation"]["cases"][case]["system"]]["aref_levels_mg"]]
-
-
-def estimate_cost(cfg: dict) -> dict[str, int]:
-    """Sample-steps of every part of the Monte Carlo (before running it)."""
-    sim = cfg["simulation"]
-    n, n_cal = sim["n_samples"], len(calibrations(sim))
-    cost: dict[str, int] = {}
-    for case in CASES:
-        c = sim["cases"][case]
-        sys = system_from_cfg(cfg, c["system"])
-        g = case_grid(sim, sys)
-        n_lev = len(case_levels(cfg, case))
-        lanes = n  # no TMD, unit force
-        for d in c["dampers"]:
-            lanes += n if d["type"] == "linear" else n * n_lev * n_cal
-        cost[case] = lanes * g.n_steps
-    for name, (case, _) in SCANS.items():
-        sys = system_from_cfg(cfg, sim["cases"][case]["system"])
-        g = case_grid(sim, sys)
-        cost[name] = len(sim["optimisation_scans"][name]["values"]) * n * n_cal * g.n_steps
-    sys6 = system_from_cfg(cfg, sim["cases"]["fig6"]["system"])
-    nh = sim["dt_halving_check_samples"]
-    n_nonlin = sum(d["type"] != "linear" for d in sim["cases"]["fig6"]["dampers"])
-    cost["dt_halving"] = n_nonlin * 2 * min(nh, n) * (1 + 2) * case_grid(sim, sys6).n_steps
-    return cost
 
 
 # --------------------------------------------------------------------------- results
@@ -188,30 +142,30 @@ class CaseRun:
         return float(np.sqrt(S_F))
 
 
-def _band(sim: dict, sys: System) -> tuple[float, float]:
-    lo, hi = sim["force_band_over_OmegaO"]
+def _band(sim: Simulation, sys: System) -> tuple[float, float]:
+    lo, hi = sim.force_band_over_OmegaO
     return lo * sys.Omega, hi * sys.Omega
 
 
-def run_case(cfg: dict, case: str) -> CaseRun:
+def run_case(inp: Inputs, case: str) -> CaseRun:
     """No TMD, every damper of the case at every level and calibration."""
-    sim = cfg["simulation"]
-    c = sim["cases"][case]
-    sys = system_from_cfg(cfg, c["system"])
+    sim = inp.simulation
+    c = sim.cases[case]
+    sys = system_of(inp, c.system)
     grid = case_grid(sim, sys)
     lo, hi = _band(sim, sys)
-    n = sim["n_samples"]
+    n = sim.n_samples
     forces = synthesize_unit_forces(n, grid.n_steps, grid.dt, lo, hi,
-                                    [sim["seed"], CASES.index(case)])
-    run = CaseRun(case, sys, grid, case_levels(cfg, case),
-                  [damper_from_cfg(sys, d) for d in c["dampers"]], forces)
-    prim = sys.primary()
+                                    [sim.seed, CASES.index(case)])
+    run = CaseRun(case, sys, grid, case_levels(inp, case),
+                  [damper_of(sys, d) for d in c.dampers], forces)
+    prim = primary(sys)
     A, b = system_matrices(prim, TmdSpec("none"))
     run.I_ref = band_variance(A, b, np.eye(4)[0], 1.0, lo, hi, points=[sys.Omega])
     run.none_stats = simulate(prim, TmdSpec("none"), forces, grid.dt, grid.n_warm)
     run.sample_steps += n * grid.n_steps
     cals = calibrations(sim)
-    batch = sim["batch_size"]
+    batch = sim.batch_size
     all_s = np.arange(n)
     for cal in cals:
         for a in run.levels:
@@ -239,48 +193,48 @@ def run_case(cfg: dict, case: str) -> CaseRun:
     return run
 
 
-def run_scan(cfg: dict, name: str, run: CaseRun) -> list[PointResult]:
+def run_scan(inp: Inputs, name: str, run: CaseRun) -> list[PointResult]:
     """A simulated scan of ``C`` (V^2) or ``F_r`` (friction) at one level."""
-    sim = cfg["simulation"]
+    sim = inp.simulation
     _, kind = SCANS[name]
-    scan = sim["optimisation_scans"][name]
+    scan = sim.optimisation_scans[name]
     base = next((d for d in run.dampers if d.kind == kind), None)
     f = base.f if base is not None else 1.0 / (1.0 + run.sys.mu)
-    values = [float(v) for v in scan["values"]]
-    aref = float(scan["aref_mg"])
-    n = sim["n_samples"]
+    values = [float(v) for v in scan.values]
+    aref = float(scan.aref_mg)
+    n = sim.n_samples
     cals = calibrations(sim)
     combos = [(cal, v) for cal in cals for v in values]
     lane_sample = np.tile(np.arange(n), len(combos))
     lane_scale = np.repeat([run.scale_for(cal, aref) for cal, _ in combos], n)
     lane_p = np.repeat([v for _, v in combos], n)
     spec = Damper(kind, f, values[0]).tmd_spec(run.sys)
-    st = simulate(run.sys.primary(), spec, run.forces, run.grid.dt, run.grid.n_warm,
+    st = simulate(primary(run.sys), spec, run.forces, run.grid.dt, run.grid.n_warm,
                   lane_sample, lane_scale, lane_p)
     run.sample_steps += lane_sample.size * run.grid.n_steps
     out = []
     for i, (cal, v) in enumerate(combos):
         d = Damper(kind, f, v)
         out.append(_point(name, kind, d.label, v, aref, cal, run.sys, st,
-                          slice(i * n, (i + 1) * n), 1.0, sim["batch_size"]))
+                          slice(i * n, (i + 1) * n), 1.0, sim.batch_size))
     return out
 
 
-def dt_halving(cfg: dict, run: CaseRun, aref_mg: float) -> list[dict]:
+def dt_halving(inp: Inputs, run: CaseRun, aref_mg: float) -> list[dict]:
     """Nonlinear dampers of a case at ``dt`` and ``dt/2`` on the same continuous forces."""
-    sim = cfg["simulation"]
-    nh = min(sim["dt_halving_check_samples"], sim["n_samples"])
+    sim = inp.simulation
+    nh = min(sim.dt_halving_check_samples, sim.n_samples)
     lo, hi = _band(sim, run.sys)
     rows = []
     for grid in (run.grid, run.grid.halved()):
         forces = synthesize_unit_forces(nh, grid.n_steps, grid.dt, lo, hi,
-                                        [sim["seed"], CASES.index(run.case)])
+                                        [sim.seed, CASES.index(run.case)])
         for d in run.dampers:
             if d.kind == "linear":
                 continue
             for cal in ("sample_max", "gaussian"):
                 sc = np.full(nh, run.scale_for(cal, aref_mg))
-                st = simulate(run.sys.primary(), d.tmd_spec(run.sys), forces, grid.dt,
+                st = simulate(primary(run.sys), d.tmd_spec(run.sys), forces, grid.dt,
                               grid.n_warm, None, sc)
                 run.sample_steps += nh * grid.n_steps
                 p = _point(run.case, d.kind, d.label, d.p, aref_mg, cal, run.sys, st,
@@ -289,3 +243,84 @@ def dt_halving(cfg: dict, run: CaseRun, aref_mg: float) -> list[dict]:
                              "aref_mg": aref_mg, "dt_s": grid.dt, "a_peak_mg": p.a_peak_mg,
                              "xr_peak_m": p.xr_peak_m, "n_samples": nh})
     return rows
+
+
+# --------------------------------------------------------------------------- tables
+
+
+@dataclass(frozen=True)
+class MonteCarlo:
+    """Every simulated run of the study and its tables."""
+
+    runs: dict[str, CaseRun]
+    scans: dict[str, list[PointResult]]
+    halving: list[dict]
+    table: pd.DataFrame  #: monte_carlo.csv
+    details: pd.DataFrame  #: monte_carlo_details.csv
+    lin_df: pd.DataFrame  #: the linearised predictions drawn with the simulation
+    scan_df: pd.DataFrame  #: optimisation_scans.csv
+    side_by_side: pd.DataFrame  #: linearised_vs_simulated.csv
+
+    @property
+    def points(self) -> list[PointResult]:
+        return [p for r in self.runs.values() for p in r.points]
+
+
+def monte_carlo(inp: Inputs, lin: dict) -> MonteCarlo:
+    """Figs 4 and 6 cases, the optimisation scans and the time-step halving."""
+    from .chain import linearised_response
+
+    runs = {case: run_case(inp, case) for case in CASES}
+    scans = {name: run_scan(inp, name, runs[case]) for name, (case, _) in SCANS.items()}
+    halving = dt_halving(inp, runs["fig6"], float(inp.building_utube.aref_1000yr_mg))
+    points = [p for r in runs.values() for p in r.points]
+    table = pd.DataFrame([{
+        "case": p.case, "damper": p.damper, "aref_mg": p.aref_mg, "a_peak_mg": p.a_peak_mg,
+        "a_peak_ci_mg": p.a_peak_ci_mg, "xr_peak_m": p.xr_peak_m, "xr_peak_ci_m": p.xr_peak_ci_m,
+        "n_samples": p.n_samples, "method": p.calibration} for p in points])
+    details = pd.DataFrame([{
+        "case": p.case, "damper": p.damper, "param": p.param, "aref_mg": p.aref_mg,
+        "method": p.calibration, "sigma_1_m": p.sigma_1_m, "sigma_1_ci_m": p.sigma_1_ci_m,
+        "sigma_r_m": p.sigma_r_m, "batch_sd_a_mg": p.batch_sd_a_mg,
+        "peak_factor_x1": p.peak_factor_x1, "peak_factor_xr": p.peak_factor_xr} for p in points])
+    lin_df = pd.DataFrame([{"case": k[0], "damper": k[1], "aref_mg": k[2],
+                            "a_hat_mg": v.a_hat_mg, "xr_hat_m": v.xr_hat_m}
+                           for k, v in lin.items()])
+    sc_rows = []
+    for name, pts in scans.items():
+        case = SCANS[name][0]
+        sys = runs[case].sys
+        for p in pts:
+            lr = linearised_response(sys, Damper(p.damper, _scan_f(runs[case], p.damper),
+                                                 p.param), p.aref_mg)
+            sc_rows.append({"scan": name, "damper": p.damper, "param": p.param,
+                            "aref_mg": p.aref_mg, "method": p.calibration,
+                            "a_peak_mg": p.a_peak_mg, "a_peak_ci_mg": p.a_peak_ci_mg,
+                            "xr_peak_m": p.xr_peak_m, "xr_peak_ci_m": p.xr_peak_ci_m,
+                            "a_hat_lin_mg": lr.a_hat_mg, "xr_hat_lin_m": lr.xr_hat_m,
+                            "n_samples": p.n_samples})
+    return MonteCarlo(runs, scans, halving, table, details, lin_df, pd.DataFrame(sc_rows),
+                      _side_by_side(table, lin))
+
+
+def _side_by_side(table: pd.DataFrame, lin: dict) -> pd.DataFrame:
+    rows = []
+    for (case, damper, aref), r in sorted(lin.items()):
+        row = {"case": case, "damper": damper, "aref_mg": aref, "a_lin_mg": r.a_hat_mg,
+               "xr_lin_m": r.xr_hat_m}
+        for method, tag in (("sample_max", "S"), ("gaussian", "G")):
+            t = table[(table["case"] == case) & (table["damper"] == damper)
+                      & np.isclose(table["aref_mg"], aref) & (table["method"] == method)]
+            ok = not t.empty
+            row[f"a_{tag}_mg"] = float(t["a_peak_mg"].iloc[0]) if ok else np.nan
+            row[f"a_{tag}_ci_mg"] = float(t["a_peak_ci_mg"].iloc[0]) if ok else np.nan
+            row[f"xr_{tag}_m"] = float(t["xr_peak_m"].iloc[0]) if ok else np.nan
+            row[f"xr_{tag}_ci_m"] = float(t["xr_peak_ci_m"].iloc[0]) if ok else np.nan
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _scan_f(run: CaseRun, kind: str) -> float:
+    base = next((d for d in run.dampers if d.kind == kind), None)
+    return base.f if base is not None else 1 / (1 + run.sys.mu)
+

@@ -1,4 +1,4 @@
-"""tuned_mass_dampers helpers: the figures (built from the study's tables)."""
+"""tuned_mass_dampers figures: every figure, built from the study's tables and typed inputs."""
 
 from __future__ import annotations
 
@@ -6,6 +6,9 @@ import numpy as np
 import pandas as pd
 
 from vibreport.plotting import mark_source_value, new_figure
+
+from .inputs import Inputs
+from .linear_charts import Fig3Data
 
 COLORS = {"none": "0.3", "linear": "tab:blue", "v2": "tab:red", "friction": "tab:green"}
 NAMES = {"none": "no TMD", "linear": "linear TMD", "v2": "V² TMD", "friction": "friction TMD"}
@@ -142,3 +145,53 @@ def scan_figure(scans: pd.DataFrame, basis: str, source_values: dict[str, float]
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
     return fig
+
+
+# --------------------------------------------------------------------------- all figures
+
+
+def draw_all(out, *, inp: Inputs, chart2: pd.DataFrame, f_opt2: float, fig3_data: Fig3Data,
+             table: pd.DataFrame, lin_df: pd.DataFrame, scan_df: pd.DataFrame) -> None:
+    """Every figure of the study through ``out.figure``, in the report's order."""
+    norm = inp.constants.zeta2_normalisation
+    basis = str(inp.simulation.calibration)
+    out.figure("fig2", fig2(chart2, inp.linear_charts.fig2.mu, f_opt2, norm), caption=(
+        "Fig. 2 regenerated: zeta_e (upper) and R (lower) against the tuning ratio. Every zeta_e "
+        "curve peaks at the same H2-optimal f (dashed), a property of the primary normalisation; "
+        "diamonds: the source's rule values at f = 1/(1+mu)."), data=["fig2_chart"])
+    out.figure("fig3", fig3(fig3_data.chart, fig3_data.maxima, fig3_data.den_hartog,
+                            inp.linear_charts.fig3.zeta2_axis == "log", norm), caption=(
+        "Fig. 3 regenerated: performance at f = 1/(1+mu). Circles: maxima (zeta_e = sqrt(mu)/4); "
+        "diamonds: the source's rule point; crosses: Den Hartog's harmonic optimum evaluated "
+        "under random load (extension)."), data=["fig3_chart", "fig3_maxima"])
+    e3, e4 = inp.example_v2_250t, inp.building_utube
+    t4 = table[(table["case"] == "fig4") & (table["method"] == basis)]
+    o4 = table[(table["case"] == "fig4") & (table["method"] != basis)]
+    o6 = table[(table["case"] == "fig6") & (table["method"] != basis)]
+    l4 = lin_df[lin_df["case"] == "fig4"]
+    out.figure("fig4", response_figure(
+        f"Fig. 4: 250 t V² TMD, μ = {e3.mu:g}, f_O = {e3.fO_Hz:g} Hz", t4, l4, basis, None,
+        [(e3.aref_10yr_mg, "10 yr"), (e3.aref_1000yr_mg, "1000 yr")],
+        [(e3.aref_design_mg, 6.95, 0.503)], o4), caption=(
+        "Fig. 4 regenerated: peak building acceleration (upper) and peak TMD motion (lower) of "
+        "the V^2 and the linear TMD; dashed/dotted: linearised / linear theory (zeta1 = 0 in zeta_e as "
+        "in the source), markers: "
+        "simulation with 95 % CI (dash-dotted: the other calibration basis); diamonds: the "
+        "source's design point (6.95 milli-g, 0.503 m)."),
+        data=["monte_carlo", "linearised"])
+    t6 = table[(table["case"] == "fig6") & (table["method"] == basis)]
+    l6 = lin_df[lin_df["case"] == "fig6"]
+    out.figure("fig6", response_figure(
+        f"Fig. 6: linear, friction and V² TMDs, μ = {e4.mu:g}, f_O = {e4.fO_Hz:g} Hz", t6,
+        l6, basis, [float(a) for a in e4.linearized_points_mg],
+        [(e4.aref_10yr_mg, "10 yr"), (e4.aref_1000yr_mg, "1000 yr")],
+        [(e4.aref_1000yr_mg, np.nan, 0.648)], o6), caption=(
+        "Fig. 6 regenerated: simulated peak acceleration and TMD motion (lines with 95 % CI) "
+        "and the linearised predictions at 20 and 70 milli-g (squares), as in the source; "
+        "diamond: the source's 1000-year x_hat_r = 0.648 m."), data=["monte_carlo", "linearised"])
+    out.figure("optimisation_scans", scan_figure(scan_df, basis, {
+        "fig4_C": 110000.0, "fig6_C": 279000.0, "fig6_Fr": 5560.0}), caption=(
+        "Simulated optimisation of C and F_r with the linearised prediction; dotted: the "
+        "source's values. Error bars: 95 % CI of each mean; the differences between scan "
+        "values are much more precise, since every value uses the same forces (common random "
+        "numbers)."), data=["optimisation_scans"])

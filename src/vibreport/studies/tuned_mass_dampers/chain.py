@@ -1,4 +1,4 @@
-"""tuned_mass_dampers helpers: systems, the linearised response, the Section 3/4 chains.
+"""tuned_mass_dampers chain: dampers, the linearised response, the Section 3/4 chains.
 
 Everything here is SI; accelerations are converted from milli-g with ``g_n``.
 """
@@ -8,97 +8,30 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 from scipy import optimize
 
 from vibreport.numerics.linearization import parameter_for_zeta2, zeta2_equivalent
 from vibreport.numerics.monte_carlo import Primary, TmdSpec
 from vibreport.numerics.random_vibration import tmd_h2_closed_form, zeta2_to_primary
 
-MG = 1e-3  #: milli-g in units of g
+from .inputs import MG, DamperInput, Inputs, System, system_of
 
 
-@dataclass(frozen=True)
-class System:
-    """Primary + TMD mass of one source example (SI).
-
-    Attributes
-    ----------
-    name : str
-        Config section of the system.
-    m, mu, M : float
-        TMD mass (kg), mass ratio, generalised primary mass ``m/mu`` (kg).
-    zeta1, fO : float
-        Primary damping ratio and frequency (Hz).
-    g_n, g_p : float
-        Gravity (m/s^2) and Gaussian peak factor.
-    zeta1_in_zeta_e : bool
-        Use the exact ``zeta_e`` with ``zeta1`` (else ``zeta1 = 0`` as the source).
-    normalisation : str
-        ``primary`` or ``own``: how config ``zeta2`` values are read.
-    """
-
-    name: str
-    m: float
-    mu: float
-    M: float
-    zeta1: float
-    fO: float
-    g_n: float
-    g_p: float
-    zeta1_in_zeta_e: bool
-    normalisation: str
-
-    @property
-    def Omega(self) -> float:
-        """Primary circular frequency, rad/s."""
-        return 2 * np.pi * self.fO
-
-    @property
-    def K(self) -> float:
-        return self.M * self.Omega**2
-
-    @property
-    def C(self) -> float:
-        return 2 * self.zeta1 * self.M * self.Omega
-
-    def primary(self) -> Primary:
-        return Primary(self.M, self.K, self.C)
-
-    def k_tmd(self, f: float) -> float:
-        """TMD stiffness for the tuning ratio ``f``, N/m."""
-        return self.m * (f * self.Omega) ** 2
-
-    def zeta2_primary(self, zeta2_cfg: float, f: float) -> float:
-        """A config ``zeta2`` in the primary normalisation."""
-        return zeta2_to_primary(zeta2_cfg, f, self.normalisation)
-
-    def performance(self, f: float, zeta2_p: float) -> tuple[float, float]:
-        """``(zeta_e, R)`` of a linear TMD (primary-normalised ``zeta2_p``)."""
-        h = tmd_h2_closed_form(self.mu, f, zeta2_p, self.zeta1 if self.zeta1_in_zeta_e else 0.0)
-        return float(h.zeta_e), float(h.R)
-
-    def reduction(self, zeta_e: float) -> float:
-        """Peak reduction ``sqrt(zeta1/(zeta1 + zeta_e))``."""
-        return float(np.sqrt(self.zeta1 / (self.zeta1 + zeta_e)))
-
-    def sigma1_ref(self, aref_mg) -> np.ndarray:
-        """rms primary displacement without TMD for a reference peak ``a_ref`` (m)."""
-        return np.asarray(aref_mg) * MG * self.g_n / (self.g_p * self.Omega**2)
-
-    def to_mg(self, x_peak) -> np.ndarray:
-        """Pseudo-acceleration ``Omega_O^2 x`` of a displacement, milli-g."""
-        return np.asarray(x_peak) * self.Omega**2 / (self.g_n * MG)
+def primary(sys: System) -> Primary:
+    """The simulator's :class:`Primary` (M, K, C) of a system."""
+    return Primary(sys.M, sys.K, sys.C)
 
 
-def system_from_cfg(cfg: dict, name: str) -> System:
-    """The :class:`System` of config section ``name`` (example_v2_250t / building_utube)."""
-    sec, const = cfg[name], cfg["constants"]
-    return System(name=name, m=float(sec["m_kg"]), mu=float(sec["mu"]),
-                  M=float(sec["m_kg"]) / float(sec["mu"]), zeta1=float(sec["zeta1"]),
-                  fO=float(sec["fO_Hz"]), g_n=float(const["g_n"]),
-                  g_p=float(const["peak_factor"]),
-                  zeta1_in_zeta_e=bool(const["zeta_e_with_zeta1"]),
-                  normalisation=const["zeta2_normalisation"])
+def zeta2_primary(sys: System, zeta2_cfg: float, f: float) -> float:
+    """A config ``zeta2`` in the primary normalisation."""
+    return zeta2_to_primary(zeta2_cfg, f, sys.normalisation)
+
+
+def performance(sys: System, f: float, zeta2_p: float) -> tuple[float, float]:
+    """``(zeta_e, R)`` of a linear TMD (primary-normalised ``zeta2_p``)."""
+    h = tmd_h2_closed_form(sys.mu, f, zeta2_p, sys.zeta1 if sys.zeta1_in_zeta_e else 0.0)
+    return float(h.zeta_e), float(h.R)
 
 
 @dataclass(frozen=True)
@@ -127,13 +60,13 @@ class Damper:
         return TmdSpec(self.kind, sys.m, sys.k_tmd(self.f), p)
 
 
-def damper_from_cfg(sys: System, d: dict) -> Damper:
-    """A config damper entry ``{type, f, zeta2 | C | Fr}`` as :class:`Damper`."""
-    kind = {"linear": "linear", "V2": "v2", "friction": "friction"}[d["type"]]
-    f = float(d["f"])
+def damper_of(sys: System, d: DamperInput) -> Damper:
+    """A configured damper ``{type, f, zeta2 | C | Fr}`` as :class:`Damper`."""
+    kind = {"linear": "linear", "V2": "v2", "friction": "friction"}[d.type]
+    f = d.f
     if kind == "linear":
-        return Damper(kind, f, sys.zeta2_primary(float(d["zeta2"]), f))
-    return Damper(kind, f, float(d["C"] if kind == "v2" else d["Fr"]))
+        return Damper(kind, f, zeta2_primary(sys, d.zeta2, f))
+    return Damper(kind, f, d.C if kind == "v2" else d.Fr)
 
 
 # --------------------------------------------------------------------------- linearised
@@ -167,17 +100,6 @@ class Linearised:
     slipping: bool
 
 
-def friction_lock_mg(sys: System, f: float, Fr: float) -> float:
-    """Level below which the linearised friction TMD has no slipping solution, milli-g.
-
-    As ``sigma_r -> 0``, ``R -> sigma_r/(2 sqrt(1+mu) B_f)`` with
-    ``B_f = F_r f/(sqrt(2 pi) k)``: slipping needs ``sigma1_ref > 2 sqrt(1+mu) B_f``.
-    """
-    B_f = Fr * f / (np.sqrt(2 * np.pi) * sys.k_tmd(f))
-    s1 = 2 * np.sqrt(1 + sys.mu) * B_f
-    return float(s1 * sys.g_p * sys.Omega**2 / (sys.g_n * MG))
-
-
 def linearised_response(sys: System, damper: Damper, aref_mg: float) -> Linearised:
     """Solve ``R(zeta2_eq(s)) sigma1_ref rho(zeta2_eq(s)) = s`` for ``s = sigma_r``.
 
@@ -188,7 +110,7 @@ def linearised_response(sys: System, damper: Damper, aref_mg: float) -> Linearis
     s1ref = float(sys.sigma1_ref(aref_mg))
 
     def at(z2: float) -> tuple[float, float, float]:
-        ze, R = sys.performance(damper.f, z2)
+        ze, R = performance(sys, damper.f, z2)
         return ze, R, sys.reduction(ze)
 
     if damper.kind == "linear":
@@ -226,18 +148,18 @@ def davenport_peak_factor(nu: float, T: float) -> float:
     return float(r + 0.5772 / r)
 
 
-def section3_chain(cfg: dict) -> dict[str, float]:
+def section3_chain(inp: Inputs) -> dict[str, float]:
     """Source Section 3 (250 t V^2 TMD, 0.16 Hz): rule design, a_hat, x_hat, C."""
-    sys = system_from_cfg(cfg, "example_v2_250t")
-    sec = cfg["example_v2_250t"]
-    f = float(sec["f"])
-    z2 = sys.zeta2_primary(float(sec["zeta2_design"]), f)
-    ze, R = sys.performance(f, z2)
+    sys = system_of(inp, "example_v2_250t")
+    sec = inp.example_v2_250t
+    f = sec.f
+    z2 = zeta2_primary(sys, sec.zeta2_design, f)
+    ze, R = performance(sys, f, z2)
     ze_exact = float(tmd_h2_closed_form(sys.mu, f, z2, sys.zeta1).zeta_e)
     ze0 = float(tmd_h2_closed_form(sys.mu, f, z2, 0.0).zeta_e)
-    a_hat = float(sec["aref_design_mg"]) * sys.reduction(ze)
+    a_hat = sec.aref_design_mg * sys.reduction(ze)
     x_hat = a_hat * MG * sys.g_n / sys.Omega**2
-    x_hat_zeta1 = (float(sec["aref_design_mg"]) * sys.reduction(ze_exact) * MG * sys.g_n
+    x_hat_zeta1 = (sec.aref_design_mg * sys.reduction(ze_exact) * MG * sys.g_n
                    / sys.Omega**2)
     xr_hat = R * x_hat
     sigma_r = xr_hat / sys.g_p
@@ -245,80 +167,138 @@ def section3_chain(cfg: dict) -> dict[str, float]:
     return {
         "M_kg": sys.M, "Omega_rad_s": sys.Omega, "f": f, "zeta2": z2, "zeta_e": ze,
         "zeta_e_zeta1_0": ze0, "zeta_e_exact_zeta1": ze_exact, "R": R,
-        "a_hat_mg": a_hat, "reduction": 1 - a_hat / float(sec["aref_design_mg"]),
+        "a_hat_mg": a_hat, "reduction": 1 - a_hat / sec.aref_design_mg,
         "reduction_exact_zeta1": 1 - sys.reduction(ze_exact),
         "x_hat_m": x_hat, "x_hat_exact_zeta1_m": x_hat_zeta1, "xr_hat_m": xr_hat,
         "sigma_r_m": sigma_r, "sigma_r_printed_m": printed_sigma_r,
         "C_chain": parameter_for_zeta2("v2", z2, sigma_r, sys.m, sys.Omega, f),
         "C_printed_sigma_r": parameter_for_zeta2("v2", z2, printed_sigma_r, sys.m, sys.Omega, f),
         "mu_from_printed_f": 1 / 0.99 - 1,
-        "peak_factor_davenport": davenport_peak_factor(sys.fO, float(cfg["simulation"]["record_s"])),
+        "peak_factor_davenport": davenport_peak_factor(sys.fO, inp.simulation.record_s),
     }
 
 
-def section4_chain(cfg: dict) -> dict[str, float]:
+def section4_chain(inp: Inputs) -> dict[str, float]:
     """Source Section 4 (0.20 Hz building, U-tube V^2 TMD): design and U-tube summary."""
-    sys = system_from_cfg(cfg, "building_utube")
-    sec = cfg["building_utube"]
-    u = sec["utube"]
-    f = float(sec["f"])
-    M_total = float(sec["height_m"]) * float(np.prod(sec["plan_m"])) * float(sec["bulk_density_kg_m3"])
-    z2 = sys.zeta2_primary(float(np.sqrt(sys.mu) / 2), f)
-    ze, R = sys.performance(f, z2)
+    sys = system_of(inp, "building_utube")
+    sec = inp.building_utube
+    u = sec.utube
+    f = sec.f
+    M_total = sec.height_m * float(np.prod(sec.plan_m)) * sec.bulk_density_kg_m3
+    z2 = zeta2_primary(sys, float(np.sqrt(sys.mu) / 2), f)
+    ze, R = performance(sys, f, z2)
     rho = sys.reduction(ze)
     ze_exact = float(tmd_h2_closed_form(sys.mu, f, z2, sys.zeta1).zeta_e)
-    a_hat = float(sec["aref_10yr_mg"]) * rho
+    a_hat = sec.aref_10yr_mg * rho
     sigma_1 = a_hat * MG * sys.g_n / sys.g_p / sys.Omega**2
     sigma_R = R * sigma_1
     C = parameter_for_zeta2("v2", z2, sigma_R, sys.m, sys.Omega, f)
     Fr = parameter_for_zeta2("friction", z2, sigma_R, sys.m, sys.Omega, f)
     # U-tube, one-dimensional model
-    A_o = u["B_m"] * u["D_m"]
-    A_R = u["B_m"] * u["W_m"]
-    LLe = u["L_over_Le"]
-    n_s = u["sealed_reservoirs"]
-    air = n_s * u["K_a_Pa"] / (2 * u["H_m"])
+    A_o = u.B_m * u.D_m
+    A_R = u.B_m * u.W_m
+    LLe = u.L_over_Le
+    n_s = u.sealed_reservoirs
+    air = n_s * u.K_a_Pa / (2 * u.H_m)
     geo = 2 * (A_o**2 / A_R) * LLe
-    k_utube = geo * (u["gamma_w"] + air)
+    k_utube = geo * (u.gamma_w + air)
     k_req = sys.k_tmd(f)
-    H_t = n_s * u["K_a_Pa"] / (2 * (k_req / geo - u["gamma_w"]))
-    C_L = 2 * C / (u["rho_w"] * A_o * LLe**2)
-    beta_p = np.pi * u["hole_d_m"] ** 2 / (4 * u["hole_pitch_m"] ** 2)
-    C_L_plate = (1 / (u["contraction_coeff"] * beta_p) - 1) ** 2
+    H_t = n_s * u.K_a_Pa / (2 * (k_req / geo - u.gamma_w))
+    C_L = 2 * C / (u.rho_w * A_o * LLe**2)
+    beta_p = np.pi * u.hole_d_m ** 2 / (4 * u.hole_pitch_m ** 2)
+    C_L_plate = (1 / (u.contraction_coeff * beta_p) - 1) ** 2
     return {
         "M_total_kg": M_total, "M_kg": sys.M, "M_over_total": sys.M / M_total,
         "mode_exponent_implied": (M_total / sys.M - 1) / 2,
-        "M_from_mode_exponent_kg": M_total / (2 * float(sec["mode_exponent"]) + 1),
+        "M_from_mode_exponent_kg": M_total / (2 * sec.mode_exponent + 1),
         "f": f, "f_rule": 1 / (1 + sys.mu), "zeta2": z2, "zeta_e": ze,
         "zeta_e_exact_zeta1": ze_exact, "R": R, "reduction": rho,
         "reduction_exact_zeta1": sys.reduction(ze_exact), "a_hat_mg": a_hat,
-        "a_hat_exact_zeta1_mg": float(sec["aref_10yr_mg"]) * sys.reduction(ze_exact),
+        "a_hat_exact_zeta1_mg": sec.aref_10yr_mg * sys.reduction(ze_exact),
         "sigma_1_m": sigma_1, "sigma_R_m": sigma_R, "C": C, "Fr_N": Fr,
         "k_required_N_m": k_req, "tmd_frequency_Hz": f * sys.fO,
-        "m_water_kg": u["rho_w"] * u["B_m"] * u["D_m"] * u["L_m"],
+        "m_water_kg": u.rho_w * u.B_m * u.D_m * u.L_m,
         "A_o_m2": A_o, "A_R_m2": A_R, "C_L": C_L, "k_utube_N_m": k_utube,
         "f_utube_Hz": float(np.sqrt(k_utube / sys.m) / (2 * np.pi)),
-        "air_share": air / (u["gamma_w"] + air), "H_tuned_m": H_t,
+        "air_share": air / (u.gamma_w + air), "H_tuned_m": H_t,
         "porosity": beta_p, "C_L_plate": C_L_plate,
-        "a_2sigma_m": 2 * sigma_R, "a_over_d": 2 * sigma_R / u["hole_d_m"],
-        "margin": float(sec["a_max_mg"]) / float(sec["a_design_target_mg"]),
+        "a_2sigma_m": 2 * sigma_R, "a_over_d": 2 * sigma_R / u.hole_d_m,
+        "margin": sec.a_max_mg / sec.a_design_target_mg,
     }
 
 
-def utube_1000yr(cfg: dict, lin: Linearised) -> dict[str, float]:
+def utube_1000yr(inp: Inputs, lin: Linearised) -> dict[str, float]:
     """U-tube motions and pressures at the 1000-year level from the linearised V^2 response."""
-    sys = system_from_cfg(cfg, "building_utube")
-    u = cfg["building_utube"]["utube"]
-    LLe = u["L_over_Le"]
-    A_o, A_R = u["B_m"] * u["D_m"], u["B_m"] * u["W_m"]
+    sys = system_of(inp, "building_utube")
+    u = inp.building_utube.utube
+    LLe = u.L_over_Le
+    A_o, A_R = u.B_m * u.D_m, u.B_m * u.W_m
     rise = LLe * (A_o / A_R) * lin.xr_hat_m
     v_max = LLe * sys.g_p * sys.Omega * lin.sigma_r
-    C_L = 2 * section4_chain(cfg)["C"] / (u["rho_w"] * A_o * LLe**2)
+    C_L = 2 * section4_chain(inp)["C"] / (u.rho_w * A_o * LLe**2)
     return {
         "sigma_R_1000yr_m": lin.sigma_r, "xr_hat_1000yr_m": lin.xr_hat_m,
         "zeta2_eq_1000yr": lin.zeta2_eq, "zeta_e_1000yr": lin.zeta_e,
         "rise_m": rise, "tube_stroke_m": LLe * lin.xr_hat_m, "v_max_m_s": v_max,
-        "p_max_kPa": u["K_a_Pa"] * rise / u["H_m"] / 1e3,
-        "orifice_dp_kPa": C_L * u["rho_w"] * v_max**2 / 2 / 1e3,
-        "free_space_ok": float(max(rise, LLe * lin.xr_hat_m) < u["free_space_m"]),
+        "p_max_kPa": u.K_a_Pa * rise / u.H_m / 1e3,
+        "orifice_dp_kPa": C_L * u.rho_w * v_max**2 / 2 / 1e3,
+        "free_space_ok": float(max(rise, LLe * lin.xr_hat_m) < u.free_space_m),
     }
+
+
+# --------------------------------------------------------------------------- linearised curves
+
+
+@dataclass(frozen=True)
+class FrictionLock:
+    """A friction damper's lock-up level and the linearised solver just below and above it."""
+
+    case: str
+    damper: Damper
+    a_lock_mg: float
+    below: Linearised  #: at 0.99 a_lock
+    above: Linearised  #: at 1.01 a_lock
+
+
+def linearised_curves(inp: Inputs) -> tuple[dict, pd.DataFrame, list[FrictionLock]]:
+    """Linearised (source method) responses of every simulated damper over the levels.
+
+    Returns ``{(case, kind, aref_mg): Linearised}``, its table and the friction lock-ups.
+    """
+    from .inputs import CASES, case_levels, friction_lock_mg
+
+    rows, lock = [], []
+    lin: dict = {}
+    for case in CASES:
+        c = inp.simulation.cases[case]
+        sys = system_of(inp, c.system)
+        levels = sorted(set(case_levels(inp, case)) | set(
+            inp.building_utube.linearized_points_mg if case == "fig6" else []))
+        for d in (damper_of(sys, dd) for dd in c.dampers):
+            for a in levels:
+                r = linearised_response(sys, d, a)
+                lin[(case, d.kind, a)] = r
+                rows.append({"case": case, "damper": d.kind, "param": d.p, "aref_mg": a,
+                             "zeta2_eq": r.zeta2_eq if r.slipping else np.nan,
+                             "zeta_e": r.zeta_e, "R": r.R, "sigma_r_m": r.sigma_r,
+                             "a_hat_mg": r.a_hat_mg, "xr_hat_m": r.xr_hat_m,
+                             "state": "slipping" if r.slipping else "no slip"})
+            if d.kind == "friction":
+                lock.append((case, d, friction_lock_mg(sys, d.f, d.p)))
+    locks = []
+    for case, d, a_lock in lock:
+        sys = system_of(inp, inp.simulation.cases[case].system)
+        locks.append(FrictionLock(case, d, a_lock, linearised_response(sys, d, 0.99 * a_lock),
+                                  linearised_response(sys, d, 1.01 * a_lock)))
+    return lin, pd.DataFrame(rows), locks
+
+
+def section4_with_utube(inp: Inputs) -> dict[str, float]:
+    """The Section 4 chain plus the U-tube at the 1000-year level (linearised V^2 damper)."""
+    s4 = section4_chain(inp)
+    v2 = [d for d in inp.simulation.cases["fig6"].dampers if d.type == "V2"]
+    sys = system_of(inp, "building_utube")
+    d = damper_of(sys, v2[0]) if v2 else Damper("v2", s4["f"], s4["C"])
+    r1000 = linearised_response(sys, d, inp.building_utube.aref_1000yr_mg)
+    s4.update(utube_1000yr(inp, r1000))
+    return s4

@@ -1,0 +1,144 @@
+"""tuned_mass_dampers pipeline: the study's order of work (it only wires the modules)."""
+
+from __future__ import annotations
+
+import pandas as pd
+
+from vibreport.numerics import tmd
+
+from . import chain, checks, claims, figures, linear_charts, simulation, source
+from .inputs import Inputs
+
+#: units of the Section 4 chain's quantities (the rest: -)
+S4_UNITS = {"M_total_kg": "kg", "M_kg": "kg", "M_from_mode_exponent_kg": "kg",
+            "a_hat_mg": "milli-g", "a_hat_exact_zeta1_mg": "milli-g", "sigma_1_m": "m",
+            "sigma_R_m": "m", "C": "N/(m/s)^2", "Fr_N": "N", "k_required_N_m": "N/m",
+            "tmd_frequency_Hz": "Hz", "m_water_kg": "kg", "A_o_m2": "m^2", "A_R_m2": "m^2",
+            "k_utube_N_m": "N/m", "f_utube_Hz": "Hz", "H_tuned_m": "m", "a_2sigma_m": "m",
+            "sigma_R_1000yr_m": "m", "xr_hat_1000yr_m": "m", "rise_m": "m",
+            "tube_stroke_m": "m", "v_max_m_s": "m/s", "p_max_kPa": "kPa",
+            "orifice_dp_kPa": "kPa"}
+
+
+def _kv_table(d: dict, units: dict) -> pd.DataFrame:
+    return pd.DataFrame({"quantity": list(d), "value": [float(v) for v in d.values()],
+                         "unit": [units.get(k, "-") for k in d]})
+
+
+def execute(inp: Inputs, out) -> None:
+    """Linear charts, linearisation, Section 3 and 4 chains, Monte Carlo, claims, checks."""
+    norm = inp.constants.zeta2_normalisation
+    lc = inp.linear_charts
+    basis = str(inp.simulation.calibration)
+
+    # -- compute
+    chart2 = linear_charts.fig2_chart(lc.fig2, norm)
+    f3 = linear_charts.fig3_data(lc.fig3, norm)
+    check2, check3 = linear_charts.check_value_tables()
+    optimum, variants = linear_charts.optimum_tables(lc.optimum_mu_values, norm)
+    s3 = chain.section3_chain(inp)
+    lin, lin_table, locks = chain.linearised_curves(inp)
+    s4 = chain.section4_with_utube(inp)
+    mc = simulation.monte_carlo(inp, lin)
+    claims_df, claim_values = claims.build_claims(inp, mc.table, lin, mc.scan_df)
+
+    # -- tables
+    c2 = lc.fig2
+    out.table("fig2_chart", chart2, caption=(
+        f"Fig. 2 data: added damping zeta_e and rms ratio R = sigma_r/sigma_1 of a linear TMD "
+        f"against f, mu = {c2.mu:g}, zeta1 = {c2.zeta1:g} (zeta2 {norm}-normalised)."),
+        show=False)
+    out.table("fig3_chart", f3.chart, caption=(
+        f"Fig. 3 data: zeta_e and R against zeta2 ({norm} normalisation) at f = 1/(1+mu)."),
+        show=False)
+    out.table("fig3_maxima", f3.maxima, caption=(
+        "Fig. 3 maxima: at f = 1/(1+mu) the best zeta2 gives zeta_e = sqrt(mu)/4 exactly; the "
+        "source's rule point zeta2 = sqrt(mu)/2 and its exact zeta_e, R."))
+    out.table("fig2_check_values", check2, caption=(
+        "Fig. 2 check values (mu = 0.02, zeta1 = 0, primary normalisation) at the spec's grid."),
+        show=False)
+    out.table("fig3_check_values", check3, caption=(
+        "Fig. 3 check values at f = 1/(1+mu) (primary normalisation) at the spec's grid."),
+        show=False)
+    out.table("linear_optimum", optimum, caption=(
+        f"Exact H2 optimum (numerical maximisation of zeta_e, zeta1 = 0) against the source's "
+        f"rule f = 1/(1+mu), zeta2 = sqrt(mu)/2 (zeta2 columns {norm}-normalised; zeta_e_rule, "
+        f"R_rule are the exact values at the rule point)."))
+    out.table("linear_optimum_variants", variants, caption=(
+        "Designs compared: numerical H2 optimum, Warburton/Asami closed form, the source's rule "
+        "point and rule formulas, Den Hartog's harmonic optimum (under random load)."), show=False)
+    s3_units = {k: ("m" if k.endswith("_m") else "milli-g" if k.endswith("_mg") else
+                    "kg" if k.endswith("_kg") else "rad/s" if k.endswith("_rad_s") else "-")
+                for k in s3}
+    s3_units.update({"C_chain": "N/(m/s)^2", "C_printed_sigma_r": "N/(m/s)^2"})
+    out.table("section3_chain", _kv_table(s3, s3_units), caption=(
+        "Section 3 chain (250 t V^2 TMD, 0.16 Hz): design point, reduction, peak motions and "
+        "the V^2 coefficient C from the recomputed and from the printed sigma_r."))
+    out.table("linearised", lin_table, caption=(
+        "Linearised predictions (Rayleigh-energy equivalent zeta2, exact linear theory with "
+        "zeta1 = 0 in zeta_e as in the source): peak acceleration a_hat and peak TMD motion "
+        "x_hat_r = g_p sigma_r. state = 'no slip': the friction TMD is locked (a_hat = a_ref)."),
+        show=False)
+    out.table("section4_chain", _kv_table(s4, S4_UNITS), caption=(
+        "Section 4 chain and U-tube summary (0.20 Hz building): design point, C, F_r, the "
+        "U-tube's m, C_L, k, air share, tuned air column H_t, 1000-year motions and pressures."))
+    out.table("monte_carlo", mc.table, caption=(
+        "Monte Carlo of Figs 4 and 6: peak primary acceleration (pseudo-acceleration "
+        "Omega_O^2 x1) and peak TMD relative motion; method sample_max = means of 30-min sample "
+        "maxima with a_ref the mean peak without TMD; gaussian = g_p sigma with the force PSD "
+        "calibrated on the exact no-TMD variance. *_ci_* = 95 % confidence half-widths."),
+        show=False)
+    out.table("monte_carlo_details", mc.details, caption=(
+        "Monte Carlo details: rms over samples of the per-sample sigma of x1 and x_r, the "
+        "spread of 20-sample batch means, and the mean 30-min peak factors max|x|/sigma."),
+        show=False)
+    out.table("optimisation_scans", mc.scan_df, caption=(
+        "Simulated optimisation scans of C (V^2) and F_r (friction) at one level, with the "
+        "linearised prediction at the same parameter."), show=False)
+    out.table("dt_halving", pd.DataFrame(mc.halving), caption=(
+        "Time-step halving (same continuous forces): nonlinear Fig. 6 dampers at the 1000-year "
+        "level, dt = T_O/dt_per_period and half of it."), show=False)
+    out.table("linearised_vs_simulated", mc.side_by_side, caption=(
+        "Linearised predictions against the simulation at every level (spec 4.2 tables): peak "
+        "acceleration and TMD motion, sample-max (S) and Gaussian (G) basis with 95 % "
+        "half-widths."), show=60)
+    out.table("claims", claims_df, caption=(
+        "The source's claims about Figs 4 and 6 against the simulation (S = sample-max basis, "
+        "G = Gaussian basis; ci = 95 % half-width by the delta method, treating the ratio's "
+        "terms as independent, which is conservative under common random numbers)."))
+
+    # -- source, checks, figures
+    source.compare_all(out, inp=inp, s3=s3, s4=s4, claim_values=claim_values)
+    checks.run_checks(out, inp=inp, locks=locks, s4=s4, runs=mc.runs, halving=mc.halving)
+    figures.draw_all(out, inp=inp, chart2=chart2, f_opt2=tmd.h2_optimum(c2.mu).f, fig3_data=f3,
+                     table=mc.table, lin_df=mc.lin_df, scan_df=mc.scan_df)
+
+    # -- scalar results
+    r = out.results
+    f_r, z_r = tmd.rule_design(0.02)
+    r.update({"h2_opt_mu002": tmd.h2_optimum(0.02).__dict__,
+              "rule_point_mu002": tmd.tmd_performance(0.02, f_r, z_r).__dict__,
+              "den_hartog_mu001": tmd.den_hartog(0.01).__dict__})
+    r["s3"] = s3
+    for lk in locks:
+        r[f"friction_lock_mg_{lk.case}"] = lk.a_lock_mg
+    r["s4"] = s4
+    points = mc.points
+    r["mc_sample_steps"] = int(sum(run.sample_steps for run in mc.runs.values()))
+    r["mc_basis"] = basis
+    r["mc_n_samples"] = int(inp.simulation.n_samples)
+    r["force_band_hi"] = float(inp.simulation.force_band_over_OmegaO[1])
+    r["mc"] = {
+        f"{p.case}_{p.damper}_{p.aref_mg:g}_{p.calibration}": {
+            "a": p.a_peak_mg, "a_ci": p.a_peak_ci_mg, "xr": p.xr_peak_m, "xr_ci": p.xr_peak_ci_m,
+            "pf1": p.peak_factor_x1, "pfr": p.peak_factor_xr} for p in points}
+    r["lin"] = {f"{k[0]}_{k[1]}_{k[2]:g}": {"a": v.a_hat_mg, "xr": v.xr_hat_m,
+                                            "slip": v.slipping}
+                for k, v in lin.items()}
+    r["dt_halving_max_rel"] = float(max(
+        abs(g.sort_values("dt_s")[q].iloc[0] / g.sort_values("dt_s")[q].iloc[1] - 1)
+        for _, g in pd.DataFrame(mc.halving).groupby(["damper", "calibration"])
+        for q in ("a_peak_mg", "xr_peak_m")))
+    r["claims"] = claim_values
+    r["claims_rows"] = claims_df[["id", "verdict", "sim_S", "ci_S", "sim_G", "ci_G",
+                                  "finding"]].to_dict("records")
