@@ -17,6 +17,11 @@ from scipy.linalg import eig
 from vibreport.config import ConfigError
 from vibreport.numerics import sdof
 from vibreport.studies import feeder_bowl as fb
+from vibreport.studies.feeder_bowl import checks as fbc
+from vibreport.studies.feeder_bowl import design as fbd
+from vibreport.studies.feeder_bowl import inputs as fbi
+from vibreport.studies.feeder_bowl import model as fbm
+from vibreport.studies.feeder_bowl import responses as fbr
 from vibreport.study import validate_config
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -35,12 +40,12 @@ def schema():
 
 @pytest.fixture(scope="module")
 def p(cfg):
-    return fb.params_from_cfg(cfg)
+    return fbm.params_of(fbi.parse(cfg))
 
 
 @pytest.fixture(scope="module")
 def res(cfg, p):
-    return fb.search(p, cfg["search"]["n_thick"], cfg["search"]["n_thin"],
+    return fbm.search(p, cfg["search"]["n_thick"], cfg["search"]["n_thin"],
                      design_margin=cfg["assumed_not_from_source"]["design_margin"])
 
 
@@ -48,7 +53,7 @@ def res(cfg, p):
 
 
 def test_source_chain_redesign(p):
-    d = fb.evaluate(p, 5, 1)
+    d = fbm.evaluate(p, 5, 1)
     assert p.omega == pytest.approx(376.9911, rel=SPEC7)
     inertia = p.I_O
     assert inertia == pytest.approx(1.045159, rel=SPEC7)
@@ -65,7 +70,7 @@ def test_source_chain_redesign(p):
 
 
 def test_source_chain_original_and_first_trial(p):
-    o, one = fb.evaluate(p, 8, 1), fb.evaluate(p, 7, 1)
+    o, one = fbm.evaluate(p, 8, 1), fbm.evaluate(p, 7, 1)
     assert o.k_total == pytest.approx(1.145221e7, rel=SPEC7)
     assert o.f_n == pytest.approx(120.434, rel=5e-6)
     assert o.beta == pytest.approx(0.498197, rel=SPEC7)
@@ -75,11 +80,11 @@ def test_source_chain_original_and_first_trial(p):
 
 
 def test_force_reading_scales_every_amplitude_by_the_radius(p):
-    q = fb.Params(**{**p.__dict__, "amplitude_kind": "force"})
+    q = fbm.Params(**{**p.__dict__, "amplitude_kind": "force"})
     moment = q.M0
     assert moment == pytest.approx(4572.0, rel=1e-12)
     for n in [(8, 1), (5, 1), (1, 1)]:
-        assert fb.evaluate(q, *n).theta == pytest.approx(0.2286 * fb.evaluate(p, *n).theta,
+        assert fbm.evaluate(q, *n).theta == pytest.approx(0.2286 * fbm.evaluate(p, *n).theta,
                                                          rel=1e-12)
 
 
@@ -106,22 +111,22 @@ def test_search_picks_the_source_redesign_and_the_robust_alternative(res):
     assert res.best_below.label == "5+1"
     assert res.best_margin.label == "6+0"  # 10 % margin (assumed), spec 5.2
     assert res.best.margin == pytest.approx(0.049, abs=5e-4)
-    assert fb.find_set(res.sets, 5, 0).margin == pytest.approx(-0.049, abs=5e-4)
+    assert fbm.find_set(res.sets, 5, 0).margin == pytest.approx(-0.049, abs=5e-4)
     # no set above resonance is feasible: Theta > M0/(I_O omega^2) = 0.1346 there
     assert not any(s.within_limit for s in res.sets if s.above_resonance)
 
 
 def test_stress_of_the_sets_matches_spec(res):
-    assert fb.find_set(res.sets, 5, 1).sigma_thick / 1e6 == pytest.approx(3104, abs=0.5)
-    assert fb.find_set(res.sets, 5, 1).sigma_thin / 1e6 == pytest.approx(2081, abs=0.5)
-    assert fb.find_set(res.sets, 8, 1).sigma_thick / 1e6 == pytest.approx(1612, abs=0.5)
-    assert fb.find_set(res.sets, 0, 1).sigma_thin / 1e6 == pytest.approx(3835, abs=0.5)
+    assert fbm.find_set(res.sets, 5, 1).sigma_thick / 1e6 == pytest.approx(3104, abs=0.5)
+    assert fbm.find_set(res.sets, 5, 1).sigma_thin / 1e6 == pytest.approx(2081, abs=0.5)
+    assert fbm.find_set(res.sets, 8, 1).sigma_thick / 1e6 == pytest.approx(1612, abs=0.5)
+    assert fbm.find_set(res.sets, 0, 1).sigma_thin / 1e6 == pytest.approx(3835, abs=0.5)
 
 
 def test_one_third_and_three_plates_readings(cfg, p):
     r = {}
-    confs = {n: fb.evaluate(p, c["n_thick"], c["n_thin"]) for n, c in cfg["configurations"].items()}
-    fb.continuous_optimum(r, p, confs)
+    confs = {n: fbm.evaluate(p, c["n_thick"], c["n_thin"]) for n, c in cfg["configurations"].items()}
+    fbd.continuous_optimum(r, p, confs)
     assert r["share_stiffness_one_plate"] == pytest.approx(0.317, abs=5e-4)
     assert r["share_displacement_one_plate"] == pytest.approx(0.186, abs=5e-4)
     assert r["plates_to_remove_continuous"] == pytest.approx(3.159, abs=5e-4)
@@ -138,7 +143,7 @@ def test_one_third_and_three_plates_readings(cfg, p):
 
 def test_omega_n_against_direct_eigen_solve(p):
     for n, ref in (((5, 1), 604.7128), ((8, 1), 756.7103)):
-        s = fb.evaluate(p, *n)
+        s = fbm.evaluate(p, *n)
         lam = eig(np.array([[0, 1], [-s.k_eq / p.I_O, -p.c_air / p.I_O]]), right=False)
         # formula and eigen-solve differ by round-off only (spec C2: 1e-12)
         assert np.abs(lam) == pytest.approx([s.omega_n] * 2, rel=1e-12)
@@ -148,8 +153,8 @@ def test_omega_n_against_direct_eigen_solve(p):
 
 
 def test_damped_vs_undamped_amplitude_tiny_zeta(p):
-    d = fb.evaluate(p, 5, 1)
-    rel = fb.damping_reduction(d.beta, d.zeta_air)
+    d = fbm.evaluate(p, 5, 1)
+    rel = fbm.damping_reduction(d.beta, d.zeta_air)
     # spec C5: (2 zeta beta)^2 / (2 (1-beta^2)^2) = 9.0e-20, printed to 2 digits
     assert rel == pytest.approx(9.0e-20, rel=6e-3)
     # a subtraction cannot see it: the damped amplitude rounds to the undamped one
@@ -157,13 +162,13 @@ def test_damped_vs_undamped_amplitude_tiny_zeta(p):
     assert d.theta_air == pytest.approx(d.theta, rel=1e-15)
     assert d.phase_air == pytest.approx(4.24e-10, rel=2e-3)
     # with an assumed zeta = 0.05 the amplitude falls by 0.52 % (spec 5.4): 0.08516 rad
-    assert fb.damped_amplitude(d, p.M0, 0.05) == pytest.approx(0.08516, abs=5e-6)
+    assert fbm.damped_amplitude(d, p.M0, 0.05) == pytest.approx(0.08516, abs=5e-6)
 
 
 def test_time_integration_matches_steady_state_formula(p):
     # spec C3: DOP853 from the particular solution stays on it to ~6e-11 rad over 0.05 s
-    d = fb.evaluate(p, 5, 1)
-    sol = fb.integrate_eom(p, d.k_eq, p.c_air, [d.theta, 0.0], 0.05)
+    d = fbm.evaluate(p, 5, 1)
+    sol = fbc.integrate_eom(p, d.k_eq, p.c_air, [d.theta, 0.0], 0.05)
     t = np.linspace(0, 0.05, 1001)
     dev = np.abs(sol.sol(t)[0] - d.theta * np.cos(p.omega * t)).max()
     assert dev < 1e-10  # rtol 1e-12 on an amplitude of 0.086 rad, plus the 2e-11 offset
@@ -171,7 +176,7 @@ def test_time_integration_matches_steady_state_formula(p):
 
 def test_time_integration_from_rest_with_structural_damping(p):
     # spec C4: zeta = 0.02, amplitude over 1.8 - 2.0 s = 0.0855267 rad (analytic)
-    d = fb.evaluate(p, 5, 1)
+    d = fbm.evaluate(p, 5, 1)
     c = 2 * 0.02 * p.I_O * d.omega_n
     amp, _ = sdof.harmonic_steady_state(p.I_O, c, d.k_eq, p.M0, p.omega)
     assert amp == pytest.approx(0.0855267, rel=SPEC7)
@@ -180,15 +185,15 @@ def test_time_integration_from_rest_with_structural_damping(p):
                     rtol=1e-11, atol=1e-14, dense_output=True)
     t = np.linspace(1.8, 2.0, 4001)
     # the transient has decayed by exp(-zeta omega_n 1.8) = 4e-10: relative 1e-6 is generous
-    assert fb.fitted_amplitude(t, sol.sol(t)[0], p.omega) == pytest.approx(amp, rel=1e-6)
+    assert fbc.fitted_amplitude(t, sol.sol(t)[0], p.omega) == pytest.approx(amp, rel=1e-6)
 
 
 def test_startup_closed_form_against_integration(p):
-    d = fb.evaluate(p, 5, 1)
+    d = fbm.evaluate(p, 5, 1)
     t = np.linspace(0, 0.05, 501)
     for wf in ("cos", "sin"):
         exact = sdof.harmonic_response_from_rest(p.I_O, 0.0, d.k_eq, p.M0, p.omega, t, wf)
-        sol = fb.integrate_eom(p, d.k_eq, 0.0, [0.0, 0.0], 0.05, waveform=wf)
+        sol = fbc.integrate_eom(p, d.k_eq, 0.0, [0.0, 0.0], 0.05, waveform=wf)
         assert np.abs(sol.sol(t)[0] - exact).max() < 1e-10  # rtol 1e-12 on 0.17 rad
     # undamped cos start: Theta (cos w t - cos wn t)
     exact = sdof.harmonic_response_from_rest(p.I_O, 0.0, d.k_eq, p.M0, p.omega, t)
@@ -197,9 +202,9 @@ def test_startup_closed_form_against_integration(p):
 
 
 def test_startup_peaks_match_spec(p):
-    d = fb.evaluate(p, 5, 1)
+    d = fbm.evaluate(p, 5, 1)
     t = np.linspace(0.0, 0.5, 250001)
-    th = np.abs(fb.startup_response(p, d, 0.02, t, "cos"))
+    th = np.abs(fbr.startup_response(p, d, 0.02, t, "cos"))
     i = int(np.argmax(th))
     assert th[i] == pytest.approx(0.1509, abs=5e-5)  # spec 5.4, 4 digits
     assert t[i] == pytest.approx(0.016, abs=5e-4)
@@ -209,8 +214,8 @@ def test_startup_peaks_match_spec(p):
 
 
 def test_air_damping_variants_match_spec(cfg, p):
-    d = fb.evaluate(p, 5, 1)
-    cv = fb.air_damping_variants(cfg, p.omega)
+    d = fbm.evaluate(p, 5, 1)
+    cv = fbm.air_damping_variants(fbi.parse(cfg), p.omega)
     z = {k: sdof.damping_ratio(p.I_O, c, d.k_eq) for k, c in cv.items()}
     assert z["source_code"] == pytest.approx(2.08e-10, rel=3e-3)  # 3 digits printed
     assert z["couette"] == pytest.approx(7.66e-10, rel=1e-3)
@@ -225,18 +230,18 @@ def test_robustness_of_the_chosen_set(p):
     ref = {"t1": -4.62, "l": 4.91, "E": -1.64, "b": -1.64, "R": -2.00, "f": 1.27, "m": 0.64,
            "amplitude": 1.00, "t2": -0.28}
     for field, e in ref.items():
-        assert fb.elasticity(p, field, 5, 1) == pytest.approx(e, abs=0.01), field
-    d = fb.evaluate(p, 5, 1)
-    assert fb.drive_frequency_at_limit(p, d) == pytest.approx(62.27, abs=5e-3)
-    assert fb.added_mass_at_limit(p, d) == pytest.approx(3.08, abs=5e-3)
+        assert fbm.elasticity(p, field, 5, 1) == pytest.approx(e, abs=0.01), field
+    d = fbm.evaluate(p, 5, 1)
+    assert fbm.drive_frequency_at_limit(p, d) == pytest.approx(62.27, abs=5e-3)
+    assert fbm.added_mass_at_limit(p, d) == pytest.approx(3.08, abs=5e-3)
     tol = 2.5e-4
-    lo = fb.theta_of(replace(p, t1=p.t1 + tol, t2=p.t2 + tol), 5, 1)
-    hi = fb.theta_of(replace(p, t1=p.t1 - tol, t2=p.t2 - tol), 5, 1)
+    lo = fbm.theta_of(replace(p, t1=p.t1 + tol, t2=p.t2 + tol), 5, 1)
+    hi = fbm.theta_of(replace(p, t1=p.t1 - tol, t2=p.t2 - tol), 5, 1)
     assert (lo, hi) == (pytest.approx(0.0755, abs=5e-5), pytest.approx(0.0981, abs=5e-5))
     # at the limit frequency and mass Theta is exactly theta_max (closed-form inverse)
-    assert fb.theta_of(replace(p, f=fb.drive_frequency_at_limit(p, d)), 5, 1) == \
+    assert fbm.theta_of(replace(p, f=fbm.drive_frequency_at_limit(p, d)), 5, 1) == \
         pytest.approx(0.09, rel=1e-12)
-    assert fb.theta_of(replace(p, m=p.m + fb.added_mass_at_limit(p, d)), 5, 1) == \
+    assert fbm.theta_of(replace(p, m=p.m + fbm.added_mass_at_limit(p, d)), 5, 1) == \
         pytest.approx(0.09, rel=1e-12)
 
 
@@ -247,7 +252,7 @@ def test_robustness_of_the_chosen_set(p):
 def test_variants_change_the_choice(p, change, best, theta):
     from dataclasses import replace
 
-    rs = fb.search(replace(p, **change), (0, 8), (0, 1))
+    rs = fbm.search(replace(p, **change), (0, 8), (0, 1))
     assert rs.best.label == best
     assert rs.best.theta == pytest.approx(theta, abs=5e-5)
 
@@ -255,13 +260,13 @@ def test_variants_change_the_choice(p, change, best, theta):
 def test_force_reading_best_below_resonance_and_120_hz(p):
     from dataclasses import replace
 
-    rs = fb.search(replace(p, amplitude_kind="force"), (0, 8), (0, 1))
+    rs = fbm.search(replace(p, amplitude_kind="force"), (0, 8), (0, 1))
     assert rs.best_below.label == "3+0"
     assert rs.best_below.theta == pytest.approx(0.0675, abs=5e-5)
     q = replace(p, f=120.0)
-    assert fb.evaluate(q, 8, 1).beta == pytest.approx(0.996, abs=5e-4)
-    assert fb.evaluate(q, 8, 1).theta == pytest.approx(4.64, abs=5e-3)
-    assert fb.evaluate(q, 5, 1).theta == pytest.approx(0.0944, abs=5e-5)
+    assert fbm.evaluate(q, 8, 1).beta == pytest.approx(0.996, abs=5e-4)
+    assert fbm.evaluate(q, 8, 1).theta == pytest.approx(4.64, abs=5e-3)
+    assert fbm.evaluate(q, 5, 1).theta == pytest.approx(0.0944, abs=5e-5)
 
 
 # ----------------------------------------------------------------------------- run_checks
@@ -281,11 +286,12 @@ class _Out:
 
 
 def test_every_check_of_the_study_passes(cfg, p, res):
-    confs = {n: fb.evaluate(p, c["n_thick"], c["n_thin"]) for n, c in cfg["configurations"].items()}
+    confs = {n: fbm.evaluate(p, c["n_thick"], c["n_thin"]) for n, c in cfg["configurations"].items()}
     r = {}
-    fb.continuous_optimum(r, p, confs)
+    fbd.continuous_optimum(r, p, confs)
     out = _Out(r)
-    fb.run_checks(out, cfg, p, res, confs, fb.figure_grid(cfg))
+    fbc.run_checks(out, inp=fbi.parse(cfg), p=p, res=res, confs=confs,
+                  t=fbr.figure_grid(fbi.parse(cfg).time_response))
     failed = [row for row in out.rows if not row[1]]
     assert not failed
     ids = {row[0] for row in out.rows}
@@ -296,7 +302,7 @@ def test_every_check_of_the_study_passes(cfg, p, res):
 
 
 def test_figure_grid_is_the_source_grid(cfg, p):
-    t = fb.figure_grid(cfg)
+    t = fbr.figure_grid(fbi.parse(cfg).time_response)
     assert len(t) == 501 and t[-1] == pytest.approx(0.05, rel=1e-15)
     assert (t[-1] - t[0]) * p.f == pytest.approx(3.0, rel=1e-12)
     # the grid holds the sine peaks: the plotted peak is Theta exactly (spec C11)
@@ -359,7 +365,7 @@ def test_default_config_is_valid(cfg, schema):
 
 
 def test_assumed_endurance_limit_follows_from_the_assumed_ultimate_strength():
-    from vibreport.studies._feeder_bowl_outputs import marin_endurance_hot_rolled
+    from vibreport.studies.feeder_bowl.strength import marin_endurance_hot_rolled
 
     # spec 3: 0.5 Su k_a with k_a = 57.7 Su^-0.718 at Su = 400 MPa gives about 156 MPa
     assert marin_endurance_hot_rolled(4.0e8) / 1e6 == pytest.approx(156.29, abs=5e-3)

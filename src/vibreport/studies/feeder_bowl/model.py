@@ -13,6 +13,8 @@ from typing import Any
 
 from vibreport.numerics import air_damping, plates, sdof
 
+from .inputs import Inputs
+
 INERTIA_FACTORS = {"solid_disc": 0.5, "thin_ring": 1.0}  #: I_O / (m R^2)
 
 
@@ -101,7 +103,7 @@ def source_code_air_damping(mu: float, d: float, h: float, l1: float) -> float:
     return math.pi * mu * d**2 * (l1 - h) / (2.0 * d) + math.pi * mu * d**3 / (32.0 * h)
 
 
-def air_damping_variants(cfg: dict[str, Any], omega: float) -> dict[str, float]:
+def air_damping_variants(inp: Inputs, omega: float) -> dict[str, float]:
     """Torsional air-damping coefficients of the three formulas, N m s/rad.
 
     ``source_code`` (as coded, units inconsistent), ``couette`` (dimensionally
@@ -109,10 +111,10 @@ def air_damping_variants(cfg: dict[str, Any], omega: float) -> dict[str, float]:
     ``stokes_layer`` (oscillating boundary layer at ``omega``, in rad/s, over the
     bottom disc and a side wall of height ``l1 - h``).
     """
-    a, bowl = cfg["air_damping"], cfg["bowl"]
-    mu, d, h, l1 = a["viscosity_Pa_s"], a["d_m"], a["h_m"], a["l1_m"]
-    D = bowl["diameter_m"]
-    rho = cfg["assumed_not_from_source"]["air_density_kg_m3"]
+    a = inp.air_damping
+    mu, d, h, l1 = a.viscosity_Pa_s, a.d_m, a.h_m, a.l1_m
+    D = inp.bowl.diameter_m
+    rho = inp.assumed_not_from_source.air_density_kg_m3
     return {
         "source_code": source_code_air_damping(mu, d, h, l1),
         "couette": (air_damping.couette_cylinder(mu, D, l1 - h, d)
@@ -121,19 +123,19 @@ def air_damping_variants(cfg: dict[str, Any], omega: float) -> dict[str, float]:
     }
 
 
-def params_from_cfg(cfg: dict[str, Any]) -> Params:
-    """The model parameters of a (validated) config section."""
-    bowl, pl, ex = cfg["bowl"], cfg["plates"], cfg["excitation"]
-    omega = 2.0 * math.pi * ex["frequency_Hz"]
+def params_of(inp: Inputs) -> Params:
+    """The model parameters of the typed inputs."""
+    bowl, pl, ex = inp.bowl, inp.plates, inp.excitation
+    omega = 2.0 * math.pi * ex.frequency_Hz
     return Params(
-        m=bowl["mass_kg"], R=bowl["radius_m"],
-        inertia_factor=INERTIA_FACTORS[bowl["inertia_model"]],
-        E=pl["youngs_modulus_Pa"], l=pl["length_m"], b=pl["width_m"],
-        t1=pl["types"]["thick"]["thickness_m"], t2=pl["types"]["thin"]["thickness_m"],
-        boundary=pl["boundary_condition"],
-        amplitude=ex["amplitude"], amplitude_kind=ex["amplitude_kind"], f=ex["frequency_Hz"],
-        c_air=air_damping_variants(cfg, omega)[cfg["air_damping"]["formula"]],
-        theta_max=cfg["constraint"]["theta_max_rad"],
+        m=bowl.mass_kg, R=bowl.radius_m,
+        inertia_factor=INERTIA_FACTORS[bowl.inertia_model],
+        E=pl.youngs_modulus_Pa, l=pl.length_m, b=pl.width_m,
+        t1=pl.types["thick"].thickness_m, t2=pl.types["thin"].thickness_m,
+        boundary=str(pl.boundary_condition),
+        amplitude=ex.amplitude, amplitude_kind=str(ex.amplitude_kind), f=ex.frequency_Hz,
+        c_air=air_damping_variants(inp, omega)[inp.air_damping.formula],
+        theta_max=inp.constraint.theta_max_rad,
     )
 
 
