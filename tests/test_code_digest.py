@@ -24,11 +24,11 @@ def test_digest_follows_own_code_only(tmp_path):
     assert before == code_digest(*parts)  # the copy digests like the installed package
 
     # another study's module changes: this study's digest does not
-    (root / "studies" / "feeder_bowl.py").write_text("# changed\n", encoding="utf-8")
+    (root / "studies" / "feeder_bowl" / "model.py").write_text("# changed\n", encoding="utf-8")
     assert code_digest(*parts, root=root) == before
 
     # a printed value of this study changes: its digest does
-    printed = root / "data" / "central_difference" / "printed.yaml"
+    printed = root / "studies" / "central_difference" / "printed.yaml"
     printed.write_text(printed.read_text(encoding="utf-8") + "\n# edit\n", encoding="utf-8")
     assert code_digest(*parts, root=root) != before
 
@@ -55,3 +55,38 @@ def test_code_parts_follow_imports():
                      "study.py", "plotting.py"):
         assert expected in parts
     assert "numerics/monte_carlo.py" not in parts  # another study's method
+
+
+def test_digest_changes_with_own_folder_only(tmp_path):
+    """Every pair of studies: an edit in another study's folder (code or package data) leaves
+    a study's digest unchanged; the same edit in its own folder changes it."""
+    studies = available_studies()
+    assert len(studies) >= 2
+    for own in studies:
+        root = _package_copy(tmp_path / own)
+        parts = study_code_parts(own)
+        before = code_digest(*parts, root=root)
+        for other in studies:
+            if other == own:
+                continue
+            folder = root / "studies" / other
+            (folder / "pipeline.py").write_text("# changed\n", encoding="utf-8")
+            (folder / "printed.yaml").write_text("# changed\n", encoding="utf-8")
+            (folder / "new_module.py").write_text("x = 1\n", encoding="utf-8")
+            assert code_digest(*study_code_parts(own), root=root) == before, (own, other)
+        folder = root / "studies" / own
+        for name in ("pipeline.py", "inputs.yaml", "new_module.py"):
+            path = folder / name
+            path.write_text((path.read_text(encoding="utf-8") if path.exists() else "")
+                            + "\n# edit\n", encoding="utf-8")
+            after = code_digest(*parts, root=root)
+            assert after != before, (own, name)
+            before = after
+
+
+def test_study_parts_are_own_folder_and_shared_modules():
+    for study in available_studies():
+        parts = study_code_parts(study)
+        assert parts[0] == f"studies/{study}"
+        others = [p for p in parts if p.startswith("studies/") and p != "studies/__init__.py"]
+        assert others == [f"studies/{study}"], (study, others)

@@ -10,10 +10,10 @@ import pandas as pd
 import pytest
 
 from vibreport.config import ConfigError
+from vibreport.studies import tuned_mass_dampers as study
 from vibreport.studies.tuned_mass_dampers import chain as ch
 from vibreport.studies.tuned_mass_dampers import inputs as tin
 from vibreport.studies.tuned_mass_dampers import simulation as mc
-from vibreport.studies import tuned_mass_dampers as study
 from vibreport.study import run_study, validate_config
 
 ID = "tuned_mass_dampers"

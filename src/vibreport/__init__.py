@@ -1,7 +1,7 @@
 """vibreport: reproducible, rerunnable engineering vibration studies.
 
 The package holds the science (``vibreport.numerics``: generic methods;
-``vibreport.studies``: one module per documented study), the study runner
+``vibreport.studies``: one package per documented study), the study runner
 (``vibreport.study``), config validation (``vibreport.config``), plotting
 conventions (``vibreport.plotting``) and the report builder
 (``vibreport.report``). The Snakemake workflow in the repository only wires
@@ -26,8 +26,8 @@ def code_digest(*parts: str, root: str | Path | None = None) -> str:
     Parameters
     ----------
     parts : str
-        Paths relative to the package root (``"studies/central_difference.py"``,
-        ``"numerics"``, ``"data/central_difference"``). A directory contributes
+        Paths relative to the package root (``"studies/central_difference"``,
+        ``"numerics/linear.py"``). A directory contributes
         every file below it. The shared modules are always included.
     root : path, optional
         The package directory (default: this installed package).

@@ -10,7 +10,7 @@ A study module ``vibreport.studies.<id>`` defines
 ``run(cfg, out)``
     compute and write everything through the :class:`StudyOutput` ``out``.
 
-Its package data lives in ``vibreport/data/<id>/``:
+Its package data lives beside its code, in ``vibreport/studies/<id>/``:
 
 ``inputs.yaml``
     one entry per config key: ``key``, ``default``, ``unit``, ``origin``
@@ -89,14 +89,12 @@ class StudyInfo:
 
 
 def _data_file(study_id: str, name: str) -> Path:
-    """A study's package data: beside its code (``studies/<id>/``), else ``data/<id>/``."""
-    root = Path(__file__).parent
-    beside = root / "studies" / study_id / name
-    return beside if beside.is_file() else root / "data" / study_id / name
+    """A study's package data file, beside its code (``studies/<id>/<name>``)."""
+    return Path(__file__).parent / "studies" / study_id / name
 
 
 def load_inputs(study_id: str) -> list[dict[str, Any]]:
-    """The input metadata of a study (``data/<id>/inputs.yaml``)."""
+    """The input metadata of a study (``studies/<id>/inputs.yaml``)."""
     entries = yaml.safe_load(_data_file(study_id, "inputs.yaml").read_text(encoding="utf-8"))
     for e in entries:
         if e.get("origin") not in ORIGINS:
@@ -105,7 +103,7 @@ def load_inputs(study_id: str) -> list[dict[str, Any]]:
 
 
 def load_printed(study_id: str) -> dict[str, dict[str, Any]]:
-    """The source's printed values of a study (``data/<id>/printed.yaml``), by id."""
+    """The source's printed values of a study (``studies/<id>/printed.yaml``), by id."""
     path = _data_file(study_id, "printed.yaml")
     entries = yaml.safe_load(path.read_text(encoding="utf-8")) or []
     out: dict[str, dict[str, Any]] = {}
@@ -199,8 +197,8 @@ class StudyOutput:
     info: StudyInfo
     cfg: dict[str, Any]
     root: Path
-    inputs: list[dict[str, Any]] | None = None  #: default: ``data/<id>/inputs.yaml``
-    printed: dict[str, dict[str, Any]] | None = None  #: default: ``data/<id>/printed.yaml``
+    inputs: list[dict[str, Any]] | None = None  #: default: ``studies/<id>/inputs.yaml``
+    printed: dict[str, dict[str, Any]] | None = None  #: default: ``studies/<id>/printed.yaml``
     changed: set[str] = field(init=False)
     results: dict[str, Any] = field(default_factory=dict)
     _tables: list[dict[str, Any]] = field(default_factory=list)

@@ -1,12 +1,16 @@
-"""One module per documented study.
+"""The studies: one package per documented study, and the registry that finds them.
 
-A study plugs in by adding, under its id: this package's module
-``<id>.py`` (``STUDY``, ``validate``, ``run``; optionally ``CODE_DEPENDS``, package
-files the study reads that it does not import),
-``vibreport/data/<id>/{inputs,printed}.yaml``, the rule file
-``workflow/rules/<id>.smk``, the template section ``templates/studies/<id>.md.j2``,
-and its sections of ``config/config.yaml`` and ``config/schema.yaml``.
-Nothing in the frame needs to change.
+Every study is a package ``vibreport.studies.<id>`` with the same modules
+(``__init__`` with ``STUDY``, ``validate``, ``run``; ``inputs``, the computation,
+``pipeline``, ``source``, ``checks``, ``figures``) and its package data
+``inputs.yaml`` and ``printed.yaml`` beside its code; see
+``docs/adding-a-study.md``. Outside the package a study adds its rule file
+``workflow/rules/<id>.smk``, its template section ``templates/studies/<id>.md.j2``
+and its sections of ``config/config.yaml`` and ``config/schema.yaml``. Nothing
+in the frame needs to change.
+
+This module imports no study: :func:`load_study` imports one study's light
+``__init__`` (and its ``inputs``), :func:`study_code_parts` only reads source files.
 """
 
 from __future__ import annotations
@@ -21,8 +25,9 @@ __all__ = ["available_studies", "load_study", "study_code_parts"]
 
 
 def available_studies() -> list[str]:
-    """Ids of the study modules in this package, sorted."""
-    return sorted(m.name for m in pkgutil.iter_modules(__path__) if not m.name.startswith("_"))
+    """Ids of the study packages in this package, sorted."""
+    return sorted(m.name for m in pkgutil.iter_modules(__path__)
+                  if m.ispkg and not m.name.startswith("_"))
 
 
 def load_study(study_id: str) -> ModuleType:
@@ -38,22 +43,22 @@ def load_study(study_id: str) -> ModuleType:
 def study_code_parts(study_id: str) -> tuple[str, ...]:
     """Package paths whose content determines a study's results (for the rerun digest).
 
-    The study module, its package data, every ``vibreport`` module it imports
-    (followed transitively through the source, so the list cannot go stale) and
-    anything extra it names in ``CODE_DEPENDS``.
+    The study's folder (its code and package data) and every ``vibreport`` module
+    its files import, followed transitively through the source (relative imports
+    resolved), so the list cannot go stale. Another study's folder is never part
+    of it unless this study imports from there.
     """
-    if (_ROOT / "studies" / study_id / "__init__.py").is_file():
-        # a study package: its folder (code and package data) and what its modules import
-        own = f"studies/{study_id}"
-        imported: set[str] = set()
-        for f in sorted((_ROOT / own).rglob("*.py")):
-            imported |= _imported_files(f.relative_to(_ROOT).as_posix())
-        inside = sorted(p for p in imported if not p.startswith(own + "/"))
-        return tuple(dict.fromkeys([own, *inside]))
-    module = load_study(study_id)
-    imported = sorted(_imported_files(f"studies/{study_id}.py"))
-    extra = getattr(module, "CODE_DEPENDS", ())
-    return tuple(dict.fromkeys([f"studies/{study_id}.py", f"data/{study_id}", *imported, *extra]))
+    if study_id not in available_studies():
+        from vibreport.config import ConfigError
+
+        raise ConfigError(study_id, study_id,
+                          "unknown study; known studies: " + ", ".join(available_studies()))
+    own = f"studies/{study_id}"
+    imported: set[str] = set()
+    for f in sorted((_ROOT / own).rglob("*.py")):
+        imported |= _imported_files(f.relative_to(_ROOT).as_posix())
+    inside = sorted(p for p in imported if not p.startswith(own + "/"))
+    return tuple(dict.fromkeys([own, *inside]))
 
 
 _ROOT = Path(__file__).resolve().parents[1]
