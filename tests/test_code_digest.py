@@ -90,3 +90,20 @@ def test_study_parts_are_own_folder_and_shared_modules():
         assert parts[0] == f"studies/{study}"
         others = [p for p in parts if p.startswith("studies/") and p != "studies/__init__.py"]
         assert others == [f"studies/{study}"], (study, others)
+
+
+def test_import_cache_round_trip(tmp_path):
+    import vibreport.studies as reg
+
+    parts = {s: study_code_parts(s) for s in available_studies()}
+    cache = tmp_path / "imports.json"
+    reg.save_import_cache(cache)
+    saved = dict(reg._DIRECT)
+    reg._DIRECT.clear()
+    reg.load_import_cache(cache)
+    assert saved == reg._DIRECT
+    assert {s: study_code_parts(s) for s in available_studies()} == parts
+    reg._DIRECT.clear()
+    cache.write_text("not json", encoding="utf-8")
+    reg.load_import_cache(cache)  # ignored
+    assert {s: study_code_parts(s) for s in available_studies()} == parts

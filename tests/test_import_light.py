@@ -59,3 +59,32 @@ for s in available_studies():
     load_study(s).validate(cfg[s])
 """
     assert _heavy_after(code) == []
+
+
+def test_cached_validation_runs_once_and_still_rejects(tmp_path, default_config):
+    import copy
+
+    from vibreport.config import ConfigError
+    from vibreport.study import validate_config_cached
+
+    schema = REPO / "config" / "schema.yaml"
+    assert validate_config_cached(default_config, schema, tmp_path) is True
+    assert validate_config_cached(default_config, schema, tmp_path) is False  # cached
+    assert len(list(tmp_path.glob("validated-*"))) == 1
+    bad = copy.deepcopy(default_config)
+    bad["central_difference"]["cases"][0]["dt"] = -0.04
+    with pytest.raises(ConfigError, match=r"central_difference\.cases\[0\]\.dt"):
+        validate_config_cached(bad, schema, tmp_path)
+    with pytest.raises(ConfigError):  # a failure is never cached
+        validate_config_cached(bad, schema, tmp_path)
+    assert validate_config_cached(default_config, schema, tmp_path) is False
+
+
+def test_cached_validation_stays_light(tmp_path):
+    code = f"""
+from vibreport.config import load_yaml
+from vibreport.study import validate_config_cached
+cfg = load_yaml("config/config.yaml")
+validate_config_cached(cfg, "config/schema.yaml", {str(tmp_path)!r})
+"""
+    assert _heavy_after(code) == []

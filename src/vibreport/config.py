@@ -73,9 +73,13 @@ def format_path(parts) -> str:
     return out or "<root>"
 
 
+#: libyaml's safe loader where PyYAML has it (same objects, several times faster)
+_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 def load_yaml(path: str | Path) -> Any:
     with Path(path).open(encoding="utf-8") as fh:
-        return yaml.safe_load(fh)
+        return yaml.load(fh, Loader=_SAFE_LOADER)
 
 
 def _allowed(err: ValidationError) -> str:

@@ -29,6 +29,7 @@ leaves a half-written study directory behind.
 
 from __future__ import annotations
 
+import contextlib
 import importlib.metadata
 import json
 import math
@@ -59,6 +60,7 @@ __all__ = [
     "package_versions",
     "run_study",
     "validate_config",
+    "validate_config_cached",
 ]
 
 #: Status of a source number (see the README and ``studies/README.md``).
@@ -439,6 +441,44 @@ def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path) -> dict[st
         shutil.rmtree(outdir)
     tmp.replace(outdir)
     return manifest
+
+
+def validate_config_cached(config: Mapping[str, Any], schema: str | Path,
+                           cache_dir: str | Path) -> bool:
+    """:func:`validate_config`, skipped if this exact config already passed it.
+
+    The key is the SHA-256 of the config (canonical JSON), the schema file, the
+    code digest of every study (which covers the studies' ``inputs`` and the
+    frame's ``config.py`` and ``study.py``) and the versions of jsonschema and
+    numpy. A pass leaves an empty file ``validated-<key>`` in ``cache_dir``
+    (replacing an older one), so a no-op ``snakemake -n`` on a built tree does not
+    import jsonschema again. A config that fails is never cached. Returns True if
+    the validation ran.
+    """
+    import hashlib
+
+    from vibreport import code_digest
+    from vibreport.studies import available_studies, study_code_parts
+
+    h = hashlib.sha256(json.dumps(config, sort_keys=True, default=str).encode())
+    h.update(Path(schema).read_bytes())
+    for study in available_studies():
+        h.update(f"{study}={code_digest(*study_code_parts(study))}".encode())
+    for dist in ("jsonschema", "numpy"):
+        with contextlib.suppress(importlib.metadata.PackageNotFoundError):
+            h.update(f"{dist}={importlib.metadata.version(dist)}".encode())
+    stamp = Path(cache_dir) / f"validated-{h.hexdigest()[:32]}"
+    if stamp.is_file():
+        return False
+    validate_config(config, schema)
+    try:
+        stamp.parent.mkdir(parents=True, exist_ok=True)
+        for old in stamp.parent.glob("validated-*"):
+            old.unlink()
+        stamp.touch()
+    except OSError:
+        pass  # a read-only tree validates every time
+    return True
 
 
 def package_versions() -> dict[str, str]:

@@ -3,7 +3,9 @@
 # The config is validated once, when the workflow starts: the schema
 # (config/schema.yaml), then each enabled study's own checks. A rejected config
 # stops the run before any job starts, with one message naming the key path, the
-# bad value and what is allowed.
+# bad value and what is allowed. A config that passed before with the same schema
+# and study code is not validated again (stamp in .snakemake/vibreport/), so a
+# no-op `snakemake -n` stays cheap.
 
 
 import sys
@@ -11,11 +13,24 @@ from pathlib import Path
 
 from vibreport import code_digest
 from vibreport.config import ConfigError, config_digest
-from vibreport.studies import available_studies, study_code_parts
-from vibreport.study import validate_config
+from vibreport.studies import (
+    available_studies,
+    load_import_cache,
+    save_import_cache,
+    study_code_parts,
+)
+from vibreport.study import validate_config_cached
+
+#: which package modules each file imports, by file time and size (for the code digests)
+_IMPORT_CACHE = Path(".snakemake") / "vibreport" / "imports.json"
+load_import_cache(_IMPORT_CACHE)
 
 try:
-    validate_config(config, Path(workflow.basedir) / "config" / "schema.yaml")
+    validate_config_cached(
+        config,
+        Path(workflow.basedir) / "config" / "schema.yaml",
+        Path(".snakemake") / "vibreport",
+    )
 except ConfigError as err:
     sys.exit(f"vibreport: {err}")
 
@@ -23,6 +38,9 @@ except ConfigError as err:
 STUDIES = [s for s in config if s in available_studies()]
 #: The studies that run.
 ENABLED = [s for s in STUDIES if config[s]["enabled"]]
+#: Code digest of each study: its folder and the package modules it imports.
+CODE = {s: code_digest(*study_code_parts(s)) for s in STUDIES}
+save_import_cache(_IMPORT_CACHE)
 
 
 def study_params(study):
@@ -31,7 +49,7 @@ def study_params(study):
     Only this study's section goes through params, so editing another study's
     section does not rerun it; the digest reruns it when its code changes.
     """
-    return {"cfg": config[study], "code": code_digest(*study_code_parts(study))}
+    return {"cfg": config[study], "code": CODE[study]}
 
 
 def report_templates():
