@@ -20,7 +20,9 @@ import numpy as np
 from vibreport.config import ConfigError
 
 KEY = "central_difference"
-MAX_STEPS = 200_000  #: budget: time steps per run (t_end / dt); keeps a run within seconds
+#: budget: time steps per run (t_end / dt); keeps a run within seconds (a constant, not yet a
+#: config key)
+MAX_STEPS = 200_000
 
 
 @dataclass(frozen=True)

@@ -3,10 +3,9 @@
 :func:`parse` turns the raw ``feeder_bowl`` section into the frozen
 :class:`Inputs` (field names = config keys, option strings as enums) or raises
 :class:`~vibreport.config.ConfigError` naming the full key path, e.g.
-``feeder_bowl.plates.types.thick.thickness_m``. The plate-set search enumerates at
-most ``(n_thick range) x (n_thin range)`` sets, bounded by the inventory (the
-schema caps it), so it needs no separate budget. numpy-free, no scipy, numba,
-matplotlib or pandas.
+``feeder_bowl.plates.types.thick.thickness_m``. Imports no numpy, scipy, numba,
+matplotlib or pandas. (The sizes -- inventory, ``time_response.n_points``,
+``frf.n_points`` -- have no cost estimate and budget key yet.)
 """
 
 from __future__ import annotations
