@@ -199,3 +199,138 @@ feeder_bowl:
     drive_frequency_alt_Hz: 120.0  # Hz, unrectified-magnet case
     design_margin: 0.1             # required margin (theta_max - Theta)/theta_max of the alternative choice
     robustness_step: 0.01          # relative input change of the tornado chart
+
+vehicle_models:
+  enabled: true
+  road:
+    sine:                          # source Q1 iii: y(t) = 0.01 sin(w_b t)
+      amplitude: 0.01              # m, source
+      wavelength: 6.0              # m, inferred from 0.2909 = 2 pi 1000/(3600 lambda)
+      source_rate_constant: 0.2909  # rad/s per km/h, source (audited, not used as input)
+      speed_limit_km_h: 50.0       # km/h, source
+      speeds_km_h: [0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50]  # km/h, assumed grid (0 and 50 source)
+      time_history_speeds_km_h: [10, 30, 50]  # km/h, assumed
+      time_history_t_end: 10.0     # s, assumed
+      time_history_dt: 0.001       # s, assumed output step of the time histories
+    bump:                          # assumed: the source only says the road "may not be very smooth"
+      shape: one_minus_cosine
+      height: 0.05                 # m
+      length: 1.0                  # m
+      speeds_km_h: [10, 30, 50]    # km/h
+      t_end: 3.0                   # s, record length after the bump starts
+      dt: 0.001                    # s, output step
+    g: 9.81                        # m/s^2
+    random:                        # ISO 8608 random road (extension, assumed)
+      classes: [A, B, C, D]        # A/B "good road", C/D "not so good" (source Q2 v, Q3 v)
+      speeds_km_h: [30, 50, 80]    # km/h
+      f_min_Hz: 0.5                # Hz, integration band
+      f_max_Hz: 80.0               # Hz
+      waviness: 2.0                # ISO 8608 w
+      n_psd_points: 800            # frequencies of the PSD figures
+      realisation:                 # time-domain cross-check (random-phase sinusoids)
+        road_class: C
+        speed_km_h: 50.0           # km/h
+        duration: 200.0            # s, record length (one period of the realisation)
+        fs_Hz: 1000.0              # Hz, sampling rate
+        seed: 8608
+  m1_sdof:
+    cases:
+      source: {m: 25000.0, k: 25000.0, c: 16000.0}       # kg, N/m, N s/m; source ("25 tonnes")
+      plausible_quarter: {m: 500.0, k: 29200.0, c: 2500.0}  # assumed; k = ride rate of m2b
+    free_vibration:
+      u0: 0.01                     # m, assumed
+      v0: 0.0                      # m/s, assumed
+      zetas: [0.0, 0.32, 1.0, 2.0]  # damping ratios, assumed (0.32 = source case)
+      t_end: 20.0                  # s
+      n_points: 2001
+    step: {t_end: 30.0, n_points: 30001}   # s, samples
+    bode: {w_min: 0.01, w_max: 100.0, n_points: 2000}  # rad/s, rad/s, samples
+    ratio_plots:
+      r_max: 3.0
+      zetas: [0.0, 0.1, 0.2, 0.32, 0.5, 0.707, 1.0]
+      zeta0_clip: 20.0             # mask the undamped curve above this value near r = 1
+      n_points: 601
+  m2a_pitch_bounce:                # all assumed (the source gives symbols only), WK2-like
+    m: 2000.0                      # kg, sprung mass
+    J: 4200.0                      # kg m^2, pitch inertia
+    wheelbase: 2.915               # m
+    l_f: 1.40                      # m, CG to front axle (source symbol b); l_r = wheelbase - l_f
+    k_f: 58000.0                   # N/m, front axle ride rate
+    k_r: 66000.0                   # N/m, rear axle ride rate
+    c_f: 0.0                       # N s/m, the source's model is undamped
+    c_r: 0.0                       # N s/m
+    c_f_road: 5000.0               # N s/m, assumed axle damping for the road runs (2 x m2b c2)
+    c_r_road: 5000.0               # N s/m
+  m2b_quarter_car:
+    m1: 60.0                       # kg, unsprung, assumed
+    m2: 500.0                      # kg, sprung (quarter of 2000 kg), assumed
+    k1: 176000.0                   # N/m, tyre, inferred from -3.0976e10 = -(1.76e5)^2
+    k2: 35000.0                    # N/m, suspension, assumed
+    c1: 0.0                        # N s/m, tyre damping, assumed
+    c2: 2500.0                     # N s/m, suspension damping, assumed
+    k3: 0.0                        # N/m, k3 of the source's undamped TF; 0 for a quarter car
+    source_sweep:                  # source Q2 v: "0.5 to 0.75 in steps of 0.05" (quantity unstated)
+      values: [0.5, 0.55, 0.6, 0.65, 0.7, 0.75]
+      quantity: input_frequency
+      unit: Hz                     # Hz | rad/s (assumed)
+  m2c_forced_example:              # source Q2 v
+    k: 50000.0                     # N/m ("50k")
+    m: 1000.0                      # kg
+    omega: 125.6                   # rad/s
+    c: 0.0                         # N s/m ("where there is no damping")
+    f0: 2500.0                     # N, inferred from f_T = 7.946 N (not printed)
+  m3_seat:                         # source Q3 table; missing values assumed
+    m1: 49.8                       # kg
+    m2: 466.5                      # kg, assumed (the source omits the sprung mass)
+    m3: 90.0                       # kg, driver + seat
+    k1: 135000.0                   # N/m
+    k2_cases: [5700.0, 11500.0, 2850.0]  # N/m: nominal, stiff, soft
+    k3: 15000.0                    # N/m, printed "15" without unit; kN/m inferred
+    c1: 1400.0                     # N s/m, printed "1.4" without unit; kN s/m inferred
+    c2: 290.0                      # N s/m, assumed
+    c3: 500.0                      # N s/m, assumed
+  m4_rig:                          # source Q4
+    m: 110.0                       # kg
+    k: 5500.0                      # N/m
+    c: 1100.0                      # N s/m
+    kp: 350.0                      # (N/kg)/m in the source's mass-normalised loop
+    ki: 300.0
+    kd: 50.0
+    plant_form: source_mass_normalised  # source_mass_normalised | physical
+    t_end: 2.0                     # s, source t = 0:0.01:2
+    dt: 0.01                       # s, source
+    t_end_long: 5.0                # s, assumed: shows the settling beyond 2 s
+    metrics_dt: 0.001              # s, assumed grid of the step metrics
+    long_n_points: 20001           # samples of the slow loops' records (horizon from the slowest pole)
+    reference_step: 1.0            # m, MATLAB step(): unit step
+    stroke_for_force_report: 0.01  # m, assumed
+    force_report_frequencies_Hz: [0.5, 1, 2, 5, 10]  # Hz, assumed
+    derivative_filter_N: 100.0     # rad/s, assumed
+    actuator_lag_tau: 0.02         # s, assumed (only for the ultimate-cycle ZN variant)
+    actuator_lag_tau_sensitivity: [0.01, 0.05]  # s, assumed
+    metrics: {rise: [0.1, 0.9], settle_band: 0.02}
+    gain_sets:                     # extra gain rows of pid_step.csv (assumed); this one is unstable
+      - {id: unstable_example, kp: 350.0, ki: 30000.0, kd: 50.0}
+  m5_roller:                       # source Q5
+    m1: 35.0                       # kg
+    m2: 15.0                       # kg
+    k1: 5500.0                     # N/m
+    k2: 768.0                      # N/m
+    c1: 13500.0                    # N s/m, about 24 x critical: possible unit error
+    c2: 15670.0                    # N s/m
+    J0: 0.1                        # kg m^2
+    d: 0.2                         # m, pulley diameter, assumed (the code uses c1 + c2)
+    d_sensitivity: [0.1, 0.2, 0.3]  # m, assumed
+    variants: [source_as_coded, corrected]
+    step_t_end: 60.0               # s, assumed
+    step_n_points: 6001
+    plausible_zetas: [0.2, 0.7]    # damping ratios of the rescaled-damper variant, assumed
+  payload:                         # payload sensitivity (extension; the source's table is empty)
+    sprung_mass_factors: [0.8, 1.0, 1.2, 1.4]  # x m2b.m2 and m3.m2
+    seat_masses: [60.0, 90.0, 120.0]  # kg, driver + seat of m3
+    road_class: C
+    speed_km_h: 50.0               # km/h
+  budget:                          # refuse a config whose cost estimate exceeds these
+    max_time_samples: 5.0e+6
+    max_frequency_points: 2.0e+5
+    max_realisation_samples: 2.0e+6

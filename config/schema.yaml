@@ -466,4 +466,753 @@ properties:
           drive_frequency_alt_Hz: {$ref: "#/$defs/positive", description: "alternative drive frequency, Hz"}
           design_margin: {type: number, minimum: 0, exclusiveMaximum: 1, description: "required margin of the alternative choice, -"}
           robustness_step: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "relative input change of the tornado chart, -"}
+  vehicle_models:
+    type: object
+    additionalProperties: false
+    required:
+    - enabled
+    - road
+    - m1_sdof
+    - m2a_pitch_bounce
+    - m2b_quarter_car
+    - m2c_forced_example
+    - m3_seat
+    - m4_rig
+    - m5_roller
+    - payload
+    - budget
+    properties:
+      enabled:
+        type: boolean
+        description: run this study
+      road:
+        type: object
+        additionalProperties: false
+        required:
+        - sine
+        - bump
+        - g
+        - random
+        properties:
+          sine:
+            type: object
+            additionalProperties: false
+            required:
+            - amplitude
+            - wavelength
+            - source_rate_constant
+            - speed_limit_km_h
+            - speeds_km_h
+            - time_history_speeds_km_h
+            - time_history_t_end
+            - time_history_dt
+            properties:
+              amplitude:
+                type: number
+                description: 'Q1 iii: y(t) = (0.01 m) sin(w_b t) [m; source]'
+              wavelength:
+                type: number
+                description: 'back-solved from the printed 0.2909 = 2 pi 1000/(3600 lambda): lambda = 5.9998 m [m; inferred]'
+              source_rate_constant:
+                type: number
+                description: Q1 iii '0.2909 v rad/s'; audited, not used as input [rad/s per km/h; source]
+              speed_limit_km_h:
+                type: number
+                description: 'Q1 iii: town speed limit 50 kph [km/h; source]'
+              speeds_km_h:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+                description: grid of the speed sweep; 0 and 50 km/h are the source's [km/h; assumed]
+              time_history_speeds_km_h:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+                description: speeds of the quarter-car time histories [km/h; assumed]
+              time_history_t_end:
+                type: number
+                description: length of the time histories [s; assumed]
+              time_history_dt:
+                type: number
+                description: output step of the time histories [s; assumed]
+          bump:
+            type: object
+            additionalProperties: false
+            required:
+            - shape
+            - height
+            - length
+            - speeds_km_h
+            - t_end
+            - dt
+            properties:
+              shape:
+                type: string
+                enum:
+                - one_minus_cosine
+                description: the source only says the road 'may not be very smooth' [-; assumed]
+              height:
+                type: number
+                description: 1 - cos bump height [m; assumed]
+              length:
+                type: number
+                description: 1 - cos bump length [m; assumed]
+              speeds_km_h:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+                description: bump crossing speeds [km/h; assumed]
+              t_end:
+                type: number
+                description: record length after the bump starts [s; assumed]
+              dt:
+                type: number
+                description: output step of the bump responses [s; assumed]
+          g:
+            type: number
+            description: standard gravity, for the static tyre load [m/s^2; assumed]
+          random:
+            type: object
+            additionalProperties: false
+            required:
+            - classes
+            - speeds_km_h
+            - f_min_Hz
+            - f_max_Hz
+            - waviness
+            - n_psd_points
+            - realisation
+            properties:
+              classes:
+                type: array
+                minItems: 1
+                uniqueItems: true
+                items:
+                  type: string
+                  enum:
+                  - A
+                  - B
+                  - C
+                  - D
+                  - E
+                  - F
+                  - G
+                  - H
+                description: A/B = 'good road', C/D = 'not so good' (source Q2 v, Q3 v name no class) [ISO 8608 class; assumed]
+              speeds_km_h:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+                description: speeds of the random-road runs [km/h; assumed]
+              f_min_Hz:
+                type: number
+                description: lower end of the integration band (spec section 7) [Hz; assumed]
+              f_max_Hz:
+                type: number
+                description: upper end of the integration band (spec section 7) [Hz; assumed]
+              waviness:
+                type: number
+                description: ISO 8608 waviness w = 2 [-; assumed]
+              n_psd_points:
+                type: integer
+                minimum: 0
+                description: grid of the PSD figures (the r.m.s. values use adaptive quadrature) [frequencies; assumed]
+              realisation:
+                type: object
+                additionalProperties: false
+                required:
+                - road_class
+                - speed_km_h
+                - duration
+                - fs_Hz
+                - seed
+                properties:
+                  road_class:
+                    type: string
+                    enum:
+                    - A
+                    - B
+                    - C
+                    - D
+                    - E
+                    - F
+                    - G
+                    - H
+                    description: 'time-domain cross-check: class, speed (km/h), duration (s), sampling rate (Hz), seed [-; assumed]'
+                  speed_km_h:
+                    type: number
+                    description: 'time-domain cross-check: class, speed (km/h), duration (s), sampling rate (Hz), seed [-; assumed]'
+                  duration:
+                    type: number
+                    description: 'time-domain cross-check: class, speed (km/h), duration (s), sampling rate (Hz), seed [-; assumed]'
+                  fs_Hz:
+                    type: number
+                    description: 'time-domain cross-check: class, speed (km/h), duration (s), sampling rate (Hz), seed [-; assumed]'
+                  seed:
+                    type: integer
+                    minimum: 0
+                    description: 'time-domain cross-check: class, speed (km/h), duration (s), sampling rate (Hz), seed [-; assumed]'
+      m1_sdof:
+        type: object
+        additionalProperties: false
+        required:
+        - cases
+        - free_vibration
+        - step
+        - bode
+        - ratio_plots
+        properties:
+          cases:
+            type: object
+            additionalProperties: false
+            required:
+            - source
+            - plausible_quarter
+            properties:
+              source:
+                type: object
+                additionalProperties: false
+                required:
+                - m
+                - k
+                - c
+                properties:
+                  m:
+                    type: number
+                    description: Q1 MATLAB m = 25e3 ('25 tonnes'), k = 25e3, c = 16000; implausible for a Jeep [kg, N/m, N s/m; source]
+                  k:
+                    type: number
+                    description: Q1 MATLAB m = 25e3 ('25 tonnes'), k = 25e3, c = 16000; implausible for a Jeep [kg, N/m, N s/m; source]
+                  c:
+                    type: number
+                    description: Q1 MATLAB m = 25e3 ('25 tonnes'), k = 25e3, c = 16000; implausible for a Jeep [kg, N/m, N s/m; source]
+              plausible_quarter:
+                type: object
+                additionalProperties: false
+                required:
+                - m
+                - k
+                - c
+                properties:
+                  m:
+                    type: number
+                    description: 'quarter-car body: m = 500 kg, k = ride rate of m2b (29.2 kN/m), c = 2.5 kN s/m [kg, N/m, N s/m; assumed]'
+                  k:
+                    type: number
+                    description: 'quarter-car body: m = 500 kg, k = ride rate of m2b (29.2 kN/m), c = 2.5 kN s/m [kg, N/m, N s/m; assumed]'
+                  c:
+                    type: number
+                    description: 'quarter-car body: m = 500 kg, k = ride rate of m2b (29.2 kN/m), c = 2.5 kN s/m [kg, N/m, N s/m; assumed]'
+          free_vibration:
+            type: object
+            additionalProperties: false
+            required:
+            - u0
+            - v0
+            - zetas
+            - t_end
+            - n_points
+            properties:
+              u0:
+                type: number
+                description: initial conditions, damping ratios (0.32 = source case), record [m, m/s, -, s, samples; assumed]
+              v0:
+                type: number
+                description: initial conditions, damping ratios (0.32 = source case), record [m, m/s, -, s, samples; assumed]
+              zetas:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+                description: initial conditions, damping ratios (0.32 = source case), record [m, m/s, -, s, samples; assumed]
+              t_end:
+                type: number
+                description: initial conditions, damping ratios (0.32 = source case), record [m, m/s, -, s, samples; assumed]
+              n_points:
+                type: integer
+                minimum: 0
+                description: initial conditions, damping ratios (0.32 = source case), record [m, m/s, -, s, samples; assumed]
+          step:
+            type: object
+            additionalProperties: false
+            required:
+            - t_end
+            - n_points
+            properties:
+              t_end:
+                type: number
+                description: step record (the source's step() picks its own) [s, samples; assumed]
+              n_points:
+                type: integer
+                minimum: 0
+                description: step record (the source's step() picks its own) [s, samples; assumed]
+          bode:
+            type: object
+            additionalProperties: false
+            required:
+            - w_min
+            - w_max
+            - n_points
+            properties:
+              w_min:
+                type: number
+                description: Bode frequency grid [rad/s, rad/s, samples; assumed]
+              w_max:
+                type: number
+                description: Bode frequency grid [rad/s, rad/s, samples; assumed]
+              n_points:
+                type: integer
+                minimum: 0
+                description: Bode frequency grid [rad/s, rad/s, samples; assumed]
+          ratio_plots:
+            type: object
+            additionalProperties: false
+            required:
+            - r_max
+            - zetas
+            - zeta0_clip
+            - n_points
+            properties:
+              r_max:
+                type: number
+                description: 'magnification and transmissibility plots: r range, damping ratios, clip, samples [-; assumed]'
+              zetas:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+                description: 'magnification and transmissibility plots: r range, damping ratios, clip, samples [-; assumed]'
+              zeta0_clip:
+                type: number
+                description: 'magnification and transmissibility plots: r range, damping ratios, clip, samples [-; assumed]'
+              n_points:
+                type: integer
+                minimum: 0
+                description: 'magnification and transmissibility plots: r range, damping ratios, clip, samples [-; assumed]'
+      m2a_pitch_bounce:
+        type: object
+        additionalProperties: false
+        required:
+        - m
+        - J
+        - wheelbase
+        - l_f
+        - k_f
+        - k_r
+        - c_f
+        - c_r
+        - c_f_road
+        - c_r_road
+        properties:
+          m:
+            type: number
+            description: sprung mass, WK2-generation Grand Cherokee-like (source gives symbols only) [kg; assumed]
+          J:
+            type: number
+            description: 'pitch inertia: r_y = 1.449 m, dynamic index 0.99 [kg m^2; assumed]'
+          wheelbase:
+            type: number
+            description: WK2 wheelbase [m; assumed]
+          l_f:
+            type: number
+            description: CG to front axle (source symbol b); l_r = wheelbase - l_f (source symbol c) [m; assumed]
+          k_f:
+            type: number
+            description: front axle ride rate (2 x the m2b corner ride rate) [N/m; assumed]
+          k_r:
+            type: number
+            description: rear axle ride rate, rear about 10 % higher in frequency ('flat ride') [N/m; assumed]
+          c_f:
+            type: number
+            description: the source's pitch-bounce model is undamped [N s/m; source]
+          c_r:
+            type: number
+            description: the source's pitch-bounce model is undamped [N s/m; source]
+          c_f_road:
+            type: number
+            description: front axle damping used only for the road runs (2 x m2b c2) [N s/m; assumed]
+          c_r_road:
+            type: number
+            description: rear axle damping used only for the road runs (2 x m2b c2) [N s/m; assumed]
+      m2b_quarter_car:
+        type: object
+        additionalProperties: false
+        required:
+        - m1
+        - m2
+        - k1
+        - k2
+        - c1
+        - c2
+        - k3
+        - source_sweep
+        properties:
+          m1:
+            type: number
+            description: unsprung mass [kg; assumed]
+          m2:
+            type: number
+            description: sprung mass, quarter of 2000 kg [kg; assumed]
+          k1:
+            type: number
+            description: tyre stiffness from the printed -3.0976e10 = -(1.76e5)^2 (source-method audit) [N/m; inferred]
+          k2:
+            type: number
+            description: suspension stiffness [N/m; assumed]
+          c1:
+            type: number
+            description: tyre damping [N s/m; assumed]
+          c2:
+            type: number
+            description: suspension damping [N s/m; assumed]
+          k3:
+            type: number
+            description: k3 of the source's undamped X1/F1; 0 for a quarter car [N/m; source]
+          source_sweep:
+            type: object
+            additionalProperties: false
+            required:
+            - values
+            - quantity
+            - unit
+            properties:
+              values:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+                description: 'Q2 v: ''0.5 to 0.75 in steps of 0.05'' [Hz or rad/s; source]'
+              quantity:
+                type: string
+                enum:
+                - input_frequency
+                description: the swept quantity is not stated; read as the input frequency [-; assumed]
+              unit:
+                type: string
+                enum:
+                - Hz
+                - rad/s
+                description: the unit is not stated [-; assumed]
+      m2c_forced_example:
+        type: object
+        additionalProperties: false
+        required:
+        - k
+        - m
+        - omega
+        - c
+        - f0
+        properties:
+          k:
+            type: number
+            description: Q2 v '50k' [N/m; source]
+          m:
+            type: number
+            description: Q2 v '1000' [kg; source]
+          omega:
+            type: number
+            description: Q2 v '125.6' (about 2 pi 20 Hz) [rad/s; source]
+          c:
+            type: number
+            description: Q2 v 'where there is no damping' [N s/m; source]
+          f0:
+            type: number
+            description: 'from f_T = 7.946 N: f0 = 7.946 x 1.5725e7 / 5e4 = 2499 N; not printed [N; inferred]'
+      m3_seat:
+        type: object
+        additionalProperties: false
+        required:
+        - m1
+        - m2
+        - m3
+        - k1
+        - k2_cases
+        - k3
+        - c1
+        - c2
+        - c3
+        properties:
+          m1:
+            type: number
+            description: Q3 table, unsprung mass 49.8 kg [kg; source]
+          m2:
+            type: number
+            description: the source omits the sprung mass; 466.5 kg as in quarter-car benchmark papers [kg; assumed]
+          m3:
+            type: number
+            description: Q3 table, driver seat mass 90 kg [kg; source]
+          k1:
+            type: number
+            description: Q3 table, tyre stiffness 135 kN/m [N/m; source]
+          k2_cases:
+            type: array
+            minItems: 1
+            items:
+              type: number
+            description: Q3 table, 5.7 / 11.5 / 2.85 kN/m [N/m; source]
+          k3:
+            type: number
+            description: printed '15' without unit; kN/m like rows 1 and 3 [N/m; inferred]
+          c1:
+            type: number
+            description: printed '1.4' without unit; read as kN s/m [N s/m; inferred]
+          c2:
+            type: number
+            description: suspension damping missing in the source (benchmark value) [N s/m; assumed]
+          c3:
+            type: number
+            description: seat damping missing in the source (seat zeta about 0.22) [N s/m; assumed]
+      m4_rig:
+        type: object
+        additionalProperties: false
+        required:
+        - m
+        - k
+        - c
+        - kp
+        - ki
+        - kd
+        - plant_form
+        - t_end
+        - dt
+        - t_end_long
+        - metrics_dt
+        - long_n_points
+        - reference_step
+        - stroke_for_force_report
+        - force_report_frequencies_Hz
+        - derivative_filter_N
+        - actuator_lag_tau
+        - actuator_lag_tau_sensitivity
+        - metrics
+        - gain_sets
+        properties:
+          m:
+            type: number
+            description: Q4 m_combined = 110 [kg; source]
+          k:
+            type: number
+            description: Q4 k = 5.5e3 [N/m; source]
+          c:
+            type: number
+            description: Q4 c = 1.1e3 [N s/m; source]
+          kp:
+            type: number
+            description: Q4 kp = 350 (acts on the mass-normalised plant in the source's code) [(N/kg)/m; source]
+          ki:
+            type: number
+            description: Q4 ki = 300 [(N/kg)/(m s); source]
+          kd:
+            type: number
+            description: Q4 kd = 50 [(N/kg) s/m; source]
+          plant_form:
+            type: string
+            enum:
+            - source_mass_normalised
+            - physical
+            description: source_mass_normalised = the source's sys = 1/(s^2 + (c/m) s + k/m); physical = gains on 1/(m s^2 + c s + k) [-; assumed]
+          t_end:
+            type: number
+            description: Q4 t = 0:0.01:2 [s; source]
+          dt:
+            type: number
+            description: Q4 t = 0:0.01:2 [s; source]
+          t_end_long:
+            type: number
+            description: record that shows the settling beyond 2 s [s; assumed]
+          metrics_dt:
+            type: number
+            description: time step of the step-metric records [s; assumed]
+          long_n_points:
+            type: integer
+            minimum: 0
+            description: samples of the records of slow loops (horizon from the slowest pole) [samples; assumed]
+          reference_step:
+            type: number
+            description: 'MATLAB step(): unit step [m; source]'
+          stroke_for_force_report:
+            type: number
+            description: the source states no required stroke [m; assumed]
+          force_report_frequencies_Hz:
+            type: array
+            minItems: 1
+            items:
+              type: number
+            description: the source states no test frequency [Hz; assumed]
+          derivative_filter_N:
+            type: number
+            description: derivative filter kd s/(s/N + 1) for the force report [rad/s; assumed]
+          actuator_lag_tau:
+            type: number
+            description: actuator lag 1/(tau s + 1), only for the ultimate-cycle ZN variant [s; assumed]
+          actuator_lag_tau_sensitivity:
+            type: array
+            minItems: 1
+            items:
+              type: number
+            description: further lags for the ultimate-gain sensitivity [s; assumed]
+          metrics:
+            type: object
+            additionalProperties: false
+            required:
+            - rise
+            - settle_band
+            properties:
+              rise:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+                description: rise-time limits and settling band (python-control step_info defaults) [-; assumed]
+              settle_band:
+                type: number
+                description: rise-time limits and settling band (python-control step_info defaults) [-; assumed]
+          gain_sets:
+            type: array
+            items:
+              type: object
+              additionalProperties: false
+              required:
+              - id
+              - kp
+              - ki
+              - kd
+              properties:
+                id:
+                  type: string
+                  pattern: ^[a-z][a-z0-9_]{0,39}$
+                kp:
+                  type: number
+                ki:
+                  type: number
+                kd:
+                  type: number
+            description: extra gain rows; the default is an unstable example (ki too large) [-; assumed]
+      m5_roller:
+        type: object
+        additionalProperties: false
+        required:
+        - m1
+        - m2
+        - k1
+        - k2
+        - c1
+        - c2
+        - J0
+        - d
+        - d_sensitivity
+        - variants
+        - step_t_end
+        - step_n_points
+        - plausible_zetas
+        properties:
+          m1:
+            type: number
+            description: Q5 m1 = 35 [kg; source]
+          m2:
+            type: number
+            description: Q5 m2 = 15 [kg; source]
+          k1:
+            type: number
+            description: Q5 k1 = 5500 [N/m; source]
+          k2:
+            type: number
+            description: Q5 k2 = 768 [N/m; source]
+          c1:
+            type: number
+            description: Q5 c1 = 13500; about 24 x critical, possible unit error (not corrected) [N s/m; source]
+          c2:
+            type: number
+            description: Q5 c2 = 15670 [N s/m; source]
+          J0:
+            type: number
+            description: Q5 J = 0.1 [kg m^2; source]
+          d:
+            type: number
+            description: pulley diameter missing; the code puts c1 + c2 where d^2 belongs [m; assumed]
+          d_sensitivity:
+            type: array
+            minItems: 1
+            items:
+              type: number
+            description: pulley diameters of the sensitivity table [m; assumed]
+          variants:
+            type: array
+            items:
+              type: string
+              enum:
+              - source_as_coded
+              - corrected
+            description: source_as_coded (the MATLAB) and corrected; both always run [-; source]
+          step_t_end:
+            type: number
+            description: step record [s; assumed]
+          step_n_points:
+            type: integer
+            minimum: 0
+            description: step record [samples; assumed]
+          plausible_zetas:
+            type: array
+            minItems: 1
+            items:
+              type: number
+            description: damping ratios of the variant with c1 + c2 rescaled to plausible values [-; assumed]
+      payload:
+        type: object
+        additionalProperties: false
+        required:
+        - sprung_mass_factors
+        - seat_masses
+        - road_class
+        - speed_km_h
+        properties:
+          sprung_mass_factors:
+            type: array
+            minItems: 1
+            items:
+              type: number
+            description: factors on the sprung mass of m2b and m3 (the source's payload table is empty) [-; assumed]
+          seat_masses:
+            type: array
+            minItems: 1
+            items:
+              type: number
+            description: driver + seat masses of m3 [kg; assumed]
+          road_class:
+            type: string
+            enum:
+            - A
+            - B
+            - C
+            - D
+            - E
+            - F
+            - G
+            - H
+            description: road of the payload comfort runs [ISO 8608 class; assumed]
+          speed_km_h:
+            type: number
+            description: speed of the payload comfort runs [km/h; assumed]
+      budget:
+        type: object
+        additionalProperties: false
+        required:
+        - max_time_samples
+        - max_frequency_points
+        - max_realisation_samples
+        properties:
+          max_time_samples:
+            type: number
+            description: refuse a config whose estimated time samples exceed this [samples; assumed]
+          max_frequency_points:
+            type: number
+            description: refuse a config whose estimated frequency points exceed this [frequencies; assumed]
+          max_realisation_samples:
+            type: number
+            description: refuse a config whose realisation samples exceed this [samples; assumed]
+    description: Vehicle ride models M1-M5 and a PID test rig (source 003)
   # <<< end of study sections >>>

@@ -1,0 +1,264 @@
+"""M4: the vibration test rig (source Q4) under PID control, by python-control.
+
+Plant ``m x'' + c x' + k x = F``. The source's code uses the mass-normalised
+``G = 1/(s^2 + (c/m) s + k/m)`` (input F/m); ``plant_form = physical`` applies the
+same gains to ``1/(m s^2 + c s + k)``. Controller ``C = kp + ki/s + kd s`` (MATLAB
+``pid``), unity feedback. Step metrics are python-control's ``step_info`` with the
+final value from the final-value theorem (``dcgain``); an unstable loop is reported
+with its poles and undefined (NaN) metrics.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import control
+import numpy as np
+import pandas as pd
+from scipy.signal import residue
+
+from .inputs import M4, PlantForm
+
+
+def plant(p: M4, form: PlantForm | None = None) -> control.TransferFunction:
+    form = form or p.plant_form
+    if form is PlantForm.PHYSICAL:
+        return control.tf([1.0], [p.m, p.c, p.k])
+    return control.tf([1.0], [1.0, p.c / p.m, p.k / p.m])
+
+
+def pid(kp: float, ki: float, kd: float, N: float | None = None) -> control.TransferFunction:
+    """Parallel PID; with ``N`` the derivative is filtered: kd s/(s/N + 1)."""
+    if N is None:
+        return control.tf([kd, kp, ki], [1.0, 0.0])
+    return control.tf([kp], [1]) + control.tf([ki], [1, 0]) + control.tf([kd, 0], [1 / N, 1])
+
+
+def lag(tau: float) -> control.TransferFunction:
+    return control.tf([1.0], [tau, 1.0])
+
+
+def is_stable(sys) -> bool:
+    return bool(np.all(np.real(sys.poles()) < 0))
+
+
+@dataclass(frozen=True)
+class LoopResult:
+    gains: str
+    kp: float
+    ki: float
+    kd: float
+    plant: str
+    structure: str
+    poles: np.ndarray
+    stable: bool
+    info: dict  # step_info (NaN entries if unstable)
+    steady_state: float  # final value theorem (nan if unstable)
+    t: np.ndarray
+    y: np.ndarray
+
+
+METRIC_KEYS = ("RiseTime", "SettlingTime", "Overshoot", "Peak", "PeakTime", "SettlingMin",
+               "SettlingMax", "Undershoot")
+
+
+def step_metrics(T, t_grid: np.ndarray, p: M4) -> tuple[dict, float, np.ndarray]:
+    """step_info and the step record of a closed loop; NaN metrics if it is unstable."""
+    resp = control.step_response(T, T=t_grid)
+    y = np.asarray(resp.outputs).ravel()
+    if not is_stable(T):
+        return {k: float("nan") for k in METRIC_KEYS}, float("nan"), y
+    info = control.step_info(T, T=t_grid, SettlingTimeThreshold=p.settle_band,
+                             RiseTimeLimits=p.rise_limits)
+    return {k: float(info[k]) for k in METRIC_KEYS}, float(control.dcgain(T)), y
+
+
+def horizon(T, p: M4) -> np.ndarray:
+    """Time grid: ``t_end_long`` at ``metrics_dt``, longer (``long_n_points``) for slow loops."""
+    poles = T.poles()
+    sigma = np.min(-np.real(poles)) if is_stable(T) else 0.0
+    t_need = 12.0 / sigma if sigma > 0 else p.t_end_long
+    if t_need <= p.t_end_long:
+        return np.arange(0.0, p.t_end_long + p.metrics_dt / 2, p.metrics_dt)
+    return np.linspace(0.0, t_need, p.long_n_points)
+
+
+def closed_loop(name: str, kp: float, ki: float, kd: float, p: M4, *,
+                form: PlantForm | None = None, lag_tau: float | None = None,
+                structure: str = "PID (ideal derivative)") -> LoopResult:
+    G = plant(p, form)
+    if lag_tau is not None:
+        G = G * lag(lag_tau)
+    if structure.startswith("PI-D"):  # derivative on measurement: Y/R = (kp s + ki) G' / ...
+        Cc = pid(kp, ki, kd)
+        den = (1 + Cc * G)
+        T = control.minreal(control.tf([kp, ki], [1, 0]) * G / den, verbose=False)
+    else:
+        T = control.feedback(pid(kp, ki, kd) * G, 1)
+    t = horizon(T, p)
+    info, ss, y = step_metrics(T, t, p)
+    return LoopResult(gains=name, kp=kp, ki=ki, kd=kd,
+                      plant=str(form or p.plant_form) + (f" + lag {lag_tau:g} s" if lag_tau else ""),
+                      structure=structure, poles=np.sort_complex(T.poles()),
+                      stable=is_stable(T), info=info, steady_state=ss, t=t, y=y)
+
+
+def source_loop(p: M4):
+    G = plant(p)
+    C = pid(p.kp, p.ki, p.kd)
+    L = C * G
+    T = control.feedback(L, 1)
+    return G, C, L, T
+
+
+@dataclass(frozen=True)
+class Margins:
+    gm: float
+    pm_deg: float
+    w_pc: float
+    w_gc: float
+    delay_margin: float
+    bandwidth: float
+
+
+def margins(L, T) -> Margins:
+    gm, pm, wpc, wgc = control.margin(L)
+    return Margins(gm=float(gm), pm_deg=float(pm), w_pc=float(wpc), w_gc=float(wgc),
+                   delay_margin=float(np.radians(pm) / wgc),
+                   bandwidth=float(control.bandwidth(T)))
+
+
+def step_residues(T) -> tuple[np.ndarray, np.ndarray]:
+    """Residues and poles of the step response Y(s) = T(s)/s (scipy.signal.residue)."""
+    num = np.asarray(T.num[0][0], float)
+    den = np.polymul(np.asarray(T.den[0][0], float), [1.0, 0.0])
+    r, poles, _ = residue(num, den)
+    order = np.argsort(-np.real(poles))
+    return np.real(r[order]), np.real(poles[order])
+
+
+@dataclass(frozen=True)
+class ReactionCurve:
+    t_inflection: float
+    y_inflection: float
+    slope: float
+    L: float  # dead time, s
+    T: float  # time constant, s
+    K: float  # static gain
+
+
+def reaction_curve(G, t_max: float, n: int = 200001) -> ReactionCurve:
+    """Tangent at the inflection of the open-loop step: dead time L, time constant T, gain K."""
+    t = np.linspace(0.0, t_max, n)
+    y = np.asarray(control.step_response(G, T=t).outputs).ravel()
+    dy = np.asarray(control.impulse_response(G, T=t).outputs).ravel()  # exact slope
+    i = int(np.argmax(dy))
+    K = float(control.dcgain(G))
+    L = t[i] - y[i] / dy[i]
+    return ReactionCurve(t_inflection=float(t[i]), y_inflection=float(y[i]), slope=float(dy[i]),
+                         L=float(L), T=float(K / dy[i]), K=K)
+
+
+def zn_reaction_pid(rc: ReactionCurve) -> tuple[float, float, float]:
+    """ZN reaction-curve PID: Kp = 1.2 T/(K L), Ti = 2 L, Td = L/2 -> (kp, ki, kd)."""
+    kp = 1.2 * rc.T / (rc.K * rc.L)
+    Ti, Td = 2 * rc.L, 0.5 * rc.L
+    return kp, kp / Ti, kp * Td
+
+
+def cohen_coon_pid(rc: ReactionCurve) -> tuple[float, float, float, float, float]:
+    """Cohen-Coon PID: (kp, ki, kd, Ti, Td)."""
+    L, T, K = rc.L, rc.T, rc.K
+    kp = (T / (K * L)) * (4.0 / 3.0 + L / (4 * T))
+    Ti = L * (32 + 6 * L / T) / (13 + 8 * L / T)
+    Td = 4 * L / (11 + 2 * L / T)
+    return kp, kp / Ti, kp * Td, Ti, Td
+
+
+@dataclass(frozen=True)
+class Ultimate:
+    tau: float
+    Ku: float
+    wu: float
+    Pu: float
+    Ku_closed_form: float
+    wu_closed_form: float
+
+
+def ultimate(p: M4, tau: float | None) -> Ultimate:
+    """Ultimate gain and period from python-control's gain margin (inf without a lag)."""
+    G = plant(p, PlantForm.SOURCE_MASS_NORMALISED)
+    if tau is not None:
+        G = G * lag(tau)
+    gm, _, wpc, _ = control.margin(G)
+    a1, a0 = p.c / p.m, p.k / p.m
+    if tau is None:
+        kcf, wcf = float("inf"), float("nan")
+    else:
+        kcf = (1 + a1 * tau) * (a1 + a0 * tau) / tau - a0
+        wcf = np.sqrt((a1 + a0 * tau) / tau)
+    wu = float(wpc) if np.isfinite(gm) else float("nan")
+    return Ultimate(tau=float("nan") if tau is None else tau, Ku=float(gm), wu=wu,
+                    Pu=2 * np.pi / wu if np.isfinite(wu) else float("nan"),
+                    Ku_closed_form=float(kcf), wu_closed_form=float(wcf))
+
+
+def zn_ultimate_rules(Ku: float, Pu: float) -> pd.DataFrame:
+    """The classic ultimate-cycle table (source Q4 iii) as gains."""
+    rows = [("P", 0.5 * Ku, np.inf, 0.0), ("PI", 0.45 * Ku, Pu / 1.2, 0.0),
+            ("PID", 0.6 * Ku, Pu / 2, Pu / 8)]
+    out = []
+    for name, kp, Ti, Td in rows:
+        out.append({"controller": name, "Kp": kp, "Ti_s": Ti, "Td_s": Td,
+                    "ki": kp / Ti if np.isfinite(Ti) else 0.0, "kd": kp * Td})
+    return pd.DataFrame(out)
+
+
+@dataclass(frozen=True)
+class RamForce:
+    t: np.ndarray
+    F: np.ndarray  # N for the configured stroke
+    F0_plus_per_m: float  # N per metre of step, u(0+) m
+    F_2s_per_m: float
+    F_inf_per_m: float
+    sine: pd.DataFrame  # |F|/X against frequency
+
+
+def ram_force(p: M4) -> RamForce:
+    """Ram force F = m u of the source loop with the derivative filter, for the stroke step."""
+    G = plant(p, PlantForm.SOURCE_MASS_NORMALISED)
+    Cf = pid(p.kp, p.ki, p.kd, p.derivative_filter_N)
+    U = control.feedback(Cf, G)  # U/R = C/(1 + C G)
+    t = np.arange(0.0, p.t_end_long + p.metrics_dt / 2, p.metrics_dt)
+    u = np.asarray(control.step_response(U, T=t).outputs).ravel()
+    scale = p.m if p.plant_form is PlantForm.SOURCE_MASS_NORMALISED else 1.0
+    F_per_m = scale * u
+    i2 = int(np.argmin(np.abs(t - 2.0)))
+    w = 2 * np.pi * p.force_frequencies_Hz
+    FX = np.abs(p.k - p.m * w**2 + 1j * p.c * w)
+    sine = pd.DataFrame({"frequency_Hz": p.force_frequencies_Hz, "force_per_stroke_N_m": FX,
+                         "force_for_stroke_N": FX * p.stroke})
+    u0 = float(np.real(control.evalfr(U, 1e9)))  # high-frequency gain = u(0+) per unit step
+    return RamForce(t=t, F=F_per_m * p.stroke, F0_plus_per_m=scale * u0,
+                    F_2s_per_m=float(F_per_m[i2]),
+                    F_inf_per_m=scale * float(np.real(control.dcgain(U))), sine=sine)
+
+
+def loop_table(rows: list[LoopResult]) -> pd.DataFrame:
+    out = []
+    for r in rows:
+        i = r.info
+        out.append({"gains": r.gains, "rise_time_s": i["RiseTime"],
+                    "overshoot_pct": i["Overshoot"], "settling_time_s": i["SettlingTime"],
+                    "steady_state": r.steady_state, "kp": r.kp, "ki": r.ki, "kd": r.kd,
+                    "plant": r.plant, "structure": r.structure, "stable": r.stable,
+                    "peak": i["Peak"], "peak_time_s": i["PeakTime"],
+                    "poles": " ".join(_cfmt(z) for z in r.poles),
+                    "record_s": float(r.t[-1])})
+    return pd.DataFrame(out)
+
+
+def _cfmt(z: complex) -> str:
+    if abs(z.imag) < 1e-9 * max(1.0, abs(z)):
+        return f"{z.real:.6g}"
+    return f"{z.real:.6g}{z.imag:+.6g}j"

@@ -1,0 +1,21 @@
+# Study vehicle_models: vehicle ride models and a PID test rig (source 003).
+#
+# REQUIRED INPUTS: config section `vehicle_models`.
+# OUTPUTS: results/vehicle_models/ (tables/, figures/, source_comparison.csv,
+# checks.csv, manifest.json).
+
+
+rule vehicle_models:
+    """Vehicle ride models M1-M5, PID rig, ISO 2631 comfort on ISO 8608 roads."""
+    output:
+        directory("results/vehicle_models"),
+    log:
+        "logs/vehicle_models.log",
+    benchmark:
+        "results/benchmarks/vehicle_models.tsv"
+    conda:
+        "../envs/vibreport.yaml"
+    params:
+        **study_params("vehicle_models"),
+    script:
+        "../scripts/run_study.py"
