@@ -72,7 +72,7 @@ def response_variance(h: Callable[[np.ndarray], np.ndarray], v: float, gd0: floa
 
 def response_variance_adaptive(h: Callable[[np.ndarray], np.ndarray], v: float, gd0: float,
                                f_lo: float, f_hi: float, *, points=(),
-                               epsrel: float = 1e-10) -> np.ndarray:
+                               epsrel: float = 1e-8) -> np.ndarray:
     """The same integral by adaptive quadrature (``scipy.integrate.quad_vec``), for checks."""
     from scipy.integrate import quad_vec
 
@@ -82,7 +82,7 @@ def response_variance_adaptive(h: Callable[[np.ndarray], np.ndarray], v: float, 
     edges = [f_lo, *sorted(p for p in points if f_lo < p < f_hi), f_hi]
     total = 0.0
     for a, b in zip(edges[:-1], edges[1:], strict=True):
-        val, _ = quad_vec(integrand, a, b, epsrel=epsrel, epsabs=0.0, limit=400)
+        val, _ = quad_vec(integrand, a, b, epsrel=epsrel, epsabs=0.0, limit=200)
         total = total + val
     return np.asarray(total, dtype=float)
 

@@ -173,10 +173,15 @@ def peak_gain(ch: Chain, dof: int, w_lo: float, w_hi: float, n: int = 4000
 # --------------------------------------------------------------------------- time domain
 
 
-def simulate(ch: Chain, road, road_dot, t_eval: np.ndarray, t_breaks=()) -> dict[str, np.ndarray]:
-    """ODE integration (DOP853) of the M, C, K form from rest; outputs on ``t_eval``.
+def simulate(ch: Chain, road, road_dot, t_eval: np.ndarray, t_breaks=(), *,
+             method: str = "modal") -> dict[str, np.ndarray]:
+    """Response from rest on the uniform grid ``t_eval``.
 
-    ``road(t)``, ``road_dot(t)`` give the first wheel's input; later wheels are delayed.
+    ``method="modal"``: exact for inputs linear between samples (first-order hold),
+    by modal decomposition (:func:`vibreport.numerics.lti_modal.simulate`);
+    ``method="ode"``: ``solve_ivp`` (DOP853, rtol 1e-10) of the M, C, K form, the
+    second method of the checks. ``road(t)``, ``road_dot(t)`` give the first wheel's
+    input; later wheels are delayed.
     """
     n = len(ch.dofs)
     Minv = np.linalg.inv(ch.M)
@@ -185,6 +190,16 @@ def simulate(ch: Chain, road, road_dot, t_eval: np.ndarray, t_breaks=()) -> dict
     def u_of(t):
         tt = np.atleast_1d(t)[None, :] - d[:, None]
         return road(tt), road_dot(tt)
+
+    if method == "modal":
+        from vibreport.numerics.lti_modal import simulate as lti_simulate
+
+        u, ud = u_of(t_eval)
+        m = ch.Kr.shape[1]
+        B = np.vstack([np.zeros((n, 2 * m)), Minv @ np.hstack([ch.Kr, ch.Cr])])
+        X = lti_simulate(ch.state_matrix(), B, np.eye(2 * n), np.zeros((2 * n, 2 * m)),
+                         np.vstack([u, ud]), float(t_eval[1] - t_eval[0]))
+        return _history(ch, Minv, t_eval, X, u, ud)
 
     def rhs(t, x):
         u, ud = u_of(t)
@@ -202,6 +217,11 @@ def simulate(ch: Chain, road, road_dot, t_eval: np.ndarray, t_breaks=()) -> dict
         x0 = sol.y[:, -1]
     X = np.concatenate(parts, axis=1)
     u, ud = u_of(t_eval)
+    return _history(ch, Minv, t_eval, X, u, ud)
+
+
+def _history(ch: Chain, Minv, t_eval, X, u, ud) -> dict[str, np.ndarray]:
+    n = len(ch.dofs)
     F = ch.Kr @ u + ch.Cr @ ud
     acc = Minv @ (F - ch.C @ X[n:] - ch.K @ X[:n])
     out = {"t": t_eval, "x": X[:n], "v": X[n:], "a": acc, "y": u[0], "yd": ud[0]}
@@ -244,11 +264,12 @@ class BumpResult:
     history: dict
 
 
-def bump_response(ch: Chain, b: Bump, v_kmh: float, g: float) -> BumpResult:
+def bump_response(ch: Chain, b: Bump, v_kmh: float, g: float, *, method: str = "modal"
+                  ) -> BumpResult:
     v = v_kmh / 3.6
     y, yd, T = bump_road(b, v)
     t = np.arange(0.0, b.t_end + b.dt / 2, b.dt)
-    h = simulate(ch, y, yd, t, t_breaks=(T,))
+    h = simulate(ch, y, yd, t, t_breaks=(T,), method=method)
     static = static_load(ch, g)
     travel = h["x"][ch.travel[0]] - h["x"][ch.travel[1]]
     F = h["tyre_force_dyn"]

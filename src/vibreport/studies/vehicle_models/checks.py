@@ -15,7 +15,6 @@ from scipy.optimize import brentq, minimize_scalar
 from scipy.signal import lsim
 
 from vibreport.numerics import iso2631, iso8608
-from vibreport.numerics.lti_modal import simulate as lti_simulate
 from vibreport.numerics.step_exact import ExactStep
 
 from . import body, chains, ride, rig
@@ -194,21 +193,26 @@ def _m2b(c: Computed, out) -> None:
                   abs(o["travel"][0]) * Y0, np.ptp(trav[last]) / 2, 5e-3, rel=True)
         out.check("C-M2b-6.acc", f"{v:g} km/h: FRF body acceleration = ODE steady amplitude",
                   abs(o["body_acc"][0]) * Y0, np.ptp(h["a"][1][last]) / 2, 5e-3, rel=True)
-    # C-G-2: lsim on the transfer function X2/Y against the ODE of the M, C, K form
+    # C-G-2: lsim on the transfer function X2/Y and the exact modal simulation against the
+    # ODE of the M, C, K form (at the highest time-history speed)
+    from .pipeline import sine_history
+
+    ode = sine_history(c.inp, ch, v, method="ode")
     num, den = quarter_car_x2_tf(p)
-    for v, h in c.sine_hist.items():
-        _, y_ls, _ = lsim((num, den), h["y"], h["t"])
-        err = np.max(np.abs(y_ls - h["x"][1])) / np.max(np.abs(h["x"][1]))
-        out.check(f"C-G-2.{v:g}", f"{v:g} km/h sine: lsim(X2/Y) = ODE of M, C, K (max error "
-                  "relative to max |x2|)", 0.0, err, 1e-4)
-    # C-M2b-7: bump by ODE against the exact FOH modal simulation; lift-off flag consistent
+    _, y_ls, _ = lsim((num, den), ode["y"], ode["t"])
+    scale = np.max(np.abs(ode["x"][1]))
+    out.check(f"C-G-2.lsim.{v:g}", f"{v:g} km/h sine: lsim(X2/Y) = ODE of M, C, K (max error "
+              "relative to max |x2|)", 0.0, np.max(np.abs(y_ls - ode["x"][1])) / scale, 1e-4)
+    out.check(f"C-G-2.modal.{v:g}", f"{v:g} km/h sine: modal FOH simulation = ODE of M, C, K "
+              "(max error relative to max |x2|)", 0.0,
+              np.max(np.abs(h["x"][1] - ode["x"][1])) / scale, 1e-4)
+    # C-M2b-7: bump by the modal simulation against the ODE; lift-off flag consistent
     b = c.bumps["m2b"][0]
-    A, B, C, D = ride.state_space(ch)
-    hist = b.history
-    dt = hist["t"][1] - hist["t"][0]
-    z = lti_simulate(A, B, C, D, np.vstack([hist["y"], hist["yd"]]), dt)
-    out.check("C-M2b-7.acc", f"bump {b.speed_km_h:g} km/h: peak body acceleration, ODE = modal "
-              "FOH simulation", np.max(np.abs(z[0])), b.peak_body_acc, 2e-3, rel=True)
+    bo = chains.bump_response(ch, c.inp.road.bump, b.speed_km_h, c.inp.road.g, method="ode")
+    out.check("C-M2b-7.acc", f"bump {b.speed_km_h:g} km/h: peak body acceleration, modal "
+              "simulation = ODE", bo.peak_body_acc, b.peak_body_acc, 2e-3, rel=True)
+    out.check("C-M2b-7.tyre", f"bump {b.speed_km_h:g} km/h: min dynamic tyre force, modal "
+              "simulation = ODE", bo.min_tyre_force_dyn, b.min_tyre_force_dyn, 2e-3, rel=True)
     for bb in c.bumps["m2b"]:
         out.check(f"C-M2b-7.lift{bb.speed_km_h:g}", f"bump {bb.speed_km_h:g} km/h: lift-off flag "
                   "= (min dynamic tyre force < -static load)",

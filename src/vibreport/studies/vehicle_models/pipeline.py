@@ -57,7 +57,7 @@ def compute(inp: Inputs) -> Computed:
     bump_models = {"m2b": m2b, "m3": m3[float(inp.m3.k2_cases[0])]}
     bumps = {n: [chains.bump_response(ch, inp.road.bump, v, inp.road.g)
                  for v in inp.road.bump.speeds_km_h] for n, ch in bump_models.items()}
-    sine_hist = {float(v): _sine_history(inp, m2b, float(v))
+    sine_hist = {float(v): sine_history(inp, m2b, float(v))
                  for v in inp.road.sine.time_history_speeds_km_h}
     G, _, L, T = rig.source_loop(inp.m4)
     return Computed(
@@ -69,7 +69,7 @@ def compute(inp: Inputs) -> Computed:
         m3_peaks={k: chains.peak_gain(ch, 2, 0.1, 1000.0) for k, ch in m3.items()},
         bumps=bumps, sine_hist=sine_hist, m4_G=G, m4_L=L, m4_T=T,
         m4_margins=rig.margins(L, T), m4_rows=_m4_rows(inp),
-        m4_reaction=rig.reaction_curve(rig.plant(inp.m4, PlantForm.SOURCE_MASS_NORMALISED), 3.0),
+        m4_reaction=rig.reaction_curve(rig.plant(inp.m4, PlantForm.SOURCE_MASS_NORMALISED)),
         m4_ultimate=[rig.ultimate(inp.m4, None), rig.ultimate(inp.m4, inp.m4.actuator_lag_tau),
                      *[rig.ultimate(inp.m4, float(t))
                        for t in inp.m4.actuator_lag_tau_sensitivity]],
@@ -80,19 +80,19 @@ def compute(inp: Inputs) -> Computed:
         payload=ride.payload_table(inp))
 
 
-def _sine_history(inp: Inputs, ch: chains.Chain, v_kmh: float) -> dict:
+def sine_history(inp: Inputs, ch: chains.Chain, v_kmh: float, method: str = "modal") -> dict:
     s = inp.road.sine
     w = body.rate_constant(s.wavelength) * v_kmh
     t = np.arange(0.0, s.time_history_t_end + s.time_history_dt / 2, s.time_history_dt)
     h = chains.simulate(ch, lambda tt: s.amplitude * np.sin(w * tt),
-                        lambda tt: s.amplitude * w * np.cos(w * tt), t)
+                        lambda tt: s.amplitude * w * np.cos(w * tt), t, method=method)
     return {**h, "omega": w}
 
 
 def _m4_rows(inp: Inputs) -> list[rig.LoopResult]:
     p = inp.m4
     G = rig.plant(p, PlantForm.SOURCE_MASS_NORMALISED)
-    rc = rig.reaction_curve(G, 3.0)
+    rc = rig.reaction_curve(G)
     kp_zn, ki_zn, kd_zn = rig.zn_reaction_pid(rc)
     kp_cc, ki_cc, kd_cc, _, _ = rig.cohen_coon_pid(rc)
     u = rig.ultimate(p, p.actuator_lag_tau)

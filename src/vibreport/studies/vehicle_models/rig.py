@@ -147,8 +147,13 @@ class ReactionCurve:
     K: float  # static gain
 
 
-def reaction_curve(G, t_max: float, n: int = 200001) -> ReactionCurve:
-    """Tangent at the inflection of the open-loop step: dead time L, time constant T, gain K."""
+def reaction_curve(G, t_max: float | None = None, n: int = 50001) -> ReactionCurve:
+    """Tangent at the inflection of the open-loop step: dead time L, time constant T, gain K.
+
+    The record is ``t_max`` long (default 8 / slowest decay rate of ``G``).
+    """
+    if t_max is None:
+        t_max = 8.0 / float(np.min(-np.real(G.poles())))
     t = np.linspace(0.0, t_max, n)
     y = np.asarray(control.step_response(G, T=t).outputs).ravel()
     dy = np.asarray(control.impulse_response(G, T=t).outputs).ravel()  # exact slope

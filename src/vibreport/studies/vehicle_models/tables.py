@@ -15,6 +15,19 @@ if TYPE_CHECKING:
     from .pipeline import Computed
 
 
+def thin(n: int, n_max: int) -> np.ndarray:
+    """Indices of at most ``n_max`` evenly spread samples of ``n`` (first and last kept)."""
+    if n <= n_max:
+        return np.arange(n)
+    return np.unique(np.linspace(0, n - 1, n_max).round().astype(int))
+
+
+def thin_groups(df: pd.DataFrame, by: str, n_max: int) -> pd.DataFrame:
+    """Each group of ``df`` thinned to at most ``n_max`` rows (for the figure tables)."""
+    parts = [g.iloc[thin(len(g), n_max)] for _, g in df.groupby(by, sort=False)]
+    return pd.concat(parts, ignore_index=True)
+
+
 def _shape(v: np.ndarray) -> str:
     return "[" + ", ".join(f"{x:.4g}" for x in v) + "]"
 
@@ -139,7 +152,8 @@ def m4_tables(c: Computed) -> dict[str, pd.DataFrame]:
     steps = []
     for r in c.m4_rows:
         keep = r.t <= max(p.t_end_long, 5.0) + 1e-12
-        steps.append(pd.DataFrame({"gains": r.gains, "t_s": r.t[keep], "y": r.y[keep]}))
+        idx = thin(int(keep.sum()), 2501)
+        steps.append(pd.DataFrame({"gains": r.gains, "t_s": r.t[keep][idx], "y": r.y[keep][idx]}))
     u = c.m4_ultimate
     zn = pd.DataFrame([{"actuator_lag_s": x.tau, "Ku": x.Ku, "Ku_closed_form": x.Ku_closed_form,
                         "omega_u_rad_s": x.wu, "Pu_s": x.Pu} for x in u])
@@ -150,7 +164,8 @@ def m4_tables(c: Computed) -> dict[str, pd.DataFrame]:
     bode = pd.DataFrame({"omega_rad_s": w, "L_magnitude_dB": 20 * np.log10(np.abs(fr)),
                          "L_phase_deg": np.degrees(np.unwrap(np.angle(fr)))})
     f = c.m4_force
-    force = pd.DataFrame({"t_s": f.t, "ram_force_N": f.F})
+    idx = np.union1d(thin(f.t.size, 2501), np.arange(min(50, f.t.size)))  # keep the kick
+    force = pd.DataFrame({"t_s": f.t[idx], "ram_force_N": f.F[idx]})
     return {"pid_step": rig.loop_table(c.m4_rows), "m4_step_time": pd.concat(steps),
             "m4_ultimate": zn, "m4_zn_rules": rules, "m4_loop_bode": bode,
             "m4_force_time": force, "m4_force_sine": f.sine}
@@ -168,7 +183,9 @@ def write_all(c: Computed, out) -> None:
         "peak_gain": float(x.mag.max()), "resonance_speed_km_h":
             x.wn / body.rate_constant(inp.road.sine.wavelength)} for x in cases]),
         "M1 cases: poles, damping and step metrics (python-control damp and step_info)")
-    out.table("m1_step", body.step_table(cases), "M1 unit road-step responses Z/Y", show=False)
+    out.table("m1_step", thin_groups(body.step_table(cases), "case", 3001),
+              "M1 unit road-step responses Z/Y (every n-th sample of the step_info record)",
+              show=False)
     out.table("m1_bode", body.bode_table(cases), "M1 Bode data of Z/Y", show=False)
     out.table("m1_free", body.free_vibration(inp.m1),
               "M1 free vibration for several damping ratios (source m, k)", show=False)
@@ -183,7 +200,7 @@ def write_all(c: Computed, out) -> None:
               "Undamped natural frequencies, damping ratios and normalised mode shapes")
     out.table("m2b_frf", frf_table(c), "Quarter-car and seat-model frequency responses per m of "
               "road", show=False)
-    out.table("m2b_sine_time", sine_time_table(c),
+    out.table("m2b_sine_time", thin_groups(sine_time_table(c), "speed_km_h", 2501),
               "Quarter-car time histories for the road sine (ODE integration)", show=False)
     out.table("m2b_source_sweep", sweep_table(c),
               "The source's sweep '0.5 to 0.75 in steps of 0.05' read as input frequency")
@@ -203,7 +220,8 @@ def write_all(c: Computed, out) -> None:
     steps = [pd.DataFrame({"variant": x.name, "t_s": x.t, "y": x.y,
                            "mass_normalised": x.normalised})
              for x in [c.m5_coded, *c.m5_cases]]
-    out.table("m5_step_time", pd.concat(steps), "M5 step responses", show=False)
+    out.table("m5_step_time", thin_groups(pd.concat(steps), "variant", 1501), "M5 step responses",
+              show=False)
     out.table("ride_comfort", c.comfort, "ISO 8608 random road: ISO 2631-1 W_k r.m.s., "
               "suspension travel and dynamic tyre load (PSD integration)")
     out.table("ride_realisation", ride.realisation_table(c.realisations),
