@@ -1,0 +1,145 @@
+"""vehicle_models: bad input is refused with the key named; budgets; the default run's contract."""
+
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from vibreport.config import ConfigError, load_yaml
+from vibreport.studies.vehicle_models import inputs
+from vibreport.study import run_study
+
+TABLES = {
+    "modes": ["model", "mode", "frequency_Hz", "damping_ratio", "shape"],
+    "pid_step": ["gains", "rise_time_s", "overshoot_pct", "settling_time_s", "steady_state"],
+    "ride_comfort": ["model", "road_class", "speed_km_h", "a_w_m_s2", "travel_rms_m",
+                     "tyre_load_rms_N", "comfort_band"],
+}
+
+
+@pytest.fixture()
+def cfg(repo):
+    return copy.deepcopy(load_yaml(repo / "config" / "config.yaml")["vehicle_models"])
+
+
+def _set(cfg, key, value):
+    node = cfg
+    parts = key.split(".")
+    for p in parts[:-1]:
+        node = node[int(p)] if isinstance(node, list) else node[p]
+    node[parts[-1]] = value
+
+
+@pytest.mark.parametrize("key,value,path", [
+    ("m1_sdof.cases.source.m", 0.0, "vehicle_models.m1_sdof.cases.source.m"),
+    ("m1_sdof.cases.plausible_quarter.k", -1.0, "vehicle_models.m1_sdof.cases.plausible_quarter.k"),
+    ("m2b_quarter_car.m1", -60.0, "vehicle_models.m2b_quarter_car.m1"),
+    ("m2b_quarter_car.k1", 0.0, "vehicle_models.m2b_quarter_car.k1"),
+    ("m2a_pitch_bounce.J", 0.0, "vehicle_models.m2a_pitch_bounce.J"),
+    ("m2a_pitch_bounce.l_f", 3.0, "vehicle_models.m2a_pitch_bounce.l_f"),
+    ("m3_seat.k2_cases", [5700.0, -1.0], "vehicle_models.m3_seat.k2_cases[1]"),
+    ("m4_rig.m", 0.0, "vehicle_models.m4_rig.m"),
+    ("m5_roller.d", 0.0, "vehicle_models.m5_roller.d"),
+    ("road.sine.speeds_km_h", [0.0, -10.0], "vehicle_models.road.sine.speeds_km_h[1]"),
+    ("road.bump.speeds_km_h", [-5.0], "vehicle_models.road.bump.speeds_km_h[0]"),
+    ("road.random.speeds_km_h", [50.0, 0.0], "vehicle_models.road.random.speeds_km_h[1]"),
+    ("road.random.classes", ["A", "Z"], "vehicle_models.road.random.classes[1]"),
+    ("road.random.realisation.road_class", "K", "vehicle_models.road.random.realisation.road_class"),
+    ("payload.road_class", "a", "vehicle_models.payload.road_class"),
+    ("road.random.f_max_Hz", 600.0, "vehicle_models.road.random.realisation.fs_Hz"),
+    ("m4_rig.metrics.rise", [0.9, 0.1], "vehicle_models.m4_rig.metrics.rise"),
+    ("m4_rig.plant_form", "massless", "vehicle_models.m4_rig.plant_form"),
+    ("m4_rig.gain_sets", [{"id": "Bad Id", "kp": 1.0, "ki": 1.0, "kd": 1.0}],
+     "vehicle_models.m4_rig.gain_sets[0].id"),
+    ("road.bump.dt", 5.0, "vehicle_models.road.bump.dt"),
+    ("m1_sdof.step.n_points", 1, "vehicle_models.m1_sdof.step.n_points"),
+])
+def test_bad_input_names_the_key(cfg, key, value, path):
+    _set(cfg, key, value)
+    with pytest.raises(ConfigError) as err:
+        inputs.parse(cfg)
+    assert err.value.path == path
+    assert str(err.value).startswith(f"config error at {path}:")
+
+
+def test_missing_key_is_named(cfg):
+    del cfg["m2b_quarter_car"]["c2"]
+    with pytest.raises(ConfigError, match="m2b_quarter_car.c2"):
+        inputs.parse(cfg)
+
+
+@pytest.mark.parametrize("key,value,budget", [
+    ("m1_sdof.step.n_points", 5_000_000, "max_time_samples"),
+    ("road.bump.dt", 1e-7, "max_time_samples"),
+    ("m4_rig.long_n_points", 10_000_000, "max_time_samples"),
+    ("m1_sdof.bode.n_points", 1_000_000, "max_frequency_points"),
+    ("road.random.realisation.duration", 1e5, "max_realisation_samples"),
+])
+def test_every_size_has_a_budget(cfg, key, value, budget):
+    _set(cfg, key, value)
+    with pytest.raises(ConfigError) as err:
+        inputs.parse(cfg)
+    msg = str(err.value)
+    assert err.value.path == f"vehicle_models.{key}"
+    assert f"vehicle_models.budget.{budget}" in msg
+    assert "estimate" in msg and ("largest allowed" in msg or "smallest allowed" in msg)
+
+
+def test_budget_limit_value_is_accepted(cfg):
+    est = inputs.cost_estimates(inputs.parse(cfg))["budget.max_time_samples"]
+    total = sum(t.amount for t in est)
+    step = next(t for t in est if t.key == "m1_sdof.step.n_points")
+    room = cfg["budget"]["max_time_samples"] - (total - step.amount)
+    cfg["m1_sdof"]["step"]["n_points"] = int(room // step.scale)
+    inputs.parse(cfg)
+    cfg["m1_sdof"]["step"]["n_points"] += 1
+    with pytest.raises(ConfigError):
+        inputs.parse(cfg)
+
+
+def test_rejected_run_leaves_results_unchanged(cfg, tmp_path):
+    out = tmp_path / "vehicle_models"
+    out.mkdir()
+    (out / "marker.txt").write_text("previous result")
+    cfg["m2b_quarter_car"]["m2"] = -500.0
+    with pytest.raises(ConfigError):
+        run_study("vehicle_models", cfg, out)
+    assert (out / "marker.txt").read_text() == "previous result"
+    assert not (tmp_path / ".vehicle_models.partial").exists()
+
+
+def test_inputs_import_light():
+    import subprocess
+    import sys
+
+    code = ("import sys, vibreport.studies.vehicle_models as m; "
+            "bad = [x for x in ('scipy', 'control', 'matplotlib', 'pandas', 'numba') "
+            "if x in sys.modules]; print(bad)")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert "control" not in res.stdout and "scipy" not in res.stdout
+
+
+def test_default_run_contract(default_results):
+    out = default_results("vehicle_models")
+    for name, cols in TABLES.items():
+        df = pd.read_csv(out / "tables" / f"{name}.csv")
+        assert list(df.columns[: len(cols)]) == cols
+    modes = pd.read_csv(out / "tables" / "modes.csv")
+    assert set(modes.model) == {"m1", "m2a", "m2b", "m3", "m5"}
+    pid = pd.read_csv(out / "tables" / "pid_step.csv")
+    bad = pid[pid.gains == "unstable_example"].iloc[0]
+    assert not bad.stable and np.isnan(bad.rise_time_s) and np.isnan(bad.steady_state)
+    ride = pd.read_csv(out / "tables" / "ride_comfort.csv")
+    assert set(ride.road_class) == {"A", "B", "C", "D"}
+    checks = pd.read_csv(out / "checks.csv")
+    assert checks.passed.all()
+    assert len(checks) > 100
+    comp = pd.read_csv(out / "source_comparison.csv", keep_default_na=False)
+    status = dict(zip(comp.id, comp.status, strict=True))
+    assert status["q2.eigen_value"] == "reproduced"
+    assert status["q2.x"] == "source_error"
+    assert status["q3.eigen_value"] == "not_reproducible"
+    assert status["q4.max_force"] == "source_error"
