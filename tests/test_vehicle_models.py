@@ -17,7 +17,7 @@ from vibreport.config import load_yaml
 from vibreport.numerics import iso2631, iso8608
 from vibreport.numerics.lti_modal import simulate as lti_simulate
 from vibreport.numerics.step_exact import ExactStep
-from vibreport.studies.vehicle_models import body, chains, checks, rig, ride, roller
+from vibreport.studies.vehicle_models import body, chains, checks, ride, rig, roller
 from vibreport.studies.vehicle_models.inputs import PlantForm, parse
 
 
@@ -59,7 +59,7 @@ def test_m1_plausible_case(inp):  # C-M1-1
 def test_m1_closed_forms():  # C-M1-3, C-M1-5
     r, T = body.transmissibility_peak(0.32)
     assert r == pytest.approx(0.9228, abs=5e-5)
-    assert T == pytest.approx(1.907, abs=5e-4)
+    assert pytest.approx(1.907, abs=5e-4) == T
     assert 20 * np.log10(T) == pytest.approx(5.61, abs=5e-3)
     assert body.transmissibility(np.sqrt(2), [0.0, 0.1, 0.5, 1.0]) == pytest.approx(1.0)
     r, M = body.magnification_peak(0.32)
@@ -241,13 +241,13 @@ def test_m3_mode_shapes_and_damping(inp):  # C-M3-2, C-M3-3, C-M3-4
 
 
 def test_m4_source_loop(inp):  # C-M4-1, C-M4-2, C-M4-4
-    G, C, L, T = rig.source_loop(inp.m4)
+    _G, _C, L, T = rig.source_loop(inp.m4)
     assert np.asarray(T.den[0][0]) == pytest.approx([1, 60, 400, 300])
     assert checks.routh_stable_cubic(np.array([1.0, 60, 400, 300]))
     assert not checks.routh_stable_cubic(np.array([1.0, 60, 400, 30_000]))
     assert np.sort(T.poles().real) == pytest.approx([-52.488, -6.6527, -0.85913], abs=5e-4)
     assert np.sort(T.zeros().real) == pytest.approx([-6.0, -1.0], abs=1e-9)
-    r, p = rig.step_residues(T)
+    r, _p = rig.step_residues(T)
     assert r == pytest.approx([1.0, -0.1409, 0.1044, -0.9635], abs=5e-5)
     assert float(control.dcgain(T)) == pytest.approx(1.0, abs=1e-12)
     assert inp.m4.ki / (inp.m4.k / inp.m4.m) == pytest.approx(6.0)
@@ -299,7 +299,7 @@ def test_m4_no_ultimate_gain_and_alternatives(inp):  # C-M4-5, C-M4-6
     rc = rig.reaction_curve(G)
     assert rc.t_inflection == pytest.approx(np.pi / 20, abs=2e-5)
     assert (rc.y_inflection, rc.slope) == pytest.approx((0.0071041, 0.064479), abs=1e-6)
-    assert (rc.L, rc.T, rc.K) == pytest.approx((0.046903, 0.31018, 0.02), abs=5e-6)
+    assert pytest.approx((0.046903, 0.31018, 0.02), abs=5e-6) == (rc.L, rc.T, rc.K)
     kp, ki, kd = rig.zn_reaction_pid(rc)
     assert (kp, ki, kd) == pytest.approx((396.8, 4230, 9.31), abs=0.5)
     r = rig.closed_loop("zn", kp, ki, kd, inp.m4)

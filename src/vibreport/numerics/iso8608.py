@@ -17,6 +17,7 @@ SI units: m, s, Hz. No source inputs.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable
 
 import numpy as np
@@ -81,7 +82,7 @@ def response_variance_adaptive(h: Callable[[np.ndarray], np.ndarray], v: float, 
 
     edges = [f_lo, *sorted(p for p in points if f_lo < p < f_hi), f_hi]
     total = 0.0
-    for a, b in zip(edges[:-1], edges[1:], strict=True):
+    for a, b in itertools.pairwise(edges):
         val, _ = quad_vec(integrand, a, b, epsrel=epsrel, epsabs=0.0, limit=200)
         total = total + val
     return np.asarray(total, dtype=float)
@@ -104,7 +105,7 @@ def realisation(v: float, gd0: float, f_lo: float, f_hi: float, duration: float,
     y : (n_delays, n) road displacement, m
     ydot : (n_delays, n) road velocity, m/s
     """
-    n = int(round(duration * fs))
+    n = round(duration * fs)
     df = 1.0 / duration
     k = np.arange(n // 2 + 1)
     f = k * df

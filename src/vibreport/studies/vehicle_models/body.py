@@ -16,7 +16,7 @@ from scipy.integrate import solve_ivp
 
 from vibreport.numerics import sdof
 
-from .inputs import M1, M2c, SineRoad, Sdof
+from .inputs import M1, M2c, Sdof, SineRoad
 
 
 def rate_constant(wavelength: float) -> float:
@@ -123,8 +123,8 @@ def ratio_curves(m1: M1) -> pd.DataFrame:
     for z in m1.ratio_zetas:
         M, T = magnification(r, z), transmissibility(r, z)
         if z == 0:  # mask the undamped curve near r = 1
-            M = np.where(M > m1.zeta0_clip, np.nan, M)
-            T = np.where(T > m1.zeta0_clip, np.nan, T)
+            M = np.where(m1.zeta0_clip < M, np.nan, M)
+            T = np.where(m1.zeta0_clip < T, np.nan, T)
         rows.append(pd.DataFrame({"zeta": z, "r": r, "magnification": M,
                                   "transmissibility": T,
                                   "phase_deg": np.degrees(np.arctan2(2 * z * r, 1 - r**2))}))

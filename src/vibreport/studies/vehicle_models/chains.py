@@ -8,15 +8,15 @@ damped poles from the first-order form, frequency responses by a stacked solve o
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass, replace
 
 import numpy as np
-import pandas as pd
 from scipy.integrate import solve_ivp
 from scipy.linalg import eigh
 from scipy.optimize import minimize_scalar
 
-from .inputs import M2a, M2b, M3, Bump
+from .inputs import M3, Bump, M2a, M2b
 
 G_STD = 9.81
 
@@ -209,7 +209,7 @@ def simulate(ch: Chain, road, road_dot, t_eval: np.ndarray, t_breaks=(), *,
     edges = [t_eval[0], *[b for b in t_breaks if t_eval[0] < b < t_eval[-1]], t_eval[-1]]
     x0 = np.zeros(2 * n)
     parts = []
-    for a, b in zip(edges[:-1], edges[1:], strict=True):
+    for a, b in itertools.pairwise(edges):
         sol = solve_ivp(rhs, (a, b), x0, method="DOP853", rtol=1e-10, atol=1e-13,
                         dense_output=True, max_step=(b - a) / 50)
         sel = (t_eval >= a) & ((t_eval < b) | (b == edges[-1]))

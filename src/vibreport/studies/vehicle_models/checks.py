@@ -62,7 +62,7 @@ def _m1(c: Computed, out) -> None:
         if x.zeta < 1:
             r_pk, T_pk = body.transmissibility_peak(x.zeta)
             G = body.base_tf(p)
-            res = minimize_scalar(lambda w: -abs(control.evalfr(G, 1j * w)),
+            res = minimize_scalar(lambda w, G=G: -abs(control.evalfr(G, 1j * w)),
                                   bounds=(0.3 * x.wn, 1.5 * x.wn), method="bounded",
                                   options={"xatol": 1e-12})
             out.check(f"C-M1-3.{name}.peak", f"{name}: max |Z/Y| = closed-form T(r_peak)",
@@ -252,7 +252,7 @@ def _m3(c: Computed, out) -> None:
         X0 = chains.frf(ch, 0.0)[0]
         out.check(f"C-M3-3.{tag}.static", f"{tag}: static response max |X/Y(0) - 1|", 0.0,
                   np.max(np.abs(X0 - 1)), 1e-12)
-        pk, wpk = c.m3_peaks[k2]
+        pk, _wpk = c.m3_peaks[k2]
         wg = np.geomspace(0.1, 1000.0, 200001)
         out.check(f"C-M3-3.{tag}.peak", f"{tag}: refined max |X3/Y| = dense-grid max",
                   np.max(np.abs(chains.frf(ch, wg)[:, 2])), pk, 1e-6, rel=True)

@@ -19,7 +19,7 @@ import numpy as np
 
 from vibreport.config import MISSING, ConfigError
 
-__all__ = ["Inputs", "parse", "cost_estimates"]
+__all__ = ["Inputs", "cost_estimates", "parse"]
 
 ID = "vehicle_models"
 ROAD_CLASSES = tuple("ABCDEFGH")

@@ -10,7 +10,7 @@ import pandas as pd
 
 from vibreport.study import StudyOutput
 
-from . import body, chains, checks, figures, rig, ride, roller, source, tables
+from . import body, chains, checks, figures, ride, rig, roller, source, tables
 from .inputs import Inputs, PlantForm
 
 

@@ -9,7 +9,7 @@ import pandas as pd
 
 from vibreport.numerics import iso2631
 
-from . import body, chains, rig, ride, roller
+from . import body, chains, ride, rig, roller
 
 if TYPE_CHECKING:
     from .pipeline import Computed
