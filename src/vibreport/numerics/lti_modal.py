@@ -43,3 +43,26 @@ def simulate(A, B, C, D, u, dt: float) -> np.ndarray:
         # eta[0] = 0 (the system starts from rest)
         eta[i], _ = lfilter([b1, b0], [1.0, -a[i]], drive[i], zi=[-b1 * drive[i, 0]])
     return np.real(C @ V @ eta) + D @ u
+
+
+def tf_step(num, den, t: np.ndarray, *, derivative: bool = False) -> np.ndarray:
+    """Unit-step response of ``num(s)/den(s)`` on the uniform grid ``t`` (from rest, exact).
+
+    With ``derivative=True`` also returns ``y'(t)`` (the impulse response) as a second row,
+    for a strictly proper transfer function.
+    """
+    from scipy.signal import tf2ss
+
+    A, B, C, D = tf2ss(np.atleast_1d(np.asarray(num, float)), np.asarray(den, float))
+    if A.size == 0:  # static gain
+        y = np.full((1, t.size), float(D[0, 0]))
+        return np.vstack([y, np.zeros_like(y)]) if derivative else y[0]
+    Cout, Dout = C, D
+    if derivative:
+        if abs(float(D[0, 0])) > 0:
+            raise ValueError("derivative needs a strictly proper transfer function")
+        Cout = np.vstack([C, C @ A])
+        Dout = np.vstack([D, C @ B])
+    u = np.ones((1, t.size))
+    y = simulate(A, B, Cout, Dout, u, float(t[1] - t[0]))
+    return y if derivative else y[0]

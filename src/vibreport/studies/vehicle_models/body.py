@@ -15,6 +15,7 @@ import pandas as pd
 from scipy.integrate import solve_ivp
 
 from vibreport.numerics import sdof
+from vibreport.numerics.lti_modal import tf_step
 
 from .inputs import M1, M2c, Sdof, SineRoad
 
@@ -79,8 +80,9 @@ def analyse_case(name: str, p: Sdof, m1: M1) -> SdofCase:
     G = base_tf(p)
     wn_all, zeta_all, poles = control.damp(G, doprint=False)
     t = np.linspace(0.0, m1.step_t_end, m1.step_n_points)
-    resp = control.step_response(G, T=t)
-    info = control.step_info(G, T=t, SettlingTimeThreshold=0.02, RiseTimeLimits=(0.1, 0.9))
+    y = tf_step([p.c, p.k], [p.m, p.c, p.k], t)
+    info = control.step_info(y, T=t, yfinal=float(control.dcgain(G)),
+                             SettlingTimeThreshold=0.02, RiseTimeLimits=(0.1, 0.9))
     w = np.geomspace(m1.w_min, m1.w_max, m1.bode_n_points)
     fr = control.frequency_response(G, w)
     mag = np.abs(fr.complex).ravel()
@@ -88,7 +90,7 @@ def analyse_case(name: str, p: Sdof, m1: M1) -> SdofCase:
     return SdofCase(name=name, p=p, wn=float(wn_all[0]), zeta=float(zeta_all[0]),
                     c_cr=sdof.critical_damping(p.m, p.k), wd=float(abs(poles[0].imag)),
                     poles=np.asarray(poles), dc_gain=float(control.dcgain(G)), step=info,
-                    t=np.asarray(resp.time), y=np.asarray(resp.outputs).ravel(), w=w, mag=mag,
+                    t=t, y=y, w=w, mag=mag,
                     phase_deg=phase, bandwidth=float(control.bandwidth(G)))
 
 

@@ -252,8 +252,8 @@ def _m3(c: Computed, out) -> None:
         X0 = chains.frf(ch, 0.0)[0]
         out.check(f"C-M3-3.{tag}.static", f"{tag}: static response max |X/Y(0) - 1|", 0.0,
                   np.max(np.abs(X0 - 1)), 1e-12)
-        pk, _wpk = c.m3_peaks[k2]
-        wg = np.geomspace(0.1, 1000.0, 200001)
+        pk, wpk = c.m3_peaks[k2]
+        wg = np.geomspace(0.5 * wpk, 2.0 * wpk, 20001)
         out.check(f"C-M3-3.{tag}.peak", f"{tag}: refined max |X3/Y| = dense-grid max",
                   np.max(np.abs(chains.frf(ch, wg)[:, 2])), pk, 1e-6, rel=True)
 

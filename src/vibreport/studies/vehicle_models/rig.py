@@ -17,6 +17,8 @@ import numpy as np
 import pandas as pd
 from scipy.signal import residue
 
+from vibreport.numerics.lti_modal import tf_step
+
 from .inputs import M4, PlantForm
 
 
@@ -62,15 +64,24 @@ METRIC_KEYS = ("RiseTime", "SettlingTime", "Overshoot", "Peak", "PeakTime", "Set
                "SettlingMax", "Undershoot")
 
 
+def step_record(sys, t: np.ndarray) -> np.ndarray:
+    """Unit-step response of a SISO transfer function on the uniform grid ``t`` (exact FOH)."""
+    return tf_step(np.asarray(sys.num[0][0], float), np.asarray(sys.den[0][0], float), t)
+
+
 def step_metrics(T, t_grid: np.ndarray, p: M4) -> tuple[dict, float, np.ndarray]:
-    """step_info and the step record of a closed loop; NaN metrics if it is unstable."""
-    resp = control.step_response(T, T=t_grid)
-    y = np.asarray(resp.outputs).ravel()
+    """python-control step_info of a closed loop (final value: the final-value theorem).
+
+    NaN metrics (and no record beyond the first divergence) if the loop is unstable.
+    """
     if not is_stable(T):
+        y = np.full(t_grid.size, np.nan)
         return {k: float("nan") for k in METRIC_KEYS}, float("nan"), y
-    info = control.step_info(T, T=t_grid, SettlingTimeThreshold=p.settle_band,
+    y = step_record(T, t_grid)
+    yfinal = float(np.real(control.dcgain(T)))
+    info = control.step_info(y, T=t_grid, yfinal=yfinal, SettlingTimeThreshold=p.settle_band,
                              RiseTimeLimits=p.rise_limits)
-    return {k: float(info[k]) for k in METRIC_KEYS}, float(control.dcgain(T)), y
+    return {k: float(info[k]) for k in METRIC_KEYS}, yfinal, y
 
 
 def horizon(T, p: M4) -> np.ndarray:
@@ -155,8 +166,8 @@ def reaction_curve(G, t_max: float | None = None, n: int = 50001) -> ReactionCur
     if t_max is None:
         t_max = 8.0 / float(np.min(-np.real(G.poles())))
     t = np.linspace(0.0, t_max, n)
-    y = np.asarray(control.step_response(G, T=t).outputs).ravel()
-    dy = np.asarray(control.impulse_response(G, T=t).outputs).ravel()  # exact slope
+    y, dy = tf_step(np.asarray(G.num[0][0], float), np.asarray(G.den[0][0], float), t,
+                    derivative=True)  # dy: the exact slope (impulse response)
     i = int(np.argmax(dy))
     K = float(control.dcgain(G))
     L = t[i] - y[i] / dy[i]
@@ -235,7 +246,7 @@ def ram_force(p: M4) -> RamForce:
     Cf = pid(p.kp, p.ki, p.kd, p.derivative_filter_N)
     U = control.feedback(Cf, G)  # U/R = C/(1 + C G)
     t = np.arange(0.0, p.t_end_long + p.metrics_dt / 2, p.metrics_dt)
-    u = np.asarray(control.step_response(U, T=t).outputs).ravel()
+    u = step_record(U, t)
     scale = p.m if p.plant_form is PlantForm.SOURCE_MASS_NORMALISED else 1.0
     F_per_m = scale * u
     i2 = int(np.argmin(np.abs(t - 2.0)))

@@ -13,6 +13,8 @@ import control
 import numpy as np
 import pandas as pd
 
+from vibreport.numerics.lti_modal import tf_step
+
 from .inputs import M5
 
 
@@ -62,8 +64,8 @@ def c_damp_source(p: M5) -> float:
 
 def _case(name, d, m_eq, ke, b, wn, zeta, sys, p: M5, normalised) -> RollerCase:
     t = np.linspace(0.0, p.step_t_end, p.step_n_points)
-    y = np.asarray(control.step_response(sys, T=t).outputs).ravel()
-    info = control.step_info(sys, T=t)
+    y = tf_step(np.asarray(sys.num[0][0], float), np.asarray(sys.den[0][0], float), t)
+    info = control.step_info(y, T=t, yfinal=float(control.dcgain(sys)))
     return RollerCase(name=name, d=d, m_eq=float(m_eq), k_e=float(ke), b=float(b),
                       wn=float(wn), zeta=float(zeta), c_cr=float(2 * np.sqrt(ke * m_eq)),
                       poles=np.sort(np.real(sys.poles())), dc_gain=float(control.dcgain(sys)),
