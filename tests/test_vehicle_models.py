@@ -276,6 +276,10 @@ def test_m4_step_metrics(inp):  # C-M4-3
     assert ex.crossing(0.9, grid) == pytest.approx(0.0631, abs=5e-5)
     tp, yp = ex.first_peak(grid)
     assert (tp, yp) == pytest.approx((0.102, 0.9193), abs=5e-4)
+    assert ex.crossing(0.63, grid) == pytest.approx(0.021, abs=5e-4)
+    d = ex.dy(grid)
+    i = np.flatnonzero((d[:-1] < 0) & (d[1:] >= 0))[0]  # the dip after the first maximum
+    assert (grid[i], ex.y(grid[i])) == pytest.approx((0.302, 0.9053), abs=1e-3)
     assert ex.crossing(0, grid, last=True, of_band=0.05) == pytest.approx(1.205, abs=5e-4)
     assert ex.crossing(0, grid, last=True, of_band=0.02) == pytest.approx(
         r.info["SettlingTime"], abs=2e-3)
