@@ -66,20 +66,23 @@ def road_speed_table(c: Computed) -> pd.DataFrame:
                                   "body_amplitude_m": df.body_amplitude_m,
                                   "body_acceleration_m_s2": df.body_acceleration_m_s2,
                                   "travel_amplitude_m": np.nan, "tyre_deflection_m": np.nan,
-                                  "tyre_force_amplitude_N": np.nan}))
+                                  "tyre_force_amplitude_N": np.nan, "lift_off": False}))
     w = body.rate_constant(s.wavelength) * s.speeds_km_h
-    o = chains.outputs(c.m2b, np.maximum(w, 1e-9))
-    X = chains.frf(c.m2b, np.maximum(w, 1e-9))
-    rows.append(pd.DataFrame({"model": "m2b", "speed_km_h": s.speeds_km_h, "omega_b_rad_s": w,
-                              "body_amplitude_m": np.abs(X[:, 1]) * s.amplitude,
-                              "body_acceleration_m_s2": np.abs(o["body_acc"]) * s.amplitude,
-                              "travel_amplitude_m": np.abs(o["travel"]) * s.amplitude,
-                              "tyre_deflection_m": np.abs(o["tyre_deflection"]) * s.amplitude,
-                              "tyre_force_amplitude_N": np.abs(o["tyre_force"]) * s.amplitude}))
+    seat = c.m3[float(c.inp.m3.k2_cases[0])]
+    for name, ch in (("m2b", c.m2b), ("m3 seat", seat)):
+        o = chains.outputs(ch, np.maximum(w, 1e-9))
+        X = chains.frf(ch, np.maximum(w, 1e-9))
+        static = chains.static_load(ch, c.inp.road.g)
+        F = np.abs(o["tyre_force"]) * s.amplitude
+        rows.append(pd.DataFrame({"model": name, "speed_km_h": s.speeds_km_h,
+                                  "omega_b_rad_s": w,
+                                  "body_amplitude_m": np.abs(X[:, ch.body_dof]) * s.amplitude,
+                                  "body_acceleration_m_s2": np.abs(o["body_acc"]) * s.amplitude,
+                                  "travel_amplitude_m": np.abs(o["travel"]) * s.amplitude,
+                                  "tyre_deflection_m": np.abs(o["tyre_deflection"]) * s.amplitude,
+                                  "tyre_force_amplitude_N": F, "lift_off": F > static}))
     df = pd.concat(rows, ignore_index=True)
-    static = chains.static_load(c.m2b, c.inp.road.g)
-    df["lift_off"] = np.where(df.model == "m2b",
-                              df.tyre_force_amplitude_N.fillna(0) > static, False)
+    df["lift_off"] = df["lift_off"].fillna(False).astype(bool)
     return df
 
 
@@ -192,7 +195,8 @@ def write_all(c: Computed, out) -> None:
     out.table("m1_ratio_curves", body.ratio_curves(inp.m1),
               "Magnification and transmissibility against the frequency ratio r", show=False)
     out.table("road_speed_sweep", road_speed_table(c),
-              "Steady response to the 6 m road sine against speed (M1 cases, M2b)", show=False)
+              "Steady response to the 6 m road sine against speed (M1 cases, M2b body, M3 "
+              "seat); lift_off: tyre force amplitude above the static load", show=False)
     out.table("m2a_sine_speed", ride.m2a_sine_speed(inp),
               "M2a heave and pitch amplitudes for the road sine (wheelbase delay, road damping)",
               show=False)
