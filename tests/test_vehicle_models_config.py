@@ -143,3 +143,21 @@ def test_default_run_contract(default_results):
     assert status["q2.x"] == "source_error"
     assert status["q3.eigen_value"] == "not_reproducible"
     assert status["q4.max_force"] == "source_error"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("change", [{"ki": 30000.0}, {"plant_form": "physical"}])
+def test_unstable_or_physical_rig_runs_through(cfg, tmp_path, change):
+    cfg["m4_rig"].update(change)
+    run_study("vehicle_models", cfg, tmp_path / "vehicle_models")
+    pid = pd.read_csv(tmp_path / "vehicle_models" / "tables" / "pid_step.csv")
+    src = pid[pid.gains == "source"].iloc[0]
+    if "ki" in change:
+        assert not src.stable and np.isnan(src.rise_time_s) and "+" in src.poles
+    else:
+        assert src.rise_time_s == pytest.approx(42.4, abs=0.05)
+    checks = pd.read_csv(tmp_path / "vehicle_models" / "checks.csv")
+    assert checks.passed.all()
+    comp = pd.read_csv(tmp_path / "vehicle_models" / "source_comparison.csv",
+                       keep_default_na=False)
+    assert "not_applicable" in set(comp.status)

@@ -241,8 +241,11 @@ class RamForce:
 
 
 def ram_force(p: M4) -> RamForce:
-    """Ram force F = m u of the source loop with the derivative filter, for the stroke step."""
-    G = plant(p, PlantForm.SOURCE_MASS_NORMALISED)
+    """Ram force of the configured loop with the derivative filter, for the stroke step.
+
+    F = m u for the mass-normalised plant (u in N/kg), F = u for the physical plant.
+    """
+    G = plant(p)
     Cf = pid(p.kp, p.ki, p.kd, p.derivative_filter_N)
     U = control.feedback(Cf, G)  # U/R = C/(1 + C G)
     t = np.arange(0.0, p.t_end_long + p.metrics_dt / 2, p.metrics_dt)
@@ -255,9 +258,11 @@ def ram_force(p: M4) -> RamForce:
     sine = pd.DataFrame({"frequency_Hz": p.force_frequencies_Hz, "force_per_stroke_N_m": FX,
                          "force_for_stroke_N": FX * p.stroke})
     u0 = float(np.real(control.evalfr(U, 1e9)))  # high-frequency gain = u(0+) per unit step
+    stable = is_stable(U)  # an unstable loop has no steady force
     return RamForce(t=t, F=F_per_m * p.stroke, F0_plus_per_m=scale * u0,
-                    F_2s_per_m=float(F_per_m[i2]),
-                    F_inf_per_m=scale * float(np.real(control.dcgain(U))), sine=sine)
+                    F_2s_per_m=float(F_per_m[i2]) if stable else float("nan"),
+                    F_inf_per_m=scale * float(np.real(control.dcgain(U))) if stable
+                    else float("nan"), sine=sine)
 
 
 def loop_table(rows: list[LoopResult]) -> pd.DataFrame:
