@@ -73,14 +73,15 @@ def road_speed_table(c: Computed) -> pd.DataFrame:
         o = chains.outputs(ch, np.maximum(w, 1e-9))
         X = chains.frf(ch, np.maximum(w, 1e-9))
         static = chains.static_load(ch, c.inp.road.g)
-        F = np.abs(o["tyre_force"]) * s.amplitude
+        f_amp = np.abs(o["tyre_force"]) * s.amplitude
         rows.append(pd.DataFrame({"model": name, "speed_km_h": s.speeds_km_h,
                                   "omega_b_rad_s": w,
                                   "body_amplitude_m": np.abs(X[:, ch.body_dof]) * s.amplitude,
                                   "body_acceleration_m_s2": np.abs(o["body_acc"]) * s.amplitude,
                                   "travel_amplitude_m": np.abs(o["travel"]) * s.amplitude,
                                   "tyre_deflection_m": np.abs(o["tyre_deflection"]) * s.amplitude,
-                                  "tyre_force_amplitude_N": F, "lift_off": F > static}))
+                                  "tyre_force_amplitude_N": f_amp,
+                                  "lift_off": f_amp > static}))
     df = pd.concat(rows, ignore_index=True)
     df["lift_off"] = df["lift_off"].fillna(False).astype(bool)
     return df
