@@ -546,7 +546,7 @@
   - source_as_coded
   - corrected
   unit: '-'
-  origin: source
+  origin: assumed
   note: source_as_coded (the MATLAB) and corrected; both always run
 - key: m5_roller.step_t_end
   default: 60.0
