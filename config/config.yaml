@@ -334,3 +334,127 @@ vehicle_models:
     max_time_samples: 5.0e+6
     max_frequency_points: 2.0e+5
     max_realisation_samples: 2.0e+6
+bump_loads_and_sizing:
+  enabled: true
+  constants:
+    g_m_s2: 9.81                   # m/s^2, printed
+    source_g_effective_m_s2: 10.0  # m/s^2, reproduces the printed 2060 N and 206 kg
+  vehicle:
+    mass_vehicle_kg: 113.0         # kg
+    mass_rider_kg: 100.0           # kg
+    mass_pillion_kg: 100.0         # kg
+    rear_share_vehicle_and_rider: 0.5
+    rear_share_pillion: 1.0
+    source_static_rear_load_N: 2060.0   # N, as printed (used in as_source)
+    source_mass_kg: 206.0          # kg, as printed in 3.8.4 (used in as_source)
+    wheel_diameter_m: 0.4318       # m, 17 in; r = 0.2159 m
+    source_wheel_radius_gradual_m: 0.216  # m, r rounded in the gradual-bump case
+  sudden_bump:
+    speed_m_s: 12.5                # m/s, 45 km/h
+    edge_height_m: 0.127           # m, square edge Y
+    contact_time_s: 0.006          # s, t_c
+    source_hub_velocity_m_s: 8.45  # m/s, printed u (computed |u(t_c)| = 8.5354)
+  gradual_bump:
+    width_m: 3.7                   # m, IRC:99 hump chord L
+    height_m: 0.10                 # m, hump height h
+    source_theta_rad: 1.5707963267948966  # rad, pi/2 in the source's cam formula
+    source_height_factor: 1.0      # the source uses h where its printed formula has h/2 (textbook 0.5)
+    irc_advisory_speed_m_s: 6.944444444444445  # m/s, 25 km/h (extension only)
+  strut:
+    horizontal_offset_A_m: 0.10    # m, A, "horizontal length from hinge"
+    length_B_m: 0.30               # m, B, strut height/length
+    source_angle_from_vertical_rad: 0.3490658503988659  # rad, the source's "90 - 70 = 20 deg"
+    source_resolution: sin         # sin (as source) | cos (textbook); used by the as_source column
+  spring:
+    law_exponent_m: 3.0            # F = k3 delta^m (m chosen in section 3.7)
+    k3_N_per_m3: 1.0e+12           # N/m^3, printed "k = 1000 N/mm" read as 1000 N/mm^3
+    wire_diameter_m: 0.0127        # m, SWG 7/0
+    shear_modulus_Pa: 8.27e+10     # Pa, Inconel X-750
+    active_turns: 5                # active turns N
+    load_steps: 5                  # linspace(P_min, P_max, load_steps) of the diameter rule
+    P_min_N: 2060.0                # N
+    P_max_N: 180300.0              # N, the strut force as printed
+    static_check:
+      source_D_m: 0.0119           # m, the source's D for the static check
+      source_wahl_factor: 10.0     # the source's "maximum Wahl factor"
+      source_shear_strength_Pa: 7.93e+11  # Pa, printed 793 000 MPa (apparent x1000 slip)
+    fatigue_check:
+      source_c_min: 1.5565
+      source_c_max: 2.9484
+      source_Ks: 1.32
+      source_K: 2.743
+      source_Sse_Pa: 7.93e+10      # Pa, printed 79 300 MPa (apparent 79.3 MPa)
+      source_Ssy_Pa: 1.1102e+12    # Pa, printed 1 110 200 MPa (apparent 1110.2 MPa)
+      source_halve_Sse: false      # the source does not halve S_se (textbook: true)
+    strength_slip_factor: 1000.0   # printed strengths / this = the values in MPa (textbook, corrected chain)
+    corrected_spring_index: 6.0    # assumed: index C = D/d of the corrected chain's spring (4 <= C <= 12)
+  rod:
+    end_constant_C: 2.0            # fixed-pinned ("fixed and sliding end"); exact 2.046
+    youngs_modulus_Pa: 2.58e+11    # Pa, CoCr alloy as printed
+    effective_length_m: 0.1        # m
+    safety_factor: 1.5
+    adopted_diameter_m: 0.010      # m, the rod adopted
+    allowable_stress_Pa: 3.0e+8    # Pa, assumed direct-stress allowable (yield governs, spec 7.2)
+  damper:
+    V_max_m_s: 2.0                 # m/s
+    exponent_n: 0.8                # F = C_d V^n
+    stroke_m: 0.1                  # m
+    initial_velocity_m_s: 2.0      # m/s
+    source_quadratic_coefficient: 431.621  # printed coefficient of t^2 (a_p/2 = 437.621)
+    levels: 10                     # force levels F_i = F_max (1 - i/levels)
+    source_stroke_law: {coefficient_m: 0.0008, power: 2.0}  # s_i = 0.8 mm i^2 (empirical)
+    source_valve_anchor: {D0_m: 0.00236, V0_m_s: 2.0}      # K_v = A0^2/V0
+    piston_radius_m: 0.015         # m
+    rod_diameter_m: 0.010          # m
+    oil_density_kg_m3: 870.0       # kg/m^3, ASSUMED: Table 3.2 lost in the OCR
+    discharge_coefficient_Cq: 1.0  # ideal orifice (0.6-0.8 realistic)
+  cfd:
+    p_before_Pa: 4.34e+7           # Pa
+    p_after_Pa: 2.87e+6            # Pa
+    velocity_m_s: [1.85, 1.6, 1.0, 0.65, 0.2]
+    force_N: [183903.3, 94711.62, 91396.78, 32403.4, 28648.96]
+    fit: loglog_ols_free_exponent  # loglog_ols_free_exponent (source) | ls_fixed_exponent | geometric_mean_fixed_exponent
+    bootstrap_samples: 2000        # seeded resamples of the five CFD points (7.6)
+    seed: 20180
+  sensitivity:                     # grids of 7.1
+    speeds_m_s: [5.555555555555555, 8.333333333333334, 11.11111111111111, 12.5, 13.88888888888889, 16.666666666666668]
+    bump_heights_m: [0.05, 0.075, 0.10, 0.125, 0.15]
+    edge_heights_m: [0.05, 0.08, 0.10, 0.127]
+  quarter_car:                     # extension 7.3; every value here is assumed (not in the source)
+    unsprung_mass_kg: 15.0         # kg, assumed rear wheel + hub + swing-arm share
+    tyre_stiffness_N_m: 2.0e+5     # N/m, assumed radial stiffness of a 17 in rear tyre
+    tyre_damping_N_s_m: 100.0      # N s/m, assumed
+    speeds_m_s: [12.5, 6.944444444444445]  # m/s, 45 and 25 km/h
+    dampers: [as_source, corrected_chain]  # C_d of the chain's column
+    time_step_s: 1.0e-5            # s
+    lead_time_s: 0.02              # s before the wheel reaches the profile
+    settle_time_s: 0.3             # s after the profile
+    history_points: 300            # samples per case in the long-form history table
+  spring_search:                   # extension 7.5 (linear helical spring under the corrected load)
+    wire_diameters_m: [0.008, 0.009, 0.010, 0.011, 0.012, 0.0127, 0.014, 0.015, 0.016, 0.018, 0.020, 0.022, 0.025]
+    index_min: 4.0
+    index_max: 12.0
+    index_step: 0.5
+    active_turns_min: 3
+    active_turns_max: 20
+    density_kg_m3: 8280.0          # assumed, Inconel X-750
+    free_length_max_m: 0.30        # assumed envelope (the strut length B)
+    clash_allowance: 0.15          # assumed: coil clearance at full load, fraction of the working deflection
+    rate_max_factor: 2.0           # assumed: rate between P_max/stroke and this factor times it
+    static_design_factor: 1.2      # assumed
+    fatigue_design_factor: 1.0     # assumed
+  assumed_not_from_source:         # label "assumed" wherever used
+    inconel_x750_tensile_Pa: [9.0e+8, 1.7e+9]   # Pa, annealed .. spring temper
+    spring_tensile_Pa: 1.3e+9      # Pa, assumed wire tensile strength used by the search
+    ssy_over_sut: 0.5              # assumed S_sy = 0.5 S_ut (cold-drawn wire practice)
+    sse_over_sut: 0.21             # assumed S_se = 0.21 S_ut (zero-to-max shear endurance)
+    cocr_E_Pa: [2.1e+11, 2.5e+11]
+    cocr_yield_Pa: [5.0e+8, 1.0e+9]
+    oil_density_kg_m3: [860.0, 880.0]
+  budget:                          # cost limits of every size a user can set
+    max_levels: 1000               # damper.levels and spring.load_steps
+    max_sensitivity_cells: 20000   # speeds x (bump heights + edge heights)
+    max_quarter_car_steps: 2.0e+7  # sum over cases of time steps
+    max_history_rows: 200000       # cases x history_points
+    max_spring_candidates: 500000  # wire diameters x indices x turns
+    max_bootstrap_samples: 200000

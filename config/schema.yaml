@@ -1215,4 +1215,213 @@ properties:
             type: number
             description: refuse a config whose realisation samples exceed this [samples; assumed]
     description: Vehicle ride models M1-M5 and a PID test rig (source 003)
+  bump_loads_and_sizing:
+    description: "Bump loads, strut force, spring, piston rod and non-linear damper of a two-wheeler rear suspension (source 001, 3.6 and 3.8)"
+    type: object
+    additionalProperties: false
+    required: [enabled, constants, vehicle, sudden_bump, gradual_bump, strut, spring, rod, damper, cfd, sensitivity, quarter_car, spring_search, assumed_not_from_source, budget]
+    properties:
+      enabled: {type: boolean, description: "run this study"}
+      constants:
+        description: "constants"
+        type: object
+        additionalProperties: false
+        required: [g_m_s2, source_g_effective_m_s2]
+        properties:
+          g_m_s2: {$ref: "#/$defs/positive", description: "printed 9.81 (3.6) (m/s^2; source)"}
+          source_g_effective_m_s2: {$ref: "#/$defs/positive", description: "g = 10 reproduces the printed 2060 N and 206 kg (used by the as_source column) (m/s^2; inferred)"}
+      vehicle:
+        description: "vehicle"
+        type: object
+        additionalProperties: false
+        required: [mass_vehicle_kg, mass_rider_kg, mass_pillion_kg, rear_share_vehicle_and_rider, rear_share_pillion, source_static_rear_load_N, source_mass_kg, wheel_diameter_m, source_wheel_radius_gradual_m]
+        properties:
+          mass_vehicle_kg: {$ref: "#/$defs/positive", description: "3.6 (kg; source)"}
+          mass_rider_kg: {$ref: "#/$defs/nonnegative", description: "3.6 (kg; source)"}
+          mass_pillion_kg: {$ref: "#/$defs/nonnegative", description: "3.6 (kg; source)"}
+          rear_share_vehicle_and_rider: {$ref: "#/$defs/positive", description: "3.6: half of vehicle + rider on the rear wheel (-; source)"}
+          rear_share_pillion: {$ref: "#/$defs/nonnegative", description: "3.6: pillion fully on the rear wheel (-; source)"}
+          source_static_rear_load_N: {$ref: "#/$defs/positive", description: "printed 2060 N (as_source and textbook columns downstream) (N; source)"}
+          source_mass_kg: {$ref: "#/$defs/positive", description: "printed 206 kg in 3.8.4 (kg; source)"}
+          wheel_diameter_m: {$ref: "#/$defs/positive", description: "17 in = 431.8 mm (3.6) (m; source)"}
+          source_wheel_radius_gradual_m: {$ref: "#/$defs/positive", description: "r rounded to 0.216 m in the gradual case (3.6.1) (m; source)"}
+      sudden_bump:
+        description: "sudden_bump"
+        type: object
+        additionalProperties: false
+        required: [speed_m_s, edge_height_m, contact_time_s, source_hub_velocity_m_s]
+        properties:
+          speed_m_s: {$ref: "#/$defs/positive", description: "45 km/h (3.6.1) (m/s; source)"}
+          edge_height_m: {$ref: "#/$defs/positive", description: "127 mm square edge (3.6.1) (m; source)"}
+          contact_time_s: {$ref: "#/$defs/positive", description: "6 ms (3.6.1) (s; source)"}
+          source_hub_velocity_m_s: {$ref: "#/$defs/positive", description: "printed 8.45 m/s (computed 8.5354) (m/s; source)"}
+      gradual_bump:
+        description: "gradual_bump"
+        type: object
+        additionalProperties: false
+        required: [width_m, height_m, source_theta_rad, source_height_factor, irc_advisory_speed_m_s]
+        properties:
+          width_m: {$ref: "#/$defs/positive", description: "IRC:99 hump 3.7 m (3.6.1) (m; source)"}
+          height_m: {$ref: "#/$defs/positive", description: "0.10 m (3.6.1) (m; source)"}
+          source_theta_rad: {$ref: "#/$defs/positive", description: "pi/2 in the source's cam formula (rad; source)"}
+          source_height_factor: {$ref: "#/$defs/positive", description: "the source uses h where its printed formula has h/2 (1.0 reproduces 1339.57) (-; inferred)"}
+          irc_advisory_speed_m_s: {$ref: "#/$defs/positive", description: "IRC:99 advisory crossing speed 25 km/h (extension only, not from the source) (m/s; assumed)"}
+      strut:
+        description: "strut"
+        type: object
+        additionalProperties: false
+        required: [horizontal_offset_A_m, length_B_m, source_angle_from_vertical_rad, source_resolution]
+        properties:
+          horizontal_offset_A_m: {$ref: "#/$defs/nonnegative", description: "10 cm 'horizontal length from hinge' (3.6.2) (m; source)"}
+          length_B_m: {$ref: "#/$defs/positive", description: "30 cm (3.6.2) (m; source)"}
+          source_angle_from_vertical_rad: {$ref: "#/$defs/positive", description: "'90 - 70 = 20 deg' (3.6.2) (rad; source)"}
+          source_resolution: {enum: ["sin", "cos"], description: "F_v/sin(20 deg) reproduces 180.3 kN; textbook cos (-; inferred)"}
+      spring:
+        description: "spring"
+        type: object
+        additionalProperties: false
+        required: [law_exponent_m, k3_N_per_m3, wire_diameter_m, shear_modulus_Pa, active_turns, load_steps, P_min_N, P_max_N, static_check, fatigue_check, strength_slip_factor, corrected_spring_index]
+        properties:
+          law_exponent_m: {$ref: "#/$defs/positive", description: "m = 3 chosen in section 3.7 (-; source)"}
+          k3_N_per_m3: {$ref: "#/$defs/positive", description: "printed 'k = 1000 N/mm', read as 1000 N/mm^3 (confirmed by the five diameters) (N/m^3; inferred)"}
+          wire_diameter_m: {$ref: "#/$defs/positive", description: "SWG 7/0, 12.7 mm (3.6.5) (m; source)"}
+          shear_modulus_Pa: {$ref: "#/$defs/positive", description: "Inconel X-750, 82 700 MPa (Pa; source)"}
+          active_turns: {type: integer, minimum: 1, description: "N = 5 reproduces the five diameters (-; inferred)"}
+          load_steps: {type: integer, minimum: 1, description: "linspace(P_min, P_max, 5) reproduces the five diameters (-; inferred)"}
+          P_min_N: {$ref: "#/$defs/positive", description: "the static load 2060 N as the lowest load level (N; inferred)"}
+          P_max_N: {$ref: "#/$defs/positive", description: "the printed 180.3 kN (as_source and textbook columns) (N; source)"}
+          static_check:
+            description: "static_check"
+            type: object
+            additionalProperties: false
+            required: [source_D_m, source_wahl_factor, source_shear_strength_Pa]
+            properties:
+              source_D_m: {$ref: "#/$defs/positive", description: "D = 11.9 mm in the static check (m; source)"}
+              source_wahl_factor: {$ref: "#/$defs/positive", description: "'maximum Wahl factor' 10 (-; source)"}
+              source_shear_strength_Pa: {$ref: "#/$defs/positive", description: "printed 793 000 MPa (x1000 slip) (Pa; source)"}
+          fatigue_check:
+            description: "fatigue_check"
+            type: object
+            additionalProperties: false
+            required: [source_c_min, source_c_max, source_Ks, source_K, source_Sse_Pa, source_Ssy_Pa, source_halve_Sse]
+            properties:
+              source_c_min: {$ref: "#/$defs/positive", description: "printed 1.5565 (origin unknown) (-; source)"}
+              source_c_max: {$ref: "#/$defs/positive", description: "printed 2.9484 (origin unknown) (-; source)"}
+              source_Ks: {$ref: "#/$defs/positive", description: "printed 1.32 (-; source)"}
+              source_K: {$ref: "#/$defs/positive", description: "printed 2.743 (-; source)"}
+              source_Sse_Pa: {$ref: "#/$defs/positive", description: "printed 79 300 MPa (x1000 slip) (Pa; source)"}
+              source_Ssy_Pa: {$ref: "#/$defs/positive", description: "printed 1 110 200 MPa (x1000 slip) (Pa; source)"}
+              source_halve_Sse: {type: boolean, description: "S_se not halved reproduces f_s = 7.2 (textbook: halved) (-; inferred)"}
+          strength_slip_factor: {$ref: "#/$defs/positive", description: "the printed strengths are 1000 times plausible values in MPa (-; inferred)"}
+          corrected_spring_index: {$ref: "#/$defs/positive", description: "index of the corrected chain's spring (mid-range of 4..12; not from the source) (-; assumed)"}
+      rod:
+        description: "rod"
+        type: object
+        additionalProperties: false
+        required: [end_constant_C, youngs_modulus_Pa, effective_length_m, safety_factor, adopted_diameter_m, allowable_stress_Pa]
+        properties:
+          end_constant_C: {$ref: "#/$defs/positive", description: "'fixed and sliding end' C = 2 (exact 2.046) (-; source)"}
+          youngs_modulus_Pa: {$ref: "#/$defs/positive", description: "CoCr alloy 258 GPa (Pa; source)"}
+          effective_length_m: {$ref: "#/$defs/positive", description: "100 mm (m; source)"}
+          safety_factor: {$ref: "#/$defs/positive", description: "1.5 (-; source)"}
+          adopted_diameter_m: {$ref: "#/$defs/positive", description: "10 mm adopted (m; source)"}
+          allowable_stress_Pa: {$ref: "#/$defs/positive", description: "direct-stress allowable of the rod (not from the source) (Pa; assumed)"}
+      damper:
+        description: "damper"
+        type: object
+        additionalProperties: false
+        required: [V_max_m_s, exponent_n, stroke_m, initial_velocity_m_s, source_quadratic_coefficient, levels, source_stroke_law, source_valve_anchor, piston_radius_m, rod_diameter_m, oil_density_kg_m3, discharge_coefficient_Cq]
+        properties:
+          V_max_m_s: {$ref: "#/$defs/positive", description: "2 m/s (3.8.2) (m/s; source)"}
+          exponent_n: {$ref: "#/$defs/positive", description: "n = 0.8 (-; source)"}
+          stroke_m: {$ref: "#/$defs/positive", description: "0.1 m (3.8.4) (m; source)"}
+          initial_velocity_m_s: {$ref: "#/$defs/positive", description: "u = 2 m/s (3.8.4) (m/s; source)"}
+          source_quadratic_coefficient: {$ref: "#/$defs/positive", description: "printed 431.621 (eq. 3.27) (s^-2; source)"}
+          levels: {type: integer, minimum: 1, description: "ten force levels F_max (1 - i/10) reproduce Tables 3.1 and 3.3 (-; inferred)"}
+          source_stroke_law: {type: object, additionalProperties: false, required: [coefficient_m, power], description: "s_i = 0.8 mm i^2 matches Table 3.1 to 0.09 % (m, -; inferred)", properties: {coefficient_m: {$ref: "#/$defs/positive", description: "coefficient_m"}, power: {$ref: "#/$defs/positive", description: "power"}}}
+          source_valve_anchor: {type: object, additionalProperties: false, required: [D0_m, V0_m_s], description: "K_v anchored at the first row of Table 3.1 (2.36 mm at 2 m/s) (m, m/s; inferred)", properties: {D0_m: {$ref: "#/$defs/positive", description: "D0_m"}, V0_m_s: {$ref: "#/$defs/positive", description: "V0_m_s"}}}
+          piston_radius_m: {$ref: "#/$defs/positive", description: "15 mm (3.8.7) (m; source)"}
+          rod_diameter_m: {$ref: "#/$defs/positive", description: "10 mm (m; source)"}
+          oil_density_kg_m3: {$ref: "#/$defs/positive", description: "Table 3.2 lost in the OCR; typical fork oil (kg/m^3; assumed)"}
+          discharge_coefficient_Cq: {$ref: "#/$defs/positive", description: "ideal orifice 1.0 (0.6-0.8 realistic) (-; assumed)"}
+      cfd:
+        description: "cfd"
+        type: object
+        additionalProperties: false
+        required: [p_before_Pa, p_after_Pa, velocity_m_s, force_N, fit, bootstrap_samples, seed]
+        properties:
+          p_before_Pa: {$ref: "#/$defs/positive", description: "probe pressure 4.34e7 Pa (3.8.7) (Pa; source)"}
+          p_after_Pa: {$ref: "#/$defs/positive", description: "probe pressure 2.87e6 Pa (Pa; source)"}
+          velocity_m_s: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "Table 3.3 CFD velocities (m/s; source)"}
+          force_N: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "Table 3.3 CFD forces (N; source)"}
+          fit: {enum: ["loglog_ols_free_exponent", "ls_fixed_exponent", "geometric_mean_fixed_exponent"], description: "log-log OLS with a free exponent reproduces C_f = 0.764227 (-; inferred)"}
+          bootstrap_samples: {type: integer, minimum: 1, description: "resamples of the C_f uncertainty (extension) (-; assumed)"}
+          seed: {type: integer, minimum: 0, description: "RNG seed of the bootstrap (-; assumed)"}
+      sensitivity:
+        description: "sensitivity"
+        type: object
+        additionalProperties: false
+        required: [speeds_m_s, bump_heights_m, edge_heights_m]
+        properties:
+          speeds_m_s: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "20, 30, 40, 45, 50, 60 km/h (extension grid) (m/s; assumed)"}
+          bump_heights_m: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "gradual bump heights of the grid (m; assumed)"}
+          edge_heights_m: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "edge heights of the grid (m; assumed)"}
+      quarter_car:
+        description: "quarter_car"
+        type: object
+        additionalProperties: false
+        required: [unsprung_mass_kg, tyre_stiffness_N_m, tyre_damping_N_s_m, speeds_m_s, dampers, time_step_s, lead_time_s, settle_time_s, history_points]
+        properties:
+          unsprung_mass_kg: {$ref: "#/$defs/positive", description: "rear wheel, hub, brake and swing-arm share (not in the source) (kg; assumed)"}
+          tyre_stiffness_N_m: {$ref: "#/$defs/positive", description: "radial stiffness of a 17 in rear tyre (not in the source) (N/m; assumed)"}
+          tyre_damping_N_s_m: {$ref: "#/$defs/nonnegative", description: "tyre damping (not in the source) (N s/m; assumed)"}
+          speeds_m_s: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "45 km/h (source) and the IRC advisory 25 km/h (m/s; assumed)"}
+          dampers: {type: array, items: {enum: ["as_source", "corrected_chain"]}, minItems: 1, uniqueItems: true, description: "C_d of the as_source and corrected_chain columns (-; assumed)"}
+          time_step_s: {$ref: "#/$defs/positive", description: "RK4 step (halving changes the peaks by < 1e-4) (s; assumed)"}
+          lead_time_s: {$ref: "#/$defs/nonnegative", description: "time before the wheel reaches the profile (s; assumed)"}
+          settle_time_s: {$ref: "#/$defs/positive", description: "time after the profile (s; assumed)"}
+          history_points: {type: integer, minimum: 1, description: "samples per case of the history table (-; assumed)"}
+      spring_search:
+        description: "spring_search"
+        type: object
+        additionalProperties: false
+        required: [wire_diameters_m, index_min, index_max, index_step, active_turns_min, active_turns_max, density_kg_m3, free_length_max_m, clash_allowance, rate_max_factor, static_design_factor, fatigue_design_factor]
+        properties:
+          wire_diameters_m: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "candidate wire diameters (m; assumed)"}
+          index_min: {$ref: "#/$defs/positive", description: "C >= 4 (manufacturable) (-; assumed)"}
+          index_max: {$ref: "#/$defs/positive", description: "C <= 12 (-; assumed)"}
+          index_step: {$ref: "#/$defs/positive", description: "index step (-; assumed)"}
+          active_turns_min: {type: integer, minimum: 1, description: "fewest active turns (-; assumed)"}
+          active_turns_max: {type: integer, minimum: 1, description: "most active turns (-; assumed)"}
+          density_kg_m3: {$ref: "#/$defs/positive", description: "Inconel X-750 density (kg/m^3; assumed)"}
+          free_length_max_m: {$ref: "#/$defs/positive", description: "envelope: the strut length B (m; assumed)"}
+          clash_allowance: {$ref: "#/$defs/nonnegative", description: "coil clearance at full load, fraction of the working deflection (-; assumed)"}
+          rate_max_factor: {$ref: "#/$defs/positive", description: "rate window P_max/stroke .. factor x P_max/stroke (-; assumed)"}
+          static_design_factor: {$ref: "#/$defs/positive", description: "required S_sy/tau_max (-; assumed)"}
+          fatigue_design_factor: {$ref: "#/$defs/positive", description: "required fatigue f_s (-; assumed)"}
+      assumed_not_from_source:
+        description: "assumed_not_from_source"
+        type: object
+        additionalProperties: false
+        required: [inconel_x750_tensile_Pa, spring_tensile_Pa, ssy_over_sut, sse_over_sut, cocr_E_Pa, cocr_yield_Pa, oil_density_kg_m3]
+        properties:
+          inconel_x750_tensile_Pa: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "annealed .. spring temper; datasheet needed (Pa; assumed)"}
+          spring_tensile_Pa: {$ref: "#/$defs/positive", description: "wire tensile strength used by the search (Pa; assumed)"}
+          ssy_over_sut: {$ref: "#/$defs/positive", description: "S_sy = 0.5 S_ut (cold-drawn wire practice) (-; assumed)"}
+          sse_over_sut: {$ref: "#/$defs/positive", description: "S_se = 0.21 S_ut (zero-to-max shear endurance) (-; assumed)"}
+          cocr_E_Pa: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "typical CoCr alloy range (Pa; assumed)"}
+          cocr_yield_Pa: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "typical CoCr alloy yield range; governs the rod (Pa; assumed)"}
+          oil_density_kg_m3: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "typical fork-oil range (kg/m^3; assumed)"}
+      budget:
+        description: "budget"
+        type: object
+        additionalProperties: false
+        required: [max_levels, max_sensitivity_cells, max_quarter_car_steps, max_history_rows, max_spring_candidates, max_bootstrap_samples]
+        properties:
+          max_levels: {type: integer, minimum: 1, description: "cost limit of the sizes a user can set (-; assumed)"}
+          max_sensitivity_cells: {type: integer, minimum: 1, description: "cost limit of the sizes a user can set (-; assumed)"}
+          max_quarter_car_steps: {$ref: "#/$defs/positive", description: "cost limit of the sizes a user can set (-; assumed)"}
+          max_history_rows: {type: integer, minimum: 1, description: "cost limit of the sizes a user can set (-; assumed)"}
+          max_spring_candidates: {type: integer, minimum: 1, description: "cost limit of the sizes a user can set (-; assumed)"}
+          max_bootstrap_samples: {type: integer, minimum: 1, description: "cost limit of the sizes a user can set (-; assumed)"}
   # <<< end of study sections >>>

@@ -1,0 +1,265 @@
+"""Figures of ``bump_loads_and_sizing`` (spec section 5 and the extensions), from tables and
+typed inputs only. Each names the tables that hold its data."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from vibreport.plotting import mark_source_value, new_figure
+
+from . import damper as dmp
+from . import loads
+from .inputs import Inputs
+from .quarter_car import profile
+
+
+def hub_path_table(inp: Inputs, n: int = 601) -> pd.DataFrame:
+    e = loads.EdgeGeometry(inp.vehicle.r, inp.sudden.Y, inp.sudden.v)
+    t = np.linspace(0.0, e.t_climb, n)
+    x = e.x(t)
+    return pd.DataFrame({"t_s": t, "x_hub_m": -x, "z_hub_m": inp.sudden.Y + np.sqrt(
+        e.r**2 - x**2), "hub_rise_m": e.rise(t), "u_m_s": e.u(t), "du_dt_m_s2": e.du_dt(t)})
+
+
+def profile_table(inp: Inputs, n: int = 741) -> pd.DataFrame:
+    g = inp.gradual
+    x = np.linspace(0.0, g.L, n)
+    rows = []
+    for name in ("raised_cosine", "irc_circular"):
+        z, s = profile(name, x, r=inp.vehicle.r, Y=inp.sudden.Y, L=g.L, h=g.h)
+        z[-1] = z[0] = 0.0 if name == "raised_cosine" else z[0]
+        rows.append(pd.DataFrame({"profile": name, "x_m": x, "z_m": z, "slope": s}))
+    return pd.concat(rows, ignore_index=True)
+
+
+def draw_all(out, inp: Inputs, cols, valve, cases, designs, boot, loo) -> None:
+    _hub(out, inp)
+    _velocity(out, inp)
+    _profiles(out, inp)
+    _valve(out, inp, cols, valve)
+    _cfd(out, inp, cols)
+    _heatmaps(out, inp)
+    _quarter_car(out, inp, cases)
+    _designs(out, designs)
+    _cf_uncertainty(out, inp, boot, loo, cols)
+
+
+def _hub(out, inp: Inputs) -> None:
+    e = loads.EdgeGeometry(inp.vehicle.r, inp.sudden.Y, inp.sudden.v)
+    r, Y, mm = e.r, e.Y, 1e3
+    fig, axes = new_figure(1, 2, figsize=(9, 4.2), sharey=True)
+    path = hub_path_table(inp)
+    phi = np.linspace(0, 2 * math.pi, 361)
+    for ax, (cx, cz, title) in zip(axes, ((-e.x0, r, "A: t = 0, touching road and edge"),
+                                          (0.0, Y + r, f"B: t = T_climb = {1e3 * e.t_climb:.3g} ms")),
+                                   strict=True):
+        ax.plot([-0.45 * mm, 0, 0, 0.25 * mm], [0, 0, Y * mm, Y * mm], color="0.3", lw=2,
+                label="road and edge")
+        ax.plot((cx + r * np.cos(phi)) * mm, (cz + r * np.sin(phi)) * mm, color="C0",
+                label="wheel (rigid)")
+        ax.plot(path["x_hub_m"] * mm, path["z_hub_m"] * mm, color="C1", label="hub path")
+        xt = -float(e.x(inp.sudden.t_c))
+        zt = Y + float(e.y(inp.sudden.t_c))
+        ax.plot([xt * mm], [zt * mm], "o", color="C3", label=f"hub at t_c = {1e3 * inp.sudden.t_c:g} ms")
+        ax.set_aspect("equal")
+        ax.set_title(title)
+        ax.set_xlabel("horizontal position from the edge X (mm)")
+    axes[0].set_ylabel("height z (mm)")
+    axes[0].legend(loc="upper right", fontsize="x-small")
+    out.figure("hub_trajectory", fig, data=["hub_path"], caption=(
+        "Source Fig. 3.4 regenerated: the rigid wheel pivoting about the square edge, hub path "
+        f"an arc of radius r = {r * mm:.1f} mm about the edge from {r * mm:.1f} to "
+        f"{(Y + r) * mm:.1f} mm."))
+
+
+def _velocity(out, inp: Inputs) -> None:
+    path = hub_path_table(inp)
+    e = loads.EdgeGeometry(inp.vehicle.r, inp.sudden.Y, inp.sudden.v)
+    t_c = inp.sudden.t_c
+    fig, ax = new_figure(figsize=(7, 4.2))
+    ax.plot(path["t_s"] * 1e3, path["u_m_s"], color="C0", label="u(t) = v x/y (rigid wheel)")
+    ax.plot([t_c * 1e3], [float(e.u(t_c))], "o", color="C3",
+            label=f"computed u(t_c) = {float(e.u(t_c)):.4g} m/s")
+    mark_source_value(ax, [t_c * 1e3], [inp.sudden.u_source],
+                      label=f"source: {inp.sudden.u_source:g} m/s at {1e3 * t_c:g} ms")
+    ax.axvline(t_c * 1e3, color="0.6", lw=0.8, ls=":")
+    ax2 = ax.twinx()
+    ax2.plot(path["t_s"] * 1e3, path["hub_rise_m"] * 1e3, color="C2", ls="--",
+             label="hub rise z(t)")
+    ax2.set_ylabel("hub rise z (mm)")
+    ax.set_xlabel("time t (ms)")
+    ax.set_ylabel("vertical hub velocity u (m/s)")
+    ax.set_ylim(0, None)
+    h1, l1 = ax.get_legend_handles_labels()
+    h2, l2 = ax2.get_legend_handles_labels()
+    ax.legend(h1 + h2, l1 + l2, loc="upper right", fontsize="small")
+    out.figure("hub_velocity", fig, data=["hub_path"], caption=(
+        "Source Fig. 3.5 regenerated: vertical hub velocity over the edge. At impact u jumps "
+        f"from 0 to {float(e.u(0.0)):.4g} m/s (rigid wheel: an impulsive, unbounded force)."))
+
+
+def _profiles(out, inp: Inputs) -> None:
+    df = profile_table(inp)
+    fig, ax = new_figure(figsize=(7, 3.6))
+    for name, label, ls in (("raised_cosine", "raised cosine (textbook SHM profile)", "-"),
+                            ("irc_circular", f"IRC circular hump, R = {inp.gradual.circle_radius:.4g} m",
+                             "--")):
+        d = df[df["profile"] == name]
+        ax.plot(d["x_m"], d["z_m"] * 1e3, ls=ls, label=label)
+    ax.set_xlabel("distance along the bump x (m)")
+    ax.set_ylabel("bump height z (mm)")
+    ax.legend(loc="lower center", fontsize="small")
+    out.figure("bump_profile", fig, data=["bump_profiles"], caption=(
+        "Source Fig. 3.6 (lost in the OCR) replaced: the gradual bump of width "
+        f"{inp.gradual.L:g} m and height {1e3 * inp.gradual.h:g} mm as a raised cosine, with the "
+        "IRC:99 circular hump of the same chord and rise."))
+
+
+def _valve(out, inp: Inputs, cols, valve) -> None:
+    A = cols["as_source"].v
+    dp = inp.damper
+    ic = np.linspace(0, dp.levels - 1, 300)
+    F = A["P_max"] * (1 - ic / dp.levels)
+    V = dmp.level_velocities(F, A["C_d"], dp.n)
+    D_gen = dmp.diameter_from_area(np.sqrt(valve.K_v * V))
+    D_tb, _, _ = dmp.textbook_valve(V, A["C_d"], dp.n, dp.A_piston, dp.rho, dp.Cq)
+    s = dp.s_coef * ic**dp.s_power
+    fig, ax = new_figure(figsize=(7, 4.2))
+    ax.plot(s * 1e3, D_gen * 1e3, label="generator sqrt(K_v V), K_v anchored at D_0")
+    ax.plot(s * 1e3, D_tb * 1e3, ls="--",
+            label=f"textbook orifice (rho = {dp.rho:g} kg/m^3 assumed, C_q = {dp.Cq:g})")
+    mark_source_value(ax, 1e3 * valve.s[:10], 1e3 * np.asarray(
+        [2.36, 2.29, 2.20, 2.11, 2.01, 1.90, 1.77, 1.60, 1.43, 1.15])[: len(valve.s[:10])],
+        label="Table 3.1 (printed)")
+    ax.set_xlabel("distance along the piston s (mm)")
+    ax.set_ylabel("valve diameter D (mm)")
+    ax.legend(fontsize="small")
+    out.figure("valve_diameter", fig, data=["valve_table"], caption=(
+        "Source Fig. 3.17 regenerated: valve diameter along the stroke, the printed Table 3.1, "
+        "the recovered generator and the textbook orifice sizing."))
+
+
+def _cfd(out, inp: Inputs, cols) -> None:
+    A = cols["as_source"].v
+    cfd, n = inp.cfd, inp.damper.n
+    fit = dmp.fit_loglog(cfd.V, cfd.F)
+    Cf = fit.A / A["C_d"]
+    V = np.linspace(0, inp.damper.V_max, 201)
+    fig, ax = new_figure(figsize=(7, 4.5))
+    ax.plot(V, A["C_d"] * V**n / 1e3, color="C0", label=f"theory C_d V^{n:g}")
+    ax.plot(V, fit.A * V**fit.b / 1e3, color="C1", ls="--",
+            label=f"fit {fit.A:.6g} V^{fit.b:.4f} (R^2 log = {fit.r2_log:.3f})")
+    ax.plot(V, Cf * A["C_d"] * V**n / 1e3, color="C2", ls=":",
+            label=f"C_f C_d V^{n:g}, C_f = {Cf:.6f}")
+    ax.plot(cfd.V, cfd.F / 1e3, "s", color="C3", label="CFD points (Table 3.3)")
+    Fp = np.asarray([180300, 162270, 144240, 126210, 108180, 90150, 72120, 54090, 36060, 18030])
+    Vp = np.asarray([2.0, 1.75, 1.51, 1.28, 1.06, 0.841, 0.636, 0.444, 0.2675, 0.1125])
+    mark_source_value(ax, Vp, Fp / 1e3, label="theory points (Table 3.3, printed)")
+    ax.set_xlabel("piston velocity V (m/s)")
+    ax.set_ylabel("damper force F (kN)")
+    ax.legend(fontsize="x-small", loc="upper left")
+    out.figure("cfd_vs_theory", fig, data=["cfd_fit", "valve_table"], caption=(
+        f"Source Fig. 3.22 regenerated: CFD against theory, the free-exponent fit (b = "
+        f"{fit.b:.4f}, not {n:g}) and C_f = {Cf:.6f} (printed 0.764). The data are noisy: "
+        f"CFD/theory from {np.min(cfd.F / (A['C_d'] * cfd.V**n)):.2f} to "
+        f"{np.max(cfd.F / (A['C_d'] * cfd.V**n)):.2f}."))
+
+
+def _heatmaps(out, inp: Inputs) -> None:
+    from .extensions import bump_sensitivity
+
+    df = bump_sensitivity(inp)
+    fig, axes = new_figure(2, 2, figsize=(10, 7.5))
+    for ax, method, title in zip(axes.ravel(), ("gradual_textbook", "gradual_as_source",
+                                                "edge_textbook", "edge_as_source"),
+                                 ("gradual bump, textbook", "gradual bump, as source",
+                                  "sudden edge, textbook u(t_c)/t_c",
+                                  "sudden edge, as source (v - u)/t_c"), strict=True):
+        d = df[df["method"] == method]
+        sp = np.unique(d["speed_m_s"])
+        hs = np.unique(d["bump_height_m"])
+        Z = d.pivot(index="speed_m_s", columns="bump_height_m", values="force_N").to_numpy()
+        im = ax.imshow(Z / 1e3, origin="lower", aspect="auto", cmap="viridis")
+        ax.set_xticks(range(len(hs)), [f"{1e3 * h:g}" for h in hs])
+        ax.set_yticks(range(len(sp)), [f"{3.6 * v:.0f}" for v in sp])
+        for i in range(len(sp)):
+            for j in range(len(hs)):
+                ax.text(j, i, f"{Z[i, j] / 1e3:.3g}", ha="center", va="center", fontsize=6,
+                        color="w" if Z[i, j] < 0.6 * np.nanmax(Z) else "k")
+        ax.set_title(title, fontsize="small")
+        ax.set_xlabel("bump height (mm)")
+        ax.set_ylabel("speed (km/h)")
+        fig.colorbar(im, ax=ax, label="vertical force (kN)")
+    out.figure("bump_force_heatmaps", fig, data=["bump_sensitivity"], caption=(
+        "Vertical bump force m a + W against speed and bump height, textbook and as source. "
+        "The source's gradual formula scales like the textbook but is 12.8 times larger in "
+        "its dynamic part; the source's edge formula falls with the edge height (and goes "
+        "negative), which is non-physical."))
+
+
+def _quarter_car(out, inp: Inputs, cases) -> None:
+    v0 = inp.quarter_car.speeds[0]
+    sel = [c for c in cases if c.speed == v0]
+    fig, axes = new_figure(len({c.profile for c in sel}), 1, figsize=(8, 8), sharex=False)
+    beta = math.asin(inp.strut.A / inp.strut.B)
+    for ax, prof in zip(np.atleast_1d(axes), dict.fromkeys(c.profile for c in sel),
+                        strict=True):
+        for c in [c for c in sel if c.profile == prof]:
+            ax.plot(c.run.t * 1e3, c.run.F_susp / math.cos(beta) / 1e3,
+                    label=f"strut force, damper {c.damper.value}")
+        chain = next(c for c in sel if c.profile == prof).chain_F_v / math.cos(beta)
+        ax.axhline(chain / 1e3, color="k", ls="--", lw=1, label="chain m a + W along the strut")
+        ax.set_title(f"{prof} at {3.6 * v0:.0f} km/h", fontsize="small")
+        ax.set_ylabel("strut force (kN)")
+        ax.legend(fontsize="x-small", loc="upper right")
+    np.atleast_1d(axes)[-1].set_xlabel("time t (ms)")
+    out.figure("quarter_car_strut_force", fig, data=["quarter_car_history", "quarter_car_bump"],
+               caption=(
+                   "Quarter-car strut force over the three profiles (tyre data and unsprung mass "
+                   "assumed), with the chain's m a + W. The source's spring (1.27 mm static "
+                   "deflection) makes the suspension nearly rigid: the body rides on the tyre "
+                   "and the wheel leaves the road."))
+
+
+def _designs(out, designs) -> None:
+    fig, ax = new_figure(figsize=(7, 4.5))
+    bad = designs[~designs["feasible"]]
+    ok = designs[designs["feasible"]]
+    ax.plot(bad["rate_N_m"] / 1e3, bad["mass_kg"], ".", color="0.8", ms=2, label="infeasible")
+    ax.plot(ok["rate_N_m"] / 1e3, ok["mass_kg"], ".", color="C0", ms=4, label="feasible")
+    best = designs[designs["lightest_feasible"]]
+    if len(best):
+        b = best.iloc[0]
+        ax.plot([b["rate_N_m"] / 1e3], [b["mass_kg"]], "*", color="C3", ms=12,
+                label=f"lightest feasible: d = {1e3 * b['wire_diameter_m']:.3g} mm, "
+                      f"C = {b['spring_index']:g}, N = {int(b['active_turns'])}")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("spring rate k (N/mm)")
+    ax.set_ylabel("spring mass (kg)")
+    ax.legend(fontsize="small")
+    out.figure("spring_designs", fig, data=["spring_designs"], caption=(
+        "Spring design search under the corrected load: every candidate (wire diameter, "
+        "index 4-12, active turns), the feasible ones and the lightest."))
+
+
+def _cf_uncertainty(out, inp: Inputs, boot, loo, cols) -> None:
+    ok = boot[boot["valid"]]
+    Cf = float(dmp.fit_loglog(inp.cfd.V, inp.cfd.F).A / cols["as_source"].v["C_d"])
+    fig, ax = new_figure(figsize=(7, 4))
+    bins = np.linspace(0, 2, 81)
+    ax.hist(np.clip(ok["C_f_free"], 0, 2), bins=bins, alpha=0.6, label="bootstrap, b free")
+    ax.hist(np.clip(ok["C_f_fixed_exponent"], 0, 2), bins=bins, alpha=0.6,
+            label=f"bootstrap, b fixed at {inp.damper.n:g}")
+    ax.plot(loo["C_f_free"], np.zeros(len(loo)), "|", color="k", ms=14,
+            label="leave one out, b free")
+    ax.axvline(Cf, color="C3", ls="--", label=f"all five points, b free: {Cf:.4f}")
+    mark_source_value(ax, [0.764], [0.0], label="source C_f = 0.764")
+    ax.set_xlabel("C_f (values above 2 shown at 2)")
+    ax.set_ylabel("resamples")
+    ax.legend(fontsize="x-small")
+    out.figure("cf_uncertainty", fig, data=["cf_bootstrap", "cf_leave_one_out"], caption=(
+        "Uncertainty of C_f from five noisy CFD points: seeded bootstrap and leave-one-out."))

@@ -1,0 +1,139 @@
+"""Quarter-car simulation over the square edge, the raised-cosine bump and the IRC circular hump
+(spec 7.3), with the source's spring k3 delta^3 and damper C_d V^0.8, next to the chain's m a + W.
+
+Tyre data and the unsprung mass are not in the source (assumed, labelled in the report). The
+square edge enters through its geometric envelope: the rigid-wheel hub path of spec 2.2
+(a circle of the wheel radius rolling over the edge), under the tyre spring.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from vibreport.numerics.quarter_car import QuarterCarParams, QuarterCarRun, simulate
+
+from . import loads
+from .inputs import DamperChoice, Inputs
+
+PROFILES = ("square_edge", "raised_cosine", "irc_circular")
+
+
+def profile(name: str, x: np.ndarray, *, r: float, Y: float, L: float, h: float):
+    """Road height z(x) and slope dz/dx; x = distance travelled past the profile's start.
+
+    square_edge: the envelope of a wheel of radius r over an edge of height Y (x = 0: the
+    tyre touches the edge; the climb ends at x = x0). raised_cosine: z = h/2 (1 - cos(2 pi
+    x/L)) on [0, L]. irc_circular: a circular arc of chord L and rise h.
+    """
+    x = np.asarray(x, dtype=float)
+    z, s = np.zeros_like(x), np.zeros_like(x)
+    if name == "square_edge":
+        y0 = r - Y
+        x0 = math.sqrt(r**2 - y0**2)
+        on = (x > 0) & (x < x0)
+        xh = x0 - x[on]  # horizontal hub-to-edge distance
+        yh = np.sqrt(r**2 - xh**2)
+        z[on] = yh - y0
+        s[on] = xh / yh
+        z[x >= x0] = Y
+    elif name == "raised_cosine":
+        on = (x > 0) & (x < L)
+        z[on] = 0.5 * h * (1 - np.cos(2 * math.pi * x[on] / L))
+        s[on] = 0.5 * h * (2 * math.pi / L) * np.sin(2 * math.pi * x[on] / L)
+    elif name == "irc_circular":
+        R = (L**2 / 4 + h**2) / (2 * h)
+        on = (x > 0) & (x < L)
+        xc = x[on] - L / 2
+        root = np.sqrt(R**2 - xc**2)
+        z[on] = root - (R - h)
+        s[on] = -xc / root
+    else:
+        raise ValueError(name)
+    return z, s
+
+
+def profile_length(name: str, *, r: float, Y: float, L: float) -> float:
+    if name == "square_edge":
+        return math.sqrt(r**2 - (r - Y) ** 2)
+    return L
+
+
+def chain_force(name: str, v: float, *, m: float, W: float, r: float, Y: float, L: float,
+                h: float, t_c: float) -> float:
+    """The chain's textbook vertical m a + W for the profile (rigid wheel, no tyre)."""
+    if name == "square_edge":
+        u = float(loads.edge_hub_speed(r, Y, v, t_c))
+        return m * u / t_c + W
+    if name == "raised_cosine":
+        return m * float(loads.shm_accel_textbook(h, L, v)) + W
+    R = (L**2 / 4 + h**2) / (2 * h)
+    return m * float(loads.circular_hump_accel(v, R, r)) + W
+
+
+@dataclass(frozen=True)
+class Case:
+    profile: str
+    speed: float
+    damper: DamperChoice
+    height: float
+    run: QuarterCarRun
+    chain_F_v: float
+
+
+def run_cases(inp: Inputs, C_d: dict[str, float]) -> list[Case]:
+    """Every profile x speed x damper; C_d by damper choice (N (s/m)^n)."""
+    qc, veh, sp = inp.quarter_car, inp.vehicle, inp.spring
+    m_rear = loads.rear_mass(veh.m_vehicle, veh.m_rider, veh.m_pillion, veh.share_vr,
+                             veh.share_p)
+    W = m_rear * veh.g
+    r, Y, L, h = veh.r, inp.sudden.Y, inp.gradual.L, inp.gradual.h
+    cases = []
+    for name in PROFILES:
+        length = profile_length(name, r=r, Y=Y, L=L)
+        height = Y if name == "square_edge" else h
+        for v in qc.speeds:
+            t_end = qc.lead + length / v + qc.settle
+            n = math.ceil(t_end / qc.dt)
+            t = np.arange(2 * n + 1) * (qc.dt / 2)
+            z, s = profile(name, v * (t - qc.lead), r=r, Y=Y, L=L, h=h)
+            for dch in qc.dampers:
+                p = QuarterCarParams(m_s=m_rear - qc.m_u, m_u=qc.m_u, k=sp.k3, m=sp.m_exp,
+                                     c=C_d[dch.value], n=inp.damper.n, k_t=qc.k_t, c_t=qc.c_t,
+                                     g=veh.g)
+                run = simulate(p, z, v * s, qc.dt, qc.history_points)
+                F_chain = chain_force(name, v, m=m_rear, W=W, r=r, Y=Y, L=L, h=h,
+                                      t_c=inp.sudden.t_c)
+                cases.append(Case(name, v, dch, height, run, F_chain))
+    return cases
+
+
+def peak_table(cases: list[Case], beta: float) -> pd.DataFrame:
+    rows = []
+    for c in cases:
+        rows.append({
+            "profile": c.profile, "speed_m_s": c.speed, "bump_height_m": c.height,
+            "peak_strut_force_N": c.run.peak_F_susp / math.cos(beta),
+            "peak_body_acc_m_s2": c.run.peak_a_s, "lift_off": c.run.lift_off,
+            "damper": c.damper.value, "peak_suspension_force_vertical_N": c.run.peak_F_susp,
+            "peak_tyre_force_N": c.run.peak_F_tyre, "peak_wheel_acc_m_s2": c.run.peak_a_u,
+            "lift_off_time_s": c.run.lift_off_time,
+            "chain_m_a_plus_W_N": c.chain_F_v,
+            "chain_strut_force_N": c.chain_F_v / math.cos(beta),
+            "ratio_sim_to_chain": c.run.peak_F_susp / c.chain_F_v,
+        })
+    return pd.DataFrame(rows)
+
+
+def history_table(cases: list[Case]) -> pd.DataFrame:
+    parts = []
+    for c in cases:
+        r = c.run
+        parts.append(pd.DataFrame({
+            "profile": c.profile, "speed_m_s": c.speed, "damper": c.damper.value, "t_s": r.t,
+            "body_z_m": r.z_s, "wheel_z_m": r.z_u, "body_acc_m_s2": r.a_s,
+            "suspension_force_N": r.F_susp, "tyre_force_N": r.F_tyre}))
+    return pd.concat(parts, ignore_index=True)
