@@ -28,7 +28,9 @@ def execute(inp: Inputs, out) -> None:
     out.table("design_chain", chain.chain_table(cols), show=80, caption=(
         "The design chain three ways. as_source: the formula variant, error included, that "
         "reproduces each printed number. textbook: each step done correctly with the upstream "
-        "values as printed (a local fix that isolates each error). corrected_chain: textbook "
+        "values as printed (2060 N, 206 kg, 180.3 kN; the strut step takes the as-source "
+        "61 666.5 N that reproduces the printed 61 665.72 N), a local fix that isolates each "
+        "error. corrected_chain: textbook "
         "throughout, end to end. Rows named 'verdict' carry the factor of safety; the verdict "
         "columns say safe / not safe against the required factor."))
     out.table("verdicts", chain.verdict_table(cols), show=True, caption=(

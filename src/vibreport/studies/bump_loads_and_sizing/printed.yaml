@@ -195,7 +195,8 @@
   - spring.k3_N_per_m3
   note: 'Reproduced only with the source''s error: k3 = 1000 N/mm^3 of F = k3 delta^3 (confirmed exactly
     by the five diameters), printed with the unit N/mm; read as the printed linear equation, k = 180 300/5.673
-    = 31 782 N/mm. Secant rate at 180.3 kN: 31 915 N/mm.'
+    = 31 782 N/mm. Textbook: k3 = 1000 N/mm^3 with its unit; secant rate at 180.3 kN 31 915 N/mm, tangent
+    rate 95 746 N/mm.'
 - id: s4.19_P_c
   quantity: design buckling load
   unit: kN
@@ -288,7 +289,8 @@
   depends_on:
   - spring
   note: 'Reproduced only with the source''s error: the Wahl formula is invalid for C <= 1; at C = 0.937
-    it gives -10.25 (shown here as |K_W| = 10.25); the source drops the sign and takes 10.'
+    it gives -10.25 (shown here as |K_W| = 10.25); the source drops the sign and takes 10. Textbook: no
+    Wahl factor exists for C <= 1 (at a manufacturable C >= 4, K_W <= 1.404).'
 - id: s4.28_tau_static
   quantity: static shear stress
   unit: MPa
