@@ -426,9 +426,9 @@ bump_loads_and_sizing:
     tyre_damping_N_s_m: 100.0      # N s/m, assumed
     speeds_m_s: [12.5, 6.944444444444445]  # m/s, 45 and 25 km/h
     dampers: [as_source, corrected_chain]  # C_d of the chain's column
-    time_step_s: 1.0e-5            # s
+    time_step_s: 2.0e-5            # s
     lead_time_s: 0.02              # s before the wheel reaches the profile
-    settle_time_s: 0.3             # s after the profile
+    settle_time_s: 1.0             # s after the profile (long enough for the landing after a lift-off)
     history_points: 300            # samples per case in the long-form history table
   spring_search:                   # extension 7.5 (linear helical spring under the corrected load)
     wire_diameters_m: [0.008, 0.009, 0.010, 0.011, 0.012, 0.0127, 0.014, 0.015, 0.016, 0.018, 0.020, 0.022, 0.025]

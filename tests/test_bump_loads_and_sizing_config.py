@@ -97,7 +97,7 @@ def test_budgets(cfg, key, value, path, budget):
 def test_cost_estimate_of_the_default(cfg):
     steps, cases = inputs.quarter_car_steps(inputs.parse(cfg))
     assert cases == 12
-    assert 5e5 < steps < 1e6
+    assert 5e5 < steps < 1.5e6
 
 
 def test_schema_refuses_before_parse(default_config, schema):

@@ -90,12 +90,13 @@ def _velocity(out, inp: Inputs) -> None:
     ax2.plot(path["t_s"] * 1e3, path["hub_rise_m"] * 1e3, color="C2", ls="--",
              label="hub rise z(t)")
     ax2.set_ylabel("hub rise z (mm)")
+    ax2.set_ylim(0, 1.15e3 * inp.sudden.Y)
     ax.set_xlabel("time t (ms)")
     ax.set_ylabel("vertical hub velocity u (m/s)")
     ax.set_ylim(0, None)
     h1, l1 = ax.get_legend_handles_labels()
     h2, l2 = ax2.get_legend_handles_labels()
-    ax.legend(h1 + h2, l1 + l2, loc="upper right", fontsize="small")
+    ax.legend(h1 + h2, l1 + l2, loc="center right", fontsize="small")
     out.figure("hub_velocity", fig, data=["hub_path"], caption=(
         "Source Fig. 3.5 regenerated: vertical hub velocity over the edge. At impact u jumps "
         f"from 0 to {float(e.u(0.0)):.4g} m/s (rigid wheel: an impulsive, unbounded force)."))
@@ -131,9 +132,9 @@ def _valve(out, inp: Inputs, cols, valve) -> None:
     ax.plot(s * 1e3, D_gen * 1e3, label="generator sqrt(K_v V), K_v anchored at D_0")
     ax.plot(s * 1e3, D_tb * 1e3, ls="--",
             label=f"textbook orifice (rho = {dp.rho:g} kg/m^3 assumed, C_q = {dp.Cq:g})")
-    mark_source_value(ax, 1e3 * valve.s[:10], 1e3 * np.asarray(
-        [2.36, 2.29, 2.20, 2.11, 2.01, 1.90, 1.77, 1.60, 1.43, 1.15])[: len(valve.s[:10])],
-        label="Table 3.1 (printed)")
+    D_printed = np.asarray(out.printed["s4.44_t31_D"]["value"], float)  # mm
+    s_printed = np.asarray(out.printed["s4.43_t31_s"]["value"], float)  # mm
+    mark_source_value(ax, s_printed, D_printed, label="Table 3.1 (printed)")
     ax.set_xlabel("distance along the piston s (mm)")
     ax.set_ylabel("valve diameter D (mm)")
     ax.legend(fontsize="small")
@@ -155,8 +156,8 @@ def _cfd(out, inp: Inputs, cols) -> None:
     ax.plot(V, Cf * A["C_d"] * V**n / 1e3, color="C2", ls=":",
             label=f"C_f C_d V^{n:g}, C_f = {Cf:.6f}")
     ax.plot(cfd.V, cfd.F / 1e3, "s", color="C3", label="CFD points (Table 3.3)")
-    Fp = np.asarray([180300, 162270, 144240, 126210, 108180, 90150, 72120, 54090, 36060, 18030])
-    Vp = np.asarray([2.0, 1.75, 1.51, 1.28, 1.06, 0.841, 0.636, 0.444, 0.2675, 0.1125])
+    Fp = np.asarray(out.printed["s4.45_t33_F"]["value"], float)
+    Vp = np.asarray(out.printed["s4.45b_t33_V"]["value"], float)
     mark_source_value(ax, Vp, Fp / 1e3, label="theory points (Table 3.3, printed)")
     ax.set_xlabel("piston velocity V (m/s)")
     ax.set_ylabel("damper force F (kN)")
@@ -214,7 +215,7 @@ def _quarter_car(out, inp: Inputs, cases) -> None:
         ax.axhline(chain / 1e3, color="k", ls="--", lw=1, label="chain m a + W along the strut")
         ax.set_title(f"{prof} at {3.6 * v0:.0f} km/h", fontsize="small")
         ax.set_ylabel("strut force (kN)")
-        ax.legend(fontsize="x-small", loc="upper right")
+        ax.legend(fontsize="x-small", loc="center right")
     np.atleast_1d(axes)[-1].set_xlabel("time t (ms)")
     out.figure("quarter_car_strut_force", fig, data=["quarter_car_history", "quarter_car_bump"],
                caption=(
@@ -250,15 +251,16 @@ def _cf_uncertainty(out, inp: Inputs, boot, loo, cols) -> None:
     ok = boot[boot["valid"]]
     Cf = float(dmp.fit_loglog(inp.cfd.V, inp.cfd.F).A / cols["as_source"].v["C_d"])
     fig, ax = new_figure(figsize=(7, 4))
-    bins = np.linspace(0, 2, 81)
-    ax.hist(np.clip(ok["C_f_free"], 0, 2), bins=bins, alpha=0.6, label="bootstrap, b free")
-    ax.hist(np.clip(ok["C_f_fixed_exponent"], 0, 2), bins=bins, alpha=0.6,
+    top = 1.4
+    bins = np.linspace(0, top, 71)
+    ax.hist(np.clip(ok["C_f_free"], 0, top), bins=bins, alpha=0.6, label="bootstrap, b free")
+    ax.hist(np.clip(ok["C_f_fixed_exponent"], 0, top), bins=bins, alpha=0.6,
             label=f"bootstrap, b fixed at {inp.damper.n:g}")
     ax.plot(loo["C_f_free"], np.zeros(len(loo)), "|", color="k", ms=14,
             label="leave one out, b free")
     ax.axvline(Cf, color="C3", ls="--", label=f"all five points, b free: {Cf:.4f}")
     mark_source_value(ax, [0.764], [0.0], label="source C_f = 0.764")
-    ax.set_xlabel("C_f (values above 2 shown at 2)")
+    ax.set_xlabel(f"C_f (values above {top:g} shown at {top:g})")
     ax.set_ylabel("resamples")
     ax.legend(fontsize="x-small")
     out.figure("cf_uncertainty", fig, data=["cf_bootstrap", "cf_leave_one_out"], caption=(

@@ -418,7 +418,7 @@
   origin: assumed
   note: C_d of the as_source and corrected_chain columns
 - key: quarter_car.time_step_s
-  default: 1.0e-05
+  default: 2.0e-05
   unit: s
   origin: assumed
   note: RK4 step (halving changes the peaks by < 1e-4)
@@ -428,10 +428,10 @@
   origin: assumed
   note: time before the wheel reaches the profile
 - key: quarter_car.settle_time_s
-  default: 0.3
+  default: 1.0
   unit: s
   origin: assumed
-  note: time after the profile
+  note: time after the profile (long enough for the landing after a lift-off)
 - key: quarter_car.history_points
   default: 300
   unit: '-'

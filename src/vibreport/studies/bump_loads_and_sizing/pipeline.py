@@ -3,12 +3,7 @@ figures -> results for the report."""
 
 from __future__ import annotations
 
-import math
-
-import numpy as np
-import pandas as pd
-
-from . import chain, checks, extensions, figures, loads, quarter_car, source
+from . import chain, checks, extensions, figures, quarter_car, source, summary
 from . import damper as dmp
 from .inputs import Inputs
 
@@ -45,7 +40,7 @@ def execute(inp: Inputs, out) -> None:
         "generator V_i = V_max (1 - i/10)^(1/n), s_i = 0.8 mm i^2 and D = sqrt(4 sqrt(K_v V)/pi) "
         "anchored at D_0; the mixed-unit reading of eq. (3.24); and textbook orifice sizing "
         f"(rho = {dp.rho:g} kg/m^3 assumed, C_q = {dp.Cq:g})."))
-    out.table("cfd_fit", _cfd_table(inp, A["C_d"]), show=True, caption=(
+    out.table("cfd_fit", summary.cfd_table(inp, A["C_d"]), show=True, caption=(
         "Table 3.3's CFD points, the log-log fit A V^b (the source's C_f), the theory C_d V^n "
         "and the ratio of CFD to theory."))
     out.table("cf_leave_one_out", loo, show=True, caption=(
@@ -81,106 +76,4 @@ def execute(inp: Inputs, out) -> None:
     figures.draw_all(out, inp, cols, valve, cases, designs, boot, loo)
 
     # -- results for the report
-    _results(out.results, inp, cols, valve, qt, designs, cf_sum, loo)
-
-
-def _cfd_table(inp: Inputs, C_d: float) -> pd.DataFrame:
-    cfd, n = inp.cfd, inp.damper.n
-    fit = dmp.fit_loglog(cfd.V, cfd.F)
-    theory = C_d * cfd.V**n
-    fitted = fit.A * cfd.V**fit.b
-    return pd.DataFrame({"velocity_m_s": cfd.V, "force_cfd_N": cfd.F, "fit_N": fitted,
-                         "residual": cfd.F / fitted - 1, "theory_C_d_V_n_N": theory,
-                         "cfd_over_theory": cfd.F / theory, "fit_A_N": fit.A, "fit_b": fit.b,
-                         "fit_r2_log": fit.r2_log, "C_f": fit.A / C_d})
-
-
-def _results(r: dict, inp: Inputs, cols, valve, qt, designs, cf_sum, loo) -> None:
-    A, S, T = (cols[c].v for c in chain.COLUMNS)
-    keys = ("W", "m", "u_c", "a_sudden", "F_sudden", "a_gradual", "F_v", "F_s", "P_max",
-            "P_min", "delta", "k_sec", "k_tan", "delta_static", "P_c", "d_min", "P_cr_adopted",
-            "fos_buckling", "stress_at_Pc", "d_yield", "fos_rod_yield", "C_static", "K_static",
-            "tau_static", "S_s", "fos_static", "tau_m", "tau_a", "fos_fatigue", "C_d", "a_p",
-            "t_travel", "t_stop", "D_valve0", "dp0", "C_f", "C_d_req", "C_rule_min",
-            "slenderness", "lambda_c_low", "alpha", "K_W_formula", "beta")
-    for name, col in (("src", A), ("tb", S), ("cc", T)):
-        r[name] = {k: float(col[k]) for k in keys if k in col and np.isscalar(col[k])}
-    r["tb"]["fos_static_printed_Ss"] = S["fos_static_printed_Ss"]
-    r["tb"]["fos_fatigue_halving_only"] = S["fos_fatigue_halving_only"]
-    r["tb"]["fos_fatigue_consistent_index"] = S["fos_fatigue_consistent_index"]
-    r["beta_deg"] = math.degrees(S["beta"])
-    r["ratio_design_load"] = A["P_max"] / T["F_s"]
-    r["ratio_gradual"] = A["F_v"] / S["F_v"]
-    r["ratio_strut"] = A["F_s"] / S["F_s"]
-    r["D_rule_mm"] = [1e3 * x for x in A["rule"].D]
-    r["C_rule"] = [float(x) for x in A["rule"].C]
-    vt = chain.verdict_table(cols)
-    r["reversals"] = [{"verdict": row.verdict, "claim": row.source_claim,
-                       "as_source": row.as_source_verdict, "textbook": row.textbook_verdict,
-                       "corrected": row.corrected_chain_verdict,
-                       "reverses_corrected": bool(row.reverses_corrected),
-                       "reverses_textbook": bool(row.reverses_textbook)}
-                      for row in vt.itertuples()]
-    r["n_reverse_corrected"] = int(vt["reverses_corrected"].sum())
-    r["valve_max_dev_pct"] = float(100 * np.nanmax(np.abs(
-        valve.D_generator[:10] / np.asarray([2.36, 2.29, 2.20, 2.11, 2.01, 1.90, 1.77, 1.60, 1.43,
-                                             1.15])[: len(valve.D_generator)] * 1e3 - 1)))
-    r["K_v"] = valve.K_v
-    r["K_v_mixed"] = valve.K_v_mixed
-    r["D_textbook_mm"] = [1e3 * valve.D_textbook[0], 1e3 * valve.D_textbook[-1]]
-    r["dp_textbook_MPa"] = 1e-6 * valve.dp_textbook[0]
-    r["jet_velocity_m_s"] = float(valve.jet_velocity[0])
-    fit = dmp.fit_loglog(inp.cfd.V, inp.cfd.F)
-    r["fit"] = {"A": fit.A, "b": fit.b, "r2": fit.r2_log,
-                "C_f_geomean": dmp.fit_fixed_geomean(inp.cfd.V, inp.cfd.F, inp.damper.n)
-                / A["C_d"]}
-    r["cf_boot"] = cf_sum
-    r["cf_loo"] = {"C_f_min": float(loo["C_f_free"].min()), "C_f_max": float(loo["C_f_free"].max()),
-                   "b_min": float(loo["b_free"].min()), "b_max": float(loo["b_free"].max())}
-    r["irc"] = extensions.circular_hump_summary(inp)
-    rod = inp.rod
-    r["rod_d_adopted_mm"] = 1e3 * rod.d_adopted
-    r["rod_allowable_MPa"] = 1e-6 * rod.allowable
-    r["cc_rod_stress_MPa"] = 1e-6 * T["P_max"] / (math.pi * rod.d_adopted**2 / 4)
-    r["rod_d_min_C2046_mm"] = 1e3 * float(loads.euler_diameter(A["P_c"], 2.046, rod.E, rod.l_e))
-    r["spring_C_corrected"] = inp.spring.C_corrected
-    r["spring_d_mm"] = 1e3 * inp.spring.d
-    r["spring_C_needed_600"] = _wire_for_allowable(inp, T["P_max"], 600e6)
-    feas = designs[designs["feasible"]]
-    r["n_candidates"] = len(designs)
-    r["n_feasible"] = len(feas)
-    best = designs[designs["lightest_feasible"]]
-    r["best_spring"] = None if best.empty else {
-        "d_mm": 1e3 * float(best["wire_diameter_m"].iloc[0]),
-        "C": float(best["spring_index"].iloc[0]), "N": int(best["active_turns"].iloc[0]),
-        "D_mm": 1e3 * float(best["mean_diameter_m"].iloc[0]),
-        "rate_N_mm": 1e-3 * float(best["rate_N_m"].iloc[0]),
-        "mass_kg": float(best["mass_kg"].iloc[0]),
-        "static_fos": float(best["static_fos"].iloc[0]),
-        "fatigue_fos": float(best["fatigue_fos"].iloc[0]),
-        "free_length_mm": 1e3 * float(best["free_length_m"].iloc[0])}
-    a = inp.assumed
-    r["S_ut_MPa"], r["S_sy_MPa"], r["S_se_MPa"] = (1e-6 * a.S_ut, 1e-6 * a.ssy_ratio * a.S_ut,
-                                                   1e-6 * a.sse_ratio * a.S_ut)
-    qc = inp.quarter_car
-    r["qc"] = {"m_u": qc.m_u, "k_t": qc.k_t, "c_t": qc.c_t, "dt": qc.dt,
-               "rows": qt.to_dict(orient="records")}
-    r["qc_max_ratio"] = float(qt["ratio_sim_to_chain"].max())
-    r["qc_edge_max_strut_N"] = float(qt.loc[qt["profile"] == "square_edge",
-                                            "peak_strut_force_N"].max())
-    r["qc_all_lift_off"] = bool(qt["lift_off"].all())
-    r["qc_peak_max_N"] = float(qt["peak_strut_force_N"].max())
-    r["edge_rigid_kin_F"] = inp.vehicle.m_source * abs(float(loads.EdgeGeometry(
-        inp.vehicle.r, inp.sudden.Y, inp.sudden.v).du_dt(inp.sudden.t_c))) + inp.vehicle.W_source
-    e = loads.EdgeGeometry(inp.vehicle.r, inp.sudden.Y, inp.sudden.v)
-    r["edge"] = {"x0": e.x0, "t_climb": e.t_climb, "u0": float(e.u(0.0)),
-                 "du_dt_tc": float(e.du_dt(inp.sudden.t_c)),
-                 "t_at_source_u": e.time_of_speed(inp.sudden.u_source)}
-
-
-def _wire_for_allowable(inp: Inputs, P: float, allowable: float) -> float:
-    """Wire diameter (mm) at the corrected index with K_W 8 P C/(pi d^2) = allowable."""
-    from .springs import wahl_factor
-
-    C = inp.spring.C_corrected
-    return 1e3 * math.sqrt(float(wahl_factor(C)) * 8 * P * C / (math.pi * allowable))
+    summary.results(out.results, inp, cols, valve, qt, designs, cf_sum, loo)
