@@ -408,6 +408,7 @@ bump_loads_and_sizing:
     rod_diameter_m: 0.010          # m
     oil_density_kg_m3: 870.0       # kg/m^3, ASSUMED: Table 3.2 lost in the OCR
     discharge_coefficient_Cq: 1.0  # ideal orifice (0.6-0.8 realistic)
+    pressure_limit_Pa: 1.0e+7      # Pa, ASSUMED practical damper pressure limit (fixes the piston diameter)
   cfd:
     p_before_Pa: 4.34e+7           # Pa
     p_after_Pa: 2.87e+6            # Pa
@@ -451,6 +452,7 @@ bump_loads_and_sizing:
     cocr_E_Pa: [2.1e+11, 2.5e+11]
     cocr_yield_Pa: [5.0e+8, 1.0e+9]
     oil_density_kg_m3: [860.0, 880.0]
+    oil_viscosity_m2_s: [1.0e-5, 1.0e-4]  # m^2/s, fork-oil range (Table 3.2 lost)
   budget:                          # cost limits of every size a user can set
     max_levels: 1000               # damper.levels and spring.load_steps
     max_sensitivity_cells: 20000   # speeds x (bump heights + edge heights)

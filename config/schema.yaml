@@ -1330,7 +1330,7 @@ properties:
         description: "damper"
         type: object
         additionalProperties: false
-        required: [V_max_m_s, exponent_n, stroke_m, initial_velocity_m_s, source_quadratic_coefficient, levels, source_stroke_law, source_valve_anchor, piston_radius_m, rod_diameter_m, oil_density_kg_m3, discharge_coefficient_Cq]
+        required: [V_max_m_s, exponent_n, stroke_m, initial_velocity_m_s, source_quadratic_coefficient, levels, source_stroke_law, source_valve_anchor, piston_radius_m, rod_diameter_m, oil_density_kg_m3, discharge_coefficient_Cq, pressure_limit_Pa]
         properties:
           V_max_m_s: {$ref: "#/$defs/positive", description: "2 m/s (3.8.2) (m/s; source)"}
           exponent_n: {$ref: "#/$defs/positive", description: "n = 0.8 (-; source)"}
@@ -1343,6 +1343,7 @@ properties:
           piston_radius_m: {$ref: "#/$defs/positive", description: "15 mm (3.8.7) (m; source)"}
           rod_diameter_m: {$ref: "#/$defs/positive", description: "10 mm (m; source)"}
           oil_density_kg_m3: {$ref: "#/$defs/positive", description: "Table 3.2 lost in the OCR; typical fork oil (kg/m^3; assumed)"}
+          pressure_limit_Pa: {$ref: "#/$defs/positive", description: "practical damper pressure limit (Pa; assumed)"}
           discharge_coefficient_Cq: {$ref: "#/$defs/positive", description: "ideal orifice 1.0 (0.6-0.8 realistic) (-; assumed)"}
       cfd:
         description: "cfd"
@@ -1403,7 +1404,7 @@ properties:
         description: "assumed_not_from_source"
         type: object
         additionalProperties: false
-        required: [inconel_x750_tensile_Pa, spring_tensile_Pa, ssy_over_sut, sse_over_sut, cocr_E_Pa, cocr_yield_Pa, oil_density_kg_m3]
+        required: [inconel_x750_tensile_Pa, spring_tensile_Pa, ssy_over_sut, sse_over_sut, cocr_E_Pa, cocr_yield_Pa, oil_density_kg_m3, oil_viscosity_m2_s]
         properties:
           inconel_x750_tensile_Pa: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "annealed .. spring temper; datasheet needed (Pa; assumed)"}
           spring_tensile_Pa: {$ref: "#/$defs/positive", description: "wire tensile strength used by the search (Pa; assumed)"}
@@ -1412,6 +1413,7 @@ properties:
           cocr_E_Pa: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "typical CoCr alloy range (Pa; assumed)"}
           cocr_yield_Pa: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "typical CoCr alloy yield range; governs the rod (Pa; assumed)"}
           oil_density_kg_m3: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "typical fork-oil range (kg/m^3; assumed)"}
+          oil_viscosity_m2_s: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "fork-oil kinematic viscosity range (m^2/s; assumed)"}
       budget:
         description: "budget"
         type: object

@@ -362,3 +362,62 @@ def test_profiles():
     _, s0 = profile("square_edge", np.array([1e-12]), r=R, Y=0.127, L=3.7, h=0.1)
     assert s0[0] == pytest.approx(0.196748 / 0.0889, rel=1e-5)  # u(0+)/v of the rigid wheel
     assert np.all(np.diff(ze) >= 0)
+
+
+# ----------------------------------------------------------------------------- extensions
+
+SPEC_71_GRADUAL = [  # spec 7.1: textbook force, N; rows 20, 30, 40, 45, 50, 60 km/h
+    [2485, 2715, 2945, 3174, 3404], [3060, 3577, 4093, 4610, 5127], [3864, 4783, 5702, 6621, 7540],
+    [4352, 5515, 6678, 7841, 9004], [4898, 6333, 7769, 9205, 10641],
+    [6161, 8229, 10296, 12364, 14432]]
+SPEC_71_EDGE = {  # (km/h, mm): (u, textbook a, source a)
+    (20, 50): (3.09, 514, 412), (20, 127): (6.43, 1072, -146), (30, 80): (5.42, 904, 485),
+    (45, 127): (8.54, 1423, 661), (60, 50): (2.99, 499, 2279), (60, 127): (8.35, 1392, 1385)}
+
+
+@pytest.fixture(scope="module")
+def inp(default_config):
+    import copy
+
+    from vibreport.studies.bump_loads_and_sizing import inputs
+
+    return inputs.parse(copy.deepcopy(default_config["bump_loads_and_sizing"]))
+
+
+def test_sensitivity_grid_matches_spec_71(inp):
+    from vibreport.studies.bump_loads_and_sizing.extensions import bump_sensitivity
+
+    df = bump_sensitivity(inp)
+    g = df[df["method"] == "gradual_textbook"].pivot(index="speed_m_s", columns="bump_height_m",
+                                                      values="force_N")
+    np.testing.assert_allclose(g.to_numpy(), SPEC_71_GRADUAL, atol=1.0)
+    src = df[df["method"] == "gradual_as_source"].set_index(["speed_m_s", "bump_height_m"])
+    assert src.loc[(12.5, 0.10), "force_N"] == pytest.approx(61666, abs=1)
+    assert src.loc[(60 / 3.6, 0.15), "force_N"] == pytest.approx(161011, abs=1)
+    e = df[df["method"].str.startswith("edge")]
+    for (kmh, mm), (u, a_tb, a_src) in SPEC_71_EDGE.items():
+        sel = e[np.isclose(e["speed_m_s"], kmh / 3.6) & np.isclose(e["bump_height_m"], mm / 1e3)]
+        tb = sel[sel["method"] == "edge_textbook"].iloc[0]
+        so = sel[sel["method"] == "edge_as_source"].iloc[0]
+        assert tb["hub_velocity_m_s"] == pytest.approx(u, abs=0.006)
+        assert tb["acceleration_m_s2"] == pytest.approx(a_tb, abs=1)
+        assert so["acceleration_m_s2"] == pytest.approx(a_src, abs=1)
+
+
+def test_corrected_damper_and_material(inp):
+    from vibreport.studies.bump_loads_and_sizing import chain, extensions
+
+    cols = chain.build(inp)
+    T, A = cols["corrected_chain"].v, cols["as_source"].v
+    assert T["C_d"] == pytest.approx(4068.2, abs=0.1)
+    assert T["dp_piston"] == pytest.approx(10.02e6, rel=1e-3)
+    assert T["d_piston_limit"] == pytest.approx(30.03e-3, abs=1e-5)
+    assert A["d_piston_limit"] == pytest.approx(151.5e-3, abs=1e-4)
+    m = extensions.material_table(inp).set_index("property")
+    assert m.loc["Inconel X-750 shear strength S_s", "slip_corrected"] == pytest.approx(793.0)
+    assert m.loc["Inconel X-750 S_sy", "source"] == pytest.approx(1110200.0)
+    hump = extensions.circular_hump_summary(inp)
+    assert hump["ratio_source_to_textbook_dynamic"] == pytest.approx(12.84, abs=0.01)
+    _, _, summary = extensions.cf_uncertainty(inp, A["C_d"])
+    assert summary["valid_samples"] <= summary["samples"] == inp.cfd.bootstrap_samples
+    assert summary["C_f_free"]["p2_5"] < 0.764227 < summary["C_f_free"]["p97_5"]

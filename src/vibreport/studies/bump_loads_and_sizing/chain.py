@@ -216,6 +216,8 @@ def _fatigue_check(A: Column, S: Column, T: Column, sp) -> None:
 
 def _damper(c: Column, dp, inp: Inputs) -> None:
     c.v["F_max_damper"] = c.v["P_max"]
+    c.v["dp_piston"] = c.v["P_max"] / dp.A_piston  # full piston face at F_max
+    c.v["d_piston_limit"] = math.sqrt(4 * c.v["P_max"] / (math.pi * dp.p_limit))
     c.v["C_d"] = dmp.damping_coefficient(c.v["P_max"], dp.V_max, dp.n)
     m = c.v["m"] if c.name == "corrected_chain" else inp.vehicle.m_source  # local fix: printed m
     c.v["a_p"] = c.v["P_max"] / m
@@ -304,8 +306,9 @@ ROWS = [
     ("damper", "a_p", "piston acceleration F_max/m", "m/s^2", 1.0),
     ("damper", "t_travel", "piston travel time over the stroke", "s", 1.0),
     ("damper", "t_stop", "stop time of the decelerated piston", "ms", 1e3),
+    ("damper", "dp_piston", "pressure on the piston face at F_max", "MPa", 1e-6),
+    ("damper", "d_piston_limit", "piston diameter for the assumed pressure limit", "mm", 1e3),
     ("damper", "D_valve0", "valve diameter at V_max", "mm", 1e3),
-    ("damper", "dp0", "pressure drop at V_max", "MPa", 1e-6),
     ("damper", "C_f", "coefficient C_f (CFD/theory)", "-", 1.0),
     ("damper", "C_d_req", "required C_d = C_d/C_f", "N (s/m)^0.8", 1.0),
 ]

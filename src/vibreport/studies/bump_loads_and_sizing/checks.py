@@ -45,7 +45,13 @@ def damping_coefficient_dimension(n: float) -> tuple:
     return dim_mul(FORCE, dim_pow(dim_mul(LENGTH, RATE), -n))
 
 
-def run_checks(out, inp: Inputs, chain_cols, valve, designs) -> None:
+def _default_vehicle(inp: Inputs) -> bool:
+    """The grid checks hold for the source's vehicle and bump (the spec's table)."""
+    v, g = inp.vehicle, inp.gradual
+    return (v.m_vehicle, v.m_rider, v.m_pillion, v.g, g.L) == (113.0, 100.0, 100.0, 9.81, 3.7)
+
+
+def run_checks(out, inp: Inputs, chain_cols, valve, designs, sens) -> None:
     c = out.check
     # 1 units
     c("units.source_gradual", "the source's r h (pi omega/theta)^2 is not an acceleration "
@@ -213,9 +219,15 @@ def run_checks(out, inp: Inputs, chain_cols, valve, designs) -> None:
     c("cfd.mm_slip", "the printed '15^2' (mm) gives 1e6 times the force: flagged", 1e6,
       dmp.cfd_force(4.34e7, 2.87e6, 15.0) / F_c, 1e-6, rel=True)
     # 7.1 / 7.3 spot values
-    c("sens.textbook_45_010", "gradual textbook force at 45 km/h, h = 0.10 m (m = 206.5 kg) = 6678 N",
-      206.5 * float(loads.shm_accel_textbook(0.1, 3.7, 12.5)) + 206.5 * 9.81,
-      6678.05, 0.01)
+    for method, v, hh, F in (("gradual_textbook", 12.5, 0.10, 6678.05),
+                             ("gradual_as_source", 12.5, 0.10, 61666.48),
+                             ("gradual_textbook", 60 / 3.6, 0.15, 14432.0)):
+        cell = sens[(sens["method"] == method) & np.isclose(sens["speed_m_s"], v)
+                    & np.isclose(sens["bump_height_m"], hh)]
+        if len(cell) == 1 and _default_vehicle(inp):
+            c(f"sens.{method}_{3.6 * v:.0f}kmh_{1e3 * hh:.0f}mm", f"sensitivity grid, {method} at "
+              f"{3.6 * v:.0f} km/h and h = {hh:g} m equals spec 7.1 ({F:g} N)", F,
+              float(cell["force_N"].iloc[0]), 1.0)
     c("sens.source_60_015", "source formula at 60 km/h, h = 0.15 m: 161 011 N", 161011.0,
       206 * float(loads.shm_accel_source(0.15, 60 / 3.6, 0.216, math.pi / 2, 1.0)) + 2060, 1.0)
     R = (3.7**2 / 4 + 0.1**2) / 0.2

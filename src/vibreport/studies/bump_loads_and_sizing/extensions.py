@@ -4,8 +4,6 @@ the uncertainty of C_f (7.6) and the material data next to realistic values (7.4
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pandas as pd
 
@@ -130,5 +128,7 @@ def circular_hump_summary(inp: Inputs) -> dict[str, float]:
             "a_advisory_cosine_m_s2": float(loads.shm_accel_textbook(gra.h, gra.L,
                                                                      gra.v_advisory)),
             "advisory_speed_m_s": gra.v_advisory, "speed_m_s": v,
-            "theta_cam_rad": (gra.L / 2) / r, "ratio_source_to_textbook_dynamic":
-                2 * gra.L**2 / (math.pi**2 * inp.vehicle.r_gradual_source)}
+            "theta_cam_rad": (gra.L / 2) / r, "ratio_source_to_textbook_dynamic": float(
+                loads.shm_accel_source(gra.h, v, inp.vehicle.r_gradual_source, gra.theta_source,
+                                       gra.height_factor_source)
+                / loads.shm_accel_textbook(gra.h, gra.L, v))}

@@ -141,6 +141,7 @@ class Damper:
     d_rod: float
     rho: float
     Cq: float
+    p_limit: float
 
     @property
     def A_piston(self) -> float:
@@ -216,6 +217,7 @@ class Assumed:
     cocr_E: tuple[float, float]
     cocr_yield: tuple[float, float]
     oil_density: tuple[float, float]
+    oil_viscosity: tuple[float, float]
 
 
 @dataclass(frozen=True)
@@ -378,7 +380,8 @@ def parse(cfg: dict[str, Any]) -> Inputs:
                   sse_ratio=_num(cfg, "assumed_not_from_source.sse_over_sut", hi=1.0),
                   cocr_E=_pair(cfg, "assumed_not_from_source.cocr_E_Pa"),
                   cocr_yield=_pair(cfg, "assumed_not_from_source.cocr_yield_Pa"),
-                  oil_density=_pair(cfg, "assumed_not_from_source.oil_density_kg_m3"))
+                  oil_density=_pair(cfg, "assumed_not_from_source.oil_density_kg_m3"),
+                  oil_viscosity=_pair(cfg, "assumed_not_from_source.oil_viscosity_m2_s"))
     if not ass.sse_ratio < ass.ssy_ratio:
         raise _err("assumed_not_from_source.sse_over_sut", ass.sse_ratio,
                    f"must be < assumed_not_from_source.ssy_over_sut = {ass.ssy_ratio:g}")
@@ -437,7 +440,8 @@ def _damper(cfg: dict) -> Damper:
         V0_anchor=_num(cfg, "damper.source_valve_anchor.V0_m_s"),
         r_piston=_num(cfg, "damper.piston_radius_m"), d_rod=_num(cfg, "damper.rod_diameter_m"),
         rho=_num(cfg, "damper.oil_density_kg_m3"),
-        Cq=_num(cfg, "damper.discharge_coefficient_Cq", hi=1.0))
+        Cq=_num(cfg, "damper.discharge_coefficient_Cq", hi=1.0),
+        p_limit=_num(cfg, "damper.pressure_limit_Pa"))
     if d.d_rod >= 2 * d.r_piston:
         raise _err("damper.rod_diameter_m", d.d_rod,
                    f"must be < the piston diameter 2*damper.piston_radius_m = {2 * d.r_piston:g}")

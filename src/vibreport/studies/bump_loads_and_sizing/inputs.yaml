@@ -313,6 +313,11 @@
   unit: '-'
   origin: assumed
   note: ideal orifice 1.0 (0.6-0.8 realistic)
+- key: damper.pressure_limit_Pa
+  default: 10000000.0
+  unit: Pa
+  origin: assumed
+  note: practical damper pressure limit (spec 7.5; not from the source); fixes the piston diameter
 - key: cfd.p_before_Pa
   default: 43400000.0
   unit: Pa
@@ -553,6 +558,13 @@
   unit: kg/m^3
   origin: assumed
   note: typical fork-oil range
+- key: assumed_not_from_source.oil_viscosity_m2_s
+  default:
+  - 1.0e-05
+  - 0.0001
+  unit: m^2/s
+  origin: assumed
+  note: fork-oil kinematic viscosity range for the orifice Reynolds number (Table 3.2 lost)
 - key: budget.max_levels
   default: 1000
   unit: '-'

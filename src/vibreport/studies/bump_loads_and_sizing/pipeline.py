@@ -34,12 +34,13 @@ def execute(inp: Inputs, out) -> None:
         "The recovered rule of the five spring diameters (whole 5-turn springs matching the "
         "cubic law's secant rate at five load levels), in each column, with the index and its "
         "Wahl validity."))
-    vt = source.valve_rows(valve, out.printed, A["C_d"], dp.n)
+    vt = source.valve_rows(valve, out.printed, A["C_d"], dp.n, inp.assumed.oil_viscosity)
     out.table("valve_table", vt, show=True, caption=(
         "Table 3.1 (and the velocities and forces of Table 3.3) regenerated row by row: the "
         "generator V_i = V_max (1 - i/10)^(1/n), s_i = 0.8 mm i^2 and D = sqrt(4 sqrt(K_v V)/pi) "
         "anchored at D_0; the mixed-unit reading of eq. (3.24); and textbook orifice sizing "
-        f"(rho = {dp.rho:g} kg/m^3 assumed, C_q = {dp.Cq:g})."))
+        f"(rho = {dp.rho:g} kg/m^3 assumed, C_q = {dp.Cq:g}) with the orifice Reynolds number "
+        "v_j D/nu over the assumed viscosity range."))
     out.table("cfd_fit", summary.cfd_table(inp, A["C_d"]), show=True, caption=(
         "Table 3.3's CFD points, the log-log fit A V^b (the source's C_f), the theory C_d V^n "
         "and the ratio of CFD to theory."))
@@ -72,7 +73,7 @@ def execute(inp: Inputs, out) -> None:
 
     # -- source comparison, checks, figures
     source.compare_all(out, inp, cols, valve)
-    checks.run_checks(out, inp, cols, valve, designs)
+    checks.run_checks(out, inp, cols, valve, designs, sens)
     figures.draw_all(out, inp, cols, valve, cases, designs, boot, loo)
 
     # -- results for the report

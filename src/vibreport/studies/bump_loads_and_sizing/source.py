@@ -95,7 +95,8 @@ def _fit(a, n: int) -> np.ndarray:
     return out
 
 
-def valve_rows(valve: ValveTable, printed: dict, C_d: float, n: float):
+def valve_rows(valve: ValveTable, printed: dict, C_d: float, n: float,
+               nu: tuple[float, float]):
     """Table 3.1 / 3.3 row by row: printed next to the generator, mixed and textbook values."""
     import pandas as pd
 
@@ -118,6 +119,8 @@ def valve_rows(valve: ValveTable, printed: dict, C_d: float, n: float):
         "D_generator_mm": 1e3 * valve.D_generator, "D_printed_mm": col(D_p),
         "D_mixed_units_mm": 1e3 * valve.D_mixed, "D_textbook_mm": 1e3 * valve.D_textbook,
         "dp_textbook_MPa": 1e-6 * valve.dp_textbook, "jet_velocity_m_s": valve.jet_velocity,
+        "reynolds_min": valve.jet_velocity * valve.D_textbook / nu[1],
+        "reynolds_max": valve.jet_velocity * valve.D_textbook / nu[0],
         "t33_V_printed_m_s": col(V3), "t33_F_printed_N": col(F3),
         "t33_C_d_V_n_of_printed_V_N": C_d * col(V3) ** n,
     })

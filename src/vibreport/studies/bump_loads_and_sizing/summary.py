@@ -30,7 +30,7 @@ def results(r: dict, inp: Inputs, cols, valve, qt, designs, cf_sum, loo) -> None
             "P_min", "delta", "k_sec", "k_tan", "delta_static", "P_c", "d_min", "P_cr_adopted",
             "fos_buckling", "stress_at_Pc", "d_yield", "fos_rod_yield", "C_static", "K_static",
             "tau_static", "S_s", "fos_static", "tau_m", "tau_a", "fos_fatigue", "C_d", "a_p",
-            "t_travel", "t_stop", "D_valve0", "dp0", "C_f", "C_d_req", "C_rule_min",
+            "t_travel", "t_stop", "D_valve0", "dp0", "dp_piston", "d_piston_limit", "C_f", "C_d_req", "C_rule_min",
             "slenderness", "lambda_c_low", "alpha", "K_W_formula", "beta")
     for name, col in (("src", A), ("tb", S), ("cc", T)):
         r[name] = {k: float(col[k]) for k in keys if k in col and np.isscalar(col[k])}
@@ -59,6 +59,11 @@ def results(r: dict, inp: Inputs, cols, valve, qt, designs, cf_sum, loo) -> None
     r["D_textbook_mm"] = [1e3 * valve.D_textbook[0], 1e3 * valve.D_textbook[-1]]
     r["dp_textbook_MPa"] = 1e-6 * valve.dp_textbook[0]
     r["jet_velocity_m_s"] = float(valve.jet_velocity[0])
+    nu = inp.assumed.oil_viscosity
+    r["reynolds_range"] = [float(np.min(valve.jet_velocity * valve.D_textbook) / nu[1]),
+                           float(np.max(valve.jet_velocity * valve.D_textbook) / nu[0])]
+    r["p_limit_MPa"] = 1e-6 * inp.damper.p_limit
+    r["d_piston_mm"] = 2e3 * inp.damper.r_piston
     fit = dmp.fit_loglog(inp.cfd.V, inp.cfd.F)
     r["fit"] = {"A": fit.A, "b": fit.b, "r2": fit.r2_log,
                 "C_f_geomean": dmp.fit_fixed_geomean(inp.cfd.V, inp.cfd.F, inp.damper.n)
