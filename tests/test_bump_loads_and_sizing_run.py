@@ -4,12 +4,13 @@ numbers against the spec, the statuses of the printed values, verdicts and deter
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pandas as pd
 import pytest
 import yaml
 
-from vibreport.study import _data_file
+from vibreport.studies import bump_loads_and_sizing
 
 ID = "bump_loads_and_sizing"
 
@@ -91,7 +92,7 @@ def test_verdicts_reverse(out):
 
 
 def test_printed_values_and_kinds(out):
-    printed = yaml.safe_load(_data_file(ID, "printed.yaml").read_text())
+    printed = yaml.safe_load((Path(bump_loads_and_sizing.__file__).parent / "printed.yaml").read_text())
     kinds = {e["id"]: e["kind"] for e in printed}
     assert set(kinds.values()) <= {"printed", "statement", "code", "reconstructed"}
     assert sum(k == "printed" for k in kinds.values()) >= 48

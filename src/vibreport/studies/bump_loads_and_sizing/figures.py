@@ -229,7 +229,8 @@ def _designs(out, designs) -> None:
     fig, ax = new_figure(figsize=(7, 4.5))
     bad = designs[~designs["feasible"]]
     ok = designs[designs["feasible"]]
-    ax.plot(bad["rate_N_m"] / 1e3, bad["mass_kg"], ".", color="0.8", ms=2, label="infeasible")
+    ax.plot(bad["rate_N_m"] / 1e3, bad["mass_kg"], ".", color="0.8", ms=2, label="infeasible",
+            rasterized=True)
     ax.plot(ok["rate_N_m"] / 1e3, ok["mass_kg"], ".", color="C0", ms=4, label="feasible")
     best = designs[designs["lightest_feasible"]]
     if len(best):
