@@ -123,3 +123,30 @@ def test_results_and_timing_free_manifest(out):
     names = {f["name"] for f in m["figures"]}
     assert {"hub_trajectory", "hub_velocity", "bump_profile", "valve_diameter", "cfd_vs_theory",
             "bump_force_heatmaps", "quarter_car_strut_force"} <= names
+
+
+@pytest.mark.slow
+def test_changed_inputs_run_and_mark_not_applicable(default_config, tmp_path):
+    """Other sizes and inputs: every check still passes, dependent printed rows not_applicable."""
+    import copy
+
+    from vibreport.study import run_study
+
+    cfg = copy.deepcopy(default_config[ID])
+    cfg["damper"]["levels"] = 12
+    cfg["spring"]["load_steps"] = 7
+    cfg["sudden_bump"]["speed_m_s"] = 10.0
+    cfg["gradual_bump"]["source_theta_rad"] = 2.0
+    cfg["quarter_car"]["speeds_m_s"] = [8.0]
+    cfg["quarter_car"]["dampers"] = ["corrected_chain"]
+    cfg["sensitivity"]["speeds_m_s"] = [5.0, 10.0]
+    out = tmp_path / ID
+    run_study(ID, cfg, out)
+    checks = pd.read_csv(out / "checks.csv")
+    assert checks["passed"].all()
+    cmp = pd.read_csv(out / "source_comparison.csv", keep_default_na=False).set_index("id")
+    for pid in ("s4.16_F_strut", "s4.21_D1", "s4.42_t31_V[0]", "s4.47_C_f", "s4.05_u"):
+        assert cmp.loc[pid, "status"] == "not_applicable", pid
+    assert cmp.loc["s4.04_D_wheel", "status"] == "reproduced"
+    valve = pd.read_csv(out / "tables" / "valve_table.csv")
+    assert len(valve) == 12
