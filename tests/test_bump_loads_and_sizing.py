@@ -421,3 +421,12 @@ def test_corrected_damper_and_material(inp):
     _, _, summary = extensions.cf_uncertainty(inp, A["C_d"])
     assert summary["valid_samples"] <= summary["samples"] == inp.cfd.bootstrap_samples
     assert summary["C_f_free"]["p2_5"] < 0.764227 < summary["C_f_free"]["p97_5"]
+
+
+def test_progressive_series_turns_match_the_tangent_rate():
+    P = np.linspace(2060, 180300, 5)
+    D = springs.progressive_series_diameters(P, 1e12, 3.0, 82.7e9, 0.0127)
+    a = 8 * D**3 / (82.7e9 * 0.0127**4)  # compliance per turn
+    open_compliance = np.cumsum(a[::-1])[::-1]  # turns j..N open at level j
+    np.testing.assert_allclose(open_compliance, 1 / springs.tangent_rate(P, 1e12), rtol=1e-12)
+    np.testing.assert_allclose(D * 1e3, [36.455, 13.564, 10.102, 8.364, 14.109], atol=1e-3)

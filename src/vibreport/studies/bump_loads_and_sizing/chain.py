@@ -142,6 +142,9 @@ def _diameters(c: Column, sp) -> None:
     rule = springs.diameter_rule(c.v["P_min"], c.v["P_max"], sp.load_steps, sp.k3, sp.m_exp,
                                  sp.G, sp.d, sp.N)
     c.v["rule"] = rule  # type: ignore[assignment]
+    c.v["law"] = (sp.k3, sp.m_exp)  # type: ignore[assignment]
+    c.v["series_D"] = springs.progressive_series_diameters(  # type: ignore[assignment]
+        rule.P, sp.k3, sp.m_exp, sp.G, sp.d)
     c.v["C_rule_min"] = float(rule.C.min())
 
 
@@ -361,12 +364,16 @@ def rule_rows(cols: dict[str, Column]) -> pd.DataFrame:
     rows = []
     for c in COLUMNS:
         rule = cols[c].v["rule"]
+        series = cols[c].v["series_D"]
         for j in range(len(rule.P)):
             C = float(rule.C[j])
             rows.append({"column": c, "j": j + 1, "P_N": rule.P[j], "delta_mm": 1e3 * rule.delta[j],
                          "k_sec_N_mm": 1e-3 * rule.k_sec[j], "D_mm": 1e3 * rule.D[j],
                          "C": C, "wahl_validity": springs.wahl_validity(C),
-                         "inner_diameter_mm": 1e3 * (rule.D[j] - rule.D[j] / C if C > 0 else 0)})
+                         "inner_diameter_mm": 1e3 * (rule.D[j] - rule.D[j] / C if C > 0 else 0),
+                         "k_tan_N_mm": 1e-3 * float(springs.tangent_rate(rule.P[j], *cols[c].v[
+                             "law"])), "D_series_turn_mm": 1e3 * series[j],
+                         "C_series_turn": series[j] / (rule.D[j] / C)})
     return pd.DataFrame(rows)
 
 

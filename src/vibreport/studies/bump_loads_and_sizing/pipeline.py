@@ -33,7 +33,8 @@ def execute(inp: Inputs, out) -> None:
     out.table("spring_diameter_rule", chain.rule_rows(cols), show=False, caption=(
         "The recovered rule of the five spring diameters (whole 5-turn springs matching the "
         "cubic law's secant rate at five load levels), in each column, with the index and its "
-        "Wahl validity."))
+        "Wahl validity; next to it the textbook progressive spring (one turn per level, turns in "
+        "series, each turn's diameter from the cubic law's tangent rate; spec 7.5)."))
     vt = source.valve_rows(valve, out.printed, A["C_d"], dp.n, inp.assumed.oil_viscosity)
     out.table("valve_table", vt, show=True, caption=(
         "Table 3.1 (and the velocities and forces of Table 3.3) regenerated row by row: the "

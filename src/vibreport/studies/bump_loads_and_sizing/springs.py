@@ -111,6 +111,22 @@ def diameter_rule(P_min: float, P_max: float, steps: int, k3: float, m: float, G
     return DiameterRule(P, delta, k_sec, D, D / d)
 
 
+def progressive_series_diameters(P, k3: float, m: float, G: float, d: float) -> np.ndarray:
+    """Textbook progressive spring: one turn per load level, turns in series closing in order.
+
+    Between levels j and j+1 the turns j..N are open, so the compliance is
+    ``sum_{i>=j} 8 D_i^3/(G d^4)``; matching it to the cubic law's tangent rate
+    ``3 k3 delta_j^2`` at each level gives each turn's compliance as the difference of
+    consecutive compliances, hence ``D_i``. NaN where the law cannot be matched
+    (a negative turn compliance).
+    """
+    k_t = tangent_rate(P, k3, m)
+    c = 1.0 / k_t
+    a = np.append(c[:-1] - c[1:], c[-1])  # compliance of each turn, m/N
+    with np.errstate(invalid="ignore"):
+        return np.where(a > 0, np.cbrt(a * G * d**4 / 8), np.nan)
+
+
 # ----------------------------------------------------------------------------- 2.9 fatigue
 
 

@@ -43,6 +43,10 @@ def results(r: dict, inp: Inputs, cols, valve, qt, designs, cf_sum, loo) -> None
     r["ratio_strut"] = A["F_s"] / S["F_s"]
     r["D_rule_mm"] = [1e3 * x for x in A["rule"].D]
     r["C_rule"] = [float(x) for x in A["rule"].C]
+    d = inp.spring.d
+    r["series_C_range"] = [float(np.nanmin(A["series_D"]) / d), float(np.nanmax(A["series_D"]) / d)]
+    r["series_C_range_cc"] = [float(np.nanmin(T["series_D"]) / d),
+                              float(np.nanmax(T["series_D"]) / d)]
     vt = chain.verdict_table(cols)
     r["reversals"] = [{"verdict": row.verdict, "claim": row.source_claim,
                        "as_source": row.as_source_verdict, "textbook": row.textbook_verdict,
