@@ -215,7 +215,7 @@ def _quarter_car(out, inp: Inputs, cases) -> None:
         ax.axhline(chain / 1e3, color="k", ls="--", lw=1, label="chain m a + W along the strut")
         ax.set_title(f"{prof} at {3.6 * v0:.0f} km/h", fontsize="small")
         ax.set_ylabel("strut force (kN)")
-        ax.legend(fontsize="x-small", loc="center right")
+    np.atleast_1d(axes)[0].legend(fontsize="x-small", loc="center left")
     np.atleast_1d(axes)[-1].set_xlabel("time t (ms)")
     out.figure("quarter_car_strut_force", fig, data=["quarter_car_history", "quarter_car_bump"],
                caption=(
@@ -254,9 +254,10 @@ def _cf_uncertainty(out, inp: Inputs, boot, loo, cols) -> None:
     fig, ax = new_figure(figsize=(7, 4))
     top = 1.4
     bins = np.linspace(0, top, 71)
-    ax.hist(np.clip(ok["C_f_free"], 0, top), bins=bins, alpha=0.6, label="bootstrap, b free")
-    ax.hist(np.clip(ok["C_f_fixed_exponent"], 0, top), bins=bins, alpha=0.6,
-            label=f"bootstrap, b fixed at {inp.damper.n:g}")
+    for col, label in (("C_f_free", "bootstrap, b free"),
+                       ("C_f_fixed_exponent", f"bootstrap, b fixed at {inp.damper.n:g}")):
+        counts, _ = np.histogram(np.clip(ok[col], 0, top), bins=bins)
+        ax.stairs(counts, bins, fill=True, alpha=0.5, label=label)
     ax.plot(loo["C_f_free"], np.zeros(len(loo)), "|", color="k", ms=14,
             label="leave one out, b free")
     ax.axvline(Cf, color="C3", ls="--", label=f"all five points, b free: {Cf:.4f}")
