@@ -460,3 +460,4 @@ bump_loads_and_sizing:
     max_history_rows: 200000       # cases x history_points
     max_spring_candidates: 500000  # wire diameters x indices x turns
     max_bootstrap_samples: 200000
+    max_cfd_points: 1000           # cfd.velocity_m_s / force_N entries (leave-one-out and bootstrap)

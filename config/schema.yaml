@@ -1418,7 +1418,7 @@ properties:
         description: "budget"
         type: object
         additionalProperties: false
-        required: [max_levels, max_sensitivity_cells, max_quarter_car_steps, max_history_rows, max_spring_candidates, max_bootstrap_samples]
+        required: [max_levels, max_sensitivity_cells, max_quarter_car_steps, max_history_rows, max_spring_candidates, max_bootstrap_samples, max_cfd_points]
         properties:
           max_levels: {type: integer, minimum: 1, description: "cost limit of the sizes a user can set (-; assumed)"}
           max_sensitivity_cells: {type: integer, minimum: 1, description: "cost limit of the sizes a user can set (-; assumed)"}
@@ -1426,4 +1426,5 @@ properties:
           max_history_rows: {type: integer, minimum: 1, description: "cost limit of the sizes a user can set (-; assumed)"}
           max_spring_candidates: {type: integer, minimum: 1, description: "cost limit of the sizes a user can set (-; assumed)"}
           max_bootstrap_samples: {type: integer, minimum: 1, description: "cost limit of the sizes a user can set (-; assumed)"}
+          max_cfd_points: {type: integer, minimum: 1, description: "cost limit of the sizes a user can set (-; assumed)"}
   # <<< end of study sections >>>

@@ -94,6 +94,15 @@ def test_budgets(cfg, key, value, path, budget):
     assert "largest" in msg or "smallest" in msg
 
 
+def test_cfd_points_budget(cfg):
+    cfg["cfd"]["velocity_m_s"] = [0.1 + 1e-3 * i for i in range(1500)]
+    cfg["cfd"]["force_N"] = [1e3 + i for i in range(1500)]
+    with pytest.raises(ConfigError) as err:
+        inputs.parse(cfg)
+    assert err.value.path == f"{ID}.cfd.velocity_m_s"
+    assert f"{ID}.budget.max_cfd_points" in str(err.value)
+
+
 def test_cost_estimate_of_the_default(cfg):
     steps, cases = inputs.quarter_car_steps(inputs.parse(cfg))
     assert cases == 12

@@ -531,7 +531,7 @@ def check_budgets(cfg: dict, inp: Inputs) -> None:
     """Every size a user can set against its budget key (one clear line when over)."""
     b = {k: _num(cfg, f"budget.{k}") for k in (
         "max_levels", "max_sensitivity_cells", "max_quarter_car_steps", "max_history_rows",
-        "max_spring_candidates", "max_bootstrap_samples")}
+        "max_spring_candidates", "max_bootstrap_samples", "max_cfd_points")}
     for key in ("damper.levels", "spring.load_steps"):
         n = _int(cfg, key, 2)
         _budget(key, n, "budget.max_levels", b["max_levels"],
@@ -556,3 +556,6 @@ def check_budgets(cfg: dict, inp: Inputs) -> None:
             f"largest allowed number of wire diameters {int(b['max_spring_candidates'] // per)}")
     _budget("cfd.bootstrap_samples", inp.cfd.bootstrap_samples, "budget.max_bootstrap_samples",
             b["max_bootstrap_samples"], f"largest allowed value {int(b['max_bootstrap_samples'])}")
+    _budget("cfd.velocity_m_s", len(inp.cfd.V), "budget.max_cfd_points", b["max_cfd_points"],
+            f"largest allowed number of CFD points {int(b['max_cfd_points'])} (leave-one-out "
+            "refits every point)")

@@ -595,3 +595,8 @@
   unit: '-'
   origin: assumed
   note: cost limit of the sizes a user can set
+- key: budget.max_cfd_points
+  default: 1000
+  unit: '-'
+  origin: assumed
+  note: cost limit of the sizes a user can set
