@@ -22,6 +22,7 @@ CONTRACTS = {
     "spring_designs": ["wire_diameter_m", "spring_index", "active_turns"],
     "valve_table": ["i"],
     "cfd_fit": ["velocity_m_s"],
+    "recommended_design": ["item", "unit", "source_design", "corrected_design", "note"],
 }
 
 

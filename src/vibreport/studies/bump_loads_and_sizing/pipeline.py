@@ -64,6 +64,10 @@ def execute(inp: Inputs, out) -> None:
     out.table("spring_designs", designs, show=False, caption=(
         "Spring design search under the corrected load (every candidate, every check, "
         "feasible; the lightest feasible marked). Strengths assumed (not from the source)."))
+    out.table("recommended_design", summary.recommended_design(inp, cols, designs), show=True,
+              caption=("The design the source made next to the design that should have been "
+                       "made: corrected chain, and the lightest feasible spring of the search "
+                       "(strengths assumed)."))
     out.table("material_data", extensions.material_table(inp), show=True, caption=(
         "Material data: the source's values, with the x1000 slip corrected, next to realistic "
         "ranges (assumed, to be confirmed from a datasheet; not from the source)."))

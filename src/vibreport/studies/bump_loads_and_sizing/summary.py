@@ -122,3 +122,42 @@ def wire_for_allowable(inp: Inputs, P: float, allowable: float) -> float:
 
     C = inp.spring.C_corrected
     return 1e3 * math.sqrt(float(wahl_factor(C)) * 8 * P * C / (math.pi * allowable))
+
+
+def recommended_design(inp: Inputs, cols, designs: pd.DataFrame) -> pd.DataFrame:
+    """What the source designed next to what the corrected chain and the search give."""
+    A, T = cols["as_source"].v, cols["corrected_chain"].v
+    sp, rod = inp.spring, inp.rod
+    best = designs[designs["lightest_feasible"]]
+    b = best.iloc[0] if len(best) else None
+    rows = [
+        ("design strut force", "kN", 1e-3 * A["P_max"], 1e-3 * T["F_s"],
+         "corrected chain (g = 9.81, raised-cosine SHM, F_v/cos beta)"),
+        ("piston-rod diameter required", "mm", 1e3 * A["d_min"],
+         1e3 * max(T["d_min"], T["d_yield"]),
+         ("source: Euler only (printed 9.89 mm, its formula gives this value); corrected: the "
+         "larger of Euler and the assumed allowable stress")),
+        ("piston-rod diameter adopted", "mm", 1e3 * rod.d_adopted, 1e3 * rod.d_adopted,
+         "10 mm is adequate only under the corrected load"),
+        ("spring wire diameter", "mm", 1e3 * sp.d, np.nan if b is None else
+         1e3 * b["wire_diameter_m"], "corrected: lightest feasible of the search"),
+        ("spring mean diameter", "mm", 1e3 * sp.D_static_source, np.nan if b is None else
+         1e3 * b["mean_diameter_m"], "source: D of its static check (C = 0.94)"),
+        ("spring index C", "-", sp.D_static_source / sp.d, np.nan if b is None else
+         b["spring_index"], "manufacturable range 4 <= C <= 12"),
+        ("spring active turns", "-", sp.N, np.nan if b is None else b["active_turns"], ""),
+        ("spring rate at the design load", "N/mm", 1e-3 * A["k_sec"], np.nan if b is None else
+         1e-3 * b["rate_N_m"], "source: secant rate of its cubic law; corrected: linear spring"),
+        ("spring static factor of safety", "-", A["fos_static"], np.nan if b is None else
+         b["static_fos"], "source: d^2 for d^3 and a x1000 slip; corrected: S_sy/tau_max"),
+        ("spring fatigue factor of safety", "-", A["fos_fatigue"], np.nan if b is None else
+         b["fatigue_fos"], "corrected: S_se/2 line with assumed strengths"),
+        ("spring mass", "kg", np.nan, np.nan if b is None else b["mass_kg"], ""),
+        ("damping coefficient C_d", "N (s/m)^0.8", A["C_d"], T["C_d"], "F_max/V_max^n"),
+        ("pressure on the 30 mm piston at F_max", "MPa", 1e-6 * A["dp_piston"],
+         1e-6 * T["dp_piston"], f"assumed practical limit {1e-6 * inp.damper.p_limit:g} MPa"),
+        ("valve diameter at V_max", "mm", 1e3 * A["D_valve0"], 1e3 * T["D_valve0"],
+         "source: Table 3.1; corrected: ideal orifice, oil density assumed"),
+    ]
+    return pd.DataFrame(rows, columns=["item", "unit", "source_design", "corrected_design",
+                                       "note"])
