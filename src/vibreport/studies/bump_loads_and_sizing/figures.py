@@ -86,17 +86,21 @@ def _velocity(out, inp: Inputs) -> None:
     mark_source_value(ax, [t_c * 1e3], [inp.sudden.u_source],
                       label=f"source: {inp.sudden.u_source:g} m/s at {1e3 * t_c:g} ms")
     ax.axvline(t_c * 1e3, color="0.6", lw=0.8, ls=":")
-    ax2 = ax.twinx()
-    ax2.plot(path["t_s"] * 1e3, path["hub_rise_m"] * 1e3, color="C2", ls="--",
-             label="hub rise z(t)")
-    ax2.set_ylabel("hub rise z (mm)")
-    ax2.set_ylim(0, 1.15e3 * inp.sudden.Y)
+    # zoom on the contact time: the printed 8.45 m/s is 1 % below u(t_c)
+    ins = ax.inset_axes([0.62, 0.62, 0.3, 0.3])
+    near = (path["t_s"] > t_c - 4e-4) & (path["t_s"] < t_c + 4e-4)
+    ins.plot(path["t_s"][near] * 1e3, path["u_m_s"][near], color="C0")
+    ins.plot([t_c * 1e3], [float(e.u(t_c))], "o", color="C3")
+    mark_source_value(ins, [t_c * 1e3], [inp.sudden.u_source], label="_source")
+    ins.plot([1e3 * e.time_of_speed(inp.sudden.u_source)], [inp.sudden.u_source], "x",
+             color="k", label="_t(8.45)")
+    ins.set_title(f"zoom: |u| = {inp.sudden.u_source:g} m/s at "
+                  f"{1e6 * e.time_of_speed(inp.sudden.u_source):.0f} us", fontsize="x-small")
+    ins.tick_params(labelsize="x-small")
     ax.set_xlabel("time t (ms)")
     ax.set_ylabel("vertical hub velocity u (m/s)")
     ax.set_ylim(0, None)
-    h1, l1 = ax.get_legend_handles_labels()
-    h2, l2 = ax2.get_legend_handles_labels()
-    ax.legend(h1 + h2, l1 + l2, loc="center right", fontsize="small")
+    ax.legend(loc="center right", fontsize="small")
     out.figure("hub_velocity", fig, data=["hub_path"], caption=(
         "Source Fig. 3.5 regenerated: vertical hub velocity over the edge. At impact u jumps "
         f"from 0 to {float(e.u(0.0)):.4g} m/s (rigid wheel: an impulsive, unbounded force)."))
