@@ -6,7 +6,8 @@ import copy
 
 import pytest
 
-from vibreport.config import ConfigError, validate_config
+from vibreport.config import ConfigError
+from vibreport.study import validate_config
 from vibreport.studies.bump_loads_and_sizing import inputs
 
 ID = "bump_loads_and_sizing"
