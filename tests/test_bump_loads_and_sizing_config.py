@@ -7,8 +7,8 @@ import copy
 import pytest
 
 from vibreport.config import ConfigError
-from vibreport.study import validate_config
 from vibreport.studies.bump_loads_and_sizing import inputs
+from vibreport.study import validate_config
 
 ID = "bump_loads_and_sizing"
 
