@@ -13,45 +13,24 @@ from vibreport.plotting import mark_source_value, new_figure
 from . import damper as dmp
 from . import loads
 from .inputs import Inputs
-from .quarter_car import profile
 
 
-def hub_path_table(inp: Inputs, n: int = 601) -> pd.DataFrame:
-    e = loads.EdgeGeometry(inp.vehicle.r, inp.sudden.Y, inp.sudden.v)
-    t = np.linspace(0.0, e.t_climb, n)
-    x = e.x(t)
-    return pd.DataFrame({"t_s": t, "x_hub_m": -x, "z_hub_m": inp.sudden.Y + np.sqrt(
-        e.r**2 - x**2), "hub_rise_m": e.rise(t), "u_m_s": e.u(t), "du_dt_m_s2": e.du_dt(t)})
+def draw_all(out, inp: Inputs, cols, valve, cases, designs, boot, loo, sens, hub, profiles) -> None:
+    fig_hub_trajectory(out, inp, hub)
+    fig_hub_velocity(out, inp, hub)
+    fig_bump_profile(out, inp, profiles)
+    fig_valve_diameter(out, inp, cols, valve)
+    fig_cfd_vs_theory(out, inp, cols)
+    fig_bump_force_heatmaps(out, sens)
+    fig_quarter_car(out, inp, cases)
+    fig_spring_designs(out, designs)
+    fig_cf_uncertainty(out, inp, boot, loo, cols)
 
 
-def profile_table(inp: Inputs, n: int = 741) -> pd.DataFrame:
-    g = inp.gradual
-    x = np.linspace(0.0, g.L, n)
-    rows = []
-    for name in ("raised_cosine", "irc_circular"):
-        z, s = profile(name, x, r=inp.vehicle.r, Y=inp.sudden.Y, L=g.L, h=g.h)
-        z[-1] = z[0] = 0.0 if name == "raised_cosine" else z[0]
-        rows.append(pd.DataFrame({"profile": name, "x_m": x, "z_m": z, "slope": s}))
-    return pd.concat(rows, ignore_index=True)
-
-
-def draw_all(out, inp: Inputs, cols, valve, cases, designs, boot, loo) -> None:
-    _hub(out, inp)
-    _velocity(out, inp)
-    _profiles(out, inp)
-    _valve(out, inp, cols, valve)
-    _cfd(out, inp, cols)
-    _heatmaps(out, inp)
-    _quarter_car(out, inp, cases)
-    _designs(out, designs)
-    _cf_uncertainty(out, inp, boot, loo, cols)
-
-
-def _hub(out, inp: Inputs) -> None:
+def fig_hub_trajectory(out, inp: Inputs, path: pd.DataFrame) -> None:
     e = loads.EdgeGeometry(inp.vehicle.r, inp.sudden.Y, inp.sudden.v)
     r, Y, mm = e.r, e.Y, 1e3
     fig, axes = new_figure(1, 2, figsize=(9, 4.2), sharey=True)
-    path = hub_path_table(inp)
     phi = np.linspace(0, 2 * math.pi, 361)
     for ax, (cx, cz, title) in zip(axes, ((-e.x0, r, "A: t = 0, touching road and edge"),
                                           (0.0, Y + r, f"B: t = T_climb = {1e3 * e.t_climb:.3g} ms")),
@@ -75,8 +54,7 @@ def _hub(out, inp: Inputs) -> None:
         f"{(Y + r) * mm:.1f} mm."))
 
 
-def _velocity(out, inp: Inputs) -> None:
-    path = hub_path_table(inp)
+def fig_hub_velocity(out, inp: Inputs, path: pd.DataFrame) -> None:
     e = loads.EdgeGeometry(inp.vehicle.r, inp.sudden.Y, inp.sudden.v)
     t_c = inp.sudden.t_c
     fig, ax = new_figure(figsize=(7, 4.2))
@@ -106,8 +84,7 @@ def _velocity(out, inp: Inputs) -> None:
         f"from 0 to {float(e.u(0.0)):.4g} m/s (rigid wheel: an impulsive, unbounded force)."))
 
 
-def _profiles(out, inp: Inputs) -> None:
-    df = profile_table(inp)
+def fig_bump_profile(out, inp: Inputs, df: pd.DataFrame) -> None:
     fig, ax = new_figure(figsize=(7, 3.6))
     for name, label, ls in (("raised_cosine", "raised cosine (textbook SHM profile)", "-"),
                             ("irc_circular", f"IRC circular hump, R = {inp.gradual.circle_radius:.4g} m",
@@ -123,7 +100,7 @@ def _profiles(out, inp: Inputs) -> None:
         "IRC:99 circular hump of the same chord and rise."))
 
 
-def _valve(out, inp: Inputs, cols, valve) -> None:
+def fig_valve_diameter(out, inp: Inputs, cols, valve) -> None:
     A = cols["as_source"].v
     dp = inp.damper
     ic = np.linspace(0, dp.levels - 1, 300)
@@ -147,7 +124,7 @@ def _valve(out, inp: Inputs, cols, valve) -> None:
         "the recovered generator and the textbook orifice sizing."))
 
 
-def _cfd(out, inp: Inputs, cols) -> None:
+def fig_cfd_vs_theory(out, inp: Inputs, cols) -> None:
     A = cols["as_source"].v
     cfd, n = inp.cfd, inp.damper.n
     fit = dmp.fit_loglog(cfd.V, cfd.F)
@@ -173,10 +150,7 @@ def _cfd(out, inp: Inputs, cols) -> None:
         f"{np.max(cfd.F / (A['C_d'] * cfd.V**n)):.2f}."))
 
 
-def _heatmaps(out, inp: Inputs) -> None:
-    from .extensions import bump_sensitivity
-
-    df = bump_sensitivity(inp)
+def fig_bump_force_heatmaps(out, df: pd.DataFrame) -> None:
     fig, axes = new_figure(2, 2, figsize=(10, 7.5))
     for ax, method, title in zip(axes.ravel(), ("gradual_textbook", "gradual_as_source",
                                                 "edge_textbook", "edge_as_source"),
@@ -205,7 +179,7 @@ def _heatmaps(out, inp: Inputs) -> None:
         "negative), which is non-physical."))
 
 
-def _quarter_car(out, inp: Inputs, cases) -> None:
+def fig_quarter_car(out, inp: Inputs, cases) -> None:
     v0 = inp.quarter_car.speeds[0]
     sel = [c for c in cases if c.speed == v0]
     fig, axes = new_figure(len({c.profile for c in sel}), 1, figsize=(8, 8), sharex=False)
@@ -229,7 +203,7 @@ def _quarter_car(out, inp: Inputs, cases) -> None:
                    "and the wheel leaves the road."))
 
 
-def _designs(out, designs) -> None:
+def fig_spring_designs(out, designs) -> None:
     fig, ax = new_figure(figsize=(7, 4.5))
     bad = designs[~designs["feasible"]]
     ok = designs[designs["feasible"]]
@@ -252,7 +226,7 @@ def _designs(out, designs) -> None:
         "index 4-12, active turns), the feasible ones and the lightest."))
 
 
-def _cf_uncertainty(out, inp: Inputs, boot, loo, cols) -> None:
+def fig_cf_uncertainty(out, inp: Inputs, boot, loo, cols) -> None:
     ok = boot[boot["valid"]]
     Cf = float(dmp.fit_loglog(inp.cfd.V, inp.cfd.F).A / cols["as_source"].v["C_d"])
     fig, ax = new_figure(figsize=(7, 4))

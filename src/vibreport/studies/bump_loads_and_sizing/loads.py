@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 
 # ----------------------------------------------------------------------------- 2.1 static
 
@@ -175,3 +176,12 @@ def transition_slenderness(E: float, sigma_y: float) -> float:
 def yield_diameter(P: float, allowable: float) -> float:
     """Smallest solid rod carrying P at a direct stress <= allowable, m."""
     return math.sqrt(4 * P / (math.pi * allowable))
+
+
+def hub_path_table(r: float, Y: float, v: float, n: int = 601) -> pd.DataFrame:
+    """The rigid-wheel hub path over the edge (Fig. 3.4/3.5 data): origin at the edge foot."""
+    e = EdgeGeometry(r, Y, v)
+    t = np.linspace(0.0, e.t_climb, n)
+    x = e.x(t)
+    return pd.DataFrame({"t_s": t, "x_hub_m": -x, "z_hub_m": Y + np.sqrt(
+        e.r**2 - x**2), "hub_rise_m": e.rise(t), "u_m_s": e.u(t), "du_dt_m_s2": e.du_dt(t)})

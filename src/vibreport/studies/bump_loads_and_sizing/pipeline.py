@@ -3,7 +3,7 @@ figures -> results for the report."""
 
 from __future__ import annotations
 
-from . import chain, checks, extensions, figures, quarter_car, source, summary
+from . import chain, checks, extensions, figures, loads, quarter_car, source, summary
 from . import damper as dmp
 from .inputs import Inputs
 
@@ -71,15 +71,17 @@ def execute(inp: Inputs, out) -> None:
     out.table("material_data", extensions.material_table(inp), show=True, caption=(
         "Material data: the source's values, with the x1000 slip corrected, next to realistic "
         "ranges (assumed, to be confirmed from a datasheet; not from the source)."))
-    geo = figures.hub_path_table(inp)
-    out.table("hub_path", geo, show=False, caption="Rigid-wheel hub path over the square edge.")
-    out.table("bump_profiles", figures.profile_table(inp), show=False,
+    hub = loads.hub_path_table(inp.vehicle.r, inp.sudden.Y, inp.sudden.v)
+    out.table("hub_path", hub, show=False, caption="Rigid-wheel hub path over the square edge.")
+    profiles = quarter_car.profile_table(inp.vehicle.r, inp.sudden.Y, inp.gradual.L,
+                                         inp.gradual.h)
+    out.table("bump_profiles", profiles, show=False,
               caption="Gradual bump profiles: raised cosine and IRC circular hump.")
 
     # -- source comparison, checks, figures
     source.compare_all(out, inp, cols, valve)
     checks.run_checks(out, inp, cols, valve, designs, sens)
-    figures.draw_all(out, inp, cols, valve, cases, designs, boot, loo)
+    figures.draw_all(out, inp, cols, valve, cases, designs, boot, loo, sens, hub, profiles)
 
     # -- results for the report
     summary.results(out.results, inp, cols, valve, qt, designs, cf_sum, loo)

@@ -137,3 +137,14 @@ def history_table(cases: list[Case]) -> pd.DataFrame:
             "body_z_m": r.z_s, "wheel_z_m": r.z_u, "body_acc_m_s2": r.a_s,
             "suspension_force_N": r.F_susp, "tyre_force_N": r.F_tyre}))
     return pd.concat(parts, ignore_index=True)
+
+
+def profile_table(r: float, Y: float, L: float, h: float, n: int = 741) -> pd.DataFrame:
+    """The two gradual profiles (Fig. 3.6 replacement) on [0, L]."""
+    x = np.linspace(0.0, L, n)
+    rows = []
+    for name in ("raised_cosine", "irc_circular"):
+        z, s = profile(name, x, r=r, Y=Y, L=L, h=h)
+        z[-1] = z[0] = 0.0 if name == "raised_cosine" else z[0]
+        rows.append(pd.DataFrame({"profile": name, "x_m": x, "z_m": z, "slope": s}))
+    return pd.concat(rows, ignore_index=True)
