@@ -11,7 +11,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-import numpy as np
 import pandas as pd
 
 from . import damper as dmp
@@ -38,10 +37,9 @@ def _verdict(fos: float, required: float) -> tuple[float, float, str, bool]:
 
 
 def source_total_load(m_part: float, m_pillion: float, g_src: float) -> tuple[float, float]:
-    """The source's W1 = m_part g (printed "= 1060" after rounding) and W = W1 + m_p g."""
+    """The source's W1 = m_part g and W = "1060" + m_p g, W1 cut to tens (1065 -> "1060")."""
     W1 = m_part * g_src
-    W1_printed = round(W1, -1) - 10 * (round(W1, -1) > W1 and (W1 % 10) == 5)  # 1065 -> "1060"
-    return W1, W1_printed + m_pillion * g_src
+    return W1, 10 * math.floor(W1 / 10) + m_pillion * g_src
 
 
 def _static(inp: Inputs) -> dict[str, Column]:
@@ -375,7 +373,3 @@ def rule_rows(cols: dict[str, Column]) -> pd.DataFrame:
                              "law"])), "D_series_turn_mm": 1e3 * series[j],
                          "C_series_turn": series[j] / (rule.D[j] / C)})
     return pd.DataFrame(rows)
-
-
-def finite(x) -> bool:
-    return bool(np.isfinite(x))
