@@ -49,6 +49,7 @@ def test_default_parses(cfg):
     ("spring.corrected_spring_index", 0.94, "spring.corrected_spring_index", "Wahl"),
     ("spring.corrected_spring_index", 1.0, "spring.corrected_spring_index", "Wahl"),
     ("spring_search.index_min", 1.0, "spring_search.index_min", "Wahl"),
+    ("spring.fatigue_check.source_c_max", 0.9, "spring.fatigue_check.source_c_max", "Wahl"),
     ("spring_search.index_max", 3.0, "spring_search.index_max", ">="),
     ("gradual_bump.height_m", 2.0, "gradual_bump.height_m", "half the width"),
     ("vehicle.mass_vehicle_kg", 0.0, "vehicle.mass_vehicle_kg", "> 0"),

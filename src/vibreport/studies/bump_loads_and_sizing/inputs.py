@@ -414,6 +414,10 @@ def _spring(cfg: dict) -> Spring:
         raise _err("spring.corrected_spring_index", sp.C_corrected,
                    "must be > 1: the Wahl factor (4C-1)/(4C-4) + 0.615/C is invalid for C <= 1 "
                    "(use 4 <= C <= 12)")
+    if sp.c_max_source <= 1.0:
+        raise _err("spring.fatigue_check.source_c_max", sp.c_max_source,
+                   "must be > 1: the textbook column evaluates the Wahl factor at this index, "
+                   "and the Wahl factor is invalid for C <= 1")
     half = sp.S_se_source / 2 if sp.halve_Sse_source else sp.S_se_source
     if not half < sp.S_sy_source:
         raise _err("spring.fatigue_check.source_Sse_Pa", sp.S_se_source,
