@@ -426,7 +426,8 @@ bump_loads_and_sizing:
     tyre_stiffness_N_m: 2.0e+5     # N/m, assumed radial stiffness of a 17 in rear tyre
     tyre_damping_N_s_m: 100.0      # N s/m, assumed
     speeds_m_s: [12.5, 6.944444444444445]  # m/s, 45 and 25 km/h
-    dampers: [as_source, corrected_chain]  # C_d of the chain's column
+    dampers: [as_source, corrected_chain]  # C_d of the chain's column (with the source's cubic spring)
+    recommended_spring: true       # also simulate the search's lightest spring (linear) with the corrected C_d
     time_step_s: 2.0e-5            # s
     lead_time_s: 0.02              # s before the wheel reaches the profile
     settle_time_s: 1.0             # s after the profile (long enough for the landing after a lift-off)

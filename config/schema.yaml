@@ -1371,13 +1371,14 @@ properties:
         description: "quarter_car"
         type: object
         additionalProperties: false
-        required: [unsprung_mass_kg, tyre_stiffness_N_m, tyre_damping_N_s_m, speeds_m_s, dampers, time_step_s, lead_time_s, settle_time_s, history_points]
+        required: [unsprung_mass_kg, tyre_stiffness_N_m, tyre_damping_N_s_m, speeds_m_s, dampers, recommended_spring, time_step_s, lead_time_s, settle_time_s, history_points]
         properties:
           unsprung_mass_kg: {$ref: "#/$defs/positive", description: "rear wheel, hub, brake and swing-arm share (not in the source) (kg; assumed)"}
           tyre_stiffness_N_m: {$ref: "#/$defs/positive", description: "radial stiffness of a 17 in rear tyre (not in the source) (N/m; assumed)"}
           tyre_damping_N_s_m: {$ref: "#/$defs/nonnegative", description: "tyre damping (not in the source) (N s/m; assumed)"}
           speeds_m_s: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "45 km/h (source) and the IRC advisory 25 km/h (m/s; assumed)"}
           dampers: {type: array, items: {enum: ["as_source", "corrected_chain"]}, minItems: 1, uniqueItems: true, description: "C_d of the as_source and corrected_chain columns (-; assumed)"}
+          recommended_spring: {type: boolean, description: "also simulate the search's lightest spring with the corrected C_d (-; assumed)"}
           time_step_s: {$ref: "#/$defs/positive", description: "RK4 step (halving changes the peaks by < 1e-4) (s; assumed)"}
           lead_time_s: {$ref: "#/$defs/nonnegative", description: "time before the wheel reaches the profile (s; assumed)"}
           settle_time_s: {$ref: "#/$defs/positive", description: "time after the profile (s; assumed)"}

@@ -107,8 +107,8 @@ def test_cfd_points_budget(cfg):
 
 def test_cost_estimate_of_the_default(cfg):
     steps, cases = inputs.quarter_car_steps(inputs.parse(cfg))
-    assert cases == 12
-    assert 5e5 < steps < 1.5e6
+    assert cases == 18  # 3 profiles x 2 speeds x (2 dampers + the recommended spring)
+    assert 1e6 < steps < 2e6
 
 
 def test_schema_refuses_before_parse(default_config, schema):

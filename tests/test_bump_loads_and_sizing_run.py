@@ -121,6 +121,10 @@ def test_results_and_timing_free_manifest(out):
     assert r["best_spring"] is not None
     assert r["n_reverse_corrected"] == 2
     assert r["qc_peak_max_N"] < 0.25 * 180300
+    rec = r["qc_recommended"]
+    assert rec["max_strut_N"] < rec["src_max_strut_N"]
+    assert rec["static_sag_mm"] == pytest.approx(
+        1e3 * (206.5 - 15.0) * 9.81 / (1e3 * r["best_spring"]["rate_N_mm"]), rel=1e-9)
     names = {f["name"] for f in m["figures"]}
     assert {"hub_trajectory", "hub_velocity", "bump_profile", "valve_diameter", "cfd_vs_theory",
             "bump_force_heatmaps", "quarter_car_strut_force"} <= names

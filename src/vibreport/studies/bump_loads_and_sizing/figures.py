@@ -188,7 +188,7 @@ def fig_quarter_car(out, inp: Inputs, cases) -> None:
                         strict=True):
         for c in [c for c in sel if c.profile == prof]:
             ax.plot(c.run.t * 1e3, c.run.F_susp / math.cos(beta) / 1e3,
-                    label=f"strut force, damper {c.damper.value}")
+                    label=f"{c.spring} spring, damper {c.damper.value}")
         chain = next(c for c in sel if c.profile == prof).chain_F_v / math.cos(beta)
         ax.axhline(chain / 1e3, color="k", ls="--", lw=1, label="chain m a + W along the strut")
         ax.set_title(f"{prof} at {3.6 * v0:.0f} km/h", fontsize="small")

@@ -177,6 +177,7 @@ class QuarterCar:
     c_t: float
     speeds: tuple[float, ...]
     dampers: tuple[DamperChoice, ...]
+    recommended_spring: bool
     dt: float
     lead: float
     settle: float
@@ -488,6 +489,7 @@ def _quarter_car(cfg: dict, veh: Vehicle, sud: SuddenBump, gra: GradualBump) -> 
     return QuarterCar(m_u=m_u, k_t=_num(cfg, "quarter_car.tyre_stiffness_N_m"),
                       c_t=_num(cfg, "quarter_car.tyre_damping_N_s_m", lo_open=False),
                       speeds=tuple(float(s) for s in speeds), dampers=tuple(dampers),
+                      recommended_spring=_bool(cfg, "quarter_car.recommended_spring"),
                       dt=_num(cfg, "quarter_car.time_step_s", hi=1e-3),
                       lead=_num(cfg, "quarter_car.lead_time_s", lo_open=False),
                       settle=_num(cfg, "quarter_car.settle_time_s"),
@@ -528,7 +530,8 @@ def quarter_car_steps(inp: Inputs) -> tuple[int, int]:
     for v in qc.speeds:
         for length in lengths:
             steps += math.ceil((qc.lead + length / v + qc.settle) / qc.dt)
-    return steps * len(qc.dampers), len(lengths) * len(qc.speeds) * len(qc.dampers)
+    variants = len(qc.dampers) + int(qc.recommended_spring)
+    return steps * variants, len(lengths) * len(qc.speeds) * variants
 
 
 def check_budgets(cfg: dict, inp: Inputs) -> None:

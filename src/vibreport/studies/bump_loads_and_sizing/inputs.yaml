@@ -422,6 +422,11 @@
   unit: '-'
   origin: assumed
   note: C_d of the as_source and corrected_chain columns
+- key: quarter_car.recommended_spring
+  default: true
+  unit: '-'
+  origin: assumed
+  note: also simulate the spring search's lightest design (linear rate, no preload) with the corrected C_d
 - key: quarter_car.time_step_s
   default: 2.0e-05
   unit: s

@@ -14,8 +14,10 @@ def execute(inp: Inputs, out) -> None:
     dp = inp.damper
     valve = dmp.valve_table(A["P_max"], A["C_d"], dp.n, dp.levels, dp.s_coef, dp.s_power,
                             dp.D0_anchor, dp.V0_anchor, dp.A_rod, dp.A_piston, dp.rho, dp.Cq)
-    cases = quarter_car.run_cases(inp, {"as_source": A["C_d"], "corrected_chain": T["C_d"]})
     designs = extensions.spring_designs(inp, T["P_min"], T["P_max"])
+    best = designs[designs["lightest_feasible"]]
+    cases = quarter_car.run_cases(inp, {"as_source": A["C_d"], "corrected_chain": T["C_d"]},
+                                  float(best["rate_N_m"].iloc[0]) if len(best) else None)
     loo, boot, cf_sum = extensions.cf_uncertainty(inp, A["C_d"])
     sens = extensions.bump_sensitivity(inp)
 

@@ -79,13 +79,19 @@ class Case:
     profile: str
     speed: float
     damper: DamperChoice
+    spring: str
     height: float
     run: QuarterCarRun
     chain_F_v: float
 
 
-def run_cases(inp: Inputs, C_d: dict[str, float]) -> list[Case]:
-    """Every profile x speed x damper; C_d by damper choice (N (s/m)^n)."""
+def run_cases(inp: Inputs, C_d: dict[str, float],
+              recommended_rate: float | None = None) -> list[Case]:
+    """Every profile x speed x suspension; C_d by damper choice (N (s/m)^n).
+
+    The suspensions are the source's cubic spring with each configured damper, and, with
+    ``recommended_rate`` (N/m), a linear spring of that rate with the corrected C_d.
+    """
     qc, veh, sp = inp.quarter_car, inp.vehicle, inp.spring
     m_rear = loads.rear_mass(veh.m_vehicle, veh.m_rider, veh.m_pillion, veh.share_vr,
                              veh.share_p)
@@ -100,14 +106,18 @@ def run_cases(inp: Inputs, C_d: dict[str, float]) -> list[Case]:
             n = math.ceil(t_end / qc.dt)
             t = np.arange(2 * n + 1) * (qc.dt / 2)
             z, s = profile(name, v * (t - qc.lead), r=r, Y=Y, L=L, h=h)
-            for dch in qc.dampers:
-                p = QuarterCarParams(m_s=m_rear - qc.m_u, m_u=qc.m_u, k=sp.k3, m=sp.m_exp,
+            variants = [(dch, "source_cubic", sp.k3, sp.m_exp) for dch in qc.dampers]
+            if qc.recommended_spring and recommended_rate is not None:
+                variants.append((DamperChoice.CORRECTED, "recommended_linear", recommended_rate,
+                                 1.0))
+            F_chain = chain_force(name, v, m=m_rear, W=W, r=r, Y=Y, L=L, h=h,
+                                  t_c=inp.sudden.t_c)
+            for dch, spring, k, m_exp in variants:
+                p = QuarterCarParams(m_s=m_rear - qc.m_u, m_u=qc.m_u, k=k, m=m_exp,
                                      c=C_d[dch.value], n=inp.damper.n, k_t=qc.k_t, c_t=qc.c_t,
                                      g=veh.g)
                 run = simulate(p, z, v * s, qc.dt, qc.history_points)
-                F_chain = chain_force(name, v, m=m_rear, W=W, r=r, Y=Y, L=L, h=h,
-                                      t_c=inp.sudden.t_c)
-                cases.append(Case(name, v, dch, height, run, F_chain))
+                cases.append(Case(name, v, dch, spring, height, run, F_chain))
     return cases
 
 
@@ -118,7 +128,8 @@ def peak_table(cases: list[Case], beta: float) -> pd.DataFrame:
             "profile": c.profile, "speed_m_s": c.speed, "bump_height_m": c.height,
             "peak_strut_force_N": c.run.peak_F_susp / math.cos(beta),
             "peak_body_acc_m_s2": c.run.peak_a_s, "lift_off": c.run.lift_off,
-            "damper": c.damper.value, "peak_suspension_force_vertical_N": c.run.peak_F_susp,
+            "damper": c.damper.value, "spring": c.spring,
+            "peak_suspension_force_vertical_N": c.run.peak_F_susp,
             "peak_tyre_force_N": c.run.peak_F_tyre, "peak_wheel_acc_m_s2": c.run.peak_a_u,
             "lift_off_time_s": c.run.lift_off_time,
             "chain_m_a_plus_W_N": c.chain_F_v,
@@ -133,7 +144,8 @@ def history_table(cases: list[Case]) -> pd.DataFrame:
     for c in cases:
         r = c.run
         parts.append(pd.DataFrame({
-            "profile": c.profile, "speed_m_s": c.speed, "damper": c.damper.value, "t_s": r.t,
+            "profile": c.profile, "speed_m_s": c.speed, "damper": c.damper.value,
+            "spring": c.spring, "t_s": r.t,
             "body_z_m": r.z_s, "wheel_z_m": r.z_u, "body_acc_m_s2": r.a_s,
             "suspension_force_N": r.F_susp, "tyre_force_N": r.F_tyre}))
     return pd.concat(parts, ignore_index=True)

@@ -107,6 +107,17 @@ def results(r: dict, inp: Inputs, cols, valve, qt, designs, cf_sum, loo) -> None
     r["qc_edge_max_strut_N"] = float(qt.loc[qt["profile"] == "square_edge",
                                             "peak_strut_force_N"].max())
     r["qc_all_lift_off"] = bool(qt["lift_off"].all())
+    smooth = qt[qt["profile"] != "square_edge"]
+    rec = smooth[smooth["spring"] == "recommended_linear"]
+    src = smooth[smooth["spring"] == "source_cubic"]
+    r["qc_recommended"] = None if rec.empty else {
+        "max_strut_N": float(rec["peak_strut_force_N"].max()),
+        "max_body_acc": float(rec["peak_body_acc_m_s2"].max()),
+        "src_max_strut_N": float(src["peak_strut_force_N"].max()),
+        "src_max_body_acc": float(src["peak_body_acc_m_s2"].max()),
+        "lift_off_all": bool(rec["lift_off"].all()),
+        "static_sag_mm": 1e3 * (T["m"] - qc.m_u) * inp.vehicle.g / float(
+            designs.loc[designs["lightest_feasible"], "rate_N_m"].iloc[0])}
     r["qc_peak_max_N"] = float(qt["peak_strut_force_N"].max())
     r["edge_rigid_kin_F"] = inp.vehicle.m_source * abs(float(loads.EdgeGeometry(
         inp.vehicle.r, inp.sudden.Y, inp.sudden.v).du_dt(inp.sudden.t_c))) + inp.vehicle.W_source
