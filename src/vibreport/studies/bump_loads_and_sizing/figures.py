@@ -198,7 +198,9 @@ def fig_quarter_car(out, inp: Inputs, cases) -> None:
     out.figure("quarter_car_strut_force", fig, data=["quarter_car_history", "quarter_car_bump"],
                caption=(
                    "Quarter-car strut force over the three profiles (tyre data and unsprung mass "
-                   "assumed), with the chain's m a + W. The source's spring (1.27 mm static "
+                   "assumed) for the source's cubic spring with both dampers and for the "
+                   "search's lightest linear spring with the corrected damper, with the chain's "
+                   "m a + W. The source's spring (1.27 mm static "
                    "deflection) makes the suspension nearly rigid: the body rides on the tyre "
                    "and the wheel leaves the road."))
 
