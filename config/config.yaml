@@ -334,6 +334,7 @@ vehicle_models:
     max_time_samples: 5.0e+6
     max_frequency_points: 2.0e+5
     max_realisation_samples: 2.0e+6
+
 bump_loads_and_sizing:
   enabled: true
   constants:
