@@ -34,7 +34,7 @@ from markdown_it import MarkdownIt
 from markupsafe import Markup
 
 from vibreport.config import config_digest
-from vibreport.study import STATUSES
+from vibreport.study import KIND_MEANING, KINDS, STATUS_MEANING, STATUSES
 
 __all__ = ["build_report", "fmt_number", "git_commit", "study_context"]
 
@@ -134,7 +134,7 @@ def anchor(kind: str, number: str) -> str:
 class _Prose:
     """Renders a study's template section for one output format."""
 
-    BLOCKS = ("purpose", "model", "discussion", "ambiguities")
+    BLOCKS = ("decision", "purpose", "model", "discussion", "ambiguities")
 
     def __init__(self, env: jinja2.Environment, fmt: str, num: Numbering):
         self.env, self.fmt, self.num = env, fmt, num
@@ -221,19 +221,22 @@ def _rows(df: pd.DataFrame, limit: int | None = None) -> list[list[str]]:
             for row in sub.itertuples(index=False)]
 
 
-def _collapse_notes(rows: list[list[str]]) -> list[list[str]]:
+def _collapse_notes(rows: list[list[str]], with_kind: bool = False) -> list[list[str]]:
     """Show a printed entry's note once: on its first component and on non-reproduced rows.
 
     The relative deviation is shown in percent.
     The CSV keeps the note on every row; the pages drop the repeats of a reproduced
     vector or matrix entry, which would otherwise fill the table with copies.
+    With ``with_kind`` the rows carry the kind after the note (CSV order) and come
+    back as ``..., status, kind, note`` (the pages' order).
     """
     out, previous = [], (None, None)
     for row in rows:
         base, status, note = row[0].split("[", 1)[0], row[6], row[7]
         shown = note if (base, note) != previous or status != "reproduced" else ""
         previous = (base, note)
-        out.append([*row[:5], _rel_text(row[5]), row[6], shown])
+        kind = [row[8]] if with_kind else []
+        out.append([*row[:5], _rel_text(row[5]), row[6], *kind, shown])
     return out
 
 
@@ -246,6 +249,64 @@ def _rel_text(cell: str) -> str:
     if value == 0:
         return "0 %"
     return f"{100 * value:+.3g} %"
+
+
+#: columns of the source comparison as the pages show them (the CSV has them all)
+SHOWN_COMPARISON = ["id", "quantity", "unit", "source_value", "computed_value",
+                    "rel_deviation", "status", "kind", "note"]
+
+
+def _comparison_view(comparison: pd.DataFrame) -> dict[str, Any]:
+    """What the pages show of a source comparison: counts, the rows that need attention.
+
+    Status counts are over ``kind == printed`` rows only; the other kinds are counted
+    apart. Every row that is not reproduced is shown (any kind); the reproduced rows
+    are summarised (count by kind, largest deviation) and stay in the CSV.
+    """
+    df = comparison.copy()
+    if "kind" not in df.columns:
+        df["kind"] = "printed"
+    df["kind"] = df["kind"].fillna("printed")
+    printed = df[df["kind"] == "printed"]
+    counts = Counter(printed["status"])
+    other_kinds = Counter(df.loc[df["kind"] != "printed", "kind"])
+    attention = df[df["status"] != "reproduced"]
+    rest = df[df["status"] == "reproduced"]
+    rel = pd.to_numeric(rest["rel_deviation"], errors="coerce").abs()
+    by_kind = Counter(rest["kind"])
+    return {
+        "counts": {s: counts.get(s, 0) for s in STATUSES}, "n_compared": len(printed),
+        "other_kinds": {k: other_kinds[k] for k in KINDS if other_kinds.get(k)},
+        "other_counts": {s: int(((df["kind"] != "printed") & (df["status"] == s)).sum())
+                         for s in STATUSES},
+        "n_rows": len(df),
+        "header": SHOWN_COMPARISON,
+        "rows": _collapse_notes(_rows(attention[SHOWN_COMPARISON[:7] + ["note", "kind"]]),
+                                with_kind=True),
+        "n_hidden": len(rest),
+        "hidden_by_kind": {k: by_kind[k] for k in KINDS if by_kind.get(k)},
+        "hidden_max_rel": float(rel.max()) if rel.notna().any() else 0.0,
+    }
+
+
+def _checks_view(checks: pd.DataFrame) -> dict[str, Any]:
+    """What the pages show of the checks: every failed one, and the tightest passed one."""
+    if not len(checks):
+        return {"rows": [], "n_hidden": 0, "tightest": None}
+    passed = checks["passed"].astype(str).eq("True")
+    diff = (pd.to_numeric(checks["computed"]) - pd.to_numeric(checks["expected"])).abs()
+    tol = pd.to_numeric(checks["tolerance"])
+    rel_tol = checks["description"].str.endswith("[relative tolerance]")
+    bound = tol.where(~rel_tol, tol * pd.to_numeric(checks["expected"]).abs())
+    use = (bound > 0) & passed
+    ratio = (diff[use] / bound[use]) if use.any() else pd.Series(dtype=float)
+    tightest = None
+    if len(ratio) and ratio.max() >= 0.01:  # worth naming only if it uses its tolerance
+        i = ratio.idxmax()
+        tightest = {"id": checks.loc[i, "id"], "description": checks.loc[i, "description"],
+                    "share": float(ratio[i])}
+    return {"rows": _rows(checks[~passed]), "n_hidden": int(passed.sum()),
+            "tightest": tightest}
 
 
 def study_context(study_id: str, study_no: int, results_dir: Path,
@@ -267,9 +328,12 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
         "inputs": ("Inputs. Origin: source = printed in the source; inferred = derived from "
                    "the source with the evidence in the note; assumed = not in the source. "
                    "Inputs changed by the user are marked."),
-        "source_comparison": "Source value against our value for every number the source "
-                             "prints.",
-        "checks": "Independent checks (closed forms, second methods, limiting cases).",
+        "source_comparison": ("Source value against ours: every row that is not reproduced "
+                              "(kind: printed = a number the source prints; statement, code "
+                              "and reconstructed rows are labelled). All rows are in the "
+                              "CSV."),
+        "checks": ("Independent checks (closed forms, second methods, limiting cases) that "
+                   "failed. All checks, with expected and computed values, are in the CSV."),
     }
     for name in fixed_tables:
         num.add("tables", name)
@@ -289,7 +353,7 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
     figures = [{**f, "number": num.figures[f["name"]], "svg": prefix + f["svg"],
                 "png": prefix + f["png"], "data": [prefix + d for d in f["data"]]}
                for f in manifest["figures"]]
-    counts = Counter(comparison["status"]) if len(comparison) else Counter()
+    view = _comparison_view(comparison)
     inputs = [{**i, "value_text": fmt_number(i["value"]),
                "default_text": fmt_number(i["default"])} for i in manifest["inputs"]]
     for i in inputs:
@@ -307,12 +371,13 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
         "summary": manifest["summary"], "code": manifest["code"],
         "config_digest": manifest["config_digest"],
         "inputs": inputs, "inputs_number": num.tables["inputs"],
-        "comparison_header": list(comparison.columns),
-        "comparison": _collapse_notes(_rows(comparison)),
+        "comparison_header": view["header"], "comparison": view["rows"],
+        "comparison_view": view,
         "comparison_number": num.tables["source_comparison"],
         "comparison_path": prefix + "source_comparison.csv",
-        "counts": {s: counts.get(s, 0) for s in STATUSES}, "n_compared": len(comparison),
-        "checks_header": list(checks.columns), "checks": _rows(checks),
+        "counts": view["counts"], "n_compared": view["n_compared"],
+        "checks_header": list(checks.columns), "checks": _checks_view(checks)["rows"],
+        "checks_view": _checks_view(checks),
         "checks_number": num.tables["checks"], "checks_path": prefix + "checks.csv",
         "checks_passed": int(checks["passed"].astype(str).eq("True").sum()) if len(checks) else 0,
         "n_checks": len(checks), "fixed_captions": fixed_tables,
@@ -359,7 +424,8 @@ def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, templa
     html_ctx = [{**c, "prose": c["prose"]["html"]} for c in contexts]
     md_ctx = [{**c, "prose": c["prose"]["md"]} for c in contexts]
     nav = [{"id": c["id"], "no": c["no"], "title": c["title"]} for c in html_ctx]
-    common = {"provenance": provenance, "nav": nav, "rel": "../", "statuses": STATUSES}
+    common = {"provenance": provenance, "nav": nav, "rel": "../", "statuses": STATUSES,
+              "status_meaning": STATUS_MEANING, "kinds": KINDS, "kind_meaning": KIND_MEANING}
 
     index = out_dir / "index.html"
     index.write_text(html_env.get_template("index.html.j2").render(studies=html_ctx, **common),

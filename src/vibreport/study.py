@@ -48,12 +48,16 @@ if TYPE_CHECKING:
     import pandas as pd
 
 __all__ = [
+    "KINDS",
     "ORIGINS",
     "STATUSES",
+    "STATUS_MEANING",
+    "KIND_MEANING",
     "StudyInfo",
     "StudyOutput",
     "agrees_to_digits",
     "classify",
+    "default_status",
     "get_path",
     "load_inputs",
     "load_printed",
@@ -61,10 +65,30 @@ __all__ = [
     "run_study",
     "validate_config",
     "validate_config_cached",
+    "status_contradiction",
 ]
 
-#: Status of a source number (see the README and ``studies/README.md``).
+#: Status of a source number: the one rule, stated identically in the README, the
+#: index page and report.md (all three render or quote :data:`STATUS_MEANING`).
 STATUSES = ("reproduced", "close", "source_error", "not_reproducible", "not_applicable")
+STATUS_MEANING = {
+    "reproduced": "ours agrees with the printed value to the significant digits the source "
+                  "prints, or within 0.5 %",
+    "close": "within 5 %, and not reproduced; the note says why",
+    "source_error": "the source slipped or erred; the note names the error, and ours is the "
+                    "correct value",
+    "not_reproducible": "anything else; the note gives the diagnosis",
+    "not_applicable": "the user changed an input the printed value depends on",
+}
+#: What a row of the source comparison is (``kind:`` in ``printed.yaml``, default ``printed``).
+KINDS = ("printed", "statement", "code", "reconstructed")
+KIND_MEANING = {
+    "printed": "a number the source prints; only these count in the status counts",
+    "statement": "a claim or verdict of the source without a number of its own, turned into a "
+                 "number by us (the quantity says how)",
+    "code": "a value the source's code or settings imply, which the text does not print",
+    "reconstructed": "a number the source printed but the OCR lost, reconstructed by us",
+}
 #: Where an input value comes from.
 ORIGINS = ("source", "inferred", "assumed")
 REPRODUCED_REL = 0.005
@@ -72,6 +96,7 @@ CLOSE_REL = 0.05
 
 COMPARISON_COLUMNS = [
     "id", "quantity", "unit", "source_value", "computed_value", "rel_deviation", "status", "note",
+    "kind",
 ]
 CHECK_COLUMNS = ["id", "description", "expected", "computed", "tolerance", "passed"]
 
@@ -112,6 +137,8 @@ def load_printed(study_id: str) -> dict[str, dict[str, Any]]:
     for e in entries:
         if e["id"] in out:
             raise ValueError(f"{path}: duplicate printed id {e['id']}")
+        if e.setdefault("kind", "printed") not in KINDS:
+            raise ValueError(f"{path}: {e['id']}: kind must be one of {KINDS}, not {e['kind']!r}")
         out[e["id"]] = e
     return out
 
@@ -149,6 +176,18 @@ def classify(rel_deviation: float) -> str:
     if abs(rel_deviation) <= CLOSE_REL:
         return "close"
     return "not_reproducible"
+
+
+def default_status(printed: float, computed: float, rel_deviation: float,
+                   digits: int | None = None) -> str:
+    """The frame's status rule (:data:`STATUS_MEANING`) for a printed and a computed value.
+
+    ``reproduced`` if ``computed`` rounds to the ``digits`` significant figures the
+    source prints, or within 0.5 %; ``close`` within 5 %; else ``not_reproducible``.
+    """
+    if digits is not None and agrees_to_digits(printed, computed, int(digits)):
+        return "reproduced"
+    return classify(rel_deviation)
 
 
 def _rel_dev(printed: float, computed: float, abs_tol: float = 1e-12) -> float:
@@ -258,23 +297,31 @@ class StudyOutput:
         notes = " ".join(x for x in (entry.get("note"), note) if x)
         changed = self.depends_changed(entry.get("depends_on"))
         digits = entry.get("digits")
+        slips = entry.get("source_error") or {}
+        if not isinstance(slips, str):
+            unknown = set(slips) - {suffix for suffix, _ in printed}
+            if unknown:
+                raise ValueError(f"{pid}: source_error names unknown components {sorted(unknown)}")
         rows = []
         for (suffix, pv), (_, cv) in zip(printed, ours, strict=True):
             rel = _rel_dev(pv, cv, float(entry.get("abs_tol", 1e-12)))
             to_digits = digits is not None and agrees_to_digits(pv, cv, int(digits))
-            st = status or ("reproduced" if to_digits else classify(rel))
+            st = status or default_status(pv, cv, rel, digits)
             row_note = notes
             if to_digits and abs(rel) > REPRODUCED_REL:
                 row_note = f"agrees to the {digits} significant digit(s) printed. {notes}".strip()
+            slip = slips if isinstance(slips, str) else slips.get(suffix)
+            if slip and status is None:  # the source slipped: named in printed.yaml
+                st, row_note = "source_error", f"source error: {slip} {notes}".strip()
             if changed:
                 st = "not_applicable"
                 row_note = "inputs changed by the user: " + ", ".join(changed)
-            _check_status(pid, st, rel, row_note, to_digits)
+            _check_status(pid, st, pv, cv, rel, row_note, digits)
             rows.append({
                 "id": pid + suffix, "quantity": entry["quantity"], "unit": entry.get("unit", "-"),
                 "source_value": pv, "computed_value": cv,
                 "rel_deviation": rel if math.isfinite(rel) else float("nan"),
-                "status": st, "note": row_note,
+                "status": st, "note": row_note, "kind": entry.get("kind", "printed"),
             })
         self._comparison.extend(rows)
         return rows
@@ -353,13 +400,29 @@ class StudyOutput:
         return manifest
 
 
-def _check_status(pid: str, status: str, rel: float, note: str, to_digits: bool = False) -> None:
+def status_contradiction(status: str, printed: float, computed: float, rel: float,
+                         digits: int | None = None) -> str | None:
+    """Why ``status`` contradicts the deviation and the printed digits, or ``None``.
+
+    ``reproduced`` and ``close`` must be what the rule (:func:`default_status`) gives;
+    ``not_reproducible`` must not be a value the rule reproduces. ``source_error`` and
+    ``not_applicable`` may have any deviation (their note says why).
+    """
     if status not in STATUSES:
-        raise ValueError(f"{pid}: unknown status {status}")
-    if status == "reproduced" and not (abs(rel) <= REPRODUCED_REL or to_digits):
-        raise ValueError(f"{pid}: marked reproduced with deviation {rel:.3g}")
-    if status == "close" and not abs(rel) <= CLOSE_REL:
-        raise ValueError(f"{pid}: marked close with deviation {rel:.3g}")
+        return f"unknown status {status}"
+    rule = default_status(printed, computed, rel, digits)
+    if status in ("reproduced", "close") and rule != status:
+        return f"marked {status} with deviation {rel:.3g} (the rule gives {rule})"
+    if status == "not_reproducible" and rule == "reproduced":
+        return f"marked not_reproducible with deviation {rel:.3g} (the rule gives reproduced)"
+    return None
+
+
+def _check_status(pid: str, status: str, printed: float, computed: float, rel: float,
+                  note: str, digits: int | None = None) -> None:
+    why = status_contradiction(status, printed, computed, rel, digits)
+    if why and status != "not_applicable":
+        raise ValueError(f"{pid}: {why}")
     if status in ("close", "source_error", "not_reproducible", "not_applicable") and not note:
         raise ValueError(f"{pid}: status {status} needs a note")
 

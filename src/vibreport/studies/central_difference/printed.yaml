@@ -8,6 +8,7 @@
 #       Rx        R x(time - 2 dt)            (subtracted)
 #       Fhat      F(time) - T x(time - dt) - R x(time - 2 dt)
 #       x         x(time) = P^-1 Fhat
+# source_error: the components the source got wrong by a slip, each with the slip named.
 # Computed values come from the source convention in double precision (the full chain).
 # The "replay" of a step (its own arithmetic from the printed predecessors and the printed,
 # rounded P^-1) is added to the note by the study code.
@@ -25,7 +26,9 @@
   value: [[32150, 0], [0, 62500]]
   where: "p. 38, L1516-1530"
   depends_on: [system.M]
-  note: "a M[0,0] = 625 x 50 = 31250 is printed 32150, a digit transposition, twice (L1524 for P and L1607 for R); P and R use the correct 31250."
+  note: "P and R use the correct 31250 (the slip is printed twice, L1524 for P and L1607 for R)."
+  source_error:
+    "[0,0]": "a M[0,0] = 625 x 50 = 31250 is printed 32150 (a digit transposition)."
 - id: ex1.bC
   quantity: "b C, Example 1"
   unit: N/m
@@ -46,7 +49,9 @@
   value: [[62500, 0], [0, 12500]]
   where: "p. 38, L1568-1590"
   depends_on: [system.M]
-  note: "c M[1,1] = 1250 x 100 = 125000 is printed 12500, a dropped zero (typo); T uses the correct 125000, so nothing downstream is affected."
+  note: "T uses the correct 125000, so nothing downstream is affected."
+  source_error:
+    "[1,1]": "c M[1,1] = 1250 x 100 = 125000 is printed 12500 (a dropped zero)."
 - id: ex1.T
   quantity: "stiffness matrix T = K - c M, Example 1"
   unit: N/m
@@ -144,7 +149,9 @@
   value: [0.02680, 0.00569]
   where: "p. 41, L1936"
   depends_on: [system, load, initial_conditions]
-  note: "x1: one-digit slip, 0.02680 printed for 0.02660; the source's own product line (29.12 x 864.9142 + 4.71 x 299.0164) x 1e-6 gives 0.026595. The slip is carried into t = 0.12 and 0.16 s."
+  note: "the slip is carried into t = 0.12 and 0.16 s."
+  source_error:
+    "[0]": "x1(0.08) is printed 0.02680 for 0.02660 (a one-digit slip); the source's own product line (29.12 x 864.9142 + 4.71 x 299.0164) x 1e-6 gives 0.026595."
 - id: ex1.t0.12.F
   quantity: "F(0.12), step to t = 0.12 s, Example 1"
   unit: N
@@ -158,14 +165,18 @@
   value: [1601.428, 453.22]
   where: "p. 41"
   depends_on: [system, load, initial_conditions]
-  note: "propagated from the slip in x1(0.08) (0.02680 for 0.02660); the step's own arithmetic is right."
+  note: "x2 carries the same slip within rounding."
+  source_error:
+    "[0]": "carries the slip in x1(0.08) (0.02680 printed for 0.02660); this step's own arithmetic is right."
 - id: ex1.t0.12.F_minus_Tx
   quantity: "partial sum F(0.12) - T x(0.08), Example 1"
   unit: N
   value: [2100.1755, 652.719]
   where: "p. 41, L2050-2071"
   depends_on: [system, load, initial_conditions]
-  note: "propagated from the slip in x1(0.08)."
+  note: "x2 carries the same slip within rounding."
+  source_error:
+    "[0]": "carries the slip in x1(0.08) (0.02680 printed for 0.02660); this step's own arithmetic is right."
 - id: ex1.t0.12.Rx
   quantity: "R x(0.04) (subtracted), step to t = 0.12 s, Example 1"
   unit: N
@@ -179,14 +190,18 @@
   value: [1875.3455, 542.7965]
   where: "p. 41, L1949"
   depends_on: [system, load, initial_conditions]
-  note: "propagated from the slip in x1(0.08)."
+  note: "x2 carries the same slip within rounding."
+  source_error:
+    "[0]": "carries the slip in x1(0.08) (0.02680 printed for 0.02660); this step's own arithmetic is right."
 - id: ex1.t0.12.x
   quantity: "x(0.12), Example 1"
   unit: m
   value: [0.05717, 0.01176]
   where: "p. 41, L2086"
   depends_on: [system, load, initial_conditions]
-  note: "carried over from the slip in x1(0.08); this step's own arithmetic is right."
+  note: "x2 (-0.45 %) carries the same slip, within 0.5 %."
+  source_error:
+    "[0]": "carries the slip in x1(0.08) (0.02680 printed for 0.02660); this step's own arithmetic is right."
 - id: ex1.t0.16.F
   quantity: "F(0.16), step to t = 0.16 s, Example 1"
   unit: N
@@ -200,35 +215,42 @@
   value: [3403.0262, 938.844]
   where: "p. 42, L2193"
   depends_on: [system, load, initial_conditions]
-  note: "agreement with the full chain is accidental. Slip: 1200 x 0.01176 entered as 1.4112 instead of 14.112 (59500 x 0.05717 + 1.4112 = 3403.026)."
+  note: "the printed value is within 0.22 % of the correct one by accident: the slip lowers it toward the value without the earlier x1(0.08) slip."
+  source_error:
+    "[0]": "1200 x 0.01176 entered as 1.4112 instead of 14.112 (59500 x 0.05717 + 1.4112 = 3403.026; the step's own arithmetic gives 3415.727)."
 - id: ex1.t0.16.F_minus_Tx
   quantity: "partial sum F(0.16) - T x(0.12), Example 1"
   unit: N
   value: [3857.6755, 1120.7035]
   where: "p. 42"
   depends_on: [system, load, initial_conditions]
-  note: "carries the 1.4112-for-14.112 slip of -T x(0.12)."
+  note: "F - T x carries the 1.4112-for-14.112 slip of -T x(0.12); within 0.5 % of the correct value by the same accident."
 - id: ex1.t0.16.Rx
   quantity: "R x(0.08) (subtracted), step to t = 0.16 s, Example 1"
   unit: N
   value: [802.15, 418.7875]
   where: "p. 42"
   depends_on: [system, load, initial_conditions]
-  note: "propagated from the slip in x1(0.08); the step's own arithmetic is right."
+  note: ""
+  source_error:
+    "[0]": "carries the slip in x(0.08) (0.02680 printed for 0.02660); this step's own arithmetic is right."
+    "[1]": "carries the slip in x1(0.08) (0.02680 printed for 0.02660); this step's own arithmetic is right."
 - id: ex1.t0.16.Fhat
   quantity: "effective force F(0.16) - T x(0.12) - R x(0.08), Example 1"
   unit: N
   value: [3055.5255, 701.916]
   where: "p. 42"
   depends_on: [system, load, initial_conditions]
-  note: "reproduced by compensating errors (the x1(0.08) slip and the 1.4112 slip)."
+  note: "within 0.5 % of the correct value by compensating errors (the x1(0.08) slip and the 1.4112 slip)."
 - id: ex1.t0.16.x
   quantity: "x(0.16), Example 1"
   unit: m
   value: [0.09213, 0.01817]
   where: "p. 42, L2239"
   depends_on: [system, load, initial_conditions]
-  note: "reproduced only because errors cancel: the x1 product line uses 3050.64 instead of 3055.5255 (a further slip: 29.12 x 3050.64 + 4.71 x 701.916 = 92140.7e-6)."
+  note: "the printed x1 is within 0.1 % of the correct value only because the errors cancel."
+  source_error:
+    "[0]": "the x1 product line uses 3050.64 instead of the printed F-hat 3055.5255 (29.12 x 3050.64 + 4.71 x 701.916 = 92140.7e-6)."
 # ------------------------------------------------------------------ Example 2, dt = 0.05 s
 - id: ex2.constants
   quantity: "integration constants a, b, c, d, Example 2"

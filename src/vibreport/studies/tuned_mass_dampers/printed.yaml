@@ -10,8 +10,9 @@
   where: "Section 2, p. 693: 'typically about 30 %'"
   depends_on: [building_utube.m_kg, building_utube.mu, building_utube.height_m, building_utube.plan_m, building_utube.bulk_density_kg_m3]
   digits: 1
-  note: "a 'typical' value (one significant digit); M = m/mu = 12.5e6 kg against 43.2e6 kg gives 0.289, which rounds to the printed 0.3 (spec: R)."
+  note: "a 'typical' value (one significant digit); M = m/mu = 12.5e6 kg against 43.2e6 kg gives 0.289, which rounds to the printed 0.3."
 - id: s2.f_opt_below_one
+  kind: statement
   quantity: "optimum tuning ratio 'slightly lower than unity', mu = 0.02 (1 = holds)"
   unit: "-"
   value: 1
@@ -19,6 +20,7 @@
   depends_on: [linear_charts.fig2.mu]
   note: ""
 - id: s2.zeta2_opt_rule
+  kind: statement
   quantity: "optimum zeta2 'close to sqrt(mu)/2', mu = 0.02 (exact H2 optimum, primary normalisation)"
   unit: "-"
   value: 0.0707107
@@ -26,6 +28,7 @@
   depends_on: [linear_charts.fig2.mu, constants.zeta2_normalisation]
   note: "approximate rule ('close to'): the exact H2 optimum is 0.06915 in the primary normalisation (0.07019 own-normalised, -0.7 %)."
 - id: s3.rule_f
+  kind: statement
   quantity: "rule f = 1/(1+mu) against the exact optimum f, mu = 0.02"
   unit: "-"
   value: 0.980392
@@ -33,6 +36,7 @@
   depends_on: [linear_charts.fig2.mu]
   note: "computed value is the exact H2 optimum sqrt(1+mu/2)/(1+mu)."
 - id: s3.rule_zeta_e
+  kind: statement
   quantity: "rule zeta_e = sqrt(mu)/4, mu = 0.02 (exact zeta_e at the rule point)"
   unit: "-"
   value: 0.0353553
@@ -40,6 +44,7 @@
   depends_on: [linear_charts.fig2.mu, constants.zeta2_normalisation]
   note: "exact optimum 0.035442 (+0.25 %)."
 - id: s3.rule_R
+  kind: statement
   quantity: "rule R = 1/sqrt(2 mu), mu = 0.02 (exact R at the rule point)"
   unit: "-"
   value: 5.0
@@ -47,6 +52,7 @@
   depends_on: [linear_charts.fig2.mu, constants.zeta2_normalisation]
   note: "at the exact optimum R = 5.062 (+1.2 %)."
 - id: s3.relation_ii
+  kind: reconstructed
   quantity: "relation (ii) zeta2 -> 0: zeta_e/zeta2 -> 1 + mu at f = 1/(1+mu), mu = 0.02 (zeta2 = 1e-4)"
   unit: "-"
   value: 1.02
@@ -54,6 +60,7 @@
   depends_on: [linear_charts.fig2.mu]
   note: "OCR keeps only 'e 2, R 1/'; value reconstructed from the closed form (R -> sqrt((1+mu)/mu) = 7.141)."
 - id: s3.relation_iii
+  kind: reconstructed
   quantity: "relation (iii) zeta2 -> inf: zeta_e -> mu/(4 (1+mu) zeta2) at zeta2 = 10, mu = 0.02"
   unit: "-"
   value: 4.90196e-4
@@ -61,20 +68,23 @@
   depends_on: [linear_charts.fig2.mu]
   note: "OCR keeps nothing; value reconstructed from the closed form (R -> 1/(2 sqrt(1+mu) zeta2))."
 - id: s3.cycle_energy_v2
-  quantity: "E(a) = (8/3) c w^2 a^3 of a V^2 damper (c = w = a = 1), by quadrature over a cycle"
-  unit: "J"
+  kind: statement
+  quantity: "E(a) = (8/3) c w^2 a^3 of a V^2 damper (normalised: c = w = a = 1), by quadrature over a cycle"
+  unit: "-"
   value: 2.6666667
   where: "Section 3, p. 694"
   depends_on: []
   note: "formula; the linear and friction forms are checked in checks.csv."
 - id: s3.mean_energy_v2
-  quantity: "E_bar = 4 sqrt(2 pi) c w^2 sigma^3 of a V^2 damper (c = w = sigma = 1), Rayleigh quadrature"
-  unit: "J"
+  kind: statement
+  quantity: "E_bar = 4 sqrt(2 pi) c w^2 sigma^3 of a V^2 damper (normalised: c = w = sigma = 1), Rayleigh quadrature"
+  unit: "-"
   value: 10.026513
   where: "Section 3, p. 695"
   depends_on: []
   note: "formula; the linear and friction forms are checked in checks.csv."
 - id: s3.mu
+  kind: reconstructed
   quantity: "mass ratio mu of the Section 3 example (from the printed f = 1/(1+mu) = 0.99)"
   unit: "-"
   value: 0.01
@@ -89,6 +99,7 @@
   depends_on: [example_v2_250t.mu]
   note: ""
 - id: s3.R
+  kind: reconstructed
   quantity: "R at the Section 3 design (f = 0.99, zeta2 = 0.05)"
   unit: "-"
   value: 7.07
@@ -96,6 +107,7 @@
   depends_on: [example_v2_250t.mu, example_v2_250t.f, example_v2_250t.zeta2_design, constants]
   note: "values lost in the OCR, reconstructed 1/sqrt(2 mu); zeta_e = 0.024999 at the same point."
 - id: s3.a_hat
+  kind: reconstructed
   quantity: "a_hat = 13/sqrt(1 + zeta_e/zeta1), Section 3"
   unit: "milli-g"
   value: 6.95
@@ -103,6 +115,7 @@
   depends_on: [example_v2_250t, constants]
   note: "value lost in the OCR; reconstructed."
 - id: s3.min_reduction
+  kind: statement
   quantity: "'reduce the acceleration by at least 35 %' at 13 milli-g: simulated V^2 TMD, sample-max basis (1 = holds)"
   unit: "-"
   value: 1
@@ -124,6 +137,7 @@
   depends_on: [example_v2_250t, constants]
   note: "with x_hat = 0.069 the printed value implies R = 7.29; no variant gives that (7.07 primary normalisation, 7.11 own normalisation or exact optimum, 6.74 with zeta1). Downstream values use the printed 0.503 where the source does."
 - id: s3.sigma_r
+  kind: reconstructed
   quantity: "rms relative motion 0.503/3.6, Section 3"
   unit: "m"
   value: 0.14
@@ -160,6 +174,7 @@
   depends_on: [building_utube.a_max_mg, building_utube.a_design_target_mg]
   note: ""
 - id: s4.zeta_e
+  kind: reconstructed
   quantity: "zeta_e = sqrt(mu)/4, Section 4 (exact zeta_e at f = 0.98, zeta2 = sqrt(mu)/2)"
   unit: "-"
   value: 0.0354
@@ -202,6 +217,7 @@
   depends_on: [building_utube.mu, building_utube.f, constants]
   note: ""
 - id: s4.sigma_R
+  kind: reconstructed
   quantity: "sigma_R = R sigma_1 at the design point (a_hat = 9.4 milli-g)"
   unit: "m"
   value: 0.0811
@@ -279,7 +295,7 @@
   value: 0.648
   where: "Section 4, p. 699"
   depends_on: [building_utube, simulation.cases.fig6, constants]
-  note: "the printed value is 3.6 x 0.18 (rounded sigma_R); with the unrounded sigma_R it is 0.655 m."
+  note: "the printed value is 3.6 x the rounded 0.18 of s4.sigma_R_1000yr; ours is 3.6 x the unrounded 0.182 = 0.655 m. The +1.1 % is that rounding alone, the same deviation as s4.sigma_R_1000yr, which is reproduced because 0.182 rounds to its two printed digits; 0.648 is printed to three digits, so the same rule makes this row close."
 - id: s4.rise
   quantity: "maximum rise in the reservoir (L/L_e)(A_o/A_R) x_hat_r"
   unit: "m"
@@ -302,6 +318,7 @@
   depends_on: [building_utube, simulation.cases.fig6, constants]
   note: "K_a is not printed; the printed value implies K_a = 120.7 kPa at H = 0.9 m with the printed rise (27.7 kPa with 121.6 kPa and rise 0.205 m; 32.3 kPa with the adiabatic 141.9 kPa)."
 - id: s4.orifice_dp
+  kind: reconstructed
   quantity: "pressure drop across the orifice plate C_L rho_w V^2/2"
   unit: "kPa"
   value: 18.9
@@ -309,6 +326,7 @@
   depends_on: [building_utube, simulation.cases.fig6, constants]
   note: "value lost in the OCR; reconstructed."
 - id: s4.free_space
+  kind: statement
   quantity: "water motion 'very small compared to the free space of about 1.0 m' (1 = rise and tube stroke below it)"
   unit: "-"
   value: 1
