@@ -34,25 +34,33 @@ def cd(default_results):
 
 
 def test_status_counts(cd):
-    """Spec section 4 summary: all final matrices, loads and Example 2 values reproduced."""
+    """All final matrices, loads and Example 2 values reproduced; the hand slips are source errors."""
     counts = cd["comparison"].status.value_counts().to_dict()
-    assert counts == {"reproduced": 137, "close": 8, "not_reproducible": 1}
+    assert counts == {"reproduced": 135, "source_error": 11}
+    assert set(cd["comparison"].kind) == {"printed"}
     x = cd["comparison"][cd["comparison"].id.str.contains(r"\.x\[")]
     assert len(x) == 14
-    assert x.status.value_counts().to_dict() == {"reproduced": 12, "close": 2}
-    assert set(x[x.status == "close"].id) == {"ex1.t0.08.x[0]", "ex1.t0.12.x[0]"}
+    assert x.status.value_counts().to_dict() == {"reproduced": 11, "source_error": 3}
+    assert set(x[x.status == "source_error"].id) == {
+        "ex1.t0.08.x[0]", "ex1.t0.12.x[0]", "ex1.t0.16.x[0]"}
+    errors = cd["comparison"][cd["comparison"].status == "source_error"]
+    assert errors.note.str.startswith("source error: ").all()
+    # the five slips are each named on the row that carries them first
+    named = " ".join(errors.note)
+    for slip in ("32150", "12500", "0.02680 for 0.02660", "1.4112 instead of 14.112", "3050.64"):
+        assert slip in named, slip
 
 
 @pytest.mark.parametrize(("pid", "status", "rel"), [
     # rel = (computed - printed)/printed from the spec's recomputed values (4 digits)
-    ("ex1.aM[0,0]", "close", 31250 / 32150 - 1),
-    ("ex1.cM[1,1]", "not_reproducible", 9.0),
-    ("ex1.t0.08.x[0]", "close", 0.0266026 / 0.02680 - 1),
-    ("ex1.t0.12.x[0]", "close", 0.0568320 / 0.05717 - 1),
+    ("ex1.aM[0,0]", "source_error", 31250 / 32150 - 1),
+    ("ex1.cM[1,1]", "source_error", 9.0),
+    ("ex1.t0.08.x[0]", "source_error", 0.0266026 / 0.02680 - 1),
+    ("ex1.t0.12.x[0]", "source_error", 0.0568320 / 0.05717 - 1),
     ("ex1.t0.12.x[1]", "reproduced", 0.0117067 / 0.01176 - 1),
-    ("ex1.t0.16.x[0]", "reproduced", 0.0922242 / 0.09213 - 1),
+    ("ex1.t0.16.x[0]", "source_error", 0.0922242 / 0.09213 - 1),
     ("ex1.t0.16.minus_Tx[1]", "reproduced", 934.492 / 938.844 - 1),
-    ("ex1.t0.16.Rx[1]", "close", 412.012 / 418.7875 - 1),
+    ("ex1.t0.16.Rx[1]", "source_error", 412.012 / 418.7875 - 1),
     ("ex1.Pinv[1,1]", "reproduced", 5.38721 / 5.39 - 1),
     ("ex2.t0.15.x[0]", "reproduced", 0.0918900 / 0.09188 - 1),
     ("ex2.detP", "reproduced", 0.0),
@@ -314,7 +322,8 @@ def test_results_for_the_template(cd):
     np.testing.assert_allclose(sorted(r["state_eigenvalues_real"]),
                                [-132.266, -2.48303, -1.12536, -1.12536], rtol=5e-6)
     assert r["load_phase_lead_deg"]["example_1"] == pytest.approx(28.6, abs=0.05)
-    assert r["displacement_counts"]["reproduced"] == 12
+    assert r["displacement_counts"]["reproduced"] == 11
+    assert r["displacement_counts"]["source_error"] == 3
     assert r["source_applicable"] is True
 
 

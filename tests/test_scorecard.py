@@ -181,3 +181,26 @@ def test_pages_state_the_rule_and_count_printed_rows_only(tmp_path, repo):
     assert "does not hold" in page and ">statement<" in page
     assert "Not shown: 2 reproduced rows (1 printed, 1 code)" in page
     assert "No check failed." in page
+
+
+@pytest.mark.parametrize(("study", "kinds", "printed_status"), [
+    ("central_difference", {"printed": 146}, {"reproduced": 135, "source_error": 11}),
+    ("tuned_mass_dampers", {"printed": 27, "statement": 9, "reconstructed": 9},
+     {"reproduced": 18, "close": 6, "not_reproducible": 3}),
+    ("feeder_bowl", {"printed": 6, "code": 19, "reconstructed": 5, "statement": 3},
+     {"reproduced": 2, "close": 1, "not_reproducible": 3}),
+])
+def test_scorecard_of_the_landed_studies(study, kinds, printed_status, default_results):
+    """What the cards count: printed rows only (issue: code values and OCR reconstructions
+    were counted as reproduced printed values)."""
+    df = _comparison(default_results, study)
+    assert df["kind"].value_counts().to_dict() == kinds
+    assert df.loc[df["kind"] == "printed", "status"].value_counts().to_dict() == printed_status
+    if study == "tuned_mass_dampers":
+        rec = set(df.loc[df["kind"] == "reconstructed", "id"])
+        assert {"s3.R", "s3.a_hat", "s4.zeta_e", "s4.sigma_R", "s4.orifice_dp",
+                "s3.relation_ii", "s3.relation_iii"} <= rec
+        units = df.set_index("id").loc[["s3.cycle_energy_v2", "s3.mean_energy_v2"], "unit"]
+        assert set(units) == {"-"}  # normalised cycle energies carry no unit J
+    if study == "feeder_bowl":
+        assert {"fig.t_end", "fig.n_points"} <= set(df.loc[df["kind"] == "code", "id"])
