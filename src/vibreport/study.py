@@ -49,10 +49,10 @@ if TYPE_CHECKING:
 
 __all__ = [
     "KINDS",
+    "KIND_MEANING",
     "ORIGINS",
     "STATUSES",
     "STATUS_MEANING",
-    "KIND_MEANING",
     "StudyInfo",
     "StudyOutput",
     "agrees_to_digits",
