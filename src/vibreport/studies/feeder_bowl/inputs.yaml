@@ -13,7 +13,7 @@
 - {key: plates.types.thick.inventory, default: 8, unit: plates, origin: inferred, note: "= the inferred original set (the text only removes plates)"}
 - {key: plates.types.thin.thickness_m, default: 0.00647, unit: m, origin: source, note: "code t2 = .00647"}
 - {key: plates.types.thin.inventory, default: 1, unit: plates, origin: inferred, note: "= the original set; the code has one thin plate (kt = 5*k1 + k2)"}
-- {key: configurations.original, default: {n_thick: 8, n_thin: 1}, unit: plates, origin: inferred, note: "redesign plus the 'three large plates' removed; the number printed for it is lost in the OCR (spec 4.2)"}
+- {key: configurations.original, default: {n_thick: 8, n_thin: 1}, unit: plates, origin: inferred, note: "redesign plus the 'three large plates' removed; the number printed for it is lost in the OCR"}
 - {key: configurations.one_removed, default: {n_thick: 7, n_thin: 1}, unit: plates, origin: inferred, note: "text: first trial removes one thick plate from the (inferred) original"}
 - {key: configurations.redesign, default: {n_thick: 5, n_thin: 1}, unit: plates, origin: source, note: "code kt = 5*k1 + k2 (Fig. 4)"}
 - {key: excitation.frequency_Hz, default: 60.0, unit: Hz, origin: source, note: "code w = 60*2*pi; 120 Hz (unrectified magnet) is a sensitivity case"}
@@ -28,7 +28,7 @@
 - {key: air_damping.formula, default: source_code, unit: "-", origin: source, note: "eq. (2) as coded (units N s, used as torsional); couette and stokes_layer are dimensionally consistent checks"}
 - {key: constraint.theta_max_rad, default: 0.09, unit: rad, origin: source, note: "text: 'will only allow .09 rad of motion' (electromagnet-bowl gap, x = r*theta)"}
 - {key: constraint.applies_to, default: steady_state_amplitude, unit: "-", origin: source, note: "the source compares the steady amplitude of eq. (15) with the limit"}
-- {key: constraint.x_max_m_code, default: 0.001, unit: m, origin: source, note: "code x = .001 'max displacement'; never used; would give 0.00437 rad at R (spec 8.5)"}
+- {key: constraint.x_max_m_code, default: 0.001, unit: m, origin: source, note: "code x = .001 'max displacement'; never used; would give 0.00437 rad at R"}
 - {key: time_response.t_start_s, default: 0.0, unit: s, origin: source, note: "code t(i) = (i-1)/10000"}
 - {key: time_response.t_step_s, default: 1.0e-4, unit: s, origin: source, note: "code t(i) = (i-1)/10000"}
 - {key: time_response.n_points, default: 501, unit: samples, origin: source, note: "code for i = 1:501"}
@@ -37,7 +37,7 @@
 - {key: search.n_thin, default: [0, 1], unit: plates, origin: inferred, note: "every count within the inferred inventory"}
 - {key: search.objective, default: max_theta_within_limit, unit: "-", origin: source, note: "text: 'maximize the vibration' within the .09 rad limit"}
 - {key: search.report_above_resonance, default: true, unit: "-", origin: assumed, note: "report sets above resonance, flagged"}
-- {key: search.resonance_band_fraction, default: 0.2, unit: "-", origin: assumed, note: "flag sets with f_n within +-20 % of the drive (spec 5.1)"}
+- {key: search.resonance_band_fraction, default: 0.2, unit: "-", origin: assumed, note: "flag sets with f_n within +-20 % of the drive"}
 - {key: frf.f_min_Hz, default: 0.0, unit: Hz, origin: assumed, note: "frequency-response plot range"}
 - {key: frf.f_max_Hz, default: 150.0, unit: Hz, origin: assumed, note: "covers 60 and 120 Hz and every natural frequency of the inventory"}
 - {key: frf.n_points, default: 3001, unit: frequencies, origin: assumed, note: "0.05 Hz spacing"}

@@ -15,7 +15,7 @@
   default: primary
   unit: '-'
   origin: inferred
-  note: 'zeta2 = c/(2 m Omega_O): OCR "c/2m O"; only this reading reproduces C = 279 000 and F_r = 5 560 (spec 2.11)'
+  note: 'zeta2 = c/(2 m Omega_O): OCR "c/2m O"; only this reading reproduces C = 279 000 and F_r = 5 560'
 - key: constants.zeta_e_with_zeta1
   default: false
   unit: '-'
@@ -80,7 +80,7 @@
   default: [0.005, 0.01, 0.02, 0.04, 0.05, 0.08, 0.1]
   unit: '-'
   origin: assumed
-  note: mass ratios of the optimum table (issue 4)
+  note: mass ratios of the table of optimum designs (linear_optimum)
 - key: example_v2_250t.m_kg
   default: 250000.0
   unit: kg
