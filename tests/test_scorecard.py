@@ -204,3 +204,24 @@ def test_scorecard_of_the_landed_studies(study, kinds, printed_status, default_r
         assert set(units) == {"-"}  # normalised cycle energies carry no unit J
     if study == "feeder_bowl":
         assert {"fig.t_end", "fig.n_points"} <= set(df.loc[df["kind"] == "code", "id"])
+
+
+def test_a_table_shows_chosen_columns_and_says_so(tmp_path, repo):
+    from vibreport.report import build_report
+
+    results = tmp_path / "results"
+    info = StudyInfo("toy", "Toy", "000_toy.txt", "A. Author (2020)", "Toy.")
+    cfg = {"enabled": True, "k": 1.0}
+    out = StudyOutput(info, cfg, results / "toy", inputs=[
+        {"key": "k", "default": 1.0, "unit": "-", "origin": "assumed", "note": ""}], printed={})
+    df = pd.DataFrame({"a": [1.0], "b_duplicate_of_a": [1.0], "c": [2.0]})
+    out.table("wide", df, "Wide.", columns=["a", "c"])
+    with pytest.raises(ValueError, match="not in the table"):
+        out.table("bad", df, "Bad.", columns=["zzz"])
+    out.check("c1", "trivial", 1.0, 1.0, 0.0)
+    out.finish("code")
+    assert list(pd.read_csv(results / "toy" / "tables" / "wide.csv").columns) == list(df.columns)
+    build_report(studies=["toy"], results_dir=results, out_dir=results / "report",
+                 template_dir=repo / "templates", config={"toy": cfg}, repo=repo)
+    page = (results / "report" / "toy.html").read_text()
+    assert "2 of 3 columns shown" in page and "<th>b_duplicate_of_a</th>" not in page

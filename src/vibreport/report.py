@@ -346,10 +346,13 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
     tables = []
     for t in manifest["tables"]:
         df = _read_csv(root / t["file"])
+        n_columns = len(df.columns)
+        df = df[t.get("shown_columns") or list(df.columns)]
         limit = min(t["show"], MAX_ROWS) if t["show"] else 0
         tables.append({**t, "number": num.tables[t["name"]], "path": prefix + t["file"],
                        "header": list(df.columns), "rows": _rows(df, limit) if limit else [],
-                       "n_rows": len(df), "truncated": limit < len(df)})
+                       "n_rows": len(df), "truncated": limit < len(df),
+                       "n_columns": n_columns})
     figures = [{**f, "number": num.figures[f["name"]], "svg": prefix + f["svg"],
                 "png": prefix + f["png"], "data": [prefix + d for d in f["data"]]}
                for f in manifest["figures"]]

@@ -346,14 +346,23 @@ class StudyOutput:
         return passed
 
     # -- tables and figures ---------------------------------------------------
-    def table(self, name: str, df: pd.DataFrame, caption: str, *, show: int | bool = 30) -> Path:
-        """Write ``tables/<name>.csv``; ``show`` = rows shown in the report (False: link only)."""
+    def table(self, name: str, df: pd.DataFrame, caption: str, *, show: int | bool = 30,
+              columns: list[str] | None = None) -> Path:
+        """Write ``tables/<name>.csv``; ``show`` = rows shown in the report (False: link only).
+
+        ``columns``: the columns the report shows (default: all); the CSV has them all.
+        """
         from vibreport.tables import write_csv
 
         path = write_csv(df, self.root / "tables" / f"{name}.csv")
+        shown = list(df.columns) if columns is None else list(columns)
+        if set(shown) - set(df.columns):
+            raise ValueError(f"{name}: shown columns {sorted(set(shown) - set(df.columns))} "
+                             "are not in the table")
         self._tables.append({"name": name, "file": f"tables/{name}.csv", "caption": caption,
                              "show": int(show) if show is not True else 30,
-                             "columns": list(df.columns), "rows": len(df)})
+                             "columns": list(df.columns), "shown_columns": shown,
+                             "rows": len(df)})
         return path
 
     def figure(self, name: str, fig, caption: str, *, data: list[str] | None = None) -> None:
