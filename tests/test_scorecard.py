@@ -179,7 +179,7 @@ def test_pages_state_the_rule_and_count_printed_rows_only(tmp_path, repo):
     assert "| 1 | [Toy](#1-toy) | 000_toy.txt | 1 | 1 | 0 | 0 | 0 | 0 | 1 statement, 1 code |" in md
     # the page shows the non-reproduced row (labelled) and summarises the rest
     assert "does not hold" in page and ">statement<" in page
-    assert "Not shown: 2 reproduced rows (1 printed, 1 code)" in page
+    assert "Not shown: 2 rows reproduced within 0.5 % (1 printed, 1 code)" in page
     assert "No check failed." in page
 
 

@@ -260,8 +260,9 @@ def _comparison_view(comparison: pd.DataFrame) -> dict[str, Any]:
     """What the pages show of a source comparison: counts, the rows that need attention.
 
     Status counts are over ``kind == printed`` rows only; the other kinds are counted
-    apart. Every row that is not reproduced is shown (any kind); the reproduced rows
-    are summarised (count by kind, largest deviation) and stay in the CSV.
+    apart. Every row that is not reproduced, or reproduced only to the printed digits
+    (deviation over 0.5 %), is shown (any kind); the other reproduced rows are
+    summarised (count by kind, largest deviation) and stay in the CSV.
     """
     df = comparison.copy()
     if "kind" not in df.columns:
@@ -270,9 +271,12 @@ def _comparison_view(comparison: pd.DataFrame) -> dict[str, Any]:
     printed = df[df["kind"] == "printed"]
     counts = Counter(printed["status"])
     other_kinds = Counter(df.loc[df["kind"] != "printed", "kind"])
-    attention = df[df["status"] != "reproduced"]
-    rest = df[df["status"] == "reproduced"]
-    rel = pd.to_numeric(rest["rel_deviation"], errors="coerce").abs()
+    dev = pd.to_numeric(df["rel_deviation"], errors="coerce").abs()
+    # shown: every row not reproduced, and the rows reproduced only to the printed digits
+    show = (df["status"] != "reproduced") | (dev > 0.005)
+    attention = df[show]
+    rest = df[~show]
+    rel = dev[~show]
     by_kind = Counter(rest["kind"])
     return {
         "counts": {s: counts.get(s, 0) for s in STATUSES}, "n_compared": len(printed),
@@ -329,9 +333,9 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
                    "the source with the evidence in the note; assumed = not in the source. "
                    "Inputs changed by the user are marked."),
         "source_comparison": ("Source value against ours: every row that is not reproduced "
-                              "(kind: printed = a number the source prints; statement, code "
-                              "and reconstructed rows are labelled). All rows are in the "
-                              "CSV."),
+                              "or is reproduced only to the printed digits (kind: printed = "
+                              "a number the source prints; statement, code and "
+                              "reconstructed rows are labelled). All rows are in the CSV."),
         "checks": ("Independent checks (closed forms, second methods, limiting cases) that "
                    "failed. All checks, with expected and computed values, are in the CSV."),
     }
