@@ -58,7 +58,8 @@ def test_section4_chain_spec_2_9(cfg):
     assert s4["M_total_kg"] == pytest.approx(43.2e6)
     assert s4["M_over_total"] == pytest.approx(0.289, abs=5e-4)
     assert s4["mode_exponent_implied"] == pytest.approx(1.228, abs=5e-4)
-    assert s4["reduction"] == pytest.approx(0.470, abs=5e-4)
+    assert s4["response_ratio"] == pytest.approx(0.470, abs=5e-4)
+    assert s4["reduction"] == pytest.approx(1 - 0.470, abs=5e-4)
     assert s4["a_hat_mg"] == pytest.approx(9.39, abs=5e-3)
     assert s4["a_hat_exact_zeta1_mg"] == pytest.approx(9.64, abs=5e-3)
     # spec: 0.01622 from the rounded a_hat = 9.4 milli-g; unrounded 9.393 gives 0.016209

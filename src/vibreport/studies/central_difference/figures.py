@@ -56,9 +56,9 @@ def fig_response(run: CaseRun, t_fine, x_fine, printed_pts, source_fig):
         for pts_t, pts_x in printed_pts:
             mark_source_value(ax, pts_t, pts_x, label=None)
         if source_fig:
-            number, title, xlabel, _ = source_fig
+            number, title, _, _ = source_fig
             ax.set_title(f"{number} (regenerated): {title}")
-            ax.set_xlabel(f"{xlabel}, t (s)")
+            ax.set_xlabel("time t (s)")  # the source's axis says "Time Step"; it is time
         else:
             ax.set_title(f"Displacement, case {run.case_id}, dt = {run.dt:g} s"
                          + ("" if run.stable else " (UNSTABLE: dt > dt_crit)"))
@@ -173,11 +173,16 @@ def fig_stability(curve: pd.DataFrame, dt_crit: float, runs: list[CaseRun],
     return fig
 
 
-def fig_steady_state(curve: pd.DataFrame, sim: pd.DataFrame):
+def fig_steady_state(curve: pd.DataFrame, sim: pd.DataFrame, dt_crit: float):
     from vibreport.plotting import new_figure
 
     fig, ax = new_figure()
+    sim = sim[sim.basis == "simulation"]  # the markers are simulations, nothing else
     with _style():
+        dt_hi = max([dt_crit * 1.15, *sim.dt_s])
+        ax.axvspan(dt_crit, dt_hi, color="0.88", lw=0,
+                   label=f"central difference unstable (dt > dt_cr = {dt_crit:.4g} s): "
+                         "no steady state")
         n = curve.dof.max()
         for d, col in zip(range(1, n + 1), _dof_colors(n), strict=True):
             g = curve[curve.dof == d]
@@ -188,13 +193,26 @@ def fig_steady_state(curve: pd.DataFrame, sim: pd.DataFrame):
             for method, mk in (("central_difference", "o"), ("newmark_average", "^")):
                 s = sim[(sim.dof == d) & (sim.method == method)]
                 ax.plot(s.dt_s, s.amplitude_ratio, mk, color=col, mfc="none", ms=6)
-        ax.plot([], [], "o", color="0.3", mfc="none", label="simulated (steady-state window)")
+        ax.plot([], [], "o", color="0.3", mfc="none",
+                label="simulated, central difference (steady-state window)")
+        ax.plot([], [], "^", color="0.3", mfc="none", label="simulated, Newmark")
         ax.axhline(1.0, color="0.4", lw=0.8)
+        ax.set_xlim(0.0, dt_hi)
         ax.set_xlabel("time step dt (s)")
         ax.set_ylabel("steady-state amplitude |X_num| / |X_exact| (-)")
         ax.set_title("Steady-state amplitude against the time step")
         ax.legend(fontsize=7)
     return fig
+
+
+def _peak_shift_text(peaks: list[dict]) -> str:
+    """The resonance-peak shift of x1 per method and dt, in numbers (too small to see)."""
+    w0 = next(p["omega_peak_rad_s"] for p in peaks if p["method"] == "exact")
+    parts = [f"{METHOD_LABELS[p['method']].split(',')[0]} at dt = {p['dt_s']:g} s "
+             f"{p['omega_peak_rad_s']:.3f} rad/s ({100 * p['shift']:+.2f} %)"
+             for p in peaks if p["method"] != "exact"]
+    return (f"Resonance peak of x1: exact {w0:.3f} rad/s; " + "; ".join(parts)
+            + ". Shifts this small do not show on the axis drawn.")
 
 
 def fig_energy(energy: pd.DataFrame, case_id: str):
@@ -269,7 +287,7 @@ def draw_all(out, *, runs: list[CaseRun], ref: Reference, source_applicable: boo
              conv: pd.DataFrame, orders: dict, stability_curve: pd.DataFrame, dt_crit: float,
              long_runs: list[LongRun], energy: pd.DataFrame, ss_curve: pd.DataFrame,
              ss_sim: pd.DataFrame, fr: pd.DataFrame, omega_f: float, sdof_free: pd.DataFrame,
-             wn: float, m_car: float, k_car: float) -> None:
+             wn: float, m_car: float, k_car: float, peaks: list[dict]) -> None:
     """Every figure of the study through ``out.figure``, in the report's order."""
     from .source import printed_points
 
@@ -301,15 +319,19 @@ def draw_all(out, *, runs: list[CaseRun], ref: Reference, source_applicable: boo
     out.figure("energy", fig_energy(energy, runs[0].case_id),
                caption="Energy balance of the textbook run; the residual is round-off.",
                data=["energy"])
-    out.figure("steady_state", fig_steady_state(ss_curve, ss_sim),
-               caption="Steady-state amplitude ratio against dt: central difference "
-                       "overestimates, Newmark average acceleration underestimates, both by "
-                       "O(dt^2).", data=["steady_state_curve", "steady_state"])
+    out.figure("steady_state", fig_steady_state(ss_curve, ss_sim, dt_crit),
+               caption="Steady-state amplitude ratio against dt at the configured load "
+                       "frequency: central difference overestimates and Newmark average "
+                       "acceleration underestimates here, both by O(dt^2), because the load is "
+                       "above the resonance (below it the signs reverse). Markers: simulations; "
+                       f"grey: dt > dt_cr = {dt_crit:.4g} s, where central difference is "
+                       "unstable and has no steady state.",
+               data=["steady_state_curve", "steady_state"])
     out.figure("frequency_response", fig_frequency_response(fr, omega_f),
                caption="Frequency response. Central difference sees the load at the lower "
-                       "frequency (2/dt) sin(omega_f dt/2), so its resonance peaks appear at a "
+                       "frequency (2/dt) sin(omega_f dt/2), so its resonance peak appears at a "
                        "higher load frequency; Newmark sees (2/dt) tan(omega_f dt/2) and the "
-                       "opposite shift.", data=["frequency_response"])
+                       f"opposite shift. {_peak_shift_text(peaks)}", data=["frequency_response"])
     out.figure("sdof_regimes", fig_sdof(sdof_free, wn),
                caption=f"SDOF free vibration with the car spring k = {k_car:g} N/m and the assumed "
                        f"mass m = {m_car:g} kg for each damping ratio (closed form).",

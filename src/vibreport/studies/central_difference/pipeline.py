@@ -28,6 +28,7 @@ def execute(inp: Inputs, out) -> None:
     ss_sim, ss_curve, sweep = steady_state.steady_state(sys_, s.exact, chk, s.cases, s.dt_crit,
                                                         ref.t_max, s.nm)
     fr = steady_state.frequency_response(s)
+    peaks = steady_state.resonance_peaks(sys_, fr)
     car = sdof_car.analyse(inp.sdof_car)
 
     # -- tables, with the source comparison after the system table
@@ -91,6 +92,7 @@ def execute(inp: Inputs, out) -> None:
     figures.draw_all(out, runs=runs, ref=ref, source_applicable=r["source_applicable"],
                      conv=conv, orders=orders, stability_curve=curve, dt_crit=s.dt_crit,
                      long_runs=long_runs, energy=energy, ss_curve=ss_curve, ss_sim=ss_sim, fr=fr,
+                     peaks=peaks,
                      omega_f=sys_.omega, sdof_free=car.free, wn=car.wn, m_car=m, k_car=k)
 
     # -- scalar results
@@ -106,5 +108,10 @@ def execute(inp: Inputs, out) -> None:
     r["energy_relative_residual_max"] = max(energy_rel.values())
     r["steady"] = steady_state.steady_summary(ss_sim, s.cases)
     r["sweep"] = sweep.to_dict(orient="records")
+    r["resonance_peaks"] = peaks
+    w_peak = next(p["omega_peak_rad_s"] for p in peaks if p["method"] == "exact")
+    r["below_resonance"] = steady_state.error_below_resonance(
+        sys_, w_peak, sorted({float(c.dt) for c in s.cases}))
+    r["dt_for_1pct_steady_error_s"] = steady_state.dt_for_steady_error(sys_, s.dt_crit, 0.01)
     r["early_time"] = model.early_time(runs, s.exact)
     r["sdof"] = {q: v for q, v, _ in car.properties}

@@ -46,10 +46,11 @@ def steady_state(sys_: System, ex: linear.HarmonicExact, chk: Checks, cases: tup
                 "newmark_average": run_newmark(sys_, dt, n, nm)}
         for method, h in runs.items():
             stable = method != "central_difference" or spectral_radius(sys_, dt) <= 1 + STABLE_TOL
-            bases = [("closed_form", closed(method, dt))]
-            if stable:
-                w = h.t >= t0 - 1e-12
-                bases.append(("simulation", harmonic_fit(h.t[w], h.x[w], sys_.omega)))
+            if not stable:  # no steady state: the closed form describes one never reached
+                continue
+            w = h.t >= t0 - 1e-12
+            bases = [("closed_form", closed(method, dt)),
+                     ("simulation", harmonic_fit(h.t[w], h.x[w], sys_.omega))]
             for basis, amp in bases:
                 for d in range(sys_.n):
                     rows.append({"method": method, "dt_s": dt, "dof": d + 1, "basis": basis,
@@ -74,15 +75,17 @@ def steady_state(sys_: System, ex: linear.HarmonicExact, chk: Checks, cases: tup
         cd, src = run_cd(sys_, dt, n, "current"), run_cd(sys_, dt, n, "new")
         nmk = run_newmark(sys_, dt, n, nm)
         rho = spectral_radius(sys_, dt)
+        stable = rho <= 1 + STABLE_TOL
+        cd_err = closed("central_difference", dt)[0] / X[0] - 1 if stable else float("nan")
         srows.append({
             "dt_s": float(dt), "dt_over_dt_crit": dt / dt_crit, "spectral_radius": rho,
-            "stable": rho <= 1 + STABLE_TOL,
+            "stable": stable,
             "max_error_central_difference_m": max_error(cd.x, x_ex),
             "max_error_source_convention_m": max_error(src.x, x_ex),
             "max_error_newmark_average_m": max_error(nmk.x, x_ex),
             "peak_x1_central_difference_m": float(np.max(cd.x[:, 0])),
             "peak_x1_newmark_average_m": float(np.max(nmk.x[:, 0])),
-            "steady_error_x1_central_difference": closed("central_difference", dt)[0] / X[0] - 1,
+            "steady_error_x1_central_difference": cd_err,  # blank when unstable
             "steady_error_x1_newmark_average": closed("newmark_average", dt)[0] / X[0] - 1})
     return sim, curve, pd.DataFrame(srows)
 
@@ -121,3 +124,61 @@ def frequency_response(s: Setup) -> pd.DataFrame:
                              "amplitude_m": float(np.abs(X[d]))})
     return pd.DataFrame(rows)
 
+
+
+def _x1_amplitude(sys_: System, method: str, w: float, dt: float) -> float:
+    M, C, K, F0 = sys_.M, sys_.C, sys_.K, sys_.F0
+    if method == "exact":
+        return float(np.abs(linear.harmonic_steady_state_amplitude(M, C, K, F0, w))[0])
+    f = (itg.central_difference_harmonic_amplitude if method == "central_difference"
+         else itg.newmark_harmonic_amplitude)
+    return float(np.abs(f(M, C, K, F0, w, dt))[0])
+
+
+def resonance_peaks(sys_: System, fr: pd.DataFrame) -> list[dict[str, Any]]:
+    """Load frequency of the x1 resonance peak per method and dt, refined from the grid of
+    ``fr`` with a bounded scalar search on the closed forms; ``shift`` against exact."""
+    from scipy.optimize import minimize_scalar
+
+    x1 = fr[fr.dof == 1]
+    peaks = []
+    for (method, dt), g in x1.groupby(["method", "dt_s"], sort=False):
+        w = g.omega_rad_s.to_numpy()
+        i = int(g.amplitude_m.to_numpy().argmax())
+        lo, hi = w[max(i - 1, 0)], w[min(i + 1, len(w) - 1)]
+        res = minimize_scalar(lambda v, m=method, d=dt: -_x1_amplitude(sys_, m, v, d),
+                              bounds=(lo, hi), method="bounded", options={"xatol": 1e-9})
+        peaks.append({"method": method, "dt_s": float(dt), "omega_peak_rad_s": float(res.x)})
+    w0 = next(p["omega_peak_rad_s"] for p in peaks if p["method"] == "exact")
+    for p in peaks:
+        p["shift"] = p["omega_peak_rad_s"] / w0 - 1
+    return peaks
+
+
+def error_below_resonance(sys_: System, omega_peak: float, dts: list[float],
+                          fraction: float = 0.85) -> dict[str, Any]:
+    """Steady x1 amplitude error of central difference with the load below the resonance."""
+    w = fraction * omega_peak
+    ex = _x1_amplitude(sys_, "exact", w, 0.0)
+    return {"omega_rad_s": w, "errors": {f"{dt:g}": _x1_amplitude(
+        sys_, "central_difference", w, dt) / ex - 1 for dt in dts}}
+
+
+def dt_for_steady_error(sys_: System, dt_crit: float, target: float = 0.01) -> float:
+    """Largest dt at which the central-difference steady amplitude error of every DOF stays
+    within ``target`` at the configured load frequency (bisection on the closed form)."""
+    X = np.abs(linear.harmonic_steady_state_amplitude(sys_.M, sys_.C, sys_.K, sys_.F0,
+                                                      sys_.omega))
+
+    def err(dt: float) -> float:
+        a = np.abs(itg.central_difference_harmonic_amplitude(sys_.M, sys_.C, sys_.K, sys_.F0,
+                                                             sys_.omega, dt))
+        return float(np.max(np.abs(a / X - 1)))
+
+    lo, hi = 1e-6 * dt_crit, 0.999 * dt_crit
+    if err(hi) <= target:
+        return hi
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if err(mid) <= target else (lo, mid)
+    return lo

@@ -56,9 +56,10 @@ def fig_time_comparison(df: pd.DataFrame, p: Params, confs: dict[str, PlateSet])
                 label=f"{name} {s.label}: Theta = {s.theta:.4f} rad")
     ax.set_xlabel("t (s)")
     ax.set_ylabel("theta (rad)")
-    ax.legend(loc="lower left", fontsize="small", ncols=2)
-    ax.set_ylim(-1.35 * max(p.theta_max, *(s.theta for s in confs.values())),
-                1.35 * max(p.theta_max, *(s.theta for s in confs.values())))
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", fontsize="small",
+               ncols=2)
+    ax.set_ylim(-1.15 * max(p.theta_max, *(s.theta for s in confs.values())),
+                1.15 * max(p.theta_max, *(s.theta for s in confs.values())))
     label_excitation(fig, p)
     return fig
 
@@ -118,7 +119,9 @@ def fig_design_chart(df: pd.DataFrame, p: Params, res: SearchResult, confs: dict
     kk = np.linspace(0.0, df["k_total_N_m"].max() * 1.05, 50)
     a2.plot(kk, (kk * p.R**2 - p.I_O * p.omega**2) / p.M0, "-", color="C0", lw=0.8,
             label="slope R^2/M0, intercept -I_O omega^2/M0")
-    a2.axhline(1 / p.theta_max, color="red", lw=1, label="+-1/theta_max")
+    a2.axhspan(-1 / p.theta_max, 1 / p.theta_max, color="red", alpha=0.12,
+               label=f"infeasible: |1/Theta| < 1/theta_max = {1 / p.theta_max:.3g} 1/rad")
+    a2.axhline(1 / p.theta_max, color="red", lw=1)
     a2.axhline(-1 / p.theta_max, color="red", lw=1)
     a2.set_xlabel("total plate stiffness k_T (N/m)")
     a2.set_ylabel("signed 1/Theta (1/rad)")
@@ -135,7 +138,12 @@ def fig_margin_chart(df: pd.DataFrame, p: Params, res: SearchResult,
     fig, ax = new_figure(figsize=(8.0, 4.0))
     x = np.arange(len(df))
     colors = np.where(df["within_limit"], "C2", "C3")
-    ax.bar(x, 100 * df["margin"].clip(lower=-100), color=colors)
+    above = df["above_resonance"].to_numpy(bool)
+    ax.bar(x[~above], 100 * df["margin"].clip(lower=-100)[~above], color=colors[~above],
+           label="below resonance")
+    if above.any():
+        ax.bar(x[above], 100 * df["margin"].clip(lower=-100)[above], color=colors[above],
+               hatch="///", edgecolor="k", lw=0.5, label="above resonance (f_n < f)")
     ax.axhline(0, color="k", lw=0.8)
     dm = design_margin
     ax.axhline(100 * dm, color="k", lw=0.8, ls="--",
@@ -194,6 +202,11 @@ def fig_plate_stress(df: pd.DataFrame, p: Params, res: SearchResult, sy: float, 
     fig, ax = new_figure(figsize=(8.0, 4.0))
     labels = [s.label for s in res.sets]
     x = {lab: i for i, lab in enumerate(labels)}
+    near = _near_labels(res)
+    for i, lab in enumerate(sorted(near, key=x.get)):
+        ax.axvspan(x[lab] - 0.5, x[lab] + 0.5, color="0.85", lw=0, label=(
+            "near resonance (f_n within +-20 % of f): undamped stress not meaningful"
+            if i == 0 else None))
     for typ, mk, col in (("thick", "o", "C0"), ("thin", "s", "C1")):
         sub = df[df["plate"] == typ]
         ax.semilogy([x[v] for v in sub["set"]], sub["sigma_MPa"], mk, color=col,
@@ -239,6 +252,29 @@ def fig_sensitivity(rb: Robustness, p: Params, s: PlateSet):
 # ---------------------------------------------------------------------------- all figures
 
 
+def _feasibility_example(design: pd.DataFrame, p: Params) -> str:
+    """The feasible set closest to the limit and the infeasible one next to it, in 1/Theta."""
+    d = design.assign(inv=design["dynamic_stiffness_per_M0_1_rad"].abs())
+    ok, bad = d[d["within_limit"]], d[~d["within_limit"]]
+    if ok.empty or bad.empty:
+        return "every set on one side"
+    a = ok.loc[ok["inv"].idxmin()]
+    b = bad.loc[bad["inv"].idxmax()]
+    return (f"{a['set']} at {a['inv']:.3g} 1/rad is feasible, {b['set']} at {b['inv']:.3g} "
+            "1/rad is not")
+
+
+def _near_labels(res: SearchResult, band: float = 0.2) -> set[str]:
+    """Sets with f_n within +-band of the drive frequency (as the grey band of the charts)."""
+    return {s.label for s in res.sets if abs(1.0 / s.beta - 1.0) <= band}
+
+
+def _near_resonance_max_MPa(stress: pd.DataFrame, res: SearchResult) -> float:
+    near = _near_labels(res)
+    sub = stress[stress["set"].isin(near)]
+    return float(sub["sigma_MPa"].max()) if len(sub) else 0.0
+
+
 def draw_all(out, *, p: Params, confs: dict[str, PlateSet], res: SearchResult, t: np.ndarray,
              wf: str, fig34: pd.DataFrame, named: pd.DataFrame, frf: pd.DataFrame,
              frf_cands: list[PlateSet], z_frf: float, f_alt: float, f_min: float, f_max: float,
@@ -267,11 +303,15 @@ def draw_all(out, *, p: Params, confs: dict[str, PlateSet], res: SearchResult, t
         f"{amplitude_label(p)}."), data=["frf"])
     out.figure("design_chart", fig_design_chart(design, p, res, confs, source_theta), caption=(
         "Design chart: Theta at the drive frequency for every set (left) and the signed inverse "
-        "amplitude, linear in k_T (right); feasible between the red lines in the right panel. "
-        f"Grey: the +-20 % resonance band. {amplitude_label(p)}."), data=["design_chart"])
+        "amplitude, linear in k_T (right). A set is feasible when Theta <= theta_max, i.e. "
+        f"|1/Theta| >= 1/theta_max = {1 / p.theta_max:.3g} 1/rad: outside the red band of the "
+        f"right panel ({_feasibility_example(design, p)}). Grey: the +-20 % resonance band. "
+        f"{amplitude_label(p)}."), data=["design_chart"])
     out.figure("margin_chart", fig_margin_chart(design, p, res, confs, design_margin), caption=(
         "Margin (theta_max - Theta)/theta_max of every set (green: within the limit; bars "
-        "clipped at -100 %), named sets annotated. " + amplitude_label(p) + "."),
+        "clipped at -100 %; hatched: above resonance, where the plates are softer than the "
+        "bowl's inertia at the drive frequency and Theta is mass-controlled), named sets "
+        "annotated. " + amplitude_label(p) + "."),
         data=["design_chart"])
     out.figure("startup", fig_startup(su, p, chosen), caption=(
         f"Start-up transient of the chosen set {chosen.label} from rest "
@@ -279,7 +319,10 @@ def draw_all(out, *, p: Params, confs: dict[str, PlateSet], res: SearchResult, t
         "against the gap limit band."), data=["startup"])
     out.figure("plate_stress", fig_plate_stress(stress, p, res, sy, se), caption=(
         "Plate bending stress at the steady amplitude of every set (log scale) against assumed "
-        "mild-steel yield and endurance limits."), data=["plate_stress"])
+        "mild-steel yield and endurance limits. Grey columns: sets with f_n within +-20 % of the "
+        "drive, where the undamped amplitude, and so the stress (up to "
+        f"{_near_resonance_max_MPa(stress, res):,.0f} MPa), reflects the resonance, not a "
+        "design."), data=["plate_stress"])
     out.figure("sensitivity", fig_sensitivity(rb, p, chosen), caption=(
         f"Tornado chart: Theta of the chosen set {chosen.label} for +-{100 * rb.step:g} % in each "
         f"input and for the assumed +-{rb.tol * 1e3:g} mm thickness tolerance."),

@@ -140,17 +140,21 @@ def variants(inp: Inputs, p: Params, confs: dict[str, PlateSet]) -> Variants:
     base_cv = inp.air_damping.formula
     alt_omega = 2 * math.pi * asm.drive_frequency_alt_Hz
     alt_c = air_damping_variants(inp, alt_omega)[base_cv]
+    other_inertia = 1.0 if p.inertia_factor != 1.0 else 0.5
+    inertia_label = "thin ring (I_O = m R^2)" if other_inertia == 1.0 else \
+        "solid disc (I_O = m R^2/2)"
     cases = [
         ("as configured", p),
         (f"amplitude read as {other_kind}", replace(p, amplitude_kind=other_kind)),
         (f"plates {other_bc}", replace(p, boundary=other_bc)),
         (f"drive {asm.drive_frequency_alt_Hz:g} Hz", replace(p, f=asm.drive_frequency_alt_Hz,
                                                              c_air=alt_c)),
+        (f"inertia of a {inertia_label}", replace(p, inertia_factor=other_inertia)),
     ]
     rows = []
     summary = {}
     other = None
-    keys = ("configured", "amplitude", "boundary", "frequency")
+    keys = ("configured", "amplitude", "boundary", "frequency", "inertia")
     for key, (label, q) in zip(keys, cases, strict=True):
         rs = search(q, inp.search.n_thick, inp.search.n_thin,
                     design_margin=asm.design_margin,
@@ -159,6 +163,7 @@ def variants(inp: Inputs, p: Params, confs: dict[str, PlateSet]) -> Variants:
         d = evaluate(q, confs["redesign"].n_thick, confs["redesign"].n_thin)
         row = {"variant": label, "amplitude_kind": q.amplitude_kind, "M0_N_m": q.M0,
                "boundary_condition": q.boundary, "frequency_Hz": q.f,
+               "inertia_factor": q.inertia_factor,
                "theta_original_rad": o.theta, "beta_original": o.beta,
                "theta_redesign_rad": d.theta, "beta_redesign": d.beta,
                "best_set": rs.best.label if rs.best else "none",

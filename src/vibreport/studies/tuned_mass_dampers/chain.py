@@ -111,7 +111,7 @@ def linearised_response(sys: System, damper: Damper, aref_mg: float) -> Linearis
 
     def at(z2: float) -> tuple[float, float, float]:
         ze, R = performance(sys, damper.f, z2)
-        return ze, R, sys.reduction(ze)
+        return ze, R, sys.response_ratio(ze)
 
     if damper.kind == "linear":
         ze, R, rho = at(damper.p)
@@ -157,9 +157,9 @@ def section3_chain(inp: Inputs) -> dict[str, float]:
     ze, R = performance(sys, f, z2)
     ze_exact = float(tmd_h2_closed_form(sys.mu, f, z2, sys.zeta1).zeta_e)
     ze0 = float(tmd_h2_closed_form(sys.mu, f, z2, 0.0).zeta_e)
-    a_hat = sec.aref_design_mg * sys.reduction(ze)
+    a_hat = sec.aref_design_mg * sys.response_ratio(ze)
     x_hat = a_hat * MG * sys.g_n / sys.Omega**2
-    x_hat_zeta1 = (sec.aref_design_mg * sys.reduction(ze_exact) * MG * sys.g_n
+    x_hat_zeta1 = (sec.aref_design_mg * sys.response_ratio(ze_exact) * MG * sys.g_n
                    / sys.Omega**2)
     xr_hat = R * x_hat
     sigma_r = xr_hat / sys.g_p
@@ -167,8 +167,10 @@ def section3_chain(inp: Inputs) -> dict[str, float]:
     return {
         "M_kg": sys.M, "Omega_rad_s": sys.Omega, "f": f, "zeta2": z2, "zeta_e": ze,
         "zeta_e_zeta1_0": ze0, "zeta_e_exact_zeta1": ze_exact, "R": R,
-        "a_hat_mg": a_hat, "reduction": 1 - a_hat / sec.aref_design_mg,
-        "reduction_exact_zeta1": 1 - sys.reduction(ze_exact),
+        "a_hat_mg": a_hat, "response_ratio": a_hat / sec.aref_design_mg,
+        "reduction": 1 - a_hat / sec.aref_design_mg,
+        "response_ratio_exact_zeta1": sys.response_ratio(ze_exact),
+        "reduction_exact_zeta1": 1 - sys.response_ratio(ze_exact),
         "x_hat_m": x_hat, "x_hat_exact_zeta1_m": x_hat_zeta1, "xr_hat_m": xr_hat,
         "sigma_r_m": sigma_r, "sigma_r_printed_m": printed_sigma_r,
         "C_chain": parameter_for_zeta2("v2", z2, sigma_r, sys.m, sys.Omega, f),
@@ -187,7 +189,7 @@ def section4_chain(inp: Inputs) -> dict[str, float]:
     M_total = sec.height_m * float(np.prod(sec.plan_m)) * sec.bulk_density_kg_m3
     z2 = zeta2_primary(sys, float(np.sqrt(sys.mu) / 2), f)
     ze, R = performance(sys, f, z2)
-    rho = sys.reduction(ze)
+    rho = sys.response_ratio(ze)
     ze_exact = float(tmd_h2_closed_form(sys.mu, f, z2, sys.zeta1).zeta_e)
     a_hat = sec.aref_10yr_mg * rho
     sigma_1 = a_hat * MG * sys.g_n / sys.g_p / sys.Omega**2
@@ -212,9 +214,10 @@ def section4_chain(inp: Inputs) -> dict[str, float]:
         "mode_exponent_implied": (M_total / sys.M - 1) / 2,
         "M_from_mode_exponent_kg": M_total / (2 * sec.mode_exponent + 1),
         "f": f, "f_rule": 1 / (1 + sys.mu), "zeta2": z2, "zeta_e": ze,
-        "zeta_e_exact_zeta1": ze_exact, "R": R, "reduction": rho,
-        "reduction_exact_zeta1": sys.reduction(ze_exact), "a_hat_mg": a_hat,
-        "a_hat_exact_zeta1_mg": sec.aref_10yr_mg * sys.reduction(ze_exact),
+        "zeta_e_exact_zeta1": ze_exact, "R": R, "response_ratio": rho, "reduction": 1 - rho,
+        "response_ratio_exact_zeta1": sys.response_ratio(ze_exact),
+        "reduction_exact_zeta1": 1 - sys.response_ratio(ze_exact), "a_hat_mg": a_hat,
+        "a_hat_exact_zeta1_mg": sec.aref_10yr_mg * sys.response_ratio(ze_exact),
         "sigma_1_m": sigma_1, "sigma_R_m": sigma_R, "C": C, "Fr_N": Fr,
         "k_required_N_m": k_req, "tmd_frequency_Hz": f * sys.fO,
         "m_water_kg": u.rho_w * u.B_m * u.D_m * u.L_m,

@@ -239,8 +239,8 @@ class System:
         """TMD stiffness for the tuning ratio ``f``, N/m."""
         return self.m * (f * self.Omega) ** 2
 
-    def reduction(self, zeta_e: float) -> float:
-        """Peak reduction ``sqrt(zeta1/(zeta1 + zeta_e))``."""
+    def response_ratio(self, zeta_e: float) -> float:
+        """Response ratio ``a_hat/a_ref = sqrt(zeta1/(zeta1 + zeta_e))``; the reduction is 1 - it."""
         return float(np.sqrt(self.zeta1 / (self.zeta1 + zeta_e)))
 
     def sigma1_ref(self, aref_mg) -> np.ndarray:
@@ -415,7 +415,7 @@ def parse(cfg: dict[str, Any]) -> Inputs:
         sec = cfg[name]
         _need(sec["mu"] > 0, f"{name}.mu", sec["mu"], "must be > 0 (mass ratio m/M)")
         _need(sec["zeta1"] > 0, f"{name}.zeta1", sec["zeta1"],
-              "must be > 0 (the reduction sqrt(zeta1/(zeta1 + zeta_e)) needs primary damping)")
+              "must be > 0 (the response ratio sqrt(zeta1/(zeta1 + zeta_e)) needs primary damping)")
         _need(sec["m_kg"] > 0, f"{name}.m_kg", sec["m_kg"], "must be > 0")
     _need(cfg["example_v2_250t"]["zeta2_design"] > 0, "example_v2_250t.zeta2_design",
           cfg["example_v2_250t"]["zeta2_design"], "must be > 0")

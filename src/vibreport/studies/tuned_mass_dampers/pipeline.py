@@ -73,7 +73,8 @@ def execute(inp: Inputs, out) -> None:
     s3_units.update({"C_chain": "N/(m/s)^2", "C_printed_sigma_r": "N/(m/s)^2"})
     out.table("section3_chain", _kv_table(s3, s3_units), caption=(
         "Section 3 chain (250 t V^2 TMD, 0.16 Hz): design point, reduction, peak motions and "
-        "the V^2 coefficient C from the recomputed and from the printed sigma_r."))
+        "the V^2 coefficient C from the recomputed and from the printed sigma_r. "
+        "response_ratio = a_hat/a_ref, reduction = 1 - a_hat/a_ref (as in every table)."))
     out.table("linearised", lin_table, caption=(
         "Linearised predictions (Rayleigh-energy equivalent zeta2, exact linear theory with "
         "zeta1 = 0 in zeta_e as in the source): peak acceleration a_hat and peak TMD motion "
@@ -81,7 +82,8 @@ def execute(inp: Inputs, out) -> None:
         show=False)
     out.table("section4_chain", _kv_table(s4, S4_UNITS), caption=(
         "Section 4 chain and U-tube summary (0.20 Hz building): design point, C, F_r, the "
-        "U-tube's m, C_L, k, air share, tuned air column H_t, 1000-year motions and pressures."))
+        "U-tube's m, C_L, k, air share, tuned air column H_t, 1000-year motions and pressures. "
+        "response_ratio = a_hat/a_ref, reduction = 1 - a_hat/a_ref (as in every table)."))
     out.table("monte_carlo", mc.table, caption=(
         "Monte Carlo of Figs 4 and 6: peak primary acceleration (pseudo-acceleration "
         "Omega_O^2 x1) and peak TMD relative motion; method sample_max = means of 30-min sample "

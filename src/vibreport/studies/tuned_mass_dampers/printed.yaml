@@ -181,8 +181,8 @@
   where: "Section 4, p. 697 (value lost in the OCR)"
   depends_on: [building_utube.mu, building_utube.f, constants]
   note: "value lost in the OCR; reconstructed."
-- id: s4.reduction
-  quantity: "reduction factor sqrt(zeta1/(zeta1 + zeta_e)), Section 4"
+- id: s4.response_ratio
+  quantity: "response ratio a_hat/a_ref = sqrt(zeta1/(zeta1 + zeta_e)), Section 4 (the source's 'reduction factor'; the reduction is 1 minus it)"
   unit: "-"
   value: 0.47
   where: "Section 4, p. 697"

@@ -69,7 +69,7 @@ def section4(out, s4: dict[str, Any]) -> None:
     out.compare("s2.M_over_building_mass", s4["M_over_total"])
     out.compare("s4.margin", s4["margin"])
     out.compare("s4.zeta_e", s4["zeta_e"])
-    out.compare("s4.reduction", s4["reduction"])
+    out.compare("s4.response_ratio", s4["response_ratio"])
     out.compare("s4.a_hat", s4["a_hat_mg"])
     out.compare("s4.m", s4["m_water_kg"])
     out.compare("s4.f", s4["f_rule"])
