@@ -124,3 +124,28 @@ def test_cd_accuracy_advice_and_resonance(default_results):
     # below the resonance central difference underestimates: about -0.9 % at dt = 0.04 s
     assert r["below_resonance"]["omega_rad_s"] == pytest.approx(8.04, abs=0.01)
     assert r["below_resonance"]["errors"]["0.04"] == pytest.approx(-0.00944, abs=5e-5)
+
+
+def test_tmd_claims_read_as_penalty_and_calibration(default_results):
+    out = default_results("tuned_mass_dampers")
+    c = pd.read_csv(out / "tables" / "claims.csv").set_index("id")
+    assert "calibration artefact" in c.loc["fig4_iii", "verdict"]
+    assert "gap of 12.4%" in c.loc["fig4_iii", "finding"]  # the linear TMD, theory exact
+    assert "0.3 to 13.1 % higher" in c.loc["fig4_i", "finding"]
+    assert "chosen by this study" in c.loc["fig4_i", "criterion"]
+    for name in ("fig4", "fig6"):
+        assert "pseudo-acceleration" in _caption(out, name)
+
+
+def test_tmd_detuning_and_damping_sensitivity(default_results):
+    out = default_results("tuned_mass_dampers")
+    s = pd.read_csv(out / "tables" / "design_sensitivity.csv")
+    det = s[s.case == "building frequency error"].set_index("building_frequency_factor")
+    assert det.loc[1.0, "a_hat_mg"] == pytest.approx(9.640, abs=5e-4)  # exact zeta_e, 20 mg
+    assert det.loc[0.95, "a_hat_mg"] == pytest.approx(10.266, abs=5e-4)
+    assert det.loc[1.05, "a_hat_mg"] == pytest.approx(10.377, abs=5e-4)
+    assert (det.a_hat_mg < 12.0).all()  # +-5 % detuning keeps the 12 milli-g target
+    dmp = s[s.case == "building damping"].set_index("zeta1")
+    assert dmp.loc[0.005, "a_hat_mg"] == pytest.approx(10.108, abs=5e-4)
+    assert dmp.loc[0.02, "a_hat_mg"] == pytest.approx(8.855, abs=5e-4)
+    assert dmp.loc[0.005, "a_hat_no_tmd_mg"] == pytest.approx(20 * 2**0.5, rel=1e-9)

@@ -305,3 +305,35 @@ def section4_with_utube(inp: Inputs) -> dict[str, float]:
     r1000 = linearised_response(sys, d, inp.building_utube.aref_1000yr_mg)
     s4.update(utube_1000yr(inp, r1000))
     return s4
+
+
+def design_sensitivity(inp: Inputs, detuning: tuple[float, ...] = (-0.05, 0.0, 0.05),
+                       zeta1_factors: tuple[float, ...] = (0.5, 1.0, 2.0)) -> pd.DataFrame:
+    """Section 4 design (linear theory at the design point) under building-frequency errors
+    and other building damping ratios.
+
+    A building frequency ``(1 + delta) Omega_O`` with the TMD unchanged gives the tuning
+    ``f/(1 + delta)`` and the primary-normalised ``zeta2/(1 + delta)``. A damping ratio
+    ``zeta1'`` with the same wind gives ``a_hat = a_ref sqrt(zeta1/(zeta1' + zeta_e))``
+    (a_ref is the no-TMD peak at the nominal ``zeta1``). ``zeta_e`` is exact with ``zeta1'``.
+    """
+    sys = system_of(inp, "building_utube")
+    sec = inp.building_utube
+    z2 = zeta2_primary(sys, float(np.sqrt(sys.mu) / 2), sec.f)
+    rows = []
+    for kind, values in (("building frequency error", detuning),
+                         ("building damping", zeta1_factors)):
+        for v in values:
+            d = v if kind == "building frequency error" else 0.0
+            z1 = sys.zeta1 * (v if kind == "building damping" else 1.0)
+            f, zeta2 = sec.f / (1 + d), z2 / (1 + d)
+            ze = float(tmd_h2_closed_form(sys.mu, f, zeta2, z1).zeta_e)
+            a = sec.aref_10yr_mg * float(np.sqrt(sys.zeta1 / (z1 + ze)))
+            rows.append({"case": kind, "building_frequency_factor": 1 + d, "zeta1": z1,
+                         "f": f, "zeta2": zeta2, "zeta_e": ze, "a_hat_mg": a,
+                         "a_hat_no_tmd_mg": sec.aref_10yr_mg * float(np.sqrt(sys.zeta1 / z1))})
+    df = pd.DataFrame(rows)
+    nominal = float(df.loc[(df.case == "building damping") & np.isclose(df.zeta1, sys.zeta1),
+                           "a_hat_mg"].iloc[0])
+    df["a_hat_rel"] = df["a_hat_mg"] / nominal - 1
+    return df

@@ -45,9 +45,9 @@ def linear_checks(out) -> None:
     """Spec section 6, checks 1-5 and 12."""
     cf, qd, ly = (fn(0.02, 0.9, 0.03) for fn in
                   (tmd_h2_closed_form, tmd_h2_quadrature, tmd_h2_lyapunov))
-    out.check("closed_form_zeta_e", "zeta_e closed form, mu=0.02 f=0.9 zeta2=0.03 (spec 6.1)",
+    out.check("closed_form_zeta_e", "zeta_e closed form, mu=0.02 f=0.9 zeta2=0.03 (tabulated reference value)",
               0.011981204, cf.zeta_e, 1e-9)
-    out.check("closed_form_R", "R closed form, mu=0.02 f=0.9 zeta2=0.03 (spec 6.1)", 4.468632,
+    out.check("closed_form_R", "R closed form, mu=0.02 f=0.9 zeta2=0.03 (tabulated reference value)", 4.468632,
               cf.R, 1e-6)
     out.check("quadrature_zeta_e", "zeta_e: numerical quadrature against closed form",
               cf.zeta_e, qd.zeta_e, 1e-10, rel=True)
@@ -66,7 +66,7 @@ def linear_checks(out) -> None:
     for mu, vals in spec.items():
         cl = tmd.h2_optimum(mu)
         for q, v in zip(("f", "zeta2", "zeta_e", "R"), vals, strict=True):
-            out.check(f"h2_opt_{q}_spec_mu{mu:g}", f"H2 optimum {q}, spec 6.2 value, mu = {mu:g}",
+            out.check(f"h2_opt_{q}_spec_mu{mu:g}", f"H2 optimum {q}, tabulated reference value, mu = {mu:g}",
                       v, getattr(cl, q), 5e-6 if q != "R" else 5e-5)
     for mu in (0.01, 0.02, 0.04, 0.08):
         fr = 1 / (1 + mu)
@@ -81,34 +81,34 @@ def linear_checks(out) -> None:
     for mu, ze, R in ((0.01, 0.0249988, 7.07089), (0.02, 0.0353484, 4.99951)):
         f_r, z_r = tmd.rule_design(mu)
         p = tmd.tmd_performance(mu, f_r, z_r)
-        out.check(f"rule_point_zeta_e_mu{mu:g}", f"zeta_e at the rule point, mu = {mu:g} (spec 6.3)",
+        out.check(f"rule_point_zeta_e_mu{mu:g}", f"zeta_e at the rule point, mu = {mu:g}",
                   ze, p.zeta_e, 1e-7)
-        out.check(f"rule_point_R_mu{mu:g}", f"R at the rule point, mu = {mu:g} (spec 6.3)", R, p.R,
+        out.check(f"rule_point_R_mu{mu:g}", f"R at the rule point, mu = {mu:g}", R, p.R,
                   1e-5)
     h = tmd_h2_closed_form(0.02, 0.9, 0.05, 0.01)
-    out.check("power_balance", "zeta_e = mu zeta2 R^2 with zeta1 = 0.01 (spec 6.4)", 0.0183840,
+    out.check("power_balance", "zeta_e = mu zeta2 R^2 with zeta1 = 0.01 ", 0.0183840,
               0.02 * 0.05 * h.R**2, 1e-7)
-    out.check("power_balance_zeta_e", "zeta_e closed form with zeta1 = 0.01 (spec 6.4)",
+    out.check("power_balance_zeta_e", "zeta_e closed form with zeta1 = 0.01 ",
               0.0183840, h.zeta_e, 1e-7)
     A, B = tmd_state_space(0.02, 0.9, 0.03)
-    out.check("velocity_identity", "Int g^2 |Hr|^2 dg = pi/(4 mu zeta2) (Lyapunov, spec 6.4)",
+    out.check("velocity_identity", "Int g^2 |Hr|^2 dg = pi/(4 mu zeta2) (Lyapunov)",
               np.pi / (4 * 0.02 * 0.03), h2_integral(A, B, np.eye(4)[3]), 1e-9, rel=True)
     mu, fr = 0.02, 1 / 1.02
     small = tmd_h2_closed_form(mu, fr, 1e-4)
     big = tmd_h2_closed_form(mu, fr, 10.0)
-    out.check("limit_small_zeta2", "zeta2 = 1e-4: zeta_e/zeta2 -> 1 + mu (spec 6.5)", 1.02,
+    out.check("limit_small_zeta2", "zeta2 = 1e-4: zeta_e/zeta2 -> 1 + mu", 1.02,
               small.zeta_e / 1e-4, 1e-4, rel=True)
-    out.check("limit_small_zeta2_R", "zeta2 = 1e-4: R -> sqrt((1+mu)/mu) (spec 6.5)",
+    out.check("limit_small_zeta2_R", "zeta2 = 1e-4: R -> sqrt((1+mu)/mu)",
               np.sqrt(1.02 / 0.02), small.R, 1e-3, rel=True)
-    out.check("limit_large_zeta2", "zeta2 = 10: zeta_e -> mu/(4(1+mu) zeta2) (spec 6.5)",
+    out.check("limit_large_zeta2", "zeta2 = 10: zeta_e -> mu/(4(1+mu) zeta2)",
               mu / (4 * 1.02 * 10), big.zeta_e, 1e-3, rel=True)
-    out.check("limit_large_zeta2_R", "zeta2 = 10: R -> 1/(2 sqrt(1+mu) zeta2) (spec 6.5)",
+    out.check("limit_large_zeta2_R", "zeta2 = 10: R -> 1/(2 sqrt(1+mu) zeta2)",
               1 / (2 * np.sqrt(1.02) * 10), big.R, 1e-3, rel=True)
     for mu, ze in ((0.01, 0.02274), (0.02, 0.03304)):
         f = 0.99 if mu == 0.01 else 0.98
         z = 0.05 if mu == 0.01 else 0.0707
         cfz = tmd_h2_closed_form(mu, f, z, 0.01).zeta_e
-        out.check(f"zeta1_effect_mu{mu:g}", f"exact zeta_e with zeta1 = 0.01, mu = {mu:g} (spec 6.12)",
+        out.check(f"zeta1_effect_mu{mu:g}", f"exact zeta_e with zeta1 = 0.01, mu = {mu:g}",
                   ze, cfz, 5e-6)
         out.check(f"zeta1_lyapunov_mu{mu:g}", f"exact zeta_e with zeta1: Lyapunov against closed "
                   f"form, mu = {mu:g}", cfz, tmd_h2_lyapunov(mu, f, z, 0.01).zeta_e, 1e-9, rel=True)
@@ -132,10 +132,10 @@ def linearisation_checks(out) -> None:
               2.5, float(lz.c_eq_rayleigh("linear", 2.5, 0.2, 1.1)), 1e-14, rel=True)
     out.check("linear_limit_harmonic", "harmonic energy method on a linear dashpot: c_eq = c",
               2.5, float(lz.c_eq_harmonic("linear", 2.5, 0.2, 1.1)), 1e-14, rel=True)
-    out.check("harmonic_v2_oracle", "harmonic V^2: c_eq = 8 c w a/(3 pi) (oracle 4.5)",
+    out.check("harmonic_v2_oracle", "harmonic V^2: c_eq = 8 c w a/(3 pi) (textbook harmonic equivalent damping)",
               8 * 2.5 * 1.1 * 0.2 / (3 * np.pi), float(lz.c_eq_harmonic("v2", 2.5, 0.2, 1.1)),
               1e-14, rel=True)
-    out.check("harmonic_friction_oracle", "harmonic friction: c_eq = 4 F/(pi w a) (oracle 4.5)",
+    out.check("harmonic_friction_oracle", "harmonic friction: c_eq = 4 F/(pi w a) (textbook harmonic equivalent damping)",
               4 * 2.5 / (np.pi * 1.1 * 0.2), float(lz.c_eq_harmonic("friction", 2.5, 0.2, 1.1)),
               1e-14, rel=True)
     sv = 1.1 * 0.2
@@ -158,7 +158,7 @@ def friction_lock_checks(out, locks: list[FrictionLock]) -> None:
         case, d, a_lock = lk.case, lk.damper, lk.a_lock_mg
         if case == "fig6" and abs(d.p - 5560) < 1e-9:
             out.check("friction_lockup_mg", "friction lock-up level 2 sqrt(1+mu) F_r f/(sqrt(2 pi) "
-                      "k) in milli-g, Fig. 6 damper (spec 6.13)", 6.71, a_lock, 0.005)
+                      "k) in milli-g, Fig. 6 damper", 6.71, a_lock, 0.005)
         out.check(f"friction_lockup_solver_{case}", "linearised solver: no slipping root at 0.99 "
                   "x the lock-up level, a root at 1.01 x (1 = both)", 1.0,
                   float((not lk.below.slipping) and lk.above.slipping), 0.0)
@@ -221,6 +221,6 @@ def mc_checks(out, inp: Inputs, runs: dict, halving: list[dict]) -> None:
         g = g.sort_values("dt_s", ascending=False)
         for q in ("a_peak_mg", "xr_peak_m"):
             out.check(f"dt_halving_{dmp}_{cal}_{q}", f"{dmp}, {cal}, {q}: dt/2 against dt "
-                      "(same forces; the spec requires < 0.5 %)", g[q].iloc[0], g[q].iloc[1],
+                      "(same forces; required: < 0.5 %)", g[q].iloc[0], g[q].iloc[1],
                       0.005, rel=True)
 

@@ -71,6 +71,11 @@ def _mean(values: list[Value]) -> Value:
             float(np.sqrt(np.sum([h**2 for _, h in values]))) / len(values))
 
 
+def _penalty(ratios: list[Value]) -> str:
+    v = [r for r, _ in ratios]
+    return f"{100 * (min(v) - 1):.1f} to {100 * (max(v) - 1):.1f} %"
+
+
 def _span(values: list[Value]) -> str:
     return f"{min(v for v, _ in values):.3f}-{max(v for v, _ in values):.3f}"
 
@@ -83,7 +88,8 @@ class _Claims:
         return {c: fn(c) for c in self.cals}
 
     def add(self, cid: str, claim: str, metric: str, source: str, values: dict[str, Value],
-            lin: float, criterion: str, holds: Callable[[float], bool], finding: str = "") -> None:
+            lin: float, criterion: str, holds: Callable[[float], bool], finding: str = "",
+            qualifier: str = "") -> None:
         S = values.get("sample_max", NAN2)
         G = values.get("gaussian", NAN2)
         ok_s = bool(np.isfinite(S[0]) and holds(S[0]))
@@ -91,6 +97,8 @@ class _Claims:
         verdict = ("reproduced (both bases)" if ok_s and ok_g else
                    "reproduced on the sample-max basis only" if ok_s else
                    "reproduced on the Gaussian basis only" if ok_g else "not reproduced")
+        if qualifier:
+            verdict = f"{verdict}, but {qualifier}"
         self.rows.append({"id": cid, "claim": claim, "metric": metric, "source": source,
                           "sim_S": S[0], "ci_S": S[1], "sim_G": G[0], "ci_G": G[1],
                           "linearised": lin, "criterion": criterion, "verdict": verdict,
@@ -111,8 +119,10 @@ def _fig4_claims(cl: _Claims, d: _Data, inp: Inputs) -> dict[str, float]:
         cl.add("fig4_i", "(i) the V^2 system compares favourably with the optimised linear TMD "
                "from perception level to 60 milli-g",
                "max over 5-60 mg of a_peak(V2)/a_peak(linear)", "'favourably'",
-               cl.metric(lambda c: max(acc_ratio(c))), np.nan, "<= 1.15", lambda x: x <= 1.15,
-               "ratio range (S): " + _span(acc_ratio(first)))
+               cl.metric(lambda c: max(acc_ratio(c))), np.nan,
+               "<= 1.15 (a threshold chosen by this study)", lambda x: x <= 1.15,
+               "the V^2 penalty: peaks " + _penalty(acc_ratio(first))
+               + " higher than the optimised linear TMD's at every level (S)")
     C4 = next((x.C for x in inp.simulation.cases["fig4"].dampers
                if x.type == "V2"), None)
     if C4 is not None:
@@ -135,11 +145,23 @@ def _fig4_claims(cl: _Claims, d: _Data, inp: Inputs) -> dict[str, float]:
         m = _mean(lin_sim(c, "xr_peak_m", "xr_hat_m"))
         return m[0] - 1, m[1]
 
+    finding = "a_lin/a_sim range (S): " + _span(lin_sim(first, "a_peak_mg", "a_hat_mg"))
+    qualifier = ""
+    if d.has("fig4", "linear"):
+        # the linear TMD, for which the theory is exact, against its own simulation
+        gap_lin = 1 - _mean([d.lin_over_sim("fig4", "linear", a, first, "a_peak_mg",
+                                            "a_hat_mg") for a in levels])[0]
+        gap_v2 = under(first)[0]
+        values["fig4_iii_gap_linear"] = gap_lin
+        finding += (f"; the linear TMD, for which the theory is exact, shows a gap of "
+                    f"{gap_lin:.1%} on the same basis")
+        if abs(gap_lin - gap_v2) <= 0.05:
+            qualifier = ("a calibration artefact: the linear TMD shows the same gap, so it "
+                         "is not a linearisation error")
     cl.add("fig4_iii", "(iii) the linearised predictions of the peak accelerations are about "
            "10 % lower than those from the simulation",
            "1 - mean over 5-60 mg of a_lin/a_sim (V2)", "0.10", cl.metric(under), np.nan,
-           "0.05 to 0.15", lambda x: 0.05 <= x <= 0.15,
-           "a_lin/a_sim range (S): " + _span(lin_sim(first, "a_peak_mg", "a_hat_mg")))
+           "0.05 to 0.15", lambda x: 0.05 <= x <= 0.15, finding, qualifier)
     cl.add("fig4_iv", "(iv) the predicted TMD motions of the linearised model are about 20 % "
            "higher than the simulated ones", "mean over 5-60 mg of xr_lin/xr_sim - 1 (V2)",
            "0.20", cl.metric(over), np.nan, "0.10 to 0.30", lambda x: 0.10 <= x <= 0.30,

@@ -43,8 +43,10 @@ def fig3(chart: pd.DataFrame, maxima: pd.DataFrame, den_hartog: pd.DataFrame, lo
         ax1.plot(g["zeta2"], g["zeta_e"], color=c, label=f"μ = {mu:g}")
         ax2.plot(g["zeta2"], g["R"], color=c, label=f"μ = {mu:g}")
         m = maxima[maxima["mu"] == mu]
-        ax1.plot(m["zeta2"], m["zeta_e"], "o", color=c, mfc="none")
-        ax2.plot(m["zeta2"], m["R"], "o", color=c, mfc="none")
+        # larger than the source's diamonds, which sit at the same point, and drawn above them
+        ax1.plot(m["zeta2"], m["zeta_e"], "o", color=c, mfc="none", ms=12, mew=1.4, zorder=6,
+                 label="maximum ζₑ (exact)" if i == 0 else None)
+        ax2.plot(m["zeta2"], m["R"], "o", color=c, mfc="none", ms=12, mew=1.4, zorder=6)
     d = den_hartog
     ax1.plot(d["zeta2"], d["zeta_e"], "x", color="k", label="Den Hartog (harmonic) optimum")
     mark_source_value(ax1, maxima["zeta2_rule"], maxima["zeta_e_rule"],
@@ -87,20 +89,20 @@ def response_figure(title: str, mc: pd.DataFrame, lin: pd.DataFrame, basis: str,
         if mc_other is not None and not mc_other.empty:
             o = mc_other[mc_other["damper"] == kind].sort_values("aref_mg")
             other = "Gaussian" if basis == "sample_max" else "sample-max"
-            ax1.plot(o["aref_mg"], o["a_peak_mg"], "-.", color=c, lw=0.9, alpha=0.8,
-                     label=f"{NAMES[kind]}, simulation ({other} basis)")
-            ax2.plot(o["aref_mg"], o["xr_peak_m"], "-.", color=c, lw=0.9, alpha=0.8)
+            for ax, col in ((ax1, "a_peak_mg"), (ax2, "xr_peak_m")):
+                ax.plot(o["aref_mg"], o[col], "-.", color=c, lw=0.9, alpha=0.8,
+                        label=f"{NAMES[kind]}, simulation ({other} basis)")
         li = lin[lin["damper"] == kind].sort_values("aref_mg")
         if markers_at:
             li = li[np.isin(li["aref_mg"], markers_at)]
-            ax1.plot(li["aref_mg"], li["a_hat_mg"], "s", color=c, mfc="none", ms=8,
-                     label=f"{NAMES[kind]}, linearised")
-            ax2.plot(li["aref_mg"], li["xr_hat_m"], "s", color=c, mfc="none", ms=8)
+            for ax, col in ((ax1, "a_hat_mg"), (ax2, "xr_hat_m")):
+                ax.plot(li["aref_mg"], li[col], "s", color=c, mfc="none", ms=8,
+                        label=f"{NAMES[kind]}, linearised")
         else:
             ls = ":" if kind == "linear" else "--"
             lab = "linear theory (source method)" if kind == "linear" else "linearised"
-            ax1.plot(li["aref_mg"], li["a_hat_mg"], ls, color=c, label=f"{NAMES[kind]}, {lab}")
-            ax2.plot(li["aref_mg"], li["xr_hat_m"], ls, color=c)
+            for ax, col in ((ax1, "a_hat_mg"), (ax2, "xr_hat_m")):
+                ax.plot(li["aref_mg"], li[col], ls, color=c, label=f"{NAMES[kind]}, {lab}")
     for ax, i in ((ax1, 1), (ax2, 2)):
         pts = [(p[0], p[i]) for p in source_points or [] if np.isfinite(p[i])]
         if pts:
@@ -117,9 +119,9 @@ def response_figure(title: str, mc: pd.DataFrame, lin: pd.DataFrame, basis: str,
     basis_txt = ("peaks = mean of 30-min sample maxima, a_ref = mean peak without TMD"
                  if basis == "sample_max" else "peaks = g_p σ (Gaussian basis)")
     ax1.set_title(f"{title}\n({basis_txt}; error bars: 95 % CI)", fontsize=9)
-    ax1.set_ylabel("peak acceleration with TMD (milli-g)")
+    ax1.set_ylabel("peak pseudo-acceleration Ω_O² x₁ with TMD (milli-g)")
     ax2.set_ylabel("peak TMD relative motion x̂ᵣ (m)")
-    ax2.set_xlabel("reference peak acceleration without TMD a_ref (milli-g)")
+    ax2.set_xlabel("reference peak pseudo-acceleration without TMD a_ref (milli-g)")
     ax1.legend(fontsize=7, loc="upper left", frameon=True, framealpha=0.9)
     ax2.legend(fontsize=7, loc="upper left")
     return fig
@@ -140,7 +142,7 @@ def scan_figure(scans: pd.DataFrame, basis: str, source_values: dict[str, float]
         ax.plot(s["param"], s["a_hat_lin_mg"], "--", color=COLORS[kind], label="linearised")
         ax.axvline(source_values[name], color="k", ls=":", lw=0.8, label="source value")
         ax.set_xlabel(f"{sym} ({unit})")
-        ax.set_ylabel("peak acceleration (milli-g)")
+        ax.set_ylabel("peak pseudo-acceleration Ω_O² x₁ (milli-g)")
         ax.set_title(f"{name}: a_ref = {s['aref_mg'].iloc[0]:g} milli-g", fontsize=9)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
@@ -161,9 +163,10 @@ def draw_all(out, *, inp: Inputs, chart2: pd.DataFrame, f_opt2: float, fig3_data
         "diamonds: the source's rule values at f = 1/(1+mu)."), data=["fig2_chart"])
     out.figure("fig3", fig3(fig3_data.chart, fig3_data.maxima, fig3_data.den_hartog,
                             inp.linear_charts.fig3.zeta2_axis == "log", norm), caption=(
-        "Fig. 3 regenerated: performance at f = 1/(1+mu). Circles: maxima (zeta_e = sqrt(mu)/4); "
-        "diamonds: the source's rule point; crosses: Den Hartog's harmonic optimum evaluated "
-        "under random load (extension)."), data=["fig3_chart", "fig3_maxima"])
+        "Fig. 3 regenerated: performance at f = 1/(1+mu). Large circles: the exact maxima "
+        "(zeta_e = sqrt(mu)/4 at zeta2 = sqrt(mu)/2); diamonds inside them: the source's rule "
+        "point, on or next to the maximum; crosses: Den Hartog's harmonic optimum "
+        "evaluated under random load (extension)."), data=["fig3_chart", "fig3_maxima"])
     e3, e4 = inp.example_v2_250t, inp.building_utube
     t4 = table[(table["case"] == "fig4") & (table["method"] == basis)]
     o4 = table[(table["case"] == "fig4") & (table["method"] != basis)]
@@ -173,7 +176,8 @@ def draw_all(out, *, inp: Inputs, chart2: pd.DataFrame, f_opt2: float, fig3_data
         f"Fig. 4: 250 t V² TMD, μ = {e3.mu:g}, f_O = {e3.fO_Hz:g} Hz", t4, l4, basis, None,
         [(e3.aref_10yr_mg, "10 yr"), (e3.aref_1000yr_mg, "1000 yr")],
         [(e3.aref_design_mg, 6.95, 0.503)], o4), caption=(
-        "Fig. 4 regenerated: peak building acceleration (upper) and peak TMD motion (lower) of "
+        "Fig. 4 regenerated: peak building pseudo-acceleration Omega_O^2 x1 (upper) and peak TMD "
+        "motion (lower) of "
         "the V^2 and the linear TMD; dashed/dotted: linearised / linear theory (zeta1 = 0 in zeta_e as "
         "in the source), markers: "
         "simulation with 95 % CI (dash-dotted: the other calibration basis); diamonds: the "
@@ -186,7 +190,8 @@ def draw_all(out, *, inp: Inputs, chart2: pd.DataFrame, f_opt2: float, fig3_data
         l6, basis, [float(a) for a in e4.linearized_points_mg],
         [(e4.aref_10yr_mg, "10 yr"), (e4.aref_1000yr_mg, "1000 yr")],
         [(e4.aref_1000yr_mg, np.nan, 0.648)], o6), caption=(
-        "Fig. 6 regenerated: simulated peak acceleration and TMD motion (lines with 95 % CI) "
+        "Fig. 6 regenerated: simulated peak pseudo-acceleration Omega_O^2 x1 and TMD motion "
+        "(lines with 95 % CI) "
         "and the linearised predictions at 20 and 70 milli-g (squares), as in the source; "
         "diamond: the source's 1000-year x_hat_r = 0.648 m."), data=["monte_carlo", "linearised"])
     out.figure("optimisation_scans", scan_figure(scan_df, basis, {

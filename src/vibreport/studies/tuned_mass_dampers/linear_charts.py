@@ -71,7 +71,7 @@ def fig3_data(c3: Fig3, norm: str) -> Fig3Data:
 
 
 def check_value_tables() -> tuple[pd.DataFrame, pd.DataFrame]:
-    """zeta_e and R at the spec's check points of Figs 2 and 3 (primary normalisation)."""
+    """zeta_e and R at fixed check points of Figs 2 and 3 (primary normalisation)."""
     rows = [{"mu": FIG2_CHECK["mu"], "zeta2": z, "f": f,
              "zeta_e": tmd_h2_closed_form(FIG2_CHECK["mu"], f, z).zeta_e,
              "R": tmd_h2_closed_form(FIG2_CHECK["mu"], f, z).R}

@@ -55,10 +55,10 @@ def execute(inp: Inputs, out) -> None:
         "Fig. 3 maxima: at f = 1/(1+mu) the best zeta2 gives zeta_e = sqrt(mu)/4 exactly; the "
         "source's rule point zeta2 = sqrt(mu)/2 and its exact zeta_e, R."))
     out.table("fig2_check_values", check2, caption=(
-        "Fig. 2 check values (mu = 0.02, zeta1 = 0, primary normalisation) at the spec's grid."),
+        "Fig. 2 check values (mu = 0.02, zeta1 = 0, primary normalisation) on a fixed check grid."),
         show=False)
     out.table("fig3_check_values", check3, caption=(
-        "Fig. 3 check values at f = 1/(1+mu) (primary normalisation) at the spec's grid."),
+        "Fig. 3 check values at f = 1/(1+mu) (primary normalisation) on a fixed check grid."),
         show=False)
     out.table("linear_optimum", optimum, caption=(
         f"Exact H2 optimum (numerical maximisation of zeta_e, zeta1 = 0) against the source's "
@@ -80,6 +80,12 @@ def execute(inp: Inputs, out) -> None:
         "zeta1 = 0 in zeta_e as in the source): peak acceleration a_hat and peak TMD motion "
         "x_hat_r = g_p sigma_r. state = 'no slip': the friction TMD is locked (a_hat = a_ref)."),
         show=False)
+    sens = chain.design_sensitivity(inp)
+    out.table("design_sensitivity", sens, caption=(
+        "Section 4 design at the 10-year level (linear theory, zeta_e exact with zeta1): the "
+        "peak pseudo-acceleration a_hat when the building frequency is 5 % off the design "
+        "value (TMD unchanged) and when the building damping zeta1 is half or twice the "
+        "assumed 1 % (same wind; a_hat_no_tmd_mg: the peak without TMD)."))
     out.table("section4_chain", _kv_table(s4, S4_UNITS), caption=(
         "Section 4 chain and U-tube summary (0.20 Hz building): design point, C, F_r, the "
         "U-tube's m, C_L, k, air share, tuned air column H_t, 1000-year motions and pressures. "
@@ -101,7 +107,7 @@ def execute(inp: Inputs, out) -> None:
         "Time-step halving (same continuous forces): nonlinear Fig. 6 dampers at the 1000-year "
         "level, dt = T_O/dt_per_period and half of it."), show=False)
     out.table("linearised_vs_simulated", mc.side_by_side, caption=(
-        "Linearised predictions against the simulation at every level (spec 4.2 tables): peak "
+        "Linearised predictions against the simulation at every level: peak "
         "acceleration and TMD motion, sample-max (S) and Gaussian (G) basis with 95 % "
         "half-widths."), show=60)
     out.table("claims", claims_df, caption=(
@@ -125,6 +131,7 @@ def execute(inp: Inputs, out) -> None:
     for lk in locks:
         r[f"friction_lock_mg_{lk.case}"] = lk.a_lock_mg
     r["s4"] = s4
+    r["design_sensitivity"] = sens.to_dict(orient="records")
     points = mc.points
     r["mc_sample_steps"] = int(sum(run.sample_steps for run in mc.runs.values()))
     r["mc_basis"] = basis
