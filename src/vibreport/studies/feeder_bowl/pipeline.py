@@ -73,7 +73,10 @@ def execute(inp: Inputs, out) -> None:
                        f"+-{100 * band:.0f} % of the drive; startup_peak_bound_rad = 2 Theta, the "
                        "undamped start-up peak from rest; role marks the source's sets and the "
                        "chosen ones." + above),
-              show=40)
+              show=40, columns=["n_thick", "n_thin", "k_total_N_m", "f_n_Hz", "freq_ratio",
+                                "theta_rad", "within_limit", "margin", "sigma_thick_MPa",
+                                "sigma_thin_MPa", "startup_within_limit", "above_resonance",
+                                "near_resonance", "role"])
     out.table("damped_amplitudes", damped,
               caption=("Steady amplitude with damping: air (the source's formula, units "
                        "inconsistent) and assumed structural damping ratios. rel_reduction = "
