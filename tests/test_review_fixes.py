@@ -149,3 +149,16 @@ def test_tmd_detuning_and_damping_sensitivity(default_results):
     assert dmp.loc[0.005, "a_hat_mg"] == pytest.approx(10.108, abs=5e-4)
     assert dmp.loc[0.02, "a_hat_mg"] == pytest.approx(8.855, abs=5e-4)
     assert dmp.loc[0.005, "a_hat_no_tmd_mg"] == pytest.approx(20 * 2**0.5, rel=1e-9)
+
+
+def test_cd_damped_modes(default_results):
+    """One mode oscillates (1.52 Hz, zeta 0.117), the other is overdamped: the undamped
+    1.23 and 3.60 Hz match no visible resonance."""
+    out = default_results("central_difference")
+    t = pd.read_csv(out / "tables" / "damped_modes.csv")
+    osc = t[t.kind == "oscillating pair"]
+    assert len(osc) == 1
+    assert osc.f_d_Hz.iloc[0] == pytest.approx(1.5185, abs=1e-4)
+    assert osc.zeta.iloc[0] == pytest.approx(0.11714, abs=1e-5)
+    real = t[t.kind == "real (overdamped)"].sort_values("time_constant_s")
+    np.testing.assert_allclose(real.time_constant_s, [1 / 132.26625, 1 / 2.4830348], rtol=1e-6)

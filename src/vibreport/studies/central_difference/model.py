@@ -107,6 +107,25 @@ def system_table(s: Setup) -> tuple[pd.DataFrame, dict[str, Any]]:
     return table, results
 
 
+def damped_modes_table(lam: np.ndarray) -> pd.DataFrame:
+    """The eigenvalues of the state matrix as damped modes: an oscillating pair gives the
+    natural frequency |lambda|, damping ratio -Re/|lambda| and damped frequency Im; a real
+    root (an overdamped mode) gives a time constant -1/Re."""
+    rows = []
+    for v in sorted(lam, key=lambda z: (abs(z.imag) == 0, -z.real)):
+        if v.imag < 0:
+            continue
+        osc = v.imag > 0
+        wn = abs(v)
+        rows.append({"eigenvalue_real_1_s": v.real, "eigenvalue_imag_rad_s": v.imag,
+                     "kind": "oscillating pair" if osc else "real (overdamped)",
+                     "omega_n_rad_s": wn if osc else float("nan"),
+                     "zeta": -v.real / wn if osc else float("nan"),
+                     "f_d_Hz": v.imag / (2 * np.pi) if osc else float("nan"),
+                     "time_constant_s": -1.0 / v.real})
+    return pd.DataFrame(rows)
+
+
 # --------------------------------------------------------------------------- case runs
 
 

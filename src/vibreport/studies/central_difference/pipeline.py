@@ -36,6 +36,13 @@ def execute(inp: Inputs, out) -> None:
     out.table("system", system,
               caption="Undamped natural frequencies (by mode) and the exact steady-state amplitude "
                       "and phase relative to sin(omega t) (by DOF).")
+    lam = np.asarray(system_results["state_eigenvalues_real"]) + 1j * np.asarray(
+        system_results["state_eigenvalues_imag"])
+    out.table("damped_modes", model.damped_modes_table(lam),
+              caption="Damped modes: eigenvalues of the state matrix [[0, I], [-M^-1 K, "
+                      "-M^-1 C]]. The undamped frequencies above set the stability limit; the "
+                      "resonance seen in the frequency response is the oscillating pair, and a "
+                      "pair of real roots is a mode that is overdamped and never rings.")
     replay, source_results = source.compare_all(sys_, out)
     r.update(source_results)
     if len(replay):
