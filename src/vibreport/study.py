@@ -63,9 +63,9 @@ __all__ = [
     "load_printed",
     "package_versions",
     "run_study",
+    "status_contradiction",
     "validate_config",
     "validate_config_cached",
-    "status_contradiction",
 ]
 
 #: Status of a source number: the one rule, stated identically in the README, the
