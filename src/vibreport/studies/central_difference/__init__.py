@@ -25,9 +25,9 @@ STUDY = StudyInfo(
     source="000_5e973eddb04ba214.txt",
     source_title=("On the sinusoidal vibration of automobiles, B.Sc. project, Federal "
                   "University of Agriculture, Abeokuta, January 2014"),
-    summary=("The source's hand-worked central-difference examples, recomputed to the last "
-             "printed digit, with the exact solution, convergence, stability limit and the "
-             "time-step claim tested."),
+    summary=("The source's hand-worked central-difference examples recomputed: five hand "
+             "slips, a load sampled one step early and, for the source's system, accuracy "
+             "rather than stability setting the step (1 % amplitude error at dt = 0.019 s)."),
 )
 
 

@@ -39,10 +39,10 @@ STUDY = StudyInfo(
     source_title=("Green, C. and Kreul, J. (2009). Vibratory Feeder Bowl Analysis. The Journal "
                   "of Undergraduate Research (South Dakota State University), Vol. 7, Art. 7, "
                   "pp. 65-73"),
-    summary=("Torsional 1-DOF feeder bowl on leaf-spring plates: the source's redesign "
-             "(5 thick + 1 thin plates) reproduced and confirmed as the best set of the "
-             "inventory under its own model; damping negligible, but start-up overshoot and "
-             "plate stress break the limits."),
+    summary=("Torsional 1-DOF feeder bowl on leaf-spring plates: under the source's own, "
+             "uncalibrated model its redesign (5 thick + 1 thin plates) is the best set, but the "
+             "0.09 rad target stresses the plates about 13 times beyond yield; measure the "
+             "existing bowl's amplitude before choosing."),
 )
 
 
