@@ -266,12 +266,13 @@ def test_sdof_tables(cd):
     props = cd["table"]("sdof_properties").set_index("quantity").value
     expected = {"omega_n": 8.246211, "f_n": 1.312425, "T_n": 0.761948, "c_critical": 4123.106,
                 "static_deflection_g9.81": 0.144265, "dt_crit_central_difference": 0.242536,
-                "omega_tyre_alone": 26.833, "dt_crit_tyre_alone": 0.074536,
                 "k_spring_tyre_in_series": 15533, "omega_spring_tyre_in_series": 7.8824,
                 "omega_d_zeta_0.25": 7.984360, "amplitude_ratio_per_cycle_zeta_0.25": 0.19744}
     for q, v in expected.items():
         # the spec prints 5-7 significant digits: relative 5e-5 covers the coarsest
         assert props[q] == pytest.approx(v, rel=5e-5), q
+    # the tyre acts on the unsprung mass: a tyre-alone limit for the body has no meaning
+    assert not any("tyre_alone" in q for q in props.index)
     conv = cd["table"]("sdof_convergence").set_index(["zeta", "x0_m", "dt_s"]).max_abs_error_m
     spec = {0.0: (8.050e-4, 2.009e-4, 5.019e-5), 0.25: (1.661e-4, 4.155e-5, 1.038e-5),
             1.0: (2.578e-4, 6.443e-5, 1.610e-5), 2.0: (2.991e-4, 7.464e-5, 1.864e-5)}

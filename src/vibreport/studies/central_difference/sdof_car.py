@@ -59,8 +59,7 @@ def analyse(car: SdofCar) -> SdofResult:
         ("omega_n", wn, "rad/s"), ("f_n", wn / (2 * np.pi), "Hz"), ("T_n", 2 * np.pi / wn, "s"),
         ("c_critical", cc, "N s/m"), ("static_deflection_g9.81", m * 9.81 / k, "m"),
         ("dt_crit_central_difference", 2.0 / wn, "s"),
-        ("omega_tyre_alone", np.sqrt(kt / m), "rad/s"),
-        ("dt_crit_tyre_alone", 2.0 / np.sqrt(kt / m), "s"),
+        # no "tyre alone" row: the tyre acts on the unsprung wheel mass, not on this body mass
         ("k_spring_tyre_in_series", k_eq, "N/m"), ("omega_spring_tyre_in_series",
                                                    np.sqrt(k_eq / m), "rad/s"),
     ]
