@@ -34,25 +34,33 @@ def cd(default_results):
 
 
 def test_status_counts(cd):
-    """Spec section 4 summary: all final matrices, loads and Example 2 values reproduced."""
+    """All final matrices, loads and Example 2 values reproduced; the hand slips are source errors."""
     counts = cd["comparison"].status.value_counts().to_dict()
-    assert counts == {"reproduced": 137, "close": 8, "not_reproducible": 1}
+    assert counts == {"reproduced": 135, "source_error": 11}
+    assert set(cd["comparison"].kind) == {"printed"}
     x = cd["comparison"][cd["comparison"].id.str.contains(r"\.x\[")]
     assert len(x) == 14
-    assert x.status.value_counts().to_dict() == {"reproduced": 12, "close": 2}
-    assert set(x[x.status == "close"].id) == {"ex1.t0.08.x[0]", "ex1.t0.12.x[0]"}
+    assert x.status.value_counts().to_dict() == {"reproduced": 11, "source_error": 3}
+    assert set(x[x.status == "source_error"].id) == {
+        "ex1.t0.08.x[0]", "ex1.t0.12.x[0]", "ex1.t0.16.x[0]"}
+    errors = cd["comparison"][cd["comparison"].status == "source_error"]
+    assert errors.note.str.startswith("source error: ").all()
+    # the five slips are each named on the row that carries them first
+    named = " ".join(errors.note)
+    for slip in ("32150", "12500", "0.02680 for 0.02660", "1.4112 instead of 14.112", "3050.64"):
+        assert slip in named, slip
 
 
 @pytest.mark.parametrize(("pid", "status", "rel"), [
     # rel = (computed - printed)/printed from the spec's recomputed values (4 digits)
-    ("ex1.aM[0,0]", "close", 31250 / 32150 - 1),
-    ("ex1.cM[1,1]", "not_reproducible", 9.0),
-    ("ex1.t0.08.x[0]", "close", 0.0266026 / 0.02680 - 1),
-    ("ex1.t0.12.x[0]", "close", 0.0568320 / 0.05717 - 1),
+    ("ex1.aM[0,0]", "source_error", 31250 / 32150 - 1),
+    ("ex1.cM[1,1]", "source_error", 9.0),
+    ("ex1.t0.08.x[0]", "source_error", 0.0266026 / 0.02680 - 1),
+    ("ex1.t0.12.x[0]", "source_error", 0.0568320 / 0.05717 - 1),
     ("ex1.t0.12.x[1]", "reproduced", 0.0117067 / 0.01176 - 1),
-    ("ex1.t0.16.x[0]", "reproduced", 0.0922242 / 0.09213 - 1),
+    ("ex1.t0.16.x[0]", "source_error", 0.0922242 / 0.09213 - 1),
     ("ex1.t0.16.minus_Tx[1]", "reproduced", 934.492 / 938.844 - 1),
-    ("ex1.t0.16.Rx[1]", "close", 412.012 / 418.7875 - 1),
+    ("ex1.t0.16.Rx[1]", "source_error", 412.012 / 418.7875 - 1),
     ("ex1.Pinv[1,1]", "reproduced", 5.38721 / 5.39 - 1),
     ("ex2.t0.15.x[0]", "reproduced", 0.0918900 / 0.09188 - 1),
     ("ex2.detP", "reproduced", 0.0),
@@ -205,7 +213,10 @@ def test_dt_sweep_table(cd):
         assert row.max_error_source_convention_m == pytest.approx(se, rel=1e-3)
         assert row.max_error_newmark_average_m == pytest.approx(nme, rel=1e-3)
         assert row.peak_x1_newmark_average_m == pytest.approx(nmp, abs=5e-6)
-        assert row.steady_error_x1_central_difference == pytest.approx(sscd, abs=5e-5)
+        if row.stable:
+            assert row.steady_error_x1_central_difference == pytest.approx(sscd, abs=5e-5)
+        else:  # unstable: no steady state (the spec's 0.3442 is the closed form of none)
+            assert np.isnan(row.steady_error_x1_central_difference)
         assert row.steady_error_x1_newmark_average == pytest.approx(ssnm, abs=5e-5)
     assert not s.loc[0.09, "stable"] and s.loc[0.0885, "stable"]
 
@@ -255,12 +266,13 @@ def test_sdof_tables(cd):
     props = cd["table"]("sdof_properties").set_index("quantity").value
     expected = {"omega_n": 8.246211, "f_n": 1.312425, "T_n": 0.761948, "c_critical": 4123.106,
                 "static_deflection_g9.81": 0.144265, "dt_crit_central_difference": 0.242536,
-                "omega_tyre_alone": 26.833, "dt_crit_tyre_alone": 0.074536,
                 "k_spring_tyre_in_series": 15533, "omega_spring_tyre_in_series": 7.8824,
                 "omega_d_zeta_0.25": 7.984360, "amplitude_ratio_per_cycle_zeta_0.25": 0.19744}
     for q, v in expected.items():
         # the spec prints 5-7 significant digits: relative 5e-5 covers the coarsest
         assert props[q] == pytest.approx(v, rel=5e-5), q
+    # the tyre acts on the unsprung mass: a tyre-alone limit for the body has no meaning
+    assert not any("tyre_alone" in q for q in props.index)
     conv = cd["table"]("sdof_convergence").set_index(["zeta", "x0_m", "dt_s"]).max_abs_error_m
     spec = {0.0: (8.050e-4, 2.009e-4, 5.019e-5), 0.25: (1.661e-4, 4.155e-5, 1.038e-5),
             1.0: (2.578e-4, 6.443e-5, 1.610e-5), 2.0: (2.991e-4, 7.464e-5, 1.864e-5)}
@@ -314,7 +326,8 @@ def test_results_for_the_template(cd):
     np.testing.assert_allclose(sorted(r["state_eigenvalues_real"]),
                                [-132.266, -2.48303, -1.12536, -1.12536], rtol=5e-6)
     assert r["load_phase_lead_deg"]["example_1"] == pytest.approx(28.6, abs=0.05)
-    assert r["displacement_counts"]["reproduced"] == 12
+    assert r["displacement_counts"]["reproduced"] == 11
+    assert r["displacement_counts"]["source_error"] == 3
     assert r["source_applicable"] is True
 
 
