@@ -463,3 +463,104 @@ bump_loads_and_sizing:
     max_spring_candidates: 500000  # wire diameters x indices x turns
     max_bootstrap_samples: 200000
     max_cfd_points: 1000           # cfd.velocity_m_s / force_N entries (leave-one-out and bootstrap)
+
+nonlinear_transmissibility:
+  enabled: true
+  # M x'' + c_n |x'|^n sgn x' + k_m |x|^m sgn x = P sin(w t), SI units (figures show mm).
+  # k_m = spring.ref_force / spring.ref_deflection**m, c_n = damper.ref_force / damper.ref_velocity**n
+  system:
+    mass: 206.0                       # kg (source 3.6 / 3.8.4)
+    spring:
+      form: sign_preserving           # F_s = k_m |x|^m sgn(x) (source writes k x^m)
+      ref_deflection: 1.0e-3          # m, X_ref
+      ref_force: 1000.0               # N at X_ref for every m (source "k = 1000 N/mm", 3.6.3)
+      design_power: 3.0               # m of the designed spring (source 3.6.3, 3.7.2)
+    damper:
+      form: sign_preserving           # F_d = c_n |v|^n sgn(v)
+      ref_velocity: 1.0               # m/s, V_ref
+      ref_force: 103555.16            # N at V_ref for every n (source Cd, 3.8.2)
+      design_power: 0.8               # n of the designed damper (source 3.8.4)
+  linearization:
+    spring: energy                    # solid curves: energy (source, 2/(m+1)) | harmonic_balance (gamma(m))
+    damper: energy                    # identical to harmonic balance for the damper
+    overlay: [harmonic_balance]       # dashed curves on the reproduced figures
+  sweeps:
+    r: {start: 0.05, stop: 5.0, num: 1000, spacing: log}
+    fig_3_9_wn_vs_X:
+      m: [0.5, 1.0, 1.5, 2.0, 2.5, 3.0]
+      X: {start: 1.0e-4, stop: 2.0e-2, num: 400, spacing: linear}   # m
+    fig_3_10_tr_vs_r_m:
+      n: 1.0
+      m: [1.0, 1.5, 2.0, 2.5, 3.0]
+      X: [1.0e-2, 1.0e-3]                                            # m; main panel first
+    fig_3_11_tr_vs_r_n:
+      m: 1.0
+      n: [0.2, 0.4, 0.6, 0.8, 1.0]
+      X: [1.0e-2, 1.0e-3]
+    fig_3_12_tr_vs_r_X:
+      m: 3.0
+      n: 0.8
+      X: [1.0e-3, 2.0e-3, 5.0e-3, 1.0e-2, 2.0e-2]
+    fig_3_13_linear_vs_nonlinear:
+      linear: {m: 1.0, n: 1.0}
+      nonlinear: {m: 3.0, n: 0.8}
+      X: [1.0e-3, 1.0e-2]
+      r0: {start: 0.05, stop: 20.0, num: 1500, spacing: log}        # w / w_n0
+    fig_3_14_zoom:
+      r0: {start: 0.0, stop: 1.5, num: 600, spacing: linear}
+  forced_response:
+    illustrative_damper_ref_force: 2870.54   # N at ref_velocity: zeta = 0.1 for m = n = 1 (assumed)
+    cases:                                   # damper: source | illustrative; P in N (source 3.6 / 3.6.1)
+      - {m: 3.0, n: 1.0, damper: illustrative, P: [2060.0]}
+      - {m: 3.0, n: 0.8, damper: illustrative, P: [2060.0]}
+      - {m: 1.0, n: 1.0, damper: illustrative, P: [2060.0]}
+      - {m: 3.0, n: 0.8, damper: source, P: [2060.0, 61665.72]}
+      - {m: 1.0, n: 1.0, damper: source, P: [2060.0, 61665.72]}
+    omega: {start: 10.0, stop: 1200.0, num: 1200, spacing: log}   # rad/s
+    criteria: [harmonic_balance, energy]
+    root_scan: {decades_below_XD: 12.0, samples: 3000}
+    max_root_evaluations: 3.0e8                     # budget: cases x P x criteria x omega x samples
+  time_domain:
+    rtol: 1.0e-9                     # error per step relative to the running amplitude (compiled Dormand-Prince 5(4))
+    atol: 1.0e-15                    # m (and m/s scaled by w)
+    regularization_rel: 1.0e-4       # eps = 1e-4 X w in the damper law when n < 1
+    regularization_check_rel: 1.0e-3 # second eps for the regularization check (6.11)
+    steady_state_tol: 1.0e-8         # |dx|/X + |dv|/(w X) over one period
+    max_periods: 3000
+    samples_per_period: 4096
+    points:                          # [m, n, damper, P (N), w (rad/s)]; started from every stable root
+      - [1.0, 1.0, source, 2060.0, 70.0]
+      - [3.0, 1.0, source, 61665.72, 100.0]
+      - [3.0, 1.0, source, 61665.72, 300.0]
+      - [3.0, 1.0, source, 61665.72, 600.0]
+      - [3.0, 0.8, source, 61665.72, 100.0]
+      - [3.0, 0.8, source, 61665.72, 300.0]
+      - [2.0, 1.0, source, 61665.72, 100.0]
+      - [2.0, 1.0, source, 61665.72, 300.0]
+      - [1.0, 1.0, illustrative, 2060.0, 70.0]
+      - [3.0, 1.0, illustrative, 2060.0, 100.0]
+      - [3.0, 1.0, illustrative, 2060.0, 150.0]
+      - [3.0, 1.0, illustrative, 2060.0, 180.0]
+      - [3.0, 1.0, illustrative, 2060.0, 250.0]
+      - [3.0, 0.8, illustrative, 2060.0, 150.0]
+      - [2.0, 1.0, illustrative, 2060.0, 100.0]
+      - [0.5, 1.0, illustrative, 2060.0, 40.0]
+      - [1.0, 0.5, illustrative, 2060.0, 60.0]
+      - [1.0, 0.2, illustrative, 2060.0, 60.0]
+      - [1.0, 0.2, illustrative, 2060.0, 140.0]
+    sweep: {m: 3.0, n: 1.0, damper: illustrative, P: 2060.0, omega: [80.0, 230.0], step: 2.0,
+            refine_step: 0.25, refine_window: 2.0, refine_near_folds: true}
+    unstable_start_omega: [150.0, 180.0]   # rad/s, sweep case started on the middle root
+    prescribed_X_overlay: {X: 1.0e-2, m: 3.0, n: [1.0, 0.8], damper: source,
+                           r: [0.5, 1.0, 2.0], criteria: [energy, harmonic_balance]}
+    reference: {method: DOP853, rtol: 1.0e-10, atol: 1.0e-15, cases: [T2, T12, T20]}
+    max_periods_budget: 1.5e6        # worst case: runs x max_periods
+  multi_harmonic:
+    n_harmonics: [1, 2, 4, 8]        # odd harmonics kept: 1, 3, ..., 2 n_h - 1 (strictly increasing)
+    aft_samples: 256                 # time samples per period of the AFT evaluation
+    cases:                           # continuation in w from omega[0] to omega[1], rad/s
+      - {m: 3.0, n: 1.0, damper: illustrative, P: 2060.0, omega: [20.0, 300.0]}
+      - {m: 1.0, n: 0.2, damper: illustrative, P: 2060.0, omega: [20.0, 200.0]}
+    step: 0.02                       # initial arclength step (scaled unknowns)
+    max_steps: 3000                  # per case and harmonic count
+    max_cost: 5.0e9                  # budget: cases x n_harmonics x max_steps x (2 n_h)^2 x aft_samples

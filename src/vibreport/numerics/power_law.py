@@ -1,0 +1,303 @@
+"""Equivalent linearization and first-harmonic response of power-law springs and dampers.
+
+Elements (sign preserving, powers ``m, n > 0``)::
+
+    F_s(x) = k_m |x|^m sgn(x)        F_d(v) = c_n |v|^n sgn(v)
+
+**Equivalent coefficients** for ``x = X sin(theta)``:
+
+* damper, equal energy per cycle (= first-harmonic balance of the quadrature part):
+  ``c_eq = gamma(n) c_n (X w)^(n-1)``,
+  ``gamma(p) = (4/pi) int_0^(pi/2) cos^(p+1) = (2/sqrt(pi)) Gamma(p/2+1)/Gamma(p/2+3/2)``;
+  ``gamma(2) = 8/(3 pi)`` is the V^2 damper and ``gamma(0) = 4/pi`` Coulomb friction
+  (:mod:`vibreport.numerics.linearization`, ``c_eq_harmonic``);
+* spring, equal potential energy at the turning point (``energy``):
+  ``k_eq = 2/(m+1) k_m X^(m-1)``;
+* spring, first-harmonic balance / describing function (``harmonic_balance``):
+  ``k_eq = gamma(m) k_m X^(m-1)`` (``3/4`` for the cubic spring);
+* the exact free-oscillation (backbone) frequency
+  ``w^2 = kappa_ex(m) k_m X^(m-1)/M``, ``kappa_ex = (pi/(2 J))^2 2/(m+1)``,
+  ``J = Gamma(1/p) Gamma(1/2)/(p Gamma(1/p+1/2))``, ``p = m+1``.
+
+**Prescribed force** ``P``: every positive root of the first-harmonic amplitude equation
+``G(X) = S^2 + D^2 - P^2``, ``S = kappa k_m X^m - M w^2 X``, ``D = gamma(n) c_n w^n X^n``.
+All roots lie in ``(0, X_D]``, ``X_D = (P/(gamma(n) c_n w^n))^(1/n)``; they are bracketed
+on a log grid (with a tangency guard) and refined by a vectorized Illinois (bracketed
+secant) iteration. A root is stable iff ``G'(X) > 0`` (slow flow of the averaged
+equations); folds are ``G = G' = 0``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import integrate, optimize, special
+
+__all__ = [
+    "CRITERIA",
+    "ForcedRoots",
+    "PowerLawSystem",
+    "backbone",
+    "cubic_discriminant_folds",
+    "cubic_oracle_roots",
+    "folds",
+    "forced_roots",
+    "gamma_factor",
+    "gamma_factor_quadrature",
+    "kappa",
+    "kappa_exact",
+    "prescribed_amplitude",
+    "spring_J",
+]
+
+#: spring linearization criteria
+CRITERIA = ("energy", "harmonic_balance")
+
+
+# --------------------------------------------------------------------------- factors
+
+
+def gamma_factor(p):
+    """``gamma(p) = (4/pi) int_0^(pi/2) cos^(p+1)(t) dt`` (closed form), dimensionless."""
+    p = np.asarray(p, dtype=float)
+    return 2.0 / np.sqrt(np.pi) * np.exp(special.gammaln(p / 2 + 1) - special.gammaln(p / 2 + 1.5))
+
+
+def gamma_factor_quadrature(p: float) -> float:
+    """:func:`gamma_factor` by adaptive quadrature (test oracle)."""
+    val = integrate.quad(lambda t: math.cos(t) ** (p + 1), 0.0, math.pi / 2,
+                         epsabs=0.0, epsrel=1e-13, limit=200)[0]
+    return 4.0 / math.pi * val
+
+
+def spring_J(m):
+    """``J(m) = int_0^1 (1 - u^(m+1))^(-1/2) du`` (closed form)."""
+    p = np.asarray(m, dtype=float) + 1.0
+    return np.exp(special.gammaln(1 / p) + special.gammaln(0.5) - np.log(p)
+                  - special.gammaln(1 / p + 0.5))
+
+
+def kappa(m, criterion: str):
+    """Spring linearization factor: ``2/(m+1)`` (energy) or ``gamma(m)`` (harmonic balance)."""
+    m = np.asarray(m, dtype=float)
+    if criterion == "energy":
+        return 2.0 / (m + 1.0)
+    if criterion == "harmonic_balance":
+        return gamma_factor(m)
+    raise ValueError(f"unknown criterion {criterion!r}; one of {CRITERIA}")
+
+
+def kappa_exact(m):
+    """Factor of the exact backbone ``w^2 = kappa_ex k_m X^(m-1)/M``."""
+    m = np.asarray(m, dtype=float)
+    return (np.pi / (2 * spring_J(m))) ** 2 * 2.0 / (m + 1.0)
+
+
+# --------------------------------------------------------------------------- system
+
+
+@dataclass(frozen=True)
+class PowerLawSystem:
+    """``M x'' + c_n |x'|^n sgn x' + k_m |x|^m sgn x = P sin(w t)`` (SI)."""
+
+    M: float  #: kg
+    k_m: float  #: N/m^m
+    m: float
+    c_n: float  #: N s^n/m^n
+    n: float
+
+    def k_eq(self, X, criterion: str):
+        """Equivalent stiffness, N/m (independent of the frequency)."""
+        return kappa(self.m, criterion) * self.k_m * np.asarray(X, dtype=float) ** (self.m - 1)
+
+    def c_eq(self, X, w):
+        """Equivalent dashpot, N s/m."""
+        return gamma_factor(self.n) * self.c_n * (np.asarray(X, float) * np.asarray(w, float)) ** (
+            self.n - 1)
+
+    def w_n(self, X, criterion: str):
+        """Amplitude-dependent natural frequency ``sqrt(k_eq/M)``, rad/s."""
+        return np.sqrt(self.k_eq(X, criterion) / self.M)
+
+    def zeta_eq(self, X, w, criterion: str):
+        """Equivalent damping ratio ``c_eq/(2 sqrt(k_eq M))``."""
+        return self.c_eq(X, w) / (2 * np.sqrt(self.k_eq(X, criterion) * self.M))
+
+
+def backbone(sys: PowerLawSystem, X, kind: str):
+    """Backbone ``w(X)``, rad/s: ``energy``, ``harmonic_balance`` or ``exact``."""
+    X = np.asarray(X, dtype=float)
+    kap = kappa_exact(sys.m) if kind == "exact" else kappa(sys.m, kind)
+    return np.sqrt(kap * sys.k_m * X ** (sys.m - 1) / sys.M)
+
+
+def prescribed_amplitude(sys: PowerLawSystem, X, w, criterion: str) -> dict[str, np.ndarray]:
+    """The source's (3.14)-(3.17) at amplitude ``X`` and frequency ``w`` (broadcast).
+
+    Returns ``TR`` (first-harmonic force transmissibility), ``phase`` (the lag ``phi`` of
+    ``x = X sin(wt - phi)``, in ``[0, pi]``), ``P`` (force needed, N), ``w_n`` and ``r``.
+    """
+    X, w = np.broadcast_arrays(np.asarray(X, float), np.asarray(w, float))
+    k = sys.k_eq(X, criterion)
+    cw = sys.c_eq(X, w) * w
+    s = k - sys.M * w**2
+    TR = np.sqrt(k**2 + cw**2) / np.sqrt(s**2 + cw**2)
+    wn = np.sqrt(k / sys.M)
+    return {"TR": TR, "phase": np.arctan2(cw, s), "P": X * np.sqrt(s**2 + cw**2),
+            "w_n": wn, "r": w / wn}
+
+
+# --------------------------------------------------------------------------- forced response
+
+
+@dataclass(frozen=True)
+class ForcedRoots:
+    """All first-harmonic roots on a frequency grid (flat, one row per root)."""
+
+    w: np.ndarray  #: rad/s
+    X: np.ndarray  #: m
+    stable: np.ndarray  #: bool
+    index: np.ndarray  #: index into the frequency grid
+    count: np.ndarray  #: number of roots per grid frequency
+
+
+def _G(sys, kap, gam, P, X, w):
+    S = kap * sys.k_m * X**sys.m - sys.M * w**2 * X
+    D = gam * sys.c_n * w**sys.n * X**sys.n
+    return S * S + D * D - P * P
+
+
+def _dG(sys, kap, gam, P, X, w):
+    S = kap * sys.k_m * X**sys.m - sys.M * w**2 * X
+    D = gam * sys.c_n * w**sys.n * X**sys.n
+    return 2 * S * (sys.m * kap * sys.k_m * X ** (sys.m - 1) - sys.M * w**2) + 2 * D * sys.n * D / X
+
+
+def _illinois(f, a, b, fa, fb, iters: int = 200, rtol: float = 1e-15):
+    """Vectorized Illinois (bracketed secant) on brackets ``[a, b]`` with ``fa fb <= 0``."""
+    side = np.zeros(a.shape, dtype=int)
+    for _ in range(iters):
+        denom = fb - fa
+        c = np.where(denom != 0, b - fb * (b - a) / np.where(denom != 0, denom, 1.0), 0.5 * (a + b))
+        c = np.clip(c, np.minimum(a, b), np.maximum(a, b))
+        fc = f(c)
+        left = np.sign(fc) == np.sign(fa)  # root in [c, b]
+        a, fa, b, fb = (np.where(left, c, a), np.where(left, fc, fa),
+                        np.where(left, b, c), np.where(left, fb, fc))
+        # Illinois: halve the stale end's value when the same side is kept twice
+        fb = np.where(left & (side == 1), fb * 0.5, fb)
+        fa = np.where(~left & (side == -1), fa * 0.5, fa)
+        side = np.where(left, 1, -1)
+        if np.all((np.abs(b - a) <= rtol * np.maximum(np.abs(a), 1.0)) | (fc == 0)):
+            break
+    return np.where(np.abs(fa) < np.abs(fb), a, b)
+
+
+def forced_roots(sys: PowerLawSystem, P: float, w, criterion: str, *,
+                 decades: float = 12.0, samples: int = 3000) -> ForcedRoots:
+    """Every positive root of ``G(X; w) = 0`` at each frequency of ``w`` (rad/s).
+
+    Log grid from ``X_D 10^-decades`` to ``X_D e^0.01`` (``samples`` points), sign changes
+    refined in ``ln X``; tangency guard at sampled local minima of ``G/P^2`` in (0, 1e-2).
+    """
+    w = np.atleast_1d(np.asarray(w, dtype=float))
+    kap = float(kappa(sys.m, criterion))
+    gam = float(gamma_factor(sys.n))
+    lnXD = np.log(P / (gam * sys.c_n * w**sys.n)) / sys.n
+    s = lnXD[:, None] + np.linspace(-decades * np.log(10.0), 0.01, samples)[None, :]
+    g = _G(sys, kap, gam, P, np.exp(s), w[:, None]) / P**2
+    sg = np.sign(g)
+    iw, js = np.nonzero(sg[:, :-1] * sg[:, 1:] < 0)
+    # exact zeros on the grid
+    iz, jz = np.nonzero(g[:, 1:-1] == 0)
+    brackets = [(iw, s[iw, js], s[iw, js + 1])]
+    # tangency guard: a dip below zero between samples
+    loc = (g[:, 1:-1] < g[:, :-2]) & (g[:, 1:-1] < g[:, 2:]) & (g[:, 1:-1] > 0) & (g[:, 1:-1] < 1e-2)
+    for i, j in zip(*np.nonzero(loc), strict=True):
+        lo, hi = s[i, j], s[i, j + 2]
+        fun = lambda t, i=i: _G(sys, kap, gam, P, math.exp(t), w[i]) / P**2  # noqa: E731
+        res = optimize.minimize_scalar(fun, bounds=(lo, hi), method="bounded",
+                                       options={"xatol": 1e-14})
+        if res.fun < 0:
+            brackets.append((np.array([i, i]), np.array([lo, res.x]), np.array([res.x, hi])))
+    ii = np.concatenate([b[0] for b in brackets])
+    a = np.concatenate([b[1] for b in brackets])
+    b = np.concatenate([b[2] for b in brackets])
+
+    def f(t):
+        return _G(sys, kap, gam, P, np.exp(t), w[ii]) / P**2
+
+    roots = _illinois(f, a, b, f(a), f(b)) if len(ii) else np.zeros(0)
+    ii = np.concatenate([ii, iz])
+    roots = np.concatenate([roots, s[iz, jz + 1]])
+    order = np.lexsort((roots, ii))
+    ii, X = ii[order], np.exp(roots[order])
+    stable = _dG(sys, kap, gam, P, X, w[ii]) > 0
+    count = np.bincount(ii, minlength=len(w))
+    return ForcedRoots(w=w[ii], X=X, stable=stable, index=ii, count=count)
+
+
+def folds(sys: PowerLawSystem, P: float, w_grid, criterion: str, **scan) -> list[dict]:
+    """Fold (jump) points ``G = G' = 0`` between grid frequencies where the root count changes.
+
+    Each fold: ``w`` (rad/s), ``X`` (the coalescing amplitude, m) and ``X_jump`` (the
+    remaining root the response jumps to, m).
+    """
+    w_grid = np.asarray(w_grid, dtype=float)
+    fr = forced_roots(sys, P, w_grid, criterion, **scan)
+    kap = float(kappa(sys.m, criterion))
+    gam = float(gamma_factor(sys.n))
+    out = []
+    for i in np.nonzero(np.diff(fr.count) != 0)[0]:
+        inside = i if fr.count[i] > fr.count[i + 1] else i + 1
+        Xs = fr.X[fr.index == inside]
+        if len(Xs) < 3:
+            continue
+        gaps = np.diff(np.log(Xs))
+        j = int(np.argmin(gaps))
+        s0 = 0.5 * (np.log(Xs[j]) + np.log(Xs[j + 1]))
+        w0 = w_grid[inside]
+        scale_w = w0
+
+        def eqs(y):
+            X, w = math.exp(y[0]), y[1] * scale_w
+            return [_G(sys, kap, gam, P, X, w) / P**2,
+                    X * _dG(sys, kap, gam, P, X, w) / P**2]
+
+        sol, info, ier, _ = optimize.fsolve(eqs, [s0, 1.0], full_output=True, xtol=1e-13)
+        Xf, wf = math.exp(sol[0]), sol[1] * scale_w
+        others = forced_roots(sys, P, [wf], criterion, **scan).X
+        far = others[np.abs(np.log(others / Xf)) > 0.05]
+        out.append({"w": wf, "X": Xf, "X_jump": float(far[0]) if len(far) else math.nan,
+                    "converged": ier == 1})
+    return out
+
+
+def cubic_oracle_roots(sys: PowerLawSystem, P: float, w: float, criterion: str) -> np.ndarray:
+    """Roots for ``m = 3, n = 1`` from the cubic in ``z = X^2`` (companion matrix)."""
+    if sys.m != 3.0 or sys.n != 1.0:
+        raise ValueError("the cubic oracle needs m = 3 and n = 1")
+    A, B, C = float(kappa(3.0, criterion)) * sys.k_m, sys.M * w**2, sys.c_n * w
+    z = np.roots([A * A, -2 * A * B, B * B + C * C, -P * P])
+    z = z[(np.abs(z.imag) < 1e-9 * np.abs(z)) & (z.real > 0)].real
+    return np.sort(np.sqrt(z))
+
+
+def cubic_discriminant_folds(sys: PowerLawSystem, P: float, w_lo: float, w_hi: float,
+                             criterion: str, num: int = 4000) -> np.ndarray:
+    """Fold frequencies (m = 3, n = 1): zeros of the cubic's discriminant in ``w``."""
+    A = float(kappa(3.0, criterion)) * sys.k_m
+
+    def disc(w):
+        a, b = A * A, -2 * A * sys.M * w**2
+        c, d = (sys.M * w**2) ** 2 + (sys.c_n * w) ** 2, -P * P
+        return (18 * a * b * c * d - 4 * b**3 * d + b * b * c * c - 4 * a * c**3
+                - 27 * a * a * d * d)
+
+    ws = np.linspace(w_lo, w_hi, num)
+    dv = disc(ws)
+    idx = np.nonzero(np.sign(dv[:-1]) * np.sign(dv[1:]) < 0)[0]
+    return np.array([optimize.brentq(disc, ws[i], ws[i + 1], xtol=1e-13, rtol=1e-15)
+                     for i in idx])

@@ -1,0 +1,93 @@
+"""Prescribed-force response (first harmonic, both criteria): roots, stability, folds, TR."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from vibreport.numerics import power_law as pl
+
+from .inputs import Damper, Inputs
+from .transmissibility import system
+
+
+def _tr(sys, X, w, criterion):
+    k = sys.k_eq(X, criterion)
+    cw = sys.c_eq(X, w) * w
+    return X * np.sqrt(k**2 + cw**2)
+
+
+def roots_table(inp: Inputs) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """``forced_response.csv`` (one row per root) and ``folds.csv``."""
+    f = inp.forced
+    rows, fold_rows = [], []
+    for case in f.cases:
+        s = system(inp, case.m, case.n, case.damper)
+        for P in case.P:
+            for crit in f.criteria:
+                r = pl.forced_roots(s, P, f.omega, crit, decades=f.decades, samples=f.samples)
+                rows.append(pd.DataFrame({
+                    "criterion": str(crit), "damper": str(case.damper), "m": case.m, "n": case.n,
+                    "P_N": P, "w_rad_s": r.w, "X_m": r.X, "stable": r.stable,
+                    "TR": _tr(s, r.X, r.w, crit) / P, "n_roots": r.count[r.index]}))
+                if np.any(r.count > 1):
+                    for fo in pl.folds(s, P, f.omega, crit, decades=f.decades, samples=f.samples):
+                        fold_rows.append({"criterion": str(crit), "damper": str(case.damper),
+                                          "m": case.m, "n": case.n, "P_N": P, "w_rad_s": fo["w"],
+                                          "X_m": fo["X"], "X_jump_m": fo["X_jump"]})
+    folds = pd.DataFrame(fold_rows, columns=["criterion", "damper", "m", "n", "P_N", "w_rad_s",
+                                             "X_m", "X_jump_m"])
+    return pd.concat(rows, ignore_index=True), folds
+
+
+def single_root_tr(inp: Inputs, m, n, damper, P, w, criterion="harmonic_balance"):
+    """(TR, X) of the single (or lowest) root at each ``w`` (for the P4 values)."""
+    s = system(inp, m, n, damper)
+    r = pl.forced_roots(s, P, np.atleast_1d(w), criterion, decades=inp.forced.decades,
+                        samples=inp.forced.samples)
+    first = np.r_[0, np.cumsum(r.count)[:-1]]
+    X = r.X[first]
+    return _tr(s, X, r.w[first], criterion) / P, X
+
+
+def design_comparison(inp: Inputs, w=(10.0, 30.0, 70.0, 150.0, 300.0, 600.0, 1200.0),
+                      candidates=((1.0, 1.0), (3.0, 0.8), (3.0, 1.0), (1.0, 0.8), (2.0, 1.0),
+                                  (1.0, 0.5))) -> pd.DataFrame:
+    """``design_comparison.csv``: TR_1 (harmonic balance) of candidate (m, n), source damper."""
+    Ps = sorted({P for c in inp.forced.cases if c.damper is Damper.SOURCE for P in c.P})
+    rows = []
+    for m, n in candidates:
+        for P in Ps:
+            t, X = single_root_tr(inp, m, n, Damper.SOURCE, P, np.asarray(w))
+            for wi, ti, xi in zip(w, t, X, strict=True):
+                rows.append({"m": m, "n": n, "damper": "source", "P_N": P, "w_rad_s": wi,
+                             "TR_1": ti, "X_m": xi})
+    return pd.DataFrame(rows)
+
+
+def trust_map(inp: Inputs, ms=(0.5, 1.0, 1.5, 2.0, 2.5, 3.0), ns=(0.2, 0.5, 0.8, 1.0),
+              Ps=(2060.0, 20600.0, 61665.72), damper=Damper.ILLUSTRATIVE) -> pd.DataFrame:
+    """``trust_map.csv``: max over w of |X_E/X_HB - 1| (lowest root) and the flags.
+
+    Harmonic balance is the reference where the time domain confirms it (n >= 0.5,
+    section 6.9); below n = 0.5 a single harmonic is itself off (flag ``low_n``).
+    """
+    w = np.geomspace(inp.forced.omega[0], inp.forced.omega[-1], 300)
+    rows = []
+    for m in ms:
+        for n in ns:
+            s = system(inp, m, n, damper)
+            for P in Ps:
+                res = {}
+                for crit in ("energy", "harmonic_balance"):
+                    r = pl.forced_roots(s, P, w, crit, decades=inp.forced.decades, samples=600)
+                    first = np.r_[0, np.cumsum(r.count)[:-1]]
+                    res[crit] = (r.X[first], int(np.max(r.count)))
+                err = float(np.max(np.abs(res["energy"][0] / res["harmonic_balance"][0] - 1)))
+                multi = max(res["energy"][1], res["harmonic_balance"][1]) > 1
+                verdict = ("low_n" if n < 0.5 else "jump" if multi else
+                           "energy_ok" if err < 0.05 else "use_harmonic_balance")
+                rows.append({"m": m, "n": n, "damper": str(damper), "P_N": P,
+                             "max_rel_diff_energy_vs_hb": err, "multivalued": multi,
+                             "verdict": verdict})
+    return pd.DataFrame(rows)

@@ -1,0 +1,487 @@
+"""The config section of ``nonlinear_transmissibility``, parsed and checked once.
+
+Every size a user can set (grid points, root-scan samples, time-domain runs,
+harmonics, continuation steps) has a cost estimate checked against a budget key.
+Imports numpy only.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from enum import StrEnum
+
+import numpy as np
+
+from vibreport.config import ConfigError
+
+P = "nonlinear_transmissibility"
+
+
+class Criterion(StrEnum):
+    ENERGY = "energy"
+    HARMONIC_BALANCE = "harmonic_balance"
+
+
+class Damper(StrEnum):
+    SOURCE = "source"
+    ILLUSTRATIVE = "illustrative"
+
+
+# --------------------------------------------------------------------------- dataclasses
+
+
+@dataclass(frozen=True)
+class Element:
+    ref_amplitude: float  #: X_ref (m) or V_ref (m/s)
+    ref_force: float  #: N
+    design_power: float
+
+    def coefficient(self, power: float) -> float:
+        """``ref_force / ref_amplitude**power`` (k_m in N/m^m or c_n in N s^n/m^n)."""
+        return self.ref_force / self.ref_amplitude**power
+
+
+@dataclass(frozen=True)
+class MN:
+    m: float
+    n: float
+
+
+@dataclass(frozen=True)
+class ForcedCase:
+    m: float
+    n: float
+    damper: Damper
+    P: tuple[float, ...]
+
+
+@dataclass(frozen=True)
+class TdPoint:
+    m: float
+    n: float
+    damper: Damper
+    P: float
+    w: float
+
+
+@dataclass(frozen=True)
+class Sweep:
+    m: float
+    n: float
+    damper: Damper
+    P: float
+    omega: tuple[float, float]
+    step: float
+    refine_step: float
+    refine_window: float
+    refine_near_folds: bool
+
+    def coarse(self) -> np.ndarray:
+        lo, hi = self.omega
+        k = int(math.floor((hi - lo) / self.step + 1e-9))
+        return lo + self.step * np.arange(k + 1)
+
+    def max_points(self) -> int:
+        """Upper bound of the points of one sweep direction (for the cost estimate)."""
+        extra = 2 * int(math.ceil(2 * self.refine_window / self.refine_step)) + 2
+        return len(self.coarse()) + (extra if self.refine_near_folds else 0)
+
+
+@dataclass(frozen=True)
+class Overlay:
+    X: float
+    m: float
+    n: tuple[float, ...]
+    damper: Damper
+    r: tuple[float, ...]
+    criteria: tuple[Criterion, ...]
+
+
+@dataclass(frozen=True)
+class Reference:
+    method: str
+    rtol: float
+    atol: float
+    cases: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class TimeDomain:
+    rtol: float
+    atol: float
+    regularization_rel: float
+    regularization_check_rel: float
+    steady_state_tol: float
+    max_periods: int
+    samples_per_period: int
+    points: tuple[TdPoint, ...]
+    sweep: Sweep
+    unstable_start_omega: tuple[float, ...]
+    overlay: Overlay
+    reference: Reference
+    max_periods_budget: float
+
+
+@dataclass(frozen=True)
+class MhCase:
+    m: float
+    n: float
+    damper: Damper
+    P: float
+    omega: tuple[float, float]
+
+
+@dataclass(frozen=True)
+class MultiHarmonic:
+    n_harmonics: tuple[int, ...]
+    aft_samples: int
+    cases: tuple[MhCase, ...]
+    step: float
+    max_steps: int
+    max_cost: float
+
+
+@dataclass(frozen=True)
+class Sweeps:
+    r: np.ndarray
+    fig39_m: tuple[float, ...]
+    fig39_X: np.ndarray
+    fig310_n: float
+    fig310_m: tuple[float, ...]
+    fig310_X: tuple[float, ...]
+    fig311_m: float
+    fig311_n: tuple[float, ...]
+    fig311_X: tuple[float, ...]
+    fig312: MN
+    fig312_X: tuple[float, ...]
+    fig313_linear: MN
+    fig313_nonlinear: MN
+    fig313_X: tuple[float, ...]
+    fig313_r0: np.ndarray
+    fig314_r0: np.ndarray
+
+
+@dataclass(frozen=True)
+class Forced:
+    illustrative_ref_force: float
+    cases: tuple[ForcedCase, ...]
+    omega: np.ndarray
+    criteria: tuple[Criterion, ...]
+    decades: float
+    samples: int
+    max_root_evaluations: float
+
+
+@dataclass(frozen=True)
+class Inputs:
+    mass: float
+    spring: Element
+    damper: Element
+    primary: Criterion  #: spring criterion drawn solid (the source's: energy)
+    overlay: tuple[Criterion, ...]
+    sweeps: Sweeps
+    forced: Forced
+    td: TimeDomain
+    mh: MultiHarmonic
+
+    def k_m(self, m: float) -> float:
+        return self.spring.coefficient(m)
+
+    def c_n(self, n: float, damper: Damper | str = Damper.SOURCE) -> float:
+        if Damper(damper) is Damper.ILLUSTRATIVE:
+            return self.forced.illustrative_ref_force / self.damper.ref_amplitude**n
+        return self.damper.coefficient(n)
+
+    @property
+    def w_n0(self) -> float:
+        """Linear reference ``sqrt(k_1/M)``, rad/s."""
+        return math.sqrt(self.k_m(1.0) / self.mass)
+
+
+# --------------------------------------------------------------------------- helpers
+
+
+def _err(key: str, value, allowed: str):
+    raise ConfigError(f"{P}.{key}", value, allowed)
+
+
+def _pos(cfg: dict, key: str) -> float:
+    v = cfg
+    for part in key.split("."):
+        v = v[part]
+    if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) or v <= 0:
+        _err(key, v, "must be a finite number > 0")
+    return float(v)
+
+
+def _get(cfg: dict, key: str):
+    v = cfg
+    for part in key.split("."):
+        v = v[part]
+    return v
+
+
+def _power(value, key: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value) \
+            or value <= 0:
+        _err(key, value, "a power must be a finite number > 0")
+    return float(value)
+
+
+def _positives(values, key: str) -> tuple[float, ...]:
+    if not isinstance(values, list) or not values:
+        _err(key, values, "must be a non-empty list of numbers > 0")
+    for i, v in enumerate(values):
+        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) or v <= 0:
+            _err(f"{key}[{i}]", v, "must be a finite number > 0")
+    return tuple(float(v) for v in values)
+
+
+def _grid(g: dict, key: str, *, allow_zero_start: bool = False, max_num: int = 100_000) -> np.ndarray:
+    start, stop, num = g.get("start"), g.get("stop"), g.get("num")
+    spacing = g.get("spacing", "linear")
+    if spacing not in ("linear", "log"):
+        _err(f"{key}.spacing", spacing, "must be linear or log")
+    lo_ok = start is not None and (start >= 0 if allow_zero_start and spacing == "linear"
+                                   else start > 0)
+    if not lo_ok:
+        _err(f"{key}.start", start, "must be > 0" + (" (>= 0 on a linear grid)"
+                                                      if allow_zero_start else ""))
+    if stop is None or not stop > start:
+        _err(f"{key}.stop", stop, f"must be > start = {start} (an increasing grid)")
+    if isinstance(num, bool) or not isinstance(num, int) or num < 2:
+        _err(f"{key}.num", num, "must be an integer >= 2 (an empty grid has no points)")
+    if num > max_num:
+        _err(f"{key}.num", num, f"must be <= {max_num}")
+    if spacing == "log":
+        return np.geomspace(float(start), float(stop), num)
+    return np.linspace(float(start), float(stop), num)
+
+
+def _damper(v, key: str) -> Damper:
+    try:
+        return Damper(v)
+    except ValueError:
+        _err(key, v, "must be source or illustrative")
+
+
+def _criteria(v, key: str) -> tuple[Criterion, ...]:
+    if not isinstance(v, list) or not v:
+        _err(key, v, "must be a non-empty list of energy, harmonic_balance")
+    out = []
+    for i, c in enumerate(v):
+        try:
+            out.append(Criterion(c))
+        except ValueError:
+            _err(f"{key}[{i}]", c, "must be energy or harmonic_balance")
+    return tuple(out)
+
+
+# --------------------------------------------------------------------------- parse
+
+
+def parse(cfg: dict) -> Inputs:
+    """Check the section and return the typed inputs; raise :class:`ConfigError`."""
+    s = cfg["system"]
+    for el in ("spring", "damper"):
+        if s[el].get("form", "sign_preserving") != "sign_preserving":
+            _err(f"system.{el}.form", s[el]["form"], "must be sign_preserving")
+    mass = _pos(cfg, "system.mass")
+    spring = Element(_pos(cfg, "system.spring.ref_deflection"), _pos(cfg, "system.spring.ref_force"),
+                     _power(s["spring"]["design_power"], "system.spring.design_power"))
+    damper = Element(_pos(cfg, "system.damper.ref_velocity"), _pos(cfg, "system.damper.ref_force"),
+                     _power(s["damper"]["design_power"], "system.damper.design_power"))
+    lin = cfg["linearization"]
+    primary = _criteria([lin["spring"]], "linearization.spring")[0]
+    if lin.get("damper", "energy") not in ("energy", "harmonic_balance"):
+        _err("linearization.damper", lin["damper"], "must be energy or harmonic_balance (identical)")
+    overlay = _criteria(lin["overlay"], "linearization.overlay") if lin.get("overlay") else ()
+    sw = _parse_sweeps(cfg["sweeps"])
+    forced = _parse_forced(cfg["forced_response"])
+    td = _parse_td(cfg["time_domain"])
+    mh = _parse_mh(cfg["multi_harmonic"])
+    return Inputs(mass=mass, spring=spring, damper=damper, primary=primary, overlay=overlay,
+                  sweeps=sw, forced=forced, td=td, mh=mh)
+
+
+def _parse_sweeps(c: dict) -> Sweeps:
+    k = "sweeps"
+    f9, f10, f11, f12, f13 = (c["fig_3_9_wn_vs_X"], c["fig_3_10_tr_vs_r_m"], c["fig_3_11_tr_vs_r_n"],
+                              c["fig_3_12_tr_vs_r_X"], c["fig_3_13_linear_vs_nonlinear"])
+    powers = lambda v, key: tuple(_power(x, f"{key}[{i}]") for i, x in enumerate(v))  # noqa: E731
+    if not f9["m"]:
+        _err(f"{k}.fig_3_9_wn_vs_X.m", f9["m"], "must be a non-empty list of powers > 0")
+    return Sweeps(
+        r=_grid(c["r"], f"{k}.r"),
+        fig39_m=powers(f9["m"], f"{k}.fig_3_9_wn_vs_X.m"),
+        fig39_X=_grid(f9["X"], f"{k}.fig_3_9_wn_vs_X.X"),
+        fig310_n=_power(f10["n"], f"{k}.fig_3_10_tr_vs_r_m.n"),
+        fig310_m=powers(f10["m"], f"{k}.fig_3_10_tr_vs_r_m.m"),
+        fig310_X=_positives(f10["X"], f"{k}.fig_3_10_tr_vs_r_m.X"),
+        fig311_m=_power(f11["m"], f"{k}.fig_3_11_tr_vs_r_n.m"),
+        fig311_n=powers(f11["n"], f"{k}.fig_3_11_tr_vs_r_n.n"),
+        fig311_X=_positives(f11["X"], f"{k}.fig_3_11_tr_vs_r_n.X"),
+        fig312=MN(_power(f12["m"], f"{k}.fig_3_12_tr_vs_r_X.m"),
+                  _power(f12["n"], f"{k}.fig_3_12_tr_vs_r_X.n")),
+        fig312_X=_positives(f12["X"], f"{k}.fig_3_12_tr_vs_r_X.X"),
+        fig313_linear=MN(_power(f13["linear"]["m"], f"{k}.fig_3_13_linear_vs_nonlinear.linear.m"),
+                         _power(f13["linear"]["n"], f"{k}.fig_3_13_linear_vs_nonlinear.linear.n")),
+        fig313_nonlinear=MN(
+            _power(f13["nonlinear"]["m"], f"{k}.fig_3_13_linear_vs_nonlinear.nonlinear.m"),
+            _power(f13["nonlinear"]["n"], f"{k}.fig_3_13_linear_vs_nonlinear.nonlinear.n")),
+        fig313_X=_positives(f13["X"], f"{k}.fig_3_13_linear_vs_nonlinear.X"),
+        fig313_r0=_grid(f13["r0"], f"{k}.fig_3_13_linear_vs_nonlinear.r0"),
+        fig314_r0=_grid(c["fig_3_14_zoom"]["r0"], f"{k}.fig_3_14_zoom.r0", allow_zero_start=True),
+    )
+
+
+def _parse_forced(c: dict) -> Forced:
+    k = "forced_response"
+    _positives([c["illustrative_damper_ref_force"]], f"{k}.illustrative_damper_ref_force")
+    cases = []
+    if not c["cases"]:
+        _err(f"{k}.cases", c["cases"], "must be a non-empty list")
+    for i, cs in enumerate(c["cases"]):
+        key = f"{k}.cases[{i}]"
+        Ps = cs["P"] if isinstance(cs["P"], list) else [cs["P"]]
+        cases.append(ForcedCase(_power(cs["m"], f"{key}.m"), _power(cs["n"], f"{key}.n"),
+                                _damper(cs["damper"], f"{key}.damper"), _positives(Ps, f"{key}.P")))
+    omega = _grid(c["omega"], f"{k}.omega")
+    crit = _criteria(c["criteria"], f"{k}.criteria")
+    rs = c["root_scan"]
+    decades = rs["decades_below_XD"]
+    if not (isinstance(decades, int | float) and 1 <= decades <= 30):
+        _err(f"{k}.root_scan.decades_below_XD", decades, "must be between 1 and 30")
+    samples = rs["samples"]
+    if isinstance(samples, bool) or not isinstance(samples, int) or samples < 100:
+        _err(f"{k}.root_scan.samples", samples, "must be an integer >= 100")
+    budget = float(c["max_root_evaluations"])
+    n_runs = sum(len(cs.P) for cs in cases) * len(crit)
+    cost = float(n_runs) * len(omega) * samples
+    if cost > budget:
+        largest = int(budget // (n_runs * samples))
+        _err(f"{k}.omega.num", len(omega),
+             f"the root scan would cost an estimated {cost:.3g} evaluations of G, above the budget "
+             f"{P}.{k}.max_root_evaluations = {budget:.3g}; use omega.num <= {largest} or raise "
+             "the budget")
+    return Forced(float(c["illustrative_damper_ref_force"]), tuple(cases), omega, crit,
+                  float(decades), int(samples), budget)
+
+
+def _parse_td(c: dict) -> TimeDomain:
+    k = "time_domain"
+    for key in ("rtol", "atol", "regularization_rel", "regularization_check_rel",
+                "steady_state_tol"):
+        v = c[key]
+        if isinstance(v, bool) or not (isinstance(v, int | float) and 0 < v < 1):
+            _err(f"{k}.{key}", v, "must be between 0 and 1 (exclusive)")
+    mp, sp = c["max_periods"], c["samples_per_period"]
+    if isinstance(mp, bool) or not isinstance(mp, int) or mp < 1:
+        _err(f"{k}.max_periods", mp, "must be an integer >= 1")
+    if isinstance(sp, bool) or not isinstance(sp, int) or sp < 16:
+        _err(f"{k}.samples_per_period", sp, "must be an integer >= 16")
+    points = []
+    for i, p in enumerate(c["points"]):
+        key = f"{k}.points[{i}]"
+        if not isinstance(p, list) or len(p) != 5:
+            _err(key, p, "must be [m, n, damper, P, w]")
+        points.append(TdPoint(_power(p[0], f"{key}[0] (m)"), _power(p[1], f"{key}[1] (n)"),
+                              _damper(p[2], f"{key}[2] (damper)"),
+                              _positives([p[3]], f"{key}[3] (P)")[0],
+                              _positives([p[4]], f"{key}[4] (w)")[0]))
+    s = c["sweep"]
+    om = _positives(s["omega"], f"{k}.sweep.omega")
+    if len(om) != 2 or not om[1] > om[0]:
+        _err(f"{k}.sweep.omega", s["omega"], "must be [start, stop] with stop > start > 0")
+    sweep = Sweep(_power(s["m"], f"{k}.sweep.m"), _power(s["n"], f"{k}.sweep.n"),
+                  _damper(s["damper"], f"{k}.sweep.damper"), _positives([s["P"]], f"{k}.sweep.P")[0],
+                  (om[0], om[1]), _positives([s["step"]], f"{k}.sweep.step")[0],
+                  _positives([s["refine_step"]], f"{k}.sweep.refine_step")[0],
+                  _positives([s["refine_window"]], f"{k}.sweep.refine_window")[0],
+                  bool(s["refine_near_folds"]))
+    uso = _positives(c["unstable_start_omega"], f"{k}.unstable_start_omega") \
+        if c["unstable_start_omega"] else ()
+    o = c["prescribed_X_overlay"]
+    overlay = Overlay(_positives([o["X"]], f"{k}.prescribed_X_overlay.X")[0],
+                      _power(o["m"], f"{k}.prescribed_X_overlay.m"),
+                      tuple(_power(x, f"{k}.prescribed_X_overlay.n[{i}]")
+                            for i, x in enumerate(o["n"])),
+                      _damper(o["damper"], f"{k}.prescribed_X_overlay.damper"),
+                      _positives(o["r"], f"{k}.prescribed_X_overlay.r"),
+                      _criteria(o["criteria"], f"{k}.prescribed_X_overlay.criteria"))
+    ref = c["reference"]
+    ref_cases = tuple(ref["cases"])
+    n_cases = _count_cases(points, uso_count=0)
+    for i, cid in enumerate(ref_cases):
+        ok = isinstance(cid, str) and cid.startswith("T") and cid[1:].isdigit() \
+            and 1 <= int(cid[1:]) <= n_cases
+        if not ok:
+            _err(f"{k}.reference.cases[{i}]", cid,
+                 f"must be a case id T1 ... T{n_cases} (upper bound; ids follow the roots)")
+    reference = Reference(str(ref["method"]), float(ref["rtol"]), float(ref["atol"]), ref_cases)
+    budget = float(c["max_periods_budget"])
+    td = TimeDomain(float(c["rtol"]), float(c["atol"]), float(c["regularization_rel"]),
+                    float(c["regularization_check_rel"]), float(c["steady_state_tol"]), int(mp),
+                    int(sp), tuple(points), sweep, uso, overlay, reference, budget)
+    runs = td_runs_upper_bound(td)
+    cost = runs * td.max_periods
+    if cost > budget:
+        largest = int(budget // runs)
+        _err(f"{k}.max_periods", mp,
+             f"the time domain would integrate at most {runs} runs x {mp} periods = {cost:.3g} "
+             f"periods (worst case), above the budget {P}.{k}.max_periods_budget = {budget:.3g}; "
+             f"use max_periods <= {largest}, fewer points, or raise the budget")
+    return td
+
+
+def _count_cases(points, uso_count: int) -> int:
+    """Upper bound of the case ids: three roots per point at most (two stable)."""
+    return 2 * len(points) + uso_count
+
+
+def td_runs_upper_bound(td: TimeDomain) -> int:
+    """Worst-case number of steady-state runs of the time-domain part."""
+    n_reg = sum(1 for p in td.points if p.n < 1)
+    overlay = len(td.overlay.n) * len(td.overlay.r) * len(td.overlay.criteria)
+    return (2 * len(td.points) + n_reg + 2 * td.sweep.max_points() + len(td.unstable_start_omega)
+            + overlay)
+
+
+def _parse_mh(c: dict) -> MultiHarmonic:
+    k = "multi_harmonic"
+    nh = c["n_harmonics"]
+    if not isinstance(nh, list) or not nh:
+        _err(f"{k}.n_harmonics", nh, "must be a non-empty list of integers >= 1")
+    for i, h in enumerate(nh):
+        if isinstance(h, bool) or not isinstance(h, int) or h < 1:
+            _err(f"{k}.n_harmonics[{i}]", h, "must be an integer >= 1 (zero harmonics solve nothing)")
+        if i and h <= nh[i - 1]:
+            _err(f"{k}.n_harmonics[{i}]", h, f"must be > {nh[i - 1]} (strictly increasing)")
+    aft = c["aft_samples"]
+    need = 4 * (2 * max(nh) - 1) + 2
+    if isinstance(aft, bool) or not isinstance(aft, int) or aft < need:
+        _err(f"{k}.aft_samples", aft,
+             f"must be an integer >= {need} (4 samples per highest harmonic, no aliasing)")
+    cases = []
+    for i, cs in enumerate(c["cases"]):
+        key = f"{k}.cases[{i}]"
+        om = _positives(cs["omega"], f"{key}.omega")
+        if len(om) != 2 or not om[1] > om[0]:
+            _err(f"{key}.omega", cs["omega"], "must be [start, stop] with stop > start > 0")
+        cases.append(MhCase(_power(cs["m"], f"{key}.m"), _power(cs["n"], f"{key}.n"),
+                            _damper(cs["damper"], f"{key}.damper"),
+                            _positives([cs["P"]], f"{key}.P")[0], (om[0], om[1])))
+    step = _positives([c["step"]], f"{k}.step")[0]
+    ms = c["max_steps"]
+    if isinstance(ms, bool) or not isinstance(ms, int) or ms < 10:
+        _err(f"{k}.max_steps", ms, "must be an integer >= 10")
+    budget = float(c["max_cost"])
+    per = sum((2 * h) ** 2 for h in nh) * ms * aft
+    cost = float(len(cases)) * per
+    if cost > budget:
+        _err(f"{k}.n_harmonics", nh,
+             f"the continuation would cost an estimated {cost:.3g} operations, above the budget "
+             f"{P}.{k}.max_cost = {budget:.3g}; use fewer or smaller harmonic counts, fewer "
+             "max_steps or raise the budget")
+    return MultiHarmonic(tuple(int(h) for h in nh), int(aft), tuple(cases), step, int(ms), budget)
