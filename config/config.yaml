@@ -519,7 +519,7 @@ nonlinear_transmissibility:
     omega: {start: 10.0, stop: 1200.0, num: 1200, spacing: log}   # rad/s
     criteria: [harmonic_balance, energy]
     root_scan: {decades_below_XD: 12.0, samples: 3000}
-    max_root_evaluations: 3.0e8                     # budget: cases x P x criteria x omega x samples
+    max_root_evaluations: 3.0e+8                     # budget: cases x P x criteria x omega x samples
   time_domain:
     rtol: 1.0e-9                     # error per step relative to the running amplitude (compiled Dormand-Prince 5(4))
     atol: 1.0e-15                    # m (and m/s scaled by w)
@@ -554,13 +554,13 @@ nonlinear_transmissibility:
     prescribed_X_overlay: {X: 1.0e-2, m: 3.0, n: [1.0, 0.8], damper: source,
                            r: [0.5, 1.0, 2.0], criteria: [energy, harmonic_balance]}
     reference: {method: DOP853, rtol: 1.0e-10, atol: 1.0e-15, cases: [T2, T12, T20]}
-    max_periods_budget: 1.5e6        # worst case: runs x max_periods
+    max_periods_budget: 1.5e+6        # worst case: runs x max_periods
   multi_harmonic:
-    n_harmonics: [1, 2, 4, 8]        # odd harmonics kept: 1, 3, ..., 2 n_h - 1 (strictly increasing)
+    n_harmonics: [1, 2, 4, 8, 16]    # odd harmonics kept: 1, 3, ..., 2 n_h - 1 (strictly increasing)
     aft_samples: 256                 # time samples per period of the AFT evaluation
     cases:                           # continuation in w from omega[0] to omega[1], rad/s
-      - {m: 3.0, n: 1.0, damper: illustrative, P: 2060.0, omega: [20.0, 300.0]}
-      - {m: 1.0, n: 0.2, damper: illustrative, P: 2060.0, omega: [20.0, 200.0]}
+      - {m: 3.0, n: 1.0, damper: illustrative, P: 2060.0, omega: [10.0, 300.0]}
+      - {m: 1.0, n: 0.2, damper: illustrative, P: 2060.0, omega: [30.0, 160.0]}
     step: 0.02                       # initial arclength step (scaled unknowns)
     max_steps: 3000                  # per case and harmonic count
-    max_cost: 5.0e9                  # budget: cases x n_harmonics x max_steps x (2 n_h)^2 x aft_samples
+    max_cost: 5.0e+9                  # budget: cases x n_harmonics x max_steps x (2 n_h)^2 x aft_samples

@@ -1428,4 +1428,217 @@ properties:
           max_spring_candidates: {type: integer, minimum: 1, description: "cost limit of the sizes a user can set (-; assumed)"}
           max_bootstrap_samples: {type: integer, minimum: 1, description: "cost limit of the sizes a user can set (-; assumed)"}
           max_cfd_points: {type: integer, minimum: 1, description: "cost limit of the sizes a user can set (-; assumed)"}
+  nonlinear_transmissibility:
+    description: "Power-law (non-linear) suspension transmissibility (source 001)"
+    type: object
+    additionalProperties: false
+    required: [enabled, system, linearization, sweeps, forced_response, time_domain, multi_harmonic]
+    $defs:
+      power: {type: number, description: "a power of the spring (m) or damper (n), > 0"}
+      grid:
+        type: object
+        additionalProperties: false
+        required: [start, stop, num]
+        properties:
+          start: {type: number, description: "first grid value"}
+          stop: {type: number, description: "last grid value (> start)"}
+          num: {type: integer, description: "number of points (>= 2)"}
+          spacing: {enum: [linear, log], description: "grid spacing"}
+      criterion: {enum: [energy, harmonic_balance]}
+      damper: {enum: [source, illustrative]}
+      mn:
+        type: object
+        additionalProperties: false
+        required: [m, n]
+        properties:
+          m: {type: number}
+          n: {type: number}
+      numlist: {type: array, items: {type: number}}
+    properties:
+      enabled: {type: boolean, description: "run this study"}
+      system:
+        type: object
+        additionalProperties: false
+        required: [mass, spring, damper]
+        properties:
+          mass: {type: number, description: "sprung mass M, kg"}
+          spring:
+            type: object
+            additionalProperties: false
+            required: [form, ref_deflection, ref_force, design_power]
+            properties:
+              form: {const: sign_preserving, description: "F_s = k_m |x|^m sgn x"}
+              ref_deflection: {type: number, description: "X_ref, m"}
+              ref_force: {type: number, description: "spring force at X_ref for every m, N"}
+              design_power: {type: number, description: "m of the designed spring"}
+          damper:
+            type: object
+            additionalProperties: false
+            required: [form, ref_velocity, ref_force, design_power]
+            properties:
+              form: {const: sign_preserving, description: "F_d = c_n |v|^n sgn v"}
+              ref_velocity: {type: number, description: "V_ref, m/s"}
+              ref_force: {type: number, description: "damper force at V_ref for every n, N"}
+              design_power: {type: number, description: "n of the designed damper"}
+      linearization:
+        type: object
+        additionalProperties: false
+        required: [spring, damper, overlay]
+        properties:
+          spring: {$ref: "#/properties/nonlinear_transmissibility/$defs/criterion", description: "criterion drawn solid"}
+          damper: {$ref: "#/properties/nonlinear_transmissibility/$defs/criterion", description: "identical for the damper"}
+          overlay: {type: array, items: {$ref: "#/properties/nonlinear_transmissibility/$defs/criterion"}, description: "criteria drawn dashed"}
+      sweeps:
+        type: object
+        additionalProperties: false
+        required: [r, fig_3_9_wn_vs_X, fig_3_10_tr_vs_r_m, fig_3_11_tr_vs_r_n, fig_3_12_tr_vs_r_X, fig_3_13_linear_vs_nonlinear, fig_3_14_zoom]
+        properties:
+          r: {$ref: "#/properties/nonlinear_transmissibility/$defs/grid", description: "frequency-ratio grid"}
+          fig_3_9_wn_vs_X:
+            type: object
+            additionalProperties: false
+            required: [m, X]
+            properties:
+              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+              X: {$ref: "#/properties/nonlinear_transmissibility/$defs/grid", description: "amplitude grid, m"}
+          fig_3_10_tr_vs_r_m:
+            type: object
+            additionalProperties: false
+            required: [n, m, X]
+            properties:
+              n: {type: number}
+              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+              X: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist", description: "amplitudes, m"}
+          fig_3_11_tr_vs_r_n:
+            type: object
+            additionalProperties: false
+            required: [m, n, X]
+            properties:
+              m: {type: number}
+              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+              X: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist", description: "amplitudes, m"}
+          fig_3_12_tr_vs_r_X:
+            type: object
+            additionalProperties: false
+            required: [m, n, X]
+            properties:
+              m: {type: number}
+              n: {type: number}
+              X: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist", description: "amplitudes, m"}
+          fig_3_13_linear_vs_nonlinear:
+            type: object
+            additionalProperties: false
+            required: [linear, nonlinear, X, r0]
+            properties:
+              linear: {$ref: "#/properties/nonlinear_transmissibility/$defs/mn"}
+              nonlinear: {$ref: "#/properties/nonlinear_transmissibility/$defs/mn"}
+              X: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist", description: "amplitudes, m"}
+              r0: {$ref: "#/properties/nonlinear_transmissibility/$defs/grid", description: "common axis w/w_n0"}
+          fig_3_14_zoom:
+            type: object
+            additionalProperties: false
+            required: [r0]
+            properties:
+              r0: {$ref: "#/properties/nonlinear_transmissibility/$defs/grid"}
+      forced_response:
+        type: object
+        additionalProperties: false
+        required: [illustrative_damper_ref_force, cases, omega, criteria, root_scan, max_root_evaluations]
+        properties:
+          illustrative_damper_ref_force: {type: number, description: "illustrative damper force at V_ref, N"}
+          cases:
+            type: array
+            items:
+              type: object
+              additionalProperties: false
+              required: [m, n, damper, P]
+              properties:
+                m: {type: number}
+                n: {type: number}
+                damper: {$ref: "#/properties/nonlinear_transmissibility/$defs/damper"}
+                P: {oneOf: [{type: number}, {type: array, items: {type: number}}], description: "force amplitude(s), N"}
+          omega: {$ref: "#/properties/nonlinear_transmissibility/$defs/grid", description: "frequency grid, rad/s"}
+          criteria: {type: array, items: {$ref: "#/properties/nonlinear_transmissibility/$defs/criterion"}}
+          root_scan:
+            type: object
+            additionalProperties: false
+            required: [decades_below_XD, samples]
+            properties:
+              decades_below_XD: {type: number}
+              samples: {type: integer}
+          max_root_evaluations: {type: number, description: "budget of the root scan"}
+      time_domain:
+        type: object
+        additionalProperties: false
+        required: [rtol, atol, regularization_rel, regularization_check_rel, steady_state_tol, max_periods, samples_per_period, points, sweep, unstable_start_omega, prescribed_X_overlay, reference, max_periods_budget]
+        properties:
+          rtol: {type: number}
+          atol: {type: number}
+          regularization_rel: {type: number}
+          regularization_check_rel: {type: number}
+          steady_state_tol: {type: number}
+          max_periods: {type: integer}
+          samples_per_period: {type: integer}
+          points:
+            type: array
+            description: "[m, n, damper, P (N), w (rad/s)]"
+            items: {type: array, minItems: 5, maxItems: 5}
+          sweep:
+            type: object
+            additionalProperties: false
+            required: [m, n, damper, P, omega, step, refine_step, refine_window, refine_near_folds]
+            properties:
+              m: {type: number}
+              n: {type: number}
+              damper: {$ref: "#/properties/nonlinear_transmissibility/$defs/damper"}
+              P: {type: number}
+              omega: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+              step: {type: number}
+              refine_step: {type: number}
+              refine_window: {type: number}
+              refine_near_folds: {type: boolean}
+          unstable_start_omega: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+          prescribed_X_overlay:
+            type: object
+            additionalProperties: false
+            required: [X, m, n, damper, r, criteria]
+            properties:
+              X: {type: number}
+              m: {type: number}
+              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+              damper: {$ref: "#/properties/nonlinear_transmissibility/$defs/damper"}
+              r: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+              criteria: {type: array, items: {$ref: "#/properties/nonlinear_transmissibility/$defs/criterion"}}
+          reference:
+            type: object
+            additionalProperties: false
+            required: [method, rtol, atol, cases]
+            properties:
+              method: {enum: [DOP853, RK45, Radau, LSODA]}
+              rtol: {$ref: "#/$defs/positive"}
+              atol: {$ref: "#/$defs/positive"}
+              cases: {type: array, items: {type: string, pattern: "^T[0-9]+$"}}
+          max_periods_budget: {type: number, description: "budget: runs x max_periods"}
+      multi_harmonic:
+        type: object
+        additionalProperties: false
+        required: [n_harmonics, aft_samples, cases, step, max_steps, max_cost]
+        properties:
+          n_harmonics: {type: array, items: {type: integer}, description: "numbers of odd harmonics, strictly increasing, >= 1"}
+          aft_samples: {type: integer}
+          cases:
+            type: array
+            items:
+              type: object
+              additionalProperties: false
+              required: [m, n, damper, P, omega]
+              properties:
+                m: {type: number}
+                n: {type: number}
+                damper: {$ref: "#/properties/nonlinear_transmissibility/$defs/damper"}
+                P: {type: number}
+                omega: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+          step: {type: number}
+          max_steps: {type: integer}
+          max_cost: {type: number}
   # <<< end of study sections >>>

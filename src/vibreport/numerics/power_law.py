@@ -33,6 +33,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from scipy import integrate, optimize, special
 
 __all__ = [
@@ -206,16 +207,18 @@ def forced_roots(sys: PowerLawSystem, P: float, w, criterion: str, *,
     kap = float(kappa(sys.m, criterion))
     gam = float(gamma_factor(sys.n))
     lnXD = np.log(P / (gam * sys.c_n * w**sys.n)) / sys.n
-    s = lnXD[:, None] + np.linspace(-decades * np.log(10.0), 0.01, samples)[None, :]
-    g = _G(sys, kap, gam, P, np.exp(s), w[:, None]) / P**2
-    sg = np.sign(g)
-    iw, js = np.nonzero(sg[:, :-1] * sg[:, 1:] < 0)
-    # exact zeros on the grid
-    iz, jz = np.nonzero(g[:, 1:-1] == 0)
+    base = np.linspace(-decades * np.log(10.0), 0.01, samples)
+    s = lnXD[:, None] + base[None, :]
+    # G/P^2 - 1 on the grid (compiled scan): X^p = X_D^p e^(p base), no powers on the 2-D grid
+    a = kap * sys.k_m * np.exp(sys.m * lnXD) / P
+    b = sys.M * w**2 * np.exp(lnXD) / P
+    d = gam * sys.c_n * w**sys.n * np.exp(sys.n * lnXD) / P
+    iw, js, tw, tj, zw, zj = _scan(a, b, d, np.exp(sys.m * base), np.exp(base),
+                                   np.exp(sys.n * base))
     brackets = [(iw, s[iw, js], s[iw, js + 1])]
+    iz, jz = zw, zj
     # tangency guard: a dip below zero between samples
-    loc = (g[:, 1:-1] < g[:, :-2]) & (g[:, 1:-1] < g[:, 2:]) & (g[:, 1:-1] > 0) & (g[:, 1:-1] < 1e-2)
-    for i, j in zip(*np.nonzero(loc), strict=True):
+    for i, j in zip(tw, tj, strict=True):
         lo, hi = s[i, j], s[i, j + 2]
         fun = lambda t, i=i: _G(sys, kap, gam, P, math.exp(t), w[i]) / P**2  # noqa: E731
         res = optimize.minimize_scalar(fun, bounds=(lo, hi), method="bounded",
@@ -231,7 +234,7 @@ def forced_roots(sys: PowerLawSystem, P: float, w, criterion: str, *,
 
     roots = _illinois(f, a, b, f(a), f(b)) if len(ii) else np.zeros(0)
     ii = np.concatenate([ii, iz])
-    roots = np.concatenate([roots, s[iz, jz + 1]])
+    roots = np.concatenate([roots, s[iz, jz]])
     order = np.lexsort((roots, ii))
     ii, X = ii[order], np.exp(roots[order])
     stable = _dG(sys, kap, gam, P, X, w[ii]) > 0
@@ -239,14 +242,53 @@ def forced_roots(sys: PowerLawSystem, P: float, w, criterion: str, *,
     return ForcedRoots(w=w[ii], X=X, stable=stable, index=ii, count=count)
 
 
-def folds(sys: PowerLawSystem, P: float, w_grid, criterion: str, **scan) -> list[dict]:
+@njit(cache=True)
+def _scan(a, b, d, em, e1, en):
+    """Sign changes, exact zeros and shallow local minima (0 < g < 1e-2) of
+    ``g_ij = (a_i em_j - b_i e1_j)^2 + (d_i en_j)^2 - 1`` along each row."""
+    nr, ns = len(a), len(em)
+    cap = 16 * nr + 16
+    iw = np.empty(cap, np.int64)
+    js = np.empty(cap, np.int64)
+    tw = np.empty(cap, np.int64)
+    tj = np.empty(cap, np.int64)
+    zw = np.empty(cap, np.int64)
+    zj = np.empty(cap, np.int64)
+    nb = nt = nz = 0
+    for i in range(nr):
+        g0 = 0.0
+        g1 = 0.0
+        for j in range(ns):
+            S = a[i] * em[j] - b[i] * e1[j]
+            D = d[i] * en[j]
+            g = S * S + D * D - 1.0
+            if j >= 1:
+                if g0 * g < 0 and nb < cap:
+                    iw[nb] = i
+                    js[nb] = j - 1
+                    nb += 1
+                if j >= 2 and 0 < g0 < 1e-2 and g0 < g1 and g0 < g and nt < cap:
+                    tw[nt] = i
+                    tj[nt] = j - 2
+                    nt += 1
+            if g == 0.0 and 0 < j < ns - 1 and nz < cap:
+                zw[nz] = i
+                zj[nz] = j
+                nz += 1
+            g1 = g0
+            g0 = g
+    return iw[:nb], js[:nb], tw[:nt], tj[:nt], zw[:nz], zj[:nz]
+
+
+def folds(sys: PowerLawSystem, P: float, w_grid, criterion: str, *,
+          roots: ForcedRoots | None = None, **scan) -> list[dict]:
     """Fold (jump) points ``G = G' = 0`` between grid frequencies where the root count changes.
 
     Each fold: ``w`` (rad/s), ``X`` (the coalescing amplitude, m) and ``X_jump`` (the
     remaining root the response jumps to, m).
     """
     w_grid = np.asarray(w_grid, dtype=float)
-    fr = forced_roots(sys, P, w_grid, criterion, **scan)
+    fr = roots if roots is not None else forced_roots(sys, P, w_grid, criterion, **scan)
     kap = float(kappa(sys.m, criterion))
     gam = float(gamma_factor(sys.n))
     out = []

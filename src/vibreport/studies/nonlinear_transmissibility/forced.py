@@ -31,7 +31,8 @@ def roots_table(inp: Inputs) -> tuple[pd.DataFrame, pd.DataFrame]:
                     "P_N": P, "w_rad_s": r.w, "X_m": r.X, "stable": r.stable,
                     "TR": _tr(s, r.X, r.w, crit) / P, "n_roots": r.count[r.index]}))
                 if np.any(r.count > 1):
-                    for fo in pl.folds(s, P, f.omega, crit, decades=f.decades, samples=f.samples):
+                    for fo in pl.folds(s, P, f.omega, crit, roots=r, decades=f.decades,
+                                       samples=f.samples):
                         fold_rows.append({"criterion": str(crit), "damper": str(case.damper),
                                           "m": case.m, "n": case.n, "P_N": P, "w_rad_s": fo["w"],
                                           "X_m": fo["X"], "X_jump_m": fo["X_jump"]})

@@ -1,0 +1,281 @@
+"""Multi-harmonic balance (odd harmonics, AFT) with pseudo-arclength continuation in frequency.
+
+For ``M x'' + f(x, x') = P sin(w t)`` with a symmetric (odd) nonlinearity the periodic
+response holds odd harmonics only::
+
+    x(tau) = sum_{k = 1, 3, ..., 2H-1} a_k cos(k tau) + b_k sin(k tau),   tau = w t
+
+The residual of the ``2H`` coefficients ``q`` is
+``R(q, w) = -M w^2 k^2 q + F(q, w) - f_ext`` where ``F`` is the Fourier projection of the
+nonlinear force evaluated in the time domain at ``N`` samples (alternating
+frequency-time, AFT: inverse DFT, pointwise force, forward DFT), with the analytic
+Jacobian projected the same way. Continuation follows NLvib's scheme (Krack & Gross,
+*Harmonic Balance for Nonlinear Vibration Problems*, 2019): scaled unknowns
+``y = (q/q_s, w/w_s)``, a tangent predictor, a corrector on the pseudo-arclength
+constraint ``t . (y - y_pred) = 0``, and step-length adaptation by the number of
+Newton iterations. It passes folds without jumping.
+
+Stability is read from ``det(dR/dq)``: its sign changes exactly at saddle-node folds,
+and the low-frequency start of the path is stable. (This is not a full Floquet/Hill
+analysis: period-doubling or symmetry-breaking bifurcations, which need even
+harmonics or sub-harmonics, are not detected.)
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["HBPath", "HBProblem", "continue_path", "first_harmonic_start", "locate_fold",
+           "newton_fixed", "power_law_problem"]
+
+
+@dataclass(frozen=True)
+class HBProblem:
+    """``M x'' + f(x, v) = P sin(w t)``; ``force(x, v) -> (f, df/dx, df/dv)`` vectorized."""
+
+    M: float
+    P: float
+    force: Callable
+    H: int  #: number of odd harmonics (1, 3, ..., 2H-1)
+    N: int  #: AFT samples per period
+
+    def __post_init__(self):
+        if self.H < 1:
+            raise ValueError("at least one harmonic")
+        if self.N < 4 * (2 * self.H - 1) + 2:
+            raise ValueError("too few AFT samples for the highest harmonic")
+
+    @property
+    def orders(self) -> np.ndarray:
+        return np.arange(1, 2 * self.H, 2)
+
+    def basis(self):
+        tau = 2 * np.pi * np.arange(self.N) / self.N
+        k = self.orders
+        E = np.empty((self.N, 2 * self.H))
+        dE = np.empty_like(E)
+        E[:, 0::2], E[:, 1::2] = np.cos(np.outer(tau, k)), np.sin(np.outer(tau, k))
+        dE[:, 0::2], dE[:, 1::2] = -k * np.sin(np.outer(tau, k)), k * np.cos(np.outer(tau, k))
+        return E, dE
+
+    def k2(self) -> np.ndarray:
+        return np.repeat(self.orders.astype(float) ** 2, 2)
+
+    def fext(self) -> np.ndarray:
+        f = np.zeros(2 * self.H)
+        f[1] = self.P
+        return f
+
+
+class _Cache:
+    def __init__(self, prob: HBProblem):
+        self.p = prob
+        self.E, self.dE = prob.basis()
+        self.k2 = prob.k2()
+        self.f = prob.fext()
+
+    def residual(self, q, w):
+        p = self.p
+        x, v = self.E @ q, w * (self.dE @ q)
+        f, fx, fv = p.force(x, v)
+        proj = 2.0 / p.N * self.E.T
+        R = -p.M * w * w * self.k2 * q + proj @ f - self.f
+        Jq = -p.M * w * w * np.diag(self.k2) + proj @ (fx[:, None] * self.E + w * fv[:, None] * self.dE)
+        Jw = -2 * p.M * w * self.k2 * q + proj @ (fv * (self.dE @ q))
+        return R, Jq, Jw
+
+
+def power_law_problem(M, k, m, c, n, P, H, N, reg_rel=1e-4) -> HBProblem:
+    """The power-law system; powers below one are regularized as in the time domain.
+
+    ``eps_x = reg_rel (P/k)^(1/m)`` (spring, only if ``m < 1``) and
+    ``eps_v = reg_rel (P/c)^(1/n)`` (damper, only if ``n < 1``): a fixed fraction of the
+    displacement (velocity) at which the element alone carries the force amplitude.
+    """
+    ex = reg_rel * (P / k) ** (1 / m) if m < 1 else 0.0
+    ev = reg_rel * (P / c) ** (1 / n) if n < 1 else 0.0
+
+    def law(u, coef, p, eps):
+        if p == 1.0:
+            return coef * u, np.full_like(u, coef)
+        if eps > 0:
+            s = u * u + eps * eps
+            return coef * u * s ** ((p - 1) / 2), coef * s ** ((p - 3) / 2) * (p * u * u + eps * eps)
+        a = np.abs(u)
+        return coef * np.sign(u) * a**p, coef * p * a ** (p - 1)
+
+    def force(x, v):
+        fs, dfs = law(x, k, m, ex)
+        fd, dfd = law(v, c, n, ev)
+        return fs + fd, dfs, dfd
+
+    return HBProblem(M=M, P=P, force=force, H=H, N=N)
+
+
+def newton_fixed(prob: HBProblem, q0, w, tol=1e-10, maxit=50):
+    """Solve ``R(q, w) = 0`` at fixed ``w`` from ``q0``; returns ``(q, converged)``."""
+    cache = _Cache(prob)
+    q = np.array(q0, dtype=float)
+    if len(q) < 2 * prob.H:
+        q = np.r_[q, np.zeros(2 * prob.H - len(q))]
+    R, Jq, _ = cache.residual(q, w)
+    for _ in range(maxit):
+        dq = np.linalg.solve(Jq, -R)
+        # backtracking on |R|: halve the step until the residual decreases
+        lam, r0 = 1.0, np.linalg.norm(R)
+        while True:
+            qn = q + lam * dq
+            Rn, Jn, _ = cache.residual(qn, w)
+            if np.linalg.norm(Rn) < r0 or lam < 1e-4:
+                break
+            lam *= 0.5
+        q, R, Jq = qn, Rn, Jn
+        if np.linalg.norm(dq) <= tol * max(np.linalg.norm(q), 1e-300):
+            return q, True
+    return q, False
+
+
+@dataclass(frozen=True)
+class HBPath:
+    w: np.ndarray  #: rad/s
+    q: np.ndarray  #: (points, 2H) coefficients, m
+    stable: np.ndarray  #: bool
+    det_sign: np.ndarray
+    steps: int
+    complete: bool
+
+    def amplitude(self, k: int = 1) -> np.ndarray:
+        i = (k - 1)  # a_k, b_k at columns i, i + 1 for k = 1, 3, ...
+        return np.hypot(self.q[:, i], self.q[:, i + 1])
+
+    def folds(self) -> list[dict]:
+        """Folds: where ``w`` along the path has a local extremum (quadratic fit), with X_1."""
+        out = []
+        dw = np.diff(self.w)
+        for i in np.nonzero(np.sign(dw[:-1]) * np.sign(dw[1:]) < 0)[0] + 1:
+            j = np.array([i - 1, i, i + 1])
+            cw = np.polyfit(j - i, self.w[j], 2)
+            s0 = -cw[1] / (2 * cw[0]) if cw[0] != 0 else 0.0
+            X1 = self.amplitude(1)[j]
+            cx = np.polyfit(j - i, X1, 2)
+            out.append({"w": float(np.polyval(cw, s0)), "X_1": float(np.polyval(cx, s0)),
+                        "index": int(i)})
+        return out
+
+    def peak_to_peak(self, samples: int = 1024) -> np.ndarray:
+        H = self.q.shape[1] // 2
+        tau = 2 * np.pi * np.arange(samples) / samples
+        k = np.arange(1, 2 * H, 2)
+        E = np.empty((samples, 2 * H))
+        E[:, 0::2], E[:, 1::2] = np.cos(np.outer(tau, k)), np.sin(np.outer(tau, k))
+        x = self.q @ E.T
+        return 0.5 * (x.max(axis=1) - x.min(axis=1))
+
+
+def continue_path(prob: HBProblem, q0, w0: float, w_end: float, *, q_scale: float,
+                  ds: float = 0.02, ds_min: float = 1e-6, ds_max: float = 0.2,
+                  max_steps: int = 3000, tol: float = 1e-9, newton_max: int = 12) -> HBPath:
+    """Pseudo-arclength continuation from ``w0`` to ``w_end`` (> w0) starting near ``q0``."""
+    cache = _Cache(prob)
+    q, ok = newton_fixed(prob, q0, w0)
+    if not ok:
+        raise RuntimeError(f"no harmonic-balance solution at the start w = {w0}")
+    ws = w_end - w0
+    sc = np.r_[np.full(len(q), q_scale), ws]
+    y = np.r_[q, w0] / sc
+
+    def aug(yv):
+        R, Jq, Jw = cache.residual(yv[:-1] * sc[:-1], yv[-1] * sc[-1])
+        J = np.hstack([Jq * sc[:-1][None, :], (Jw * sc[-1])[:, None]]) / prob.P
+        return R / prob.P, J, Jq
+
+    def tangent(J, t_prev):
+        A = np.vstack([J, t_prev[None, :]])
+        t = np.linalg.solve(A, np.r_[np.zeros(J.shape[0]), 1.0])
+        return t / np.linalg.norm(t)
+
+    R, J, Jq = aug(y)
+    t = tangent(J, np.r_[np.zeros(len(q)), 1.0])
+    ws_out, qs_out, dets = [w0], [q.copy()], [np.sign(np.linalg.det(Jq))]
+    steps, complete = 0, False
+    while steps < max_steps:
+        steps += 1
+        yp = y + ds * t
+        yc, conv, its = yp.copy(), False, 0
+        for its in range(1, newton_max + 1):  # noqa: B007
+            R, J, Jq = aug(yc)
+            F = np.r_[R, t @ (yc - yp)]
+            A = np.vstack([J, t[None, :]])
+            dy = np.linalg.solve(A, -F)
+            yc = yc + dy
+            if np.linalg.norm(dy) < tol * max(1.0, np.linalg.norm(yc)):
+                conv = True
+                break
+        if not conv:
+            ds *= 0.5
+            if ds < ds_min:
+                break
+            continue
+        R, J, Jq = aug(yc)
+        t_new = tangent(J, t)
+        y, t = yc, t_new
+        ws_out.append(y[-1] * sc[-1])
+        qs_out.append(y[:-1] * sc[:-1])
+        dets.append(np.sign(np.linalg.det(Jq)))
+        if its <= 3:
+            ds = min(ds * 1.5, ds_max)
+        elif its > 6:
+            ds = max(ds * 0.5, ds_min)
+        if y[-1] * sc[-1] >= w_end:
+            complete = True
+            break
+        if y[-1] * sc[-1] < w0 - 0.5 * ws:  # turned back for good
+            break
+    dets = np.array(dets)
+    stable = dets == dets[0]
+    return HBPath(w=np.array(ws_out), q=np.array(qs_out), stable=stable, det_sign=dets,
+                  steps=steps, complete=complete)
+
+
+def locate_fold(prob: HBProblem, q0, w0: float, tol: float = 1e-11, maxit: int = 30):
+    """A fold ``R = 0, (dR/dq) phi = 0, |phi| = 1`` by Newton from a nearby path point.
+
+    The Jacobian of the extended system is taken by central differences (its size is
+    ``4H + 1``). Returns ``(q, w, converged)``.
+    """
+    cache = _Cache(prob)
+    q0 = np.asarray(q0, float)
+    qs = max(np.linalg.norm(q0), 1e-300)
+    _, Jq, _ = cache.residual(q0, w0)
+    phi = np.linalg.svd(Jq)[2][-1]
+    ref = phi.copy()
+    nq = len(q0)
+
+    def F(z):
+        q, w, ph = z[:nq] * qs, z[nq] * w0, z[nq + 1:]
+        R, Jq, _ = cache.residual(q, w)
+        return np.r_[R / prob.P, Jq @ ph / prob.P * qs, ref @ ph - 1.0]
+
+    z = np.r_[q0 / qs, 1.0, phi]
+    for _ in range(maxit):
+        f = F(z)
+        J = np.empty((len(f), len(z)))
+        for i in range(len(z)):
+            h = 1e-7 * max(1.0, abs(z[i]))
+            e = np.zeros(len(z))
+            e[i] = h
+            J[:, i] = (F(z + e) - F(z - e)) / (2 * h)
+        dz = np.linalg.lstsq(J, -f, rcond=None)[0]
+        z = z + dz
+        if np.linalg.norm(dz) < tol * max(1.0, np.linalg.norm(z)):
+            return z[:nq] * qs, z[nq] * w0, True
+    return z[:nq] * qs, z[nq] * w0, False
+
+
+def first_harmonic_start(X: float, phi: float) -> np.ndarray:
+    """``(a_1, b_1)`` of ``x = X sin(tau - phi)``."""
+    return np.array([-X * math.sin(phi), X * math.cos(phi)])

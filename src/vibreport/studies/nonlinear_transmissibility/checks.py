@@ -1,0 +1,302 @@
+"""Independent checks (spec section 6): closed forms, second methods, limits, time domain."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from vibreport.numerics import power_law as pl
+
+from . import time_domain as tdm
+from . import transmissibility as tm
+from .forced import single_root_tr
+from .inputs import Damper, Inputs
+
+GAMMA = {0.2: 1.201417, 0.5: 1.112836, 0.8: 1.040971, 1.0: 1.0, 1.5: 0.915312, 2.0: 0.848826,
+         3.0: 0.75}
+#: spec 6.9: case -> (X_pp mm, X_1 mm, TR_1, TR_pk)
+TD69 = {
+    "T1": (0.2842, 0.2842, 1.0095, 1.0095), "T2": (4.1267, 3.9912, 1.0908, 1.3321),
+    "T3": (1.7660, 1.7596, 0.8891, 0.8771), "T4": (0.6390, 0.6389, 0.6438, 0.6435),
+    "T5": (3.8300, 3.8164, 1.0702, 1.2364), "T6": (1.4721, 1.4780, 0.9124, 0.8829),
+    "T7": (5.7717, 5.7061, 1.0655, 1.0498), "T8": (1.7420, 1.7398, 0.8775, 0.8724),
+    "T9": (10.2407, 10.2407, 5.0706, 5.0706), "T10": (2.0981, 1.9432, 2.9158, 4.4889),
+    "T11": (0.4585, 0.4580, 0.1019, 0.0954), "T12": (2.7272, 2.5831, 6.6676, 9.8548),
+    "T13": (0.3112, 0.3111, 0.0788, 0.0779), "T14": (3.1534, 3.0003, 10.3892, 15.2318),
+    "T15": (0.1600, 0.1600, 0.0558, 0.0557), "T16": (0.4536, 0.4531, 0.1722, 0.1617),
+    "T17": (2.7031, 2.5632, 6.5206, 9.6243), "T18": (3.1966, 3.0872, 4.0112, 4.9731),
+    "T19": (16.0532, 16.2500, 2.3613, 2.2645), "T20": (4.6575, 4.6653, 2.3967, 2.5694),
+    "T21": (1.4437, 1.5137, 1.1410, 1.3953), "T22": (0.2604, 0.2689, 0.8478, 0.7895),
+}
+#: spec 6.10: (n, criterion, r) -> (X_pp/X, X_1/X, TR_1, TR_pk)
+TD610 = {
+    (1.0, "energy", 0.5): (0.9445, 0.8139, 1.1790, 1.9542),
+    (1.0, "energy", 1.0): (0.9743, 0.9199, 1.5418, 1.9490),
+    (1.0, "energy", 2.0): (1.7767, 1.6877, 2.3112, 3.1697),
+    (1.0, "harmonic_balance", 0.5): (1.0885, 0.9168, 1.2181, 2.0876),
+    (1.0, "harmonic_balance", 1.0): (1.0258, 0.9833, 1.5559, 1.8687),
+    (1.0, "harmonic_balance", 2.0): (1.0147, 1.0048, 0.5724, 0.5170),
+    (0.8, "energy", 2.0): (1.9400, 1.8180, 3.0154, 4.5058),
+    (0.8, "harmonic_balance", 1.0): (1.0106, 0.9688, 1.8553, 2.4447),
+    (0.8, "harmonic_balance", 2.0): (1.0157, 1.0058, 0.4646, 0.5092),
+}
+#: spec F2 (X = 10 mm, energy): m -> (TR_max, r_peak, TR(2), TR(3), zeta_eq)
+F2 = {1.0: (1.0162, 0.4216, 0.9814, 0.9390, 3.6075), 1.5: (1.0376, 0.5167, 0.9552, 0.8644, 2.2681),
+      2.0: (1.0880, 0.6277, 0.8951, 0.7286, 1.3972), 2.5: (1.2026, 0.7453, 0.7812, 0.5472, 0.8486),
+      3.0: (1.4537, 0.8519, 0.6263, 0.3760, 0.5102)}
+ZETA_HB_10 = {1.0: 3.6075, 1.5: 2.1204, 2.0: 1.2382, 2.5: 0.7195, 3.0: 0.4166}
+#: spec F4: X (m) -> TR_max energy, TR_max harmonic balance
+F4 = {1e-3: (1.0018, 1.0029), 2e-3: (1.0121, 1.0194), 5e-3: (1.1348, 1.2060),
+      1e-2: (1.6705, 1.9636), 2e-2: (3.5822, 4.4897)}
+#: spec P4: TR_1 at w = 10, 30, 70, 150, 300, 600, 1200 rad/s (harmonic balance, source damper)
+P4_W = (10.0, 30.0, 70.0, 150.0, 300.0, 600.0, 1200.0)
+P4 = {(1.0, 1.0, 2060.0): (1.010, 1.016, 1.009, 0.976, 0.871, 0.647, 0.388),
+      (3.0, 0.8, 2060.0): (1.001, 1.000, 0.999, 0.994, 0.978, 0.923, 0.780),
+      (3.0, 0.8, 61665.72): (1.001, 1.012, 1.052, 1.070, 0.915, 0.736, 0.510)}
+
+
+def classical_tr(zeta, r):
+    """Linear force transmissibility, the textbook closed form."""
+    return math.sqrt(1 + (2 * zeta * r) ** 2) / math.sqrt((1 - r * r) ** 2 + (2 * zeta * r) ** 2)
+
+
+def classical_peak(zeta):
+    """``(r_p, TR_max)`` of the linear force transmissibility (closed form)."""
+    rp = math.sqrt(math.sqrt(1 + 8 * zeta**2) - 1) / (2 * zeta)
+    return rp, classical_tr(zeta, rp)
+
+
+def run_checks(out, inp: Inputs, ctx: dict) -> None:
+    E, H = "energy", "harmonic_balance"
+    # 6.1
+    for p, g in GAMMA.items():
+        out.check(f"6.1.gamma_{p:g}", f"gamma({p:g}) closed form (spec 6.1)", g,
+                  float(pl.gamma_factor(p)), 5e-7)
+    dev = max(abs(float(pl.gamma_factor(p)) - pl.gamma_factor_quadrature(p)) for p in GAMMA)
+    out.check("6.1.quadrature", "gamma closed form vs quadrature, max |difference|", 0.0, dev, 1e-10)
+    # 6.2
+    out.check("6.2.kappa_E3", "kappa_E(3) = 2/(m+1)", 0.5, float(pl.kappa(3.0, E)), 1e-15)
+    out.check("6.2.kappa_HB3", "kappa_HB(3) = gamma(3)", 0.75, float(pl.kappa(3.0, H)), 1e-12)
+    out.check("6.2.kappa_ex3", "kappa_ex(3) (exact backbone)", 0.717770, float(pl.kappa_exact(3.0)),
+              5e-7)
+    out.check("6.2.J3", "J(3) = int (1 - u^4)^(-1/2)", 1.311029, float(pl.spring_J(3.0)), 5e-7)
+    out.check("6.2.backbone3", "w_exact = 0.847213 sqrt(k_3/M) X", 0.847213,
+              math.sqrt(float(pl.kappa_exact(3.0))), 5e-7)
+    # 6.3 linear limit
+    lin_i = tm.system(inp, 1.0, 1.0, Damper.ILLUSTRATIVE)
+    lin_s = tm.system(inp, 1.0, 1.0)
+    for tag, s, vals in (("zeta01", lin_i, (5.099020, 0.990334, 5.122774, 0.145366)),
+                         ("source", lin_s, (1.009559, 0.421591, 1.016180, 0.938985))):
+        X = 1e-3
+        zeta = float(s.zeta_eq(X, 1.0, E))
+        tm_, rp = tm.peak(s, X, E)
+        got = (tm.tr(s, X, 1.0, E), rp, tm_, tm.tr(s, X, 3.0, E))
+        for name, exp, g in zip(("TR1", "r_p", "TR_max", "TR3"), vals, got, strict=True):
+            out.check(f"6.3.{tag}.{name}", f"linear limit {name}, zeta = {zeta:.6g}", exp, g, 5e-6)
+        rp_c, tmax_c = classical_peak(zeta)
+        out.check(f"6.3.{tag}.closed_form", "peak vs classical closed form r_p", rp_c, rp, 1e-8,
+                  rel=True)
+    out.check("6.3.w_n0", "w_n0 = sqrt(k_1/M)", 69.67330, inp.w_n0, 5e-6)
+    td = ctx["td"]["time_domain"]
+    for cid, s, label in (("T1", lin_s, "source"), ("T9", lin_i, "illustrative")):
+        row = td[td.case == cid]
+        if len(row):
+            w, P = float(row.w_rad_s.iloc[0]), float(row.P_N.iloc[0])
+            exact = P / math.hypot(s.k_m - s.M * w * w, s.c_n * w)
+            out.check(f"6.3.td_linear_{label}", f"time domain at m = n = 1 ({cid}) vs the linear "
+                      "amplitude", exact, float(row.X_1_m.iloc[0]), 1e-6, rel=True)
+    # 6.4 invariants
+    for m, n, X in ((3.0, 0.8, 1e-2), (2.0, 0.2, 5e-3), (0.5, 2.0, 2e-2)):
+        s = tm.system(inp, m, n)
+        for crit in (E, H):
+            out.check(f"6.4.sqrt2.m{m:g}.n{n:g}.{crit}", "TR(sqrt 2) = 1", 1.0,
+                      tm.tr(s, X, math.sqrt(2), crit), 1e-12)
+    s = tm.system(inp, 3.0, 0.8)
+    out.check("6.4.r_to_0", "TR -> 1 as r -> 0 (r = 1e-6, m = 3, n = 0.8, 10 mm)", 1.0,
+              tm.tr(s, 1e-2, 1e-6, E), 1e-4)
+    s2 = tm.system(inp, 1.0, 2.0)
+    out.check("6.4.n2_limit", "n = 2, m = 1, X = 10 mm: TR(w -> inf)", 0.973620,
+              float(pl.prescribed_amplitude(s2, 1e-2, 1e7, E)["TR"]), 5e-7)
+    # 6.5 structure and zeta_eq
+    for m, (exp_e, exp_h) in ((m, (F2[m][4], ZETA_HB_10[m])) for m in F2):
+        s = tm.system(inp, m, 1.0)
+        out.check(f"6.5.zeta_E.m{m:g}", "zeta_eq at 10 mm, energy", exp_e,
+                  float(s.zeta_eq(1e-2, 1.0, E)), 5e-5)
+        out.check(f"6.5.zeta_HB.m{m:g}", "zeta_eq at 10 mm, harmonic balance", exp_h,
+                  float(s.zeta_eq(1e-2, 1.0, H)), 5e-5)
+    s3 = tm.system(inp, 3.0, 1.0)
+    out.check("6.5.zeta_E.1mm", "zeta_eq m = 3 at 1 mm, energy", 5.1018,
+              float(s3.zeta_eq(1e-3, 1.0, E)), 5e-5)
+    out.check("6.5.zeta_HB.1mm", "zeta_eq m = 3 at 1 mm, harmonic balance", 4.1656,
+              float(s3.zeta_eq(1e-3, 1.0, H)), 5e-5)
+    z = float(s3.zeta_eq(1e-2, 1.0, E))
+    rr = np.geomspace(0.05, 5, 200)
+    dmax = max(abs(tm.tr(s3, 1e-2, r, E) - classical_tr(z, r)) for r in rr)
+    out.check("6.5.classical", "n = 1: TR equals the classical TR with zeta_eq (max |diff|)", 0.0,
+              dmax, 1e-12)
+    # 6.6 units: no w in k_eq or w_n
+    a = pl.prescribed_amplitude(s3, 1e-2, 10.0, E)["w_n"]
+    b = pl.prescribed_amplitude(s3, 1e-2, 1000.0, E)["w_n"]
+    out.check("6.6.wn_no_w", "w_n(X) independent of the forcing frequency (10 vs 1000 rad/s)",
+              0.0, float(abs(a - b)), 1e-12)
+    # 6.7 roots
+    ci = tm.system(inp, 3.0, 1.0, Damper.ILLUSTRATIVE)
+    for crit, w, exp in ((H, 150.0, (0.457944, 2.260309, 2.653543)),
+                         (H, 200.0, (0.250825, 3.261196, 3.357830)),
+                         (E, 150.0, (0.452444, 2.847311, 3.198142)), (E, 200.0, (0.250343,))):
+        r = pl.forced_roots(ci, 2060.0, [w], crit)
+        out.check(f"6.7.count.{crit}.{w:g}", f"number of roots at {w:g} rad/s, {crit}",
+                  len(exp), len(r.X), 0)
+        for i, (e, g) in enumerate(zip(exp, r.X * 1e3, strict=False)):
+            out.check(f"6.7.root{i}.{crit}.{w:g}", f"root {i} (mm) at {w:g} rad/s, {crit}", e, g,
+                      5e-7)
+        oracle = pl.cubic_oracle_roots(ci, 2060.0, w, crit)
+        out.check(f"6.7.oracle.{crit}.{w:g}", "log-grid scan vs cubic oracle, max rel diff", 0.0,
+                  float(np.max(np.abs(r.X / oracle - 1))) if len(oracle) == len(r.X) else 1.0, 1e-9)
+        if len(r.X) == 3:
+            out.check(f"6.7.stability.{crit}.{w:g}", "stable, unstable, stable (1 = pattern holds)",
+                      1.0, float(list(r.stable) == [True, False, True]), 0)
+    se = tm.system(inp, 1.0, 0.2)
+    r = pl.forced_roots(se, 2060.0, [70.0], E)
+    XD = (2060.0 / (float(pl.gamma_factor(0.2)) * se.c_n * 70.0**0.2)) ** 5
+    out.check("6.7.endpoint.count", "endpoint case: one root", 1, len(r.X), 0)
+    out.check("6.7.endpoint.X", "endpoint case: the root is X_D = 1.778e-11 m", XD,
+              float(r.X[0]) if len(r.X) else 0.0, 1e-6, rel=True)
+    out.check("6.7.endpoint.spec", "endpoint case X (spec, 4 digits)", 1.778e-11,
+              float(r.X[0]) if len(r.X) else 0.0, 5e-4, rel=True)
+    # 6.8 folds and jumps
+    fd = ctx["folds"]
+    sel = fd[(fd.m == 3.0) & (fd.n == 1.0) & (fd.damper == "illustrative") & (fd.P_N == 2060.0)]
+    for crit, exp in ((H, (115.5385, 208.1480)), (E, (107.9034, 188.0949))):
+        got = sorted(sel[sel.criterion == crit].w_rad_s)
+        disc = pl.cubic_discriminant_folds(ci, 2060.0, 50.0, 300.0, crit)
+        for i, e in enumerate(exp):
+            g = got[i] if i < len(got) else math.nan
+            out.check(f"6.8.fold{i}.{crit}", f"fold frequency (rad/s), {crit}", e, g, 5e-5)
+            out.check(f"6.8.fold{i}.{crit}.disc", "root-count fold vs cubic discriminant", disc[i],
+                      g, 1e-7, rel=True)
+    hb = sel[sel.criterion == H].sort_values("w_rad_s")
+    for i, (ex, ej) in enumerate(((1.12e-3, 2.199e-3), (3.445e-3, 0.231e-3))):
+        out.check(f"6.8.fold_X{i}", "fold amplitude (HB)", ex, float(hb.X_m.iloc[i]), 0.005e-3)
+        out.check(f"6.8.jump_X{i}", "amplitude jumped to (HB)", ej, float(hb.X_jump_m.iloc[i]),
+                  0.0005e-3)
+    jumps = {j["direction"]: j for j in tdm.jumps(ctx["td"]["td_sweep"])}
+    ctx["jumps"] = list(jumps.values())
+    for d, (wf, wt, xf, xt) in (("up", (208.75, 209.0, 3.375e-3, 0.229e-3)),
+                                ("down", (116.0, 115.75, 1.044e-3, 2.134e-3))):
+        j = jumps.get(d, {"w_from": math.nan, "w_to": math.nan, "X_from_m": math.nan,
+                          "X_to_m": math.nan})
+        out.check(f"6.8.jump_{d}.w_from", f"time-domain {d}-sweep jump: last w before", wf,
+                  j["w_from"], 1e-9)
+        out.check(f"6.8.jump_{d}.w_to", f"time-domain {d}-sweep jump: first w after", wt,
+                  j["w_to"], 1e-9)
+        out.check(f"6.8.jump_{d}.X_from", f"{d}-sweep X_1 before the jump", xf, j["X_from_m"],
+                  0.005, rel=True)
+        out.check(f"6.8.jump_{d}.X_to", f"{d}-sweep X_1 after the jump", xt, j["X_to_m"], 0.005,
+                  rel=True)
+    un = ctx["td"]["td_unstable"]
+    for w, land, x in ((150.0, "upper", 2.583e-3), (180.0, "lower", 0.3111e-3)):
+        row = un[un.w_rad_s == w]
+        ok = len(row) and row.lands_on.iloc[0] == land
+        out.check(f"6.8.unstable.{w:g}", f"start on the middle root at {w:g} rad/s lands on the "
+                  f"{land} branch (1 = yes)", 1.0, float(bool(ok)), 0)
+        if len(row):
+            out.check(f"6.8.unstable.{w:g}.X", "its X_1", x, float(row.X_1_m.iloc[0]), 0.005,
+                      rel=True)
+    sw = ctx["td"]["td_sweep"]
+    up = sw[(sw.direction == "up") & (sw.w_rad_s == 208.75)]
+    if len(up):
+        out.check("P2.TR_1_208.75", "upper branch at 208.75 rad/s: TR_1", 14.72,
+                  float(up.TR_1.iloc[0]), 0.005, rel=True)
+        out.check("P2.TR_pk_208.75", "upper branch at 208.75 rad/s: TR_pk", 21.44,
+                  float(up.TR_pk.iloc[0]), 0.005, rel=True)
+    # 6.9
+    for _, row in td.iterrows():
+        if row.case not in TD69:
+            continue
+        for name, exp, got in zip(("X_pp", "X_1", "TR_1", "TR_pk"), TD69[row.case],
+                                  (row.X_pp_m * 1e3, row.X_1_m * 1e3, row.TR_1, row.TR_pk),
+                                  strict=True):
+            out.check(f"6.9.{row.case}.{name}", f"{row.case} {name} (time domain, spec 6.9)",
+                      exp, got, 0.005, rel=True)
+        out.check(f"6.9.{row.case}.converged", f"{row.case} reached the steady state (1 = yes)",
+                  1.0, float(row.converged), 0)
+    ok = td[td.n >= 0.5]
+    out.check("6.9.hb_within_4pct", "harmonic balance within 4 % of X_1 for n >= 0.5 (max |err|)",
+              0.0, float(ok.err_hb.abs().max()), 0.04)
+    out.check("6.9.energy_max_err", "energy criterion: max error vs X_1 (spec: up to +24 %)",
+              0.238, float(ok.err_energy.max()), 0.005)
+    # 6.10
+    ov = ctx["td"]["td_overlay"]
+    for (n, crit, r), vals in TD610.items():
+        row = ov[(ov.n == n) & (ov.criterion == crit) & (ov.r == r)]
+        for name, exp in zip(("X_pp_over_X", "X_1_over_X", "TR_1", "TR_pk"), vals, strict=True):
+            out.check(f"6.10.n{n:g}.{crit}.r{r:g}.{name}", f"overlay n = {n:g}, {crit}, r = {r:g}: "
+                      f"{name}", exp, float(row[name].iloc[0]), 0.005, rel=True)
+    # 6.11 regularization
+    for _, row in td[td.n < 1].iterrows():
+        out.check(f"6.11.{row.case}", f"{row.case}: eps 1e-3 vs 1e-4 X w, |X_1 ratio - 1|", 0.0,
+                  abs(row.X_1_eps_check_m / row.X_1_m - 1), 2e-4)
+    # accuracy of the compiled integrator vs solve_ivp
+    ref = inp.td.reference
+    for cid in ref.cases:
+        run = tdm.case_run(inp, ctx["plan"], cid)
+        row = td[td.case == cid]
+        if run is None or not len(row):
+            continue
+        rs = tdm.reference_solve(run, rtol=ref.rtol, atol=ref.atol, method=ref.method,
+                                 tol=inp.td.steady_state_tol, max_periods=inp.td.max_periods,
+                                 samples=inp.td.samples_per_period)
+        out.check(f"acc.{cid}.X_1", f"{cid}: compiled integrator vs solve_ivp {ref.method} "
+                  f"(rtol {ref.rtol:g}), X_1", rs["X_1"], float(row.X_1_m.iloc[0]), 1e-6, rel=True)
+        out.check(f"acc.{cid}.TR_pk", f"{cid}: compiled vs solve_ivp, TR_pk", rs["TR_pk"],
+                  float(row.TR_pk.iloc[0]), 1e-6, rel=True)
+    # F1, F2, F4, P4
+    s3 = tm.system(inp, 3.0, 1.0)
+    for X, e in ((1e-3, 49.27), (5e-3, 246.33), (1e-2, 492.66)):
+        out.check(f"F1.wn_m3_{X * 1e3:g}mm", f"w_n(m = 3) at {X * 1e3:g} mm, energy", e,
+                  float(s3.w_n(X, E)), 0.005)
+    for m, e in ((3.0, 1.414), (2.0, 1.5), (0.5, 1.778)):
+        got = inp.spring.ref_amplitude * float(pl.kappa(m, E)) ** (-1 / (m - 1))
+        out.check(f"F1.cross_m{m:g}", "w_n crosses the m = 1 line at X_ref kappa^(-1/(m-1)) (mm)",
+                  e, got * 1e3, 5e-4)
+    ts = ctx["tr_sum"]
+    for m, vals in F2.items():
+        row = ts[(ts.figure == "fig_3_10") & (ts.criterion == E) & (ts.m == m) & (ts.X_m == 1e-2)]
+        for name, exp in zip(("TR_max", "r_peak", "TR_2", "TR_3"), vals[:4], strict=True):
+            out.check(f"F2.m{m:g}.{name}", f"Fig. 3.10, X = 10 mm, m = {m:g}: {name}", exp,
+                      float(row[name].iloc[0]), 5e-5)
+    for X, (e_e, e_h) in F4.items():
+        for crit, e in ((E, e_e), (H, e_h)):
+            row = ts[(ts.figure == "fig_3_12") & (ts.criterion == crit) & np.isclose(ts.X_m, X)]
+            out.check(f"F4.{crit}.{X * 1e3:g}mm", f"Fig. 3.12 TR_max at {X * 1e3:g} mm, {crit}", e,
+                      float(row.TR_max.iloc[0]), 5e-5)
+    for (m, n, P), vals in P4.items():
+        t, _ = single_root_tr(inp, m, n, Damper.SOURCE, P, np.asarray(P4_W))
+        for w, e, g in zip(P4_W, vals, t, strict=True):
+            out.check(f"P4.m{m:g}n{n:g}.P{P:g}.w{w:g}", f"TR_1 (HB) m = {m:g}, n = {n:g}, P = "
+                      f"{P:g} N at {w:g} rad/s", e, float(g), 5e-4)
+    # multi-harmonic balance
+    mf = ctx["mh_folds"]
+    h1 = sorted(mf[(mf.m == 3.0) & (mf.n_harmonics == 1)].w_rad_s)
+    for i, e in enumerate((115.5385, 208.1480)):
+        g = [x for x in h1 if abs(x - e) < 20]
+        out.check(f"MH.H1.fold{i}", "one-harmonic continuation fold = analytic HB fold (rad/s)",
+                  e, g[0] if g else math.nan, 0.002, rel=True)
+    hmax = max(inp.mh.n_harmonics)
+    hm = sorted(mf[(mf.m == 3.0) & (mf.n_harmonics == hmax)].w_rad_s)
+    for i, (lo, hi) in enumerate(((115.75, 116.0), (208.75, 209.0))):
+        g = [x for x in hm if lo - 5 < x < hi + 5]
+        mid = 0.5 * (lo + hi)
+        out.check(f"MH.H{hmax}.fold{i}", f"{hmax}-harmonic fold inside the time-domain jump "
+                  f"interval [{lo:g}, {hi:g}] (+/- 0.15 rad/s)", mid, g[-1] if g else math.nan,
+                  0.5 * (hi - lo) + 0.15)
+    mt = ctx["mh_td"]
+    for cid in ("T21", "T22"):
+        row = mt[(mt.case == cid) & (mt.n_harmonics == hmax)]
+        if len(row):
+            for name in ("X_1", "X_pp"):
+                out.check(f"MH.{cid}.{name}", f"{cid}: {hmax}-harmonic balance vs time domain, "
+                          f"{name}", float(row[f"{name}_td_m"].iloc[0]),
+                          float(row[f"{name}_m"].iloc[0]), 0.01, rel=True)

@@ -1,0 +1,169 @@
+"""The source's figures regenerated (spec 5.1): both criteria on every one.
+
+Line style: the source's criterion (``linearization.spring``) solid, the overlay dashed,
+the exact backbone dotted. Colours: one per curve parameter.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from vibreport.plotting import new_figure
+
+from . import figures_extra
+from .inputs import Inputs
+
+COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2"]
+LABEL = {"energy": "energy (source)", "harmonic_balance": "harmonic balance"}
+
+
+def styles(inp: Inputs) -> dict[str, str]:
+    crits = [str(inp.primary), *[str(c) for c in inp.overlay if c != inp.primary]]
+    return {c: ("-" if i == 0 else "--") for i, c in enumerate(crits)}
+
+
+def draw_all(out, inp: Inputs, ctx: dict) -> None:
+    tr = out_table(out, "transmissibility")
+    ls = styles(inp)
+    fig_3_9(out, inp, ls)
+    fig_tr_panels(out, inp, tr, ls, ctx, "fig_3_10", "m", inp.sweeps.fig310_X,
+                  "Fig. 3.10: TR vs r for several m (n = 1)")
+    fig_tr_panels(out, inp, tr, ls, ctx, "fig_3_11", "n", inp.sweeps.fig311_X,
+                  "Fig. 3.11: TR vs r for several n (m = 1)")
+    fig_3_12(out, inp, tr, ls, ctx)
+    fig_3_13(out, inp, tr, ls, "fig_3_13", log=True)
+    fig_3_13(out, inp, tr, ls, "fig_3_14", log=False)
+    figures_extra.draw_all(out, inp, ctx, ls)
+
+
+def out_table(out, name):
+    import pandas as pd
+
+    return pd.read_csv(out.root / "tables" / f"{name}.csv")
+
+
+def fig_3_9(out, inp: Inputs, ls):
+    df = out_table(out, "natural_frequency")
+    fig, ax = new_figure(figsize=(7, 4.6))
+    for i, m in enumerate(inp.sweeps.fig39_m):
+        g = df[df.m == m]
+        for kind, style in (("energy", ls.get("energy", "-")),
+                            ("harmonic_balance", ls.get("harmonic_balance", "--")),
+                            ("exact", ":")):
+            h = g[g.backbone == kind]
+            ax.plot(h.X_m * 1e3, h.w_n_rad_s, style, color=COLORS[i % len(COLORS)],
+                    label=f"m = {m:g}" if kind == "energy" else None)
+    ax.plot([], [], "k-", label=LABEL["energy"])
+    ax.plot([], [], "k--", label=LABEL["harmonic_balance"])
+    ax.plot([], [], "k:", label="exact backbone")
+    ax.set_yscale("log")
+    ax.set_xlabel("amplitude X (mm)")
+    ax.set_ylabel("natural frequency $\\omega_n$ (rad/s)")
+    ax.set_title("Fig. 3.9: natural frequency vs amplitude")
+    ax.legend(ncol=3, fontsize=7)
+    out.figure("fig_3_9", fig, caption=(
+        "Source Fig. 3.9 regenerated: w_n(X) for several m; energy criterion (source) solid, "
+        "harmonic balance dashed, exact backbone dotted. m = 1 is flat at "
+        f"{inp.w_n0:.5g} rad/s. X range assumed."), data=["natural_frequency"])
+
+
+def _overlay_points(ax, ctx, n, ls):
+    ov = ctx["td"]["td_overlay"]
+    sel = ov[ov.n == n]
+    for crit, g in sel.groupby("criterion"):
+        mk = "o" if ls.get(crit, "-") == "-" else "s"
+        ax.plot(g.r, g.TR_1, mk, mfc="none", mec="black", ms=6, ls="none",
+                label=f"time domain TR_1 at the {crit} force")
+        for r in g.itertuples():
+            ax.annotate(f"{r.X_1_over_X:.2f}", (r.r, r.TR_1), textcoords="offset points",
+                        xytext=(4, 4), fontsize=6)
+
+
+def fig_tr_panels(out, inp, tr, ls, ctx, name, param, Xs, title):
+    fig, axes = new_figure(1, len(Xs), figsize=(5.2 * len(Xs), 4.4), squeeze=False)
+    values = inp.sweeps.fig310_m if param == "m" else inp.sweeps.fig311_n
+    for ax, X in zip(axes[0], Xs, strict=True):
+        g = tr[(tr.figure == name) & np.isclose(tr.X_m, X)]
+        for i, v in enumerate(values):
+            for crit, style in ls.items():
+                h = g[(g[param] == v) & (g.criterion == crit)]
+                ax.plot(h.r, h.TR, style, color=COLORS[i % len(COLORS)],
+                        label=f"{param} = {v:g}" if style == "-" else None)
+        ax.plot([math.sqrt(2)], [1.0], "k+", ms=9, label="(sqrt 2, 1)")
+        if name == "fig_3_10" and math.isclose(X, inp.td.overlay.X):
+            _overlay_points(ax, ctx, 1.0, ls)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("frequency ratio r = $\\omega/\\omega_n(X)$ (-)")
+        ax.set_ylabel("force transmissibility TR (-)")
+        ax.set_title(f"X = {X * 1e3:g} mm")
+        ax.legend(fontsize=6, ncol=2)
+    fig.suptitle(f"{title}; solid: {LABEL[str(inp.primary)]}, dashed: other criterion")
+    out.figure(name, fig, caption=(
+        f"{title}, regenerated at X = " + ", ".join(f"{x * 1e3:g}" for x in Xs) +
+        " mm (assumed; the source prints no amplitude). Solid: the source's energy criterion; "
+        "dashed: harmonic balance. Markers on the 10 mm panel: time-domain TR_1 at the force each "
+        "criterion implies (spec 6.10), annotated with X_1/X."), data=["transmissibility",
+                                                                       "td_overlay"])
+
+
+def fig_3_12(out, inp, tr, ls, ctx):
+    fig, ax = new_figure(figsize=(7, 4.8))
+    g = tr[tr.figure == "fig_3_12"]
+    for i, X in enumerate(inp.sweeps.fig312_X):
+        for crit, style in ls.items():
+            h = g[np.isclose(g.X_m, X) & (g.criterion == crit)]
+            ax.plot(h.r, h.TR, style, color=COLORS[i % len(COLORS)],
+                    label=f"X = {X * 1e3:g} mm" if style == "-" else None)
+    if inp.sweeps.fig312.m == inp.td.overlay.m:
+        _overlay_points(ax, ctx, inp.sweeps.fig312.n, ls)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("frequency ratio r = $\\omega/\\omega_n(X)$ (-)")
+    ax.set_ylabel("force transmissibility TR (-)")
+    ax.set_title(f"Fig. 3.12: m = {inp.sweeps.fig312.m:g}, n = {inp.sweeps.fig312.n:g}; solid "
+                 "energy, dashed harmonic balance")
+    ax.legend(fontsize=6, ncol=2)
+    out.figure("fig_3_12", fig, caption=(
+        "Source Fig. 3.12 regenerated: TR vs r for several amplitudes (m = 3, n = 0.8, assumed "
+        "from the source's design). The peak rises with X while TR(3) falls: the source's 'low "
+        "amplitude, high TR' holds above sqrt(2) only. Markers: time-domain TR_1 at X = 10 mm."),
+        data=["transmissibility", "td_overlay"])
+
+
+def fig_3_13(out, inp, tr, ls, name, log):
+    fig, ax = new_figure(figsize=(7, 4.8))
+    g = tr[tr.figure == name]
+    lin, nl = inp.sweeps.fig313_linear, inp.sweeps.fig313_nonlinear
+    curves = [("linear", lin, inp.sweeps.fig313_X[0])] + [
+        (f"non-linear, X = {X * 1e3:g} mm", nl, X) for X in inp.sweeps.fig313_X]
+    for i, (lab, mn, X) in enumerate(curves):
+        for crit, style in ls.items():
+            h = g[(g.m == mn.m) & (g.n == mn.n) & np.isclose(g.X_m, X) & (g.criterion == crit)]
+            r0 = h.w_rad_s / inp.w_n0
+            ax.plot(r0, h.TR, style, color=COLORS[i], label=lab if style == "-" else None)
+            if style == "-" and len(h):
+                j = int(np.argmax(h.TR.to_numpy()))
+                ax.plot(r0.iloc[j], h.TR.iloc[j], "v", color=COLORS[i], ms=6)
+                r1 = math.sqrt(2) * float(h.w_rad_s.iloc[0] / h.r.iloc[0]) / inp.w_n0
+                ax.plot(r1, 1.0, "o", mfc="none", color=COLORS[i], ms=6)
+    ax.plot([], [], "kv", label="peak (source criterion)")
+    ax.plot([], [], "ko", mfc="none", label="TR = 1 (r = sqrt 2)")
+    if log:
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+    else:
+        ax.set_xlim(0, inp.sweeps.fig314_r0[-1])
+    ax.set_xlabel("common frequency ratio $r_0 = \\omega/\\omega_{n0}$ (-)")
+    ax.set_ylabel("force transmissibility TR (-)")
+    title = "Fig. 3.13: linear vs non-linear" if log else "Fig. 3.14: the same 'at beginning'"
+    ax.set_title(f"{title} (m = {nl.m:g}, n = {nl.n:g})")
+    ax.legend(fontsize=7)
+    out.figure(name, fig, caption=(
+        f"Source {'Fig. 3.13' if log else 'Fig. 3.14'} regenerated on the common axis r0 = w/w_n0 "
+        f"(w_n0 = {inp.w_n0:.5g} rad/s): linear (m = n = 1) against the design (m = {nl.m:g}, "
+        f"n = {nl.n:g}) at " + ", ".join(f"{x * 1e3:g}" for x in inp.sweeps.fig313_X) +
+        " mm; solid energy, dashed harmonic balance. The 'resonance left of linear' of the source "
+        "holds at 1 mm only."), data=["transmissibility"])

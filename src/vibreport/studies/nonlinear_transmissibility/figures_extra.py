@@ -1,0 +1,307 @@
+"""Practitioner figures (spec 5.2), time-domain, multi-harmonic and trust-map figures."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from vibreport.numerics import power_law as pl
+from vibreport.plotting import mark_source_value, new_figure
+
+from .inputs import Damper, Inputs
+from .transmissibility import system
+
+COLORS = {"energy": "#ff7f0e", "harmonic_balance": "#1f77b4", "exact": "#2ca02c"}
+LABEL = {"energy": "energy (source)", "harmonic_balance": "harmonic balance"}
+
+
+def branches(fr: pd.DataFrame, folds: pd.DataFrame) -> list[pd.DataFrame]:
+    """Split one response (rows of one criterion/case/P) into continuous branches.
+
+    Three roots: lower/middle/upper by order. One root: below the lowest fold it continues
+    the resonant (upper) branch, above it the lower branch (hardening springs).
+    """
+    f = sorted(folds.w_rad_s) if len(folds) else []
+    fr = fr.sort_values(["w_rad_s", "X_m"])
+    if not f:
+        return [fr]
+    rank = fr.groupby("w_rad_s").cumcount()
+    cnt = fr.groupby("w_rad_s").X_m.transform("size")
+    upper = ((cnt == 1) & (fr.w_rad_s < f[0])) | ((cnt == 3) & (rank == 2))
+    middle = (cnt == 3) & (rank == 1)
+    lower = ((cnt == 1) & (fr.w_rad_s >= f[0])) | ((cnt == 3) & (rank == 0))
+    return [fr[upper], fr[middle], fr[lower]]
+
+
+def _select(df, crit, damper, m, n, P):
+    return df[(df.criterion == crit) & (df.damper == damper) & (df.m == m) & (df.n == n)
+              & np.isclose(df.P_N, P)]
+
+
+def _draw_response(ax, ctx, damper, m, n, P, ycol, crits, scale=1.0):
+    for crit in crits:
+        fr = _select(ctx["fr"], crit, damper, m, n, P)
+        fo = _select(ctx["folds"], crit, damper, m, n, P)
+        first = True
+        for b in branches(fr, fo):
+            for stable, g in ((True, b[b.stable]), (False, b[~b.stable])):
+                if not len(g):
+                    continue
+                yy = g[ycol].to_numpy() * scale
+                ww = g.w_rad_s.to_numpy()
+                # break lines where the branch has gaps (stability changes)
+                gap = np.r_[False, np.diff(ww) > 3 * np.median(np.diff(ww)) if len(ww) > 2
+                            else False]
+                yy = np.where(gap, np.nan, yy)
+                ax.plot(ww, yy, "-" if stable else "--", color=COLORS[crit], lw=1.3,
+                        label=(f"{LABEL[crit]}" if first and stable else
+                               (f"{LABEL[crit]}, unstable" if not stable else None)))
+                if stable:
+                    first = False
+        if len(fo) and ycol == "X_m":
+            ax.plot(fo.w_rad_s, fo.X_m * scale, "o", color=COLORS[crit], ms=5,
+                    label=f"folds, {LABEL[crit]}")
+
+
+def fig_p1(out, inp: Inputs, ctx):
+    cases = [c for c in inp.forced.cases if c.damper is Damper.ILLUSTRATIVE and c.m != 1.0]
+    if not cases:
+        return
+    fig, axes = new_figure(1, len(cases), figsize=(5.6 * len(cases), 4.6), squeeze=False)
+    sw = ctx["td"]["td_sweep"]
+    for ax, c in zip(axes[0], cases, strict=True):
+        P = c.P[0]
+        _draw_response(ax, ctx, "illustrative", c.m, c.n, P, "X_m", inp.forced.criteria, 1e3)
+        s = system(inp, c.m, c.n, c.damper)
+        X = np.linspace(0.05e-3, 4.5e-3, 300)
+        for kind, style in (("energy", ":"), ("harmonic_balance", ":"), ("exact", "-.")):
+            ax.plot(pl.backbone(s, X, kind), X * 1e3, style, color=COLORS[kind], lw=0.9,
+                    label=f"backbone, {kind}")
+        t = inp.td.sweep
+        if (t.m, t.n, t.damper, t.P) == (c.m, c.n, c.damper, P) and len(sw):
+            for d, mk in (("up", "^"), ("down", "v")):
+                g = sw[sw.direction == d]
+                ax.plot(g.w_rad_s, g.X_1_m * 1e3, mk, ms=3.5, mfc="none", color="black",
+                        label=f"time domain, {d}-sweep")
+        ax.set_xlim(50, 300)
+        ax.set_ylim(0, 4.5)
+        ax.set_xlabel("forcing frequency $\\omega$ (rad/s)")
+        ax.set_ylabel("first-harmonic amplitude $X_1$ (mm)")
+        ax.set_title(f"m = {c.m:g}, n = {c.n:g}, illustrative damper, P = {P:g} N")
+        ax.legend(fontsize=6)
+    out.figure("forced_response", fig, caption=(
+        "Prescribed force (spec P1): every root of the first-harmonic amplitude equation, stable "
+        "solid, unstable dashed, folds marked; backbones of both criteria and the exact one; "
+        "time-domain sweeps (triangles up/down) jump where harmonic balance folds, the energy "
+        "criterion folds 7-10 % too low."), data=["forced_response", "folds", "td_sweep"])
+
+
+def fig_p2(out, inp: Inputs, ctx):
+    cases = [c for c in inp.forced.cases if c.damper is Damper.ILLUSTRATIVE and c.m != 1.0]
+    if not cases:
+        return
+    fig, axes = new_figure(1, len(cases), figsize=(5.6 * len(cases), 4.6), squeeze=False)
+    sw = ctx["td"]["td_sweep"]
+    for ax, c in zip(axes[0], cases, strict=True):
+        P = c.P[0]
+        _draw_response(ax, ctx, "illustrative", c.m, c.n, P, "TR", inp.forced.criteria)
+        lin = _select(ctx["fr"], "harmonic_balance", "illustrative", 1.0, 1.0, P)
+        if len(lin):
+            ax.plot(lin.w_rad_s, lin.TR, color="gray", lw=1, label="linear m = n = 1")
+        t = inp.td.sweep
+        if (t.m, t.n, t.damper, t.P) == (c.m, c.n, c.damper, P) and len(sw):
+            g = sw[sw.direction == "up"]
+            ax.plot(g.w_rad_s, g.TR_1, "^", ms=3, mfc="none", color="black",
+                    label="time domain TR_1 (up)")
+            ax.plot(g.w_rad_s, g.TR_pk, "x", ms=3, color="black", label="time domain TR_pk (up)")
+        ax.set_yscale("log")
+        ax.set_xlim(50, 300)
+        ax.set_xlabel("forcing frequency $\\omega$ (rad/s)")
+        ax.set_ylabel("force transmissibility (-)")
+        sec = ax.secondary_xaxis("top", functions=(lambda w: w / inp.w_n0,
+                                                   lambda r: r * inp.w_n0))
+        sec.set_xlabel("$r_0 = \\omega/\\omega_{n0}$ (-)")
+        ax.set_title(f"m = {c.m:g}, n = {c.n:g}, P = {P:g} N", fontsize=9)
+        ax.legend(fontsize=6)
+    out.figure("forced_transmissibility", fig, caption=(
+        "Transmissibility under a fixed force (spec P2), every branch, both criteria, the linear "
+        "reference and the time-domain TR_1 and TR_pk: the peak force exceeds its first harmonic "
+        "by about 45 % on the resonant branch."), data=["forced_response", "td_sweep"])
+
+
+def fig_p3(out):
+    df = pd.read_csv(out.root / "tables" / "backbone_accuracy.csv")
+    fig, ax = new_figure(figsize=(6.4, 4))
+    ax.plot(df.m, df.wE_over_wexact, "-", color=COLORS["energy"], label=LABEL["energy"])
+    ax.plot(df.m, df.wHB_over_wexact, "--", color=COLORS["harmonic_balance"],
+            label=LABEL["harmonic_balance"])
+    ax.axhline(1.0, color="gray", lw=0.8)
+    ax.set_xlabel("spring power m (-)")
+    ax.set_ylabel("$\\omega_n / \\omega_{exact}$ (-)")
+    ax.set_title("Backbone accuracy of the two spring criteria")
+    ax.legend()
+    out.figure("backbone_accuracy", fig, caption=(
+        "Spec P3: natural frequency of each criterion over the exact backbone. The energy "
+        "criterion is 16.5 % low at m = 3, harmonic balance 2.2 % high."),
+        data=["backbone_accuracy"])
+
+
+def fig_p4(out, inp: Inputs, ctx):
+    fr = ctx["fr"]
+    fig, ax = new_figure(figsize=(7, 4.6))
+    colors = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd"]
+    i = 0
+    for c in inp.forced.cases:
+        if c.damper is not Damper.SOURCE:
+            continue
+        for P in c.P:
+            if c.m == 1.0 and c.n == 1.0 and P != c.P[0]:
+                continue  # the linear curve does not depend on P
+            for crit, style in (("harmonic_balance", "-"), ("energy", "--")):
+                g = _select(fr, crit, "source", c.m, c.n, P).sort_values("w_rad_s")
+                lab = (f"m = {c.m:g}, n = {c.n:g}" + ("" if c.m == c.n == 1 else f", P = {P:g} N")
+                       + f" ({crit})")
+                ax.plot(g.w_rad_s, g.TR, style, color=colors[i % 4], label=lab, lw=1.2)
+            i += 1
+    ax.set_xscale("log")
+    ax.set_xlabel("forcing frequency $\\omega$ (rad/s)")
+    ax.set_ylabel("force transmissibility $TR_1$ (-)")
+    ax.set_title("Source damper under a fixed force: linear vs design")
+    ax.legend(fontsize=6)
+    out.figure("source_damper_forced", fig, caption=(
+        "Spec P4: with the source's damper (zeta = 3.6 for m = n = 1) the suspension is nearly "
+        "rigid at service loads; the design m = 3, n = 0.8 transmits more than the linear one "
+        "above about 150 rad/s at both forces."), data=["forced_response"])
+
+
+def fig_td_parity(out, ctx):
+    td = ctx["td"]["time_domain"]
+    fig, ax = new_figure(figsize=(5.6, 5))
+    lo, hi = td.X_1_m.min() * 0.7e3, td.X_1_m.max() * 1.4e3
+    ax.plot([lo, hi], [lo, hi], color="gray", lw=0.8, label="equal")
+    ax.plot(td.X_1_m * 1e3, td.X_hb_m * 1e3, "o", mfc="none", color=COLORS["harmonic_balance"],
+            label=LABEL["harmonic_balance"])
+    ax.plot(td.X_1_m * 1e3, td.X_energy_m * 1e3, "s", mfc="none", color=COLORS["energy"],
+            label=LABEL["energy"])
+    for r in td.itertuples():
+        ax.annotate(r.case, (r.X_1_m * 1e3, r.X_energy_m * 1e3), fontsize=5,
+                    textcoords="offset points", xytext=(3, -6))
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("time-domain first harmonic $X_1$ (mm)")
+    ax.set_ylabel("linearized amplitude (mm)")
+    ax.set_title("22 cases of spec table 6.9")
+    ax.legend(fontsize=7)
+    out.figure("time_domain_parity", fig, caption=(
+        "Linearized amplitude against the time-domain first harmonic for the 22 cases: harmonic "
+        "balance on the line except n = 0.2 (T21, T22), the energy criterion up to 24 % high."),
+        data=["time_domain"])
+
+
+def fig_mh(out, inp: Inputs, ctx):
+    mh = ctx["mh"]
+    for k, case in enumerate(inp.mh.cases):
+        g = mh[(mh.m == case.m) & (mh.n == case.n) & (mh.damper == str(case.damper))]
+        fig, axes = new_figure(1, 2, figsize=(11, 4.4))
+        cmap = ["#c6dbef", "#9ecae1", "#6baed6", "#3182bd", "#08519c", "#08306b"]
+        hs = inp.mh.n_harmonics
+        for j, H in enumerate(hs):
+            h = g[g.n_harmonics == H]
+            col = cmap[min(len(cmap) - 1, j * (len(cmap) - 1) // max(1, len(hs) - 1))]
+            for ax, ycol in ((axes[0], "X_1_m"), (axes[1], "X_pp_m")):
+                y = h[ycol].to_numpy() * 1e3
+                st = h.stable.to_numpy()
+                ax.plot(h.w_rad_s, np.where(st, y, np.nan), "-", color=col, lw=1.1,
+                        label=f"{H} harmonic(s), highest {2 * H - 1}")
+                ax.plot(h.w_rad_s, np.where(~st, y, np.nan), "--", color=col, lw=1.1)
+        td = ctx["td"]["time_domain"]
+        sel = td[(td.m == case.m) & (td.n == case.n) & (td.damper == str(case.damper))
+                 & np.isclose(td.P_N, case.P)]
+        for ax, col in ((axes[0], "X_1_m"), (axes[1], "X_pp_m")):
+            if len(sel):
+                mark_source_value(ax, sel.w_rad_s, sel[col] * 1e3, label="time domain (spec 6.9)",
+                                  mec="red")
+            if case.m == inp.td.sweep.m and case.n == inp.td.sweep.n:
+                sw = ctx["td"]["td_sweep"]
+                ax.plot(sw.w_rad_s, sw[col.replace("_m", "_m")] * 1e3, ".", ms=2, color="gray",
+                        label="time-domain sweeps")
+            ax.set_xlabel("forcing frequency $\\omega$ (rad/s)")
+            ax.legend(fontsize=6)
+        axes[0].set_ylabel("first harmonic $X_1$ (mm)")
+        axes[1].set_ylabel("half peak-to-peak $X_{pp}$ (mm)")
+        fig.suptitle(f"Multi-harmonic balance, m = {case.m:g}, n = {case.n:g}, "
+                     f"{case.damper} damper, P = {case.P:g} N (dashed: unstable)")
+        name = f"multi_harmonic_{k + 1}"
+        out.figure(name, fig, caption=(
+            f"Multi-harmonic balance with pseudo-arclength continuation, m = {case.m:g}, "
+            f"n = {case.n:g}: convergence in the number of odd harmonics; the path follows both "
+            "folds without a jump; time-domain cases marked."),
+            data=["multi_harmonic", "time_domain", "td_sweep"])
+
+
+def fig_superharmonic(out, inp: Inputs, ctx):
+    mh = ctx["mh"]
+    case = next((c for c in inp.mh.cases if c.m > 1), None)
+    if case is None:
+        return
+    g = mh[(mh.m == case.m) & (mh.n == case.n) & (mh.n_harmonics == max(inp.mh.n_harmonics))]
+    g = g[g.w_rad_s <= 120]
+    fig, ax = new_figure(figsize=(7, 4.4))
+    ax.plot(g.w_rad_s, g.X_3_m / g.X_1_m, color="#08519c", label="$X_3/X_1$")
+    s = system(inp, case.m, case.n, case.damper)
+    wn = pl.backbone(s, g.X_1_m.to_numpy(), "exact")
+    ax2 = ax.twinx()
+    ax2.plot(g.w_rad_s, g.w_rad_s / wn, ":", color="gray", label="$r = \\omega/\\omega_{exact}(X_1)$")
+    ax2.axhline(1 / 3, color="gray", lw=0.6)
+    ax2.set_ylabel("frequency ratio r (-)")
+    ax.set_xlabel("forcing frequency $\\omega$ (rad/s)")
+    ax.set_ylabel("third-harmonic ratio $X_3/X_1$ (-)")
+    ax.set_title("Superharmonic resonance near r = 1/3")
+    ax.legend(loc="upper right", fontsize=7)
+    ax2.legend(loc="center right", fontsize=7)
+    out.figure("superharmonic", fig, caption=(
+        f"Third harmonic along the {max(inp.mh.n_harmonics)}-harmonic path (m = {case.m:g}): "
+        "the superharmonic resonance peaks where the frequency ratio on the exact backbone is "
+        "near 1/3."), data=["multi_harmonic"])
+
+
+def fig_trust(out, ctx):
+    tm = ctx["trust"]
+    Ps = sorted(tm.P_N.unique())
+    fig, axes = new_figure(1, len(Ps), figsize=(4.2 * len(Ps), 3.8), squeeze=False)
+    for ax, P in zip(axes[0], Ps, strict=True):
+        g = tm[tm.P_N == P]
+        ms, ns = sorted(g.m.unique()), sorted(g.n.unique())
+        Z = np.full((len(ns), len(ms)), np.nan)
+        for r in g.itertuples():
+            Z[ns.index(r.n), ms.index(r.m)] = r.max_rel_diff_energy_vs_hb
+        im = ax.imshow(Z * 100, origin="lower", aspect="auto", cmap="viridis",
+                       extent=(-0.5, len(ms) - 0.5, -0.5, len(ns) - 0.5))
+        for r in g.itertuples():
+            tag = {"energy_ok": "ok", "use_harmonic_balance": "HB", "jump": "jump",
+                   "low_n": "n<0.5"}[r.verdict]
+            ax.text(ms.index(r.m), ns.index(r.n), f"{100 * r.max_rel_diff_energy_vs_hb:.0f}%\n{tag}",
+                    ha="center", va="center", fontsize=6, color="white")
+        ax.set_xticks(range(len(ms)), [f"{m:g}" for m in ms])
+        ax.set_yticks(range(len(ns)), [f"{n:g}" for n in ns])
+        ax.set_xlabel("spring power m")
+        ax.set_ylabel("damper power n")
+        ax.set_title(f"P = {P:g} N", fontsize=9)
+        fig.colorbar(im, ax=ax, label="max |X_E/X_HB - 1| (%)")
+    out.figure("trust_map", fig, caption=(
+        "Where the source's linearization can be trusted (illustrative damper): the largest "
+        "difference of the energy criterion from harmonic balance over 10-1200 rad/s; 'HB': use "
+        "harmonic balance; 'jump': multivalued response (time domain or continuation needed); "
+        "'n<0.5': one harmonic is not enough, use the multi-harmonic balance."),
+        data=["trust_map"])
+
+
+def draw_all(out, inp: Inputs, ctx, ls):
+    fig_p1(out, inp, ctx)
+    fig_p2(out, inp, ctx)
+    fig_p3(out)
+    fig_p4(out, inp, ctx)
+    fig_td_parity(out, ctx)
+    fig_mh(out, inp, ctx)
+    fig_superharmonic(out, inp, ctx)
+    fig_trust(out, ctx)

@@ -1,0 +1,78 @@
+"""Order of work of the study: compute, tables, source comparison, checks, figures, results."""
+
+from __future__ import annotations
+
+from . import checks, figures, forced, multi_harmonic, source, time_domain, transmissibility
+from .decision import decide
+from .inputs import Inputs
+
+
+def execute(inp: Inputs, out) -> None:
+    # ---- compute
+    tr = transmissibility.table(inp)
+    tr_sum = transmissibility.summaries(inp)
+    wn = transmissibility.fig39_table(inp)
+    bb = transmissibility.backbone_accuracy()
+    fr, folds = forced.roots_table(inp)
+    sw = inp.td.sweep
+    hb_folds = folds[(folds.criterion == "harmonic_balance") & (folds.m == sw.m)
+                     & (folds.n == sw.n) & (folds.damper == str(sw.damper))
+                     & (folds.P_N == sw.P)].w_rad_s.tolist()
+    plan = time_domain.plan(inp, hb_folds)
+    td = time_domain.tables(plan, time_domain.simulate(inp, plan))
+    mh, mh_folds, solved = multi_harmonic.paths(inp)
+    mh_td = multi_harmonic.at_points(solved, td["time_domain"])
+    design = forced.design_comparison(inp)
+    trust = forced.trust_map(inp)
+    dec = decide(inp, design, td["time_domain"], trust)
+
+    # ---- tables (contract names first)
+    out.table("transmissibility", tr, caption=(
+        "Prescribed-amplitude transmissibility (source 3.14-3.16) of every curve of Figs. "
+        "3.10-3.14, both spring criteria; r = w/w_n(X) of that criterion, phase_rad = lag phi."),
+        show=False)
+    out.table("forced_response", fr, caption=(
+        "Prescribed-force first-harmonic response: one row per root of G(X; w) = 0 "
+        "(stable: G'(X) > 0), both criteria."), show=False)
+    out.table("time_domain", td["time_domain"], caption=(
+        "Time domain vs linearized amplitudes under prescribed P (spec 6.9): X_pp half the "
+        "peak-to-peak, X_1 and TR_1 first harmonics, TR_pk peak transmitted force / P; "
+        "err = X_linearized/X_1 - 1."), show=30)
+    out.table("multi_harmonic", mh, caption=(
+        "Multi-harmonic balance continuation paths (odd harmonics 1 ... 2 n_harmonics - 1, "
+        "AFT), stability from the sign of det(dR/dq)."), show=False)
+    out.table("tr_summary", tr_sum, caption="Regression values of Figs. 3.10-3.12 (spec F2-F4).",
+              show=False)
+    out.table("natural_frequency", wn, caption="w_n(X) per m: energy, harmonic balance, exact.",
+              show=False)
+    out.table("backbone_accuracy", bb, caption="Backbone factors and w/w_exact over m (spec P3).",
+              show=False)
+    out.table("folds", folds, caption="Fold (jump) frequencies of the first-harmonic response.",
+              show=20)
+    out.table("td_sweep", td["td_sweep"], caption="Time-domain up and down sweeps (spec 6.8).",
+              show=False)
+    out.table("td_unstable", td["td_unstable"], caption=(
+        "Time-domain runs started on the middle (unstable) root."), show=10)
+    out.table("td_overlay", td["td_overlay"], caption=(
+        "Time domain at the force the linearization implies for X = 10 mm (spec 6.10)."), show=20)
+    out.table("mh_folds", mh_folds, caption="Folds of the multi-harmonic paths per harmonic count.",
+              show=40)
+    out.table("mh_vs_td", mh_td, caption=(
+        "Multi-harmonic balance at the time-domain cases on its paths, per harmonic count."),
+        show=40)
+    out.table("design_comparison", design, caption=(
+        "TR_1 (harmonic balance) of candidate (m, n) with the source damper under the source's "
+        "forces."), show=False)
+    out.table("trust_map", trust, caption=(
+        "Where the energy linearization can be trusted: max over w of |X_E/X_HB - 1| (lowest "
+        "root), illustrative damper."), show=False)
+
+    # ---- source comparison, checks, figures
+    ctx = {"tr_sum": tr_sum, "td": td, "folds": folds, "mh": mh, "mh_td": mh_td,
+           "mh_folds": mh_folds, "design": design, "trust": trust, "fr": fr, "plan": plan,
+           "decision": dec}
+    source.compare_all(out, inp, ctx)
+    checks.run_checks(out, inp, ctx)
+    figures.draw_all(out, inp, ctx)
+    out.results.update(source.results(inp, ctx))
+    out.results["decision"] = dec
