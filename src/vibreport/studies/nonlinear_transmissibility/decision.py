@@ -29,7 +29,7 @@ def decide(inp: Inputs, design: pd.DataFrame, td: pd.DataFrame, trust: pd.DataFr
             row[f"{tag}_peak"] = float(peak.get((m, n), float("nan")))
         per_P.append(row)
     # time-domain evidence: the source damper cases at the isolation frequency
-    ev = td[(td.damper == "source") & (td.w_rad_s == W_ISOLATION)]
+    ev = td[(td.damper == "source") & (td.w_rad_s >= W_ISOLATION / 2)]
     evidence = [{"case": r.case, "m": r.m, "n": r.n, "P_N": r.P_N, "TR_1": r.TR_1,
                  "TR_hb": r.TR_hb} for r in ev.itertuples()]
     n_ok = int((trust.verdict == "energy_ok").sum())

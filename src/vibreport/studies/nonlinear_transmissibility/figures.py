@@ -16,6 +16,8 @@ from . import figures_extra
 from .inputs import Inputs
 
 COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2"]
+#: plot every THIN-th point of the 1000-point ratio grids (the tables keep all of them)
+THIN = 3
 LABEL = {"energy": "energy (source)", "harmonic_balance": "harmonic balance"}
 
 
@@ -88,7 +90,7 @@ def fig_tr_panels(out, inp, tr, ls, ctx, name, param, Xs, title):
         g = tr[(tr.figure == name) & np.isclose(tr.X_m, X)]
         for i, v in enumerate(values):
             for crit, style in ls.items():
-                h = g[(g[param] == v) & (g.criterion == crit)]
+                h = g[(g[param] == v) & (g.criterion == crit)].iloc[::THIN]
                 ax.plot(h.r, h.TR, style, color=COLORS[i % len(COLORS)],
                         label=f"{param} = {v:g}" if style == "-" else None)
         ax.plot([math.sqrt(2)], [1.0], "k+", ms=9, label="(sqrt 2, 1)")
@@ -114,7 +116,7 @@ def fig_3_12(out, inp, tr, ls, ctx):
     g = tr[tr.figure == "fig_3_12"]
     for i, X in enumerate(inp.sweeps.fig312_X):
         for crit, style in ls.items():
-            h = g[np.isclose(g.X_m, X) & (g.criterion == crit)]
+            h = g[np.isclose(g.X_m, X) & (g.criterion == crit)].iloc[::THIN]
             ax.plot(h.r, h.TR, style, color=COLORS[i % len(COLORS)],
                     label=f"X = {X * 1e3:g} mm" if style == "-" else None)
     if inp.sweeps.fig312.m == inp.td.overlay.m:

@@ -50,8 +50,9 @@ def _draw_response(ax, ctx, damper, m, n, P, ycol, crits, scale=1.0):
                 yy = g[ycol].to_numpy() * scale
                 ww = g.w_rad_s.to_numpy()
                 # break lines where the branch has gaps (stability changes)
-                gap = np.r_[False, np.diff(ww) > 3 * np.median(np.diff(ww)) if len(ww) > 2
-                            else False]
+                rel = np.diff(np.log(ww)) if len(ww) > 1 else np.zeros(0)
+                gap = np.r_[False, rel > 3 * np.median(rel)] if len(ww) > 2 else np.zeros(
+                    len(ww), bool)
                 yy = np.where(gap, np.nan, yy)
                 ax.plot(ww, yy, "-" if stable else "--", color=COLORS[crit], lw=1.3,
                         label=(f"{LABEL[crit]}" if first and stable else
@@ -268,32 +269,32 @@ def fig_superharmonic(out, inp: Inputs, ctx):
 def fig_trust(out, ctx):
     tm = ctx["trust"]
     Ps = sorted(tm.P_N.unique())
-    fig, axes = new_figure(1, len(Ps), figsize=(4.2 * len(Ps), 3.8), squeeze=False)
+    fig, axes = new_figure(1, len(Ps), figsize=(4.0 * len(Ps), 3.6), squeeze=False)
+    tags = {"energy_ok": "ok", "use_harmonic_balance": "HB", "jump": "jump", "low_n": "n<0.5"}
     for ax, P in zip(axes[0], Ps, strict=True):
         g = tm[tm.P_N == P]
         ms, ns = sorted(g.m.unique()), sorted(g.n.unique())
         Z = np.full((len(ns), len(ms)), np.nan)
         for r in g.itertuples():
             Z[ns.index(r.n), ms.index(r.m)] = r.max_rel_diff_energy_vs_hb
-        im = ax.imshow(Z * 100, origin="lower", aspect="auto", cmap="viridis",
-                       extent=(-0.5, len(ms) - 0.5, -0.5, len(ns) - 0.5))
+        ax.imshow(np.clip(Z * 100, 0, 40), origin="lower", aspect="auto", cmap="viridis",
+                  vmin=0, vmax=40, extent=(-0.5, len(ms) - 0.5, -0.5, len(ns) - 0.5))
         for r in g.itertuples():
-            tag = {"energy_ok": "ok", "use_harmonic_balance": "HB", "jump": "jump",
-                   "low_n": "n<0.5"}[r.verdict]
-            ax.text(ms.index(r.m), ns.index(r.n), f"{100 * r.max_rel_diff_energy_vs_hb:.0f}%\n{tag}",
+            ax.text(ms.index(r.m), ns.index(r.n),
+                    f"{100 * r.max_rel_diff_energy_vs_hb:.0f}% {tags[r.verdict]}",
                     ha="center", va="center", fontsize=6, color="white")
         ax.set_xticks(range(len(ms)), [f"{m:g}" for m in ms])
         ax.set_yticks(range(len(ns)), [f"{n:g}" for n in ns])
-        ax.set_xlabel("spring power m")
-        ax.set_ylabel("damper power n")
+        ax.grid(False)
+        ax.set_xlabel("spring power m (-)")
+        ax.set_ylabel("damper power n (-)")
         ax.set_title(f"P = {P:g} N", fontsize=9)
-        fig.colorbar(im, ax=ax, label="max |X_E/X_HB - 1| (%)")
     out.figure("trust_map", fig, caption=(
         "Where the source's linearization can be trusted (illustrative damper): the largest "
-        "difference of the energy criterion from harmonic balance over 10-1200 rad/s; 'HB': use "
-        "harmonic balance; 'jump': multivalued response (time domain or continuation needed); "
-        "'n<0.5': one harmonic is not enough, use the multi-harmonic balance."),
-        data=["trust_map"])
+        "difference |X_E/X_HB - 1| of the energy criterion from harmonic balance over the "
+        "frequency grid, in % (colour from 0 to 40 %); 'ok': below 5 %; 'HB': use harmonic "
+        "balance; 'jump': multivalued response (time domain or continuation needed); 'n<0.5': one "
+        "harmonic is not enough, use the multi-harmonic balance."), data=["trust_map"])
 
 
 def draw_all(out, inp: Inputs, ctx, ls):

@@ -132,7 +132,8 @@ def tables(p: Plan, res) -> dict[str, pd.DataFrame]:
                           "X_energy_m": info["X_energy_m"], "TR_hb": info["TR_hb"],
                           "TR_energy": info["TR_energy"], "err_hb": info["X_hb_m"] / X1 - 1,
                           "err_energy": info["X_energy_m"] / X1 - 1, "X_3_m": float(r.X_3[0]),
-                          "periods": int(r.periods[0]), "converged": bool(r.converged[0])})
+                          "periods": int(r.periods[0]), "converged": bool(r.converged[0]),
+                          "x_end": float(r.x_end[0]), "v_end": float(r.v_end[0])})
         elif kind == "regularization":
             reg[info["case"]] = float(r.X_1[0])
         elif kind == "sweep":
