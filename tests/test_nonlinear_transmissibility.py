@@ -73,7 +73,7 @@ def test_exact_backbone_against_time_integration():
     s = sysm(3.0, 1.0, 0.0)
     X = 2e-3
     w_exact = float(pl.backbone(s, X, "exact"))
-    ev = lambda t, y: y[1] if t > 0 else 1.0  # noqa: E731
+    ev = lambda t, y: y[1] if t > 0 else 1.0
     ev.direction = 1.0
     sol = integrate.solve_ivp(lambda t, y: [y[1], -s.k_m * y[0] ** 3 / M], (0, 1.0), [X, 0.0],
                               rtol=1e-12, atol=1e-15, events=ev, method="DOP853")
@@ -147,7 +147,7 @@ def test_no_frequency_in_stiffness_or_natural_frequency():
 def test_all_roots_and_cubic_oracle(crit, w, exp):
     s = sysm(3.0, 1.0, C_ILL)
     r = pl.forced_roots(s, 2060.0, [w], crit)
-    assert r.X * 1e3 == pytest.approx(exp, abs=5e-7)
+    assert pytest.approx(exp, abs=5e-7) == r.X * 1e3
     oracle = pl.cubic_oracle_roots(s, 2060.0, w, crit)
     np.testing.assert_allclose(r.X, oracle, rtol=1e-9)
     if len(exp) == 3:
@@ -170,10 +170,10 @@ def test_vectorized_scan_agrees_with_brentq():
     w = np.linspace(40, 200, 9)
     r = pl.forced_roots(s, 2060.0, w, "harmonic_balance")
     for wi, X in zip(r.w, r.X, strict=True):
-        G = lambda t, wi=wi: pl._G(s, float(pl.kappa(2.0, "harmonic_balance")),  # noqa: E731
+        G = lambda t, wi=wi: pl._G(s, float(pl.kappa(2.0, "harmonic_balance")),
                                    float(pl.gamma_factor(0.8)), 2060.0, math.exp(t), wi)
         ref = optimize.brentq(G, math.log(X) - 1e-3, math.log(X) + 1e-3, xtol=1e-15)
-        assert X == pytest.approx(math.exp(ref), rel=1e-10)
+        assert pytest.approx(math.exp(ref), rel=1e-10) == X
 
 
 @pytest.mark.parametrize(("crit", "exp"), [("harmonic_balance", (115.5385, 208.1480)),

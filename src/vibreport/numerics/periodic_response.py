@@ -17,6 +17,7 @@ and the transmitted force ``F_T = F_s + F_d`` as ``TR_1`` (first harmonic / P) a
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -69,10 +70,7 @@ def forces(x, v, k, m, c, n, eps=0.0):
 
 @njit(cache=True, inline="always")
 def _force(x, v, k, m, c, n, eps):
-    if m == 1.0:
-        fs = k * x
-    else:
-        fs = k * math.copysign(abs(x) ** m, x)
+    fs = k * x if m == 1.0 else k * math.copysign(abs(x) ** m, x)
     if n == 1.0:
         fd = c * v
     elif eps > 0.0:
@@ -114,8 +112,7 @@ def _advance(x, v, t0, t1, h, sx, sv, rtol, atol, atolv, Mi, k, m, c, n, eps, P,
             t += hh
             x, v = xn, vn
             nsteps += 1
-            if abs(x) > xmax:
-                xmax = abs(x)
+            xmax = max(xmax, abs(x))
             fac = 5.0 if err == 0.0 else min(5.0, max(0.2, 0.9 * err ** -0.2))
             if hh == h:
                 h = h * fac
@@ -142,7 +139,7 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
             periods = 0
             steps = 0
             conv = 0.0
-            for p in range(max_periods):
+            for _ in range(max_periods):
                 xs, vs = x, v
                 x, v, h, ns, xmax = _advance(x, v, 0.0, T, h, sx, sv, rtol, atol, atol * w[i],
                                              Mi[i], k[i], m[i], c[i], n[i], eps[i], P[i], w[i],
@@ -167,7 +164,7 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
             for j in range(samples):
                 tj = j * dt
                 if j > 0:
-                    x, v, h, ns, xm = _advance(x, v, (j - 1) * dt, tj, h, sx, sv, rtol, atol,
+                    x, v, h, ns, _ = _advance(x, v, (j - 1) * dt, tj, h, sx, sv, rtol, atol,
                                                atol * w[i], Mi[i], k[i], m[i], c[i], n[i],
                                                eps[i], P[i], w[i], kx, kv)
                     steps += ns
@@ -182,7 +179,7 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
                 xmin = min(xmin, x)
                 xmx = max(xmx, x)
                 fpk = max(fpk, abs(ft))
-            x, v, h, ns, xm = _advance(x, v, (samples - 1) * dt, T, h, sx, sv, rtol, atol,
+            x, v, h, ns, _ = _advance(x, v, (samples - 1) * dt, T, h, sx, sv, rtol, atol,
                                        atol * w[i], Mi[i], k[i], m[i], c[i], n[i], eps[i], P[i],
                                        w[i], kx, kv)
             steps += ns
@@ -217,7 +214,7 @@ def simulate_lanes(lanes: list[list[dict]], *, rtol: float = 1e-9, atol: float =
             col("P"), col("w"), col("x0", np.nan), col("v0", np.nan), col("X"), float(rtol),
             float(atol), float(tol), int(max_periods), int(samples), out)
     res = []
-    for a, b in zip(start[:-1], start[1:], strict=True):
+    for a, b in itertools.pairwise(start):
         o = out[a:b]
         res.append(Runs(X_pp=o[:, 0], X_1=o[:, 1], X_3=o[:, 2], TR_1=o[:, 3], TR_pk=o[:, 4],
                         x_end=o[:, 5], v_end=o[:, 6], periods=o[:, 7].astype(int),

@@ -220,7 +220,7 @@ def forced_roots(sys: PowerLawSystem, P: float, w, criterion: str, *,
     # tangency guard: a dip below zero between samples
     for i, j in zip(tw, tj, strict=True):
         lo, hi = s[i, j], s[i, j + 2]
-        fun = lambda t, i=i: _G(sys, kap, gam, P, math.exp(t), w[i]) / P**2  # noqa: E731
+        fun = lambda t, i=i: _G(sys, kap, gam, P, math.exp(t), w[i]) / P**2
         res = optimize.minimize_scalar(fun, bounds=(lo, hi), method="bounded",
                                        options={"xatol": 1e-14})
         if res.fun < 0:
@@ -303,12 +303,12 @@ def folds(sys: PowerLawSystem, P: float, w_grid, criterion: str, *,
         w0 = w_grid[inside]
         scale_w = w0
 
-        def eqs(y):
+        def eqs(y, scale_w=scale_w):
             X, w = math.exp(y[0]), y[1] * scale_w
             return [_G(sys, kap, gam, P, X, w) / P**2,
                     X * _dG(sys, kap, gam, P, X, w) / P**2]
 
-        sol, info, ier, _ = optimize.fsolve(eqs, [s0, 1.0], full_output=True, xtol=1e-13)
+        sol, _, ier, _ = optimize.fsolve(eqs, [s0, 1.0], full_output=True, xtol=1e-13)
         Xf, wf = math.exp(sol[0]), sol[1] * scale_w
         others = forced_roots(sys, P, [wf], criterion, **scan).X
         far = others[np.abs(np.log(others / Xf)) > 0.05]

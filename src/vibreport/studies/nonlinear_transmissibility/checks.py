@@ -94,7 +94,7 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         got = (tm.tr(s, X, 1.0, E), rp, tm_, tm.tr(s, X, 3.0, E))
         for name, exp, g in zip(("TR1", "r_p", "TR_max", "TR3"), vals, got, strict=True):
             out.check(f"6.3.{tag}.{name}", f"linear limit {name}, zeta = {zeta:.6g}", exp, g, 5e-6)
-        rp_c, tmax_c = classical_peak(zeta)
+        rp_c, _ = classical_peak(zeta)
         out.check(f"6.3.{tag}.closed_form", "peak vs classical closed form r_p", rp_c, rp, 1e-8,
                   rel=True)
     out.check("6.3.w_n0", "w_n0 = sqrt(k_1/M)", 69.67330, inp.w_n0, 5e-6)

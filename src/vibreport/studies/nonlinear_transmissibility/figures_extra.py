@@ -156,7 +156,7 @@ def fig_p4(out, inp: Inputs, ctx):
         if c.damper is not Damper.SOURCE:
             continue
         for P in c.P:
-            if c.m == 1.0 and c.n == 1.0 and P != c.P[0]:
+            if c.m == 1.0 and c.n == 1.0 and c.P[0] != P:
                 continue  # the linear curve does not depend on P
             for crit, style in (("harmonic_balance", "-"), ("energy", "--")):
                 g = _select(fr, crit, "source", c.m, c.n, P).sort_values("w_rad_s")

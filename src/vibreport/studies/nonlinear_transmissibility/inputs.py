@@ -79,12 +79,12 @@ class Sweep:
 
     def coarse(self) -> np.ndarray:
         lo, hi = self.omega
-        k = int(math.floor((hi - lo) / self.step + 1e-9))
+        k = math.floor((hi - lo) / self.step + 1e-9)
         return lo + self.step * np.arange(k + 1)
 
     def max_points(self) -> int:
         """Upper bound of the points of one sweep direction (for the cost estimate)."""
-        extra = 2 * int(math.ceil(2 * self.refine_window / self.refine_step)) + 2
+        extra = 2 * math.ceil(2 * self.refine_window / self.refine_step) + 2
         return len(self.coarse()) + (extra if self.refine_near_folds else 0)
 
 
@@ -229,6 +229,12 @@ def _power(value, key: str) -> float:
     return float(value)
 
 
+def _positive(v, key: str, what: str = "") -> float:
+    if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) or v <= 0:
+        _err(key, v, f"{what + ' ' if what else ''}must be a finite number > 0")
+    return float(v)
+
+
 def _positives(values, key: str) -> tuple[float, ...]:
     if not isinstance(values, list) or not values:
         _err(key, values, "must be a non-empty list of numbers > 0")
@@ -309,7 +315,7 @@ def _parse_sweeps(c: dict) -> Sweeps:
     k = "sweeps"
     f9, f10, f11, f12, f13 = (c["fig_3_9_wn_vs_X"], c["fig_3_10_tr_vs_r_m"], c["fig_3_11_tr_vs_r_n"],
                               c["fig_3_12_tr_vs_r_X"], c["fig_3_13_linear_vs_nonlinear"])
-    powers = lambda v, key: tuple(_power(x, f"{key}[{i}]") for i, x in enumerate(v))  # noqa: E731
+    powers = lambda v, key: tuple(_power(x, f"{key}[{i}]") for i, x in enumerate(v))
     if not f9["m"]:
         _err(f"{k}.fig_3_9_wn_vs_X.m", f9["m"], "must be a non-empty list of powers > 0")
     return Sweeps(
@@ -386,24 +392,24 @@ def _parse_td(c: dict) -> TimeDomain:
         key = f"{k}.points[{i}]"
         if not isinstance(p, list) or len(p) != 5:
             _err(key, p, "must be [m, n, damper, P, w]")
-        points.append(TdPoint(_power(p[0], f"{key}[0] (m)"), _power(p[1], f"{key}[1] (n)"),
-                              _damper(p[2], f"{key}[2] (damper)"),
-                              _positives([p[3]], f"{key}[3] (P)")[0],
-                              _positives([p[4]], f"{key}[4] (w)")[0]))
+        points.append(TdPoint(_power(p[0], f"{key}[0]"), _power(p[1], f"{key}[1]"),
+                              _damper(p[2], f"{key}[2]"),
+                              _positive(p[3], f"{key}[3]", "P (N)"),
+                              _positive(p[4], f"{key}[4]", "w (rad/s)")))
     s = c["sweep"]
     om = _positives(s["omega"], f"{k}.sweep.omega")
     if len(om) != 2 or not om[1] > om[0]:
         _err(f"{k}.sweep.omega", s["omega"], "must be [start, stop] with stop > start > 0")
     sweep = Sweep(_power(s["m"], f"{k}.sweep.m"), _power(s["n"], f"{k}.sweep.n"),
-                  _damper(s["damper"], f"{k}.sweep.damper"), _positives([s["P"]], f"{k}.sweep.P")[0],
-                  (om[0], om[1]), _positives([s["step"]], f"{k}.sweep.step")[0],
-                  _positives([s["refine_step"]], f"{k}.sweep.refine_step")[0],
-                  _positives([s["refine_window"]], f"{k}.sweep.refine_window")[0],
+                  _damper(s["damper"], f"{k}.sweep.damper"), _positive(s["P"], f"{k}.sweep.P"),
+                  (om[0], om[1]), _positive(s["step"], f"{k}.sweep.step"),
+                  _positive(s["refine_step"], f"{k}.sweep.refine_step"),
+                  _positive(s["refine_window"], f"{k}.sweep.refine_window"),
                   bool(s["refine_near_folds"]))
     uso = _positives(c["unstable_start_omega"], f"{k}.unstable_start_omega") \
         if c["unstable_start_omega"] else ()
     o = c["prescribed_X_overlay"]
-    overlay = Overlay(_positives([o["X"]], f"{k}.prescribed_X_overlay.X")[0],
+    overlay = Overlay(_positive(o["X"], f"{k}.prescribed_X_overlay.X"),
                       _power(o["m"], f"{k}.prescribed_X_overlay.m"),
                       tuple(_power(x, f"{k}.prescribed_X_overlay.n[{i}]")
                             for i, x in enumerate(o["n"])),
@@ -471,8 +477,8 @@ def _parse_mh(c: dict) -> MultiHarmonic:
             _err(f"{key}.omega", cs["omega"], "must be [start, stop] with stop > start > 0")
         cases.append(MhCase(_power(cs["m"], f"{key}.m"), _power(cs["n"], f"{key}.n"),
                             _damper(cs["damper"], f"{key}.damper"),
-                            _positives([cs["P"]], f"{key}.P")[0], (om[0], om[1])))
-    step = _positives([c["step"]], f"{k}.step")[0]
+                            _positive(cs["P"], f"{key}.P"), (om[0], om[1])))
+    step = _positive(c["step"], f"{k}.step")
     ms = c["max_steps"]
     if isinstance(ms, bool) or not isinstance(ms, int) or ms < 10:
         _err(f"{k}.max_steps", ms, "must be an integer >= 10")

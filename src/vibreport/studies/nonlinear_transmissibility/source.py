@@ -57,13 +57,14 @@ def numbers(inp: Inputs, ctx: dict) -> dict:
     s_nl, s_lin = tm.system(inp, nl.m, nl.n), tm.system(inp, lin.m, lin.n)
     for crit in (E, H):
         pk_lin = tm.peak(s_lin, 1e-3, crit)[0]
-        r[f"x_peak_cross_{crit}"] = tm.crossover(lambda X, c=crit: tm.peak(s_nl, X, c)[0] - pk_lin,
-                                                 1e-4, 5e-2)
+        r[f"x_peak_cross_{crit}"] = tm.crossover(
+            lambda X, c=crit, p=pk_lin: tm.peak(s_nl, X, c)[0] - p, 1e-4, 5e-2)
         r[f"x_wn_cross_{crit}"] = tm.crossover(
             lambda X, c=crit: float(s_nl.w_n(X, c)) - inp.w_n0, 1e-4, 5e-2)
         r0lin = tm.peak(s_lin, 1e-3, crit)[1]  # linear peak at r0 = r
         r[f"x_peakloc_cross_{crit}"] = tm.crossover(
-            lambda X, c=crit: tm.common_axis(inp, nl.m, nl.n, X, c)["r0_peak"] - r0lin, 1e-4, 5e-2)
+            lambda X, c=crit, q=r0lin: tm.common_axis(inp, nl.m, nl.n, X, c)["r0_peak"] - q,
+            1e-4, 5e-2)
     # S19: largest relative difference of the two curves at 1 mm for r0 < 1.5
     r0 = sw.fig314_r0[sw.fig314_r0 > 0]
     w = r0 * inp.w_n0
