@@ -32,9 +32,18 @@ def decide(inp: Inputs, design: pd.DataFrame, td: pd.DataFrame, trust: pd.DataFr
     ev = td[(td.damper == "source") & (td.w_rad_s >= W_ISOLATION / 2)]
     evidence = [{"case": r.case, "m": r.m, "n": r.n, "P_N": r.P_N, "TR_1": r.TR_1,
                  "TR_hb": r.TR_hb} for r in ev.itertuples()]
+    light = td[td.damper == "illustrative"]
+    light_iso = light[light.w_rad_s == light.w_rad_s.max()]
+    light_res = light.loc[light.TR_1.idxmax()] if len(light) else None
     n_ok = int((trust.verdict == "energy_ok").sum())
     return {"w_isolation_rad_s": W_ISOLATION, "design_m": des[0], "design_n": des[1],
             "per_P": per_P, "td_evidence": evidence,
+            "light_isolation": ({"case": light_iso.case.iloc[0], "w_rad_s": float(
+                light_iso.w_rad_s.iloc[0]), "TR_1": float(light_iso.TR_1.iloc[0])}
+                if len(light_iso) else None),
+            "light_resonance": ({"case": light_res.case, "w_rad_s": float(light_res.w_rad_s),
+                                 "TR_1": float(light_res.TR_1), "TR_pk": float(light_res.TR_pk)}
+                                if light_res is not None else None),
             "design_worse_everywhere": all(r["design_TR_1"] > r["linear_TR_1"] for r in per_P),
             "trust_energy_ok": n_ok, "trust_total": len(trust),
             "trust_low_n": int((trust.verdict == "low_n").sum()),

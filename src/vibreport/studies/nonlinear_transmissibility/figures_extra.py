@@ -246,13 +246,14 @@ def fig_superharmonic(out, inp: Inputs, ctx):
     if case is None:
         return
     g = mh[(mh.m == case.m) & (mh.n == case.n) & (mh.n_harmonics == max(inp.mh.n_harmonics))]
-    g = g[g.w_rad_s <= 120]
+    first = np.argmax(g.w_rad_s.to_numpy() > 100.0)  # the path up to 100 rad/s, first pass
+    g = g.iloc[:first] if first > 0 else g
     fig, ax = new_figure(figsize=(7, 4.4))
     ax.plot(g.w_rad_s, g.X_3_m / g.X_1_m, color="#08519c", label="$X_3/X_1$")
     s = system(inp, case.m, case.n, case.damper)
-    wn = pl.backbone(s, g.X_1_m.to_numpy(), "exact")
+    wn = pl.backbone(s, g.X_pp_m.to_numpy(), "exact")  # stiffness set by the total amplitude
     ax2 = ax.twinx()
-    ax2.plot(g.w_rad_s, g.w_rad_s / wn, ":", color="gray", label="$r = \\omega/\\omega_{exact}(X_1)$")
+    ax2.plot(g.w_rad_s, g.w_rad_s / wn, ":", color="gray", label="$r = \\omega/\\omega_{exact}(X_{pp})$")
     ax2.axhline(1 / 3, color="gray", lw=0.6)
     ax2.set_ylabel("frequency ratio r (-)")
     ax.set_xlabel("forcing frequency $\\omega$ (rad/s)")
@@ -262,8 +263,9 @@ def fig_superharmonic(out, inp: Inputs, ctx):
     ax2.legend(loc="center right", fontsize=7)
     out.figure("superharmonic", fig, caption=(
         f"Third harmonic along the {max(inp.mh.n_harmonics)}-harmonic path (m = {case.m:g}): "
-        "the superharmonic resonance peaks where the frequency ratio on the exact backbone is "
-        "near 1/3."), data=["multi_harmonic"])
+        "the superharmonic resonance peaks where the frequency ratio on the exact backbone at "
+        "the total amplitude X_pp is near 1/3 (grey line); higher-order ones (1/5, 1/7) below."),
+        data=["multi_harmonic"])
 
 
 def fig_trust(out, ctx):
@@ -282,7 +284,8 @@ def fig_trust(out, ctx):
         for r in g.itertuples():
             ax.text(ms.index(r.m), ns.index(r.n),
                     f"{100 * r.max_rel_diff_energy_vs_hb:.0f}% {tags[r.verdict]}",
-                    ha="center", va="center", fontsize=6, color="white")
+                    ha="center", va="center", fontsize=6,
+                    color="white" if r.max_rel_diff_energy_vs_hb < 0.25 else "black")
         ax.set_xticks(range(len(ms)), [f"{m:g}" for m in ms])
         ax.set_yticks(range(len(ns)), [f"{n:g}" for n in ns])
         ax.grid(False)
@@ -292,7 +295,7 @@ def fig_trust(out, ctx):
     out.figure("trust_map", fig, caption=(
         "Where the source's linearization can be trusted (illustrative damper): the largest "
         "difference |X_E/X_HB - 1| of the energy criterion from harmonic balance over the "
-        "frequency grid, in % (colour from 0 to 40 %); 'ok': below 5 %; 'HB': use harmonic "
+        "frequencies where both have a single root, in % (colour from 0 to 40 %); 'ok': below 5 %; 'HB': use harmonic "
         "balance; 'jump': multivalued response (time domain or continuation needed); 'n<0.5': one "
         "harmonic is not enough, use the multi-harmonic balance."), data=["trust_map"])
 

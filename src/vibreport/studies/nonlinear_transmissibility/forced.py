@@ -68,7 +68,7 @@ def design_comparison(inp: Inputs, w=(10.0, 30.0, 70.0, 150.0, 300.0, 600.0, 120
 
 def trust_map(inp: Inputs, ms=(0.5, 1.0, 1.5, 2.0, 2.5, 3.0), ns=(0.2, 0.5, 0.8, 1.0),
               Ps=(2060.0, 20600.0, 61665.72), damper=Damper.ILLUSTRATIVE) -> pd.DataFrame:
-    """``trust_map.csv``: max over w of |X_E/X_HB - 1| (lowest root) and the flags.
+    """``trust_map.csv``: max over w of |X_E/X_HB - 1| where both have one root, and flags.
 
     Harmonic balance is the reference where the time domain confirms it (n >= 0.5,
     section 6.9); below n = 0.5 a single harmonic is itself off (flag ``low_n``).
@@ -83,9 +83,12 @@ def trust_map(inp: Inputs, ms=(0.5, 1.0, 1.5, 2.0, 2.5, 3.0), ns=(0.2, 0.5, 0.8,
                 for crit in ("energy", "harmonic_balance"):
                     r = pl.forced_roots(s, P, w, crit, decades=inp.forced.decades, samples=600)
                     first = np.r_[0, np.cumsum(r.count)[:-1]]
-                    res[crit] = (r.X[first], int(np.max(r.count)))
-                err = float(np.max(np.abs(res["energy"][0] / res["harmonic_balance"][0] - 1)))
-                multi = max(res["energy"][1], res["harmonic_balance"][1]) > 1
+                    res[crit] = (r.X[first], r.count)
+                # compare where both criteria have a single root (no branch ambiguity)
+                single = (res["energy"][1] == 1) & (res["harmonic_balance"][1] == 1)
+                ratio = res["energy"][0][single] / res["harmonic_balance"][0][single]
+                err = float(np.max(np.abs(ratio - 1))) if single.any() else float("nan")
+                multi = bool((~single).any())
                 verdict = ("low_n" if n < 0.5 else "jump" if multi else
                            "energy_ok" if err < 0.05 else "use_harmonic_balance")
                 rows.append({"m": m, "n": n, "damper": str(damper), "P_N": P,

@@ -64,8 +64,8 @@ def execute(inp: Inputs, out) -> None:
         "TR_1 (harmonic balance) of candidate (m, n) with the source damper under the source's "
         "forces."), show=False)
     out.table("trust_map", trust, caption=(
-        "Where the energy linearization can be trusted: max over w of |X_E/X_HB - 1| (lowest "
-        "root), illustrative damper."), show=False)
+        "Where the energy linearization can be trusted: max over w of |X_E/X_HB - 1| where both "
+        "criteria have a single root, illustrative damper; multivalued: a jump somewhere."), show=False)
 
     # ---- source comparison, checks, figures
     ctx = {"tr_sum": tr_sum, "td": td, "folds": folds, "mh": mh, "mh_td": mh_td,
