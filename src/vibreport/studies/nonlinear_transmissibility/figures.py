@@ -13,6 +13,7 @@ import numpy as np
 from vibreport.plotting import new_figure
 
 from . import figures_extra
+from .figures_extra import log_tr_axis
 from .inputs import Inputs
 
 COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2"]
@@ -97,7 +98,7 @@ def fig_tr_panels(out, inp, tr, ls, ctx, name, param, Xs, title):
         if name == "fig_3_10" and math.isclose(X, inp.td.overlay.X):
             _overlay_points(ax, ctx, 1.0, ls)
         ax.set_xscale("log")
-        ax.set_yscale("log")
+        log_tr_axis(ax)
         ax.set_xlabel("frequency ratio r = $\\omega/\\omega_n(X)$ (-)")
         ax.set_ylabel("force transmissibility TR (-)")
         ax.set_title(f"X = {X * 1e3:g} mm")
@@ -122,7 +123,7 @@ def fig_3_12(out, inp, tr, ls, ctx):
     if inp.sweeps.fig312.m == inp.td.overlay.m:
         _overlay_points(ax, ctx, inp.sweeps.fig312.n, ls)
     ax.set_xscale("log")
-    ax.set_yscale("log")
+    log_tr_axis(ax)
     ax.set_xlabel("frequency ratio r = $\\omega/\\omega_n(X)$ (-)")
     ax.set_ylabel("force transmissibility TR (-)")
     ax.set_title(f"Fig. 3.12: m = {inp.sweeps.fig312.m:g}, n = {inp.sweeps.fig312.n:g}; solid "
@@ -155,7 +156,7 @@ def fig_3_13(out, inp, tr, ls, name, log):
     ax.plot([], [], "ko", mfc="none", label="TR = 1 (r = sqrt 2)")
     if log:
         ax.set_xscale("log")
-        ax.set_yscale("log")
+        log_tr_axis(ax)
     else:
         ax.set_xlim(0, inp.sweeps.fig314_r0[-1])
     ax.set_xlabel("common frequency ratio $r_0 = \\omega/\\omega_{n0}$ (-)")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from matplotlib.ticker import FormatStrFormatter, NullFormatter
 
 from vibreport.numerics import power_law as pl
 from vibreport.plotting import mark_source_value, new_figure
@@ -13,6 +14,13 @@ from .transmissibility import system
 
 COLORS = {"energy": "#ff7f0e", "harmonic_balance": "#1f77b4", "exact": "#2ca02c"}
 LABEL = {"energy": "energy (source)", "harmonic_balance": "harmonic balance"}
+
+
+def log_tr_axis(ax) -> None:
+    """Log TR axis with plain major labels and no minor labels (readable, cheaper to draw)."""
+    ax.set_yscale("log")
+    ax.yaxis.set_major_formatter(FormatStrFormatter("%g"))
+    ax.yaxis.set_minor_formatter(NullFormatter())
 
 
 def branches(fr: pd.DataFrame, folds: pd.DataFrame) -> list[pd.DataFrame]:
@@ -115,7 +123,7 @@ def fig_p2(out, inp: Inputs, ctx):
             ax.plot(g.w_rad_s, g.TR_1, "^", ms=3, mfc="none", color="black",
                     label="time domain TR_1 (up)")
             ax.plot(g.w_rad_s, g.TR_pk, "x", ms=3, color="black", label="time domain TR_pk (up)")
-        ax.set_yscale("log")
+        log_tr_axis(ax)
         ax.set_xlim(50, 300)
         ax.set_xlabel("forcing frequency $\\omega$ (rad/s)")
         ax.set_ylabel("force transmissibility (-)")
