@@ -86,6 +86,14 @@ def fig_p1(out, inp: Inputs, ctx):
         for kind, style in (("energy", ":"), ("harmonic_balance", ":"), ("exact", "-.")):
             ax.plot(pl.backbone(s, X, kind), X * 1e3, style, color=COLORS[kind], lw=0.9,
                     label=f"backbone, {kind}")
+        fo = _select(ctx["folds"], "harmonic_balance", "illustrative", c.m, c.n, P)
+        for k, f in enumerate(fo.itertuples()):
+            ax.annotate("", xy=(f.w_rad_s, f.X_jump_m * 1e3), xytext=(f.w_rad_s, f.X_m * 1e3),
+                        arrowprops={"arrowstyle": "->", "color": COLORS["harmonic_balance"],
+                                    "lw": 1.0})
+            if k == 0:
+                ax.plot([], [], color=COLORS["harmonic_balance"], lw=1.0,
+                        label="jump at a harmonic-balance fold")
         t = inp.td.sweep
         if (t.m, t.n, t.damper, t.P) == (c.m, c.n, c.damper, P) and len(sw):
             for d, mk in (("up", "^"), ("down", "v")):
