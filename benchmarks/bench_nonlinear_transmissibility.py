@@ -58,8 +58,8 @@ def main() -> None:
                                   atol=1e-16, tol=1e-10)
         t0 = time.perf_counter()
         naive = tdm.reference_solve(run, rtol=args.naive_rtol, atol=1e-15,
-                                    method=args.naive_method, tol=inp.td.steady_state_tol,
-                                    samples=inp.td.samples_per_period)
+                                    method=args.naive_method, tol=inp.time_domain.steady_state_tol,
+                                    samples=inp.time_domain.samples_per_period)
         t_naive += time.perf_counter() - t0
         err_c.append(abs(row.X_1_m / ref["X_1"] - 1))
         err_n.append(abs(naive["X_1"] / ref["X_1"] - 1))

@@ -367,13 +367,13 @@ def test_multi_harmonic_fixes_low_n(w, x1, xpp):
 def test_fig_3_9_crossings_of_the_linear_line(m, X_mm):
     # w_n(m) = w_n0 where kappa_E(m) (X/X_ref)^(m-1) = 1
     X = 1e-3 * float(pl.kappa(m, "energy")) ** (-1 / (m - 1))
-    assert X * 1e3 == pytest.approx(X_mm, abs=5e-4)
+    assert pytest.approx(X_mm, abs=5e-4) == X * 1e3
     s = sysm(m, 1.0, C_SRC)
     assert float(s.w_n(X, "energy")) == pytest.approx(math.sqrt(1e6 / M), rel=1e-12)
 
 
 def test_superharmonic_resonance_near_one_third():
-    prob, p = _path(4, w1=60.0)
+    _, p = _path(4, w1=60.0)
     X3 = p.amplitude(3) / p.amplitude(1)
     i = int(np.argmax(X3))
     s = sysm(3.0, 1.0, C_ILL)

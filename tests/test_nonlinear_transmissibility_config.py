@@ -6,9 +6,9 @@ import copy
 
 import pytest
 
-from vibreport.config import ConfigError, validate_config
+from vibreport.config import ConfigError
 from vibreport.studies.nonlinear_transmissibility import inputs
-from vibreport.study import run_study
+from vibreport.study import run_study, validate_config
 
 S = "nonlinear_transmissibility"
 
@@ -121,10 +121,10 @@ def test_bad_config_leaves_results_untouched(cfg, tmp_path):
 
 def test_parse_types(cfg):
     inp = inputs.parse(cfg)
-    assert inp.primary is inputs.Criterion.ENERGY
-    assert inp.forced.cases[0].damper is inputs.Damper.ILLUSTRATIVE
+    assert inp.linearization.spring is inputs.Criterion.ENERGY
+    assert inp.forced_response.cases[0].damper is inputs.Damper.ILLUSTRATIVE
     assert inp.k_m(1.0) == pytest.approx(1e6)
     assert inp.c_n(0.8) == pytest.approx(103555.16)
     assert inp.c_n(1.0, "illustrative") == pytest.approx(2870.54)
-    assert inp.forced.omega[0] == 10.0 and inp.forced.omega[-1] == pytest.approx(1200.0)
-    assert inp.td.sweep.max_points() >= len(inp.td.sweep.coarse())
+    assert inp.forced_response.omega[0] == 10.0 and inp.forced_response.omega[-1] == pytest.approx(1200.0)
+    assert inp.time_domain.sweep.max_points() >= len(inp.time_domain.sweep.coarse())

@@ -239,7 +239,7 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         out.check(f"6.11.{row.case}", f"{row.case}: eps 1e-3 vs 1e-4 X w, |X_1 ratio - 1|", 0.0,
                   abs(row.X_1_eps_check_m / row.X_1_m - 1), 2e-4)
     # accuracy of the compiled integrator vs solve_ivp
-    ref = inp.td.reference
+    ref = inp.time_domain.reference
     for cid in ref.cases:
         run = tdm.case_run(inp, ctx["plan"], cid)
         row = td[td.case == cid]
@@ -249,8 +249,8 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         # attractor, and a compiled-integrator error shows as a different steady state
         run = {**run, "x0": float(row.x_end.iloc[0]), "v0": float(row.v_end.iloc[0])}
         rs = tdm.reference_solve(run, rtol=ref.rtol, atol=ref.atol, method=ref.method,
-                                 tol=inp.td.steady_state_tol, max_periods=inp.td.max_periods,
-                                 samples=inp.td.samples_per_period)
+                                 tol=inp.time_domain.steady_state_tol, max_periods=inp.time_domain.max_periods,
+                                 samples=inp.time_domain.samples_per_period)
         out.check(f"acc.{cid}.X_1", f"{cid}: compiled integrator vs solve_ivp {ref.method} "
                   f"(rtol {ref.rtol:g}), X_1", rs["X_1"], float(row.X_1_m.iloc[0]), 1e-6, rel=True)
         out.check(f"acc.{cid}.TR_pk", f"{cid}: compiled vs solve_ivp, TR_pk", rs["TR_pk"],
@@ -261,7 +261,7 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         out.check(f"F1.wn_m3_{X * 1e3:g}mm", f"w_n(m = 3) at {X * 1e3:g} mm, energy", e,
                   float(s3.w_n(X, E)), 0.005)
     for m, e in ((3.0, 1.414), (2.0, 1.5), (0.5, 1.778)):
-        got = inp.spring.ref_amplitude * float(pl.kappa(m, E)) ** (-1 / (m - 1))
+        got = inp.spring.ref_deflection * float(pl.kappa(m, E)) ** (-1 / (m - 1))
         out.check(f"F1.cross_m{m:g}", "w_n crosses the m = 1 line at X_ref kappa^(-1/(m-1)) (mm)",
                   e, got * 1e3, 5e-4)
     ts = ctx["tr_sum"]
@@ -287,7 +287,7 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         g = [x for x in h1 if abs(x - e) < 20]
         out.check(f"MH.H1.fold{i}", "one-harmonic continuation fold = analytic HB fold (rad/s)",
                   e, g[0] if g else math.nan, 0.002, rel=True)
-    hmax = max(inp.mh.n_harmonics)
+    hmax = max(inp.multi_harmonic.n_harmonics)
     hm = sorted(mf[(mf.m == 3.0) & (mf.n_harmonics == hmax)].w_rad_s)
     for i, (lo, hi) in enumerate(((115.75, 116.0), (208.75, 209.0))):
         g = [x for x in hm if lo - 5 < x < hi + 5]

@@ -23,7 +23,7 @@ LABEL = {"energy": "energy (source)", "harmonic_balance": "harmonic balance"}
 
 
 def styles(inp: Inputs) -> dict[str, str]:
-    crits = [str(inp.primary), *[str(c) for c in inp.overlay if c != inp.primary]]
+    crits = [str(inp.linearization.spring), *[str(c) for c in inp.linearization.overlay if c != inp.linearization.spring]]
     return {c: ("-" if i == 0 else "--") for i, c in enumerate(crits)}
 
 
@@ -95,7 +95,7 @@ def fig_tr_panels(out, inp, tr, ls, ctx, name, param, Xs, title):
                 ax.plot(h.r, h.TR, style, color=COLORS[i % len(COLORS)],
                         label=f"{param} = {v:g}" if style == "-" else None)
         ax.plot([math.sqrt(2)], [1.0], "k+", ms=9, label="(sqrt 2, 1)")
-        if name == "fig_3_10" and math.isclose(X, inp.td.overlay.X):
+        if name == "fig_3_10" and math.isclose(X, inp.time_domain.prescribed_X_overlay.X):
             _overlay_points(ax, ctx, 1.0, ls)
         ax.set_xscale("log")
         log_tr_axis(ax)
@@ -103,7 +103,7 @@ def fig_tr_panels(out, inp, tr, ls, ctx, name, param, Xs, title):
         ax.set_ylabel("force transmissibility TR (-)")
         ax.set_title(f"X = {X * 1e3:g} mm")
         ax.legend(fontsize=6, ncol=2)
-    fig.suptitle(f"{title}; solid: {LABEL[str(inp.primary)]}, dashed: other criterion")
+    fig.suptitle(f"{title}; solid: {LABEL[str(inp.linearization.spring)]}, dashed: other criterion")
     out.figure(name, fig, caption=(
         f"{title}, regenerated at X = " + ", ".join(f"{x * 1e3:g}" for x in Xs) +
         " mm (assumed; the source prints no amplitude). Solid: the source's energy criterion; "
@@ -120,7 +120,7 @@ def fig_3_12(out, inp, tr, ls, ctx):
             h = g[np.isclose(g.X_m, X) & (g.criterion == crit)].iloc[::THIN]
             ax.plot(h.r, h.TR, style, color=COLORS[i % len(COLORS)],
                     label=f"X = {X * 1e3:g} mm" if style == "-" else None)
-    if inp.sweeps.fig312.m == inp.td.overlay.m:
+    if inp.sweeps.fig312.m == inp.time_domain.prescribed_X_overlay.m:
         _overlay_points(ax, ctx, inp.sweeps.fig312.n, ls)
     ax.set_xscale("log")
     log_tr_axis(ax)

@@ -73,14 +73,14 @@ def _draw_response(ax, ctx, damper, m, n, P, ycol, crits, scale=1.0):
 
 
 def fig_p1(out, inp: Inputs, ctx):
-    cases = [c for c in inp.forced.cases if c.damper is Damper.ILLUSTRATIVE and c.m != 1.0]
+    cases = [c for c in inp.forced_response.cases if c.damper is Damper.ILLUSTRATIVE and c.m != 1.0]
     if not cases:
         return
     fig, axes = new_figure(1, len(cases), figsize=(5.6 * len(cases), 4.6), squeeze=False)
     sw = ctx["td"]["td_sweep"]
     for ax, c in zip(axes[0], cases, strict=True):
         P = c.P[0]
-        _draw_response(ax, ctx, "illustrative", c.m, c.n, P, "X_m", inp.forced.criteria, 1e3)
+        _draw_response(ax, ctx, "illustrative", c.m, c.n, P, "X_m", inp.forced_response.criteria, 1e3)
         s = system(inp, c.m, c.n, c.damper)
         X = np.linspace(0.05e-3, 4.5e-3, 300)
         for kind, style in (("energy", ":"), ("harmonic_balance", ":"), ("exact", "-.")):
@@ -94,7 +94,7 @@ def fig_p1(out, inp: Inputs, ctx):
             if k == 0:
                 ax.plot([], [], color=COLORS["harmonic_balance"], lw=1.0,
                         label="jump at a harmonic-balance fold")
-        t = inp.td.sweep
+        t = inp.time_domain.sweep
         if (t.m, t.n, t.damper, t.P) == (c.m, c.n, c.damper, P) and len(sw):
             for d, mk in (("up", "^"), ("down", "v")):
                 g = sw[sw.direction == d]
@@ -114,18 +114,18 @@ def fig_p1(out, inp: Inputs, ctx):
 
 
 def fig_p2(out, inp: Inputs, ctx):
-    cases = [c for c in inp.forced.cases if c.damper is Damper.ILLUSTRATIVE and c.m != 1.0]
+    cases = [c for c in inp.forced_response.cases if c.damper is Damper.ILLUSTRATIVE and c.m != 1.0]
     if not cases:
         return
     fig, axes = new_figure(1, len(cases), figsize=(5.6 * len(cases), 4.6), squeeze=False)
     sw = ctx["td"]["td_sweep"]
     for ax, c in zip(axes[0], cases, strict=True):
         P = c.P[0]
-        _draw_response(ax, ctx, "illustrative", c.m, c.n, P, "TR", inp.forced.criteria)
+        _draw_response(ax, ctx, "illustrative", c.m, c.n, P, "TR", inp.forced_response.criteria)
         lin = _select(ctx["fr"], "harmonic_balance", "illustrative", 1.0, 1.0, P)
         if len(lin):
             ax.plot(lin.w_rad_s, lin.TR, color="gray", lw=1, label="linear m = n = 1")
-        t = inp.td.sweep
+        t = inp.time_domain.sweep
         if (t.m, t.n, t.damper, t.P) == (c.m, c.n, c.damper, P) and len(sw):
             g = sw[sw.direction == "up"]
             ax.plot(g.w_rad_s, g.TR_1, "^", ms=3, mfc="none", color="black",
@@ -168,7 +168,7 @@ def fig_p4(out, inp: Inputs, ctx):
     fig, ax = new_figure(figsize=(7, 4.6))
     colors = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd"]
     i = 0
-    for c in inp.forced.cases:
+    for c in inp.forced_response.cases:
         if c.damper is not Damper.SOURCE:
             continue
         for P in c.P:
@@ -217,11 +217,11 @@ def fig_td_parity(out, ctx):
 
 def fig_mh(out, inp: Inputs, ctx):
     mh = ctx["mh"]
-    for k, case in enumerate(inp.mh.cases):
+    for k, case in enumerate(inp.multi_harmonic.cases):
         g = mh[(mh.m == case.m) & (mh.n == case.n) & (mh.damper == str(case.damper))]
         fig, axes = new_figure(1, 2, figsize=(11, 4.4))
         cmap = ["#c6dbef", "#9ecae1", "#6baed6", "#3182bd", "#08519c", "#08306b"]
-        hs = inp.mh.n_harmonics
+        hs = inp.multi_harmonic.n_harmonics
         for j, H in enumerate(hs):
             h = g[g.n_harmonics == H]
             col = cmap[min(len(cmap) - 1, j * (len(cmap) - 1) // max(1, len(hs) - 1))]
@@ -238,7 +238,7 @@ def fig_mh(out, inp: Inputs, ctx):
             if len(sel):
                 mark_source_value(ax, sel.w_rad_s, sel[col] * 1e3, label="time domain (spec 6.9)",
                                   mec="red")
-            if case.m == inp.td.sweep.m and case.n == inp.td.sweep.n:
+            if case.m == inp.time_domain.sweep.m and case.n == inp.time_domain.sweep.n:
                 sw = ctx["td"]["td_sweep"]
                 ax.plot(sw.w_rad_s, sw[col.replace("_m", "_m")] * 1e3, ".", ms=2, color="gray",
                         label="time-domain sweeps")
@@ -258,10 +258,10 @@ def fig_mh(out, inp: Inputs, ctx):
 
 def fig_superharmonic(out, inp: Inputs, ctx):
     mh = ctx["mh"]
-    case = next((c for c in inp.mh.cases if c.m > 1), None)
+    case = next((c for c in inp.multi_harmonic.cases if c.m > 1), None)
     if case is None:
         return
-    g = mh[(mh.m == case.m) & (mh.n == case.n) & (mh.n_harmonics == max(inp.mh.n_harmonics))]
+    g = mh[(mh.m == case.m) & (mh.n == case.n) & (mh.n_harmonics == max(inp.multi_harmonic.n_harmonics))]
     first = np.argmax(g.w_rad_s.to_numpy() > 100.0)  # the path up to 100 rad/s, first pass
     g = g.iloc[:first] if first > 0 else g
     fig, ax = new_figure(figsize=(7, 4.4))
@@ -278,7 +278,7 @@ def fig_superharmonic(out, inp: Inputs, ctx):
     ax.legend(loc="upper right", fontsize=7)
     ax2.legend(loc="center right", fontsize=7)
     out.figure("superharmonic", fig, caption=(
-        f"Third harmonic along the {max(inp.mh.n_harmonics)}-harmonic path (m = {case.m:g}): "
+        f"Third harmonic along the {max(inp.multi_harmonic.n_harmonics)}-harmonic path (m = {case.m:g}): "
         "the superharmonic resonance peaks where the frequency ratio on the exact backbone at "
         "the total amplitude X_pp is near 1/3 (grey line); higher-order ones (1/5, 1/7) below."),
         data=["multi_harmonic"])

@@ -19,7 +19,7 @@ def _tr(sys, X, w, criterion):
 
 def roots_table(inp: Inputs) -> tuple[pd.DataFrame, pd.DataFrame]:
     """``forced_response.csv`` (one row per root) and ``folds.csv``."""
-    f = inp.forced
+    f = inp.forced_response
     rows, fold_rows = [], []
     for case in f.cases:
         s = system(inp, case.m, case.n, case.damper)
@@ -44,8 +44,8 @@ def roots_table(inp: Inputs) -> tuple[pd.DataFrame, pd.DataFrame]:
 def single_root_tr(inp: Inputs, m, n, damper, P, w, criterion="harmonic_balance"):
     """(TR, X) of the single (or lowest) root at each ``w`` (for the P4 values)."""
     s = system(inp, m, n, damper)
-    r = pl.forced_roots(s, P, np.atleast_1d(w), criterion, decades=inp.forced.decades,
-                        samples=inp.forced.samples)
+    r = pl.forced_roots(s, P, np.atleast_1d(w), criterion, decades=inp.forced_response.decades,
+                        samples=inp.forced_response.samples)
     first = np.r_[0, np.cumsum(r.count)[:-1]]
     X = r.X[first]
     return _tr(s, X, r.w[first], criterion) / P, X
@@ -55,7 +55,7 @@ def design_comparison(inp: Inputs, w=(10.0, 30.0, 70.0, 150.0, 300.0, 600.0, 120
                       candidates=((1.0, 1.0), (3.0, 0.8), (3.0, 1.0), (1.0, 0.8), (2.0, 1.0),
                                   (1.0, 0.5))) -> pd.DataFrame:
     """``design_comparison.csv``: TR_1 (harmonic balance) of candidate (m, n), source damper."""
-    Ps = sorted({P for c in inp.forced.cases if c.damper is Damper.SOURCE for P in c.P})
+    Ps = sorted({P for c in inp.forced_response.cases if c.damper is Damper.SOURCE for P in c.P})
     rows = []
     for m, n in candidates:
         for P in Ps:
@@ -73,7 +73,7 @@ def trust_map(inp: Inputs, ms=(0.5, 1.0, 1.5, 2.0, 2.5, 3.0), ns=(0.2, 0.5, 0.8,
     Harmonic balance is the reference where the time domain confirms it (n >= 0.5,
     section 6.9); below n = 0.5 a single harmonic is itself off (flag ``low_n``).
     """
-    w = np.geomspace(inp.forced.omega[0], inp.forced.omega[-1], 300)
+    w = np.geomspace(inp.forced_response.omega[0], inp.forced_response.omega[-1], 300)
     rows = []
     for m in ms:
         for n in ns:
@@ -81,7 +81,7 @@ def trust_map(inp: Inputs, ms=(0.5, 1.0, 1.5, 2.0, 2.5, 3.0), ns=(0.2, 0.5, 0.8,
             for P in Ps:
                 res = {}
                 for crit in ("energy", "harmonic_balance"):
-                    r = pl.forced_roots(s, P, w, crit, decades=inp.forced.decades, samples=600)
+                    r = pl.forced_roots(s, P, w, crit, decades=inp.forced_response.decades, samples=600)
                     first = np.r_[0, np.cumsum(r.count)[:-1]]
                     res[crit] = (r.X[first], r.count)
                 # compare where both criteria have a single root (no branch ambiguity)

@@ -32,14 +32,32 @@ class Damper(StrEnum):
 
 
 @dataclass(frozen=True)
-class Element:
-    ref_amplitude: float  #: X_ref (m) or V_ref (m/s)
-    ref_force: float  #: N
+class Spring:
+    ref_deflection: float  #: X_ref, m
+    ref_force: float  #: N at X_ref for every m
     design_power: float
 
-    def coefficient(self, power: float) -> float:
-        """``ref_force / ref_amplitude**power`` (k_m in N/m^m or c_n in N s^n/m^n)."""
-        return self.ref_force / self.ref_amplitude**power
+    def coefficient(self, m: float) -> float:
+        """``k_m = ref_force / ref_deflection**m``, N/m^m."""
+        return self.ref_force / self.ref_deflection**m
+
+
+@dataclass(frozen=True)
+class DamperLaw:
+    ref_velocity: float  #: V_ref, m/s
+    ref_force: float  #: N at V_ref for every n
+    design_power: float
+
+    def coefficient(self, n: float, ref_force: float | None = None) -> float:
+        """``c_n = ref_force / ref_velocity**n``, N s^n/m^n."""
+        return (self.ref_force if ref_force is None else ref_force) / self.ref_velocity**n
+
+
+@dataclass(frozen=True)
+class Linearization:
+    spring: Criterion  #: drawn solid (the source's: energy)
+    damper: Criterion  #: identical for the damper
+    overlay: tuple[Criterion, ...]  #: drawn dashed
 
 
 @dataclass(frozen=True)
@@ -118,7 +136,7 @@ class TimeDomain:
     points: tuple[TdPoint, ...]
     sweep: Sweep
     unstable_start_omega: tuple[float, ...]
-    overlay: Overlay
+    prescribed_X_overlay: Overlay
     reference: Reference
     max_periods_budget: float
 
@@ -164,7 +182,7 @@ class Sweeps:
 
 @dataclass(frozen=True)
 class Forced:
-    illustrative_ref_force: float
+    illustrative_damper_ref_force: float
     cases: tuple[ForcedCase, ...]
     omega: np.ndarray
     criteria: tuple[Criterion, ...]
@@ -176,21 +194,20 @@ class Forced:
 @dataclass(frozen=True)
 class Inputs:
     mass: float
-    spring: Element
-    damper: Element
-    primary: Criterion  #: spring criterion drawn solid (the source's: energy)
-    overlay: tuple[Criterion, ...]
+    spring: Spring
+    damper: DamperLaw
+    linearization: Linearization
     sweeps: Sweeps
-    forced: Forced
-    td: TimeDomain
-    mh: MultiHarmonic
+    forced_response: Forced
+    time_domain: TimeDomain
+    multi_harmonic: MultiHarmonic
 
     def k_m(self, m: float) -> float:
         return self.spring.coefficient(m)
 
     def c_n(self, n: float, damper: Damper | str = Damper.SOURCE) -> float:
         if Damper(damper) is Damper.ILLUSTRATIVE:
-            return self.forced.illustrative_ref_force / self.damper.ref_amplitude**n
+            return self.damper.coefficient(n, self.forced_response.illustrative_damper_ref_force)
         return self.damper.coefficient(n)
 
     @property
@@ -294,21 +311,21 @@ def parse(cfg: dict) -> Inputs:
         if s[el].get("form", "sign_preserving") != "sign_preserving":
             _err(f"system.{el}.form", s[el]["form"], "must be sign_preserving")
     mass = _pos(cfg, "system.mass")
-    spring = Element(_pos(cfg, "system.spring.ref_deflection"), _pos(cfg, "system.spring.ref_force"),
+    spring = Spring(_pos(cfg, "system.spring.ref_deflection"), _pos(cfg, "system.spring.ref_force"),
                      _power(s["spring"]["design_power"], "system.spring.design_power"))
-    damper = Element(_pos(cfg, "system.damper.ref_velocity"), _pos(cfg, "system.damper.ref_force"),
+    damper = DamperLaw(_pos(cfg, "system.damper.ref_velocity"), _pos(cfg, "system.damper.ref_force"),
                      _power(s["damper"]["design_power"], "system.damper.design_power"))
     lin = cfg["linearization"]
     primary = _criteria([lin["spring"]], "linearization.spring")[0]
-    if lin.get("damper", "energy") not in ("energy", "harmonic_balance"):
-        _err("linearization.damper", lin["damper"], "must be energy or harmonic_balance (identical)")
+    damper_crit = _criteria([lin.get("damper", "energy")], "linearization.damper")[0]
     overlay = _criteria(lin["overlay"], "linearization.overlay") if lin.get("overlay") else ()
     sw = _parse_sweeps(cfg["sweeps"])
     forced = _parse_forced(cfg["forced_response"])
     td = _parse_td(cfg["time_domain"])
     mh = _parse_mh(cfg["multi_harmonic"])
-    return Inputs(mass=mass, spring=spring, damper=damper, primary=primary, overlay=overlay,
-                  sweeps=sw, forced=forced, td=td, mh=mh)
+    return Inputs(mass=mass, spring=spring, damper=damper,
+                  linearization=Linearization(primary, damper_crit, overlay), sweeps=sw,
+                  forced_response=forced, time_domain=td, multi_harmonic=mh)
 
 
 def _parse_sweeps(c: dict) -> Sweeps:
@@ -449,7 +466,8 @@ def _count_cases(points, uso_count: int) -> int:
 def td_runs_upper_bound(td: TimeDomain) -> int:
     """Worst-case number of steady-state runs of the time-domain part."""
     n_reg = sum(1 for p in td.points if p.n < 1)
-    overlay = len(td.overlay.n) * len(td.overlay.r) * len(td.overlay.criteria)
+    o = td.prescribed_X_overlay
+    overlay = len(o.n) * len(o.r) * len(o.criteria)
     return (2 * len(td.points) + n_reg + 2 * td.sweep.max_points() + len(td.unstable_start_omega)
             + overlay)
 

@@ -24,7 +24,7 @@ def _start(s, P, w):
 
 def paths(inp: Inputs) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """``multi_harmonic.csv`` (the paths), ``mh_folds.csv`` and the problems/paths by key."""
-    mh = inp.mh
+    mh = inp.multi_harmonic
     rows, fold_rows, solved = [], [], {}
     for case in mh.cases:
         s = system(inp, case.m, case.n, case.damper)
@@ -32,7 +32,7 @@ def paths(inp: Inputs) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
         X0, q_prev = _start(s, case.P, w0)
         for H in mh.n_harmonics:
             prob = hb.power_law_problem(s.M, s.k_m, s.m, s.c_n, s.n, case.P, H, mh.aft_samples,
-                                        reg_rel=inp.td.regularization_rel)
+                                        reg_rel=inp.time_domain.regularization_rel)
             p = hb.continue_path(prob, q_prev, w0, w1, q_scale=X0, ds=mh.step,
                                  max_steps=mh.max_steps)
             q_prev = p.q[0]

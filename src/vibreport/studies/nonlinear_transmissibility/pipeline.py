@@ -14,7 +14,7 @@ def execute(inp: Inputs, out) -> None:
     wn = transmissibility.fig39_table(inp)
     bb = transmissibility.backbone_accuracy()
     fr, folds = forced.roots_table(inp)
-    sw = inp.td.sweep
+    sw = inp.time_domain.sweep
     hb_folds = folds[(folds.criterion == "harmonic_balance") & (folds.m == sw.m)
                      & (folds.n == sw.n) & (folds.damper == str(sw.damper))
                      & (folds.P_N == sw.P)].w_rad_s.tolist()

@@ -209,7 +209,7 @@ def results(inp: Inputs, ctx: dict) -> dict:
     """Scalars for the template."""
     r = ctx["numbers"]
     folds = ctx["folds"]
-    sw = inp.td.sweep
+    sw = inp.time_domain.sweep
     sel = folds[(folds.m == sw.m) & (folds.n == sw.n) & (folds.damper == str(sw.damper))]
     return {
         "w_n0": inp.w_n0, "zeta_ref": inp.c_n(1.0) / (2 * math.sqrt(inp.k_m(1.0) * inp.mass)),

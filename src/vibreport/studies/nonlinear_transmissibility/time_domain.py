@@ -25,7 +25,7 @@ def _phase(s, X, w, criterion):
 
 
 def _run(inp: Inputs, s, P, w, X, criterion=HB, *, eps_rel=None, start=True):
-    eps_rel = inp.td.regularization_rel if eps_rel is None else eps_rel
+    eps_rel = inp.time_domain.regularization_rel if eps_rel is None else eps_rel
     r = {"M": s.M, "k": s.k_m, "m": s.m, "c": s.c_n, "n": s.n, "P": P, "w": w, "X": X,
          "eps": eps_rel * X * w if s.n < 1 else 0.0}
     if start:
@@ -35,8 +35,8 @@ def _run(inp: Inputs, s, P, w, X, criterion=HB, *, eps_rel=None, start=True):
 
 
 def _roots(inp, s, P, w, criterion):
-    r = pl.forced_roots(s, P, [w], criterion, decades=inp.forced.decades,
-                        samples=inp.forced.samples)
+    r = pl.forced_roots(s, P, [w], criterion, decades=inp.forced_response.decades,
+                        samples=inp.forced_response.samples)
     return r.X, r.stable
 
 
@@ -54,7 +54,7 @@ def plan(inp: Inputs, hb_folds: list[float]) -> Plan:
     """Every lane of the time-domain part; ``hb_folds`` are the sweep case's HB folds (rad/s)."""
     lanes, tags = [], []
     cid = 0
-    for p in inp.td.points:
+    for p in inp.time_domain.points:
         s = system(inp, p.m, p.n, p.damper)
         Xh, st = _roots(inp, s, p.P, p.w, HB)
         Xe, ste = _roots(inp, s, p.P, p.w, EN)
@@ -72,9 +72,9 @@ def plan(inp: Inputs, hb_folds: list[float]) -> Plan:
             lanes.append([_run(inp, s, p.P, p.w, float(X))])
             tags.append(("case", info))
             if p.n < 1:
-                lanes.append([_run(inp, s, p.P, p.w, float(X), eps_rel=inp.td.regularization_check_rel)])
+                lanes.append([_run(inp, s, p.P, p.w, float(X), eps_rel=inp.time_domain.regularization_check_rel)])
                 tags.append(("regularization", info))
-    sw = inp.td.sweep
+    sw = inp.time_domain.sweep
     s = system(inp, sw.m, sw.n, sw.damper)
     grid = sw.coarse()
     if sw.refine_near_folds:
@@ -83,8 +83,8 @@ def plan(inp: Inputs, hb_folds: list[float]) -> Plan:
         fine = [np.round(f / sw.refine_step) * sw.refine_step for f in fine]
         grid = np.unique(np.concatenate([grid, *fine]))
         grid = grid[(grid >= sw.omega[0]) & (grid <= sw.omega[1])]
-    fr = pl.forced_roots(s, sw.P, grid, HB, decades=inp.forced.decades,
-                         samples=inp.forced.samples)
+    fr = pl.forced_roots(s, sw.P, grid, HB, decades=inp.forced_response.decades,
+                         samples=inp.forced_response.samples)
     X_low = dict(zip(grid, fr.X[np.r_[0, np.cumsum(fr.count)[:-1]]], strict=True))
     for direction, ws in (("up", grid), ("down", grid[::-1])):
         lane = [_run(inp, s, sw.P, float(ws[0]), float(X_low[ws[0]]))]
@@ -92,13 +92,13 @@ def plan(inp: Inputs, hb_folds: list[float]) -> Plan:
             lane.append(_run(inp, s, sw.P, float(w), float(X_low[w]), start=False))
         lanes.append(lane)
         tags.append(("sweep", {"direction": direction, "w": ws}))
-    for w in inp.td.unstable_start_omega:
+    for w in inp.time_domain.unstable_start_omega:
         Xr, st = _roots(inp, s, sw.P, w, HB)
         if len(Xr) == 3:
             lanes.append([_run(inp, s, sw.P, w, float(Xr[1]))])
             tags.append(("unstable", {"w_rad_s": w, "X_lower_m": float(Xr[0]),
                                       "X_middle_m": float(Xr[1]), "X_upper_m": float(Xr[2])}))
-    o = inp.td.overlay
+    o = inp.time_domain.prescribed_X_overlay
     for n in o.n:
         so = system(inp, o.m, n, o.damper)
         for crit in o.criteria:
@@ -114,7 +114,7 @@ def plan(inp: Inputs, hb_folds: list[float]) -> Plan:
 
 
 def simulate(inp: Inputs, p: Plan):
-    td = inp.td
+    td = inp.time_domain
     return pr.simulate_lanes(p.lanes, rtol=td.rtol, atol=td.atol, tol=td.steady_state_tol,
                              max_periods=td.max_periods, samples=td.samples_per_period)
 
