@@ -557,6 +557,7 @@ nonlinear_transmissibility:
     max_periods_budget: 1.5e+6        # worst case: runs x max_periods
   multi_harmonic:
     n_harmonics: [1, 2, 4, 8, 16]    # odd harmonics kept: 1, 3, ..., 2 n_h - 1 (strictly increasing)
+    td_check_omega: [30.0, 45.0]     # rad/s: time-domain runs on every path below the primary resonance
     aft_samples: 256                 # time samples per period of the AFT evaluation
     cases:                           # continuation in w from omega[0] to omega[1], rad/s
       - {m: 3.0, n: 1.0, damper: illustrative, P: 2060.0, omega: [10.0, 300.0]}

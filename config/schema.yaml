@@ -1622,9 +1622,10 @@ properties:
       multi_harmonic:
         type: object
         additionalProperties: false
-        required: [n_harmonics, aft_samples, cases, step, max_steps, max_cost]
+        required: [n_harmonics, td_check_omega, aft_samples, cases, step, max_steps, max_cost]
         properties:
           n_harmonics: {type: array, items: {type: integer}, description: "numbers of odd harmonics, strictly increasing, >= 1"}
+          td_check_omega: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist", description: "time-domain check frequencies, rad/s"}
           aft_samples: {type: integer}
           cases:
             type: array

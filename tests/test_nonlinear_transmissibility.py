@@ -380,3 +380,22 @@ def test_superharmonic_resonance_near_one_third():
     r = p.w[i] / float(pl.backbone(s, p.peak_to_peak()[i], "exact"))
     assert 0.25 < r < 0.40
     assert X3[i] > 0.5
+
+
+def test_superharmonic_range_breaks_symmetry_in_the_time_domain(td_tables):
+    # the cubic spring at 30 rad/s settles on a T-periodic response with a second harmonic
+    # (symmetry breaking the odd-harmonic balance cannot represent); at 45 rad/s on none
+    mc = td_tables[1]["td_mh_check"].set_index("case")
+    assert mc.loc["M1.30", "converged"]
+    assert mc.loc["M1.30", "X_2_m"] / mc.loc["M1.30", "X_1_m"] == pytest.approx(0.102, abs=0.002)
+    assert not mc.loc["M1.45", "converged"]
+    # the symmetric n = 0.2 responses agree with the multi-harmonic balance
+    s = sysm(1.0, 0.2, C_ILL)
+    prob = hb.power_law_problem(M, s.k_m, 1.0, C_ILL, 0.2, 2060.0, 8, 256)
+    for w in (30.0, 45.0):
+        row = mc.loc[f"M2.{w:g}"]
+        assert row.X_2_m < 1e-9 * row.X_1_m
+        q, ok = hb.newton_fixed(prob, mhm._start(s, 2060.0, w)[1], w)
+        one = hb.HBPath(np.array([w]), q[None, :], np.array([True]), np.array([1.0]), 0, True)
+        assert ok
+        assert float(one.peak_to_peak()[0]) == pytest.approx(row.X_pp_m, rel=0.01)

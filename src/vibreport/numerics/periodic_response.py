@@ -10,7 +10,7 @@ integrates whole periods (time restarted at 0, so the forcing phase is continuou
 an adaptive Dormand-Prince 5(4) pair (error per step relative to the running amplitude)
 until the Poincare map settles, ``|dx|/X + |dv|/(w X) < tol``, or ``max_periods``. One
 more period is then sampled at ``samples`` equally spaced instants (steps clipped to
-them) and reduced to ``X_pp``, the first and third harmonic amplitudes ``X_1, X_3``,
+them) and reduced to ``X_pp``, the harmonic amplitudes ``X_1, X_2, X_3``,
 and the transmitted force ``F_T = F_s + F_d`` as ``TR_1`` (first harmonic / P) and
 ``TR_pk`` (max |F_T| / P).
 """
@@ -48,6 +48,7 @@ class Runs:
     X_pp: np.ndarray
     X_1: np.ndarray
     X_3: np.ndarray
+    X_2: np.ndarray  #: second harmonic: non-zero only if the response breaks the symmetry
     TR_1: np.ndarray
     TR_pk: np.ndarray
     x_end: np.ndarray
@@ -157,6 +158,8 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
             xmin, xmx, fpk = x, x, 0.0
             c1 = 0.0
             s1 = 0.0
+            c2 = 0.0
+            s2 = 0.0
             c3 = 0.0
             s3 = 0.0
             fc1 = 0.0
@@ -172,6 +175,8 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
                 ph = w[i] * tj
                 c1 += x * math.cos(ph)
                 s1 += x * math.sin(ph)
+                c2 += x * math.cos(2 * ph)
+                s2 += x * math.sin(2 * ph)
                 c3 += x * math.cos(3 * ph)
                 s3 += x * math.sin(3 * ph)
                 fc1 += ft * math.cos(ph)
@@ -193,6 +198,7 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
             out[i, 7] = periods
             out[i, 8] = conv
             out[i, 9] = steps
+            out[i, 10] = 2.0 / samples * math.hypot(c2, s2)
 
 
 def simulate_lanes(lanes: list[list[dict]], *, rtol: float = 1e-9, atol: float = 1e-15,
@@ -209,14 +215,14 @@ def simulate_lanes(lanes: list[list[dict]], *, rtol: float = 1e-9, atol: float =
     def col(key, default=None):
         return np.array([float(r.get(key, default)) for r in rows], dtype=float)
 
-    out = np.zeros((len(rows), 10))
+    out = np.zeros((len(rows), 11))
     _kernel(start, 1.0 / col("M"), col("k"), col("m"), col("c"), col("n"), col("eps", 0.0),
             col("P"), col("w"), col("x0", np.nan), col("v0", np.nan), col("X"), float(rtol),
             float(atol), float(tol), int(max_periods), int(samples), out)
     res = []
     for a, b in itertools.pairwise(start):
         o = out[a:b]
-        res.append(Runs(X_pp=o[:, 0], X_1=o[:, 1], X_3=o[:, 2], TR_1=o[:, 3], TR_pk=o[:, 4],
+        res.append(Runs(X_pp=o[:, 0], X_1=o[:, 1], X_3=o[:, 2], X_2=o[:, 10], TR_1=o[:, 3], TR_pk=o[:, 4],
                         x_end=o[:, 5], v_end=o[:, 6], periods=o[:, 7].astype(int),
                         converged=o[:, 8] > 0.5, steps=o[:, 9].astype(np.int64)))
     return res

@@ -296,6 +296,16 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
                   f"interval [{lo:g}, {hi:g}] (+/- 0.15 rad/s)", mid, g[-1] if g else math.nan,
                   0.5 * (hi - lo) + 0.15)
     mt = ctx["mh_td"]
+    mc = ctx["td"]["td_mh_check"]
+    for r in mc.itertuples():
+        symmetric = r.converged and r.X_2_m < 1e-3 * r.X_1_m
+        row = mt[(mt.case == r.case) & (mt.n_harmonics == hmax)]
+        if symmetric and len(row):
+            for name in ("X_1", "X_pp"):
+                out.check(f"MH.{r.case}.{name}", f"{r.case} (T-periodic, symmetric time domain): "
+                          f"{hmax}-harmonic balance vs time domain, {name}",
+                          float(row[f"{name}_td_m"].iloc[0]), float(row[f"{name}_m"].iloc[0]),
+                          0.01, rel=True)
     for cid in ("T21", "T22"):
         row = mt[(mt.case == cid) & (mt.n_harmonics == hmax)]
         if len(row):

@@ -153,6 +153,7 @@ class MhCase:
 @dataclass(frozen=True)
 class MultiHarmonic:
     n_harmonics: tuple[int, ...]
+    td_check_omega: tuple[float, ...]  #: rad/s, time-domain runs compared with each path
     aft_samples: int
     cases: tuple[MhCase, ...]
     step: float
@@ -321,8 +322,8 @@ def parse(cfg: dict) -> Inputs:
     overlay = _criteria(lin["overlay"], "linearization.overlay") if lin.get("overlay") else ()
     sw = _parse_sweeps(cfg["sweeps"])
     forced = _parse_forced(cfg["forced_response"])
-    td = _parse_td(cfg["time_domain"])
     mh = _parse_mh(cfg["multi_harmonic"])
+    td = _parse_td(cfg["time_domain"], extra_runs=len(mh.cases) * len(mh.td_check_omega))
     return Inputs(mass=mass, spring=spring, damper=damper,
                   linearization=Linearization(primary, damper_crit, overlay), sweeps=sw,
                   forced_response=forced, time_domain=td, multi_harmonic=mh)
@@ -392,7 +393,7 @@ def _parse_forced(c: dict) -> Forced:
                   float(decades), int(samples), budget)
 
 
-def _parse_td(c: dict) -> TimeDomain:
+def _parse_td(c: dict, extra_runs: int = 0) -> TimeDomain:
     k = "time_domain"
     for key in ("rtol", "atol", "regularization_rel", "regularization_check_rel",
                 "steady_state_tol"):
@@ -447,7 +448,7 @@ def _parse_td(c: dict) -> TimeDomain:
     td = TimeDomain(float(c["rtol"]), float(c["atol"]), float(c["regularization_rel"]),
                     float(c["regularization_check_rel"]), float(c["steady_state_tol"]), int(mp),
                     int(sp), tuple(points), sweep, uso, overlay, reference, budget)
-    runs = td_runs_upper_bound(td)
+    runs = td_runs_upper_bound(td) + extra_runs  # + multi_harmonic.td_check_omega runs
     cost = runs * td.max_periods
     if cost > budget:
         largest = int(budget // runs)
@@ -508,4 +509,6 @@ def _parse_mh(c: dict) -> MultiHarmonic:
              f"the continuation would cost an estimated {cost:.3g} operations, above the budget "
              f"{P}.{k}.max_cost = {budget:.3g}; use fewer or smaller harmonic counts, fewer "
              "max_steps or raise the budget")
-    return MultiHarmonic(tuple(int(h) for h in nh), int(aft), tuple(cases), step, int(ms), budget)
+    chk = _positives(c["td_check_omega"], f"{k}.td_check_omega") if c["td_check_omega"] else ()
+    return MultiHarmonic(tuple(int(h) for h in nh), chk, int(aft), tuple(cases), step, int(ms),
+                         budget)

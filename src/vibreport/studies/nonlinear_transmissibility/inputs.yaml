@@ -195,6 +195,11 @@
   unit: "-"
   origin: assumed
   note: "odd harmonics 1 ... 2 n_h - 1; the convergence study"
+- key: multi_harmonic.td_check_omega
+  default: [30.0, 45.0]
+  unit: "rad/s"
+  origin: assumed
+  note: "time-domain runs compared with every continuation path (superharmonic range)"
 - key: multi_harmonic.aft_samples
   default: 256
   unit: "-"

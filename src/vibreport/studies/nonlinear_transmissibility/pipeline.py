@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pandas as pd
+
 from . import checks, figures, forced, multi_harmonic, source, time_domain, transmissibility
 from .decision import decide
 from .inputs import Inputs
@@ -21,7 +23,8 @@ def execute(inp: Inputs, out) -> None:
     plan = time_domain.plan(inp, hb_folds)
     td = time_domain.tables(plan, time_domain.simulate(inp, plan))
     mh, mh_folds, solved = multi_harmonic.paths(inp)
-    mh_td = multi_harmonic.at_points(solved, td["time_domain"])
+    mh_td = multi_harmonic.at_points(solved, pd.concat([td["time_domain"], td["td_mh_check"]],
+                                                       ignore_index=True))
     design = forced.design_comparison(inp)
     trust = forced.trust_map(inp)
     dec = decide(inp, design, td["time_domain"], trust)
@@ -55,6 +58,10 @@ def execute(inp: Inputs, out) -> None:
         "Time-domain runs started on the middle (unstable) root."), show=10)
     out.table("td_overlay", td["td_overlay"], caption=(
         "Time domain at the force the linearization implies for X = 10 mm (spec 6.10)."), show=20)
+    out.table("td_mh_check", td["td_mh_check"], caption=(
+        "Time domain on the continuation paths below the primary resonance: X_2 (second "
+        "harmonic) measures symmetry breaking, converged = False a response that is not "
+        "T-periodic."), show=10)
     out.table("mh_folds", mh_folds, caption="Folds of the multi-harmonic paths per harmonic count.",
               show=40)
     out.table("mh_vs_td", mh_td, caption=(

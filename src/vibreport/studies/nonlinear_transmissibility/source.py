@@ -205,6 +205,19 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         "1000 N/mm^3 with m = 3."))
 
 
+def _mh_check(ctx: dict, hmax: int) -> list[dict]:
+    """Time-domain runs on the paths: symmetry breaking, periodicity, MHB error."""
+    mt = ctx["mh_td"]
+    out = []
+    for r in ctx["td"]["td_mh_check"].itertuples():
+        row = mt[(mt.case == r.case) & (mt.n_harmonics == hmax)]
+        out.append({"case": r.case, "m": r.m, "n": r.n, "w_rad_s": r.w_rad_s,
+                    "X2_over_X1": r.X_2_m / r.X_1_m, "converged": bool(r.converged),
+                    "err_X_pp": float(row.err_X_pp.iloc[0]) if len(row) else float("nan"),
+                    "err_X_1": float(row.err_X_1.iloc[0]) if len(row) else float("nan")})
+    return out
+
+
 def results(inp: Inputs, ctx: dict) -> dict:
     """Scalars for the template."""
     r = ctx["numbers"]
@@ -226,4 +239,5 @@ def results(inp: Inputs, ctx: dict) -> dict:
         "mh_folds": ctx["mh_folds"][(ctx["mh_folds"].m == sw.m)].to_dict("records"),
         "mh_td": ctx["mh_td"][ctx["mh_td"].n < 0.5].to_dict("records"),
         "n_td_runs": int(sum(len(lane) for lane in ctx["plan"].lanes)),
+        "mh_check": _mh_check(ctx, max(inp.multi_harmonic.n_harmonics)),
     }

@@ -98,6 +98,16 @@ def plan(inp: Inputs, hb_folds: list[float]) -> Plan:
             lanes.append([_run(inp, s, sw.P, w, float(Xr[1]))])
             tags.append(("unstable", {"w_rad_s": w, "X_lower_m": float(Xr[0]),
                                       "X_middle_m": float(Xr[1]), "X_upper_m": float(Xr[2])}))
+    for k, case in enumerate(inp.multi_harmonic.cases):
+        sm = system(inp, case.m, case.n, case.damper)
+        for w in inp.multi_harmonic.td_check_omega:
+            if not case.omega[0] <= w <= case.omega[1]:
+                continue
+            Xr, _ = _roots(inp, sm, case.P, w, HB)
+            lanes.append([_run(inp, sm, case.P, w, float(Xr[0]))])
+            tags.append(("mh_check", {"case": f"M{k + 1}.{w:g}", "m": case.m, "n": case.n,
+                                      "damper": str(case.damper), "P_N": case.P,
+                                      "w_rad_s": w}))
     o = inp.time_domain.prescribed_X_overlay
     for n in o.n:
         so = system(inp, o.m, n, o.damper)
@@ -121,7 +131,7 @@ def simulate(inp: Inputs, p: Plan):
 
 def tables(p: Plan, res) -> dict[str, pd.DataFrame]:
     """``time_domain.csv``, ``td_sweep.csv``, ``td_overlay.csv`` and the side results."""
-    cases, reg, sweep, unstable, overlay = [], {}, [], [], []
+    cases, reg, sweep, unstable, overlay, mhc = [], {}, [], [], [], []
     for (kind, info), r in zip(p.tags, res, strict=True):
         if kind == "case":
             X1 = float(r.X_1[0])
@@ -147,6 +157,10 @@ def tables(p: Plan, res) -> dict[str, pd.DataFrame]:
                 math.log(x1 / info["X_lower_m"])) else "lower"
             unstable.append({**info, "X_1_m": x1, "lands_on": lands,
                              "converged": bool(r.converged[0])})
+        elif kind == "mh_check":
+            mhc.append({**info, "X_pp_m": float(r.X_pp[0]), "X_1_m": float(r.X_1[0]),
+                        "X_2_m": float(r.X_2[0]), "X_3_m": float(r.X_3[0]),
+                        "periods": int(r.periods[0]), "converged": bool(r.converged[0])})
         elif kind == "overlay":
             overlay.append({**info, "X_pp_over_X": float(r.X_pp[0]) / _ov_X(p),
                             "X_1_over_X": float(r.X_1[0]) / _ov_X(p), "TR_1": float(r.TR_1[0]),
@@ -154,7 +168,8 @@ def tables(p: Plan, res) -> dict[str, pd.DataFrame]:
     cdf = pd.DataFrame(cases)
     cdf["X_1_eps_check_m"] = cdf["case"].map(reg)
     return {"time_domain": cdf, "td_sweep": pd.DataFrame(sweep),
-            "td_unstable": pd.DataFrame(unstable), "td_overlay": pd.DataFrame(overlay)}
+            "td_unstable": pd.DataFrame(unstable), "td_overlay": pd.DataFrame(overlay),
+            "td_mh_check": pd.DataFrame(mhc)}
 
 
 def _ov_X(p: Plan) -> float:
