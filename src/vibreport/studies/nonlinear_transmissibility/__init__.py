@@ -21,9 +21,10 @@ STUDY = StudyInfo(
     source="001_c0ec95c2c784e3c3.txt",
     source_title=("M.E. thesis, Characteristic study of a non-linear vibration passive suspension "
                   "system, Anna University, 2018 (sections 3.5, 3.7, chapter 4)"),
-    summary=("Power-law spring and damper: the source's energy linearization against harmonic "
-             "balance, the prescribed-force response with jumps, a compiled time-domain check "
-             "and a multi-harmonic continuation."),
+    summary=("Power-law suspension: the source's energy linearization errs by up to 24 % against "
+             "the time domain (harmonic balance within 3.6 %), its claims flip with the unstated "
+             "amplitude, and under a prescribed force its m = 3, n = 0.8 design isolates worse "
+             "than a linear suspension (TR 0.92 against 0.65 at 600 rad/s)."),
 )
 
 
