@@ -25,9 +25,16 @@ def test_statements_and_printed_values(run):
                 "S11": "reproduced", "S25": "reproduced"}
     for sid, st in expected.items():
         assert sc.loc[sid, "status"] == st, sid
-    for sid in ("S12", "S14", "S15", "S16", "S17", "S18"):
-        assert sc.loc[sid, "status"] == "close"
-        assert float(sc.loc[sid, "computed_value"]) == 1.0  # holds in the stated range
+    for sid in ("S12", "S14", "S15", "S16", "S17", "S18", "S21"):
+        assert sc.loc[sid, "status"] == "not_reproducible"
+        assert float(sc.loc[sid, "computed_value"]) == 0.5  # holds in one of two conditions
+        assert sc.loc[sid, "note"].startswith("holds in part")
+    for sid in ("S2", "S5", "S19", "S22", "S23"):
+        assert sc.loc[sid, "status"] == "reproduced"
+        assert sc.loc[sid, "note"].startswith("holds qualitatively")
+    for sid in ("S4", "S10", "S20", "S24"):
+        assert sc.loc[sid, "note"].startswith("Source error: ")
+    assert set(sc.kind) == {"printed", "statement"}
     assert sc.loc["p.Cd", "status"] == "reproduced"
     assert float(sc.loc["p.Cd", "computed_value"]) == pytest.approx(103555.16, abs=0.01)
     assert sc.loc["p.k", "status"] == "close"

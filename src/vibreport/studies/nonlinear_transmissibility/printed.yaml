@@ -143,7 +143,7 @@
 - id: S12
   kind: statement
   quantity: "at m = 3 the system becomes stable and the resonance region is obtained (n = 1)"
-  unit: "1 = holds"
+  unit: "fraction of the tested conditions in which it holds"
   value: 1.0
   where: "3.7.2"
   depends_on: [system, sweeps]
@@ -157,35 +157,35 @@
 - id: S14
   kind: statement
   quantity: "at n = 0.2 the transmissibility ratio is decreasing (m = 1); choose n as small as possible"
-  unit: "1 = holds"
+  unit: "fraction of the tested conditions in which it holds"
   value: 1.0
   where: "3.7.3, 3.8.4"
   depends_on: [system, sweeps]
 - id: S15
   kind: statement
   quantity: "when the amplitude is low the transmissibility ratio is high and vice versa; amplitude inversely proportional to TR"
-  unit: "1 = holds"
+  unit: "fraction of the tested conditions in which it holds"
   value: 1.0
   where: "3.7.4, ch. 4"
   depends_on: [system, sweeps]
 - id: S16
   kind: statement
   quantity: "the nonlinear curve has its resonance region left of the linear one"
-  unit: "1 = holds"
+  unit: "fraction of the tested conditions in which it holds"
   value: 1.0
   where: "3.7.5"
   depends_on: [system, sweeps]
 - id: S17
   kind: statement
   quantity: "the unavoidable resonance is shifted to low speeds and with less amplitude"
-  unit: "1 = holds"
+  unit: "fraction of the tested conditions in which it holds"
   value: 1.0
   where: "3.7.5"
   depends_on: [system, sweeps]
 - id: S18
   kind: statement
   quantity: "TR at resonance is less than for the linear curve"
-  unit: "1 = holds"
+  unit: "fraction of the tested conditions in which it holds"
   value: 1.0
   where: "3.7.5"
   depends_on: [system, sweeps]
@@ -206,7 +206,7 @@
 - id: S21
   kind: statement
   quantity: "good results when the damper power is below one and the spring power is larger"
-  unit: "1 = holds"
+  unit: "fraction of the tested conditions in which it holds"
   value: 1.0
   where: "ch. 4"
   depends_on: [system, sweeps]

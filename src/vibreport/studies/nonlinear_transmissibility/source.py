@@ -1,10 +1,12 @@
 """Comparison with the source: its printed numbers and its statements S1-S25 (spec section 4).
 
-A statement is entered with value 1 ("the claim holds"); our computed value is 1 where our
-numbers support it (in the part the status names) and 0 where they refute it. Status per
-the common convention: ``reproduced`` (holds), ``close`` (holds qualitatively or in a
-restricted range; the range is in the note), ``source_error`` (the claim or formula is
-wrong; the note gives what holds), ``not_reproducible`` (not checked here).
+A statement is entered with value 1 ("the claim holds"). Our computed value is 1 where our
+numbers support it, 0 where they refute it, and for a claim that holds only at some of the
+amplitudes or frequency ranges the source leaves open, the fraction of the tested
+conditions in which it holds (``fraction`` in the quantity). Status by the frame's rule:
+``reproduced`` (holds; caveats in the note), ``not_reproducible`` (holds only in part: the
+note gives where), ``source_error`` (the claim or formula is wrong; the note gives what
+holds).
 """
 
 from __future__ import annotations
@@ -17,6 +19,11 @@ from vibreport.numerics import power_law as pl
 
 from . import transmissibility as tm
 from .inputs import Inputs
+
+
+def _frac(*conditions) -> float:
+    """Fraction of the tested conditions in which a claim holds."""
+    return float(np.mean([bool(c) for c in conditions]))
 
 
 def _f(x, d=4):
@@ -44,6 +51,9 @@ def numbers(inp: Inputs, ctx: dict) -> dict:
         a, b = _sum(ctx, "fig_3_11", E, n=0.2, X_m=X), _sum(ctx, "fig_3_11", E, n=1.0, X_m=X)
         r[f"s14_{tag}"] = {"TRmax_02": a.TR_max, "TRmax_1": b.TR_max, "TR3_02": a.TR_3,
                            "TR3_1": b.TR_3, "TR5_02": a.TR_5, "TR5_1": b.TR_5}
+    # S21: TR(3) of the design (fig 3.12) against the linear curve (fig 3.10, m = 1)
+    r["s21_TR3"] = {X: (float(_sum(ctx, "fig_3_12", E, X_m=X).TR_3),
+                        float(_sum(ctx, "fig_3_10", E, m=1.0, X_m=X).TR_3)) for X in (1e-2, 1e-3)}
     # S15: fig 3.12
     f12 = ctx["tr_sum"][(ctx["tr_sum"].figure == "fig_3_12") & (ctx["tr_sum"].criterion == E)]
     r["s15_TR3"] = f12.TR_3.tolist()
@@ -117,15 +127,15 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         out.compare(sid, value, status=status, note=note)
 
     st("S1", holds, note="with sign-preserving powers |x|^m sgn x; c1, k1 of (3.1) mean c_n, k_m.")
-    st("S2", holds, "close", note=(
+    st("S2", holds, note=("holds qualitatively: " 
         f"single-harmonic assumption; in the time domain X_pp/X_1 reaches "
         f"{_f(r['td_xpp_over_x1_max'])} and TR_pk/TR_1 reaches {_f(r['td_trpk_over_tr1_max'])}."))
     st("S3", holds, note=("gamma(n) = (2/sqrt(pi)) Gamma(n/2+1)/Gamma(n/2+3/2); identical to "
                           "harmonic balance of the damper."))
-    st("S4", 0.0, "source_error", note=(
+    st("S4", 0.0, "source_error", note=("Source error: " 
         "the printed k1 = k_m X^(m-1) w gamma_m carries a stray w (gamma_m garbled); the "
         f"consistent value is k_eq = 2/(m+1) k_m X^(m-1) (kappa_E(3) = {r['kappa']['E3']:g})."))
-    st("S5", holds, "close", note=(
+    st("S5", holds, note=("holds qualitatively: " 
         "true for the quarter cycle aligned with the motion; with the printed fixed limits "
         "the integrals depend on phi; the result is unaffected."))
     st("S6", holds, note=(
@@ -136,33 +146,35 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
     st("S9", holds, note=(
         f"a first-harmonic TR; against the time domain (n >= 0.5) the energy criterion errs by "
         f"up to {r['td_trerr_energy_max']:.1%} on TR_1, harmonic balance by {r['td_trerr_hb_max']:.1%}."))
-    st("S10", 0.0, "source_error", note=(
+    st("S10", 0.0, "source_error", note=("Source error: " 
         "the printed w_n = sqrt(k_m X^(m-1) w gamma_m/M) carries the stray w of (3.9); "
         "corrected w_n = sqrt(2 k_m X^(m-1)/((m+1) M)), which for m = 3 is "
         f"{1 - r['wE_over_wexact_3']:.1%} below the exact backbone."))
     st("S11", 1.0 if r["s11_spread"] < 1e-12 else 0.0, note=(
         f"{inp.w_n0:.5g} rad/s for every X; for m > 1 w_n rises like X^((m-1)/2)."))
     ms = ", ".join(_f(x) for x in r["s12_10mm"])
-    st("S12", 1.0 if r["s12_10mm"][-1] == max(r["s12_10mm"]) else 0.0, "close", note=(
-        f"the resonance part holds at X = 10 mm: TR_max = {ms} for m = "
+    part = "not_reproducible"
+    st("S12", _frac(r["s12_10mm"][-1] == max(r["s12_10mm"]), r["s12_1mm"][-1] == max(r["s12_1mm"])),
+       part, note=(f"holds in part (fraction over X = 10 and 1 mm): the resonance part holds at X = 10 mm: TR_max = {ms} for m = "
         f"{', '.join(f'{m:g}' for m in inp.sweeps.fig310_m)}; at X = 1 mm the order reverses "
         f"({_f(r['s12_1mm'][0])} falling to {_f(r['s12_1mm'][-1])}). 'Stable' does not hold: "
         "the linearized system is asymptotically stable for every m, n > 0."))
     st("S13", math.nan, "not_reproducible",
        note="not checked: spring manufacturability belongs to the sizing study.")
     a, b = r["s14_10"], r["s14_1"]
-    st("S14", 1.0 if a["TR3_02"] < a["TR3_1"] else 0.0, "close", note=(
-        f"holds at X = 10 mm (TR_max {_f(a['TRmax_02'])} vs {_f(a['TRmax_1'])}, TR(3) "
+    st("S14", _frac(a["TR3_02"] < a["TR3_1"], b["TR5_02"] < b["TR5_1"]), part, note=(
+        f"holds in part: at X = 10 mm (TR_max {_f(a['TRmax_02'])} vs {_f(a['TRmax_1'])}, TR(3) "
         f"{_f(a['TR3_02'])} vs {_f(a['TR3_1'])}, TR(5) {_f(a['TR5_02'])} vs {_f(a['TR5_1'])}); "
         f"not at X = 1 mm, where n = 0.2 isolates worst (TR(5) {_f(b['TR5_02'])} vs "
         f"{_f(b['TR5_1'])})."))
-    st("S15", 1.0 if r["s15_TR3"] == sorted(r["s15_TR3"], reverse=True) else 0.0, "close", note=(
-        f"holds for r > sqrt(2) only: TR(3) = {', '.join(_f(x, 3) for x in r['s15_TR3'])} at X = "
+    st("S15", _frac(r["s15_TR3"] == sorted(r["s15_TR3"], reverse=True),
+                    r["s15_TRmax"] == sorted(r["s15_TRmax"], reverse=True)), part, note=(
+        f"holds in part (fraction over TR(3) and TR_max), for r > sqrt(2) only: TR(3) = {', '.join(_f(x, 3) for x in r['s15_TR3'])} at X = "
         f"{', '.join(f'{x * 1e3:g}' for x in r['s15_X'])} mm, but TR_max = "
         f"{', '.join(_f(x) for x in r['s15_TRmax'])} (the opposite trend); not a proportionality."))
     n1, n10, ln = r["ca_nl_1"], r["ca_nl_10"], r["ca_lin"]
-    st("S16", 1.0 if n1["r0_peak"] < ln["r0_peak"] else 0.0, "close", note=(
-        f"on the common axis r0 = w/w_n0, holds up to about 1 mm: at 1 mm the non-linear peak is "
+    st("S16", _frac(n1["r0_peak"] < ln["r0_peak"], n10["r0_peak"] < ln["r0_peak"]), part, note=(
+        f"holds in part (fraction over X = 1 and 10 mm): on the common axis r0 = w/w_n0, holds up to about 1 mm: at 1 mm the non-linear peak is "
         f"at r0 = {_f(n1['r0_peak'])} (linear {_f(ln['r0_peak'])}), TR > 1 ends at "
         f"{_f(n1['r0_TR1'])} (linear {_f(ln['r0_TR1'])}); at 10 mm the peak is at r0 = "
         f"{_f(n10['r0_peak'])}. Peak location switches at X = "
@@ -170,33 +182,38 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         f"{r['x_wn_cross_energy'] * 1e3:.4g} mm (harmonic balance "
         f"{r['x_peakloc_cross_harmonic_balance'] * 1e3:.3g} and "
         f"{r['x_wn_cross_harmonic_balance'] * 1e3:.4g} mm)."))
-    st("S17", 1.0 if n1["wn_ratio"] < 1 else 0.0, "close", note=(
-        f"as S16 and S18: the non-linear spring is softer than the linear one below X = "
+    st("S17", _frac(n1["wn_ratio"] < 1, n10["wn_ratio"] < 1), part, note=(
+        f"holds in part (X = 1 and 10 mm), as S16 and S18: the non-linear spring is softer than the linear one below X = "
         f"{r['x_wn_cross_energy'] * 1e3:.4g} mm (w_n/w_n0 = {_f(n1['wn_ratio'])} at 1 mm, "
         f"{_f(n10['wn_ratio'])} at 10 mm)."))
-    st("S18", 1.0 if n1["TR_max"] < ln["TR_max"] else 0.0, "close", note=(
-        f"holds for X < {r['x_peak_cross_energy'] * 1e3:.3g} mm (harmonic balance "
+    st("S18", _frac(n1["TR_max"] < ln["TR_max"], n10["TR_max"] < ln["TR_max"]), part, note=(
+        f"holds in part (X = 1 and 10 mm), for X < {r['x_peak_cross_energy'] * 1e3:.3g} mm (harmonic balance "
         f"{r['x_peak_cross_harmonic_balance'] * 1e3:.3g} mm): TR_max {_f(n1['TR_max'])} vs "
         f"{_f(ln['TR_max'])} at 1 mm, {_f(n10['TR_max'])} at 10 mm."))
-    st("S19", holds, "close", note=(
+    st("S19", holds, note=("holds qualitatively: " 
         f"consistent with heavily damped curves: at X = 1 mm the two differ by at most "
         f"{r['s19_maxdiff']:.2%} for r0 < 1.5, so a zoom is needed."))
     s20 = "; ".join(f"P = {P:g} N: {d:.3f} vs linear {lin:.3f}" for P, (d, lin) in r["s20"].items())
-    st("S20", 0.0 if all(d > lin for d, lin in r["s20"].values()) else 1.0, "source_error", note=(
+    st("S20", 0.0 if all(d > lin for d, lin in r["s20"].values()) else 1.0, "source_error",
+       note=("Source error: "
         "does not hold in general. Prescribed X: better isolation above sqrt(2) at large X but "
         "a higher peak. Prescribed force, source damper, harmonic balance, TR_1 at 600 rad/s of "
         f"the design (m, n) = (3, 0.8): {s20}; the non-linear design isolates worse."))
-    st("S21", holds, "close", note=(
-        "holds at large amplitude (X of about 5 mm or more) in the isolation range only: both "
+    st("S21", _frac(r["s21_TR3"][1e-2][0] < r["s21_TR3"][1e-2][1],
+                    r["s21_TR3"][1e-3][0] < r["s21_TR3"][1e-3][1]), part, note=(
+        f"holds in part: TR(3) of m = 3, n = 0.8 against m = n = 1 is "
+        f"{r['s21_TR3'][1e-2][0]:.3f} vs {r['s21_TR3'][1e-2][1]:.3f} at 10 mm but "
+        f"{r['s21_TR3'][1e-3][0]:.3f} vs {r['s21_TR3'][1e-3][1]:.3f} at 1 mm; "
+        "it holds at large amplitude (X of about 5 mm or more) in the isolation range only: both "
         "changes lower zeta_eq, which improves TR above sqrt(2) and raises the peak; at small "
         "amplitude or force n < 1 stiffens the suspension."))
-    st("S22", holds, "close", note=(
+    st("S22", holds, note=("holds qualitatively: " 
         "the trade-off is isolation (r > sqrt(2)) against the resonance peak; manufacturability "
         "not checked."))
-    st("S23", holds, "close", note=(
+    st("S23", holds, note=("holds qualitatively: " 
         f"first-harmonic (Fourier) balance gives kappa = {r['kappa']['H3']:g} instead of the "
         f"derivation's {r['kappa']['E3']:g} at m = 3: the derivation does not use it for the spring."))
-    st("S24", 0.0, "source_error", note=(
+    st("S24", 0.0, "source_error", note=("Source error: " 
         "the linear limit cannot tell the two spring coefficients apart; the time domain can: "
         f"energy criterion off by up to {r['td_err_energy_max']:.1%} in X_1, harmonic balance by "
         f"{r['td_err_hb_max']:.1%} (n >= 0.5)."))
