@@ -12,6 +12,9 @@ $defs:
   matrix: {type: array, items: {$ref: "#/$defs/vector"}, minItems: 1}
   id: {type: string, pattern: "^[A-Za-z0-9_.-]+$"}
 properties:
+  quick:
+    type: boolean
+    description: "quick build (config/quick.yaml): reduced sizes, marked on every page of the report"
   # Study sections, in the order of config/config.yaml. Add a section above this line.
   central_difference:
     description: "Central-difference integration of a forced, damped MDOF system (source 000)"

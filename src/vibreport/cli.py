@@ -2,10 +2,13 @@
 
 ``vibreport validate [CONFIG]``
     validate a config file against ``config/schema.yaml`` and the studies' checks;
-``vibreport run STUDY [--config CONFIG] [--out DIR]``
+``vibreport run STUDY [--config CONFIG] [--configfile OVERLAY ...] [--quick] [--out DIR]``
     run one study outside Snakemake;
 ``vibreport report [--results DIR] [--config CONFIG]``
     render the HTML and Markdown reports from existing study results.
+
+``--configfile`` merges a file over the config as Snakemake's ``--configfile``
+does; ``--quick`` is ``--configfile config/quick.yaml`` (the quick build).
 
 Snakemake rules call :func:`run_from_snakemake` and :func:`report_from_snakemake`
 through the shims in ``workflow/scripts/``.
@@ -20,7 +23,7 @@ import os
 import sys
 from pathlib import Path
 
-from vibreport.config import ConfigError, load_yaml
+from vibreport.config import ConfigError, load_yaml, merge_config, quick_keys
 
 __all__ = ["main", "report_from_snakemake", "run_from_snakemake"]
 
@@ -57,7 +60,9 @@ def run_from_snakemake(smk) -> None:
 
     with _logging_to(smk.log[0] if smk.log else None):
         log.info("study %s, code %s", smk.rule, smk.params.code)
-        manifest = run_study(smk.rule, dict(smk.params.cfg), smk.output[0])
+        quick = smk.params.get("quick")  # None: a full build
+        manifest = run_study(smk.rule, dict(smk.params.cfg), smk.output[0],
+                             quick=None if quick is None else list(quick))
         log.info("wrote %d tables, %d figures", len(manifest["tables"]), len(manifest["figures"]))
 
 
@@ -93,11 +98,19 @@ def main(argv: list[str] | None = None) -> int:
     p_run.add_argument("--out", default=None, help="default: results/<study>")
     p_rep = sub.add_parser("report", help="render the reports from existing results")
     p_rep.add_argument("--config", default="config/config.yaml")
+    for p in (p_val, p_run, p_rep):
+        p.add_argument("--configfile", action="append", default=[], metavar="OVERLAY",
+                       help="merged over the config, as snakemake --configfile (repeatable)")
+        p.add_argument("--quick", action="store_true",
+                       help="the quick build: --configfile config/quick.yaml")
     p_rep.add_argument("--results", default="results")
     p_rep.add_argument("--templates", default="templates")
     args = parser.parse_args(argv)
 
-    config = load_yaml(args.config)
+    quick_file = Path(args.config).with_name("quick.yaml")
+    overlays = [*args.configfile, *([quick_file] if args.quick else [])]
+    config = merge_config(load_yaml(args.config), *(load_yaml(f) for f in overlays))
+    reduced = quick_keys(config, load_yaml(quick_file)) if config.get("quick") else {}
     try:
         if args.cmd in ("validate", "run"):
             from vibreport.study import validate_config
@@ -114,7 +127,8 @@ def main(argv: list[str] | None = None) -> int:
         from vibreport.study import run_study
 
         with _logging_to(None):
-            run_study(args.study, config[args.study], args.out or f"results/{args.study}")
+            run_study(args.study, config[args.study], args.out or f"results/{args.study}",
+                      quick=reduced.get(args.study, []) if config.get("quick") else None)
         return 0
     from vibreport.report import build_report
     from vibreport.studies import available_studies

@@ -13,6 +13,7 @@ checked), so studies and the workflow's start-up can use :class:`ConfigError`.
 
 from __future__ import annotations
 
+import copy
 import hashlib
 import json
 from collections.abc import Mapping
@@ -24,7 +25,15 @@ import yaml
 if TYPE_CHECKING:
     from jsonschema.exceptions import ValidationError
 
-__all__ = ["ConfigError", "config_digest", "format_path", "load_yaml", "validate_schema"]
+__all__ = [
+    "ConfigError",
+    "config_digest",
+    "format_path",
+    "load_yaml",
+    "merge_config",
+    "quick_keys",
+    "validate_schema",
+]
 
 
 MISSING = object()  #: the value of a required key that is absent
@@ -145,3 +154,57 @@ def config_digest(config: Any) -> str:
     """SHA-256 (first 16 hex digits) of the canonical JSON form of a config."""
     blob = json.dumps(config, sort_keys=True, separators=(",", ":"), default=str)
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
+
+
+def merge_config(base: Mapping[str, Any], *overlays: Mapping[str, Any]) -> dict[str, Any]:
+    """``base`` with each overlay merged over it, as Snakemake merges ``--configfile`` files.
+
+    Mappings merge key by key, recursively; any other value (numbers, lists)
+    replaces the one before it. The inputs are not modified.
+    """
+    out = copy.deepcopy(dict(base))
+    for over in overlays:
+        _merge_into(out, over)
+    return out
+
+
+def _merge_into(node: dict[str, Any], over: Mapping[str, Any]) -> None:
+    for key, value in over.items():
+        if isinstance(value, Mapping) and isinstance(node.get(key), dict):
+            _merge_into(node[key], value)
+        else:
+            node[key] = copy.deepcopy(value)
+
+
+def _leaves(node: Any, prefix: str = "") -> list[tuple[str, Any]]:
+    if isinstance(node, Mapping) and node:
+        out = []
+        for k, v in node.items():
+            out += _leaves(v, f"{prefix}.{k}" if prefix else str(k))
+        return out
+    return [(prefix, node)]
+
+
+def quick_keys(config: Mapping[str, Any], quick: Mapping[str, Any]) -> dict[str, list[str]]:
+    """Per study, the dotted keys (``simulation.n_samples``) the quick build reduced.
+
+    Empty unless ``config["quick"]`` is true. A key counts as reduced by the quick
+    build when ``quick`` (the quick overlay, ``config/quick.yaml``) sets it and the
+    effective config still holds that value; a key the user set to something else
+    on top is the user's, and the report says so.
+    """
+    if not config.get("quick", False):
+        return {}
+    out: dict[str, list[str]] = {}
+    for study, section in quick.items():
+        if not isinstance(section, Mapping) or not isinstance(config.get(study), Mapping):
+            continue
+        keys = []
+        for key, value in _leaves(section):
+            node: Any = config[study]
+            for part in key.split("."):
+                node = node.get(part) if isinstance(node, Mapping) else None
+            if node == value:
+                keys.append(key)
+        out[study] = sorted(keys)
+    return out

@@ -37,13 +37,15 @@ def new_figure(nrows: int = 1, ncols: int = 1, **kwargs):
     return fig, axes
 
 
-def save_figure(fig: Figure, stem: str | Path) -> None:
-    """Save ``stem.svg`` and ``stem.png`` deterministically."""
+def save_figure(fig: Figure, stem: str | Path, formats: tuple[str, ...] = ("svg", "png")) -> None:
+    """Save ``stem.svg`` and ``stem.png`` (or only the ``formats`` given) deterministically."""
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
     with style_context(), mpl.rc_context({"svg.hashsalt": "vibreport"}):
-        fig.savefig(stem.with_suffix(".svg"), format="svg", metadata={"Date": None})
-        fig.savefig(stem.with_suffix(".png"), format="png", metadata={"Software": None})
+        if "svg" in formats:
+            fig.savefig(stem.with_suffix(".svg"), format="svg", metadata={"Date": None})
+        if "png" in formats:
+            fig.savefig(stem.with_suffix(".png"), format="png", metadata={"Software": None})
 
 
 def mark_source_value(ax, x, y, label: str = "source value", **kwargs) -> None:

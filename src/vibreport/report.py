@@ -40,6 +40,8 @@ __all__ = ["build_report", "fmt_number", "git_commit", "study_context"]
 
 #: rows of a long table shown inline; the CSV link always has the full table
 MAX_ROWS = 40
+#: the banner of every page of a quick build (``quick: true``, config/quick.yaml)
+QUICK_BANNER = "quick build: reduced sizes, not the full study"
 
 _INLINE_MATH = re.compile(r"(?<![\\$])\$(?!\s)([^$\n]+?)(?<!\s)\$(?!\$)")
 
@@ -358,13 +360,21 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
                        "n_rows": len(df), "truncated": limit < len(df),
                        "n_columns": n_columns})
     figures = [{**f, "number": num.figures[f["name"]], "svg": prefix + f["svg"],
-                "png": prefix + f["png"], "data": [prefix + d for d in f["data"]]}
+                "png": prefix + f["png"] if f.get("png") else None,
+                "data": [prefix + d for d in f["data"]]}
                for f in manifest["figures"]]
     view = _comparison_view(comparison)
     inputs = [{**i, "value_text": fmt_number(i["value"]),
                "default_text": fmt_number(i["default"])} for i in manifest["inputs"]]
     for i in inputs:
-        i["origin_text"] = "changed by the user" if i["changed"] else i["origin"]
+        i["origin_text"] = ("reduced for the quick build" if i.get("reduced") else
+                            "changed by the user" if i["changed"] else i["origin"])
+    quick = None
+    if "quick" in manifest:  # a quick build: what was reduced, which source values it touches
+        quick = {"reduced": [i for i in inputs if i.get("reduced")],
+                 "not_applicable": int(comparison["note"].astype(str)
+                                       .str.startswith("quick build").sum())
+                 if len(comparison) else 0}
 
     prose_ctx = {"r": manifest["results"], "inputs": inputs, "manifest": manifest}
     env = _prose_env(template_dir)
@@ -388,7 +398,7 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
         "checks_number": num.tables["checks"], "checks_path": prefix + "checks.csv",
         "checks_passed": int(checks["passed"].astype(str).eq("True").sum()) if len(checks) else 0,
         "n_checks": len(checks), "fixed_captions": fixed_tables,
-        "figures": figures, "tables": tables, "prose": prose,
+        "figures": figures, "tables": tables, "prose": prose, "quick": quick,
     }
 
 
@@ -431,8 +441,11 @@ def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, templa
     html_ctx = [{**c, "prose": c["prose"]["html"]} for c in contexts]
     md_ctx = [{**c, "prose": c["prose"]["md"]} for c in contexts]
     nav = [{"id": c["id"], "no": c["no"], "title": c["title"]} for c in html_ctx]
+    # a quick build (config/quick.yaml) is marked on every page
+    quick = bool(config.get("quick")) or any(c["quick"] is not None for c in contexts)
     common = {"provenance": provenance, "nav": nav, "rel": "../", "statuses": STATUSES,
-              "status_meaning": STATUS_MEANING, "kinds": KINDS, "kind_meaning": KIND_MEANING}
+              "status_meaning": STATUS_MEANING, "kinds": KINDS, "kind_meaning": KIND_MEANING,
+              "quick_build": quick, "quick_banner": QUICK_BANNER}
 
     index = out_dir / "index.html"
     index.write_text(html_env.get_template("index.html.j2").render(studies=html_ctx, **common),

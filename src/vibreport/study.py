@@ -32,9 +32,11 @@ from __future__ import annotations
 import contextlib
 import importlib.metadata
 import json
+import logging
 import math
 import shutil
 from collections.abc import Mapping
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -98,6 +100,8 @@ COMPARISON_COLUMNS = [
     "id", "quantity", "unit", "source_value", "computed_value", "rel_deviation", "status", "note",
     "kind",
 ]
+log = logging.getLogger("vibreport")
+
 CHECK_COLUMNS = ["id", "description", "expected", "computed", "tolerance", "passed"]
 
 
@@ -240,13 +244,18 @@ class StudyOutput:
     root: Path
     inputs: list[dict[str, Any]] | None = None  #: default: ``studies/<id>/inputs.yaml``
     printed: dict[str, dict[str, Any]] | None = None  #: default: ``studies/<id>/printed.yaml``
+    #: keys the quick build reduced (``config/quick.yaml``); ``None``: a full build
+    quick: list[str] | None = None
     changed: set[str] = field(init=False)
+    reduced: set[str] = field(init=False)  #: changed inputs that are quick-build reductions
     results: dict[str, Any] = field(default_factory=dict)
     _tables: list[dict[str, Any]] = field(default_factory=list)
     _figures: list[dict[str, Any]] = field(default_factory=list)
     _comparison: list[dict[str, Any]] = field(default_factory=list)
     _checks: list[dict[str, Any]] = field(default_factory=list)
     _compared: set[str] = field(default_factory=set)
+    #: wall time spent saving figures (SVG + PNG), for the log; never written to results
+    figure_seconds: float = 0.0
 
     def __post_init__(self) -> None:
         if self.inputs is None:
@@ -254,6 +263,7 @@ class StudyOutput:
         if self.printed is None:
             self.printed = load_printed(self.info.id)
         self.changed = set()
+        self.reduced = set()
         known = {e["key"] for e in self.inputs}
         for key in _leaf_keys(self.cfg):
             if key != "enabled" and not any(key == k or key.startswith(k + ".") for k in known):
@@ -261,6 +271,15 @@ class StudyOutput:
         for e in self.inputs:
             if not _same(get_path(self.cfg, e["key"]), e["default"]):
                 self.changed.add(e["key"])
+                k = e["key"]
+                if any(q == k or q.startswith(k + ".") or k.startswith(q + ".")
+                       for q in self.quick or ()):
+                    self.reduced.add(k)
+
+    @property
+    def is_quick(self) -> bool:
+        """True in a quick build (``quick: true``): reduced sizes, not the full study."""
+        return self.quick is not None
 
     # -- source comparison ----------------------------------------------------
     def depends_changed(self, depends_on: list[str] | None) -> list[str]:
@@ -315,7 +334,7 @@ class StudyOutput:
                 st, row_note = "source_error", f"source error: {slip} {notes}".strip()
             if changed:
                 st = "not_applicable"
-                row_note = "inputs changed by the user: " + ", ".join(changed)
+                row_note = _changed_note(changed, self.reduced)
             _check_status(pid, st, pv, cv, rel, row_note, digits)
             rows.append({
                 "id": pid + suffix, "quantity": entry["quantity"], "unit": entry.get("unit", "-"),
@@ -366,12 +385,20 @@ class StudyOutput:
         return path
 
     def figure(self, name: str, fig, caption: str, *, data: list[str] | None = None) -> None:
-        """Write ``figures/<name>.svg`` and ``.png``; ``data`` names the tables behind it."""
+        """Write ``figures/<name>.svg`` and ``.png``; ``data`` names the tables behind it.
+
+        A quick build writes the SVG only (the PNG costs as much again); its pages
+        link no PNG.
+        """
         from vibreport.plotting import save_figure
 
-        save_figure(fig, self.root / "figures" / name)
+        t0 = time.perf_counter()
+        save_figure(fig, self.root / "figures" / name,
+                    ("svg",) if self.is_quick else ("svg", "png"))
+        self.figure_seconds += time.perf_counter() - t0
         self._figures.append({"name": name, "caption": caption,
-                              "svg": f"figures/{name}.svg", "png": f"figures/{name}.png",
+                              "svg": f"figures/{name}.svg",
+                              "png": None if self.is_quick else f"figures/{name}.png",
                               "data": [f"tables/{d}.csv" for d in (data or [])]})
 
     # -- commit ---------------------------------------------------------------
@@ -395,7 +422,8 @@ class StudyOutput:
             inputs.append({"key": e["key"], "value": get_path(self.cfg, e["key"]),
                            "default": e["default"], "unit": e.get("unit", "-"),
                            "origin": e["origin"], "note": e.get("note", ""),
-                           "changed": e["key"] in self.changed})
+                           "changed": e["key"] in self.changed,
+                           "reduced": e["key"] in self.reduced})
         manifest = {
             "study": self.info.id, "title": self.info.title, "source": self.info.source,
             "source_title": self.info.source_title, "summary": self.info.summary,
@@ -403,10 +431,25 @@ class StudyOutput:
             "tables": self._tables, "figures": self._figures,
             "results": _plain(self.results),
         }
+        if self.is_quick:  # a full build's manifest stays as it was
+            manifest["quick"] = {"reduced": sorted(self.reduced)}
         (self.root / "manifest.json").write_text(
             json.dumps(manifest, indent=1, sort_keys=True, allow_nan=False) + "\n",
             encoding="utf-8")
         return manifest
+
+
+def _changed_note(changed: list[str], reduced: set[str]) -> str:
+    """Why a printed value is not_applicable: the quick build's reductions, the user's edits."""
+    quick = [k for k in changed if k in reduced]
+    user = [k for k in changed if k not in reduced]
+    parts = []
+    if quick:
+        parts.append("quick build: depends on the reduced " + ", ".join(quick)
+                     + " (the full build compares it)")
+    if user:
+        parts.append("inputs changed by the user: " + ", ".join(user))
+    return "; ".join(parts)
 
 
 def status_contradiction(status: str, printed: float, computed: float, rel: float,
@@ -485,15 +528,19 @@ def validate_config(config: Mapping[str, Any], schema: str | Path | Mapping,
             load_study(study_id).validate(section)
 
 
-def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path) -> dict[str, Any]:
+def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path,
+              quick: list[str] | None = None) -> dict[str, Any]:
     """Validate ``cfg``, run the study and commit ``outdir`` atomically.
 
-    Returns the manifest written to ``outdir/manifest.json``.
+    ``quick`` (a quick build): the keys of ``cfg`` the quick build reduced
+    (:func:`vibreport.config.quick_keys`); the pages then say which source values
+    depend on them. Returns the manifest written to ``outdir/manifest.json``.
     """
     from vibreport import code_digest
     from vibreport.plotting import style_context
     from vibreport.studies import load_study, study_code_parts
 
+    t_start = time.perf_counter()
     module = load_study(study_id)
     module.validate(cfg)
     outdir = Path(outdir)
@@ -502,10 +549,14 @@ def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path) -> dict[st
         shutil.rmtree(tmp)
     tmp.mkdir(parents=True)
     try:
-        out = StudyOutput(module.STUDY, cfg, tmp)
+        out = StudyOutput(module.STUDY, cfg, tmp, quick=None if quick is None else list(quick))
         with style_context():  # every figure of the study gets the project style
             module.run(cfg, out)
         manifest = out.finish(code=code_digest(*study_code_parts(study_id)))
+        # benchmarks/bench_study_compute.py reads this line from logs/<study>.log
+        log.info("timing %s: %.3f s total, %.3f s saving %d figures (%s)", study_id,
+                 time.perf_counter() - t_start, out.figure_seconds, len(out._figures),
+                 "SVG" if out.is_quick else "SVG+PNG")
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise

@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 from vibreport import code_digest
-from vibreport.config import ConfigError, config_digest
+from vibreport.config import ConfigError, config_digest, load_yaml, quick_keys
 from vibreport.studies import (
     available_studies,
     load_import_cache,
@@ -41,15 +41,27 @@ ENABLED = [s for s in STUDIES if config[s]["enabled"]]
 #: Code digest of each study: its folder and the package modules it imports.
 CODE = {s: code_digest(*study_code_parts(s)) for s in STUDIES}
 save_import_cache(_IMPORT_CACHE)
+#: A quick build (`--configfile config/quick.yaml`): per study, the keys it reduced.
+QUICK = bool(config.get("quick", False))
+QUICK_KEYS = (
+    quick_keys(config, load_yaml(Path(workflow.basedir) / "config" / "quick.yaml"))
+    if QUICK
+    else {}
+)
 
 
 def study_params(study):
     """Params of a study's job, which are its own config section and its code digest.
 
     Only this study's section goes through params, so editing another study's
-    section does not rerun it; the digest reruns it when its code changes.
+    section does not rerun it; the digest reruns it when its code changes. In a
+    quick build, `quick` lists the keys the quick build reduced (None: full build).
     """
-    return {"cfg": config[study], "code": CODE[study]}
+    return {
+        "cfg": config[study],
+        "code": CODE[study],
+        "quick": QUICK_KEYS.get(study, []) if QUICK else None,
+    }
 
 
 def report_templates():

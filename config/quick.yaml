@@ -1,0 +1,38 @@
+# Quick build: the same studies with reduced sizes (fewer Monte Carlo samples,
+# shorter sweeps and time grids), for CI and for edit-and-look loops:
+#
+#   snakemake --cores 2 --configfile config/quick.yaml
+#   vibreport run tuned_mass_dampers --quick
+#
+# Snakemake merges this file over config/config.yaml key by key (lists replace).
+# `quick: true` marks every page of the report "quick build: reduced sizes, not the
+# full study"; the inputs table marks each reduced input, and a source value that
+# depends on one is not_applicable with the note "quick build: depends on the
+# reduced ...". Figures are written as SVG only (the PNG costs as much again). The reductions are chosen so that as few printed values as possible
+# depend on them (most printed values are closed forms, independent of these sizes)
+# and every independent check still holds. The default build stays the full study.
+#
+# Every study has a section here (tests/test_quick.py checks it); an empty section
+# ({}) says that the study has nothing worth reducing.
+quick: true
+
+central_difference:
+  checks:
+    convergence_dt: [0.04, 0.02, 0.01, 0.005, 0.0025]   # s, the finest step dropped
+    stability_t_end: 30.0                                # s, half of the full 60 s
+  sdof_car:
+    dt: [0.02, 0.01]                                     # s, the finest step dropped
+
+tuned_mass_dampers:
+  linear_charts:
+    fig2: {n_f: 321}                 # tuning-ratio points of Fig. 2 (full: 801)
+    fig3: {n_zeta2: 160}             # damping points of Fig. 3 (full: 400)
+  simulation:
+    n_samples: 10                    # per point (full: 100)
+    batch_size: 5                    # samples per batch (full: 20)
+    dt_halving_check_samples: 4      # (full: 20)
+
+# Nothing worth reducing: the study computes in milliseconds (closed forms, a 501-point
+# time grid, a 3001-point response curve); its time is figure saving. Reducing the
+# response curve would only make claim.three_plates (no depends_on) not_applicable.
+feeder_bowl: {}
