@@ -190,3 +190,23 @@ def test_mean_ci_needs_two_samples():
         mean_ci(np.array([1.0]))
     m, h = mean_ci(np.array([1.0, 3.0]))
     assert m == 2.0 and h == pytest.approx(12.706 * np.sqrt(2) / np.sqrt(2), rel=1e-3)
+
+
+@pytest.mark.parametrize("kind", ["linear", "v2", "friction"])
+def test_shards_of_samples_are_bit_identical(kind):
+    """Forces and lane statistics of samples a..b do not depend on the split (shards)."""
+    prim = Primary(M=1.0e6, K=1.0e6 * (2 * np.pi * 0.2) ** 2, C=2 * 0.01 * 1.0e6 * 2 * np.pi * 0.2)
+    m = 0.02 * prim.M
+    k = m * (0.98 * prim.Omega) ** 2
+    p = {"linear": 2 * 0.07 * m * prim.Omega, "v2": 2.8e5, "friction": 5.6e3}[kind]
+    tmd = TmdSpec(kind, m, k, p)
+    n, n_steps, dt = 37, 2048, 0.04
+    full_f = synthesize_unit_forces(n, n_steps, dt, 0.0, 4 * prim.Omega, [7, 1])
+    scale = np.full(n, 2.0e5)
+    full = simulate(prim, tmd, full_f, dt, 256, lane_scale=scale)
+    for a, b in ((0, 5), (5, 21), (21, 36), (36, 37)):
+        f = synthesize_unit_forces(n, n_steps, dt, 0.0, 4 * prim.Omega, [7, 1], rows=(a, b))
+        assert np.array_equal(f, full_f[a:b])
+        part = simulate(prim, tmd, f, dt, 256, lane_scale=scale[a:b])
+        for q in ("max_x1", "max_xr", "sigma_1", "sigma_r"):
+            assert np.array_equal(getattr(part, q), getattr(full, q)[a:b]), q

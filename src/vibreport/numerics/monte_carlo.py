@@ -123,14 +123,25 @@ def discretize(primary: Primary, tmd: TmdSpec, dt: float):
     return Phi, G0, G1
 
 
+#: samples whose random numbers are drawn (and skipped) at a time by ``rows=``
+_SKIP_CHUNK = 256
+
+
 def synthesize_unit_forces(n_samples: int, n_steps: int, dt: float, omega_lo: float,
-                           omega_hi: float, seed) -> np.ndarray:
+                           omega_hi: float, seed, rows: tuple[int, int] | None = None
+                           ) -> np.ndarray:
     """Gaussian forces with one-sided PSD 1 N^2 s/rad on ``(omega_lo, omega_hi]``.
 
     Returns an array ``(n_samples, n_steps + 1)`` of ``F(n dt)``, ``n = 0..n_steps``
     (period ``n_steps dt``; the last value repeats the first). ``seed`` goes to
     :func:`numpy.random.default_rng`; the draws depend only on it and on the
     number of bins in the band, not on ``dt``.
+
+    ``rows=(a, b)`` returns only samples ``a..b-1`` of the same set, bit for bit
+    (a shard of the Monte Carlo): sample ``i`` takes the ``i``-th block of ``2 nb``
+    normals of the one stream, so the blocks before ``a`` are drawn and dropped
+    (in chunks, without holding them). The forces of a sample therefore do not
+    depend on how the samples are split into shards.
     """
     P = n_steps * dt
     d_omega = 2 * np.pi / P
@@ -140,6 +151,12 @@ def synthesize_unit_forces(n_samples: int, n_steps: int, dt: float, omega_lo: fl
         raise ValueError("force band above the Nyquist frequency; reduce dt")
     rng = np.random.default_rng(seed)
     nb = k_hi - k_lo + 1
+    a, b = (0, n_samples) if rows is None else (int(rows[0]), int(rows[1]))
+    if not 0 <= a <= b <= n_samples:
+        raise ValueError(f"rows {rows} outside 0..{n_samples}")
+    for start in range(0, a, _SKIP_CHUNK):  # the samples of earlier shards: same stream
+        rng.standard_normal((min(_SKIP_CHUNK, a - start), 2, nb))
+    n_samples = b - a
     ab = rng.standard_normal((n_samples, 2, nb))
     X = np.zeros((n_samples, n_steps // 2 + 1), dtype=complex)
     X[:, k_lo:k_hi + 1] = (n_steps / 2) * np.sqrt(d_omega) * (ab[:, 0] + 1j * ab[:, 1])
