@@ -8,11 +8,11 @@ import shutil
 import pandas as pd
 import pytest
 
-from vibreport.config import load_yaml, merge_config, quick_keys, validate_config
+from vibreport.config import load_yaml, merge_config, quick_keys
 from vibreport.plotting import new_figure
 from vibreport.report import QUICK_BANNER, build_report
 from vibreport.studies import available_studies
-from vibreport.study import StudyInfo, StudyOutput
+from vibreport.study import StudyInfo, StudyOutput, validate_config
 
 
 @pytest.fixture(scope="module")

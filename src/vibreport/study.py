@@ -35,8 +35,8 @@ import json
 import logging
 import math
 import shutil
-from collections.abc import Mapping
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
