@@ -119,6 +119,7 @@ tuned_mass_dampers:
     run_both_calibrations: true      # also run the other basis (claims table)
     max_sample_steps: 2.0e+9         # budget: refuse a run whose estimate exceeds it
     dt_halving_check_samples: 20     # samples of the time-step halving check
+    n_shards: 1                      # shard jobs per Monte Carlo task (1: all in the study's job); results identical for any value
     cases:
       fig4:
         system: example_v2_250t

@@ -245,7 +245,7 @@ properties:
         type: object
         description: "Time-domain non-linear Monte Carlo behind Figs 4 and 6."
         additionalProperties: false
-        required: [record_s, warmup_s, dt_per_period, n_samples, batch_size, seed, force_band_over_OmegaO, calibration, run_both_calibrations, max_sample_steps, dt_halving_check_samples, cases, optimisation_scans]
+        required: [record_s, warmup_s, dt_per_period, n_samples, batch_size, seed, force_band_over_OmegaO, calibration, run_both_calibrations, max_sample_steps, dt_halving_check_samples, n_shards, cases, optimisation_scans]
         properties:
           record_s: {$ref: "#/$defs/positive", description: "Recorded length per sample, s."}
           warmup_s: {$ref: "#/$defs/nonnegative", description: "Discarded start of each sample, s."}
@@ -258,6 +258,7 @@ properties:
           run_both_calibrations: {type: boolean, description: "Also run the other basis (needed for the claims table)."}
           max_sample_steps: {$ref: "#/$defs/positive", description: "Budget in sample-steps; a run with a larger estimate is refused before it starts."}
           dt_halving_check_samples: {type: integer, minimum: 2, description: "Samples of the time-step halving check."}
+          n_shards: {type: integer, minimum: 1, description: "Shard jobs per Monte Carlo task (case x damper or scan), each a batch of samples; results are identical for any value."}
           cases:
             type: object
             description: "Simulated systems and dampers."

@@ -25,7 +25,7 @@ from pathlib import Path
 
 from vibreport.config import ConfigError, load_yaml, merge_config, quick_keys
 
-__all__ = ["main", "report_from_snakemake", "run_from_snakemake"]
+__all__ = ["main", "report_from_snakemake", "run_from_snakemake", "shard_from_snakemake"]
 
 log = logging.getLogger("vibreport")
 
@@ -62,8 +62,28 @@ def run_from_snakemake(smk) -> None:
         log.info("study %s, code %s", smk.rule, smk.params.code)
         quick = smk.params.get("quick")  # None: a full build
         manifest = run_study(smk.rule, dict(smk.params.cfg), smk.output[0],
-                             quick=None if quick is None else list(quick))
+                             quick=None if quick is None else list(quick),
+                             shards=smk.params.get("shards"))
         log.info("wrote %d tables, %d figures", len(manifest["tables"]), len(manifest["figures"]))
+
+
+def shard_from_snakemake(smk) -> None:
+    """Entry point of a study's shard rule (``<study>_shard``, wildcards ``task`` and ``shard``).
+
+    The study's ``shards`` module does the work: ``run_shard(inputs, task, k, folder)``
+    writes ``<folder>/<task>/<k>.npz``, which the study's own job merges.
+    """
+    import importlib
+
+    os.environ.setdefault("NUMBA_NUM_THREADS", str(max(1, int(smk.threads))))
+    study = smk.params.study
+    inputs = importlib.import_module(f"vibreport.studies.{study}.inputs")
+    shards = importlib.import_module(f"vibreport.studies.{study}.shards")
+    with _logging_to(smk.log[0] if smk.log else None):
+        log.info("study %s, shard %s/%s, code %s", study, smk.wildcards.task,
+                 smk.wildcards.shard, smk.params.code)
+        shards.run_shard(inputs.parse(dict(smk.params.cfg)), smk.wildcards.task,
+                         int(smk.wildcards.shard), Path(smk.params.folder))
 
 
 def report_from_snakemake(smk) -> None:

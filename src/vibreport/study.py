@@ -246,6 +246,9 @@ class StudyOutput:
     printed: dict[str, dict[str, Any]] | None = None  #: default: ``studies/<id>/printed.yaml``
     #: keys the quick build reduced (``config/quick.yaml``); ``None``: a full build
     quick: list[str] | None = None
+    #: folder of the study's shard jobs' results (a study that splits its work, e.g. the
+    #: tuned_mass_dampers Monte Carlo); ``None``: the study computes everything itself
+    shards: Path | None = None
     changed: set[str] = field(init=False)
     reduced: set[str] = field(init=False)  #: changed inputs that are quick-build reductions
     results: dict[str, Any] = field(default_factory=dict)
@@ -529,12 +532,14 @@ def validate_config(config: Mapping[str, Any], schema: str | Path | Mapping,
 
 
 def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path,
-              quick: list[str] | None = None) -> dict[str, Any]:
+              quick: list[str] | None = None, shards: str | Path | None = None
+              ) -> dict[str, Any]:
     """Validate ``cfg``, run the study and commit ``outdir`` atomically.
 
     ``quick`` (a quick build): the keys of ``cfg`` the quick build reduced
     (:func:`vibreport.config.quick_keys`); the pages then say which source values
-    depend on them. Returns the manifest written to ``outdir/manifest.json``.
+    depend on them. ``shards``: the folder of the study's shard jobs' results
+    (:attr:`StudyOutput.shards`). Returns the manifest written to ``outdir/manifest.json``.
     """
     from vibreport import code_digest
     from vibreport.plotting import style_context
@@ -549,7 +554,8 @@ def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path,
         shutil.rmtree(tmp)
     tmp.mkdir(parents=True)
     try:
-        out = StudyOutput(module.STUDY, cfg, tmp, quick=None if quick is None else list(quick))
+        out = StudyOutput(module.STUDY, cfg, tmp, quick=None if quick is None else list(quick),
+                          shards=None if shards is None else Path(shards))
         with style_context():  # every figure of the study gets the project style
             module.run(cfg, out)
         manifest = out.finish(code=code_digest(*study_code_parts(study_id)))

@@ -179,6 +179,7 @@ class Simulation:
     run_both_calibrations: bool
     max_sample_steps: float
     dt_halving_check_samples: int
+    n_shards: int  #: shard jobs per Monte Carlo task (:mod:`.shards`); results do not depend on it
     cases: dict[str, Case]
     optimisation_scans: dict[str, Scan]
 
@@ -381,6 +382,7 @@ def _build(cfg: dict[str, Any]) -> Inputs:
             run_both_calibrations=bool(sim["run_both_calibrations"]),
             max_sample_steps=float(sim["max_sample_steps"]),
             dt_halving_check_samples=int(sim["dt_halving_check_samples"]),
+            n_shards=int(sim["n_shards"]),
             cases={name: Case(c["system"], tuple(damper(d) for d in c["dampers"]))
                    for name, c in sim["cases"].items()},
             optimisation_scans={name: Scan(float(s["aref_mg"]), _floats(s["values"]))
@@ -424,6 +426,8 @@ def parse(cfg: dict[str, Any]) -> Inputs:
           "must be >= 2 (a confidence interval needs two samples)")
     _need(sim["batch_size"] <= sim["n_samples"], "simulation.batch_size", sim["batch_size"],
           f"must be <= n_samples = {sim['n_samples']}")
+    _need(1 <= sim["n_shards"] <= sim["n_samples"], "simulation.n_shards", sim["n_shards"],
+          f"must be between 1 and n_samples = {sim['n_samples']}")
     _need(sim["record_s"] > 0, "simulation.record_s", sim["record_s"], "must be > 0")
     lo, hi = sim["force_band_over_OmegaO"]
     _need(0 <= lo < hi, "simulation.force_band_over_OmegaO", [lo, hi], "must be 0 <= lo < hi")

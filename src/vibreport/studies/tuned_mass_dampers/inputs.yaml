@@ -331,6 +331,11 @@
   unit: '-'
   origin: assumed
   note: samples of the time-step halving check
+- key: simulation.n_shards
+  default: 1
+  unit: '-'
+  origin: assumed
+  note: "shard jobs per Monte Carlo task (case x damper or scan), each a batch of samples; computational only: every table and figure is bit-identical for any value"
 - key: simulation.cases
   default:
     fig4:

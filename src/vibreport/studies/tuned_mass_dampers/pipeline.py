@@ -39,7 +39,7 @@ def execute(inp: Inputs, out) -> None:
     s3 = chain.section3_chain(inp)
     lin, lin_table, locks = chain.linearised_curves(inp)
     s4 = chain.section4_with_utube(inp)
-    mc = simulation.monte_carlo(inp, lin)
+    mc = simulation.monte_carlo(inp, lin, shards=getattr(out, "shards", None))
     claims_df, claim_values = claims.build_claims(inp, mc.table, lin, mc.scan_df)
 
     # -- tables

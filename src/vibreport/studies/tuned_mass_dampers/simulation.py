@@ -15,7 +15,9 @@ level, calibration and scan value.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -43,6 +45,7 @@ from .inputs import (
     case_levels,
     system_of,
 )
+from .shards import Task, n_combos, shard_rows, tasks
 
 METHOD = {"sample_max": "mean_of_sample_max", "gaussian": "gaussian_peak_factor"}
 
@@ -126,8 +129,6 @@ class CaseRun:
     grid: Grid
     levels: list[float]
     dampers: list[Damper]
-    forces: np.ndarray
-    scale: dict[str, np.ndarray] = field(default_factory=dict)  # calibration -> per level
     I_ref: float = 0.0
     none_stats: LaneStats | None = None
     points: list[PointResult] = field(default_factory=list)
@@ -147,23 +148,111 @@ def _band(sim: Simulation, sys: System) -> tuple[float, float]:
     return lo * sys.Omega, hi * sys.Omega
 
 
-def run_case(inp: Inputs, case: str) -> CaseRun:
-    """No TMD, every damper of the case at every level and calibration."""
+# --------------------------------------------------------------------------- tasks and shards
+
+
+def _combos(inp: Inputs, task: Task, run: CaseRun) -> tuple[TmdSpec, list[float], list[float]]:
+    """The task's TMD and, per lane combination, the force scale and the damper parameter."""
+    if task.kind == "none":
+        return TmdSpec("none"), [1.0], [0.0]
+    if task.scan is not None:
+        scan = inp.simulation.optimisation_scans[task.scan]
+        values = [float(v) for v in scan.values]
+        combos = [(cal, v) for cal in calibrations(inp.simulation) for v in values]
+        spec = Damper(task.kind, _scan_f(run, task.kind), values[0]).tmd_spec(run.sys)
+        return (spec, [run.scale_for(cal, float(scan.aref_mg)) for cal, _ in combos],
+                [v for _, v in combos])
+    d = run.dampers[task.damper]
+    spec = d.tmd_spec(run.sys)
+    if d.kind == "linear":  # linear: one unit run, results scale with the force
+        return spec, [1.0], [spec.p]
+    combos = [(cal, a) for cal in calibrations(inp.simulation) for a in run.levels]
+    return spec, [run.scale_for(cal, a) for cal, a in combos], [spec.p] * len(combos)
+
+
+def case_forces(inp: Inputs, case: str, rows: tuple[int, int] | None = None) -> np.ndarray:
+    """Unit forces of a case's samples (``rows``: samples a..b-1, bit-identical)."""
+    sim = inp.simulation
+    sys = system_of(inp, sim.cases[case].system)
+    grid = case_grid(sim, sys)
+    lo, hi = _band(sim, sys)
+    return synthesize_unit_forces(sim.n_samples, grid.n_steps, grid.dt, lo, hi,
+                                  [sim.seed, CASES.index(case)], rows=rows)
+
+
+def run_task(inp: Inputs, task: Task, run: CaseRun, rows: tuple[int, int],
+             forces: np.ndarray | None = None) -> LaneStats:
+    """Lane statistics of a task for samples ``rows`` (combination-major lanes).
+
+    A phase-2 task needs ``run.none_stats`` (all samples). ``forces``: the case's
+    unit forces of exactly these samples (default: synthesised here).
+    """
+    spec, scales, params = _combos(inp, task, run)
+    a, b = rows
+    if forces is None:
+        forces = case_forces(inp, task.case, rows)
+    m = b - a
+    return simulate(primary(run.sys), spec, forces, run.grid.dt, run.grid.n_warm,
+                    np.tile(np.arange(m), len(scales)), np.repeat(scales, m),
+                    np.repeat(params, m))
+
+
+def merge_stats(parts: list[LaneStats], n_combos: int) -> LaneStats:
+    """The shards' lane statistics (in shard order) in the layout of one unsharded run."""
+    def cat(q):
+        return np.concatenate([getattr(p, q).reshape(n_combos, -1) for p in parts],
+                              axis=1).ravel()
+    return LaneStats(cat("max_x1"), cat("max_xr"), cat("sigma_1"), cat("sigma_r"),
+                     parts[0].n_steps)
+
+
+def new_case_run(inp: Inputs, case: str) -> CaseRun:
+    """A case's system, grid, levels and dampers (nothing simulated yet)."""
     sim = inp.simulation
     c = sim.cases[case]
     sys = system_of(inp, c.system)
     grid = case_grid(sim, sys)
     lo, hi = _band(sim, sys)
-    n = sim.n_samples
-    forces = synthesize_unit_forces(n, grid.n_steps, grid.dt, lo, hi,
-                                    [sim.seed, CASES.index(case)])
-    run = CaseRun(case, sys, grid, case_levels(inp, case),
-                  [damper_of(sys, d) for d in c.dampers], forces)
-    prim = primary(sys)
-    A, b = system_matrices(prim, TmdSpec("none"))
+    run = CaseRun(case, sys, grid, case_levels(inp, case), [damper_of(sys, d) for d in c.dampers])
+    A, b = system_matrices(primary(sys), TmdSpec("none"))
     run.I_ref = band_variance(A, b, np.eye(4)[0], 1.0, lo, hi, points=[sys.Omega])
-    run.none_stats = simulate(prim, TmdSpec("none"), forces, grid.dt, grid.n_warm)
-    run.sample_steps += n * grid.n_steps
+    return run
+
+
+#: ``stats(task, run) -> LaneStats`` of all samples: run here, or merged from shard files
+StatsProvider = Callable[[Task, "CaseRun"], LaneStats]
+
+
+def in_process(inp: Inputs) -> StatsProvider:
+    """Every task computed here: one set of forces per case, or shard by shard.
+
+    With ``n_shards = K > 1`` each task runs in ``K`` batches of samples, as the
+    shard jobs would (same bits; the forces of one batch at a time in memory).
+    """
+    forces: dict[str, np.ndarray] = {}
+    n, n_shards = inp.simulation.n_samples, inp.simulation.n_shards
+
+    def stats(task: Task, run: CaseRun) -> LaneStats:
+        if n_shards > 1:
+            return merge_stats([run_task(inp, task, run, shard_rows(n, n_shards, k))
+                                for k in range(n_shards)], n_combos(inp, task))
+        if task.case not in forces:
+            forces[task.case] = case_forces(inp, task.case)
+        return run_task(inp, task, run, (0, n), forces[task.case])
+
+    return stats
+
+
+def run_case(inp: Inputs, case: str, stats: StatsProvider | None = None) -> CaseRun:
+    """No TMD, every damper of the case at every level and calibration."""
+    stats = stats or in_process(inp)
+    sim = inp.simulation
+    run = new_case_run(inp, case)
+    sys = run.sys
+    n = sim.n_samples
+    case_tasks = [t for t in tasks(inp) if t.case == case and t.scan is None]  # none first
+    run.none_stats = stats(case_tasks[0], run)
+    run.sample_steps += n * run.grid.n_steps
     cals = calibrations(sim)
     batch = sim.batch_size
     all_s = np.arange(n)
@@ -171,21 +260,16 @@ def run_case(inp: Inputs, case: str) -> CaseRun:
         for a in run.levels:
             run.points.append(_point(case, "none", "no TMD", 0.0, a, cal, sys, run.none_stats,
                                      all_s, run.scale_for(cal, a), batch))
-    for d in run.dampers:
-        spec = d.tmd_spec(sys)
-        if d.kind == "linear":  # linear: one unit run, results scale with the force
-            st = simulate(prim, spec, forces, grid.dt, grid.n_warm)
-            run.sample_steps += n * grid.n_steps
+    for task, d in zip(case_tasks[1:], run.dampers, strict=True):
+        st = stats(task, run)
+        run.sample_steps += st.max_x1.size * run.grid.n_steps
+        if d.kind == "linear":
             for cal in cals:
                 for a in run.levels:
                     run.points.append(_point(case, d.kind, d.label, d.p, a, cal, sys, st, all_s,
                                              run.scale_for(cal, a), batch))
             continue
         combos = [(cal, a) for cal in cals for a in run.levels]
-        lane_sample = np.tile(all_s, len(combos))
-        lane_scale = np.repeat([run.scale_for(cal, a) for cal, a in combos], n)
-        st = simulate(prim, spec, forces, grid.dt, grid.n_warm, lane_sample, lane_scale)
-        run.sample_steps += lane_sample.size * grid.n_steps
         for i, (cal, a) in enumerate(combos):
             sel = slice(i * n, (i + 1) * n)
             run.points.append(_point(case, d.kind, d.label, d.p, a, cal, sys, st, sel, 1.0,
@@ -193,25 +277,20 @@ def run_case(inp: Inputs, case: str) -> CaseRun:
     return run
 
 
-def run_scan(inp: Inputs, name: str, run: CaseRun) -> list[PointResult]:
+def run_scan(inp: Inputs, name: str, run: CaseRun,
+             stats: StatsProvider | None = None) -> list[PointResult]:
     """A simulated scan of ``C`` (V^2) or ``F_r`` (friction) at one level."""
+    stats = stats or in_process(inp)
     sim = inp.simulation
     _, kind = SCANS[name]
     scan = sim.optimisation_scans[name]
-    base = next((d for d in run.dampers if d.kind == kind), None)
-    f = base.f if base is not None else 1.0 / (1.0 + run.sys.mu)
+    f = _scan_f(run, kind)
     values = [float(v) for v in scan.values]
     aref = float(scan.aref_mg)
     n = sim.n_samples
-    cals = calibrations(sim)
-    combos = [(cal, v) for cal in cals for v in values]
-    lane_sample = np.tile(np.arange(n), len(combos))
-    lane_scale = np.repeat([run.scale_for(cal, aref) for cal, _ in combos], n)
-    lane_p = np.repeat([v for _, v in combos], n)
-    spec = Damper(kind, f, values[0]).tmd_spec(run.sys)
-    st = simulate(primary(run.sys), spec, run.forces, run.grid.dt, run.grid.n_warm,
-                  lane_sample, lane_scale, lane_p)
-    run.sample_steps += lane_sample.size * run.grid.n_steps
+    combos = [(cal, v) for cal in calibrations(sim) for v in values]
+    st = stats(Task(f"scan-{name}", run.case, kind, scan=name), run)
+    run.sample_steps += st.max_x1.size * run.grid.n_steps
     out = []
     for i, (cal, v) in enumerate(combos):
         d = Damper(kind, f, v)
@@ -266,12 +345,22 @@ class MonteCarlo:
         return [p for r in self.runs.values() for p in r.points]
 
 
-def monte_carlo(inp: Inputs, lin: dict) -> MonteCarlo:
-    """Figs 4 and 6 cases, the optimisation scans and the time-step halving."""
+def monte_carlo(inp: Inputs, lin: dict, shards: Path | None = None) -> MonteCarlo:
+    """Figs 4 and 6 cases, the optimisation scans and the time-step halving.
+
+    ``shards``: the folder of the shard jobs' results (:mod:`.shards`); their
+    merged lane statistics are bit-identical to computing everything here.
+    """
     from .chain import linearised_response
 
-    runs = {case: run_case(inp, case) for case in CASES}
-    scans = {name: run_scan(inp, name, runs[case]) for name, (case, _) in SCANS.items()}
+    if shards is None:
+        stats = in_process(inp)
+    else:
+        from .shards import from_files
+
+        stats = from_files(inp, Path(shards))
+    runs = {case: run_case(inp, case, stats) for case in CASES}
+    scans = {name: run_scan(inp, name, runs[case], stats) for name, (case, _) in SCANS.items()}
     halving = dt_halving(inp, runs["fig6"], float(inp.building_utube.aref_1000yr_mg))
     points = [p for r in runs.values() for p in r.points]
     table = pd.DataFrame([{
