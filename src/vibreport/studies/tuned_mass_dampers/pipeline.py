@@ -98,7 +98,8 @@ def execute(inp: Inputs, out) -> None:
         show=False)
     out.table("monte_carlo_details", mc.details, caption=(
         "Monte Carlo details: rms over samples of the per-sample sigma of x1 and x_r, the "
-        "spread of 20-sample batch means, and the mean 30-min peak factors max|x|/sigma."),
+        f"spread of {inp.simulation.batch_size}-sample batch means, and the mean 30-min peak "
+        "factors max|x|/sigma."),
         show=False)
     out.table("optimisation_scans", mc.scan_df, caption=(
         "Simulated optimisation scans of C (V^2) and F_r (friction) at one level, with the "
