@@ -11,30 +11,10 @@
 # scans need their case's no-TMD shards (force calibration). The study's rule
 # merges them; every table and figure is bit-identical for any K.
 
-from vibreport.studies.tuned_mass_dampers import inputs as tmd_inputs
 from vibreport.studies.tuned_mass_dampers import shards as tmd_shards
 
-TMD_SHARD_DIR = "results/.shards/tuned_mass_dampers"
-
-
-def tmd_shard_plan():
-    """Task -> tasks its shards need; empty unless the study runs and n_shards > 1."""
-    cfg = config["tuned_mass_dampers"]
-    if not cfg["enabled"] or cfg["simulation"]["n_shards"] <= 1:
-        return {}
-    return tmd_shards.plan(tmd_inputs.parse(cfg))
-
-
-TMD_PLAN = tmd_shard_plan()
-TMD_K = config["tuned_mass_dampers"]["simulation"]["n_shards"]
-
-
-def tmd_shard_files(tasks):
-    return [
-        str(tmd_shards.shard_file(TMD_SHARD_DIR, t, k))
-        for t in tasks
-        for k in range(TMD_K)
-    ]
+#: task -> the tasks its shards need; empty with n_shards = 1 (all in the study's job)
+TMD_PLAN = tmd_shards.workflow_plan(config["tuned_mass_dampers"])
 
 
 if TMD_PLAN:
@@ -42,9 +22,11 @@ if TMD_PLAN:
     rule tuned_mass_dampers_shard:
         """One batch of samples of one Monte Carlo task (case x damper, or a scan)."""
         input:
-            lambda wc: tmd_shard_files(TMD_PLAN[wc.task]),
+            lambda wc: tmd_shards.workflow_files(
+                config["tuned_mass_dampers"], TMD_PLAN[wc.task]
+            ),
         output:
-            TMD_SHARD_DIR + "/{task}/{shard}.npz",
+            "results/.shards/tuned_mass_dampers/{task}/{shard}.npz",
         log:
             "logs/tuned_mass_dampers_shard/{task}/{shard}.log",
         benchmark:
@@ -58,7 +40,7 @@ if TMD_PLAN:
         params:
             **study_params("tuned_mass_dampers"),
             study="tuned_mass_dampers",
-            folder=TMD_SHARD_DIR,
+            folder=tmd_shards.FOLDER,
         script:
             "../scripts/run_shard.py"
 
@@ -66,7 +48,7 @@ if TMD_PLAN:
 rule tuned_mass_dampers:
     """Linear TMD charts, V^2/friction linearisation, Sections 3-4 and the Monte Carlo of Figs 4, 6."""
     input:
-        shards=tmd_shard_files(TMD_PLAN),
+        shards=tmd_shards.workflow_files(config["tuned_mass_dampers"], TMD_PLAN),
     output:
         directory("results/tuned_mass_dampers"),
     log:
@@ -78,6 +60,6 @@ rule tuned_mass_dampers:
     threads: 2
     params:
         **study_params("tuned_mass_dampers"),
-        shards=TMD_SHARD_DIR if TMD_PLAN else None,
+        shards=tmd_shards.FOLDER if TMD_PLAN else None,
     script:
         "../scripts/run_study.py"

@@ -144,3 +144,24 @@ def run_shard(inp: Inputs, task_name: str, k: int, folder: Path,
              n_steps=st.n_steps)
     tmp.replace(path)
     return path
+
+
+# --------------------------------------------------------------------------- the workflow's view
+
+#: where the workflow's shard jobs write (relative to the working directory)
+FOLDER = "results/.shards/tuned_mass_dampers"
+
+
+def workflow_plan(cfg: dict) -> dict[str, list[str]]:
+    """:func:`plan` of a config section; empty unless the study runs with n_shards > 1."""
+    if not cfg["enabled"] or cfg["simulation"]["n_shards"] <= 1:
+        return {}
+    from .inputs import parse
+
+    return plan(parse(cfg))
+
+
+def workflow_files(cfg: dict, task_names) -> list[str]:
+    """The shard files of ``task_names`` (every shard of each) under :data:`FOLDER`."""
+    k_all = cfg["simulation"]["n_shards"]
+    return [str(shard_file(FOLDER, t, k)) for t in task_names for k in range(k_all)]
