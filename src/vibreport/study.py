@@ -396,8 +396,10 @@ class StudyOutput:
         from vibreport.plotting import save_figure
 
         t0 = time.perf_counter()
-        save_figure(fig, self.root / "figures" / name,
-                    ("svg",) if self.is_quick else ("svg", "png"))
+        if self.is_quick:
+            save_figure(fig, self.root / "figures" / name, ("svg",))
+        else:
+            save_figure(fig, self.root / "figures" / name)
         self.figure_seconds += time.perf_counter() - t0
         self._figures.append({"name": name, "caption": caption,
                               "svg": f"figures/{name}.svg",
