@@ -36,3 +36,22 @@ tuned_mass_dampers:
 # time grid, a 3001-point response curve); its time is figure saving. Reducing the
 # response curve would only make claim.three_plates (no depends_on) not_applicable.
 feeder_bowl: {}
+
+# vehicle_models: the step record (overshoot check) and the sine time histories (lsim and
+# modal FOH against the ODE) keep their full grids; the reductions below touch no check.
+vehicle_models:
+  road:
+    bump: {dt: 0.005}                # s (full: 0.001)
+    random:
+      n_psd_points: 200              # (full: 800)
+      realisation: {duration: 50.0}  # s, record of the random-road cross-check (full: 200)
+  m1_sdof:
+    free_vibration: {n_points: 501}  # (full: 2001)
+    bode: {n_points: 400}            # (full: 2000)
+    ratio_plots: {n_points: 201}     # (full: 601)
+  m4_rig:
+    long_n_points: 2001              # (full: 20001)
+
+bump_loads_and_sizing:
+  quarter_car:
+    time_step_s: 1.0e-4              # s, quarter-car integration step (full: 2e-5)

@@ -68,6 +68,7 @@
   depends_on: [m1_sdof.cases.source]
   note: "the output is not printed; these are the values the code's m, k, c imply"
 - id: q1.damped_free_formula
+  depends_on: []   # a statement or method constant: no config input changes it
   kind: statement
   quantity: "damped free vibration written as (A + B t) e^(-b t/2m)"
   unit: "-"
@@ -75,6 +76,7 @@
   where: "Q1 ii text"
   note: "(A + B t) e^(-c t/2m) is the critically damped solution (zeta = 1); the underdamped case of the source's model (zeta = 0.32) is e^(-zeta wn t)[u0 cos wd t + (v0 + zeta wn u0)/wd sin wd t], see the free-vibration figure"
 - id: q1.fourth_power_law
+  depends_on: []   # a statement or method constant: no config input changes it
   kind: statement
   quantity: "'fourth power' law between pavement damage and static axle load"
   unit: "-"
@@ -90,6 +92,7 @@
   depends_on: [m2b_quarter_car.k1]
   note: "inferred_inputs: k_tire = 176 kN/m. It is a determinant, not an eigenvalue: with the uncoupled frequencies w_car^2 = k_sys/m_car and w_tire^2 = k_tire/m_tire, r1 = k_tire and r2 = 0, so det = -k_tire^2. At the true natural frequencies (7.63 and 59.4 rad/s) det(K - w^2 M) = 0; the code's topology (tyre spring between body and wheel) is inverted."
 - id: q2.eigenvector
+  depends_on: []   # a statement or method constant: no config input changes it
   kind: statement
   quantity: "'eigenvector' = inverse(r_sys) * [0; 0]"
   unit: "-"
@@ -97,6 +100,7 @@
   where: "Q2 iii: eig_vec=r_sys1*b_out"
   note: "always [0; 0]; mode shapes come from the null space of K - w^2 M: A1/A2 = 0.1687 (bounce) and -49.41 (wheel hop), see modes.csv"
 - id: q2.mode_count
+  depends_on: []   # a statement or method constant: no config input changes it
   kind: statement
   quantity: "'there are 3N-5 modes'"
   unit: "-"
@@ -152,6 +156,7 @@
   depends_on: [m3_seat]
   note: "not reproducible: the Q2 2x2 pattern reused for a 3-DOF model gives -k1^2 = -1.8225e10 (tyre pair, shown) or -k3^2 = -2.25e8 (seat pair); -6.789e6 would need a coupling stiffness of 2 605.6 N/m, which matches no listed value. The 3-DOF natural frequencies (k2 = 5.7 kN/m) are 0.496, 2.255 and 8.460 Hz (modes.csv)."
 - id: q3.typo_m1
+  depends_on: []   # a statement or method constant: no config input changes it
   kind: statement
   quantity: "sprung-mass equation begins with 'm1 g1''"
   unit: "-"
@@ -191,6 +196,7 @@
   depends_on: [m4_rig.m, m4_rig.k, m4_rig.c]
   note: "the arithmetic is right but the quantity is not a force: 0.02 s^2 is the mass-normalised static compliance m/k (physical 1/k = 1.818e-4 m/N). Holding a stroke X takes k X = 5.5 kN per metre (55 N for 10 mm); in the step response the peak ram force is the derivative kick, (kp + kd N) m = 588.5 kN per metre with the filter N = 100 rad/s."
 - id: q4.zn_rules
+  depends_on: []   # a statement or method constant: no config input changes it
   kind: printed
   quantity: "ZN ultimate-cycle rules: P 0.5 Kc; PI 0.45 Kc, Pc/1.2; PID 0.6 Kc, 0.5 Pc, Pc/8"
   unit: "-"
@@ -198,6 +204,7 @@
   where: "Q4 iii table"
   note: "the standard rules (column 'Tr' should be Ti; Kc and Pc are Ku and Pu)"
 - id: q4.zn_used
+  depends_on: []   # a statement or method constant: no config input changes it
   kind: statement
   quantity: "the gains were moderated 'using the Nichols-Ziegler tuning method'"
   unit: "-"
@@ -229,6 +236,7 @@
   depends_on: [m5_roller]
   note: "the code's value (pulley term 1.37e-5 kg instead of 4 J0/d^2); corrected: 10.221 rad/s for d = 0.2 m, 8.345 (d = 0.1), 10.730 (d = 0.3)"
 - id: q5.pendulum
+  depends_on: []   # a statement or method constant: no config input changes it
   kind: statement
   quantity: "pendulum-type equation theta'' = m2 r L cos(theta) phi''/(J0 + m2 L^2) + ..."
   unit: "-"
