@@ -55,3 +55,9 @@ vehicle_models:
 bump_loads_and_sizing:
   quarter_car:
     time_step_s: 1.0e-4              # s, quarter-car integration step (full: 2e-5)
+
+# nonlinear_transmissibility landed at the end of issue 15: not reduced yet. Its heavy
+# parts (sweeps, forced_response, time_domain) are named by the depends_on of 12 source
+# values, so a reduction there makes those not_applicable in the quick build (the page
+# says so); to be chosen with the study's author.
+nonlinear_transmissibility: {}
