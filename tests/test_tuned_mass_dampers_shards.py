@@ -11,6 +11,7 @@ from __future__ import annotations
 import copy
 import importlib.util
 import itertools
+import re
 import shutil
 
 import pandas as pd
@@ -108,7 +109,7 @@ def test_dry_run_plans_the_shard_jobs(repo, tmp_path):
     overlay = _overlay(tmp_path, "tuned_mass_dampers:\n  simulation:\n    n_shards: 3\n")
     proc = smk(wd, "-n", "--configfile", str(overlay))
     text = proc.stdout + proc.stderr
-    assert "tuned_mass_dampers_shard       30" in text  # 10 tasks x 3 batches
+    assert re.search(r"^tuned_mass_dampers_shard\s+30\s*$", text, re.MULTILINE)  # 10 tasks x 3 batches
     assert "results/.shards/tuned_mass_dampers/fig6-d2-friction/2.npz" in text
 
 
@@ -126,5 +127,5 @@ def test_slurm_profile_dry_run(repo, tmp_path):
                                  "    max_sample_steps: 3.0e+10\n    n_shards: 50\n")
     proc = smk(wd, "-n", "--profile", "profiles/slurm", "--configfile", str(overlay))
     text = proc.stdout + proc.stderr
-    assert "tuned_mass_dampers_shard      500" in text
+    assert re.search(r"^tuned_mass_dampers_shard\s+500\s*$", text, re.MULTILINE)
     shutil.rmtree(wd / ".snakemake", ignore_errors=True)
