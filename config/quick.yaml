@@ -56,8 +56,18 @@ bump_loads_and_sizing:
   quarter_car:
     time_step_s: 1.0e-4              # s, quarter-car integration step (full: 2e-5)
 
-# nonlinear_transmissibility landed at the end of issue 15: not reduced yet. Its heavy
-# parts (sweeps, forced_response, time_domain) are named by the depends_on of 12 source
-# values, so a reduction there makes those not_applicable in the quick build (the page
-# says so); to be chosen with the study's author.
-nonlinear_transmissibility: {}
+# nonlinear_transmissibility: the root table's frequency grid, the harmonic counts of the
+# multi-harmonic continuation and the coarse step of the time-domain sweep. No check and no
+# source value depends on them: folds are refined off the grid (folds.csv unchanged), the
+# time-domain cases T1-T22, the overlay and the start-on-the-middle-root runs are untouched,
+# the sweep keeps its 0.25 rad/s refinement around the folds (jump checks unchanged) and the
+# multi-harmonic checks use only the lowest and the highest count (1 and 16, kept).
+# The Figs. 3.9-3.14 grids stay full: their closed forms cost milliseconds, and S11-S19, S21
+# read them. What remains (~8 s CPU) is mostly figure saving (~4 s, layout, not points).
+nonlinear_transmissibility:
+  forced_response:
+    omega: {num: 300}                # w points of forced_response.csv (full: 1200)
+  multi_harmonic:
+    n_harmonics: [1, 16]             # harmonic counts continued (full: 1, 2, 4, 8, 16)
+  time_domain:
+    sweep: {step: 5.0}               # rad/s, coarse step of the up/down sweeps (full: 2.0)

@@ -76,7 +76,10 @@
   unit: "1 = holds"
   value: 1.0
   where: "3.5.1, eq. (3.2)"
-  depends_on: [system, forced_response, time_domain]
+  depends_on: [system, forced_response.illustrative_damper_ref_force, forced_response.root_scan,
+               time_domain.points, time_domain.rtol, time_domain.atol,
+               time_domain.regularization_rel, time_domain.steady_state_tol,
+               time_domain.max_periods, time_domain.samples_per_period]
 - id: S3
   kind: statement
   quantity: "c1 = c_n X^(n-1) w^(n-1) gamma_n, gamma_n = (4w/pi) int cos^(n+1)"
@@ -125,7 +128,10 @@
   unit: "1 = holds"
   value: 1.0
   where: "3.5.2, eq. (3.16)"
-  depends_on: [system, forced_response, time_domain]
+  depends_on: [system, forced_response.illustrative_damper_ref_force, forced_response.root_scan,
+               time_domain.points, time_domain.rtol, time_domain.atol,
+               time_domain.regularization_rel, time_domain.steady_state_tol,
+               time_domain.max_periods, time_domain.samples_per_period]
 - id: S10
   kind: statement
   quantity: "w_n = sqrt(k_m X^(m-1) w gamma_m / M)"
@@ -202,7 +208,7 @@
   unit: "1 = holds"
   value: 1.0
   where: "ch. 4"
-  depends_on: [system, forced_response]
+  depends_on: [system, forced_response.cases, forced_response.root_scan]
 - id: S21
   kind: statement
   quantity: "good results when the damper power is below one and the spring power is larger"
@@ -230,7 +236,10 @@
   unit: "1 = holds"
   value: 1.0
   where: "abstract"
-  depends_on: [system, forced_response, time_domain]
+  depends_on: [system, forced_response.illustrative_damper_ref_force, forced_response.root_scan,
+               time_domain.points, time_domain.rtol, time_domain.atol,
+               time_domain.regularization_rel, time_domain.steady_state_tol,
+               time_domain.max_periods, time_domain.samples_per_period]
 - id: S25
   kind: statement
   quantity: "parameters: mass 206 kg, Cd = 103555.16 with n = 0.8, k = 1000 N/mm"
