@@ -8,7 +8,19 @@ from snakemake.utils import min_version
 min_version("9.0")
 
 
+# vibreport reads the config files itself first: a YAML error gets its line and
+# column, a duplicated key is refused, and 1e10 is a float (YAML 1.2). Snakemake's
+# own loader has none of these; its result is replaced below.
+from vibreport.config import workflow_config
+
+VIBREPORT_CONFIG = workflow_config(workflow, "config/config.yaml")
+
+
 configfile: "config/config.yaml"
+
+
+config.clear()
+config.update(VIBREPORT_CONFIG)
 
 
 include: "workflow/rules/common.smk"
@@ -21,9 +33,13 @@ for _study in STUDIES:
 
 
 include: "workflow/rules/report.smk"
+include: "workflow/rules/checks.smk"
 
 
 rule all:
     default_target: True
     input:
+        # every enabled study itself, so a deleted or interrupted one is rebuilt
+        expand("results/{study}", study=ENABLED),
         report_outputs(),
+        "results/checks_passed.txt",

@@ -10,6 +10,8 @@
 
 central_difference:
   enabled: true
+  budget:                                           # a larger cost estimate is refused at validation
+    max_points: 2.0e+6                              # time steps x DOF over all runs
   # M x'' + C x' + K x = F(t): any number of DOF n; matrices n x n, vectors length n.
   system:
     M: [[50.0, 0.0], [0.0, 100.0]]                  # kg, symmetric positive definite
@@ -45,6 +47,8 @@ central_difference:
 
 tuned_mass_dampers:
   enabled: true
+  budget:                            # a larger cost estimate is refused at validation
+    max_points: 1.0e+6               # chart points of Figs 2, 3, plus 2000 per optimum
   constants:
     g_n: 9.81                        # m/s^2, milli-g conversion
     peak_factor: 3.6                 # -, Gaussian peak factor for a 30 min record (source)
@@ -139,6 +143,8 @@ tuned_mass_dampers:
 
 feeder_bowl:
   enabled: true
+  budget:                          # a larger cost estimate is refused at validation
+    max_points: 2.0e+6             # grid points: plate sets, FRF and time grids, start-up steps
   bowl:
     mass_kg: 40.0                  # kg, code m
     radius_m: 0.2286               # m, code radius (9 in); also the radius of the plates

@@ -2,6 +2,11 @@
 # starts (workflow/rules/common.smk) and by `vibreport validate`.
 # One top-level section per study, named by the study id. Every object sets
 # additionalProperties: false, so a misspelt key is rejected with its path.
+# vibreport's validator (vibreport.config) differs from plain JSON Schema in three
+# ways: `type: integer` accepts an exact integral float and converts it (100.0 ->
+# 100), `pattern` must match the whole text, and the extension keyword
+# `strictlyDecreasing: true` asks for a strictly decreasing list. NaN and
+# infinity are refused everywhere before the schema is applied.
 $schema: "https://json-schema.org/draft/2020-12/schema"
 type: object
 additionalProperties: false
@@ -20,9 +25,16 @@ properties:
     description: "Central-difference integration of a forced, damped MDOF system (source 000)"
     type: object
     additionalProperties: false
-    required: [enabled, system, load, initial_conditions, cases, checks, comparison_methods, sdof_car]
+    required: [enabled, system, load, initial_conditions, cases, checks, comparison_methods, sdof_car, budget]
     properties:
       enabled: {type: boolean, description: "run this study"}
+      budget:
+        description: "cost budget: a config whose estimate exceeds it is refused before anything runs (the message gives the estimate and the largest allowed value)"
+        type: object
+        additionalProperties: false
+        required: [max_points]
+        properties:
+          max_points: {$ref: "#/$defs/positive", description: "largest estimated cost, points: time steps x DOF over all runs (cases, convergence, sweep, stability, single-DOF car)"}
       system:
         description: "matrices of M x'' + C x' + K x = F(t), all n x n"
         type: object
@@ -67,19 +79,22 @@ properties:
         required: [convergence_dt, sweep_dt, stability_dt, stability_t_end, steady_state_window]
         properties:
           convergence_dt:
-            description: "time steps of the convergence study, s (error on [0, 1] s); at least 3"
+            description: "time steps of the convergence study, s (error on [0, 1] s); at least 3, strictly decreasing"
             type: array
             minItems: 3
+            strictlyDecreasing: true
             items: {$ref: "#/$defs/positive"}
           sweep_dt:
-            description: "time steps of the dt sweep table, s"
+            description: "time steps of the dt sweep table, s (distinct)"
             type: array
             minItems: 1
+            uniqueItems: true
             items: {$ref: "#/$defs/positive"}
           stability_dt:
-            description: "time steps of the long stability runs, s (above the limit is allowed)"
+            description: "time steps of the long stability runs, s (above the limit is allowed; distinct)"
             type: array
             minItems: 1
+            uniqueItems: true
             items: {$ref: "#/$defs/positive"}
           stability_t_end: {$ref: "#/$defs/positive", description: "length of the stability runs, s"}
           steady_state_window:
@@ -112,9 +127,11 @@ properties:
           k_spring: {$ref: "#/$defs/positive", description: "suspension spring stiffness, N/m"}
           k_tyre: {$ref: "#/$defs/positive", description: "tyre stiffness, N/m"}
           zeta:
-            description: "damping ratios to show, -"
+            description: "damping ratios to show, - (distinct; at most 10: one curve each)"
             type: array
             minItems: 1
+            maxItems: 10
+            uniqueItems: true
             items: {$ref: "#/$defs/nonnegative"}
           initial_conditions:
             description: "free-vibration starts"
@@ -128,18 +145,26 @@ properties:
                 x0: {type: number, description: "initial displacement, m"}
                 v0: {type: number, description: "initial velocity, m/s"}
           dt:
-            description: "central-difference time steps, s (at least 2, for the convergence order)"
+            description: "central-difference time steps, s (at least 2, for the convergence order; strictly decreasing)"
             type: array
             minItems: 2
+            strictlyDecreasing: true
             items: {$ref: "#/$defs/positive"}
           t_end: {$ref: "#/$defs/positive", description: "end time, s"}
   tuned_mass_dampers:
     type: object
     description: "Study tuned_mass_dampers (source 002): linear, V^2 and friction TMDs under random wind load."
     additionalProperties: false
-    required: [enabled, constants, linear_charts, example_v2_250t, building_utube, simulation]
+    required: [enabled, constants, linear_charts, example_v2_250t, building_utube, simulation, budget]
     properties:
       enabled: {type: boolean, description: "Run this study."}
+      budget:
+        description: "cost budget: a config whose estimate exceeds it is refused before anything runs (the message gives the estimate and the largest allowed value)"
+        type: object
+        additionalProperties: false
+        required: [max_points]
+        properties:
+          max_points: {$ref: "#/$defs/positive", description: "largest estimated cost, points: chart points of Figs 2 and 3 plus 2000 per optimum (the Monte Carlo has simulation.max_sample_steps)"}
       constants:
         type: object
         description: "Constants and modelling conventions."
@@ -167,14 +192,14 @@ properties:
               f_min: {$ref: "#/$defs/nonnegative", description: "Smallest tuning ratio, -."}
               f_max: {$ref: "#/$defs/positive", description: "Largest tuning ratio, -."}
               n_f: {type: integer, minimum: 2, description: "Number of f values."}
-              zeta2_values: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "TMD damping ratios, one curve each, -."}
+              zeta2_values: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, maxItems: 10, description: "TMD damping ratios, one curve each (at most 10), -."}
           fig3:
             type: object
             description: "Fig. 3: zeta_e and R against zeta2 at f = 1/(1+mu)."
             additionalProperties: false
             required: [mu_values, zeta2_min, zeta2_max, n_zeta2, zeta2_axis]
             properties:
-              mu_values: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "Mass ratios, one curve each, -."}
+              mu_values: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, maxItems: 10, description: "Mass ratios, one curve each (at most 10), -."}
               zeta2_min: {$ref: "#/$defs/positive", description: "Smallest zeta2, -."}
               zeta2_max: {$ref: "#/$defs/positive", description: "Largest zeta2, -."}
               n_zeta2: {type: integer, minimum: 2, description: "Number of zeta2 values."}
@@ -343,9 +368,16 @@ properties:
     description: "Vibratory feeder bowl: torsional 1-DOF model and spring-plate search (source 004)"
     type: object
     additionalProperties: false
-    required: [enabled, bowl, plates, configurations, excitation, air_damping, constraint, time_response, search, frf, assumed_not_from_source]
+    required: [enabled, bowl, plates, configurations, excitation, air_damping, constraint, time_response, search, frf, assumed_not_from_source, budget]
     properties:
       enabled: {type: boolean, description: "run this study"}
+      budget:
+        description: "cost budget: a config whose estimate exceeds it is refused before anything runs (the message gives the estimate and the largest allowed value)"
+        type: object
+        additionalProperties: false
+        required: [max_points]
+        properties:
+          max_points: {$ref: "#/$defs/positive", description: "largest estimated cost, points: grid points: plate sets searched, frequency-response and time-grid points, start-up steps"}
       bowl:
         description: "the bowl (rigid body rotating about its vertical axis)"
         type: object
@@ -455,15 +487,17 @@ properties:
           ultimate_strength_Pa: {$ref: "#/$defs/positive", description: "plate ultimate strength, Pa"}
           endurance_limit_Pa: {$ref: "#/$defs/positive", description: "fully reversed endurance limit, Pa"}
           zeta_structural:
-            description: "structural damping ratios of the damped amplitudes, -"
+            description: "structural damping ratios of the damped amplitudes, - (at most 10: one curve each)"
             type: array
             minItems: 1
+            maxItems: 10
             items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
           zeta_frf: {type: number, minimum: 0, exclusiveMaximum: 1, description: "damping ratio of the second frequency-response curves, -"}
           zeta_startup:
-            description: "damping ratios of the start-up transient, -"
+            description: "damping ratios of the start-up transient, - (at most 4: one curve each)"
             type: array
             minItems: 1
+            maxItems: 4
             items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
           air_density_kg_m3: {$ref: "#/$defs/positive", description: "air density, kg/m^3"}
           thickness_tolerance_m: {$ref: "#/$defs/positive", description: "plate thickness tolerance, m"}

@@ -24,7 +24,7 @@ def test_dry_run_plans_every_enabled_study(repo, tmp_path):
     wd = copy_repo(repo, tmp_path)
     cfg = yaml.safe_load((wd / "config" / "config.yaml").read_text())
     enabled = {k for k, v in cfg.items() if v.get("enabled")}
-    assert planned_rules(wd) == enabled | {"report", "all"}
+    assert planned_rules(wd) == enabled | {"report", "checks", "all"}
 
 
 def test_lint_is_clean(built):
@@ -79,7 +79,7 @@ def test_editing_one_study_reruns_only_it_and_the_report(built):
     before = checksums(built / "results")
     try:
         edit_config(built, lambda c: c["feeder_bowl"]["bowl"].update(mass_kg=42.0))
-        assert planned_rules(built) == {"feeder_bowl", "report", "all"}
+        assert planned_rules(built) == {"feeder_bowl", "report", "checks", "all"}
         smk(built, "--cores", "2")
         after = checksums(built / "results")
         changed = {k.split("/")[0] for k in after if after[k] != before.get(k)}
@@ -91,7 +91,7 @@ def test_editing_one_study_reruns_only_it_and_the_report(built):
     finally:
         (built / "config" / "config.yaml").write_text(original)
     # back to the defaults: the study and the report rerun once more
-    assert planned_rules(built) == {"feeder_bowl", "report", "all"}
+    assert planned_rules(built) == {"feeder_bowl", "report", "checks", "all"}
 
 
 def test_two_clean_builds_are_byte_identical(built, repo, tmp_path):

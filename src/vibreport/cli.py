@@ -10,6 +10,11 @@
 ``--configfile`` merges a file over the config as Snakemake's ``--configfile``
 does; ``--quick`` is ``--configfile config/quick.yaml`` (the quick build).
 
+Exit status: 0 success; 2 a user error (a YAML error, a missing file, a
+refused value, an unknown study), reported as one line on stderr starting
+``vibreport: ``; 1 a study that ran but whose independent checks failed (its
+results are written, the failures listed on stderr, one line each).
+
 Snakemake rules call :func:`run_from_snakemake` and :func:`report_from_snakemake`
 through the shims in ``workflow/scripts/``.
 """
@@ -23,7 +28,7 @@ import os
 import sys
 from pathlib import Path
 
-from vibreport.config import ConfigError, load_yaml, merge_config, quick_keys
+from vibreport.config import ConfigError, load_config, load_yaml, quick_keys
 
 __all__ = ["main", "report_from_snakemake", "run_from_snakemake", "shard_from_snakemake"]
 
@@ -105,6 +110,26 @@ def report_from_snakemake(smk) -> None:
         )
 
 
+def checks_from_snakemake(smk) -> None:
+    """Entry point of the ``checks`` rule: exit 1, one line per failed check, if any failed."""
+    from vibreport.integrity import failed_checks
+
+    results = Path(smk.output[0]).parent
+    failures, summary = [], []
+    for study in smk.params.studies:
+        lines = failed_checks(results / study, study)
+        failures += lines
+        summary.append(f"{study}: {'all checks pass' if not lines else f'{len(lines)} failed'}")
+    text = "".join(f"vibreport: {line}\n" for line in failures)
+    if smk.log:
+        Path(smk.log[0]).write_text(text or "all checks pass\n", encoding="utf-8")
+    if failures:
+        sys.stderr.write(text + "vibreport: the reports show these checks; the build fails "
+                         "until they pass\n")
+        sys.exit(1)
+    Path(smk.output[0]).write_text("\n".join(summary) + "\n", encoding="utf-8")
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="vibreport", description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="cmd", required=True)
@@ -125,34 +150,55 @@ def main(argv: list[str] | None = None) -> int:
                        help="the quick build: --configfile config/quick.yaml")
     p_rep.add_argument("--results", default="results")
     p_rep.add_argument("--templates", default="templates")
+    p_rep.add_argument("--schema", default="config/schema.yaml")
     args = parser.parse_args(argv)
-
-    quick_file = Path(args.config).with_name("quick.yaml")
-    overlays = [*args.configfile, *([quick_file] if args.quick else [])]
-    config = merge_config(load_yaml(args.config), *(load_yaml(f) for f in overlays))
-    reduced = quick_keys(config, load_yaml(quick_file)) if config.get("quick") else {}
     try:
-        if args.cmd in ("validate", "run"):
-            from vibreport.study import validate_config
-
-            validate_config(config, args.schema,
-                            studies=[args.study] if args.cmd == "run" else None)
+        return _main(args)
     except ConfigError as err:
         print(f"vibreport: {err}", file=sys.stderr)
         return 2
+    except OSError as err:  # a results file the report needs, an unwritable --out ...
+        where = f" {err.filename}" if err.filename else ""
+        print(f"vibreport: error at{where}: {err.strerror or err}", file=sys.stderr)
+        return 2
+
+
+def _main(args) -> int:
+    from vibreport.studies import available_studies
+    from vibreport.study import validate_config
+
+    if args.cmd == "run" and args.study not in available_studies():
+        raise ConfigError(args.study, args.study,
+                          "unknown study; known studies: " + ", ".join(available_studies()))
+
+    quick_file = Path(args.config).with_name("quick.yaml")
+    overlays = [*args.configfile, *([quick_file] if args.quick else [])]
+    config = load_config(args.config, *overlays)
+    reduced = quick_keys(config, load_yaml(quick_file)) if config.get("quick") else {}
     if args.cmd == "validate":
+        # every section present, enabled or not: `run <study>` may use any of them
+        validate_config(config, args.schema,
+                        studies=[s for s in config if s in available_studies()])
         print(f"{args.config}: valid")
         return 0
     if args.cmd == "run":
+        if args.study not in config:
+            raise ConfigError(args.study, None, f"{args.config} has no section for this study")
+        validate_config(config, args.schema, studies=[args.study])
+        from vibreport.integrity import failed_checks
         from vibreport.study import run_study
 
+        out = Path(args.out or f"results/{args.study}")
         with _logging_to(None):
-            run_study(args.study, config[args.study], args.out or f"results/{args.study}",
+            run_study(args.study, config[args.study], out,
                       quick=reduced.get(args.study, []) if config.get("quick") else None)
-        return 0
+        failures = failed_checks(out, args.study)
+        for line in failures:
+            print(f"vibreport: {line}", file=sys.stderr)
+        return 1 if failures else 0
     from vibreport.report import build_report
-    from vibreport.studies import available_studies
 
+    validate_config(config, args.schema)
     studies = [s for s in config if s in available_studies() and config[s].get("enabled")]
     build_report(studies=studies, results_dir=Path(args.results),
                  out_dir=Path(args.results) / "report", template_dir=Path(args.templates),

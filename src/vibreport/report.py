@@ -414,8 +414,35 @@ def _page_env(template_dir: Path, autoescape: bool) -> jinja2.Environment:
     return env
 
 
+_MD_SPECIAL = re.compile(r"([\\`*_\[\]|])")
+
+
+def md_escape(x: Any, *, markdown: bool = True) -> str:
+    """Text for report.md that renders as itself: HTML and (optionally) Markdown escaped.
+
+    ``<``, ``>`` and ``&`` become entities (no raw HTML reaches a viewer that
+    renders it, as GitHub does); with ``markdown`` the inline syntax characters
+    (backslash, backtick, ``*``, ``_``, brackets, ``|``) are backslash-escaped and
+    newlines become spaces, so user text can neither format nor link nor break a
+    table row.
+    """
+    text = str(x).replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+    if markdown:
+        text = _MD_SPECIAL.sub(r"\\\1", text).replace("\r", " ").replace("\n", " ")
+    return text
+
+
 def _md_cell(x: Any) -> str:
-    return str(x).replace("|", "\\|").replace("\n", " ")
+    return md_escape(x)
+
+
+def _md_study(c: dict[str, Any]) -> dict[str, Any]:
+    """A study's context for report.md: captions HTML-escaped (cells go through md_cell)."""
+    return {**c, "prose": c["prose"]["md"],
+            "figures": [{**f, "caption": md_escape(f["caption"], markdown=False)}
+                        for f in c["figures"]],
+            "tables": [{**t, "caption": md_escape(t["caption"], markdown=False)}
+                       for t in c["tables"]]}
 
 
 def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, template_dir: Path,
@@ -425,6 +452,7 @@ def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, templa
     Links to figures and CSV files are relative (``../<study>/...``), so the whole
     ``results/`` folder can be moved or uploaded as one artefact.
     """
+    from vibreport.integrity import prune_pages
     from vibreport.study import package_versions
 
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -439,7 +467,7 @@ def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, templa
     contexts = [study_context(s, i + 1, results_dir, template_dir)
                 for i, s in enumerate(studies)]
     html_ctx = [{**c, "prose": c["prose"]["html"]} for c in contexts]
-    md_ctx = [{**c, "prose": c["prose"]["md"]} for c in contexts]
+    md_ctx = [_md_study(c) for c in contexts]
     nav = [{"id": c["id"], "no": c["no"], "title": c["title"]} for c in html_ctx]
     # a quick build (config/quick.yaml) is marked on every page
     quick = bool(config.get("quick")) or any(c["quick"] is not None for c in contexts)
@@ -461,4 +489,6 @@ def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, templa
     md.write_text(md_env.get_template("report.md.j2").render(studies=md_ctx, **common),
                   encoding="utf-8")
     written.append(md)
+    # exactly the pages of this report: a disabled or removed study's page goes
+    prune_pages(out_dir, written)
     return written

@@ -44,7 +44,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import yaml
 
-from vibreport.config import config_digest, validate_schema
+from vibreport.config import config_digest, set_integers, validate_schema
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -286,10 +286,15 @@ class StudyOutput:
 
     # -- source comparison ----------------------------------------------------
     def depends_changed(self, depends_on: list[str] | None) -> list[str]:
-        """Changed input keys among ``depends_on`` prefixes (all inputs if ``None``)."""
+        """Changed input keys among ``depends_on`` prefixes (all inputs if ``None``).
+
+        A cost budget (``budget: true`` in inputs.yaml) changes no result.
+        """
+        budgets = {e["key"] for e in self.inputs if e.get("budget")}
+        changed = self.changed - budgets
         if depends_on is None:
-            return sorted(self.changed)
-        return sorted(k for k in self.changed if any(
+            return sorted(changed)
+        return sorted(k for k in changed if any(
             k == d or k.startswith(d + ".") or d.startswith(k + ".") for d in depends_on))
 
     def compare(self, pid: str, computed: Any, *, status: str | None = None,
@@ -514,23 +519,30 @@ def _plain(obj: Any) -> Any:
 
 
 def validate_config(config: Mapping[str, Any], schema: str | Path | Mapping,
-                    studies: list[str] | None = None) -> None:
+                    studies: list[str] | None = None) -> list[list]:
     """Validate a workflow config; raise :class:`ConfigError` on the first problem.
 
-    The schema check runs first (types, ranges, unknown keys) on the whole
-    config. Then each enabled study's ``validate(section)`` runs the checks a
-    schema cannot express (matrix shapes, symmetry, definiteness, consistent
-    vector lengths): every enabled study, or only those in ``studies``. Only the
-    studies' light ``__init__``/``inputs`` modules are imported (no numba, scipy,
-    matplotlib or pandas).
+    The frame's checks and the schema run first on the whole config
+    (:func:`vibreport.config.validate_schema`: no NaN or infinity anywhere, types,
+    ranges, unknown keys; integral floats at integer keys converted in place).
+    Then each study's ``validate(section)`` runs the checks a schema cannot
+    express (matrix shapes, symmetry, definiteness, consistent vector lengths,
+    cost budgets): every enabled study, or, when ``studies`` names them, exactly
+    those, enabled or not (``vibreport run <study>`` runs it). Only the studies'
+    light ``__init__``/``inputs`` modules are imported (no numba, scipy,
+    matplotlib or pandas). Returns the key paths converted to ``int``.
     """
     from vibreport.studies import load_study
 
-    validate_schema(config, schema)
+    converted = validate_schema(config, schema)
     for study_id, section in config.items():
-        wanted = studies is None or study_id in studies
-        if wanted and isinstance(section, Mapping) and section.get("enabled", False):
+        if studies is None:
+            wanted = isinstance(section, Mapping) and section.get("enabled", False)
+        else:
+            wanted = study_id in studies
+        if wanted:
             load_study(study_id).validate(section)
+    return converted
 
 
 def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path,
@@ -581,7 +593,8 @@ def validate_config_cached(config: Mapping[str, Any], schema: str | Path,
     The key is the SHA-256 of the config (canonical JSON), the schema file, the
     code digest of every study (which covers the studies' ``inputs`` and the
     frame's ``config.py`` and ``study.py``) and the versions of jsonschema and
-    numpy. A pass leaves an empty file ``validated-<key>`` in ``cache_dir``
+    numpy. A pass leaves a file ``validated-<key>`` in ``cache_dir`` (holding the
+    key paths whose integral floats the validation converted, replayed on a hit)
     (replacing an older one), so a no-op ``snakemake -n`` on a built tree does not
     import jsonschema again. A config that fails is never cached. Returns True if
     the validation ran.
@@ -600,13 +613,16 @@ def validate_config_cached(config: Mapping[str, Any], schema: str | Path,
             h.update(f"{dist}={importlib.metadata.version(dist)}".encode())
     stamp = Path(cache_dir) / f"validated-{h.hexdigest()[:32]}"
     if stamp.is_file():
-        return False
-    validate_config(config, schema)
+        # replay what the validation changed: integral floats at integer keys
+        with contextlib.suppress(ValueError, KeyError, IndexError, TypeError):
+            set_integers(config, json.loads(stamp.read_text(encoding="utf-8") or "[]"))
+            return False
+    converted = validate_config(config, schema)
     try:
         stamp.parent.mkdir(parents=True, exist_ok=True)
         for old in stamp.parent.glob("validated-*"):
             old.unlink()
-        stamp.touch()
+        stamp.write_text(json.dumps(converted), encoding="utf-8")
     except OSError:
         pass  # a read-only tree validates every time
     return True

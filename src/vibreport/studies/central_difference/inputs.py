@@ -17,11 +17,11 @@ from typing import Any
 
 import numpy as np
 
-from vibreport.config import ConfigError
+from vibreport.config import ConfigError, Cost, check_costs
 
 KEY = "central_difference"
-#: budget: time steps per run (t_end / dt); keeps a run within seconds (a constant, not yet a
-#: config key)
+#: time steps per run (t_end / dt); keeps a run within seconds. The total over all runs is
+#: the cost estimate :func:`costs`, checked against ``budget.max_points``.
 MAX_STEPS = 200_000
 
 
@@ -160,6 +160,37 @@ def _system(cfg: dict[str, Any]) -> System:
                   v0=np.array(ic["v0"], float))
 
 
+def costs(cfg: dict[str, Any]) -> list[Cost]:
+    """Cost estimate of every size a user can set: time steps x DOF over all runs.
+
+    Cases (central difference, Newmark, exact: 3 runs each), the convergence
+    runs, the dt sweep (to the end of the steady-state window, two methods), the
+    stability runs and the single-DOF car runs (zeta x starts x dt). Each run
+    is also bounded by MAX_STEPS.
+    """
+    p, chk, car = KEY, cfg["checks"], cfg["sdof_car"]
+    n = len(cfg["system"]["M"])
+    t_conv = max(c["t_end"] for c in cfg["cases"])
+    t1 = chk["steady_state_window"][1]
+
+    def steps(dts, t_end):
+        return sum(t_end / dt + 1 for dt in dts)
+
+    conv, sweep = chk["convergence_dt"], chk["sweep_dt"]
+    return [
+        Cost(f"{p}.cases", cfg["cases"],
+             3 * n * sum(c["t_end"] / c["dt"] + 1 for c in cfg["cases"])),
+        Cost(f"{p}.checks.convergence_dt[{conv.index(min(conv))}]", min(conv),
+             n * steps(conv, t_conv), "inverse"),
+        Cost(f"{p}.checks.steady_state_window", chk["steady_state_window"],
+             2 * n * steps(sorted({*sweep, *(c["dt"] for c in cfg["cases"])}), t1)),
+        Cost(f"{p}.checks.stability_t_end", chk["stability_t_end"],
+             n * steps(chk["stability_dt"], chk["stability_t_end"])),
+        Cost(f"{p}.sdof_car.t_end", car["t_end"],
+             len(car["zeta"]) * len(car["initial_conditions"]) * steps(car["dt"], car["t_end"])),
+    ]
+
+
 def parse(cfg: dict[str, Any]) -> Inputs:
     """The typed inputs of a ``central_difference`` section; :class:`ConfigError` if unusable."""
     p = KEY
@@ -232,6 +263,8 @@ def parse(cfg: dict[str, Any]) -> Inputs:
         _steps(dt, car["t_end"], f"{p}.sdof_car.dt[{j}]")
         if dt > car["t_end"] / 2:
             raise ConfigError(f"{p}.sdof_car.dt[{j}]", dt, "must be <= sdof_car.t_end / 2")
+    check_costs(costs(cfg), cfg["budget"]["max_points"], f"{p}.budget.max_points",
+                what="points")
 
     def floats(values) -> tuple[float, ...]:
         return tuple(float(v) for v in values)

@@ -109,3 +109,9 @@
   unit: s
   origin: assumed
   note: "study setting"
+- key: budget.max_points
+  default: 2000000.0
+  unit: points
+  origin: assumed
+  budget: true
+  note: "cost budget, not a model input: estimated time steps x DOF over all runs (cases, convergence, sweep, stability, single-DOF car); a larger estimate is refused at validation"

@@ -4,8 +4,9 @@
 :class:`Inputs` (field names = config keys, option strings as enums) or raises
 :class:`~vibreport.config.ConfigError` naming the full key path, e.g.
 ``feeder_bowl.plates.types.thick.thickness_m``. Imports no numpy, scipy, numba,
-matplotlib or pandas. (The sizes -- inventory, ``time_response.n_points``,
-``frf.n_points`` -- have no cost estimate and budget key yet.)
+matplotlib or pandas. Every size a user can set (the plate sets searched,
+``frf.n_points``, ``time_response.n_points`` and ``t_step_s``) has a share of the
+cost estimate :func:`costs`, checked against ``budget.max_points``.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from dataclasses import dataclass
 from enum import StrEnum
 from typing import Any
 
-from vibreport.config import ConfigError
+from vibreport.config import ConfigError, Cost, check_costs
 
 STUDY_ID = "feeder_bowl"
 PLATE_TYPES = ("thick", "thin")
@@ -249,9 +250,36 @@ def _check(cfg: dict[str, Any]) -> None:
 
 
 
+def costs(cfg: dict[str, Any]) -> list[Cost]:
+    """Cost estimate of every size a user can set: grid points computed (and tabulated).
+
+    Plate sets searched x (per-set work + structural dampings; the damping and
+    start-up lists are short by the schema, maxItems), frequency-response
+    points x curves, time-grid points x figure sets, start-up steps x 51 (the
+    fine peak grid) x damping cases.
+    """
+    k = STUDY_ID
+    sr, tr, fr = cfg["search"], cfg["time_response"], cfg["frf"]
+    asm = cfg["assumed_not_from_source"]
+    n_sets = ((sr["n_thick"][1] - sr["n_thick"][0] + 1)
+              * (sr["n_thin"][1] - sr["n_thin"][0] + 1))
+    n_named = len(cfg["configurations"])
+    n_start = tr["startup_t_end_s"] / tr["t_step_s"] + 1  # the start-up grid starts at 0
+    return [
+        Cost(f"{k}.search.n_thick[1]", sr["n_thick"][1],
+             n_sets * (100 + len(asm["zeta_structural"]))),
+        Cost(f"{k}.frf.n_points", fr["n_points"], 2 * fr["n_points"] * (n_named + 4)),
+        Cost(f"{k}.time_response.n_points", tr["n_points"], tr["n_points"] * (n_named + 4)),
+        Cost(f"{k}.time_response.t_step_s", tr["t_step_s"],
+             51 * n_start * (1 + len(asm["zeta_startup"])), "inverse"),
+    ]
+
+
 def parse(cfg: dict[str, Any]) -> Inputs:
     """The typed inputs of a ``feeder_bowl`` section; :class:`ConfigError` if unusable."""
     _check(cfg)
+    check_costs(costs(cfg), cfg["budget"]["max_points"], f"{STUDY_ID}.budget.max_points",
+                what="points")
     b, pl, ex, a = cfg["bowl"], cfg["plates"], cfg["excitation"], cfg["air_damping"]
     co, tr, se, fr = cfg["constraint"], cfg["time_response"], cfg["search"], cfg["frf"]
     asm = cfg["assumed_not_from_source"]

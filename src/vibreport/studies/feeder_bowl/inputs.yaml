@@ -52,3 +52,9 @@
 - {key: assumed_not_from_source.drive_frequency_alt_Hz, default: 120.0, unit: Hz, origin: assumed, note: "an electromagnet on unrectified 60 Hz mains pulls twice per cycle"}
 - {key: assumed_not_from_source.design_margin, default: 0.1, unit: "-", origin: assumed, note: "margin requirement of the alternative (robust) choice"}
 - {key: assumed_not_from_source.robustness_step, default: 0.01, unit: "-", origin: assumed, note: "relative input change of the tornado chart"}
+- key: budget.max_points
+  default: 2000000.0
+  unit: points
+  origin: assumed
+  budget: true
+  note: "cost budget, not a model input: estimated grid points: plate sets searched, frequency-response and time-grid points, start-up steps; a larger estimate is refused at validation"

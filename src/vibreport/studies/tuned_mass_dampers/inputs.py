@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from vibreport.config import ConfigError
+from vibreport.config import ConfigError, Cost, check_costs
 
 P = "tuned_mass_dampers"  #: key-path prefix of error messages
 MG = 1e-3  #: milli-g in units of g
@@ -390,6 +390,29 @@ def _build(cfg: dict[str, Any]) -> Inputs:
     )
 
 
+#: an optimum (Fig. 3 rows, optimum_mu_values) costs about as much as this many chart points
+OPTIMUM_POINTS = 2000
+
+
+def chart_costs(cfg: dict[str, Any]) -> list[Cost]:
+    """Cost estimate of the chart sizes (the Monte Carlo has :func:`estimate_cost`).
+
+    Chart points: Fig. 2 ``n_f`` x curves, Fig. 3 ``n_zeta2`` x curves, and one
+    optimisation per ``optimum_mu_values`` entry, counted as
+    :data:`OPTIMUM_POINTS` points each (20 000 entries took 115 s); the curve
+    lists are short by the schema (maxItems).
+    """
+    lc = cfg["linear_charts"]
+    f2, f3 = lc["fig2"], lc["fig3"]
+    return [
+        Cost(f"{P}.linear_charts.fig2.n_f", f2["n_f"], f2["n_f"] * len(f2["zeta2_values"])),
+        Cost(f"{P}.linear_charts.fig3.n_zeta2", f3["n_zeta2"],
+             f3["n_zeta2"] * len(f3["mu_values"]) + OPTIMUM_POINTS * len(f3["mu_values"])),
+        Cost(f"{P}.linear_charts.optimum_mu_values", lc["optimum_mu_values"],
+             OPTIMUM_POINTS * len(lc["optimum_mu_values"])),
+    ]
+
+
 def parse(cfg: dict[str, Any]) -> Inputs:
     """The typed inputs of a ``tuned_mass_dampers`` section; :class:`ConfigError` if unusable.
 
@@ -461,6 +484,8 @@ def parse(cfg: dict[str, Any]) -> Inputs:
         _need(lock < scan["aref_mg"], f"simulation.optimisation_scans.fig6_Fr.values[{i}]", v,
               f"no slip: locks the TMD at a_ref = {scan['aref_mg']:g} milli-g "
               f"(slip needs a_ref > {lock:.3g} milli-g)")
+    check_costs(chart_costs(cfg), cfg["budget"]["max_points"], f"{P}.budget.max_points",
+                what="points")
     cost = estimate_cost(inp)
     total = sum(cost.values())
     budget = float(sim["max_sample_steps"])

@@ -366,3 +366,9 @@
   unit: '-'
   origin: assumed
   note: scan ranges around the source optima
+- key: budget.max_points
+  default: 1000000.0
+  unit: points
+  origin: assumed
+  budget: true
+  note: "cost budget, not a model input: estimated chart points of Figs 2 and 3 plus 2000 per optimum (the Monte Carlo has simulation.max_sample_steps); a larger estimate is refused at validation"

@@ -1,0 +1,129 @@
+"""Interrupted and deleted studies are rebuilt by a plain rerun, byte for byte (slow).
+
+Each test works on its own copy of a built tree (results and Snakemake's
+metadata included), damages it as a user or a crash would, reruns plain
+`snakemake --cores 2` (after `--unlock` where a kill left the lock) and compares
+every CSV, SVG, MD, HTML and JSON file with the uninterrupted build.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import subprocess
+import time
+
+import pytest
+from wf_helpers import SNAKEMAKE, checksums, edit_config, planned_rules, smk
+
+pytestmark = [pytest.mark.slow, pytest.mark.workflow]
+
+
+@pytest.fixture(scope="module")
+def reference(built):
+    smk(built, "--cores", "2")  # the shared tree back at the defaults (a no-op if it is)
+    assert planned_rules(built) == set()
+    return built, checksums(built / "results")
+
+
+def _copy_built(built, tmp_path):
+    wd = tmp_path / "wd"
+    shutil.copytree(built, wd, symlinks=True)
+    return wd
+
+
+def _rerun_and_compare(wd, expected):
+    stale = wd / "results" / ".removed_study.partial"
+    stale.mkdir(parents=True, exist_ok=True)  # a leftover of some earlier kill
+    smk(wd, "--cores", "2")
+    got = checksums(wd / "results")
+    assert got.keys() == expected.keys()
+    assert [k for k in got if got[k] != expected[k]] == []
+    assert not list((wd / "results").glob(".*.partial"))
+    assert planned_rules(wd) == set()
+
+
+@pytest.mark.parametrize(("study", "sig"), [
+    ("tuned_mass_dampers", signal.SIGKILL),
+    ("feeder_bowl", signal.SIGINT),
+])
+def test_interrupted_forced_rebuild_is_rebuilt_byte_identical(reference, tmp_path, study, sig):
+    built, expected = reference
+    wd = _copy_built(built, tmp_path)
+    partial = wd / "results" / f".{study}.partial"
+    proc = subprocess.Popen([*SNAKEMAKE, "--cores", "2", "--forcerun", study], cwd=wd,
+                            start_new_session=True, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 300
+        while not (partial / "tables").exists():  # the study has started writing
+            assert proc.poll() is None, "the run ended before it could be interrupted"
+            assert time.monotonic() < deadline, "the study never started"
+            time.sleep(0.02)
+        os.killpg(proc.pid, sig)
+    finally:
+        proc.wait(timeout=120)
+    assert not (wd / "results" / study).exists()  # Snakemake removed the old output
+    if sig == signal.SIGKILL:
+        smk(wd, "--unlock")
+    assert {study, "report", "checks", "all"} <= planned_rules(wd)
+    _rerun_and_compare(wd, expected)
+
+
+def test_deleted_study_is_rebuilt_byte_identical(reference, tmp_path):
+    built, expected = reference
+    wd = _copy_built(built, tmp_path)
+    shutil.rmtree(wd / "results" / "central_difference")
+    assert planned_rules(wd) == {"central_difference", "report", "checks", "all"}
+    _rerun_and_compare(wd, expected)
+
+    # disabling a study removes its page: the report folder holds the current pages only
+    edit_config(wd, lambda c: c["feeder_bowl"].update(enabled=False))
+    smk(wd, "--cores", "2")
+    pages = sorted(p.name for p in (wd / "results" / "report").iterdir())
+    assert pages == ["central_difference.html", "index.html", "report.md",
+                     "tuned_mass_dampers.html"]
+    assert "feeder_bowl" not in (wd / "results" / "checks_passed.txt").read_text()
+
+
+def test_yaml_errors_stop_the_workflow_with_line_and_key(reference, tmp_path):
+    built, expected = reference
+    wd = _copy_built(built, tmp_path)
+    path = wd / "config" / "config.yaml"
+    original = path.read_text()
+    for old, new, message in [
+        ("  enabled: true\n", "  enabled: true\n  enabled: false\n",
+         ("vibreport: config error at central_difference.enabled: duplicate key 'enabled' in "
+          "config/config.yaml (lines 12 and 13)")),
+        ("omega: 12.5", "omega: [12.5", "vibreport: config error at config/config.yaml, line"),
+        ("record_s: 1800.0", "record_s: .inf",
+         "vibreport: config error at tuned_mass_dampers.simulation.record_s: Infinity is not"),
+    ]:
+        path.write_text(original.replace(old, new, 1))
+        proc = smk(wd, "--cores", "2", check=False)
+        assert proc.returncode != 0
+        assert message in proc.stdout + proc.stderr
+    # YAML 1.2 float without a dot: accepted, same value, nothing to rerun
+    path.write_text(original.replace("max_sample_steps: 2.0e+9", "max_sample_steps: 2e9"))
+    assert planned_rules(wd) == set()
+    assert checksums(wd / "results") == expected
+
+
+def test_failed_job_leaves_no_report_pointing_at_missing_files(reference, tmp_path):
+    """A study job that fails (here: its scratch path is blocked by a file) withdraws the
+    report files that link into its missing results; fixing the cause and rerunning
+    restores the build byte for byte."""
+    built, expected = reference
+    wd = _copy_built(built, tmp_path)
+    blocker = wd / "results" / ".feeder_bowl.partial"
+    blocker.write_text("not a directory")
+    proc = smk(wd, "--cores", "2", "--forcerun", "feeder_bowl", check=False)
+    assert proc.returncode != 0
+    report = wd / "results" / "report"
+    assert not (wd / "results" / "feeder_bowl").exists()
+    assert sorted(p.name for p in report.iterdir()) == [
+        "central_difference.html", "tuned_mass_dampers.html"]
+    assert "vibreport: removed results/report/index.html" in proc.stdout + proc.stderr
+    blocker.unlink()
+    _rerun_and_compare(wd, expected)
