@@ -307,3 +307,19 @@ def test_checks_rule_fails_the_build_with_one_line_per_failed_check(tmp_path, ca
     smk.params.studies = ["good"]
     checks_from_snakemake(smk)
     assert flag.read_text() == "good: all checks pass\n"
+
+
+def test_cached_validation_replays_the_integer_conversion(default_config, repo, tmp_path):
+    """A config that passed before is not validated again, but still gets its ints."""
+    import copy
+
+    from vibreport.study import validate_config_cached
+
+    schema = repo / "config" / "schema.yaml"
+    first = copy.deepcopy(default_config)
+    first["feeder_bowl"]["frf"]["n_points"] = 3001.0
+    second = copy.deepcopy(first)
+    assert validate_config_cached(first, schema, tmp_path) is True
+    assert validate_config_cached(second, schema, tmp_path) is False  # the cached pass
+    for cfg in (first, second):
+        assert type(cfg["feeder_bowl"]["frf"]["n_points"]) is int
