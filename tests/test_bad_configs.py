@@ -21,6 +21,7 @@ from vibreport.study import validate_config
 
 NAN, INF = math.nan, math.inf
 CD, TMD, FB = "central_difference", "tuned_mass_dampers", "feeder_bowl"
+VM = "vehicle_models"
 DELETE = object()  #: remove the key instead of setting it
 
 # (dotted key, bad value, expected fragment); the message must also name the key
@@ -34,6 +35,9 @@ CASES = [
     (f"{CD}.sdof_car.zeta", [0.0, -INF], "must be a finite number"),
     (f"{FB}.excitation.frequency_Hz", INF, "must be a finite number"),
     (f"{FB}.frf.f_max_Hz", INF, "must be a finite number"),
+    (f"{VM}.road.sine.amplitude", NAN, "must be a finite number"),
+    (f"{VM}.budget.max_time_samples", -INF, "must be a finite number"),
+    (f"{VM}.road.bump.speeds_km_h", [10, 30, "fast\n"], "must not contain control characters"),
     (f"{TMD}.example_v2_250t.fO_Hz", NAN, "must be a finite number"),
     (f"{TMD}.simulation.warmup_s", INF, "must be a finite number"),
     (f"{TMD}.simulation.max_sample_steps", NAN, "must be a finite number"),
