@@ -15,6 +15,7 @@ import subprocess
 import time
 
 import pytest
+import yaml
 from wf_helpers import SNAKEMAKE, checksums, edit_config, planned_rules, smk
 
 pytestmark = [pytest.mark.slow, pytest.mark.workflow]
@@ -25,6 +26,11 @@ def reference(built):
     smk(built, "--cores", "2")  # the shared tree back at the defaults (a no-op if it is)
     assert planned_rules(built) == set()
     return built, checksums(built / "results")
+
+
+def _enabled(wd):
+    cfg = yaml.safe_load((wd / "config" / "config.yaml").read_text())
+    return [s for s, section in cfg.items() if section.get("enabled")]
 
 
 def _copy_built(built, tmp_path):
@@ -82,8 +88,8 @@ def test_deleted_study_is_rebuilt_byte_identical(reference, tmp_path):
     edit_config(wd, lambda c: c["feeder_bowl"].update(enabled=False))
     smk(wd, "--cores", "2")
     pages = sorted(p.name for p in (wd / "results" / "report").iterdir())
-    assert pages == ["central_difference.html", "index.html", "report.md",
-                     "tuned_mass_dampers.html"]
+    enabled = [s for s in _enabled(wd) if s != "feeder_bowl"]
+    assert pages == sorted(["index.html", "report.md", *(f"{s}.html" for s in enabled)])
     assert "feeder_bowl" not in (wd / "results" / "checks_passed.txt").read_text()
 
 
@@ -122,8 +128,8 @@ def test_failed_job_leaves_no_report_pointing_at_missing_files(reference, tmp_pa
     assert proc.returncode != 0
     report = wd / "results" / "report"
     assert not (wd / "results" / "feeder_bowl").exists()
-    assert sorted(p.name for p in report.iterdir()) == [
-        "central_difference.html", "tuned_mass_dampers.html"]
+    others = [s for s in _enabled(wd) if s != "feeder_bowl"]
+    assert sorted(p.name for p in report.iterdir()) == sorted(f"{s}.html" for s in others)
     assert "vibreport: removed results/report/index.html" in proc.stdout + proc.stderr
     blocker.unlink()
     _rerun_and_compare(wd, expected)
