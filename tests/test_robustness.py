@@ -157,7 +157,8 @@ def test_cli_missing_file_and_unknown_study(capsys, tmp_path, repo):
     assert code == 2 and "no such file" in err and err.count("\n") == 1
     code, _, err = _cli(capsys, "run", "nosuch", "--config", str(repo / "config" / "config.yaml"))
     assert code == 2 and err.startswith("vibreport: config error at nosuch:")
-    assert "unknown study; known studies: central_difference" in err and err.count("\n") == 1
+    assert "unknown study; known studies: " in err and "central_difference" in err
+    assert err.count("\n") == 1
 
 
 def test_cli_validate_checks_disabled_sections(capsys, cfg_file, repo):
