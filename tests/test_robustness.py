@@ -259,7 +259,7 @@ def test_failed_checks_one_line_each(tmp_path):
 def test_cli_run_with_failing_checks_exits_1(capsys, monkeypatch, tmp_path, repo):
     import vibreport.study
 
-    def fake_run(study, cfg, out):
+    def fake_run(study, cfg, out, **kw):
         _fake_study(out.parent, out.name, passed=(False,))
 
     monkeypatch.setattr(vibreport.study, "run_study", fake_run)
