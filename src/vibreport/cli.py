@@ -3,7 +3,7 @@
 ``vibreport validate [CONFIG]``
     validate a config file against ``config/schema.yaml`` and the studies' checks;
 ``vibreport run STUDY [--config CONFIG] [--configfile OVERLAY ...] [--quick] [--out DIR]``
-    run one study outside Snakemake;
+    run one study outside Snakemake (into ``DIR/STUDY/``);
 ``vibreport report [--results DIR] [--config CONFIG]``
     render the HTML and Markdown reports from existing study results.
 
@@ -130,28 +130,95 @@ def checks_from_snakemake(smk) -> None:
     Path(smk.output[0]).write_text("\n".join(summary) + "\n", encoding="utf-8")
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="vibreport", description=__doc__.split("\n\n")[0])
-    sub = parser.add_subparsers(dest="cmd", required=True)
-    p_val = sub.add_parser("validate", help="validate a config file")
-    p_val.add_argument("config", nargs="?", default="config/config.yaml")
-    p_val.add_argument("--schema", default="config/schema.yaml")
-    p_run = sub.add_parser("run", help="run one study without Snakemake")
-    p_run.add_argument("study")
-    p_run.add_argument("--config", default="config/config.yaml")
-    p_run.add_argument("--schema", default="config/schema.yaml")
-    p_run.add_argument("--out", default=None, help="default: results/<study>")
-    p_rep = sub.add_parser("report", help="render the reports from existing results")
-    p_rep.add_argument("--config", default="config/config.yaml")
+DESCRIPTION = """\
+Rerunnable engineering vibration studies from documented sources.
+
+Each study turns a thesis, paper or report into a computation that reproduces
+or explains every number the source prints, adds independent checks and writes
+tables, figures and a report (HTML pages and one Markdown file). The Snakemake
+workflow of the repository runs every study; these commands work on their own,
+from any folder, with the templates, default config and schema shipped in the
+package.
+"""
+
+EPILOG = """\
+examples:
+  vibreport run feeder_bowl --out somewhere/     # one study into somewhere/feeder_bowl/
+  vibreport report --results somewhere/          # somewhere/report/index.html, report.md
+  vibreport validate my_config.yaml              # check a config, run nothing
+"""
+
+_CONFIG_HELP = ("workflow config (YAML); default: ./config/config.yaml if it exists, "
+                "else the default config shipped with vibreport")
+
+
+def _default_config() -> Path:
+    """``./config/config.yaml`` in a checkout, else the packaged default config."""
+    from vibreport import resources
+
+    local = Path("config/config.yaml")
+    return local if local.is_file() else resources.default_config()
+
+
+def _parser() -> argparse.ArgumentParser:
+    from vibreport import __version__
+
+    fmt = argparse.RawDescriptionHelpFormatter
+    parser = argparse.ArgumentParser(prog="vibreport", description=DESCRIPTION, epilog=EPILOG,
+                                     formatter_class=fmt)
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    sub = parser.add_subparsers(dest="cmd", required=True, metavar="COMMAND")
+    schema_help = "JSON schema of the config; default: the schema shipped with vibreport"
+
+    p_val = sub.add_parser("validate", help="check a config file without running anything",
+                           description="Check a config against the schema and every enabled "
+                                       "study's own checks; print one line and exit 2 if "
+                                       "a value is not allowed.")
+    p_val.add_argument("config", nargs="?", default=None, help=_CONFIG_HELP)
+    p_val.add_argument("--schema", default=None, help=schema_help)
+
+    p_run = sub.add_parser("run", help="run one study without Snakemake",
+                           description="Run one study with its section of the config and "
+                                       "write its tables, figures, source comparison, checks "
+                                       "and manifest to OUT/STUDY/.")
+    p_run.add_argument("study", metavar="STUDY", help="study id, e.g. feeder_bowl")
+    p_run.add_argument("--config", default=None, help=_CONFIG_HELP)
+    p_run.add_argument("--schema", default=None, help=schema_help)
+    p_run.add_argument("--out", default="results",
+                       help="results folder; the study is written to OUT/STUDY/ "
+                            "(default: %(default)s)")
+
+    p_rep = sub.add_parser("report", help="render the reports from existing results",
+                           description="Render RESULTS/report/index.html, one page per study "
+                                       "and RESULTS/report/report.md from the study results "
+                                       "that exist in RESULTS; an enabled study without "
+                                       "results gets a 'not built' card.")
+    p_rep.add_argument("--config", default=None, help=_CONFIG_HELP)
+    p_rep.add_argument("--results", default="results",
+                       help="results folder holding one folder per study "
+                            "(default: %(default)s)")
+    p_rep.add_argument("--templates", default=None,
+                       help="page templates; default: the templates shipped with vibreport")
+    p_rep.add_argument("--schema", default=None, help=schema_help)
     for p in (p_val, p_run, p_rep):
         p.add_argument("--configfile", action="append", default=[], metavar="OVERLAY",
-                       help="merged over the config, as snakemake --configfile (repeatable)")
+                       help="merged over the config, as snakemake --configfile (repeatable; "
+                            "default: none)")
         p.add_argument("--quick", action="store_true",
-                       help="the quick build: --configfile config/quick.yaml")
-    p_rep.add_argument("--results", default="results")
-    p_rep.add_argument("--templates", default="templates")
-    p_rep.add_argument("--schema", default="config/schema.yaml")
-    args = parser.parse_args(argv)
+                       help="the quick build: --configfile quick.yaml beside the config "
+                            "(default: off)")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    from vibreport import resources
+
+    args = _parser().parse_args(argv)
+    # defaults: ./config/config.yaml in a checkout, else the files shipped with the package
+    args.config = str(Path(args.config) if args.config is not None else _default_config())
+    args.schema = str(args.schema or resources.schema())
+    if args.cmd == "report":
+        args.templates = str(args.templates or resources.templates())
     try:
         return _main(args)
     except ConfigError as err:
@@ -188,7 +255,7 @@ def _main(args) -> int:
         from vibreport.integrity import failed_checks
         from vibreport.study import run_study
 
-        out = Path(args.out or f"results/{args.study}")
+        out = Path(args.out) / args.study
         with _logging_to(None):
             run_study(args.study, config[args.study], out,
                       quick=reduced.get(args.study, []) if config.get("quick") else None)
@@ -202,7 +269,7 @@ def _main(args) -> int:
     studies = [s for s in config if s in available_studies() and config[s].get("enabled")]
     build_report(studies=studies, results_dir=Path(args.results),
                  out_dir=Path(args.results) / "report", template_dir=Path(args.templates),
-                 config=config)
+                 config=config, missing="card")
     return 0
 
 

@@ -446,13 +446,29 @@ def _md_study(c: dict[str, Any]) -> dict[str, Any]:
 
 
 def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, template_dir: Path,
-                 config: dict[str, Any], repo: Path | None = None) -> list[Path]:
+                 config: dict[str, Any], repo: Path | None = None,
+                 missing: str = "error") -> list[Path]:
     """Render ``index.html``, one ``<study>.html`` per study and ``report.md`` into ``out_dir``.
 
     Links to figures and CSV files are relative (``../<study>/...``), so the whole
     ``results/`` folder can be moved or uploaded as one artefact.
+
+    A study without results (no ``<results_dir>/<study>/manifest.json``) is an
+    error with ``missing="error"`` (the workflow, which built them all); with
+    ``missing="card"`` (``vibreport report``) the reports show what exists and
+    the index has a "not built" card for the rest. Studies keep their number
+    in ``studies`` either way.
     """
     from vibreport.integrity import prune_pages
+
+    if missing not in ("error", "card"):
+        raise ValueError(f"missing must be 'error' or 'card', not {missing!r}")
+    absent = [s for s in studies if not (results_dir / s / "manifest.json").is_file()]
+    if absent and missing == "error":
+        raise FileNotFoundError(f"no results for {', '.join(absent)} in {results_dir}")
+    numbers = {s: i + 1 for i, s in enumerate(studies)}
+    not_built = [{"id": s, "no": numbers[s]} for s in absent]
+    studies = [s for s in studies if s not in absent]
     from vibreport.study import package_versions
 
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -464,8 +480,7 @@ def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, templa
     written = []
     html_env = _page_env(template_dir, autoescape=True)
     md_env = _page_env(template_dir, autoescape=False)
-    contexts = [study_context(s, i + 1, results_dir, template_dir)
-                for i, s in enumerate(studies)]
+    contexts = [study_context(s, numbers[s], results_dir, template_dir) for s in studies]
     html_ctx = [{**c, "prose": c["prose"]["html"]} for c in contexts]
     md_ctx = [_md_study(c) for c in contexts]
     nav = [{"id": c["id"], "no": c["no"], "title": c["title"]} for c in html_ctx]
@@ -473,7 +488,8 @@ def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, templa
     quick = bool(config.get("quick")) or any(c["quick"] is not None for c in contexts)
     common = {"provenance": provenance, "nav": nav, "rel": "../", "statuses": STATUSES,
               "status_meaning": STATUS_MEANING, "kinds": KINDS, "kind_meaning": KIND_MEANING,
-              "quick_build": quick, "quick_banner": QUICK_BANNER}
+              "quick_build": quick, "quick_banner": QUICK_BANNER,
+              "not_built": not_built}
 
     index = out_dir / "index.html"
     index.write_text(html_env.get_template("index.html.j2").render(studies=html_ctx, **common),
