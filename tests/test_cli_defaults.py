@@ -65,3 +65,31 @@ def test_workflow_report_still_requires_every_study(default_results, tmp_path):
     with pytest.raises(FileNotFoundError, match="central_difference"):
         build_report(studies=["central_difference"], results_dir=tmp_path, out_dir=tmp_path / "r",
                      template_dir=resources.templates(), config={})
+
+
+def test_library_works_without_snakemake(tmp_path):
+    """numerics, studies and the report import with snakemake made unimportable."""
+    import subprocess
+    import sys
+
+    code = ("import sys; sys.modules['snakemake'] = None\n"
+            "import vibreport.cli, vibreport.report, vibreport.study, vibreport.config\n"
+            "from vibreport.studies import available_studies, load_study\n"
+            "[load_study(s) for s in available_studies()]\n"
+            "from vibreport.study import package_versions\n"
+            "print(package_versions()['vibreport'])\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         cwd=tmp_path, check=True).stdout
+    assert out.strip() == __version__
+
+
+def test_digest_hashes_the_imported_package():
+    """The rerun digest follows the code that runs: the package that is imported."""
+    from pathlib import Path
+
+    import vibreport
+    from vibreport import code_digest
+    from vibreport.studies import study_code_parts
+
+    parts = study_code_parts("feeder_bowl")
+    assert code_digest(*parts) == code_digest(*parts, root=Path(vibreport.__file__).parent)

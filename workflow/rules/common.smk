@@ -25,6 +25,23 @@ from vibreport.study import validate_config_cached
 _IMPORT_CACHE = Path(".snakemake") / "vibreport" / "imports.json"
 load_import_cache(_IMPORT_CACHE)
 
+# The code digests below hash the package that is imported. Development uses an
+# editable install (pip install -e), so that is this checkout's src/vibreport;
+# with a regular install edits under src/ would rerun nothing: say so.
+import vibreport as _vibreport
+
+_checkout_pkg = Path(workflow.basedir) / "src" / "vibreport"
+if (
+    _checkout_pkg.is_dir()
+    and Path(_vibreport.__file__).resolve().parent != _checkout_pkg.resolve()
+):
+    print(
+        f"vibreport: warning: the workflow imports {Path(_vibreport.__file__).parent}, "
+        f"not {_checkout_pkg}; edits under src/ take effect (and rerun studies) only "
+        "after a reinstall. Use `pip install -e .` for development.",
+        file=sys.stderr,
+    )
+
 try:
     validate_config_cached(
         config,
