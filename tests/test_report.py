@@ -54,7 +54,8 @@ def test_report_pages_numbering_math_and_escaping(toy_report):
     results, build = toy_report
     build()
     page = (results / "report" / "toy.html").read_text()
-    assert '<math xmlns="http://www.w3.org/1998/Math/MathML" display="block">' in page
+    assert '<math alttext="m\\ddot{x} + c\\dot{x} + kx = \\frac{F_0}{2}" ' in page  # TeX as alt text
+    assert 'display="block">' in page
     assert "<mfrac>" in page  # \frac survived the template
     assert '<span class="eqno">(1.1)</span>' in page
     assert '<a href="#figure-1-1">Figure 1.1</a>' in page
@@ -81,8 +82,8 @@ def test_report_links_resolve(toy_report):
     assert "../toy/figures/resp.svg" in links
     for link in links:
         assert (report / link).exists(), f"report.md links to missing {link}"
-    assert "$\\omega_n = \\sqrt{k/m}$" in md  # GitHub renders $...$
-    assert "\\qquad (1.1)" in md
+    assert "$`\\omega_n = \\sqrt{k/m}`$" in md  # GitHub's inline maths
+    assert "```math\nm\\ddot{x} + c\\dot{x} + kx = \\frac{F_0}{2} \\qquad (1.1)\n```" in md
 
 
 def test_report_is_byte_identical_on_rebuild(toy_report):

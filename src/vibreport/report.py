@@ -6,7 +6,8 @@ Each study's prose lives in its template section ``templates/studies/<id>.md.j2`
 Markdown with Jinja, rendered once per output format. In HTML, Markdown becomes
 HTML through markdown-it (raw HTML disabled, so config strings cannot inject
 markup) and LaTeX becomes MathML (latex2mathml), so equations render without
-network access; in Markdown, math stays ``$...$`` for GitHub.
+network access; in Markdown, maths takes GitHub's forms (``$`...`$`` inline,
+```` ```math ```` blocks).
 
 Numbering: studies are numbered 1..n in config order; figures, tables and
 equations are numbered within a study as ``Figure 2.3``, ``Table 2.1``,
@@ -24,6 +25,7 @@ import re
 import subprocess
 from collections import Counter
 from dataclasses import dataclass, field
+from html import escape as html_escape
 from pathlib import Path
 from typing import Any
 
@@ -32,6 +34,8 @@ import pandas as pd
 from latex2mathml.converter import convert as latex_to_mathml
 from markdown_it import MarkdownIt
 from markupsafe import Markup
+from mdit_py_plugins.amsmath import amsmath_plugin
+from mdit_py_plugins.dollarmath import dollarmath_plugin
 
 from vibreport.config import config_digest
 from vibreport.study import KIND_MEANING, KINDS, STATUS_MEANING, STATUSES
@@ -134,36 +138,35 @@ def anchor(kind: str, number: str) -> str:
 
 
 class _Prose:
-    """Renders a study's template section for one output format."""
+    r"""Renders a study's template section for one output format.
+
+    Templates write maths as ``$...$`` (inline) and ``{% call eq(name) %}...{% endcall %}``
+    (numbered display). For HTML, markdown-it parses the maths (mdit-py-plugins'
+    ``dollarmath`` and ``amsmath``) and latex2mathml renders it; for Markdown the
+    maths is rewritten in GitHub's forms, ``$`...`$`` and ```` ```math ```` blocks,
+    which GitHub's renderer leaves alone (no ``\,`` eaten, no ``_`` as emphasis).
+    """
 
     BLOCKS = ("decision", "purpose", "model", "discussion", "ambiguities")
 
     def __init__(self, env: jinja2.Environment, fmt: str, num: Numbering):
         self.env, self.fmt, self.num = env, fmt, num
-        self._placeholders: list[str] = []
-        self._md = MarkdownIt("commonmark", {"html": False, "typographer": False}).enable("table")
+        self._md = _html_markdown() if fmt == "html" else None
 
     # helpers visible in the template section
-    def _hold(self, html: str) -> str:
-        self._placeholders.append(html)
-        return f"@@VRP{len(self._placeholders) - 1}@@"
-
     def eq(self, name: str, latex: str | None = None, caller=None) -> str:
         """Numbered display equation; LaTeX as argument or as a ``{% call %}`` body."""
         if caller is not None:
             latex = caller()
         no = self.num.add("equations", name)
+        body = " ".join(latex.split())  # one line: no blank line can end the block
         if self.fmt == "md":
-            return f"\n\n$$\n{latex.strip()} \\qquad ({no})\n$$\n\n"
-        mathml = latex_to_mathml(latex.strip(), display="block")
-        return "\n" + self._hold(
-            f'<div class="equation" id="{anchor("eq", no)}">{mathml}'
-            f'<span class="eqno">({no})</span></div>') + "\n"
+            return f"\n\n```math\n{body} \\qquad ({no})\n```\n\n"
+        return f"\n\n$$\n{body}\n$$ ({no})\n\n"  # dollarmath: a labelled block
 
     def eqref(self, name: str) -> str:
         no = self.num.equations[name]
-        return f"({no})" if self.fmt == "md" else self._hold(
-            f'<a href="#{anchor("eq", no)}">({no})</a>')
+        return f"({no})" if self.fmt == "md" else f"[({no})](#{anchor('eq', no)})"
 
     def _ref(self, kind: str, word: str, name: str) -> str:
         book = getattr(self.num, kind)
@@ -171,8 +174,7 @@ class _Prose:
             raise KeyError(f"{word.lower()} {name!r} is not in the study's results")
         no = book[name]
         text = f"{word} {no}"
-        return text if self.fmt == "md" else self._hold(
-            f'<a href="#{anchor(word.lower(), no)}">{text}</a>')
+        return text if self.fmt == "md" else f"[{text}](#{anchor(word.lower(), no)})"
 
     def fig(self, name: str) -> str:
         return self._ref("figures", "Figure", name)
@@ -194,13 +196,75 @@ class _Prose:
         return out
 
     def _finish(self, text: str) -> str:
-        if self.fmt == "md" or not text:
-            return re.sub(r"\n{3,}", "\n\n", text)
-        text = _INLINE_MATH.sub(
-            lambda m: self._hold(latex_to_mathml(m.group(1), display="inline")), text)
-        html = self._md.render(text)
-        html = re.sub(r"<p>(@@VRP\d+@@)</p>", r"\1", html)
-        return re.sub(r"@@VRP(\d+)@@", lambda m: self._placeholders[int(m.group(1))], html)
+        if not text:
+            return text
+        if self.fmt == "md":
+            return re.sub(r"\n{3,}", "\n\n", gfm_math(text))
+        return self._md.render(text)
+
+
+def _mathml(latex: str, display: bool) -> str:
+    mathml = latex_to_mathml(latex.strip(), display="block" if display else "inline")
+    # the TeX source as the accessible text of the formula
+    alt = html_escape(" ".join(latex.split()), quote=True)
+    return mathml.replace("<math", f'<math alttext="{alt}"', 1)
+
+
+def _html_markdown() -> MarkdownIt:
+    """markdown-it for the prose: CommonMark + tables, no raw HTML, maths to MathML."""
+    md = MarkdownIt("commonmark", {"html": False, "typographer": False}).enable("table")
+    md.use(dollarmath_plugin, allow_labels=True, allow_space=False, allow_digits=True,
+           allow_blank_lines=False, label_normalizer=lambda label: label.strip())
+    md.use(amsmath_plugin)
+
+    def inline(self, tokens, idx, options, env):
+        return _mathml(tokens[idx].content, display=False)
+
+    def block(self, tokens, idx, options, env):
+        return f'<div class="equation">{_mathml(tokens[idx].content, display=True)}</div>\n'
+
+    def labelled(self, tokens, idx, options, env):
+        no = tokens[idx].info
+        return (f'<div class="equation" id="{anchor("eq", no)}">'
+                f'{_mathml(tokens[idx].content, display=True)}'
+                f'<span class="eqno">({html_escape(no)})</span></div>\n')
+
+    md.add_render_rule("math_inline", inline)
+    md.add_render_rule("math_inline_double", block)
+    md.add_render_rule("math_block", block)
+    md.add_render_rule("math_block_label", labelled)
+    md.add_render_rule("amsmath", block)
+    return md
+
+
+_FENCE = re.compile(r"^(```|~~~).*?^\1[ \t]*$", re.MULTILINE | re.DOTALL)
+_CODE_SPAN = re.compile(r"(`+).+?\1", re.DOTALL)
+
+
+def gfm_math(text: str) -> str:
+    """Inline ``$...$`` as GitHub's ``$`...`$`` (outside code); ``$$`` blocks as ```` ```math ````.
+
+    The rule for inline maths is dollarmath's as used for HTML: no space after the
+    opening or before the closing ``$``, no ``$`` escaped with a backslash.
+    """
+    def inline(chunk: str) -> str:
+        out, pos = [], 0
+        for m in _CODE_SPAN.finditer(chunk):
+            out.append(_INLINE_MATH.sub(lambda x: f"$`{x.group(1)}`$", chunk[pos:m.start()]))
+            out.append(m.group(0))
+            pos = m.end()
+        out.append(_INLINE_MATH.sub(lambda x: f"$`{x.group(1)}`$", chunk[pos:]))
+        return "".join(out)
+
+    text = re.sub(r"^\$\$\n(.*?)\n\$\$$", lambda m: f"```math\n{m.group(1)}\n```", text,
+                  flags=re.MULTILINE | re.DOTALL)
+    out, pos = [], 0
+    for m in _FENCE.finditer(text):
+        out.append(inline(text[pos:m.start()]))
+        out.append(m.group(0))
+        pos = m.end()
+    out.append(inline(text[pos:]))
+    return "".join(out)
 
 
 def _prose_env(template_dir: Path) -> jinja2.Environment:
