@@ -84,3 +84,20 @@ def test_maths_survives_githubs_renderer(report_md):
     rest = re.sub(r"\$<code>.*?</code>\$|<pre.*?</pre>|<code>.*?</code>", "", html,
                   flags=re.DOTALL)
     assert "$" not in rest
+
+
+def test_html_pages_accessibility_basics(report_md):
+    path, _, _ = report_md
+    for page in sorted(path.parent.glob("*.html")):
+        html = page.read_text(encoding="utf-8")
+        assert html.count("<main>") == 1 and html.count("</main>") == 1, page.name
+        # every table scrolls in its own box (prose tables too), never the page
+        assert html.count("<table") == html.count('<div class="tablewrap"><table'), page.name
+        maths = re.findall(r"<math\b[^>]*>", html)
+        assert all('alttext="' in m for m in maths), page.name
+        imgs = re.findall(r"<img\b[^>]*>", html)
+        assert all(re.search(r'width="\d+" height="\d+"', i) for i in imgs), page.name
+        if page.name != "index.html":
+            assert maths and imgs
+            # every numbered data table has its caption as <caption>
+            assert html.count("<caption><b>Table ") >= 3

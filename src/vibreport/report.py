@@ -234,6 +234,11 @@ def _html_markdown() -> MarkdownIt:
     md.add_render_rule("math_block", block)
     md.add_render_rule("math_block_label", labelled)
     md.add_render_rule("amsmath", block)
+    # prose tables scroll inside their own box on a narrow screen, like the data tables
+    md.add_render_rule("table_open", lambda self, tokens, idx, options, env:
+                       '<div class="tablewrap"><table>\n')
+    md.add_render_rule("table_close", lambda self, tokens, idx, options, env:
+                       "</table></div>\n")
     return md
 
 
@@ -379,6 +384,21 @@ def _checks_view(checks: pd.DataFrame) -> dict[str, Any]:
             "tightest": tightest}
 
 
+_SVG_SIZE = re.compile(r'<svg[^>]*?\swidth="([\d.]+)pt"\s+height="([\d.]+)pt"')
+
+
+def _svg_size(path: Path) -> dict[str, int]:
+    """CSS pixel ``width`` and ``height`` of a matplotlib SVG (for the ``<img>`` attributes)."""
+    try:
+        head = path.read_text(encoding="utf-8")[:2000]
+    except OSError:
+        return {"width": 0, "height": 0}
+    m = _SVG_SIZE.search(head)
+    if not m:
+        return {"width": 0, "height": 0}
+    return {"width": round(float(m.group(1)) * 4 / 3), "height": round(float(m.group(2)) * 4 / 3)}
+
+
 def study_context(study_id: str, study_no: int, results_dir: Path,
                   template_dir: Path) -> dict[str, Any]:
     """Everything one study's page and Markdown section show, read once for both.
@@ -425,7 +445,7 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
                        "n_columns": n_columns})
     figures = [{**f, "number": num.figures[f["name"]], "svg": prefix + f["svg"],
                 "png": prefix + f["png"] if f.get("png") else None,
-                "data": [prefix + d for d in f["data"]]}
+                "data": [prefix + d for d in f["data"]], **_svg_size(root / f["svg"])}
                for f in manifest["figures"]]
     view = _comparison_view(comparison)
     inputs = [{**i, "value_text": fmt_number(i["value"]),
