@@ -1,9 +1,101 @@
 # Software environment of every rule, used only with `--sdm conda`.
-# The default route (README) is a pip install of this repository into a venv.
+# The pins are those of requirements/lock.txt (requirements/refresh.py writes both),
+# so a conda build runs the same stack as CI. The default route (README) is a pip
+# install of this repository into a venv.
 channels:
   - conda-forge
 dependencies:
-  - python>=3.11
+  - python=3.11
   - pip
   - pip:
+      - annotated-types==0.8.0
+      - argparse-dataclass==2.0.0
+      - attrs==26.1.0
+      - black==26.12.0
+      - build==1.6.1
+      - certifi==2026.10.19.post1
+      - cffi==2.1.1
+      - charset-normalizer==3.5.3
+      - click==8.5.1
+      - cmarkgfm==2025.10.22
+      - conda-inject==1.3.2
+      - ConfigArgParse==1.10.2
+      - connection_pool==0.0.3
+      - contourpy==1.3.3
+      - cycler==0.12.1
+      - docutils==0.22.4
+      - dpath==2.2.0
+      - execnet==2.1.2
+      - fastjsonschema==2.22.3
+      - fonttools==4.69.1
+      - gitdb==4.0.12
+      - GitPython==3.2.1
+      - greenlet==3.5.6
+      - humanfriendly==10.1
+      - idna==3.22
+      - immutables==0.21
+      - iniconfig==2.3.1
+      - Jinja2==3.1.6
+      - jsonschema-specifications==2025.9.1
+      - jsonschema==4.26.0
+      - jupyter_core==5.9.1
+      - kiwisolver==1.5.1
+      - latex2mathml==3.81.1
+      - llvmlite==0.50.0
+      - markdown-it-py==4.3.0
+      - MarkupSafe==3.0.4
+      - matplotlib==3.11.2
+      - mdit-py-plugins==0.7.0
+      - mdurl==0.1.2
+      - mypy_extensions==1.2.0
+      - nbformat==5.11.1
+      - numba==0.68.1
+      - numpy==2.4.6
+      - packaging==25.0
+      - pandas==3.1.2
+      - pathspec==1.1.1
+      - pillow==13.0.0
+      - platformdirs==4.14.10
+      - pluggy==1.7.0
+      - psutil==7.2.2
+      - PuLP==3.3.2
+      - pycparser==3.12
+      - pydantic==2.14.4
+      - pydantic_core==2.50.5
+      - Pygments==2.21.0
+      - pyparsing==3.3.3
+      - pyproject_hooks==1.3.3
+      - pytest-xdist==3.9.0
+      - pytest==9.2.0
+      - python-dateutil==4.0.0
+      - pytokens==0.4.1
+      - PyYAML==6.0.4
+      - referencing==0.37.0
+      - requests==2.34.2
+      - rpds-py==2026.9.1
+      - ruff==0.17.7
+      - scipy==1.17.1
+      - shfmt-py==4.2.0
+      - smart_open==7.7.1
+      - smmap==5.0.3
+      - snakefmt==2.1.0
+      - snakemake-interface-common==1.23.0
+      - snakemake-interface-executor-plugins==9.4.0
+      - snakemake-interface-logger-plugins==2.1.0
+      - snakemake-interface-report-plugins==1.3.0
+      - snakemake-interface-scheduler-plugins==2.0.2
+      - snakemake-interface-storage-plugins==4.4.1
+      - snakemake==9.27.1
+      - SQLAlchemy==2.0.59
+      - sqlmodel==0.0.37
+      - tabulate==0.10.0
+      - tenacity==9.2.1
+      - throttler==1.2.3
+      - traitlets==5.16.1
+      - typing-inspection==0.4.5
+      - typing_extensions==4.16.0
+      - tzdata==2026.6
+      - urllib3==2.8.0
+      - wrapt==2.5.2
+      - yte==1.9.4
       - -e ../..
