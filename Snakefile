@@ -23,6 +23,11 @@ config.clear()
 config.update(VIBREPORT_CONFIG)
 
 
+# `snakemake --report`: run times and each study's figures and source comparison;
+# the product report is results/report/ (README).
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 
 

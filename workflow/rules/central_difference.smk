@@ -8,7 +8,7 @@
 rule central_difference:
     """Examples 1 and 2 by central difference, exact reference, stability, convergence."""
     output:
-        directory("results/central_difference"),
+        study_output("central_difference"),
     log:
         "logs/central_difference.log",
     benchmark:

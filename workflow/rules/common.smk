@@ -81,6 +81,21 @@ def study_params(study):
     }
 
 
+def study_output(study):
+    """The output of a study's rule: its results folder, tagged for `snakemake --report`.
+
+    The built-in report shows the figures, the source comparison and the checks,
+    with a caption (workflow/report/study.rst) pointing to the product report.
+    """
+    return report(
+        directory(f"results/{study}"),
+        patterns=["figures/{name}.svg", "{name,source_comparison|checks}.csv"],
+        caption="../report/study.rst",
+        category=study,
+        labels={"study": study, "result": "{name}"},
+    )
+
+
 def report_templates():
     """Templates the report depends on: the page templates and each enabled study's section."""
     pages = sorted(str(p) for p in Path("templates").glob("*.j2"))

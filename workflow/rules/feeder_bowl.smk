@@ -8,7 +8,7 @@
 rule feeder_bowl:
     """Torsional 1-DOF feeder bowl: source chain, plate-set search, damping, stress, robustness."""
     output:
-        directory("results/feeder_bowl"),
+        study_output("feeder_bowl"),
     log:
         "logs/feeder_bowl.log",
     benchmark:

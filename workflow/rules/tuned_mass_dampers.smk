@@ -50,7 +50,7 @@ rule tuned_mass_dampers:
     input:
         shards=tmd_shards.workflow_files(config["tuned_mass_dampers"], TMD_PLAN),
     output:
-        directory("results/tuned_mass_dampers"),
+        study_output("tuned_mass_dampers"),
     log:
         "logs/tuned_mass_dampers.log",
     benchmark:
