@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import shutil
+from pathlib import Path
 
 import pytest
 
@@ -31,10 +32,19 @@ def test_every_option_has_help_with_its_default():
 
 
 def test_packaged_resources_are_the_workflows(repo):
-    # in a checkout (editable install) the package reads the workflow's own folders
-    assert resources.templates() == repo / "templates"
-    assert resources.default_config() == repo / "config" / "config.yaml"
-    assert resources.schema() == repo / "config" / "schema.yaml"
+    import vibreport
+
+    if Path(vibreport.__file__).resolve().parent == (repo / "src" / "vibreport").resolve():
+        # editable install: the package reads the workflow's own folders
+        assert resources.templates() == repo / "templates"
+        assert resources.default_config() == repo / "config" / "config.yaml"
+        assert resources.schema() == repo / "config" / "schema.yaml"
+    # either way the files are the workflow's (a wheel's copies are made at build time)
+    assert resources.default_config().read_bytes() == (repo / "config/config.yaml").read_bytes()
+    assert resources.schema().read_bytes() == (repo / "config/schema.yaml").read_bytes()
+    for tpl in (repo / "templates").rglob("*.j2"):
+        packaged = resources.templates() / tpl.relative_to(repo / "templates")
+        assert packaged.read_bytes() == tpl.read_bytes()
 
 
 def test_validate_from_an_unrelated_folder(tmp_path, monkeypatch, capsys):
@@ -85,8 +95,6 @@ def test_library_works_without_snakemake(tmp_path):
 
 def test_digest_hashes_the_imported_package():
     """The rerun digest follows the code that runs: the package that is imported."""
-    from pathlib import Path
-
     import vibreport
     from vibreport import code_digest
     from vibreport.studies import study_code_parts
