@@ -60,7 +60,11 @@ def test_report_renders_what_exists(default_results, tmp_path, monkeypatch):
     assert main(["report", "--results", "somewhere"]) == 0
     report = results / "report"
     index = (report / "index.html").read_text(encoding="utf-8")
-    assert index.count('class="card not-built"') == 2
+    from vibreport.config import load_yaml
+
+    config = load_yaml(resources.default_config())
+    enabled = [s for s in config if isinstance(config[s], dict) and config[s].get("enabled")]
+    assert index.count('class="card not-built"') == len(enabled) - 1
     assert "vibreport run central_difference" in index
     assert 'href="feeder_bowl.html"' in index and not (report / "central_difference.html").exists()
     md = (report / "report.md").read_text(encoding="utf-8")

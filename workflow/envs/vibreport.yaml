@@ -22,6 +22,7 @@ dependencies:
       - ConfigArgParse==1.10.2
       - connection_pool==0.0.3
       - contourpy==1.3.3
+      - control==0.10.2
       - cycler==0.12.1
       - docutils==0.22.4
       - dpath==2.2.0

@@ -8,7 +8,7 @@
 rule vehicle_models:
     """Vehicle ride models M1-M5, PID rig, ISO 2631 comfort on ISO 8608 roads."""
     output:
-        directory("results/vehicle_models"),
+        study_output("vehicle_models"),
     log:
         "logs/vehicle_models.log",
     benchmark:
