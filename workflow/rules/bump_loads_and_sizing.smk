@@ -8,7 +8,7 @@
 rule bump_loads_and_sizing:
     """Bump loads and suspension sizing: the design chain three ways, quarter car, spring search."""
     output:
-        directory("results/bump_loads_and_sizing"),
+        study_output("bump_loads_and_sizing"),
     log:
         "logs/bump_loads_and_sizing.log",
     benchmark:

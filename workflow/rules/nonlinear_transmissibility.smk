@@ -8,7 +8,7 @@
 rule nonlinear_transmissibility:
     """Energy vs harmonic-balance linearization, prescribed-force roots, time domain, multi-harmonic balance."""
     output:
-        directory("results/nonlinear_transmissibility"),
+        study_output("nonlinear_transmissibility"),
     log:
         "logs/nonlinear_transmissibility.log",
     benchmark:
