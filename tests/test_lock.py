@@ -29,8 +29,10 @@ def lock(repo) -> dict[str, str]:
 
 def test_lock_pins_every_requirement_within_pyproject(repo, lock):
     project = tomllib.loads((repo / "pyproject.toml").read_text(encoding="utf-8"))["project"]
-    reqs = [*project["dependencies"], *(r for extra in project["optional-dependencies"].values()
-                                        for r in extra)]
+    extras = project["optional-dependencies"]
+    # the locked environment is `pip install -e ".[dev]"`: dev, test and workflow
+    reqs = [*project["dependencies"], *(r for name in ("workflow", "test", "dev")
+                                        for r in extras[name])]
     assert len(lock) >= 30
     for text in reqs:
         req = Requirement(text)
