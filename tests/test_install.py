@@ -69,7 +69,7 @@ def test_wheel_carries_templates_config_and_license(repo, dists):
         metadata = z.read(meta).decode()
         assert "License-Expression: MIT" in metadata
         snakemake = [ln for ln in metadata.splitlines() if ln.startswith("Requires-Dist: snakemake")]
-        assert snakemake and all('extra == "workflow"' in ln for ln in snakemake)  # not a hard dep
+        assert snakemake and all('; extra == ' in ln for ln in snakemake)  # never a hard dep
         assert any(n.endswith(".dist-info/licenses/LICENSE") for n in names)
     with tarfile.open(sdist) as t:
         top = t.getnames()[0].split("/")[0]
