@@ -25,10 +25,12 @@ def _peaks(cfg, per_period, band_hi, n, kind, p, aref, cal="gaussian"):
     c = copy.deepcopy(cfg)
     c["simulation"].update(dt_per_period=per_period, n_samples=n, batch_size=min(n, 20),
                            force_band_over_OmegaO=[0.0, band_hi])
-    run = mc.run_case(tin.parse(c), "fig6")
+    inp = tin.parse(c)
+    run = mc.run_case(inp, "fig6")
     d = ch.Damper(kind, 0.98, p)
     sc = np.full(n, run.scale_for(cal, aref))
-    st = simulate(ch.primary(run.sys), d.tmd_spec(run.sys), run.forces, run.grid.dt,
+    forces = mc.case_forces(inp, "fig6")
+    st = simulate(ch.primary(run.sys), d.tmd_spec(run.sys), forces, run.grid.dt,
                   run.grid.n_warm, None, sc)
     if cal == "gaussian":
         return np.sqrt(np.mean(st.sigma_1**2)), np.sqrt(np.mean(st.sigma_r**2))
