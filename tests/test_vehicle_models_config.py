@@ -160,4 +160,7 @@ def test_unstable_or_physical_rig_runs_through(cfg, tmp_path, change):
     assert checks.passed.all()
     comp = pd.read_csv(tmp_path / "vehicle_models" / "source_comparison.csv",
                        keep_default_na=False)
-    assert "not_applicable" in set(comp.status)
+    if "ki" in change:  # the printed gains depend on ki
+        assert "not_applicable" in set(comp.status)
+    else:  # no printed value depends on the plant form (the coefficients are c/m, k/m)
+        assert "not_applicable" not in set(comp.status)
