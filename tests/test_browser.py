@@ -47,8 +47,11 @@ def test_page_screenshot_shows_content(built, tmp_path, page, min_span_px):
     assert ink.mean() > 0.01
     rows_with_ink = np.flatnonzero(ink.any(axis=1))
     assert rows_with_ink.max() - rows_with_ink.min() > min_span_px
-    keep = Path(built / "results" / "report" / f"screenshot_{page}.png")
-    shutil.copy(shot, keep)  # left next to the report for a person to look at
+    # kept beside the built tree for a person to look at; not in results/report, which
+    # holds exactly the report's pages (other tests compare its listing and bytes)
+    keep = Path(built / "screenshots" / f"screenshot_{page}.png")
+    keep.parent.mkdir(exist_ok=True)
+    shutil.copy(shot, keep)
 
 
 def test_study_page_dom_has_math_tables_and_figures(built, tmp_path):
