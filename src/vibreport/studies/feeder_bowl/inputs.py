@@ -16,6 +16,7 @@ from enum import StrEnum
 from typing import Any
 
 from vibreport.config import ConfigError, Cost, check_costs
+from vibreport.study import get_path
 
 STUDY_ID = "feeder_bowl"
 PLATE_TYPES = ("thick", "thin")
@@ -161,13 +162,6 @@ def _err(key: str, value: Any, allowed: str) -> ConfigError:
     return ConfigError(f"{STUDY_ID}.{key}", value, allowed)
 
 
-def _get(cfg: dict[str, Any], key: str) -> Any:
-    node = cfg
-    for part in key.split("."):
-        node = node[part]
-    return node
-
-
 def _check(cfg: dict[str, Any]) -> None:
     """Checks the schema cannot express (also repeats the sign checks for direct callers).
 
@@ -188,13 +182,13 @@ def _check(cfg: dict[str, Any]) -> None:
                 "assumed_not_from_source.robustness_step"]
     positive += [f"plates.types.{t}.thickness_m" for t in PLATE_TYPES]
     for key in positive:
-        v = _get(cfg, key)
+        v = get_path(cfg, key)
         if isinstance(v, bool) or not isinstance(v, int | float) or not v > 0:
             raise _err(key, v, "must be a number > 0")
     inv = {}
     for t in PLATE_TYPES:
         key = f"plates.types.{t}.inventory"
-        v = _get(cfg, key)
+        v = get_path(cfg, key)
         if isinstance(v, bool) or not isinstance(v, int) or v < 0:
             raise _err(key, v, "must be an integer >= 0 (plates in stock)")
         inv[t] = v

@@ -14,6 +14,7 @@ from enum import StrEnum
 import numpy as np
 
 from vibreport.config import ConfigError
+from vibreport.study import get_path
 
 P = "nonlinear_transmissibility"
 
@@ -225,19 +226,10 @@ def _err(key: str, value, allowed: str):
 
 
 def _pos(cfg: dict, key: str) -> float:
-    v = cfg
-    for part in key.split("."):
-        v = v[part]
+    v = get_path(cfg, key)
     if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) or v <= 0:
         _err(key, v, "must be a finite number > 0")
     return float(v)
-
-
-def _get(cfg: dict, key: str):
-    v = cfg
-    for part in key.split("."):
-        v = v[part]
-    return v
 
 
 def _power(value, key: str) -> float:
