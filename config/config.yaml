@@ -562,6 +562,7 @@ nonlinear_transmissibility:
                            r: [0.5, 1.0, 2.0], criteria: [energy, harmonic_balance]}
     reference: {method: DOP853, rtol: 1.0e-10, atol: 1.0e-15, cases: [T2, T12, T20]}
     max_periods_budget: 1.5e+6        # worst case: runs x max_periods
+    n_shards: 1                       # shard jobs of the time-domain lanes (1: all in the study's job); results identical for any value
   multi_harmonic:
     n_harmonics: [1, 2, 4, 8, 16]    # odd harmonics kept: 1, 3, ..., 2 n_h - 1 (strictly increasing)
     td_check_omega: [30.0, 45.0]     # rad/s: time-domain runs on every path below the primary resonance

@@ -1608,7 +1608,7 @@ properties:
       time_domain:
         type: object
         additionalProperties: false
-        required: [rtol, atol, regularization_rel, regularization_check_rel, steady_state_tol, max_periods, samples_per_period, points, sweep, unstable_start_omega, prescribed_X_overlay, reference, max_periods_budget]
+        required: [rtol, atol, regularization_rel, regularization_check_rel, steady_state_tol, max_periods, samples_per_period, points, sweep, unstable_start_omega, prescribed_X_overlay, reference, max_periods_budget, n_shards]
         properties:
           rtol: {type: number}
           atol: {type: number}
@@ -1657,6 +1657,7 @@ properties:
               atol: {$ref: "#/$defs/positive"}
               cases: {type: array, items: {type: string, pattern: "^T[0-9]+$"}}
           max_periods_budget: {type: number, description: "budget: runs x max_periods"}
+          n_shards: {type: integer, minimum: 1, description: "Shard jobs of the time-domain lanes (contiguous batches of about equal run count); results are identical for any value."}
       multi_harmonic:
         type: object
         additionalProperties: false

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import copy
 import importlib.util
-import itertools
 import re
 import shutil
 
@@ -65,14 +64,6 @@ def test_merged_shards_are_bit_identical(default_config, reference, tmp_path, n_
         mem = simulation.monte_carlo(inp, lin)
         pd.testing.assert_frame_equal(mem.table, ref.table, check_exact=True)
         pd.testing.assert_frame_equal(mem.scan_df, ref.scan_df, check_exact=True)
-
-
-def test_shard_rows_cover_every_sample_once():
-    for n, k in ((7, 1), (7, 3), (7, 7), (100, 6), (10000, 50)):
-        rows = [shards.shard_rows(n, k, i) for i in range(k)]
-        assert rows[0][0] == 0 and rows[-1][1] == n
-        assert all(a[1] == b[0] for a, b in itertools.pairwise(rows))
-        assert max(b - a for a, b in rows) - min(b - a for a, b in rows) <= 1
 
 
 def test_plan_phase2_tasks_need_their_case_none(default_config):

@@ -140,6 +140,7 @@ class TimeDomain:
     prescribed_X_overlay: Overlay
     reference: Reference
     max_periods_budget: float
+    n_shards: int = 1  #: shard jobs of the lanes (:mod:`.shards`); results do not depend on it
 
 
 @dataclass(frozen=True)
@@ -437,9 +438,16 @@ def _parse_td(c: dict, extra_runs: int = 0) -> TimeDomain:
                  f"must be a case id T1 ... T{n_cases} (upper bound; ids follow the roots)")
     reference = Reference(str(ref["method"]), float(ref["rtol"]), float(ref["atol"]), ref_cases)
     budget = float(c["max_periods_budget"])
+    ns = c["n_shards"]
+    if isinstance(ns, bool) or not isinstance(ns, int) or ns < 1:
+        _err(f"{k}.n_shards", ns, "must be an integer >= 1")
     td = TimeDomain(float(c["rtol"]), float(c["atol"]), float(c["regularization_rel"]),
                     float(c["regularization_check_rel"]), float(c["steady_state_tol"]), int(mp),
-                    int(sp), tuple(points), sweep, uso, overlay, reference, budget)
+                    int(sp), tuple(points), sweep, uso, overlay, reference, budget, ns)
+    lanes = td_lanes_upper_bound(td) + extra_runs  # + multi_harmonic.td_check_omega runs
+    if ns > lanes:
+        _err(f"{k}.n_shards", ns, f"must be at most {lanes}, the most time-domain lanes this "
+             "config can have (a sweep direction is one lane)")
     runs = td_runs_upper_bound(td) + extra_runs  # + multi_harmonic.td_check_omega runs
     cost = runs * td.max_periods
     if cost > budget:
@@ -463,6 +471,11 @@ def td_runs_upper_bound(td: TimeDomain) -> int:
     overlay = len(o.n) * len(o.r) * len(o.criteria)
     return (2 * len(td.points) + n_reg + 2 * td.sweep.max_points() + len(td.unstable_start_omega)
             + overlay)
+
+
+def td_lanes_upper_bound(td: TimeDomain) -> int:
+    """Worst-case number of lanes (independent runs; each sweep direction is one lane)."""
+    return td_runs_upper_bound(td) - 2 * td.sweep.max_points() + 2
 
 
 def _parse_mh(c: dict) -> MultiHarmonic:

@@ -190,6 +190,11 @@
   unit: "-"
   origin: assumed
   note: "budget: runs x max_periods (worst case)"
+- key: time_domain.n_shards
+  default: 1
+  unit: '-'
+  origin: assumed
+  note: "shard jobs of the time-domain lanes (contiguous batches of about equal run count; a sweep is one lane); computational only: every table and figure is bit-identical for any value"
 - key: multi_harmonic.n_harmonics
   default: [1, 2, 4, 8, 16]
   unit: "-"

@@ -16,12 +16,9 @@ def execute(inp: Inputs, out) -> None:
     wn = transmissibility.fig39_table(inp)
     bb = transmissibility.backbone_accuracy()
     fr, folds = forced.roots_table(inp)
-    sw = inp.time_domain.sweep
-    hb_folds = folds[(folds.criterion == "harmonic_balance") & (folds.m == sw.m)
-                     & (folds.n == sw.n) & (folds.damper == str(sw.damper))
-                     & (folds.P_N == sw.P)].w_rad_s.tolist()
-    plan = time_domain.plan(inp, hb_folds)
-    td = time_domain.tables(plan, time_domain.simulate(inp, plan))
+    plan = time_domain.plan(inp, time_domain.sweep_hb_folds(inp, folds))
+    td = time_domain.tables(plan, time_domain.simulate_all(inp, plan,
+                                                           shards=getattr(out, "shards", None)))
     mh, mh_folds, solved = multi_harmonic.paths(inp)
     mh_td = multi_harmonic.at_points(solved, pd.concat([td["time_domain"], td["td_mh_check"]],
                                                        ignore_index=True))

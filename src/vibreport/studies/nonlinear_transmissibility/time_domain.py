@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -11,6 +12,7 @@ from scipy import integrate
 
 from vibreport.numerics import periodic_response as pr
 from vibreport.numerics import power_law as pl
+from vibreport.shards import weighted_rows
 
 from .inputs import Criterion, Inputs
 from .transmissibility import system
@@ -48,6 +50,33 @@ def _tr(s, X, w, criterion):
 class Plan:
     lanes: list
     tags: list  # (kind, info) per lane
+
+
+def sweep_hb_folds(inp: Inputs, folds: pd.DataFrame | None = None) -> list[float]:
+    """The sweep case's harmonic-balance fold frequencies (rad/s), where the sweep refines.
+
+    Read from ``folds`` (the folds table of :func:`.forced.roots_table`) or, without
+    it (a shard job), by the same computation for the sweep case alone: the same
+    numbers, and none if the sweep case is not among ``forced_response.cases``.
+    """
+    sw = inp.time_domain.sweep
+    if folds is not None:
+        return folds[(folds.criterion == str(HB)) & (folds.m == sw.m) & (folds.n == sw.n)
+                     & (folds.damper == str(sw.damper)) & (folds.P_N == sw.P)].w_rad_s.tolist()
+    f = inp.forced_response
+    out = []
+    for case in f.cases:
+        if (case.m, case.n, case.damper) != (sw.m, sw.n, sw.damper) or HB not in f.criteria:
+            continue
+        s = system(inp, case.m, case.n, case.damper)
+        for P in case.P:
+            if P != sw.P:
+                continue
+            r = pl.forced_roots(s, P, f.omega, HB, decades=f.decades, samples=f.samples)
+            if np.any(r.count > 1):
+                out += [float(fo["w"]) for fo in pl.folds(s, P, f.omega, HB, roots=r,
+                                                          decades=f.decades, samples=f.samples)]
+    return out
 
 
 def plan(inp: Inputs, hb_folds: list[float]) -> Plan:
@@ -123,10 +152,34 @@ def plan(inp: Inputs, hb_folds: list[float]) -> Plan:
     return Plan(lanes, tags)
 
 
-def simulate(inp: Inputs, p: Plan):
+def lane_rows(p: Plan, n_shards: int, k: int) -> tuple[int, int]:
+    """Lanes ``a..b-1`` of shard ``k``: contiguous, about equal numbers of runs per shard."""
+    return weighted_rows([len(lane) for lane in p.lanes], n_shards, k)
+
+
+def simulate(inp: Inputs, p: Plan, rows: tuple[int, int] | None = None) -> list[pr.Runs]:
+    """The steady states of lanes ``rows = (a, b)`` (default: every lane)."""
     td = inp.time_domain
-    return pr.simulate_lanes(p.lanes, rtol=td.rtol, atol=td.atol, tol=td.steady_state_tol,
+    a, b = (0, len(p.lanes)) if rows is None else rows
+    if a == b:
+        return []
+    return pr.simulate_lanes(p.lanes[a:b], rtol=td.rtol, atol=td.atol, tol=td.steady_state_tol,
                              max_periods=td.max_periods, samples=td.samples_per_period)
+
+
+def simulate_all(inp: Inputs, p: Plan, shards: Path | None = None) -> list[pr.Runs]:
+    """Every lane's steady state, bit-identical for any ``time_domain.n_shards``.
+
+    ``shards``: the folder of the shard jobs' results (:mod:`.shards`), merged; without
+    it, with ``n_shards > 1`` the batches run one after the other here. Every lane is
+    integrated on its own, so how the lanes are batched changes no bit.
+    """
+    if shards is not None:
+        from .shards import from_files
+
+        return from_files(inp, p, Path(shards))
+    k_all = inp.time_domain.n_shards
+    return [r for k in range(k_all) for r in simulate(inp, p, lane_rows(p, k_all, k))]
 
 
 def tables(p: Plan, res) -> dict[str, pd.DataFrame]:
@@ -228,4 +281,5 @@ def case_run(inp: Inputs, p: Plan, case: str) -> dict | None:
     return None
 
 
-__all__ = ["Plan", "case_run", "jumps", "plan", "reference_solve", "simulate", "tables"]
+__all__ = ["Plan", "case_run", "jumps", "lane_rows", "plan", "reference_solve", "simulate",
+           "simulate_all", "sweep_hb_folds", "tables"]

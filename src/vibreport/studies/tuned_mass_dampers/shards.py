@@ -2,7 +2,7 @@
 
 With ``simulation.n_shards = K > 1`` the workflow runs every :class:`Task` (a
 case's no-TMD run, each of its dampers, each optimisation scan) as ``K`` shard
-jobs, each over a contiguous batch of samples (:func:`shard_rows`); the study's
+jobs, each over a contiguous batch of samples (:func:`vibreport.shards.shard_rows`); the study's
 own job then merges them (:func:`from_files`) and does the rest as before. A
 sample's forces come from its own block of the one random stream
 (:func:`vibreport.numerics.monte_carlo.synthesize_unit_forces` with ``rows``)
@@ -25,6 +25,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
+
+from vibreport.shards import save_npz, shard_file, shard_files, shard_rows
 
 from .inputs import CASES, SCANS, Inputs, calibrations, case_levels
 
@@ -67,11 +69,6 @@ def tasks(inp: Inputs) -> list[Task]:
     return out
 
 
-def shard_rows(n_samples: int, n_shards: int, k: int) -> tuple[int, int]:
-    """Samples ``a..b-1`` of shard ``k`` of ``n_shards`` (contiguous, sizes differ by <= 1)."""
-    return k * n_samples // n_shards, (k + 1) * n_samples // n_shards
-
-
 def n_combos(inp: Inputs, task: Task) -> int:
     """Lane combinations of a task (calibration x level, or calibration x scan value)."""
     n_cal = len(calibrations(inp.simulation))
@@ -80,10 +77,6 @@ def n_combos(inp: Inputs, task: Task) -> int:
     if task.scan is not None:
         return n_cal * len(inp.simulation.optimisation_scans[task.scan].values)
     return n_cal * len(case_levels(inp, task.case))
-
-
-def shard_file(folder: Path | str, task: str, k: int) -> Path:
-    return Path(folder) / task / f"{k}.npz"
 
 
 def plan(inp: Inputs) -> dict[str, list[str]]:
@@ -126,8 +119,6 @@ def run_shard(inp: Inputs, task_name: str, k: int, folder: Path,
 
     A phase-2 shard reads the case's no-TMD shards from ``folder`` first.
     """
-    import numpy as np
-
     from .simulation import new_case_run, run_task
 
     n_shards = inp.simulation.n_shards if n_shards is None else n_shards
@@ -137,13 +128,8 @@ def run_shard(inp: Inputs, task_name: str, k: int, folder: Path,
         run.none_stats = from_files(inp, folder, n_shards)(_task(inp, f"{task.case}-none"), run)
     rows = shard_rows(inp.simulation.n_samples, n_shards, k)
     st = run_task(inp, task, run, rows)
-    path = shard_file(folder, task.name, k)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(".partial.npz")
-    np.savez(tmp, max_x1=st.max_x1, max_xr=st.max_xr, sigma_1=st.sigma_1, sigma_r=st.sigma_r,
-             n_steps=st.n_steps)
-    tmp.replace(path)
-    return path
+    return save_npz(shard_file(folder, task.name, k), max_x1=st.max_x1, max_xr=st.max_xr,
+                    sigma_1=st.sigma_1, sigma_r=st.sigma_r, n_steps=st.n_steps)
 
 
 # --------------------------------------------------------------------------- the workflow's view
@@ -163,5 +149,4 @@ def workflow_plan(cfg: dict) -> dict[str, list[str]]:
 
 def workflow_files(cfg: dict, task_names) -> list[str]:
     """The shard files of ``task_names`` (every shard of each) under :data:`FOLDER`."""
-    k_all = cfg["simulation"]["n_shards"]
-    return [str(shard_file(FOLDER, t, k)) for t in task_names for k in range(k_all)]
+    return shard_files(FOLDER, task_names, cfg["simulation"]["n_shards"])

@@ -31,6 +31,7 @@ from vibreport.numerics.monte_carlo import (
     system_matrices,
 )
 from vibreport.numerics.random_vibration import band_variance
+from vibreport.shards import shard_rows
 
 from .chain import Damper, damper_of, primary
 from .inputs import (
@@ -45,7 +46,7 @@ from .inputs import (
     case_levels,
     system_of,
 )
-from .shards import Task, n_combos, shard_rows, tasks
+from .shards import Task, n_combos, tasks
 
 METHOD = {"sample_max": "mean_of_sample_max", "gaussian": "gaussian_peak_factor"}
 
