@@ -72,20 +72,24 @@ class HBProblem:
 
 
 class _Cache:
+    """The AFT matrices of a problem, built once (a continuation calls ``residual`` ~10^4 times)."""
+
     def __init__(self, prob: HBProblem):
         self.p = prob
         self.E, self.dE = prob.basis()
         self.k2 = prob.k2()
         self.f = prob.fext()
+        self.proj = 2.0 / prob.N * self.E.T  #: forward DFT onto the kept harmonics
+        self.K2 = np.diag(self.k2)
 
     def residual(self, q, w):
-        p = self.p
-        x, v = self.E @ q, w * (self.dE @ q)
+        p, proj = self.p, self.proj
+        dq = self.dE @ q
+        x, v = self.E @ q, w * dq
         f, fx, fv = p.force(x, v)
-        proj = 2.0 / p.N * self.E.T
         R = -p.M * w * w * self.k2 * q + proj @ f - self.f
-        Jq = -p.M * w * w * np.diag(self.k2) + proj @ (fx[:, None] * self.E + w * fv[:, None] * self.dE)
-        Jw = -2 * p.M * w * self.k2 * q + proj @ (fv * (self.dE @ q))
+        Jq = -p.M * w * w * self.K2 + proj @ (fx[:, None] * self.E + w * fv[:, None] * self.dE)
+        Jw = -2 * p.M * w * self.k2 * q + proj @ (fv * dq)
         return R, Jq, Jw
 
 
@@ -188,28 +192,37 @@ def continue_path(prob: HBProblem, q0, w0: float, w_end: float, *, q_scale: floa
     sc = np.r_[np.full(len(q), q_scale), ws]
     y = np.r_[q, w0] / sc
 
-    def aug(yv):
-        R, Jq, Jw = cache.residual(yv[:-1] * sc[:-1], yv[-1] * sc[-1])
-        J = np.hstack([Jq * sc[:-1][None, :], (Jw * sc[-1])[:, None]]) / prob.P
-        return R / prob.P, J, Jq
+    nq, scq, sw = len(q), sc[:-1], sc[-1]
+    e_last = np.zeros(nq + 1)
+    e_last[-1] = 1.0
 
-    def tangent(J, t_prev):
-        A = np.vstack([J, t_prev[None, :]])
-        t = np.linalg.solve(A, np.r_[np.zeros(J.shape[0]), 1.0])
+    def aug(yv, t_row):
+        """``R/P`` and the bordered Jacobian ``[dR/dy / P; t_row]`` (one array, no copies)."""
+        R, Jq, Jw = cache.residual(yv[:-1] * scq, yv[-1] * sw)
+        A = np.empty((nq + 1, nq + 1))
+        A[:-1, :-1] = Jq * scq[None, :]
+        A[:-1, -1] = Jw * sw
+        A[:-1] /= prob.P
+        A[-1] = t_row
+        return R / prob.P, A, Jq
+
+    def tangent(A):
+        t = np.linalg.solve(A, e_last)
         return t / np.linalg.norm(t)
 
-    R, J, Jq = aug(y)
-    t = tangent(J, np.r_[np.zeros(len(q)), 1.0])
+    R, A, Jq = aug(y, e_last)
+    t = tangent(A)
     ws_out, qs_out, dets = [w0], [q.copy()], [np.sign(np.linalg.det(Jq))]
     steps, complete = 0, False
+    F = np.empty(nq + 1)
     while steps < max_steps:
         steps += 1
         yp = y + ds * t
         yc, conv, its = yp.copy(), False, 0
         for its in range(1, newton_max + 1):  # noqa: B007
-            R, J, Jq = aug(yc)
-            F = np.r_[R, t @ (yc - yp)]
-            A = np.vstack([J, t[None, :]])
+            R, A, Jq = aug(yc, t)
+            F[:-1] = R
+            F[-1] = t @ (yc - yp)
             dy = np.linalg.solve(A, -F)
             yc = yc + dy
             if np.linalg.norm(dy) < tol * max(1.0, np.linalg.norm(yc)):
@@ -220,8 +233,8 @@ def continue_path(prob: HBProblem, q0, w0: float, w_end: float, *, q_scale: floa
             if ds < ds_min:
                 break
             continue
-        R, J, Jq = aug(yc)
-        t_new = tangent(J, t)
+        R, A, Jq = aug(yc, t)
+        t_new = tangent(A)
         y, t = yc, t_new
         ws_out.append(y[-1] * sc[-1])
         qs_out.append(y[:-1] * sc[:-1])
