@@ -9,22 +9,28 @@ Reports
    period to the same steady-state tolerance, the way spec 2.7 describes it), at a
    tolerance chosen for equal accuracy: both are compared with a tight DOP853 reference
    (rtol 1e-12) started from the compiled steady state, and the error of X_1 is printed;
-3. optionally (``--study``) the wall and CPU time of the whole study at the default config.
+3. optionally (``--study``) the wall and CPU time of the whole study at the default config;
+4. optionally (``--stages``) the CPU time of each compute stage of the pipeline (median of
+   three; no tables, no figures).
 
-Usage: ``python benchmarks/bench_nonlinear_transmissibility.py [--naive-rtol 1e-9] [--study]``
+Usage: ``python benchmarks/bench_nonlinear_transmissibility.py [--naive-rtol 1e-9] [--study]
+[--stages]``
 """
 
 from __future__ import annotations
 
 import argparse
 import copy
+import statistics
 import tempfile
 import time
 from pathlib import Path
 
 from vibreport.config import load_yaml
-from vibreport.studies.nonlinear_transmissibility import inputs
+from vibreport.studies.nonlinear_transmissibility import forced, inputs
+from vibreport.studies.nonlinear_transmissibility import multi_harmonic as mhm
 from vibreport.studies.nonlinear_transmissibility import time_domain as tdm
+from vibreport.studies.nonlinear_transmissibility import transmissibility as tm
 from vibreport.study import run_study
 
 REPO = Path(__file__).resolve().parents[1]
@@ -35,6 +41,7 @@ def main() -> None:
     ap.add_argument("--naive-rtol", type=float, default=1e-9)
     ap.add_argument("--naive-method", default="DOP853")
     ap.add_argument("--study", action="store_true")
+    ap.add_argument("--stages", action="store_true")
     args = ap.parse_args()
     cfg = load_yaml(REPO / "config" / "config.yaml")["nonlinear_transmissibility"]
     inp = inputs.parse(copy.deepcopy(cfg))
@@ -78,6 +85,32 @@ def main() -> None:
                       Path(tmp) / "nonlinear_transmissibility")
             print(f"whole study: {time.perf_counter() - t0:.1f} s wall, "
                   f"{time.process_time() - c0:.1f} s CPU")
+    if args.stages:
+        stages(inp)
+
+
+def stages(inp) -> None:
+    """CPU seconds of each compute stage (median of three; the kernels are warm)."""
+    plan = tdm.plan(inp, [115.5385, 208.1480])
+    work = {
+        "transmissibility.table": lambda: tm.table(inp),
+        "transmissibility.summaries": lambda: tm.summaries(inp),
+        "forced.roots_table": lambda: forced.roots_table(inp),
+        "forced.trust_map": lambda: forced.trust_map(inp),
+        "time_domain.plan": lambda: tdm.plan(inp, [115.5385, 208.1480]),
+        "time_domain.simulate": lambda: tdm.simulate(inp, plan),
+        "multi_harmonic.paths": lambda: mhm.paths(inp),
+    }
+    total = 0.0
+    for name, f in work.items():
+        ts = []
+        for _ in range(3):
+            c0 = time.process_time()
+            f()
+            ts.append(time.process_time() - c0)
+        total += statistics.median(ts)
+        print(f"stage {name:28s} {statistics.median(ts):6.3f} s CPU")
+    print(f"stages total {total:.2f} s CPU")
 
 
 if __name__ == "__main__":
