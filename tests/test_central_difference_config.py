@@ -113,8 +113,9 @@ def _small(cfg):
 
 
 def _run(cfg, out):
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setattr("vibreport.plotting.save_figure", lambda fig, stem: None)
+    with pytest.MonkeyPatch.context() as mp:  # no figure files (the saver works in-process)
+        mp.setenv("VIBREPORT_FIGURE_WORKERS", "0")
+        mp.setattr("vibreport.plotting.save_figure", lambda *args: None)
         return run_study(P, cfg, out)
 
 

@@ -257,8 +257,9 @@ class StudyOutput:
     _comparison: list[dict[str, Any]] = field(default_factory=list)
     _checks: list[dict[str, Any]] = field(default_factory=list)
     _compared: set[str] = field(default_factory=set)
-    #: wall time spent saving figures (SVG + PNG), for the log; never written to results
-    figure_seconds: float = 0.0
+    #: saves the figures (:class:`vibreport.plotting.FigureSaver`); ``None``: one that
+    #: saves them in this process, made on the first figure
+    saver: Any = None
 
     def __post_init__(self) -> None:
         if self.inputs is None:
@@ -395,17 +396,16 @@ class StudyOutput:
     def figure(self, name: str, fig, caption: str, *, data: list[str] | None = None) -> None:
         """Write ``figures/<name>.svg`` and ``.png``; ``data`` names the tables behind it.
 
-        A quick build writes the SVG only (the PNG costs as much again); its pages
-        link no PNG.
+        The figure is taken as it is now and saved by :attr:`saver` (in a worker
+        process, while the study goes on); :meth:`finish` waits for it. A quick
+        build writes the SVG only (the PNG costs as much again); its pages link no PNG.
         """
-        from vibreport.plotting import save_figure
+        if self.saver is None:
+            from vibreport.plotting import FigureSaver
 
-        t0 = time.perf_counter()
-        if self.is_quick:
-            save_figure(fig, self.root / "figures" / name, ("svg",))
-        else:
-            save_figure(fig, self.root / "figures" / name)
-        self.figure_seconds += time.perf_counter() - t0
+            self.saver = FigureSaver(workers=0)
+        self.saver.submit(fig, self.root / "figures" / name,
+                          ("svg",) if self.is_quick else ("svg", "png"))
         self._figures.append({"name": name, "caption": caption,
                               "svg": f"figures/{name}.svg",
                               "png": None if self.is_quick else f"figures/{name}.png",
@@ -417,6 +417,8 @@ class StudyOutput:
 
         from vibreport.tables import write_csv
 
+        if self.saver is not None:
+            self.saver.close()  # every figure is on disk before anything reads them
         missing = sorted(set(self.printed) - self._compared)
         if missing:
             raise ValueError(f"{self.info.id}: printed values without a comparison: {missing}")
@@ -556,7 +558,7 @@ def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path,
     (:attr:`StudyOutput.shards`). Returns the manifest written to ``outdir/manifest.json``.
     """
     from vibreport import code_digest
-    from vibreport.plotting import style_context
+    from vibreport.plotting import FigureSaver, style_context
     from vibreport.studies import load_study, study_code_parts
 
     t_start = time.perf_counter()
@@ -568,15 +570,21 @@ def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path,
         shutil.rmtree(tmp)
     tmp.mkdir(parents=True)
     try:
-        out = StudyOutput(module.STUDY, cfg, tmp, quick=None if quick is None else list(quick),
-                          shards=None if shards is None else Path(shards))
-        with style_context():  # every figure of the study gets the project style
-            module.run(cfg, out)
-        manifest = out.finish(code=code_digest(*study_code_parts(study_id)))
+        # the saver's worker processes start now and save figures while the study computes
+        with FigureSaver() as saver:
+            out = StudyOutput(module.STUDY, cfg, tmp,
+                              quick=None if quick is None else list(quick),
+                              shards=None if shards is None else Path(shards), saver=saver)
+            with style_context():  # every figure of the study gets the project style
+                module.run(cfg, out)
+            t_wait = time.perf_counter()
+            manifest = out.finish(code=code_digest(*study_code_parts(study_id)))
+            t_wait = time.perf_counter() - t_wait
         # benchmarks/bench_study_compute.py reads this line from logs/<study>.log
-        log.info("timing %s: %.3f s total, %.3f s saving %d figures (%s)", study_id,
-                 time.perf_counter() - t_start, out.figure_seconds, len(out._figures),
-                 "SVG" if out.is_quick else "SVG+PNG")
+        log.info("timing %s: %.3f s total, %.3f s saving %d figures (%s), CPU time in %d "
+                 "worker process(es) and this one; %.3f s finishing", study_id,
+                 time.perf_counter() - t_start, saver.cpu_seconds, saver.count,
+                 "SVG" if out.is_quick else "SVG+PNG", saver.workers, t_wait)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise

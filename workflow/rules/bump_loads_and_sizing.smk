@@ -13,6 +13,7 @@ rule bump_loads_and_sizing:
         "logs/bump_loads_and_sizing.log",
     benchmark:
         "results/benchmarks/bump_loads_and_sizing.tsv"
+    priority: 30  # one core, about 6 s; job order: workflow/rules/common.smk
     conda:
         "../envs/vibreport.yaml"
     params:

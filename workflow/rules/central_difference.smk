@@ -13,6 +13,7 @@ rule central_difference:
         "logs/central_difference.log",
     benchmark:
         "results/benchmarks/central_difference.tsv"
+    priority: 20  # one core, about 5 s; job order: workflow/rules/common.smk
     conda:
         "../envs/vibreport.yaml"
     params:

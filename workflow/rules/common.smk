@@ -67,6 +67,15 @@ QUICK_KEYS = (
 )
 
 
+# Job order. Each study rule has a `priority:`: the jobs that take both cores
+# (threads: 2) first, then the single-core jobs longest first, so that a 2-core
+# build keeps both cores busy to its end (longest processing time first). The
+# ILP scheduler maximises the summed priority of the jobs it starts together, so
+# a two-thread job's priority exceeds the sum of any two single-core ones. The
+# job times behind the numbers are in benchmarks/README.md; a new study's rule
+# takes a priority by its job time (a missing one means 0, last).
+
+
 def study_params(study):
     """Params of a study's job, which are its own config section and its code digest.
 

@@ -13,6 +13,7 @@ rule feeder_bowl:
         "logs/feeder_bowl.log",
     benchmark:
         "results/benchmarks/feeder_bowl.tsv"
+    priority: 10  # one core, about 4 s; job order: workflow/rules/common.smk
     conda:
         "../envs/vibreport.yaml"
     params:

@@ -50,6 +50,7 @@ rule nonlinear_transmissibility:
         "logs/nonlinear_transmissibility.log",
     benchmark:
         "results/benchmarks/nonlinear_transmissibility.tsv"
+    priority: 100  # two threads, about 14 s; job order: workflow/rules/common.smk
     conda:
         "../envs/vibreport.yaml"
     threads: 2

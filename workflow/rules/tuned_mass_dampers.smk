@@ -55,6 +55,7 @@ rule tuned_mass_dampers:
         "logs/tuned_mass_dampers.log",
     benchmark:
         "results/benchmarks/tuned_mass_dampers.tsv"
+    priority: 200  # two threads, about 8 s; job order: workflow/rules/common.smk
     conda:
         "../envs/vibreport.yaml"
     threads: 2

@@ -13,6 +13,7 @@ rule vehicle_models:
         "logs/vehicle_models.log",
     benchmark:
         "results/benchmarks/vehicle_models.tsv"
+    priority: 40  # one core, about 12 s; job order: workflow/rules/common.smk
     conda:
         "../envs/vibreport.yaml"
     params:

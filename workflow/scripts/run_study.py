@@ -2,4 +2,7 @@
 
 from vibreport.cli import run_from_snakemake
 
-run_from_snakemake(snakemake)  # noqa: F821  (injected by Snakemake)
+# The guard matters: the study's figure workers are spawned processes, which
+# import this file again (as __mp_main__) and must not run the study.
+if __name__ == "__main__":
+    run_from_snakemake(snakemake)  # noqa: F821  (injected by Snakemake)

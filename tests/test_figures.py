@@ -1,0 +1,127 @@
+"""Saving figures: one layout pass, worker processes, the same bytes either way."""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import pickle
+
+import numpy as np
+import pytest
+from matplotlib.ticker import FuncFormatter
+
+from vibreport.plotting import (
+    FigureSaver,
+    figure_workers,
+    new_figure,
+    save_figure,
+    unpickle_figure,
+)
+
+
+def _figure(unpicklable: bool = False):
+    fig, (a, b) = new_figure(1, 2, figsize=(6.4, 3.0))
+    t = np.linspace(0.0, 2.0, 400)
+    a.plot(t, np.sin(2 * np.pi * t), label="x(t)")
+    a.set(xlabel="time t (s)", ylabel="displacement x (m)", title="Response")
+    a.legend()
+    b.loglog(t[1:], 1 / t[1:], label="1/t")
+    b.set(xlabel="frequency f (Hz)", ylabel=r"$|H|$ (-)")
+    if unpicklable:
+        b.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    return fig
+
+
+def _digests(folder):
+    return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.iterdir())}
+
+
+def test_same_bytes_with_and_without_workers(tmp_path):
+    """Every figure is saved from its unpickled copy, so the worker count changes no byte."""
+    results = {}
+    for workers in (0, 2):
+        out = tmp_path / str(workers)
+        with FigureSaver(workers) as saver:
+            for k in range(3):
+                saver.submit(_figure(), out / f"f{k}", ("svg", "png"))
+        assert saver.count == 3 and saver.cpu_seconds > 0
+        results[workers] = _digests(out)
+    assert len(results[0]) == 6
+    assert results[0] == results[2]
+
+
+def test_unpickled_figure_saves_to_the_original_bytes(tmp_path):
+    """matplotlib restores transform links keyed by the old process's ids; without the
+    re-keying in unpickle_figure about one save in 30 differed (garbage-collector timing)."""
+    import gc
+
+    save_figure(_figure(), tmp_path / "orig", ("png",))
+    original = (tmp_path / "orig.png").read_bytes()
+    blob = pickle.dumps(_figure())
+    for k in range(20):
+        fig = unpickle_figure(blob)
+        gc.collect()  # what made the stale links show
+        save_figure(fig, tmp_path / f"copy{k}", ("png",))
+        assert (tmp_path / f"copy{k}.png").read_bytes() == original, f"copy {k}"
+
+
+def test_unpicklable_figure_is_saved_in_process(tmp_path):
+    fig = _figure(unpicklable=True)
+    with pytest.raises((pickle.PicklingError, AttributeError, TypeError)):
+        pickle.dumps(fig)
+    with FigureSaver(1) as saver:
+        saver.submit(fig, tmp_path / "lam", ("svg",))
+    assert (tmp_path / "lam.svg").stat().st_size > 1000
+
+
+def test_later_changes_to_a_submitted_figure_do_not_count(tmp_path):
+    fig = _figure()
+    with FigureSaver(1) as saver:
+        saver.submit(fig, tmp_path / "a", ("svg",))
+        fig.axes[0].set_title("changed after submit")
+    with FigureSaver(0) as saver:
+        saver.submit(_figure(), tmp_path / "b", ("svg",))
+    assert (tmp_path / "a.svg").read_bytes() == (tmp_path / "b.svg").read_bytes()
+
+
+def test_worker_error_names_the_figure(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("a file where a folder should be")
+    saver = FigureSaver(1)
+    saver.submit(_figure(), blocker / "sub" / "fig", ("svg",))
+    with pytest.raises(RuntimeError, match=r"^saving figure .*/file/sub/fig failed: "):
+        saver.close()
+
+
+def test_one_layout_pass_keeps_the_tight_bounding_box():
+    """The frozen layout and one bounding box give the image savefig's tight bbox gives."""
+    from PIL import Image
+
+    old = io.BytesIO()
+    _figure().savefig(old, format="png", bbox_inches="tight")
+    fig = _figure()
+    new = io.BytesIO()
+    fig.draw_without_rendering()
+    fig.set_layout_engine(None)
+    bbox = fig.get_tightbbox().padded(0.1)
+    fig.savefig(new, format="png", bbox_inches=bbox)
+    (w0, h0), (w1, h1) = Image.open(old).size, Image.open(new).size
+    assert abs(w1 - w0) <= 2 and abs(h1 - h0) <= 2  # pixels at 150 dpi
+
+
+def test_save_figure_writes_the_formats_asked(tmp_path):
+    save_figure(_figure(), tmp_path / "only", ("svg",))
+    assert [p.name for p in tmp_path.iterdir()] == ["only.svg"]
+
+
+@pytest.mark.parametrize("value, expected", [("0", 0), ("3", 3)])
+def test_workers_from_the_environment(monkeypatch, value, expected):
+    monkeypatch.setenv("VIBREPORT_FIGURE_WORKERS", value)
+    assert figure_workers() == expected
+
+
+@pytest.mark.parametrize("value", ["two", "-1", "9"])
+def test_bad_worker_count_is_one_line(monkeypatch, value):
+    monkeypatch.setenv("VIBREPORT_FIGURE_WORKERS", value)
+    with pytest.raises(ValueError, match=r"^VIBREPORT_FIGURE_WORKERS=.*allowed is an integer 0\.\.8$"):
+        figure_workers()
