@@ -45,7 +45,16 @@ def copy_tree(dest: Path, repo: Path = REPO) -> Path:
 
 
 def run(cmd: list[str], cwd: Path, poll: float = 0.05) -> dict:
-    """Run ``cmd``; wall time (s), peak summed RSS of its process tree (MB), output."""
+    """Run ``cmd``; wall time (s), CPU time of its whole process tree (s), peak summed
+    RSS of the tree (MB), output.
+
+    The CPU time (user + system of the command and every process it waited for:
+    Snakemake, its jobs, their figure workers) barely depends on the machine's load,
+    unlike the wall time: it is the figure to compare between runs on a busy machine.
+    """
+    import resource
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True)
@@ -62,10 +71,12 @@ def run(cmd: list[str], cwd: Path, poll: float = 0.05) -> dict:
         peak = max(peak, total)
         time.sleep(poll)
     wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     out = proc.stdout.read()
     if proc.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}):\n{out[-3000:]}")
-    return {"wall_s": wall, "peak_rss_mb": peak / 2**20, "output": out}
+    return {"wall_s": wall, "cpu_s": cpu, "peak_rss_mb": peak / 2**20, "output": out}
 
 
 def floor(reps: int = 3) -> dict:

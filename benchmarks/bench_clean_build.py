@@ -49,10 +49,11 @@ def main(argv: list[str] | None = None) -> int:
             if args.keep and rep == args.reps - 1:
                 shutil.rmtree(args.keep, ignore_errors=True)
                 shutil.copytree(tree, args.keep, symlinks=True)
-        print(f"rep {rep + 1}: {builds[-1]['wall_s']:.1f} s, peak {builds[-1]['peak_rss_mb']:.0f} MB"
+        print(f"rep {rep + 1}: {builds[-1]['wall_s']:.1f} s, CPU {builds[-1]['cpu_s']:.1f} s, peak {builds[-1]['peak_rss_mb']:.0f} MB"
               f" (floor {floors[-1]['wall_s']:.2f} s)", flush=True)
     floors.append(b.floor(1))
     wall = b.median(r["wall_s"] for r in builds)
+    cpu = b.median(r["cpu_s"] for r in builds)
     mem = b.median(r["peak_rss_mb"] for r in builds)
     fl = b.median(f["wall_s"] for f in floors)
     fl_mem = b.median(f["peak_rss_mb"] for f in floors)
@@ -68,6 +69,9 @@ def main(argv: list[str] | None = None) -> int:
     print("|---|---|---|---|---|")
     print(f"| {kind} clean build wall | {wall:.1f} s | job start-up floor {fl:.2f} s | "
           f"{wall / fl:.1f} floors | < {target:g} s: {'met' if wall < target else 'missed'} |")
+    print(f"| {kind} clean build, CPU time of every process (little load dependence) | "
+          f"{cpu:.1f} s | 2 cores x wall = {2 * wall:.1f} s | {cpu / (2 * wall):.2f} of the "
+          "cores busy | - |")
     if not args.quick:
         print(f"| peak memory, summed over parallel jobs | {mem:.0f} MB | one job's floor "
               f"{fl_mem:.0f} MB | {mem / fl_mem:.1f} | < 1500 MB: "
@@ -75,7 +79,8 @@ def main(argv: list[str] | None = None) -> int:
     print("\n| rule | wall s | cpu s | max_rss MB |\n|---|---|---|---|")
     for n, r in per_rule.items():
         print(f"| {n} | {r['s']:.2f} | {r['cpu_time']:.2f} | {r['max_rss']:.0f} |")
-    b.save(f"clean_build_{kind}", {"reps": args.reps, "wall_s": wall, "peak_rss_mb": mem,
+    b.save(f"clean_build_{kind}", {"reps": args.reps, "wall_s": wall, "cpu_s": cpu,
+                                   "peak_rss_mb": mem,
                                    "floor_s": fl, "floor_rss_mb": fl_mem, "rules": per_rule,
                                    "walls": [r["wall_s"] for r in builds]})
     return 0

@@ -95,8 +95,9 @@ def main(argv: list[str] | None = None) -> int:
             r = b.run(cmd, tree)
             ran = sorted(p.stem for p in (tree / "results" / "benchmarks").glob("*.tsv")
                          if before.get(p.name) != p.stat().st_mtime_ns)
-            rows.append({"study": study, "key": key, "wall_s": r["wall_s"], "ran": ran})
-            print(f"{study}: {key} +1 % -> {r['wall_s']:.1f} s, ran {', '.join(ran)}", flush=True)
+            rows.append({"study": study, "key": key, "wall_s": r["wall_s"], "cpu_s": r["cpu_s"],
+                         "ran": ran})
+            print(f"{study}: {key} +1 % -> {r['wall_s']:.1f} s (CPU {r['cpu_s']:.1f} s), ran {', '.join(ran)}", flush=True)
     print("\n| edited input | rerun wall | baseline: no-op run | ratio | jobs that ran | target |")
     print("|---|---|---|---|---|---|")
     for r in rows:

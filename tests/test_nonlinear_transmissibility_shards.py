@@ -154,7 +154,8 @@ def test_dry_run_plans_the_shard_jobs(repo, tmp_path):
     assert re.search(rf"^{ID}\s+1\s*$", text, re.MULTILINE)
     assert f"results/.shards/{ID}/time_domain/2.npz" in text
     # the default: no shard jobs
-    text = (lambda p: p.stdout + p.stderr)(smk(wd, "-n"))
+    proc = smk(wd, "-n")
+    text = proc.stdout + proc.stderr
     assert f"{ID}_shard" not in text
 
 

@@ -16,10 +16,11 @@ import time
 import types
 import weakref
 from pathlib import Path
+from typing import Self
 
 import matplotlib as mpl
-import numpy as np
 import matplotlib.style
+import numpy as np
 from matplotlib.figure import Figure
 
 __all__ = ["STYLE", "FigureSaver", "figure_workers", "mark_source_value", "new_figure",
@@ -124,8 +125,8 @@ def _rekey_parents(node) -> None:
     links: dict[int, weakref.ref] = {}
     for parent in parents:
         if parent is not None:
-            links[id(parent)] = weakref.ref(
-                parent, lambda _, pop=links.pop, k=id(parent): pop(k, None))
+            key = id(parent)
+            links[key] = weakref.ref(parent, lambda _, pop=links.pop, k=key: pop(k, None))
     node._parents = links
 
 
@@ -211,7 +212,7 @@ class FigureSaver:
                 self._pool.shutdown(wait=True, cancel_futures=True)
                 self._pool = None
 
-    def __enter__(self) -> FigureSaver:
+    def __enter__(self) -> Self:
         return self
 
     def __exit__(self, *exc) -> None:
