@@ -15,6 +15,7 @@ Frequencies in Hz, accelerations in m/s^2. No source inputs.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -41,7 +42,14 @@ class Weighting:
     def response(self, f) -> np.ndarray:
         """Complex weighting ``W(j 2 pi f)`` at frequencies ``f`` (Hz)."""
         s = 2j * np.pi * np.asarray(f, dtype=float)
-        return np.polyval(self.numerator(), s) / np.polyval(self.denominator(), s)
+        num, den = self._polynomials
+        return np.polyval(num, s) / np.polyval(den, s)
+
+    @cached_property
+    def _polynomials(self) -> tuple[np.ndarray, np.ndarray]:
+        # computed once per weighting: building them (eight polymul) cost 60 times the
+        # evaluation, and the adaptive quadrature of the checks evaluates one f at a time
+        return self.numerator(), self.denominator()
 
     def factors(self) -> list[tuple[np.ndarray, np.ndarray]]:
         """(numerator, denominator) in ``s`` of the four factors, gain ``K`` not included."""

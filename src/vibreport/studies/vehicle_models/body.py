@@ -12,9 +12,8 @@ from dataclasses import dataclass
 import control
 import numpy as np
 import pandas as pd
-from scipy.integrate import solve_ivp
 
-from vibreport.numerics import sdof
+from vibreport.numerics import mck_ode, sdof
 from vibreport.numerics.lti_modal import tf_step
 
 from .inputs import M1, M2c, Sdof, SineRoad
@@ -146,19 +145,17 @@ def road_sine(p: Sdof, sine: SineRoad) -> pd.DataFrame:
 
 
 def ode_sine_amplitude(p: Sdof, Y0: float, w: float, n_periods_settle: float = 0.0) -> float:
-    """Steady-state amplitude of ``m z'' + c(z'-y') + k(z-y) = 0`` by ODE integration (DOP853)."""
+    """Steady-state amplitude of ``m z'' + c(z'-y') + k(z-y) = 0`` by ODE integration (LSODA)."""
     tau = 1.0 / max(p.c / (2 * p.m), 1e-9)  # decay time of the transient
     t_settle = 25.0 * tau + n_periods_settle
     period = 2 * np.pi / w
 
-    def rhs(t, x):
-        y, yd = Y0 * np.sin(w * t), Y0 * w * np.cos(w * t)
-        return [x[1], (-p.c * (x[1] - yd) - p.k * (x[0] - y)) / p.m]
+    def force(t):
+        return np.array([p.c * Y0 * w * np.cos(w * t) + p.k * Y0 * np.sin(w * t)])
 
     t_eval = np.linspace(t_settle, t_settle + 2 * period, 4001)
-    sol = solve_ivp(rhs, (0, t_eval[-1]), [0.0, 0.0], method="DOP853", rtol=1e-10, atol=1e-13,
-                    t_eval=t_eval, max_step=period / 20)
-    z = sol.y[0]
+    z = mck_ode.integrate([[p.m]], [[p.c]], [[p.k]], force, np.concatenate([[0.0], t_eval]),
+                          hmax=period / 20)[0][0, 1:]
     return float((z.max() - z.min()) / 2)
 
 

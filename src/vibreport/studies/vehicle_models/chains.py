@@ -3,18 +3,18 @@
 Each model is ``M q'' + C q' + K q = Kr u + Cr u'`` with road inputs ``u`` (one
 wheel, or front and rear wheel for M2a). Undamped modes by ``scipy.linalg.eigh(K, M)``,
 damped poles from the first-order form, frequency responses by a stacked solve of
-``(K - w^2 M + j w C) X = (Kr + j w Cr) u``, time responses by ``solve_ivp``. SI units.
+``(K - w^2 M + j w C) X = (Kr + j w Cr) u``, time responses by exact modal FOH simulation, LSODA as the check. SI units.
 """
 
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.integrate import solve_ivp
 from scipy.linalg import eigh
 from scipy.optimize import minimize_scalar
+
+from vibreport.numerics import mck_ode
 
 from .inputs import M3, Bump, M2a, M2b
 
@@ -179,8 +179,8 @@ def simulate(ch: Chain, road, road_dot, t_eval: np.ndarray, t_breaks=(), *,
 
     ``method="modal"``: exact for inputs linear between samples (first-order hold),
     by modal decomposition (:func:`vibreport.numerics.lti_modal.simulate`);
-    ``method="ode"``: ``solve_ivp`` (DOP853, rtol 1e-10) of the M, C, K form, the
-    second method of the checks. ``road(t)``, ``road_dot(t)`` give the first wheel's
+    ``method="ode"``: LSODA (rtol 1e-10) of the M, C, K form
+    (:func:`vibreport.numerics.mck_ode.integrate`), the second method of the checks. ``road(t)``, ``road_dot(t)`` give the first wheel's
     input; later wheels are delayed.
     """
     n = len(ch.dofs)
@@ -201,21 +201,12 @@ def simulate(ch: Chain, road, road_dot, t_eval: np.ndarray, t_breaks=(), *,
                          np.vstack([u, ud]), float(t_eval[1] - t_eval[0]))
         return _history(ch, Minv, t_eval, X, u, ud)
 
-    def rhs(t, x):
-        u, ud = u_of(t)
-        f = ch.Kr @ u[:, 0] + ch.Cr @ ud[:, 0]
-        return np.concatenate([x[n:], Minv @ (f - ch.C @ x[n:] - ch.K @ x[:n])])
+    def force(t):
+        tt = t - d
+        return ch.Kr @ road(tt) + ch.Cr @ road_dot(tt)
 
-    edges = [t_eval[0], *[b for b in t_breaks if t_eval[0] < b < t_eval[-1]], t_eval[-1]]
-    x0 = np.zeros(2 * n)
-    parts = []
-    for a, b in itertools.pairwise(edges):
-        sol = solve_ivp(rhs, (a, b), x0, method="DOP853", rtol=1e-10, atol=1e-13,
-                        dense_output=True, max_step=(b - a) / 50)
-        sel = (t_eval >= a) & ((t_eval < b) | (b == edges[-1]))
-        parts.append(sol.sol(t_eval[sel]))
-        x0 = sol.y[:, -1]
-    X = np.concatenate(parts, axis=1)
+    x, xd = mck_ode.integrate(ch.M, ch.C, ch.K, force, t_eval, t_breaks=t_breaks)
+    X = np.vstack([x, xd])
     u, ud = u_of(t_eval)
     return _history(ch, Minv, t_eval, X, u, ud)
 
