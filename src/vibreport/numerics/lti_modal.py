@@ -4,7 +4,7 @@
 coordinates ``x = V eta`` every mode is a first-order recursion, solved exactly
 for inputs that are linear between samples (first-order hold, as
 ``scipy.signal.lsim``) and run by ``scipy.signal.lfilter`` in compiled code, one
-call per mode. Vectorised over time; no Python loop over samples.
+call per real mode or conjugate pair (the pair's second mode is the conjugate of the first). Vectorised over time; no Python loop over samples.
 """
 
 from __future__ import annotations
@@ -29,8 +29,19 @@ def simulate(A, B, C, D, u, dt: float) -> np.ndarray:
     lam, V = np.linalg.eig(A)
     if np.linalg.cond(V) > 1e10:
         raise ValueError("state matrix is (nearly) defective; modal simulation not valid")
-    Bm = np.linalg.solve(V, B.astype(complex))  # modal input matrix
-    drive = Bm @ u  # (n_modes, n)
+    # A is real: complex modes come in conjugate pairs whose contributions to the (real)
+    # outputs are conjugate, so only the mode with Im > 0 of each pair is run, counted twice
+    keep = lam.imag >= -1e-12 * np.maximum(np.abs(lam), 1.0)
+    pair = np.abs(lam.imag) > 1e-12 * np.maximum(np.abs(lam), 1.0)
+    if 2 * np.count_nonzero(pair & keep) != np.count_nonzero(pair):  # not paired: run all
+        keep[:] = True
+        pair[:] = False
+    Bm = np.linalg.solve(V, B.astype(complex))[keep]  # modal input matrix
+    W = (C @ V)[:, keep] * np.where(pair[keep], 2.0, 1.0)
+    lam = lam[keep]
+    k = lam.size
+    dr = np.vstack([Bm.real, Bm.imag]) @ u  # the real input times the complex Bm, by BLAS
+    drive = dr[:k] + 1j * dr[k:]  # (n_kept_modes, n)
     a = np.exp(lam * dt)
     eta = np.empty_like(drive)
     for i, li in enumerate(lam):
@@ -42,7 +53,7 @@ def simulate(A, B, C, D, u, dt: float) -> np.ndarray:
         # lfilter: eta[n] = a eta[n-1] + b1 u[n] + b0 u[n-1]; the initial state zi makes
         # eta[0] = 0 (the system starts from rest)
         eta[i], _ = lfilter([b1, b0], [1.0, -a[i]], drive[i], zi=[-b1 * drive[i, 0]])
-    return np.real(C @ V @ eta) + D @ u
+    return np.real(W @ eta) + D @ u
 
 
 def tf_step(num, den, t: np.ndarray, *, derivative: bool = False) -> np.ndarray:

@@ -1,0 +1,32 @@
+"""vibreport.numerics.lti_modal: exact FOH simulation by modal decomposition."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.signal import lsim
+
+from vibreport.numerics.lti_modal import simulate
+
+
+def test_mixed_real_and_complex_modes_match_lsim():
+    """Two complex pairs, two real modes, two inputs, three outputs: = lsim (FOH) to 1e-12.
+
+    Only one mode of each conjugate pair is run (counted twice); the real modes once.
+    """
+    rng = np.random.default_rng(3)
+    lam = np.array([-2.0 + 9.0j, -2.0 - 9.0j, -0.7 + 30.0j, -0.7 - 30.0j, -4.0, -60.0])
+    Re = np.zeros((6, 6))
+    Re[0:2, 0:2] = [[lam[0].real, lam[0].imag], [-lam[0].imag, lam[0].real]]
+    Re[2:4, 2:4] = [[lam[2].real, lam[2].imag], [-lam[2].imag, lam[2].real]]
+    Re[4, 4], Re[5, 5] = -4.0, -60.0
+    T = rng.standard_normal((6, 6)) + 3 * np.eye(6)
+    A = T @ Re @ np.linalg.inv(T)
+    B = rng.standard_normal((6, 2))
+    C = rng.standard_normal((3, 6))
+    D = rng.standard_normal((3, 2))
+    t = np.arange(0.0, 4.0, 1e-3)
+    u = np.vstack([np.sin(5 * t) + 0.2, np.cos(17 * t) * t])
+    y = simulate(A, B, C, D, u, 1e-3)
+    _, y2, _ = lsim((A, B, C, D), u.T, t)
+    assert np.allclose(np.sort(np.linalg.eigvals(A).imag), np.sort(lam.imag), atol=1e-9)
+    assert np.max(np.abs(y - y2.T)) < 1e-12 * np.max(np.abs(y2))
