@@ -4,7 +4,8 @@
 coordinates ``x = V eta`` every mode is a first-order recursion, solved exactly
 for inputs that are linear between samples (first-order hold, as
 ``scipy.signal.lsim``) and run by ``scipy.signal.lfilter`` in compiled code, one
-call per real mode or conjugate pair (the pair's second mode is the conjugate of the first). Vectorised over time; no Python loop over samples.
+call per real mode or conjugate pair (the pair's second mode is the conjugate of
+the first). Vectorised over time; no Python loop over samples.
 """
 
 from __future__ import annotations
