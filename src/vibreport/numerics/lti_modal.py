@@ -15,13 +15,21 @@ import numpy as np
 __all__ = ["simulate"]
 
 
-def simulate(A, B, C, D, u, dt: float) -> np.ndarray:
+def simulate(A, B, C, D, u, dt: float, *, periodic: bool = False) -> np.ndarray:
     """Outputs ``y`` (n_out, n) for inputs ``u`` (n_in, n) sampled every ``dt`` s, from rest.
+
+    With ``periodic=True`` the input is one period of a periodic signal (``u[n]``
+    followed by ``u[0]``) and the result is the periodic steady state: each mode's
+    response from rest plus the free response ``a^n e_0`` whose start ``e_0`` closes the
+    period, ``e_0 (1 - a^N) = a eta[N-1] + b_1 u[0] + b_0 u[N-1]``. This equals the
+    second period of a two-period run from rest up to ``|a|^N`` (the start transient
+    left after one period), at half its cost.
 
     Raises
     ------
     ValueError
-        If ``A`` is defective (eigenvector matrix numerically singular).
+        If ``A`` is defective (eigenvector matrix numerically singular), or with
+        ``periodic=True`` if a mode does not decay (no unique periodic state).
     """
     from scipy.signal import lfilter
 
@@ -54,6 +62,15 @@ def simulate(A, B, C, D, u, dt: float) -> np.ndarray:
         # lfilter: eta[n] = a eta[n-1] + b1 u[n] + b0 u[n-1]; the initial state zi makes
         # eta[0] = 0 (the system starts from rest)
         eta[i], _ = lfilter([b1, b0], [1.0, -a[i]], drive[i], zi=[-b1 * drive[i, 0]])
+        if periodic:
+            n = drive.shape[1]
+            if not abs(a[i]) < 1.0 - 1e-14 or abs(a[i]) ** n > 0.5:
+                raise ValueError("periodic steady state needs every mode to decay within "
+                                 "the period")
+            e0 = (a[i] * eta[i, -1] + b1 * drive[i, 0] + b0 * drive[i, -1]) / (1.0 - a[i] ** n)
+            # the free response, only as far as it is above the round-off of eta
+            m = min(n, int(np.ceil(np.log(1e-18) / min(np.log(abs(a[i])), -1e-300))) + 1)
+            eta[i, :m] += e0 * np.exp(li * dt * np.arange(m))
     return np.real(W @ eta) + D @ u
 
 

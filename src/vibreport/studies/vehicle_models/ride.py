@@ -109,12 +109,15 @@ def state_space(ch: chains.Chain):
     return A, B, np.array(rows_C), np.array(rows_D)
 
 
-def weight_wk(a: np.ndarray, dt: float) -> np.ndarray:
-    """W_k-weighted acceleration history (state-space filter, exact FOH sampling)."""
+def weight_wk(a: np.ndarray, dt: float, *, periodic: bool = False) -> np.ndarray:
+    """W_k-weighted acceleration history (state-space filter, exact FOH sampling).
+
+    ``periodic``: ``a`` is one period of a periodic record; the periodic steady state.
+    """
     out = iso2631.W_K.K * np.asarray(a, dtype=float)
     for num, den in iso2631.W_K.factors():  # one well-conditioned 2nd-order section at a time
         A, B, C, D = tf2ss(num, den)
-        out = lti_simulate(A, B, C, D, out[None, :], dt)[0]
+        out = lti_simulate(A, B, C, D, out[None, :], dt, periodic=periodic)[0]
     return out
 
 
@@ -125,7 +128,7 @@ class Realisation:
     speed_km_h: float
     psd: np.ndarray  # [a_w, a, travel, tyre] from the PSD integral
     grid: np.ndarray  # the same on the realisation's frequency grid (Riemann sum)
-    time: np.ndarray  # from the time-domain simulation (second period)
+    time: np.ndarray  # from the time-domain simulation (periodic steady state)
     crest_factor: float
     t: np.ndarray
     a_w_history: np.ndarray
@@ -144,12 +147,12 @@ def realisations(inp: Inputs) -> list[Realisation]:
         n = t.size
         dt = 1.0 / rr.realisation_fs_Hz
         u = np.vstack([y, yd])
-        u2 = np.hstack([u, u])  # two periods: the second is free of the start transient
         A, B, C, D = state_space(ch)
-        z = lti_simulate(A, B, C, D, u2, dt)
-        aw = weight_wk(z[0], dt)
-        sl = slice(n, 2 * n)
-        time = np.sqrt(np.mean(np.vstack([aw[sl], z[0, sl], z[1, sl], z[2, sl]]) ** 2, axis=1))
+        # the record is one period of a periodic road: its periodic steady state (equal to
+        # the second period of a run from rest over two periods, without the start transient)
+        z = lti_simulate(A, B, C, D, u, dt, periodic=True)
+        aw = weight_wk(z[0], dt, periodic=True)
+        time = np.sqrt(np.mean(np.vstack([aw, z[0], z[1], z[2]]) ** 2, axis=1))
         psd = rms_per_class(ch, v, rr) * np.sqrt(gd0)
         H = output_frf(ch, fk)
         grid = np.sqrt(np.sum(np.abs(H) ** 2 * (wk_ * iso8608.temporal_psd(fk, v, gd0))[:, None],
@@ -157,9 +160,9 @@ def realisations(inp: Inputs) -> list[Realisation]:
                        / rr.realisation_duration)
         out.append(Realisation(model=name, road_class=rr.realisation_class,
                                speed_km_h=rr.realisation_speed_km_h, psd=psd, grid=grid,
-                               time=time, crest_factor=iso2631.crest_factor(aw[sl]),
+                               time=time, crest_factor=iso2631.crest_factor(aw),
                                t=t[: min(n, 10 * int(rr.realisation_fs_Hz))],
-                               a_w_history=aw[sl][: min(n, 10 * int(rr.realisation_fs_Hz))]))
+                               a_w_history=aw[: min(n, 10 * int(rr.realisation_fs_Hz))]))
     return out
 
 
