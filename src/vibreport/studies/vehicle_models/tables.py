@@ -103,16 +103,33 @@ def bump_table(c: Computed) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+#: the bump histories at every step while the wheel crosses the bump and for this long
+#: after it (s), every ``BUMP_TAIL_STRIDE``-th step later (the free decay: a 4 ms step
+#: still gives about 20 samples per wheel-hop period)
+BUMP_FULL_AFTER = 0.3
+BUMP_TAIL_STRIDE = 4
+
+
+def bump_rows(t: np.ndarray, t_bump: float) -> np.ndarray:
+    """Indices of the bump history kept in the table: all up to ``t_bump + 0.3 s``, then
+    every 4th (the last sample kept)."""
+    full = np.flatnonzero(t <= t_bump + BUMP_FULL_AFTER)
+    tail = np.arange(full[-1] + 1 if full.size else 0, t.size, BUMP_TAIL_STRIDE)
+    return np.unique(np.concatenate([full, tail, [t.size - 1]]))
+
+
 def bump_time_table(c: Computed) -> pd.DataFrame:
     rows = []
     for model, res in c.bumps.items():
         dof = 1 if model == "m2b" else 2
         for b in res:
             h = b.history
-            rows.append(pd.DataFrame({"model": model, "speed_km_h": b.speed_km_h, "t_s": h["t"],
-                                      "road_m": h["y"], "body_m": h["x"][dof],
-                                      "body_acc_m_s2": h["a"][dof], "travel_m": h["travel"],
-                                      "tyre_force_N": h["tyre_force_dyn"] + b.static_load}))
+            i = bump_rows(h["t"], c.inp.road.bump.length / (b.speed_km_h / 3.6))
+            rows.append(pd.DataFrame({"model": model, "speed_km_h": b.speed_km_h,
+                                      "t_s": h["t"][i], "road_m": h["y"][i],
+                                      "body_m": h["x"][dof][i], "body_acc_m_s2": h["a"][dof][i],
+                                      "travel_m": h["travel"][i],
+                                      "tyre_force_N": h["tyre_force_dyn"][i] + b.static_load}))
     return pd.concat(rows, ignore_index=True)
 
 
@@ -210,7 +227,8 @@ def write_all(c: Computed, out) -> None:
     out.table("m2b_source_sweep", sweep_table(c),
               "The source's sweep '0.5 to 0.75 in steps of 0.05' read as input frequency")
     out.table("bump", bump_table(c), "1 - cos bump: peaks, tyre force, lift-off, W_k peak and VDV")
-    out.table("bump_time", bump_time_table(c), "Bump time histories", show=False)
+    out.table("bump_time", bump_time_table(c), "Bump time histories (every step until 0.3 s after "
+              "the bump, every 4th later)", show=False)
     m2c = c.m2c
     out.table("m2c", pd.DataFrame([{"k_minus_m_w2_N_m": m2c.dyn_stiffness, "r": m2c.r,
                                     "receptance_m_N": m2c.receptance, "x_m": m2c.x,
