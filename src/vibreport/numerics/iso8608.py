@@ -7,7 +7,7 @@ At speed ``v`` (m/s) the temporal one-sided PSD is ``G(f) = G_d(f/v)/v`` (m^2/Hz
 
 * :func:`response_variance` integrates ``|H(j 2 pi f)|^2 G(f)`` over a band by
   panel Gauss-Legendre quadrature in ``log f`` (vectorised, many outputs at once);
-  :func:`response_variance_adaptive` does the same by adaptive quadrature;
+  :func:`response_variance_adaptive` does the same by adaptive Gauss-Kronrod quadrature;
 * :func:`realisation` draws a seeded sum of random-phase sinusoids on the FFT
   grid of a record, the usual time-domain counterpart (one period of a periodic
   signal whose mean square equals the band-limited PSD integral on that grid).
@@ -17,7 +17,6 @@ SI units: m, s, Hz. No source inputs.
 
 from __future__ import annotations
 
-import itertools
 from collections.abc import Callable
 
 import numpy as np
@@ -74,17 +73,20 @@ def response_variance(h: Callable[[np.ndarray], np.ndarray], v: float, gd0: floa
 def response_variance_adaptive(h: Callable[[np.ndarray], np.ndarray], v: float, gd0: float,
                                f_lo: float, f_hi: float, *, points=(),
                                epsrel: float = 1e-8) -> np.ndarray:
-    """The same integral by adaptive quadrature (``scipy.integrate.quad_vec``), for checks."""
-    from scipy.integrate import quad_vec
+    """The same integral by adaptive quadrature, for checks.
 
-    def integrand(f: float) -> np.ndarray:
-        return np.abs(np.asarray(h(np.array([f])))[0]) ** 2 * temporal_psd(f, v, gd0)
+    Adaptive 21-point Gauss-Kronrod in ``f`` (:func:`vibreport.numerics.quadrature.adaptive_gk21`:
+    QUADPACK's rule and error estimate, bisection until every output's error estimate is
+    below ``epsrel`` of its variance), with ``points`` (e.g. the natural frequencies) as
+    initial break points: a method independent of the fixed log-spaced panels of
+    :func:`response_variance`. ``h`` is called with arrays (one call per refinement round).
+    """
+    from .quadrature import adaptive_gk21
 
-    edges = [f_lo, *sorted(p for p in points if f_lo < p < f_hi), f_hi]
-    total = 0.0
-    for a, b in itertools.pairwise(edges):
-        val, _ = quad_vec(integrand, a, b, epsrel=epsrel, epsabs=0.0, limit=200)
-        total = total + val
+    def integrand(f: np.ndarray) -> np.ndarray:
+        return np.abs(np.asarray(h(f))) ** 2 * temporal_psd(f, v, gd0)[:, None]
+
+    total, _ = adaptive_gk21(integrand, f_lo, f_hi, points=points, epsrel=epsrel)
     return np.asarray(total, dtype=float)
 
 

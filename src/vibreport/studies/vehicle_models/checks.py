@@ -400,7 +400,7 @@ def _ride(c: Computed, out) -> None:
         gl = ride.rms_per_class(ch, v, rr)
         ad = ride.rms_per_class(ch, v, rr, adaptive=True)
         out.check(f"ISO-8608.quad.{name}", f"{name}: panel Gauss-Legendre a_w = adaptive "
-                  "quad_vec", ad[0], gl[0], 1e-7, rel=True)
+                  "Gauss-Kronrod (21 points)", ad[0], gl[0], 1e-7, rel=True)
     for r in c.realisations:
         for j, q in enumerate(ride.OUTPUTS):
             out.check(f"ISO-8608.time.{r.model}.{q}", f"{r.model} class {r.road_class} "
