@@ -49,8 +49,9 @@ def simulate(A, B, C, D, u, dt: float, *, periodic: bool = False) -> np.ndarray:
     W = (C @ V)[:, keep] * np.where(pair[keep], 2.0, 1.0)
     lam = lam[keep]
     k = lam.size
-    dr = np.vstack([Bm.real, Bm.imag]) @ u  # the real input times the complex Bm, by BLAS
-    drive = dr[:k] + 1j * dr[k:]  # (n_kept_modes, n)
+    dr = _small_matmul(np.vstack([Bm.real, Bm.imag]), u)  # real input times the complex Bm
+    drive = np.empty((k, u.shape[1]), dtype=complex)  # (n_kept_modes, n)
+    drive.real, drive.imag = dr[:k], dr[k:]
     a = np.exp(lam * dt)
     eta = np.empty_like(drive)
     for i, li in enumerate(lam):
@@ -71,7 +72,19 @@ def simulate(A, B, C, D, u, dt: float, *, periodic: bool = False) -> np.ndarray:
             # the free response, only as far as it is above the round-off of eta
             m = min(n, int(np.ceil(np.log(1e-18) / min(np.log(abs(a[i])), -1e-300))) + 1)
             eta[i, :m] += e0 * np.exp(li * dt * np.arange(m))
-    return np.real(W @ eta) + D @ u
+    y = np.real(W @ eta)
+    if np.any(D):
+        y += _small_matmul(D, u)
+    return y
+
+
+def _small_matmul(M: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """``M @ u`` for a few rows and columns of ``M`` and long rows of ``u``: one multiply-add
+    per column of ``M`` (BLAS is slow on such shapes)."""
+    out = M[:, :1] * u[0]
+    for j in range(1, u.shape[0]):
+        out += M[:, j:j + 1] * u[j]
+    return out
 
 
 def tf_step(num, den, t: np.ndarray, *, derivative: bool = False) -> np.ndarray:
