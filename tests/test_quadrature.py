@@ -57,3 +57,11 @@ def test_refuses_when_the_tolerance_cannot_be_met():
     with pytest.raises(RuntimeError, match="not met"):
         adaptive_gk21(lambda x: (1.0 / np.sqrt(np.abs(x - 0.3)))[:, None], 0.0, 1.0,
                       epsrel=1e-14, max_intervals=200)
+
+
+def test_not_strict_warns_and_returns_the_estimate():
+    with pytest.warns(RuntimeWarning, match="not met"):
+        val, err = adaptive_gk21(lambda x: (1.0 / np.abs(x - 0.3))[:, None], 0.0, 1.0,
+                                 epsrel=1e-8, max_intervals=100, strict=False)
+    assert val.shape == err.shape == (1,)
+    assert np.isfinite(val[0])

@@ -86,7 +86,10 @@ def response_variance_adaptive(h: Callable[[np.ndarray], np.ndarray], v: float, 
     def integrand(f: np.ndarray) -> np.ndarray:
         return np.abs(np.asarray(h(f))) ** 2 * temporal_psd(f, v, gd0)[:, None]
 
-    total, _ = adaptive_gk21(integrand, f_lo, f_hi, points=points, epsrel=epsrel)
+    # an undamped resonance never converges: warn and return the estimate (as quad_vec at
+    # its limit), the comparison with the panel rule then fails visibly
+    total, _ = adaptive_gk21(integrand, f_lo, f_hi, points=points, epsrel=epsrel,
+                             max_intervals=2000, strict=False)
     return np.asarray(total, dtype=float)
 
 

@@ -14,6 +14,7 @@ No source inputs.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable
 
 import numpy as np
@@ -62,7 +63,8 @@ def _rule(f, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def adaptive_gk21(f: Callable[[np.ndarray], np.ndarray], a: float, b: float, *,
                   points=(), epsrel: float = 1e-8, epsabs: float = 0.0,
-                  max_intervals: int = 20000) -> tuple[np.ndarray, np.ndarray]:
+                  max_intervals: int = 20000, strict: bool = True
+                  ) -> tuple[np.ndarray, np.ndarray]:
     """``integral_a^b f(x) dx`` for ``f(x: (n,)) -> (n, m)`` (real): (values (m,), errors (m,)).
 
     Starts from the intervals between ``a``, the ``points`` inside ``(a, b)`` (resonances,
@@ -75,7 +77,9 @@ def adaptive_gk21(f: Callable[[np.ndarray], np.ndarray], a: float, b: float, *,
     Raises
     ------
     RuntimeError
-        If the tolerance is not met within ``max_intervals`` intervals.
+        If the tolerance is not met within ``max_intervals`` intervals (with
+        ``strict=False`` a ``RuntimeWarning`` instead, and the estimate so far is returned,
+        as ``quad_vec`` does at its ``limit``).
     """
     edges = np.array([a, *sorted(p for p in points if a < p < b), b], dtype=float)
     lo, hi = edges[:-1], edges[1:]
@@ -87,8 +91,12 @@ def adaptive_gk21(f: Callable[[np.ndarray], np.ndarray], a: float, b: float, *,
         if np.all(total_err <= tol):
             return total, total_err
         if lo.size > max_intervals:
-            raise RuntimeError(f"adaptive_gk21: tolerance {epsrel:g} not met with "
-                               f"{max_intervals} intervals (error {total_err} of {tol})")
+            msg = (f"adaptive_gk21: tolerance {epsrel:g} not met with {max_intervals} "
+                   f"intervals (error {total_err} of {tol})")
+            if strict:
+                raise RuntimeError(msg)
+            warnings.warn(msg, RuntimeWarning, stacklevel=2)
+            return total, total_err
         e = np.max(err / np.maximum(tol, np.finfo(float).tiny), axis=1)
         order = np.argsort(-e, kind="stable")
         rest = np.cumsum(e[order][::-1])[::-1]  # error left if order[:i] are bisected

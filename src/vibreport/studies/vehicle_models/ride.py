@@ -150,8 +150,13 @@ def realisations(inp: Inputs) -> list[Realisation]:
         A, B, C, D = state_space(ch)
         # the record is one period of a periodic road: its periodic steady state (equal to
         # the second period of a run from rest over two periods, without the start transient)
-        z = lti_simulate(A, B, C, D, u, dt, periodic=True)
-        aw = weight_wk(z[0], dt, periodic=True)
+        try:
+            z = lti_simulate(A, B, C, D, u, dt, periodic=True)
+            aw = weight_wk(z[0], dt, periodic=True)
+        except ValueError:  # an undamped mode has no periodic steady state: as before, the
+            z = lti_simulate(A, B, C, D, np.hstack([u, u]), dt)  # second of two periods
+            aw = weight_wk(z[0], dt)[n:]  # from rest (the time-domain check then fails)
+            z = z[:, n:]
         time = np.sqrt(np.mean(np.vstack([aw, z[0], z[1], z[2]]) ** 2, axis=1))
         psd = rms_per_class(ch, v, rr) * np.sqrt(gd0)
         H = output_frf(ch, fk)
