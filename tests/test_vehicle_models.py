@@ -425,3 +425,14 @@ def test_lti_modal_matches_lsim():
     y = lti_simulate(A, B, C, D, u[None], 1e-3)[0]
     _, y2, _ = lsim((A, B, C, D), u, t)
     assert np.max(np.abs(y - y2)) < 1e-12
+
+
+def test_realisation_of_an_undamped_quarter_car_still_runs(inp):
+    """c1 = c2 = 0: no periodic steady state; the two-period fallback gives finite values
+    (the time-domain check then fails, as before the periodic method)."""
+    from dataclasses import replace
+
+    und = replace(inp, m2b=replace(inp.m2b, c1=0.0, c2=0.0))
+    reals = {r.model: r for r in ride.realisations(und)}
+    assert np.all(np.isfinite(reals["m2b"].time))
+    assert reals["m3"].time == pytest.approx(reals["m3"].psd, rel=0.01)  # others unchanged
