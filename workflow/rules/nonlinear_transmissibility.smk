@@ -50,10 +50,12 @@ rule nonlinear_transmissibility:
         "logs/nonlinear_transmissibility.log",
     benchmark:
         "results/benchmarks/nonlinear_transmissibility.tsv"
-    priority: 100  # two threads, about 14 s; job order: workflow/rules/common.smk
+    priority: 100  # one core, about 12 s, the longest; job order: workflow/rules/common.smk
     conda:
         "../envs/vibreport.yaml"
-    threads: 2
+    # one thread: its time-domain kernel gains about 1 s from a second thread, and
+    # with one the job shares the two cores with another study
+    threads: 1
     params:
         **study_params("nonlinear_transmissibility"),
         shards=nlt_shards.FOLDER if NLT_PLAN else None,

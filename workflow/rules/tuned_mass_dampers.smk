@@ -55,10 +55,12 @@ rule tuned_mass_dampers:
         "logs/tuned_mass_dampers.log",
     benchmark:
         "results/benchmarks/tuned_mass_dampers.tsv"
-    priority: 200  # two threads, about 8 s; job order: workflow/rules/common.smk
+    priority: 200  # two threads, about 8 s (quick: one); job order: workflow/rules/common.smk
     conda:
         "../envs/vibreport.yaml"
-    threads: 2
+    # the Monte Carlo kernel runs on both cores; a quick build's (10 samples per
+    # point) is too small to gain from the second
+    threads: 1 if QUICK else 2
     params:
         **study_params("tuned_mass_dampers"),
         shards=tmd_shards.FOLDER if TMD_PLAN else None,
