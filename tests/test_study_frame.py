@@ -2,15 +2,20 @@
 
 from __future__ import annotations
 
+import copy
 import json
 import types
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
 from vibreport import study as study_mod
+from vibreport.config import load_yaml
 from vibreport.study import StudyInfo, StudyOutput, classify
+
+REPO = Path(__file__).resolve().parents[1]
 
 INFO = StudyInfo("toy", "Toy study", "000_toy.txt", "A. Author, Toy (2020)", "A toy.")
 INPUTS = [
@@ -187,3 +192,36 @@ def test_compare_with_printed_digits(tmp_path):
     (row,) = _out(tmp_path, printed=printed).compare("a", 0.162)
     assert row["status"] == "reproduced"
     assert row["note"].startswith("agrees to the 2 significant digit(s) printed")
+
+
+def test_a_check_pinned_to_the_specs_number_does_not_apply_to_changed_inputs(tmp_path):
+    """A check whose expected value the spec computed for the default inputs is listed as
+    not applicable, not failed, once the user changes one of those inputs; a quick build's
+    reductions do not count; the default manifest carries no such list."""
+    from vibreport.studies import load_study
+    from vibreport.studies.tuned_mass_dampers.checks import LOCKUP_INPUTS
+
+    cfg = copy.deepcopy(load_yaml(REPO / "config" / "config.yaml")["tuned_mass_dampers"])
+    info = load_study("tuned_mass_dampers").STUDY
+
+    def out_for(changes, quick=None):
+        c = copy.deepcopy(cfg)
+        for key, value in changes.items():
+            node = c
+            *head, last = key.split(".")
+            for part in head:
+                node = node[part]
+            node[last] = value
+        return StudyOutput(info, c, tmp_path / str(len(changes)), quick=quick)
+
+    default = out_for({})
+    assert default.check("pin", "a spec number", 6.71, 6.99, 0.005, pinned_to=LOCKUP_INPUTS) is False
+    assert [c["id"] for c in default._checks] == ["pin"] and not default._checks_not_applicable
+    edited = out_for({"constants.peak_factor": 4.0})
+    assert edited.check("pin", "a spec number", 6.71, 6.99, 0.005, pinned_to=LOCKUP_INPUTS) is True
+    assert edited._checks == []
+    assert edited._checks_not_applicable == [
+        {"id": "pin", "description": "a spec number", "changed": ["constants.peak_factor"]}]
+    quick = out_for({"simulation.n_samples": 10}, quick=["simulation.n_samples"])
+    quick.check("pin", "a spec number", 6.71, 6.70, 0.005, pinned_to=["simulation"])
+    assert [c["id"] for c in quick._checks] == ["pin"]

@@ -350,32 +350,3 @@ def test_v2_feedback_check_6_6(cfg):
     pred = np.sqrt(band_variance(A, b, np.eye(4)[0], sc**2, 0.0, 4 * run.sys.Omega,
                                  points=[run.sys.Omega]))
     assert pred == pytest.approx(p.sigma_1_m, abs=0.015 * p.sigma_1_m + 1.5 * p.sigma_1_ci_m)
-
-
-def test_lockup_level_is_pinned_to_the_spec_only_for_the_default_inputs():
-    """A user's own building changes the lock-up level: the 6.71 milli-g check then does
-    not run (it failed every rerun with constants.peak_factor edited), the solver check does."""
-    from types import SimpleNamespace
-
-    from vibreport.studies.tuned_mass_dampers.checks import LOCKUP_INPUTS, friction_lock_checks
-
-    lock = SimpleNamespace(case="fig6", damper=SimpleNamespace(p=5560.0), a_lock_mg=6.778,
-                           below=SimpleNamespace(slipping=False), above=SimpleNamespace(slipping=True))
-
-    class Out:
-        def __init__(self, changed):
-            self.changed, self.ids = changed, []
-
-        def depends_changed(self, prefixes):
-            assert prefixes == LOCKUP_INPUTS
-            return [k for k in self.changed if any(k.startswith(p) for p in prefixes)]
-
-        def check(self, cid, *args, **kwargs):
-            self.ids.append(cid)
-
-    default, edited, quick = Out([]), Out(["constants.peak_factor"]), Out(["simulation.n_samples"])
-    for out in (default, edited, quick):
-        friction_lock_checks(out, [lock])
-    assert default.ids == ["friction_lockup_mg", "friction_lockup_solver_fig6"]
-    assert edited.ids == ["friction_lockup_solver_fig6"]
-    assert quick.ids == default.ids  # a quick build's smaller Monte Carlo changes no lock-up level

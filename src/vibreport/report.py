@@ -384,6 +384,15 @@ def _checks_view(checks: pd.DataFrame) -> dict[str, Any]:
             "tightest": tightest}
 
 
+def _not_applicable_checks(manifest: dict[str, Any]) -> dict[str, Any] | None:
+    """Checks pinned to the spec's numbers for inputs the user changed: count and keys."""
+    rows = manifest.get("checks_not_applicable") or []
+    if not rows:
+        return None
+    keys = sorted({k for r in rows for k in r["changed"]})
+    return {"n": len(rows), "keys": keys}
+
+
 _SVG_SIZE = re.compile(r'<svg[^>]*?\swidth="([\d.]+)pt"\s+height="([\d.]+)pt"')
 
 
@@ -482,6 +491,7 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
         "checks_number": num.tables["checks"], "checks_path": prefix + "checks.csv",
         "checks_passed": int(checks["passed"].astype(str).eq("True").sum()) if len(checks) else 0,
         "n_checks": len(checks), "fixed_captions": fixed_tables,
+        "checks_not_applicable": _not_applicable_checks(manifest),
         "figures": figures, "tables": tables, "prose": prose, "quick": quick,
     }
 

@@ -257,6 +257,7 @@ class StudyOutput:
     _comparison: list[dict[str, Any]] = field(default_factory=list)
     _checks: list[dict[str, Any]] = field(default_factory=list)
     _compared: set[str] = field(default_factory=set)
+    _checks_not_applicable: list[dict[str, Any]] = field(default_factory=list)
     #: saves the figures (:class:`vibreport.plotting.FigureSaver`); ``None``: one that
     #: saves them in this process, made on the first figure
     saver: Any = None
@@ -356,11 +357,22 @@ class StudyOutput:
 
     # -- checks ---------------------------------------------------------------
     def check(self, cid: str, description: str, expected: float, computed: float,
-              tolerance: float, *, rel: bool = False) -> bool:
+              tolerance: float, *, rel: bool = False,
+              pinned_to: list[str] | None = None) -> bool:
         """Record an independent check; ``passed`` is ``|computed - expected| <= tol``.
 
-        With ``rel=True`` the tolerance is relative to ``|expected|``.
+        With ``rel=True`` the tolerance is relative to ``|expected|``. ``pinned_to``:
+        ``expected`` is a number the spec computed for the default inputs, and these
+        are the input keys (prefixes) it depends on. If the user changed one of them
+        the check does not apply: it is not recorded in ``checks.csv`` but listed in
+        the manifest (``checks_not_applicable``) and on the page, and returns True.
         """
+        if pinned_to is not None:
+            changed = [k for k in self.depends_changed(pinned_to) if k not in self.reduced]
+            if changed:
+                self._checks_not_applicable.append({"id": cid, "description": description,
+                                                    "changed": changed})
+                return True
         expected, computed, tolerance = float(expected), float(computed), float(tolerance)
         bound = tolerance * abs(expected) if rel else tolerance
         passed = bool(abs(computed - expected) <= bound)
@@ -445,6 +457,8 @@ class StudyOutput:
         }
         if self.is_quick:  # a full build's manifest stays as it was
             manifest["quick"] = {"reduced": sorted(self.reduced)}
+        if self._checks_not_applicable:  # so does a default run's
+            manifest["checks_not_applicable"] = self._checks_not_applicable
         (self.root / "manifest.json").write_text(
             json.dumps(manifest, indent=1, sort_keys=True, allow_nan=False) + "\n",
             encoding="utf-8")

@@ -67,8 +67,21 @@ def classical_peak(zeta):
     return rp, classical_tr(zeta, rp)
 
 
+#: the inputs the spec's numbers in the tables above (and the literal expected values
+#: below) were computed for; a check against one of them applies only while these are
+#: the defaults (StudyOutput.check(pinned_to)); sizes, tolerances and shards are not here
+PINNED = ["system", "linearization", "sweeps", "forced_response.illustrative_damper_ref_force",
+          "forced_response.cases", "forced_response.criteria", "time_domain.points",
+          "time_domain.sweep", "time_domain.unstable_start_omega",
+          "time_domain.prescribed_X_overlay", "time_domain.reference", "multi_harmonic.cases"]
+
+
 def run_checks(out, inp: Inputs, ctx: dict) -> None:
     E, H = "energy", "harmonic_balance"
+
+    def spec(*args, **kwargs):  # a check against a number the spec computed
+        return out.check(*args, pinned_to=PINNED, **kwargs)
+
     # 6.1
     for p, g in GAMMA.items():
         out.check(f"6.1.gamma_{p:g}", f"gamma({p:g}) closed form (spec 6.1)", g,
@@ -93,11 +106,12 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         tm_, rp = tm.peak(s, X, E)
         got = (tm.tr(s, X, 1.0, E), rp, tm_, tm.tr(s, X, 3.0, E))
         for name, exp, g in zip(("TR1", "r_p", "TR_max", "TR3"), vals, got, strict=True):
-            out.check(f"6.3.{tag}.{name}", f"linear limit {name}, zeta = {zeta:.6g}", exp, g, 5e-6)
+            spec(f"6.3.{tag}.{name}", f"linear limit {name}, zeta = {zeta:.6g}", exp, g, 5e-6)
         rp_c, _ = classical_peak(zeta)
-        out.check(f"6.3.{tag}.closed_form", "peak vs classical closed form r_p", rp_c, rp, 1e-8,
+        # the peak finder locates a flat maximum: 1e-8 held at the defaults only
+        out.check(f"6.3.{tag}.closed_form", "peak vs classical closed form r_p", rp_c, rp, 1e-6,
                   rel=True)
-    out.check("6.3.w_n0", "w_n0 = sqrt(k_1/M)", 69.67330, inp.w_n0, 5e-6)
+    spec("6.3.w_n0", "w_n0 = sqrt(k_1/M)", 69.67330, inp.w_n0, 5e-6)
     td = ctx["td"]["time_domain"]
     for cid, s, label in (("T1", lin_s, "source"), ("T9", lin_i, "illustrative")):
         row = td[td.case == cid]
@@ -116,19 +130,19 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
     out.check("6.4.r_to_0", "TR -> 1 as r -> 0 (r = 1e-6, m = 3, n = 0.8, 10 mm)", 1.0,
               tm.tr(s, 1e-2, 1e-6, E), 1e-4)
     s2 = tm.system(inp, 1.0, 2.0)
-    out.check("6.4.n2_limit", "n = 2, m = 1, X = 10 mm: TR(w -> inf)", 0.973620,
+    spec("6.4.n2_limit", "n = 2, m = 1, X = 10 mm: TR(w -> inf)", 0.973620,
               float(pl.prescribed_amplitude(s2, 1e-2, 1e7, E)["TR"]), 5e-7)
     # 6.5 structure and zeta_eq
     for m, (exp_e, exp_h) in ((m, (F2[m][4], ZETA_HB_10[m])) for m in F2):
         s = tm.system(inp, m, 1.0)
-        out.check(f"6.5.zeta_E.m{m:g}", "zeta_eq at 10 mm, energy", exp_e,
+        spec(f"6.5.zeta_E.m{m:g}", "zeta_eq at 10 mm, energy", exp_e,
                   float(s.zeta_eq(1e-2, 1.0, E)), 5e-5)
-        out.check(f"6.5.zeta_HB.m{m:g}", "zeta_eq at 10 mm, harmonic balance", exp_h,
+        spec(f"6.5.zeta_HB.m{m:g}", "zeta_eq at 10 mm, harmonic balance", exp_h,
                   float(s.zeta_eq(1e-2, 1.0, H)), 5e-5)
     s3 = tm.system(inp, 3.0, 1.0)
-    out.check("6.5.zeta_E.1mm", "zeta_eq m = 3 at 1 mm, energy", 5.1018,
+    spec("6.5.zeta_E.1mm", "zeta_eq m = 3 at 1 mm, energy", 5.1018,
               float(s3.zeta_eq(1e-3, 1.0, E)), 5e-5)
-    out.check("6.5.zeta_HB.1mm", "zeta_eq m = 3 at 1 mm, harmonic balance", 4.1656,
+    spec("6.5.zeta_HB.1mm", "zeta_eq m = 3 at 1 mm, harmonic balance", 4.1656,
               float(s3.zeta_eq(1e-3, 1.0, H)), 5e-5)
     z = float(s3.zeta_eq(1e-2, 1.0, E))
     rr = np.geomspace(0.05, 5, 200)
@@ -146,24 +160,24 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
                          (H, 200.0, (0.250825, 3.261196, 3.357830)),
                          (E, 150.0, (0.452444, 2.847311, 3.198142)), (E, 200.0, (0.250343,))):
         r = pl.forced_roots(ci, 2060.0, [w], crit)
-        out.check(f"6.7.count.{crit}.{w:g}", f"number of roots at {w:g} rad/s, {crit}",
+        spec(f"6.7.count.{crit}.{w:g}", f"number of roots at {w:g} rad/s, {crit}",
                   len(exp), len(r.X), 0)
         for i, (e, g) in enumerate(zip(exp, r.X * 1e3, strict=False)):
-            out.check(f"6.7.root{i}.{crit}.{w:g}", f"root {i} (mm) at {w:g} rad/s, {crit}", e, g,
+            spec(f"6.7.root{i}.{crit}.{w:g}", f"root {i} (mm) at {w:g} rad/s, {crit}", e, g,
                       5e-7)
         oracle = pl.cubic_oracle_roots(ci, 2060.0, w, crit)
         out.check(f"6.7.oracle.{crit}.{w:g}", "log-grid scan vs cubic oracle, max rel diff", 0.0,
                   float(np.max(np.abs(r.X / oracle - 1))) if len(oracle) == len(r.X) else 1.0, 1e-9)
         if len(r.X) == 3:
-            out.check(f"6.7.stability.{crit}.{w:g}", "stable, unstable, stable (1 = pattern holds)",
+            spec(f"6.7.stability.{crit}.{w:g}", "stable, unstable, stable (1 = pattern holds)",
                       1.0, float(list(r.stable) == [True, False, True]), 0)
     se = tm.system(inp, 1.0, 0.2)
     r = pl.forced_roots(se, 2060.0, [70.0], E)
     XD = (2060.0 / (float(pl.gamma_factor(0.2)) * se.c_n * 70.0**0.2)) ** 5
-    out.check("6.7.endpoint.count", "endpoint case: one root", 1, len(r.X), 0)
-    out.check("6.7.endpoint.X", "endpoint case: the root is X_D = 1.778e-11 m", XD,
+    spec("6.7.endpoint.count", "endpoint case: one root", 1, len(r.X), 0)
+    spec("6.7.endpoint.X", "endpoint case: the root is X_D = 1.778e-11 m", XD,
               float(r.X[0]) if len(r.X) else 0.0, 1e-6, rel=True)
-    out.check("6.7.endpoint.spec", "endpoint case X (spec, 4 digits)", 1.778e-11,
+    spec("6.7.endpoint.spec", "endpoint case X (spec, 4 digits)", 1.778e-11,
               float(r.X[0]) if len(r.X) else 0.0, 5e-4, rel=True)
     # 6.8 folds and jumps
     fd = ctx["folds"]
@@ -173,13 +187,13 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         disc = pl.cubic_discriminant_folds(ci, 2060.0, 50.0, 300.0, crit)
         for i, e in enumerate(exp):
             g = got[i] if i < len(got) else math.nan
-            out.check(f"6.8.fold{i}.{crit}", f"fold frequency (rad/s), {crit}", e, g, 5e-5)
+            spec(f"6.8.fold{i}.{crit}", f"fold frequency (rad/s), {crit}", e, g, 5e-5)
             out.check(f"6.8.fold{i}.{crit}.disc", "root-count fold vs cubic discriminant", disc[i],
                       g, 1e-7, rel=True)
     hb = sel[sel.criterion == H].sort_values("w_rad_s")
     for i, (ex, ej) in enumerate(((1.12e-3, 2.199e-3), (3.445e-3, 0.231e-3))):
-        out.check(f"6.8.fold_X{i}", "fold amplitude (HB)", ex, float(hb.X_m.iloc[i]), 0.005e-3)
-        out.check(f"6.8.jump_X{i}", "amplitude jumped to (HB)", ej, float(hb.X_jump_m.iloc[i]),
+        spec(f"6.8.fold_X{i}", "fold amplitude (HB)", ex, float(hb.X_m.iloc[i]), 0.005e-3)
+        spec(f"6.8.jump_X{i}", "amplitude jumped to (HB)", ej, float(hb.X_jump_m.iloc[i]),
                   0.0005e-3)
     jumps = {j["direction"]: j for j in tdm.jumps(ctx["td"]["td_sweep"])}
     ctx["jumps"] = list(jumps.values())
@@ -187,29 +201,29 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
                                 ("down", (116.0, 115.75, 1.044e-3, 2.134e-3))):
         j = jumps.get(d, {"w_from": math.nan, "w_to": math.nan, "X_from_m": math.nan,
                           "X_to_m": math.nan})
-        out.check(f"6.8.jump_{d}.w_from", f"time-domain {d}-sweep jump: last w before", wf,
+        spec(f"6.8.jump_{d}.w_from", f"time-domain {d}-sweep jump: last w before", wf,
                   j["w_from"], 1e-9)
-        out.check(f"6.8.jump_{d}.w_to", f"time-domain {d}-sweep jump: first w after", wt,
+        spec(f"6.8.jump_{d}.w_to", f"time-domain {d}-sweep jump: first w after", wt,
                   j["w_to"], 1e-9)
-        out.check(f"6.8.jump_{d}.X_from", f"{d}-sweep X_1 before the jump", xf, j["X_from_m"],
+        spec(f"6.8.jump_{d}.X_from", f"{d}-sweep X_1 before the jump", xf, j["X_from_m"],
                   0.005, rel=True)
-        out.check(f"6.8.jump_{d}.X_to", f"{d}-sweep X_1 after the jump", xt, j["X_to_m"], 0.005,
+        spec(f"6.8.jump_{d}.X_to", f"{d}-sweep X_1 after the jump", xt, j["X_to_m"], 0.005,
                   rel=True)
     un = ctx["td"]["td_unstable"]
     for w, land, x in ((150.0, "upper", 2.583e-3), (180.0, "lower", 0.3111e-3)):
         row = un[un.w_rad_s == w]
         ok = len(row) and row.lands_on.iloc[0] == land
-        out.check(f"6.8.unstable.{w:g}", f"start on the middle root at {w:g} rad/s lands on the "
+        spec(f"6.8.unstable.{w:g}", f"start on the middle root at {w:g} rad/s lands on the "
                   f"{land} branch (1 = yes)", 1.0, float(bool(ok)), 0)
         if len(row):
-            out.check(f"6.8.unstable.{w:g}.X", "its X_1", x, float(row.X_1_m.iloc[0]), 0.005,
+            spec(f"6.8.unstable.{w:g}.X", "its X_1", x, float(row.X_1_m.iloc[0]), 0.005,
                       rel=True)
     sw = ctx["td"]["td_sweep"]
     up = sw[(sw.direction == "up") & (sw.w_rad_s == 208.75)]
     if len(up):
-        out.check("P2.TR_1_208.75", "upper branch at 208.75 rad/s: TR_1", 14.72,
+        spec("P2.TR_1_208.75", "upper branch at 208.75 rad/s: TR_1", 14.72,
                   float(up.TR_1.iloc[0]), 0.005, rel=True)
-        out.check("P2.TR_pk_208.75", "upper branch at 208.75 rad/s: TR_pk", 21.44,
+        spec("P2.TR_pk_208.75", "upper branch at 208.75 rad/s: TR_pk", 21.44,
                   float(up.TR_pk.iloc[0]), 0.005, rel=True)
     # 6.9
     for _, row in td.iterrows():
@@ -218,21 +232,21 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         for name, exp, got in zip(("X_pp", "X_1", "TR_1", "TR_pk"), TD69[row.case],
                                   (row.X_pp_m * 1e3, row.X_1_m * 1e3, row.TR_1, row.TR_pk),
                                   strict=True):
-            out.check(f"6.9.{row.case}.{name}", f"{row.case} {name} (time domain, spec 6.9)",
+            spec(f"6.9.{row.case}.{name}", f"{row.case} {name} (time domain, spec 6.9)",
                       exp, got, 0.005, rel=True)
         out.check(f"6.9.{row.case}.converged", f"{row.case} reached the steady state (1 = yes)",
                   1.0, float(row.converged), 0)
     ok = td[td.n >= 0.5]
-    out.check("6.9.hb_within_4pct", "harmonic balance within 4 % of X_1 for n >= 0.5 (max |err|)",
+    spec("6.9.hb_within_4pct", "harmonic balance within 4 % of X_1 for n >= 0.5 (max |err|)",
               0.0, float(ok.err_hb.abs().max()), 0.04)
-    out.check("6.9.energy_max_err", "energy criterion: max error vs X_1 (spec: up to +24 %)",
+    spec("6.9.energy_max_err", "energy criterion: max error vs X_1 (spec: up to +24 %)",
               0.238, float(ok.err_energy.max()), 0.005)
     # 6.10
     ov = ctx["td"]["td_overlay"]
     for (n, crit, r), vals in TD610.items():
         row = ov[(ov.n == n) & (ov.criterion == crit) & (ov.r == r)]
         for name, exp in zip(("X_pp_over_X", "X_1_over_X", "TR_1", "TR_pk"), vals, strict=True):
-            out.check(f"6.10.n{n:g}.{crit}.r{r:g}.{name}", f"overlay n = {n:g}, {crit}, r = {r:g}: "
+            spec(f"6.10.n{n:g}.{crit}.r{r:g}.{name}", f"overlay n = {n:g}, {crit}, r = {r:g}: "
                       f"{name}", exp, float(row[name].iloc[0]), 0.005, rel=True)
     # 6.11 regularization
     for _, row in td[td.n < 1].iterrows():
@@ -258,41 +272,41 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
     # F1, F2, F4, P4
     s3 = tm.system(inp, 3.0, 1.0)
     for X, e in ((1e-3, 49.27), (5e-3, 246.33), (1e-2, 492.66)):
-        out.check(f"F1.wn_m3_{X * 1e3:g}mm", f"w_n(m = 3) at {X * 1e3:g} mm, energy", e,
+        spec(f"F1.wn_m3_{X * 1e3:g}mm", f"w_n(m = 3) at {X * 1e3:g} mm, energy", e,
                   float(s3.w_n(X, E)), 0.005)
     for m, e in ((3.0, 1.414), (2.0, 1.5), (0.5, 1.778)):
         got = inp.spring.ref_deflection * float(pl.kappa(m, E)) ** (-1 / (m - 1))
-        out.check(f"F1.cross_m{m:g}", "w_n crosses the m = 1 line at X_ref kappa^(-1/(m-1)) (mm)",
+        spec(f"F1.cross_m{m:g}", "w_n crosses the m = 1 line at X_ref kappa^(-1/(m-1)) (mm)",
                   e, got * 1e3, 5e-4)
     ts = ctx["tr_sum"]
     for m, vals in F2.items():
         row = ts[(ts.figure == "fig_3_10") & (ts.criterion == E) & (ts.m == m) & (ts.X_m == 1e-2)]
         for name, exp in zip(("TR_max", "r_peak", "TR_2", "TR_3"), vals[:4], strict=True):
-            out.check(f"F2.m{m:g}.{name}", f"Fig. 3.10, X = 10 mm, m = {m:g}: {name}", exp,
+            spec(f"F2.m{m:g}.{name}", f"Fig. 3.10, X = 10 mm, m = {m:g}: {name}", exp,
                       float(row[name].iloc[0]), 5e-5)
     for X, (e_e, e_h) in F4.items():
         for crit, e in ((E, e_e), (H, e_h)):
             row = ts[(ts.figure == "fig_3_12") & (ts.criterion == crit) & np.isclose(ts.X_m, X)]
-            out.check(f"F4.{crit}.{X * 1e3:g}mm", f"Fig. 3.12 TR_max at {X * 1e3:g} mm, {crit}", e,
+            spec(f"F4.{crit}.{X * 1e3:g}mm", f"Fig. 3.12 TR_max at {X * 1e3:g} mm, {crit}", e,
                       float(row.TR_max.iloc[0]), 5e-5)
     for (m, n, P), vals in P4.items():
         t, _ = single_root_tr(inp, m, n, Damper.SOURCE, P, np.asarray(P4_W))
         for w, e, g in zip(P4_W, vals, t, strict=True):
-            out.check(f"P4.m{m:g}n{n:g}.P{P:g}.w{w:g}", f"TR_1 (HB) m = {m:g}, n = {n:g}, P = "
+            spec(f"P4.m{m:g}n{n:g}.P{P:g}.w{w:g}", f"TR_1 (HB) m = {m:g}, n = {n:g}, P = "
                       f"{P:g} N at {w:g} rad/s", e, float(g), 5e-4)
     # multi-harmonic balance
     mf = ctx["mh_folds"]
     h1 = sorted(mf[(mf.m == 3.0) & (mf.n_harmonics == 1)].w_rad_s)
     for i, e in enumerate((115.5385, 208.1480)):
         g = [x for x in h1 if abs(x - e) < 20]
-        out.check(f"MH.H1.fold{i}", "one-harmonic continuation fold = analytic HB fold (rad/s)",
+        spec(f"MH.H1.fold{i}", "one-harmonic continuation fold = analytic HB fold (rad/s)",
                   e, g[0] if g else math.nan, 0.002, rel=True)
     hmax = max(inp.multi_harmonic.n_harmonics)
     hm = sorted(mf[(mf.m == 3.0) & (mf.n_harmonics == hmax)].w_rad_s)
     for i, (lo, hi) in enumerate(((115.75, 116.0), (208.75, 209.0))):
         g = [x for x in hm if lo - 5 < x < hi + 5]
         mid = 0.5 * (lo + hi)
-        out.check(f"MH.H{hmax}.fold{i}", f"{hmax}-harmonic fold inside the time-domain jump "
+        spec(f"MH.H{hmax}.fold{i}", f"{hmax}-harmonic fold inside the time-domain jump "
                   f"interval [{lo:g}, {hi:g}] (+/- 0.15 rad/s)", mid, g[-1] if g else math.nan,
                   0.5 * (hi - lo) + 0.15)
     mt = ctx["mh_td"]

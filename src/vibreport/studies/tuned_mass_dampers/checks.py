@@ -160,15 +160,14 @@ def friction_lock_checks(out, locks: list[FrictionLock]) -> None:
     """The friction lock-up level (spec 6.13) and the linearised solver around it.
 
     The level is pinned to the spec's 6.71 milli-g only while the inputs it is
-    computed from are the defaults; with the user's own building or damper there is
-    no number to pin it to (the solver check below still runs).
+    computed from are the defaults (``pinned_to``); with the user's own building or
+    damper there is no number to pin it to (the solver check below still runs).
     """
-    pinned = not out.depends_changed(LOCKUP_INPUTS)
     for lk in locks:
         case, d, a_lock = lk.case, lk.damper, lk.a_lock_mg
-        if case == "fig6" and abs(d.p - 5560) < 1e-9 and pinned:
+        if case == "fig6" and abs(d.p - 5560) < 1e-9:
             out.check("friction_lockup_mg", "friction lock-up level 2 sqrt(1+mu) F_r f/(sqrt(2 pi) "
-                      "k) in milli-g, Fig. 6 damper", 6.71, a_lock, 0.005)
+                      "k) in milli-g, Fig. 6 damper", 6.71, a_lock, 0.005, pinned_to=LOCKUP_INPUTS)
         out.check(f"friction_lockup_solver_{case}", "linearised solver: no slipping root at 0.99 "
                   "x the lock-up level, a root at 1.01 x (1 = both)", 1.0,
                   float((not lk.below.slipping) and lk.above.slipping), 0.0)

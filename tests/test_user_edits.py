@@ -1,0 +1,58 @@
+"""A user's own numbers must not fail the build: every check either holds for any inputs
+or is pinned to the inputs the spec computed its number for (StudyOutput.check(pinned_to)).
+
+Each study is run (quick build) with one physical input changed by 1 %, the edits
+benchmarks/bench_rerun.py makes; before pinned checks the tuned_mass_dampers lock-up level
+and 35 nonlinear_transmissibility checks failed on such an edit.
+"""
+
+from __future__ import annotations
+
+import copy
+
+import pandas as pd
+import pytest
+
+from vibreport.config import load_yaml, quick_keys
+from vibreport.study import run_study
+
+EDITS = {
+    "central_difference": "load.omega",
+    "tuned_mass_dampers": "constants.peak_factor",
+    "feeder_bowl": "excitation.frequency_Hz",
+    "vehicle_models": "road.sine.amplitude",
+    "bump_loads_and_sizing": "constants.g_m_s2",
+    "nonlinear_transmissibility": "system.mass",
+}
+
+
+def _merge(base, over):
+    for k, v in over.items():
+        if isinstance(v, dict) and isinstance(base.get(k), dict):
+            _merge(base[k], v)
+        else:
+            base[k] = v
+    return base
+
+
+@pytest.mark.parametrize("study, key", EDITS.items())
+def test_one_percent_edit_passes_every_check(repo, study, key, tmp_path, monkeypatch):
+    monkeypatch.setenv("VIBREPORT_FIGURE_WORKERS", "0")
+    monkeypatch.setattr("vibreport.plotting.save_figure", lambda *args: None)
+    config = load_yaml(repo / "config" / "config.yaml")
+    quick = load_yaml(repo / "config" / "quick.yaml")
+    cfg = _merge(copy.deepcopy(config), quick)
+    node = cfg[study]
+    *head, last = key.split(".")
+    for part in head:
+        node = node[part]
+    node[last] = node[last] * 1.01
+    manifest = run_study(study, cfg[study], tmp_path / study,
+                         quick=quick_keys(cfg, quick).get(study, []))
+    checks = pd.read_csv(tmp_path / study / "checks.csv")
+    failed = checks[~checks.passed.astype(bool)]
+    assert failed.empty, failed[["id", "expected", "computed"]].to_string()
+    na = manifest.get("checks_not_applicable", [])
+    assert all(key in c["changed"] for c in na)
+    if study in ("tuned_mass_dampers", "nonlinear_transmissibility"):
+        assert na, "the spec-pinned checks should not apply to the edited input"
