@@ -125,3 +125,23 @@ def test_bad_worker_count_is_one_line(monkeypatch, value):
     monkeypatch.setenv("VIBREPORT_FIGURE_WORKERS", value)
     with pytest.raises(ValueError, match=r"^VIBREPORT_FIGURE_WORKERS=.*allowed is an integer 0\.\.8$"):
         figure_workers()
+
+
+def test_log_axes_label_decades_in_plain_text():
+    """Decades as 10⁻² (Unicode), not mathtext, which was parsed in every render;
+    what is not a plain power stays as matplotlib writes it."""
+    from matplotlib.ticker import LogFormatterSciNotation
+
+    from vibreport.plotting import DecadeFormatter
+
+    f = DecadeFormatter()
+    assert [f(x) for x in (1e-3, 1e-1, 1.0, 10.0, 1e12)] == ["10⁻³", "10⁻¹", "10⁰", "10¹", "10¹²"]
+    assert f(2e-3) == LogFormatterSciNotation()(2e-3)  # 2×10⁻³: mathtext as before
+    from vibreport.plotting import _plain_decades
+
+    fig = _figure()  # its right axes are log-log
+    _plain_decades(fig)
+    log_ax = fig.axes[1]
+    assert type(log_ax.xaxis.get_major_formatter()) is DecadeFormatter
+    assert type(log_ax.yaxis.get_minor_formatter()) is DecadeFormatter
+    assert type(fig.axes[0].xaxis.get_major_formatter()) is not DecadeFormatter  # linear axis
