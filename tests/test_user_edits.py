@@ -56,3 +56,13 @@ def test_one_percent_edit_passes_every_check(repo, study, key, tmp_path, monkeyp
     assert all(key in c["changed"] for c in na)
     if study in ("tuned_mass_dampers", "nonlinear_transmissibility"):
         assert na, "the spec-pinned checks should not apply to the edited input"
+        from vibreport.report import build_report
+
+        build_report(studies=[study], results_dir=tmp_path, out_dir=tmp_path / "report",
+                     template_dir=repo / "templates", config=cfg, repo=repo)
+        sentence = (f"{len(na)} more check(s) compare with the spec's numbers for the default "
+                    "inputs and do not apply to yours (changed: ")
+        html = (tmp_path / "report" / f"{study}.html").read_text(encoding="utf-8")
+        md = (tmp_path / "report" / "report.md").read_text(encoding="utf-8")
+        assert sentence + f"<code>{key}</code>" in html.replace("\n", " ")
+        assert sentence + f"`{key}`" in md.replace("\n", " ")

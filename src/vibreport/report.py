@@ -390,7 +390,7 @@ def _not_applicable_checks(manifest: dict[str, Any]) -> dict[str, Any] | None:
     if not rows:
         return None
     keys = sorted({k for r in rows for k in r["changed"]})
-    return {"n": len(rows), "keys": keys}
+    return {"n": len(rows), "inputs": keys}
 
 
 _SVG_SIZE = re.compile(r'<svg[^>]*?\swidth="([\d.]+)pt"\s+height="([\d.]+)pt"')
