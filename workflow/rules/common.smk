@@ -67,13 +67,14 @@ QUICK_KEYS = (
 )
 
 
-# Job order. Each study rule has a `priority:`: the jobs that take both cores
-# (threads: 2) first, then the single-core jobs longest first, so that a 2-core
-# build keeps both cores busy to its end (longest processing time first). The
-# ILP scheduler maximises the summed priority of the jobs it starts together, so
-# a two-thread job's priority exceeds the sum of any two single-core ones. The
-# job times behind the numbers are in benchmarks/README.md; a new study's rule
-# takes a priority by its job time (a missing one means 0, last).
+# Job order. Every study job has a priority (the `priority` directive in its
+# .smk file). The jobs that take both cores (threads 2) come first, then the
+# single-core jobs longest first, so that a 2-core build keeps both cores busy
+# to its end (longest processing time first). The ILP scheduler maximises the
+# summed priority of the jobs it starts together, so a two-thread job's
+# priority exceeds the sum of any two single-core ones. The job times behind
+# the numbers are in benchmarks/README.md; a new study takes a priority by its
+# job time (none means 0, last).
 
 
 def study_params(study):
