@@ -299,9 +299,9 @@ def load_config(*paths: str | Path, overrides: Mapping[str, Any] | None = None) 
         if not isinstance(data, dict):
             raise ConfigFileError(str(path), "must be a mapping of study sections "
                                              f"(found a {type(data).__name__})")
-        _merge(merged, data)
+        _merge_into(merged, data)
     if overrides:
-        _merge(merged, dict(overrides))
+        _merge_into(merged, dict(overrides))
     return merged
 
 
@@ -325,14 +325,6 @@ def workflow_config(workflow: Any, default: str | Path) -> dict:
         return load_config(*files, *extra, overrides=dict(settings.config or {}))
     except ConfigError as err:
         sys.exit(f"vibreport: {err}")
-
-
-def _merge(into: dict, new: Mapping) -> None:
-    for k, v in new.items():
-        if isinstance(v, Mapping) and isinstance(into.get(k), dict):
-            _merge(into[k], v)
-        else:
-            into[k] = v
 
 
 # ----------------------------------------------------------------------------- values
