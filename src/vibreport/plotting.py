@@ -192,12 +192,13 @@ def figure_workers() -> int:
     """
     value = os.environ.get(WORKERS_ENV)
     if value is not None:
+        refusal = f"{WORKERS_ENV}={value!r}: allowed is an integer 0..8"
         try:
             n = int(value)
         except ValueError:
-            raise ValueError(f"{WORKERS_ENV}={value!r}: allowed is an integer 0..8") from None
+            raise ValueError(refusal) from None
         if not 0 <= n <= 8:
-            raise ValueError(f"{WORKERS_ENV}={value!r}: allowed is an integer 0..8")
+            raise ValueError(refusal)
         return n
     cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     if (cpus or 1) < 2:
@@ -253,7 +254,7 @@ class FigureSaver:
         try:
             blob = pickle.dumps(fig, protocol=pickle.HIGHEST_PROTOCOL)
         except (pickle.PicklingError, TypeError, AttributeError):
-            self.cpu_seconds += _timed(save_figure, fig, stem, formats)
+            self.cpu_seconds += _save_timed(fig, stem, formats)
             return
         future = None if self._pool is None else self._pool.submit(_save_pickled, blob,
                                                                    stem, formats)
@@ -265,21 +266,25 @@ class FigureSaver:
             # newest first: a worker takes the oldest, this process the newest
             for future, blob, stem, formats in reversed(self._pending):
                 if future is None or future.cancel():
-                    try:
-                        self.cpu_seconds += _save_pickled(blob, stem, formats)
-                    except Exception as err:
-                        raise RuntimeError(f"saving figure {stem} failed: {err}") from err
+                    self._add(stem, _save_pickled, blob, stem, formats)
             for future, _, stem, _ in self._pending:
                 if future is not None and not future.cancelled():
-                    try:
-                        self.cpu_seconds += future.result()
-                    except Exception as err:
-                        raise RuntimeError(f"saving figure {stem} failed: {err}") from err
+                    self._add(stem, future.result)
         finally:
-            self._pending.clear()
-            if self._pool is not None:
-                self._pool.shutdown(wait=True, cancel_futures=True)
-                self._pool = None
+            self._shutdown()
+
+    def _add(self, stem: str, save, *args) -> None:
+        """Count the CPU seconds ``save(*args)`` reports; its error names the figure."""
+        try:
+            self.cpu_seconds += save(*args)
+        except Exception as err:
+            raise RuntimeError(f"saving figure {stem} failed: {err}") from err
+
+    def _shutdown(self) -> None:
+        self._pending.clear()
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
 
     def __enter__(self) -> Self:
         return self
@@ -288,15 +293,13 @@ class FigureSaver:
         if exc[0] is None:
             self.close()
         else:  # the study failed: drop what is queued
-            self._pending.clear()
-            if self._pool is not None:
-                self._pool.shutdown(wait=True, cancel_futures=True)
-                self._pool = None
+            self._shutdown()
 
 
-def _timed(fn, *args) -> float:
+def _save_timed(fig: Figure, stem: str, formats: tuple[str, ...]) -> float:
+    """Save in this process; returns the CPU seconds it took."""
     t0 = time.process_time()
-    fn(*args)
+    save_figure(fig, stem, formats)
     return time.process_time() - t0
 
 
