@@ -5,6 +5,7 @@ from __future__ import annotations
 import copy
 
 import pytest
+from wf_helpers import set_path
 
 from vibreport.config import ConfigError
 from vibreport.studies.bump_loads_and_sizing import inputs
@@ -16,15 +17,6 @@ ID = "bump_loads_and_sizing"
 @pytest.fixture
 def cfg(default_config):
     return copy.deepcopy(default_config[ID])
-
-
-def _set(cfg, key, value):
-    node = cfg
-    *parts, last = key.split(".")
-    for p in parts:
-        node = node[p]
-    node[last] = value
-    return cfg
 
 
 def test_default_parses(cfg):
@@ -69,7 +61,7 @@ def test_default_parses(cfg):
 ])
 def test_bad_input_names_the_key(cfg, key, value, path, words):
     with pytest.raises(ConfigError) as err:
-        inputs.parse(_set(cfg, key, value))
+        inputs.parse(set_path(cfg, key, value))
     assert err.value.path == f"{ID}.{path}"
     assert words in str(err.value)
 
@@ -88,7 +80,7 @@ def test_bad_input_names_the_key(cfg, key, value, path, words):
 ])
 def test_budgets(cfg, key, value, path, budget):
     with pytest.raises(ConfigError) as err:
-        inputs.parse(_set(cfg, key, value))
+        inputs.parse(set_path(cfg, key, value))
     assert err.value.path == f"{ID}.{path}"
     msg = str(err.value)
     assert f"{ID}.{budget}" in msg

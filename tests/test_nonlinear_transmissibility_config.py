@@ -5,6 +5,7 @@ from __future__ import annotations
 import copy
 
 import pytest
+from wf_helpers import set_path
 
 from vibreport.config import ConfigError
 from vibreport.studies.nonlinear_transmissibility import inputs
@@ -16,15 +17,6 @@ S = "nonlinear_transmissibility"
 @pytest.fixture()
 def cfg(default_config):
     return copy.deepcopy(default_config[S])
-
-
-def _set(cfg, path, value):
-    node = cfg
-    parts = path.split(".")
-    for p in parts[:-1]:
-        node = node[int(p)] if p.isdigit() else node[p]
-    last = parts[-1]
-    node[int(last) if last.isdigit() else last] = value
 
 
 CASES = [
@@ -50,7 +42,7 @@ CASES = [
 
 @pytest.mark.parametrize(("path", "value", "key"), CASES)
 def test_bad_value_names_the_key(cfg, path, value, key):
-    _set(cfg, path, value)
+    set_path(cfg, path, value)
     with pytest.raises(ConfigError) as e:
         inputs.parse(cfg)
     msg = str(e.value)

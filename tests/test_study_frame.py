@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+from wf_helpers import set_path
 
 from vibreport import study as study_mod
 from vibreport.config import load_yaml
@@ -207,11 +208,7 @@ def test_a_check_pinned_to_the_specs_number_does_not_apply_to_changed_inputs(tmp
     def out_for(changes, quick=None):
         c = copy.deepcopy(cfg)
         for key, value in changes.items():
-            node = c
-            *head, last = key.split(".")
-            for part in head:
-                node = node[part]
-            node[last] = value
+            set_path(c, key, value)
         return StudyOutput(info, c, tmp_path / str(len(changes)), quick=quick)
 
     default = out_for({})

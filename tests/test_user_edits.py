@@ -8,13 +8,12 @@ and 35 nonlinear_transmissibility checks failed on such an edit.
 
 from __future__ import annotations
 
-import copy
-
 import pandas as pd
 import pytest
+from wf_helpers import set_path
 
-from vibreport.config import load_yaml, quick_keys
-from vibreport.study import run_study
+from vibreport.config import load_yaml, merge_config, quick_keys
+from vibreport.study import get_path, run_study
 
 EDITS = {
     "central_difference": "load.omega",
@@ -26,27 +25,14 @@ EDITS = {
 }
 
 
-def _merge(base, over):
-    for k, v in over.items():
-        if isinstance(v, dict) and isinstance(base.get(k), dict):
-            _merge(base[k], v)
-        else:
-            base[k] = v
-    return base
-
-
 @pytest.mark.parametrize("study, key", EDITS.items())
 def test_one_percent_edit_passes_every_check(repo, study, key, tmp_path, monkeypatch):
     monkeypatch.setenv("VIBREPORT_FIGURE_WORKERS", "0")
     monkeypatch.setattr("vibreport.plotting.save_figure", lambda *args: None)
     config = load_yaml(repo / "config" / "config.yaml")
     quick = load_yaml(repo / "config" / "quick.yaml")
-    cfg = _merge(copy.deepcopy(config), quick)
-    node = cfg[study]
-    *head, last = key.split(".")
-    for part in head:
-        node = node[part]
-    node[last] = node[last] * 1.01
+    cfg = merge_config(config, quick)
+    set_path(cfg[study], key, get_path(cfg[study], key) * 1.01)
     manifest = run_study(study, cfg[study], tmp_path / study,
                          quick=quick_keys(cfg, quick).get(study, []))
     checks = pd.read_csv(tmp_path / study / "checks.csv")

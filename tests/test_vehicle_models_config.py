@@ -7,6 +7,7 @@ import copy
 import numpy as np
 import pandas as pd
 import pytest
+from wf_helpers import set_path
 
 from vibreport.config import ConfigError, load_yaml
 from vibreport.studies.vehicle_models import inputs
@@ -23,14 +24,6 @@ TABLES = {
 @pytest.fixture()
 def cfg(repo):
     return copy.deepcopy(load_yaml(repo / "config" / "config.yaml")["vehicle_models"])
-
-
-def _set(cfg, key, value):
-    node = cfg
-    parts = key.split(".")
-    for p in parts[:-1]:
-        node = node[int(p)] if isinstance(node, list) else node[p]
-    node[parts[-1]] = value
 
 
 @pytest.mark.parametrize("key,value,path", [
@@ -58,7 +51,7 @@ def _set(cfg, key, value):
     ("m1_sdof.step.n_points", 1, "vehicle_models.m1_sdof.step.n_points"),
 ])
 def test_bad_input_names_the_key(cfg, key, value, path):
-    _set(cfg, key, value)
+    set_path(cfg, key, value)
     with pytest.raises(ConfigError) as err:
         inputs.parse(cfg)
     assert err.value.path == path
@@ -79,7 +72,7 @@ def test_missing_key_is_named(cfg):
     ("road.random.realisation.duration", 1e5, "max_realisation_samples"),
 ])
 def test_every_size_has_a_budget(cfg, key, value, budget):
-    _set(cfg, key, value)
+    set_path(cfg, key, value)
     with pytest.raises(ConfigError) as err:
         inputs.parse(cfg)
     msg = str(err.value)

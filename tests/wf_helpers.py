@@ -1,4 +1,5 @@
-"""Helpers for the tests that run Snakemake on a temporary copy of the repository."""
+"""Helpers for the tests that run Snakemake on a temporary copy of the repository,
+and :func:`set_path`, which edits one dotted key of a config."""
 
 from __future__ import annotations
 
@@ -56,6 +57,16 @@ def checksums(results: Path) -> dict[str, str]:
             for p in sorted(results.rglob("*"))
             if p.is_file() and p.suffix in {".csv", ".md", ".svg", ".html", ".json"}
             and "benchmarks" not in p.parts}
+
+
+def set_path(cfg: dict, key: str, value) -> dict:
+    """Set the dotted ``key`` (``system.mass``; a part of digits indexes a list) of ``cfg``."""
+    node = cfg
+    *parts, last = key.split(".")
+    for p in parts:
+        node = node[int(p)] if isinstance(node, list) else node[p]
+    node[int(last) if isinstance(node, list) else last] = value
+    return cfg
 
 
 def edit_config(wd: Path, func) -> None:
