@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 import pandas as pd
 from matplotlib.ticker import FormatStrFormatter, NullFormatter
@@ -72,8 +74,22 @@ def _draw_response(ax, ctx, damper, m, n, P, ycol, crits, scale=1.0):
                     label=f"folds, {LABEL[crit]}")
 
 
+def _illustrative_cases(inp: Inputs) -> list:
+    """The nonlinear forced-response cases with the illustrative damper (figures P1, P2)."""
+    return [c for c in inp.forced_response.cases
+            if c.damper is Damper.ILLUSTRATIVE and c.m != 1.0]
+
+
+def _over(x, k):
+    return x / k
+
+
+def _times(x, k):
+    return x * k
+
+
 def fig_p1(out, inp: Inputs, ctx):
-    cases = [c for c in inp.forced_response.cases if c.damper is Damper.ILLUSTRATIVE and c.m != 1.0]
+    cases = _illustrative_cases(inp)
     if not cases:
         return
     fig, axes = new_figure(1, len(cases), figsize=(5.6 * len(cases), 4.6), squeeze=False)
@@ -114,7 +130,7 @@ def fig_p1(out, inp: Inputs, ctx):
 
 
 def fig_p2(out, inp: Inputs, ctx):
-    cases = [c for c in inp.forced_response.cases if c.damper is Damper.ILLUSTRATIVE and c.m != 1.0]
+    cases = _illustrative_cases(inp)
     if not cases:
         return
     fig, axes = new_figure(1, len(cases), figsize=(5.6 * len(cases), 4.6), squeeze=False)
@@ -135,8 +151,9 @@ def fig_p2(out, inp: Inputs, ctx):
         ax.set_xlim(50, 300)
         ax.set_xlabel("forcing frequency $\\omega$ (rad/s)")
         ax.set_ylabel("force transmissibility (-)")
-        sec = ax.secondary_xaxis("top", functions=(lambda w: w / inp.w_n0,
-                                                   lambda r: r * inp.w_n0))
+        # module functions, not lambdas: the figure pickles, so a worker can save it
+        sec = ax.secondary_xaxis("top", functions=(partial(_over, k=inp.w_n0),
+                                                   partial(_times, k=inp.w_n0)))
         sec.set_xlabel("$r_0 = \\omega/\\omega_{n0}$ (-)")
         ax.set_title(f"m = {c.m:g}, n = {c.n:g}, P = {P:g} N", fontsize=9)
         ax.legend(fontsize=6)
