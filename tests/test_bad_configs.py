@@ -63,17 +63,19 @@ CASES = [
     (f"{TMD}.simulation.n_samples", 1_000_000_000, "max_sample_steps"),
     (f"{TMD}.linear_charts.fig2.n_f", 100_000_000,
      ("estimated points 7e+08 exceeds the budget tuned_mass_dampers.budget.max_points = 1e+06; "
-      "largest allowed value: 139485")),
-    (f"{TMD}.linear_charts.fig3.n_zeta2", 10**8, "largest allowed value: 245093"),
+      "with the other keys unchanged: linear_charts.fig2.n_f = 100000000 (edited; default 801): "
+      "largest allowed value 139485")),
+    (f"{TMD}.linear_charts.fig3.n_zeta2", 10**8, "largest allowed value 245093"),
     (f"{TMD}.linear_charts.optimum_mu_values", [0.01 + 1e-6 * i for i in range(20_000)],
-     "largest allowed length: 492 (now 20000)"),
+     "largest allowed length 492 (now 20000)"),
     (f"{FB}.frf.n_points", 1_000_000_000,
-     "exceeds the budget feeder_bowl.budget.max_points = 2e+06; largest allowed value: 87819"),
-    (f"{FB}.time_response.n_points", 1_000_000_000, "largest allowed value: 170137"),
-    (f"{FB}.time_response.t_step_s", 1e-9, "smallest allowed value: 3.918e-05"),
+     "exceeds the budget feeder_bowl.budget.max_points = 2e+06; with the other keys unchanged: "
+     "frf.n_points = 1000000000 (edited; default 3001): largest allowed value 87819"),
+    (f"{FB}.time_response.n_points", 1_000_000_000, "largest allowed value 170137"),
+    (f"{FB}.time_response.t_step_s", 1e-9, "smallest allowed value 3.918e-05"),
     (f"{CD}.cases", [{"id": f"c{i}", "dt": 0.04, "t_end": 1.0} for i in range(20_000)],
-     ("budget central_difference.budget.max_points = 2e+06; largest allowed length: 12583 (now "
-      "20000)")),
+     ("budget central_difference.budget.max_points = 2e+06; with the other keys unchanged: cases = "
+      "a list of 20000 (edited; default a list of 2): largest allowed length 12583 (now 20000)")),
     (f"{CD}.budget.max_points", NAN, "must be a finite number"),
     (f"{FB}.assumed_not_from_source.zeta_startup", [0.01, 0.02, 0.03, 0.04, 0.05],
      "must have at most 4 item(s)"),
@@ -202,7 +204,7 @@ def test_disabled_section_is_checked_when_named(default_config, schema):
 def test_largest_allowed_value_is_allowed(default_config, schema, key, largest):
     """The value a budget refusal offers fits the budget; one more does not."""
     validate_config(_edit(default_config, key, largest), schema)
-    with pytest.raises(ConfigError, match=f"largest allowed value: {largest}"):
+    with pytest.raises(ConfigError, match=f"largest allowed value {largest}"):
         validate_config(_edit(default_config, key, largest + 1), schema)
 
 
@@ -210,5 +212,5 @@ def test_plate_search_has_a_budget(default_config, schema):
     cfg = _edit(default_config, f"{FB}.plates.types.thick.inventory", 10**6)
     cfg = _edit(cfg, f"{FB}.search.n_thick", [0, 10**6])
     with pytest.raises(ConfigError, match=r"feeder_bowl.search.n_thick\[1\]: 1000000 is not "
-                       r"allowed; estimated points 2.09e\+08 .* largest allowed value: 5717"):
+                       r"allowed; estimated points 2.09e\+08 .* largest allowed value 5717"):
         validate_config(cfg, schema)

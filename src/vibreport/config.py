@@ -27,7 +27,7 @@ import hashlib
 import json
 import math
 import re
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -38,9 +38,10 @@ if TYPE_CHECKING:
     from jsonschema.exceptions import ValidationError
 
 __all__ = [
-    "ConfigError", "ConfigFileError", "Cost", "check_budget", "check_costs", "check_values",
-    "config_digest", "format_path", "load_config", "load_yaml", "merge_config", "parse_yaml",
-    "quick_keys", "set_integers", "validate_schema",
+    "ConfigError", "ConfigFileError", "Cost", "Size", "check_budget", "check_costs",
+    "check_sizes", "check_values", "config_digest", "default_value", "format_path",
+    "linear_size", "load_config", "load_yaml", "merge_config", "parse_yaml", "quick_keys",
+    "set_integers", "validate_schema",
 ]
 
 
@@ -125,30 +126,244 @@ def check_costs(costs: list[Cost], budget: float, budget_key: str, *,
                 what: str = "cost", unit: str = "") -> None:
     """Refuse a config whose total cost estimate (the sum of ``costs``) exceeds ``budget``.
 
-    The refusal names the size with the largest share, the estimate, the budget
-    key and the value of that size which would fit with every other size
-    unchanged (largest, or smallest for an ``"inverse"`` size such as a step).
+    The refusal (:func:`check_sizes`) names the edited size (else the one with
+    the largest share), the estimate, the budget key and every size with a
+    share, each with the value that would fit with every other size unchanged
+    (largest, or smallest for an ``"inverse"`` size such as a step).
     """
     total = sum(float(c.estimate) for c in costs)
     if math.isfinite(total) and total <= float(budget):
         return
-    worst = max(costs, key=lambda c: float(c.estimate))
-    share = float(worst.estimate)
-    room = float(budget) - (total - share)
-    x = worst.value
-    u = f" {unit}" if unit else ""
-    if not (room > 0 and math.isfinite(share) and share > 0):
-        tail = "the other sizes alone exceed it: reduce them or raise the budget"
-    elif worst.scaling == "inverse":
-        tail = f"smallest allowed value: {float(x) * share / room:.4g}"
-    elif isinstance(x, list | tuple):
-        tail = f"largest allowed length: {int(len(x) * room // share)} (now {len(x)})"
-    elif isinstance(x, int):
-        tail = f"largest allowed value: {int(x * room // share)}"
+    sizes = []
+    for c in sorted(costs, key=lambda c: -float(c.estimate)):
+        if not float(c.estimate) > 0:
+            continue  # no share of the estimate: changing it cannot help
+        if c.scaling == "inverse":
+            kind = "step"
+        elif isinstance(c.value, list | tuple):
+            kind = "length"
+        elif isinstance(c.value, int) and not isinstance(c.value, bool):
+            kind = "count"
+        else:
+            kind = "number"
+        sizes.append(linear_size(c.path, c.value, float(c.estimate), total, kind))
+    study = budget_key.split(".", 1)[0] if "." in budget_key else ""
+    check_sizes(sizes or [linear_size(costs[0].path, costs[0].value, total, total)], total,
+                budget, budget_key, what=what, unit=unit, study=study)
+
+
+# ----------------------------------------------------------------------------- budgets
+
+
+@dataclass(frozen=True)
+class Size:
+    """One key of a cost estimate checked against a budget (see :func:`check_sizes`).
+
+    ``path``: the full dotted key; ``value``: its value as the user wrote it;
+    ``cost(x)``: the whole estimate with this key at ``x`` and every other key
+    unchanged (``x`` a length for ``kind="length"``). ``kind``:
+
+    * ``"count"``: an integer, the estimate grows with it (largest value reported);
+    * ``"number"``: a positive number, the estimate grows with it (largest reported);
+    * ``"step"``: a positive number, the estimate grows as it shrinks (smallest reported);
+    * ``"length"``: a list whose length counts (largest length reported).
+
+    ``lowest``/``highest``: the range the key itself accepts (a count or length
+    at least 1 unless given; a step at most ``highest``); a key whose best value
+    in that range still exceeds the budget is reported as "no value fits".
+    """
+
+    path: str
+    value: Any
+    cost: Callable[[Any], float]
+    kind: str = "count"
+    lowest: float | None = None
+    highest: float | None = None
+
+
+_DEFAULTS: list = []
+
+
+def default_value(path: str) -> Any:
+    """The value of the dotted key ``path`` (``a.b[0].c``) in the shipped default config.
+
+    :data:`MISSING` when the default config has no such key (or cannot be read).
+    """
+    if not _DEFAULTS:
+        try:
+            from vibreport import resources
+
+            _DEFAULTS.append(load_yaml(resources.default_config()))
+        except (ConfigError, OSError, ImportError):
+            _DEFAULTS.append(None)
+    node: Any = _DEFAULTS[0]
+    for name, index in re.findall(r"([^.\[\]]+)|\[(-?\d+)\]", path):
+        try:
+            node = node[int(index)] if index else node[name]
+        except (KeyError, IndexError, TypeError):
+            return MISSING
+    return node
+
+
+def _same(a: Any, b: Any) -> bool:
+    if isinstance(a, list | tuple) and isinstance(b, list | tuple):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b, strict=True))
+    if isinstance(a, int | float) and isinstance(b, int | float) \
+            and not isinstance(a, bool) and not isinstance(b, bool):
+        return float(a) == float(b)
+    return a == b
+
+
+def _fits(size: Size, x: Any, budget: float) -> bool:
+    try:
+        c = float(size.cost(x))
+    except (ArithmeticError, ValueError):
+        return False
+    return math.isfinite(c) and c <= budget
+
+
+def _round(x: float, up: bool) -> float:
+    """``x`` rounded to 4 significant digits, up or down."""
+    if not (x > 0 and math.isfinite(x)):
+        return x
+    q = 10.0 ** (math.floor(math.log10(x)) - 3)
+    return (math.ceil(x / q - 1e-9) if up else math.floor(x / q + 1e-9)) * q
+
+
+def _limit(size: Size, budget: float) -> Any:
+    """The largest (smallest for a step) value of ``size`` that fits; None if none does."""
+    if size.kind in ("count", "length"):
+        now = len(size.value) if size.kind == "length" else int(size.value)
+        lo = int(size.lowest if size.lowest is not None else 1)
+        if not _fits(size, lo, budget):
+            return None
+        hi = max(now, lo + 1)
+        for _ in range(64):  # hi fits only when this key is not what exceeds the budget
+            if not _fits(size, hi, budget):
+                break
+            hi *= 2
+        else:
+            return hi
+        while hi - lo > 1:
+            mid = (lo + hi) // 2
+            lo, hi = (mid, hi) if _fits(size, mid, budget) else (lo, mid)
+        return lo
+    now = float(size.value)
+    step = size.kind == "step"
+    if step:
+        far = float(size.highest) if size.highest is not None else now * 1e12
     else:
-        tail = f"largest allowed value: {float(x) * room / share:.4g}"
-    raise ConfigError(worst.path, x, f"estimated {what} {total:.3g}{u} exceeds the budget "
-                                     f"{budget_key} = {float(budget):.3g}{u}; {tail}")
+        far = float(size.lowest) if size.lowest else now * 1e-12
+    if not _fits(size, far, budget):
+        return None
+    if _fits(size, now, budget):
+        return now
+    ok, bad = far, now  # bisect (geometrically) between a value that fits and one that does not
+    for _ in range(200):
+        if _fits(size, bad, budget) or not (ok > 0 and bad > 0):
+            break
+        mid = math.sqrt(ok * bad)
+        if mid in (ok, bad):
+            break
+        ok, bad = (mid, bad) if _fits(size, mid, budget) else (ok, mid)
+    nice = _round(ok, up=step)
+    return nice if _fits(size, nice, budget) else ok
+
+
+def _shown(x: Any) -> str:
+    if isinstance(x, float):
+        return f"{x:.6g}"
+    if isinstance(x, list | tuple):
+        if len(x) <= 6 and all(isinstance(v, int | float) for v in x):
+            return "[" + ", ".join(_shown(v) for v in x) + "]"
+        return f"a list of {len(x)}"
+    return json.dumps(x) if _jsonable(x) else repr(x)
+
+
+def _size_text(size: Size, budget: float, study: str) -> tuple[str, str, bool]:
+    """(``"<key> = <value> (edited; default ...)"``, the limit or "", whether edited)."""
+    short = size.path[len(study) + 1:] if study and size.path.startswith(study + ".") \
+        else size.path
+    default = default_value(size.path)
+    edited = default is not MISSING and not _same(size.value, default)
+    if default is MISSING:
+        mark = ""
+    elif edited:
+        mark = f" (edited; default {_shown(default)})"
+    else:
+        mark = " (default)"
+    best = _limit(size, budget)
+    if best is None:
+        limit = ""
+    elif size.kind == "length":
+        limit = f"largest allowed length {best} (now {len(size.value)})"
+    elif size.kind == "count":
+        limit = f"largest allowed value {best}"
+    elif size.kind == "step":
+        limit = f"smallest allowed value {best:.4g}"
+    else:
+        limit = f"largest allowed value {best:.4g}"
+    return f"{short} = {_shown(size.value)}{mark}", limit, edited
+
+
+def check_sizes(sizes: list[Size], estimate: float, budget: float, budget_key: str, *,
+                what: str = "cost", unit: str = "", study: str = "") -> None:
+    """Refuse a config whose cost ``estimate`` exceeds ``budget`` (the value of ``budget_key``).
+
+    The one line names the key the user most likely edited (the first of
+    ``sizes`` that differs from the default config, else the first), the
+    estimate and the budget, then every key of the estimate, marked edited or
+    default, each with the largest (smallest for a step) value that fits with
+    the others unchanged; the keys for which no value fits are listed together::
+
+        config error at s.road.fs_Hz: 1000000000.0 is not allowed; estimated samples 6e+11
+        exceeds the budget s.budget.max_samples = 1.2e+07; with the other keys unchanged:
+        road.fs_Hz = 1e+09 (edited; default 500): largest allowed value 2e+04; no value
+        of road.duration = 200 (default) fits; or raise s.budget.max_samples
+
+    ``study``: the prefix left out of the keys in the list (``feeder_bowl``).
+    """
+    est, bud = float(estimate), float(budget)
+    if math.isfinite(est) and est <= bud:
+        return
+    fits, none, blamed = [], [], None
+    texts = [(size, *_size_text(size, bud, study)) for size in sizes]
+    texts.sort(key=lambda t: not t[3])  # the edited keys first
+    for size, name, limit, edited in texts:
+        if limit:
+            fits.append(f"{name}: {limit}")
+        else:
+            none.append(name)
+        if edited and blamed is None:
+            blamed = size
+    blamed = blamed or sizes[0]
+    parts = list(fits)
+    if none:
+        names = none[0] if len(none) == 1 else ", ".join(none[:-1]) + " or " + none[-1]
+        parts.append(f"no value of {names} fits")
+    u = f" {unit}" if unit else ""
+    raise ConfigError(blamed.path, blamed.value,
+                      f"estimated {what} {est:.3g}{u} exceeds the budget {budget_key} = "
+                      f"{bud:.3g}{u}; with the other keys unchanged: " + "; ".join(parts)
+                      + f"; or raise {budget_key}")
+
+
+def linear_size(path: str, value: Any, share: float, total: float, kind: str = "count", *,
+                lowest: float | None = None, highest: float | None = None) -> Size:
+    """A :class:`Size` whose ``share`` of the estimate ``total`` is proportional to it.
+
+    Proportional to the value (``count``, ``number``), its length (``length``)
+    or its inverse (``step``); the rest of the estimate stays as it is.
+    """
+    rest, share = float(total) - float(share), float(share)
+    now = float(len(value) if kind == "length" else value)
+    if kind == "step":
+        def cost(x):
+            return rest + share * now / float(x)
+    else:
+        def cost(x):
+            return rest + share * float(x) / now
+    return Size(path, value, cost, kind, lowest, highest)
 
 
 def _jsonable(value: Any) -> bool:

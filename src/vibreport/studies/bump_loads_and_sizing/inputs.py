@@ -10,13 +10,13 @@ keys. No scipy, numba, matplotlib or pandas here.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import StrEnum
 from typing import Any
 
 import numpy as np
 
-from vibreport.config import ConfigError
+from vibreport.config import ConfigError, Size, check_sizes
 
 STUDY_ID = "bump_loads_and_sizing"
 
@@ -303,12 +303,6 @@ def _enum(cfg: dict, key: str, kind: type[StrEnum]) -> Any:
         raise _err(key, v, "must be one of " + ", ".join(e.value for e in kind)) from None
 
 
-def _budget(key: str, estimate: float, budget_key: str, budget: float, largest: str) -> None:
-    if estimate > budget:
-        raise _err(key, estimate, f"estimated cost {estimate:.4g} exceeds "
-                                  f"{STUDY_ID}.{budget_key} = {budget:.4g}; {largest}")
-
-
 # ----------------------------------------------------------------------------- parse
 
 
@@ -535,34 +529,75 @@ def quarter_car_steps(inp: Inputs) -> tuple[int, int]:
 
 
 def check_budgets(cfg: dict, inp: Inputs) -> None:
-    """Every size a user can set against its budget key (one clear line when over)."""
+    """Every size a user can set against its budget key (one clear line when over).
+
+    A refusal (:func:`vibreport.config.check_sizes`) names every key of the
+    estimate with the value written, the edited one first, each with the
+    largest (smallest for a step) value that fits with the others unchanged.
+    """
     b = {k: _num(cfg, f"budget.{k}") for k in (
         "max_levels", "max_sensitivity_cells", "max_quarter_car_steps", "max_history_rows",
         "max_spring_candidates", "max_bootstrap_samples", "max_cfd_points")}
-    for key in ("damper.levels", "spring.load_steps"):
-        n = _int(cfg, key, 2)
-        _budget(key, n, "budget.max_levels", b["max_levels"],
-                f"largest allowed value {int(b['max_levels'])}")
+
+    def key(k: str) -> str:
+        return f"{STUDY_ID}.{k}"
+
+    def check(name: str, estimate: float, sizes: list[Size]) -> None:
+        check_sizes(sizes, estimate, b[name], key(f"budget.{name}"), study=STUDY_ID)
+
+    for k in ("damper.levels", "spring.load_steps"):
+        n = _int(cfg, k, 2)
+        check("max_levels", n, [Size(key(k), _get(cfg, k), float, lowest=2)])
     s = inp.sensitivity
-    cells = len(s.speeds) * (len(s.heights) + len(s.edge_heights))
-    _budget("sensitivity.speeds_m_s", cells, "budget.max_sensitivity_cells",
-            b["max_sensitivity_cells"], "largest allowed number of speeds "
-            f"{int(b['max_sensitivity_cells'] // (len(s.heights) + len(s.edge_heights)))}")
-    steps, cases = quarter_car_steps(inp)
-    dt_min = inp.quarter_car.dt * steps / b["max_quarter_car_steps"]
-    _budget("quarter_car.time_step_s", steps, "budget.max_quarter_car_steps",
-            b["max_quarter_car_steps"], f"smallest allowed time step about {dt_min:.3g} s")
-    rows = cases * inp.quarter_car.history_points
-    _budget("quarter_car.history_points", rows, "budget.max_history_rows", b["max_history_rows"],
-            f"largest allowed value {int(b['max_history_rows'] // cases)}")
+    ns, nh, ne = len(s.speeds), len(s.heights), len(s.edge_heights)
+    check("max_sensitivity_cells", ns * (nh + ne), [
+        Size(key("sensitivity.speeds_m_s"), _get(cfg, "sensitivity.speeds_m_s"),
+             lambda n: n * (nh + ne), "length"),
+        Size(key("sensitivity.bump_heights_m"), _get(cfg, "sensitivity.bump_heights_m"),
+             lambda n: ns * (n + ne), "length"),
+        Size(key("sensitivity.edge_heights_m"), _get(cfg, "sensitivity.edge_heights_m"),
+             lambda n: ns * (nh + n), "length")])
+    qc = inp.quarter_car
+
+    def steps(**changes) -> int:
+        return quarter_car_steps(replace(inp, quarter_car=replace(qc, **changes)))[0]
+
+    def qkey(k: str) -> tuple[str, Any]:
+        return key(f"quarter_car.{k}"), _get(cfg, f"quarter_car.{k}")
+
+    steps_now, cases = quarter_car_steps(inp)
+    check("max_quarter_car_steps", steps_now, [
+        Size(*qkey("time_step_s"), lambda x: steps(dt=float(x)), "step", highest=1e-3),
+        Size(*qkey("speeds_m_s"), lambda n: steps(speeds=qc.speeds[:n]), "length"),
+        Size(*qkey("dampers"), lambda n: steps(dampers=qc.dampers[:n]), "length"),
+        Size(*qkey("settle_time_s"), lambda x: steps(settle=float(x)), "number"),
+        *([Size(*qkey("lead_time_s"), lambda x: steps(lead=float(x)), "number")]
+          if qc.lead > 0 else [])])
+    variants = len(qc.dampers) + int(qc.recommended_spring)
+    per_case = cases // max(1, len(qc.speeds) * variants)  # profiles per speed and variant
+    hp = qc.history_points
+    check("max_history_rows", cases * hp, [
+        Size(*qkey("history_points"), lambda x: cases * x, lowest=2),
+        Size(*qkey("speeds_m_s"), lambda n: per_case * n * variants * hp, "length"),
+        Size(*qkey("dampers"), lambda n: per_case * len(qc.speeds)
+             * (n + int(qc.recommended_spring)) * hp, "length")])
     sr = inp.search
-    cand = len(sr.d) * len(sr.indices) * len(sr.turns)
-    per = len(sr.indices) * len(sr.turns)
-    _budget("spring_search.wire_diameters_m", cand, "budget.max_spring_candidates",
-            b["max_spring_candidates"],
-            f"largest allowed number of wire diameters {int(b['max_spring_candidates'] // per)}")
-    _budget("cfd.bootstrap_samples", inp.cfd.bootstrap_samples, "budget.max_bootstrap_samples",
-            b["max_bootstrap_samples"], f"largest allowed value {int(b['max_bootstrap_samples'])}")
-    _budget("cfd.velocity_m_s", len(inp.cfd.V), "budget.max_cfd_points", b["max_cfd_points"],
-            f"largest allowed number of CFD points {int(b['max_cfd_points'])} (leave-one-out "
-            "refits every point)")
+    nd, ni, nt = len(sr.d), len(sr.indices), len(sr.turns)
+
+    def skey(k: str) -> tuple[str, Any]:
+        return key(f"spring_search.{k}"), _get(cfg, f"spring_search.{k}")
+
+    check("max_spring_candidates", nd * ni * nt, [
+        Size(*skey("wire_diameters_m"), lambda n: n * ni * nt, "length"),
+        Size(*skey("active_turns_max"), lambda x: nd * ni * (x - sr.N_min + 1),
+             lowest=sr.N_min),
+        Size(*skey("index_max"), lambda x: nd * len(replace(sr, C_max=float(x)).indices) * nt,
+             "number", lowest=sr.C_min),
+        Size(*skey("index_step"), lambda x: nd * len(replace(sr, C_step=float(x)).indices) * nt,
+             "step", highest=max(sr.C_max - sr.C_min, sr.C_step))])
+    check("max_bootstrap_samples", inp.cfd.bootstrap_samples, [
+        Size(key("cfd.bootstrap_samples"), _get(cfg, "cfd.bootstrap_samples"), float,
+             lowest=10)])
+    check("max_cfd_points", len(inp.cfd.V), [  # leave-one-out refits every point
+        Size(key("cfd.velocity_m_s"), _get(cfg, "cfd.velocity_m_s"), float, "length",
+             lowest=3)])

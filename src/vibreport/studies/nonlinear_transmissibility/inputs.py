@@ -8,12 +8,12 @@ Imports numpy only.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import StrEnum
 
 import numpy as np
 
-from vibreport.config import ConfigError
+from vibreport.config import ConfigError, Size, check_sizes
 from vibreport.study import get_path
 
 P = "nonlinear_transmissibility"
@@ -377,11 +377,7 @@ def _parse_forced(c: dict) -> Forced:
     n_runs = sum(len(cs.P) for cs in cases) * len(crit)
     cost = float(n_runs) * len(omega) * samples
     if cost > budget:
-        largest = int(budget // (n_runs * samples))
-        _err(f"{k}.omega.num", len(omega),
-             f"the root scan would cost an estimated {cost:.3g} evaluations of G, above the budget "
-             f"{P}.{k}.max_root_evaluations = {budget:.3g}; use omega.num <= {largest} or raise "
-             "the budget")
+        _refuse_root_scan(c, cases, len(crit), len(omega), samples, cost, budget)
     return Forced(float(c["illustrative_damper_ref_force"]), tuple(cases), omega, crit,
                   float(decades), int(samples), budget)
 
@@ -451,12 +447,80 @@ def _parse_td(c: dict, extra_runs: int = 0) -> TimeDomain:
     runs = td_runs_upper_bound(td) + extra_runs  # + multi_harmonic.td_check_omega runs
     cost = runs * td.max_periods
     if cost > budget:
-        largest = int(budget // runs)
-        _err(f"{k}.max_periods", mp,
-             f"the time domain would integrate at most {runs} runs x {mp} periods = {cost:.3g} "
-             f"periods (worst case), above the budget {P}.{k}.max_periods_budget = {budget:.3g}; "
-             f"use max_periods <= {largest}, fewer points, or raise the budget")
+        _refuse_time_domain(c, td, extra_runs, cost, budget)
     return td
+
+
+# --------------------------------------------------------------------- budget refusals
+# Each names every key of its estimate (vibreport.config.check_sizes): the edited one
+# first, each with the largest (smallest for a step) value that fits, or "no value fits".
+
+
+def _refuse_root_scan(c: dict, cases, n_crit: int, n_omega: int, samples: int, cost: float,
+                      budget: float) -> None:
+    k = "forced_response"
+    per_case = [len(cs.P) for cs in cases]
+    n_p = sum(per_case)
+    sizes = [
+        Size(f"{P}.{k}.omega.num", c["omega"]["num"], lambda x: n_p * n_crit * x * samples,
+             lowest=2),
+        Size(f"{P}.{k}.root_scan.samples", samples, lambda x: n_p * n_crit * n_omega * x,
+             lowest=100),
+        Size(f"{P}.{k}.cases", c["cases"],
+             lambda n: sum(per_case[:n]) * n_crit * n_omega * samples, "length"),
+        Size(f"{P}.{k}.criteria", c["criteria"], lambda n: n_p * n * n_omega * samples,
+             "length"),
+    ]
+    check_sizes(sizes, cost, budget, f"{P}.{k}.max_root_evaluations",
+                what="root-scan evaluations of G (cases x P x criteria x omega.num x samples)",
+                study=P)
+
+
+def _refuse_time_domain(c: dict, td: TimeDomain, extra_runs: int, cost: float,
+                        budget: float) -> None:
+    k = "time_domain"
+    mp = td.max_periods
+
+    def runs(**changes) -> int:
+        t = replace(td, **changes)
+        return td_runs_upper_bound(t) + extra_runs
+
+    o, sw = td.prescribed_X_overlay, td.sweep
+    sizes = [
+        Size(f"{P}.{k}.max_periods", c["max_periods"], lambda x: runs() * x),
+        Size(f"{P}.{k}.points", c["points"], lambda n: runs(points=td.points[:n]) * mp,
+             "length"),
+        Size(f"{P}.{k}.sweep.step", c["sweep"]["step"],
+             lambda x: runs(sweep=replace(sw, step=float(x))) * mp, "step",
+             highest=sw.omega[1] - sw.omega[0]),
+        Size(f"{P}.{k}.prescribed_X_overlay.r", c["prescribed_X_overlay"]["r"],
+             lambda n: runs(prescribed_X_overlay=replace(o, r=o.r[:n])) * mp, "length"),
+    ]
+    if td.unstable_start_omega:
+        sizes.append(Size(f"{P}.{k}.unstable_start_omega", c["unstable_start_omega"],
+                          lambda n: runs(unstable_start_omega=td.unstable_start_omega[:n]) * mp,
+                          "length", lowest=0))
+    check_sizes(sizes, cost, budget, f"{P}.{k}.max_periods_budget",
+                what="periods to integrate (worst case: runs x max_periods)", study=P)
+
+
+def _refuse_continuation(c: dict, n_cases: int, cost: float, budget: float) -> None:
+    k = "multi_harmonic"
+    nh, ms, aft = c["n_harmonics"], c["max_steps"], c["aft_samples"]
+
+    def cost_of(nh=nh, ms=ms, aft=aft, n_cases=n_cases) -> float:
+        return float(n_cases) * sum((2 * h) ** 2 for h in nh) * ms * aft
+
+    sizes = [
+        Size(f"{P}.{k}.n_harmonics", nh, lambda n: cost_of(nh=nh[:n]), "length"),
+        Size(f"{P}.{k}.max_steps", ms, lambda x: cost_of(ms=x), lowest=10),
+        Size(f"{P}.{k}.aft_samples", aft, lambda x: cost_of(aft=x),
+             lowest=4 * (2 * max(nh) - 1) + 2),
+        Size(f"{P}.{k}.cases", c["cases"], lambda n: cost_of(n_cases=n), "length"),
+    ]
+    check_sizes(sizes, cost, budget, f"{P}.{k}.max_cost",
+                what="continuation operations (cases x sum of (2 n_h)^2 x max_steps x "
+                     "aft_samples)", study=P)
 
 
 def _count_cases(points, uso_count: int) -> int:
@@ -510,10 +574,7 @@ def _parse_mh(c: dict) -> MultiHarmonic:
     per = sum((2 * h) ** 2 for h in nh) * ms * aft
     cost = float(len(cases)) * per
     if cost > budget:
-        _err(f"{k}.n_harmonics", nh,
-             f"the continuation would cost an estimated {cost:.3g} operations, above the budget "
-             f"{P}.{k}.max_cost = {budget:.3g}; use fewer or smaller harmonic counts, fewer "
-             "max_steps or raise the budget")
+        _refuse_continuation(c, len(cases), cost, budget)
     chk = _positives(c["td_check_omega"], f"{k}.td_check_omega") if c["td_check_omega"] else ()
     return MultiHarmonic(tuple(int(h) for h in nh), chk, int(aft), tuple(cases), step, int(ms),
                          budget)

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from vibreport.config import MISSING, ConfigError
+from vibreport.config import MISSING, ConfigError, check_sizes, linear_size
 
 __all__ = ["Inputs", "cost_estimates", "parse"]
 
@@ -513,6 +513,9 @@ class Cost:
     value: float
     scale: float
     inverse: bool = False  # True for a step size (cost grows as it shrinks)
+    #: further keys the amount is proportional to: (key, value, kind), kind None (the value),
+    #: "length" (a list: its length) or "step" (the inverse)
+    others: tuple = ()
 
     @property
     def amount(self) -> float:
@@ -535,9 +538,15 @@ def cost_estimates(inp: Inputs) -> dict[str, list[Cost]]:
         Cost("m1_sdof.step.n_points", m1.step_n_points, len(m1.cases)),
         Cost("m1_sdof.free_vibration.n_points", m1.free_n_points, len(m1.free_zetas)),
         Cost("road.sine.time_history_dt", rd.sine.time_history_dt,
-             2 * n_hist * rd.sine.time_history_t_end, inverse=True),  # m2b ODE + lsim
-        Cost("road.bump.dt", rd.bump.dt, 3 * n_bump * rd.bump.t_end, inverse=True),
-        Cost("m4_rig.metrics_dt", m4.metrics_dt, n_m4_rows * m4.t_end_long, inverse=True),
+             2 * n_hist * rd.sine.time_history_t_end, inverse=True,  # m2b ODE + lsim
+             others=(("road.sine.time_history_t_end", rd.sine.time_history_t_end, None),
+                     ("road.sine.time_history_speeds_km_h",
+                      rd.sine.time_history_speeds_km_h.tolist(), "length"))),
+        Cost("road.bump.dt", rd.bump.dt, 3 * n_bump * rd.bump.t_end, inverse=True,
+             others=(("road.bump.t_end", rd.bump.t_end, None),
+                     ("road.bump.speeds_km_h", rd.bump.speeds_km_h.tolist(), "length"))),
+        Cost("m4_rig.metrics_dt", m4.metrics_dt, n_m4_rows * m4.t_end_long, inverse=True,
+             others=(("m4_rig.t_end_long", m4.t_end_long, None),)),
         Cost("m4_rig.long_n_points", m4.long_n_points, n_m4_rows),
         Cost("m5_roller.step_n_points", m5.step_n_points, 2 + 2 * len(m5.d_sensitivity)),
     ]
@@ -549,28 +558,36 @@ def cost_estimates(inp: Inputs) -> dict[str, list[Cost]]:
              N_RIDE_MODELS * n_speed + len(inp.m3.k2_cases) + 4),
     ]
     real = [Cost("road.random.realisation.duration", rd.random.realisation_duration,
-                 N_RIDE_MODELS * rd.random.realisation_fs_Hz)]
+                 N_RIDE_MODELS * rd.random.realisation_fs_Hz,
+                 others=(("road.random.realisation.fs_Hz", rd.random.realisation_fs_Hz, None),))]
     return {"budget.max_time_samples": time, "budget.max_frequency_points": freq,
             "budget.max_realisation_samples": real}
 
 
 def _check_budget(inp: Inputs) -> None:
+    """Each budget against its terms: the refusal names every key of the estimate
+    (:func:`vibreport.config.check_sizes`), the edited one first."""
     budgets = {"budget.max_time_samples": inp.budget.max_time_samples,
                "budget.max_frequency_points": inp.budget.max_frequency_points,
                "budget.max_realisation_samples": inp.budget.max_realisation_samples}
+    rd = inp.road
+    # the range parse accepts for each key (a value that fits the budget but not this is no fit)
+    lowest = {"road.random.n_psd_points": 10, "m1_sdof.free_vibration.n_points": 2,
+              "m1_sdof.step.n_points": 2, "m1_sdof.bode.n_points": 2,
+              "m1_sdof.ratio_plots.n_points": 2, "m4_rig.long_n_points": 100,
+              "m5_roller.step_n_points": 100,
+              "road.random.realisation.duration": 10 / rd.random.f_min_Hz,
+              "road.random.realisation.fs_Hz": 2 * rd.random.f_max_Hz}
+    highest = {"road.sine.time_history_dt": rd.sine.time_history_t_end,
+               "road.bump.dt": rd.bump.t_end}
     for bkey, terms in cost_estimates(inp).items():
         total = sum(t.amount for t in terms)
-        budget = budgets[bkey]
-        if total <= budget:
-            continue
-        worst = max(terms, key=lambda t: t.amount)
-        room = budget - (total - worst.amount)
-        if room <= 0:
-            limit = "no value fits: lower the other sizes first"
-        elif worst.inverse:
-            limit = f"smallest allowed value {worst.scale / room:.4g}"
-        else:
-            limit = f"largest allowed value {math.floor(room / worst.scale):.6g}"
-        raise ConfigError(f"{ID}.{worst.key}", worst.value,
-                          f"the estimate of {total:.4g} exceeds {ID}.{bkey} = {budget:.4g}; "
-                          f"{limit} with the other sizes unchanged")
+        sizes = []
+        for t in sorted(terms, key=lambda t: -t.amount):
+            factors = [(t.key, t.value, "step" if t.inverse else None), *t.others]
+            for key, value, kind in factors:
+                kind = kind or ("count" if isinstance(value, int) else "number")
+                sizes.append(linear_size(f"{ID}.{key}", value, t.amount, total, kind,
+                                         lowest=lowest.get(key), highest=highest.get(key)))
+        check_sizes(sizes, total, budgets[bkey], f"{ID}.{bkey}", what="samples"
+                    if "samples" in bkey else "points", study=ID)
