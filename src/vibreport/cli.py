@@ -4,8 +4,9 @@
     validate a config file against ``config/schema.yaml`` and the studies' checks;
 ``vibreport run STUDY [--config CONFIG] [--configfile OVERLAY ...] [--quick] [--out DIR]``
     run one study outside Snakemake (into ``DIR/STUDY/``);
-``vibreport report [--results DIR] [--config CONFIG]``
-    render the HTML and Markdown reports from existing study results.
+``vibreport report [--results DIR] [--config CONFIG] [--allow-empty]``
+    render the HTML and Markdown reports from existing study results (a folder
+    that does not exist or holds no study is refused unless ``--allow-empty``).
 
 ``--configfile`` merges a file over the config as Snakemake's ``--configfile``
 does; ``--quick`` is ``--configfile config/quick.yaml`` (the quick build).
@@ -47,7 +48,8 @@ def _logging_to(path: str | None):
     try:
         yield
     except Exception:
-        log.exception("job failed")
+        if path:  # a job's log file keeps the traceback; on a terminal the caller reports
+            log.exception("job failed")  # (one line for a user error, see main)
         raise
     finally:
         root.removeHandler(handler)
@@ -176,6 +178,55 @@ def _default_config() -> Path:
     return local if local.is_file() else resources.default_config()
 
 
+def _first_existing(path: Path) -> Path:
+    path = path.absolute()
+    while not path.exists() and path != path.parent:
+        path = path.parent
+    return path
+
+
+def prepare_out(out: Path) -> None:
+    """Create the results folder ``--out`` before a study runs, or refuse it in one line.
+
+    A folder below a file, below a folder that cannot hold new folders
+    (``/proc``) or that is not writable is a :class:`ConfigError` at ``--out``.
+    """
+    shown = str(out)
+    if out.exists() and not out.is_dir():
+        raise ConfigError("--out", shown, "it is a file, not a folder; give a folder for the "
+                                          "results")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        base = _first_existing(out)
+        if base.is_file():
+            why = f"{base} is a file, not a folder"
+        else:
+            why = f"no folder can be created in {base} ({err.strerror or err})"
+        raise ConfigError("--out", shown, f"{why}; give a writable folder for the "
+                                          "results") from None
+    if not os.access(out, os.W_OK | os.X_OK):
+        raise ConfigError("--out", shown, "the folder is not writable; give a writable folder "
+                                          "for the results")
+
+
+def require_results(results: Path, studies: list[str]) -> None:
+    """Refuse a ``--results`` folder that does not exist or holds no study's results."""
+    from vibreport.studies import available_studies
+
+    hint = ("run a study first (vibreport run <study> --out DIR, or snakemake), or pass "
+            "--allow-empty for a report of 'not built' cards")
+    if not results.exists():
+        raise ConfigError("--results", str(results), f"there is no such folder; {hint}")
+    if not results.is_dir():
+        raise ConfigError("--results", str(results), "it is a file, not a folder of study "
+                                             "results")
+    known = list(dict.fromkeys([*studies, *available_studies()]))
+    if not any((results / s / "manifest.json").is_file() for s in known):
+        raise ConfigError("--results", str(results),
+                          f"the folder holds no study results (no <study>/manifest.json); {hint}")
+
+
 def _parser() -> argparse.ArgumentParser:
     from vibreport import __version__
 
@@ -216,6 +267,10 @@ def _parser() -> argparse.ArgumentParser:
     p_rep.add_argument("--templates", default=None,
                        help="page templates; default: the templates shipped with vibreport")
     p_rep.add_argument("--schema", default=None, help=schema_help)
+    p_rep.add_argument("--allow-empty", action="store_true",
+                       help="render the index even if RESULTS does not exist or holds no "
+                            "study (every card 'not built'); default: such a folder is "
+                            "refused")
     for p in (p_val, p_run, p_rep):
         p.add_argument("--configfile", action="append", default=[], metavar="OVERLAY",
                        help="merged over the config, as snakemake --configfile (repeatable; "
@@ -271,6 +326,7 @@ def _main(args) -> int:
         from vibreport.integrity import failed_checks
         from vibreport.study import run_study
 
+        prepare_out(Path(args.out))
         out = Path(args.out) / args.study
         with _logging_to(None):
             run_study(args.study, config[args.study], out,
@@ -283,6 +339,8 @@ def _main(args) -> int:
 
     validate_config(config, args.schema)
     studies = [s for s in config if s in available_studies() and config[s].get("enabled")]
+    if not args.allow_empty:
+        require_results(Path(args.results), studies)
     build_report(studies=studies, results_dir=Path(args.results),
                  out_dir=Path(args.results) / "report", template_dir=Path(args.templates),
                  config=config, missing="card")

@@ -27,6 +27,7 @@ import hashlib
 import json
 import math
 import re
+import unicodedata
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -39,7 +40,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "ConfigError", "ConfigFileError", "Cost", "Size", "check_budget", "check_costs",
-    "check_sizes", "check_values", "config_digest", "default_value", "format_path",
+    "bad_character", "check_sizes", "check_top_level", "check_values", "config_digest", "default_value", "format_path",
     "linear_size", "load_config", "load_yaml", "merge_config", "parse_yaml", "quick_keys",
     "set_integers", "validate_schema",
 ]
@@ -507,17 +508,46 @@ def load_config(*paths: str | Path, overrides: Mapping[str, Any] | None = None) 
     reads ``1e10`` as a string and gives no line numbers).
     """
     merged: dict[str, Any] = {}
-    for path in paths:
+    for i, path in enumerate(paths):
         data = load_yaml(path)
-        if data is None:
-            data = {}
-        if not isinstance(data, dict):
-            raise ConfigFileError(str(path), "must be a mapping of study sections "
-                                             f"(found a {type(data).__name__})")
+        if data is None and i:
+            data = {}  # an empty overlay changes nothing
+        check_top_level(data, path)
         _merge_into(merged, data)
     if overrides:
         _merge_into(merged, dict(overrides))
     return merged
+
+
+def _found(data: Any) -> str:
+    if isinstance(data, list):
+        return f"a list of {len(data)} item(s)"
+    if isinstance(data, bool):
+        return f"the value {str(data).lower()}"
+    if isinstance(data, int | float):
+        return f"the number {data!r}"
+    if isinstance(data, str):
+        return f"the text {data[:40]!r}"
+    return f"a {type(data).__name__}"
+
+
+def check_top_level(data: Any, path: str | Path) -> None:
+    """Refuse a config file (``path``, read as ``data``) that is not a mapping of study sections.
+
+    An empty file (or one of comments only) and ``{}`` say what is missing;
+    a list or a scalar says what was found instead. The words are vibreport's
+    (Snakemake's own loader would stop with "Config file must be given as JSON
+    or YAML with keys at top level").
+    """
+    layout = ("a config file maps each study id to its section (central_difference:, "
+              "feeder_bowl:, ... each with enabled: and its keys), as the default config "
+              "shipped with vibreport does")
+    if data is None or data == {}:
+        raise ConfigFileError(str(path), "the file holds no study sections (it is empty or "
+                                         f"only comments); {layout}")
+    if not isinstance(data, dict):
+        raise ConfigFileError(str(path), "must be a mapping of study sections, found "
+                                         f"{_found(data)}; {layout}")
 
 
 def workflow_config(workflow: Any, default: str | Path) -> dict:
@@ -526,8 +556,9 @@ def workflow_config(workflow: Any, default: str | Path) -> dict:
     The files are the ``configfile:`` default (unless ``--replace-workflow-config``
     or it is absent while ``--configfile`` names others) and then every
     ``--configfile``; ``--config KEY=VALUE`` overrides last, as Snakemake merges
-    them. A file that cannot be read stops the workflow with one line
-    ``vibreport: config error at <file, line, column or key>: ...``.
+    them. A file that cannot be read, or that is not a mapping of study sections
+    (empty, a list, a number), stops the workflow with one line
+    ``vibreport: config error at <file, line, column or key>: ...`` and exit status 2.
     """
     import sys
 
@@ -537,15 +568,55 @@ def workflow_config(workflow: Any, default: str | Path) -> dict:
     if extra and not Path(default).exists():
         files = []
     try:
+        if Path(default).is_file() and str(default) not in files:
+            check_top_level(load_yaml(default), default)  # the configfile: directive reads it
         return load_config(*files, *extra, overrides=dict(settings.config or {}))
     except ConfigError as err:
-        sys.exit(f"vibreport: {err}")
+        print(f"vibreport: {err}", file=sys.stderr)
+        sys.exit(2)  # a user error, as for the command line
 
 
 # ----------------------------------------------------------------------------- values
 
 _CONTROL = re.compile(r"[\x00-\x1f\x7f]")
 _MAX_INT = 2**63 - 1
+_JOINERS = "\u200c\u200d"  # zero-width non-joiner and joiner: part of some scripts and emoji
+
+
+def _joins(text: str, i: int) -> bool:
+    """A zero-width (non-)joiner at ``text[i]`` between two letters, marks or symbols."""
+    if not 0 < i < len(text) - 1:
+        return False
+    return all(unicodedata.category(text[j])[0] in "LMS" for j in (i - 1, i + 1))
+
+
+def bad_character(text: str) -> str | None:
+    """Why ``text`` cannot be a user text (None if it can).
+
+    Control characters (C0 and C1: a newline, a tab, ...) and line or paragraph
+    separators break file names, tables and Markdown rows; Unicode format
+    characters (category Cf: bidirectional overrides, embeddings and isolates,
+    marks, zero-width spaces, the byte-order mark, a soft hyphen) reorder or
+    hide text in a table cell or a page. A zero-width (non-)joiner is kept
+    where it belongs: between two letters, marks or symbols (Indic and Arabic
+    script, emoji sequences).
+    """
+    if _CONTROL.search(text) is None and text.isascii():
+        return None
+    for i, ch in enumerate(text):
+        cat = unicodedata.category(ch)
+        name = unicodedata.name(ch, "")
+        code = f"U+{ord(ch):04X}" + (f" {name}" if name else "")
+        if cat == "Cc":
+            return f"must not contain control characters (newline, tab, ...; {code} at " \
+                   f"position {i})"
+        if cat in ("Zl", "Zp"):
+            return f"must not contain line or paragraph separators ({code} at position {i})"
+        if cat == "Cf" and not (ch in _JOINERS and _joins(text, i)):
+            return (f"must not contain Unicode format characters ({code} at position {i}): "
+                    "bidirectional controls and invisible characters reorder or hide the text "
+                    "in tables and pages")
+    return None
 
 
 def check_values(node: Any, parts: list | None = None) -> None:
@@ -562,9 +633,10 @@ def check_values(node: Any, parts: list | None = None) -> None:
             if not isinstance(k, str):
                 raise ConfigError(format_path([*parts, str(k)]), k,
                                   "keys must be text (write the key in quotes)")
-            if _CONTROL.search(k):
+            why = bad_character(k)
+            if why:
                 raise ConfigError(format_path(parts) + f".{k!r}", k,
-                                  "keys must not contain control characters")
+                                  "keys " + why)
             check_values(v, [*parts, k])
     elif isinstance(node, list | tuple):
         for i, v in enumerate(node):
@@ -577,9 +649,8 @@ def check_values(node: Any, parts: list | None = None) -> None:
                               "must be a finite number (NaN and infinity are refused)")
     elif isinstance(node, int) and abs(node) > _MAX_INT:
         raise ConfigError(format_path(parts), node, f"must be at most {_MAX_INT} in size")
-    elif isinstance(node, str) and _CONTROL.search(node):
-        raise ConfigError(format_path(parts), node,
-                          "must not contain control characters (newline, tab, ...)")
+    elif isinstance(node, str) and bad_character(node):
+        raise ConfigError(format_path(parts), node, bad_character(node))
 
 
 # ----------------------------------------------------------------------------- schema
