@@ -53,6 +53,17 @@ CASES = [
     (f"{CD}.cases[0].id", "../ex1", "must match the pattern"),
     (f"{CD}.cases[1].id", "example_1", "case ids must be unique"),
     (f"{FB}.plates.material", "steel\nplate", "must not contain control characters"),
+    # -- Unicode format characters (issue 20): bidirectional controls, invisible characters
+    (f"{FB}.plates.material", "steel\u202eetalp",
+     "must not contain Unicode format characters (U+202E RIGHT-TO-LEFT OVERRIDE at position 5)"),
+    (f"{FB}.plates.material", "\u2066steel\u2069", "(U+2066 LEFT-TO-RIGHT ISOLATE at position 0)"),
+    (f"{FB}.plates.material", "ste\u200bel", "(U+200B ZERO WIDTH SPACE at position 3)"),
+    (f"{FB}.plates.material", "steel\u200d", "(U+200D ZERO WIDTH JOINER at position 5)"),
+    (f"{CD}.cases[0].id", "ex\u202d1", "must not contain Unicode format characters"),
+    (f"{VM}.road.random.realisation.road_class", "\ufeffA",
+     "(U+FEFF ZERO WIDTH NO-BREAK SPACE at position 0)"),
+    (f"{FB}.plates.material", "steel\x85plate", "must not contain control characters"),
+    (f"{FB}.plates.material", "steel\u2028plate", "must not contain line or paragraph separators"),
     # -- convergence lists: strictly decreasing / distinct
     (f"{CD}.checks.convergence_dt", [0.01, 0.01, 0.01], "must be strictly decreasing"),
     (f"{CD}.checks.convergence_dt", [0.01, 0.02, 0.04], "must be strictly decreasing"),
@@ -63,19 +74,19 @@ CASES = [
     (f"{TMD}.simulation.n_samples", 1_000_000_000, "max_sample_steps"),
     (f"{TMD}.linear_charts.fig2.n_f", 100_000_000,
      ("estimated points 7e+08 exceeds the budget tuned_mass_dampers.budget.max_points = 1e+06; "
-      "with the other keys unchanged: linear_charts.fig2.n_f = 100000000 (edited; default 801): "
+      "with the other keys unchanged: linear_charts.fig2.n_f = 100000000 (edited, default 801): "
       "largest allowed value 139485")),
     (f"{TMD}.linear_charts.fig3.n_zeta2", 10**8, "largest allowed value 245093"),
     (f"{TMD}.linear_charts.optimum_mu_values", [0.01 + 1e-6 * i for i in range(20_000)],
      "largest allowed length 492 (now 20000)"),
     (f"{FB}.frf.n_points", 1_000_000_000,
      "exceeds the budget feeder_bowl.budget.max_points = 2e+06; with the other keys unchanged: "
-     "frf.n_points = 1000000000 (edited; default 3001): largest allowed value 87819"),
+     "frf.n_points = 1000000000 (edited, default 3001): largest allowed value 87819"),
     (f"{FB}.time_response.n_points", 1_000_000_000, "largest allowed value 170137"),
-    (f"{FB}.time_response.t_step_s", 1e-9, "smallest allowed value 3.918e-05"),
+    (f"{FB}.time_response.t_step_s", 1e-9, "smallest allowed value 3.92e-05"),
     (f"{CD}.cases", [{"id": f"c{i}", "dt": 0.04, "t_end": 1.0} for i in range(20_000)],
      ("budget central_difference.budget.max_points = 2e+06; with the other keys unchanged: cases = "
-      "a list of 20000 (edited; default a list of 2): largest allowed length 12583 (now 20000)")),
+      "a list of 20000 (edited, default a list of 2): largest allowed length 12583 (now 20000)")),
     (f"{CD}.budget.max_points", NAN, "must be a finite number"),
     (f"{FB}.assumed_not_from_source.zeta_startup", [0.01, 0.02, 0.03, 0.04, 0.05],
      "must have at most 4 item(s)"),
@@ -214,3 +225,130 @@ def test_plate_search_has_a_budget(default_config, schema):
     with pytest.raises(ConfigError, match=r"feeder_bowl.search.n_thick\[1\]: 1000000 is not "
                        r"allowed; estimated points 2.09e\+08 .* largest allowed value 5717"):
         validate_config(cfg, schema)
+
+
+# ----------------------------------------------------------------------------- budgets (issue 20)
+
+NL, BUMP = "nonlinear_transmissibility", "bump_loads_and_sizing"
+# every budget check of every study, each reached by one edit of one key
+BUDGET_EDITS = [
+    (f"{VM}.road.random.realisation.fs_Hz", 1.0e9),
+    (f"{VM}.road.random.realisation.duration", 1.0e5),
+    (f"{VM}.m1_sdof.step.n_points", 5_000_000),
+    (f"{VM}.road.bump.dt", 1e-7),
+    (f"{VM}.m1_sdof.bode.n_points", 1_000_000),
+    (f"{NL}.forced_response.root_scan.samples", 1_000_000_000),
+    (f"{NL}.forced_response.omega.num", 100_000),
+    (f"{NL}.time_domain.max_periods", 10**7),
+    (f"{NL}.multi_harmonic.max_steps", 10**9),
+    (f"{BUMP}.quarter_car.time_step_s", 1.0e-12),
+    (f"{BUMP}.damper.levels", 5000),
+    (f"{BUMP}.spring.load_steps", 5000),
+    (f"{BUMP}.quarter_car.history_points", 50_000),
+    (f"{BUMP}.cfd.bootstrap_samples", 10**7),
+    (f"{BUMP}.spring_search.active_turns_max", 100_000),
+    (f"{BUMP}.sensitivity.speeds_m_s", [1.0 + i for i in range(3000)]),
+    (f"{TMD}.linear_charts.fig2.n_f", 100_000_000),
+    (f"{TMD}.linear_charts.optimum_mu_values", [0.01 + 1e-6 * i for i in range(20_000)]),
+    (f"{FB}.frf.n_points", 1_000_000_000),
+    (f"{FB}.time_response.t_step_s", 1e-9),
+    (f"{CD}.cases", [{"id": f"c{i}", "dt": 0.04, "t_end": 1.0} for i in range(20_000)]),
+]
+
+_OFFER = re.compile(r"(smallest|largest) allowed (value|length) ([-+.\de]+)")
+
+
+def _refusal(default_config, schema, key, value) -> str:
+    with pytest.raises(ConfigError) as err:
+        validate_config(_edit(default_config, key, value), schema)
+    message = str(err.value)
+    assert err.value.path == key, message  # the edited key, not another key of the product
+    assert "\n" not in message and "exceeds the budget" in message
+    return message
+
+
+@pytest.mark.parametrize(("key", "value"), BUDGET_EDITS, ids=[k for k, _ in BUDGET_EDITS])
+def test_budget_refusal_names_the_edit_and_offers_a_value_that_fits(default_config, schema,
+                                                                     key, value):
+    """The edited key is blamed and marked, every offer is possible and is accepted."""
+    message = _refusal(default_config, schema, key, value)
+    study, short = key.split(".", 1)
+    entry = message.split("with the other keys unchanged: ", 1)[1]
+    assert entry.startswith(f"{short} = ") and "(edited, default " in entry.split(";")[0]
+    assert message.endswith(f"; or raise {study}.budget.max_points") or "; or raise " in message
+    offers = _OFFER.findall(entry)
+    assert offers, message
+    for _, _, number in offers:  # never "largest allowed value 0" or a negative
+        assert float(number) > 0, message
+    kind, what, number = _OFFER.search(entry.split(";")[0]).groups()
+    if what == "length":
+        fixed = value[:int(number)]
+    elif isinstance(value, int):
+        fixed = int(number)
+    else:
+        fixed = float(number)
+    validate_config(_edit(default_config, key, fixed), schema)  # the offer is accepted
+
+
+def test_realisation_budget_names_both_keys_of_the_product(default_config, schema):
+    """fs_Hz x duration: the edited fs_Hz is blamed with its own value; duration, at its
+    default, is named too, and no duration fits (it must cover 10 cycles of f_min)."""
+    message = _refusal(default_config, schema, f"{VM}.road.random.realisation.fs_Hz", 1.0e9)
+    assert message.startswith(f"config error at {VM}.road.random.realisation.fs_Hz: "
+                              "1000000000.0 is not allowed; estimated samples 6e+11 exceeds "
+                              f"the budget {VM}.budget.max_realisation_samples")
+    assert "road.random.realisation.fs_Hz = 1e+09 (edited, default 1000): largest allowed " \
+           "value 3.33e+03" in message
+    assert "no value of road.random.realisation.duration = 200 (default) fits" in message
+
+
+def test_root_scan_budget_names_every_key_of_the_product(default_config, schema):
+    message = _refusal(default_config, schema, f"{NL}.forced_response.root_scan.samples",
+                       1_000_000_000)
+    for name in ("forced_response.root_scan.samples = 1000000000 (edited, default 3000): "
+                 "largest allowed value 17857", "forced_response.omega.num = 1200 (default)",
+                 "forced_response.cases = a list of 5 (default)",
+                 "forced_response.criteria = a list of 2 (default)"):
+        assert name in message
+    assert "omega.num <= 0" not in message
+
+
+def test_bump_time_step_refusal_prints_the_value_written(default_config, schema):
+    message = _refusal(default_config, schema, f"{BUMP}.quarter_car.time_step_s", 1.0e-12)
+    assert message.startswith(f"config error at {BUMP}.quarter_car.time_step_s: 1e-12 is not "
+                              "allowed; estimated cost 2.35e+13 exceeds the budget "
+                              f"{BUMP}.budget.max_quarter_car_steps = 2e+07")
+    assert "quarter_car.time_step_s = 1e-12 (edited, default 2e-05): smallest allowed value " \
+           "1.18e-06" in message
+
+
+def test_budget_without_any_fit_says_so(default_config, schema):
+    """Two edits: each key's offer holds with the other as edited; none fits alone."""
+    cfg = _edit(default_config, f"{VM}.road.random.realisation.fs_Hz", 1.0e9)
+    cfg = _edit(cfg, f"{VM}.road.random.realisation.duration", 1.0e6)
+    with pytest.raises(ConfigError) as err:
+        validate_config(cfg, schema)
+    message = str(err.value)
+    nothing = message.split("no value of ", 1)[1]
+    assert "road.random.realisation.fs_Hz = 1e+09 (edited, default 1000)" in nothing
+    assert "road.random.realisation.duration = 1e+06 (edited, default 200)" in nothing
+    assert "largest allowed" not in message
+
+
+def test_check_sizes_product_and_limits():
+    from vibreport.config import Size, check_sizes
+
+    check_sizes([Size("s.n", 10, lambda x: 10.0 * x)], 100.0, 100.0, "s.budget")  # fits
+    sizes = [Size("s.n", 50, lambda x: 4.0 * x * 5), Size("s.m", 5, lambda x: 4.0 * 50 * x),
+             Size("s.dt", 0.25, lambda x: 50 * 5 / x, "step", highest=10.0),
+             Size("s.xs", [1, 2, 3, 4], lambda n: 250.0 * n, "length")]
+    with pytest.raises(ConfigError) as err:
+        check_sizes(sizes, 1000.0, 100.0, "s.budget", study="s")
+    text = str(err.value)
+    assert text.startswith("config error at s.n: 50 is not allowed; estimated cost 1e+03 "
+                           "exceeds the budget s.budget = 100; with the other keys unchanged: ")
+    assert "n = 50: largest allowed value 5" in text
+    assert "dt = 0.25: smallest allowed value 2.5" in text
+    assert "no value of m = 5 or xs = [1, 2, 3, 4] fits" in text  # m >= 1, 1 entry: 200, 250
+    assert "(edited" not in text and "(default)" not in text  # s.* is no key of the default
+    assert text.endswith("; or raise s.budget")

@@ -224,10 +224,11 @@ def _fits(size: Size, x: Any, budget: float) -> bool:
 
 
 def _round(x: float, up: bool) -> float:
-    """``x`` rounded to 4 significant digits, up or down."""
+    """``x`` rounded to 3 significant digits, up or down (a margin for an estimate that
+    is not exactly proportional, such as ``t_end / dt + 1`` points)."""
     if not (x > 0 and math.isfinite(x)):
         return x
-    q = 10.0 ** (math.floor(math.log10(x)) - 3)
+    q = 10.0 ** (math.floor(math.log10(x)) - 2)
     return (math.ceil(x / q - 1e-9) if up else math.floor(x / q + 1e-9)) * q
 
 
@@ -282,7 +283,7 @@ def _shown(x: Any) -> str:
 
 
 def _size_text(size: Size, budget: float, study: str) -> tuple[str, str, bool]:
-    """(``"<key> = <value> (edited; default ...)"``, the limit or "", whether edited)."""
+    """(``"<key> = <value> (edited, default ...)"``, the limit or "", whether edited)."""
     short = size.path[len(study) + 1:] if study and size.path.startswith(study + ".") \
         else size.path
     default = default_value(size.path)
@@ -290,7 +291,7 @@ def _size_text(size: Size, budget: float, study: str) -> tuple[str, str, bool]:
     if default is MISSING:
         mark = ""
     elif edited:
-        mark = f" (edited; default {_shown(default)})"
+        mark = f" (edited, default {_shown(default)})"
     else:
         mark = " (default)"
     best = _limit(size, budget)
@@ -301,9 +302,9 @@ def _size_text(size: Size, budget: float, study: str) -> tuple[str, str, bool]:
     elif size.kind == "count":
         limit = f"largest allowed value {best}"
     elif size.kind == "step":
-        limit = f"smallest allowed value {best:.4g}"
+        limit = f"smallest allowed value {best:.3g}"
     else:
-        limit = f"largest allowed value {best:.4g}"
+        limit = f"largest allowed value {best:.3g}"
     return f"{short} = {_shown(size.value)}{mark}", limit, edited
 
 
@@ -319,7 +320,7 @@ def check_sizes(sizes: list[Size], estimate: float, budget: float, budget_key: s
 
         config error at s.road.fs_Hz: 1000000000.0 is not allowed; estimated samples 6e+11
         exceeds the budget s.budget.max_samples = 1.2e+07; with the other keys unchanged:
-        road.fs_Hz = 1e+09 (edited; default 500): largest allowed value 2e+04; no value
+        road.fs_Hz = 1e+09 (edited, default 500): largest allowed value 2e+04; no value
         of road.duration = 200 (default) fits; or raise s.budget.max_samples
 
     ``study``: the prefix left out of the keys in the list (``feeder_bowl``).
