@@ -352,3 +352,42 @@ def test_check_sizes_product_and_limits():
     assert "no value of m = 5 or xs = [1, 2, 3, 4] fits" in text  # m >= 1, 1 entry: 200, 250
     assert "(edited" not in text and "(default)" not in text  # s.* is no key of the default
     assert text.endswith("; or raise s.budget")
+
+
+# ----------------------------------------------------------------------------- power ranges
+
+def _schema_range(schema: dict, dotted: str) -> dict:
+    """The bounds the schema gives the key ``dotted`` (``a.cases[*].n``: every list item)."""
+    def resolve(node: dict) -> dict:
+        while "$ref" in node:
+            ref = schema
+            for p in node["$ref"].removeprefix("#/").split("/"):
+                ref = ref[p]
+            node = {**ref, **{k: v for k, v in node.items() if k != "$ref"}}
+        return node
+
+    node = resolve(schema)
+    for part in dotted.split("."):
+        node = resolve(node["properties"][part.removesuffix("[*]")])
+        if part.endswith("[*]"):
+            node = resolve(node["items"])
+    keys = ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum")
+    return {k: node[k] for k in keys if k in node}
+
+
+def test_power_outside_the_documented_range_is_refused_before_any_job(default_config, schema):
+    """Issue 20: forced_response.cases[0].n = 5.0 passed validation and the study failed
+    afterwards. The documented range of the power is in the schema (engineer nl adds it);
+    a value beyond it is refused by validation, naming the key and the range."""
+    key = f"{NL}.forced_response.cases[0].n"
+    bounds = _schema_range(schema, f"{NL}.forced_response.cases[*].n")
+    if not any(k in bounds for k in ("maximum", "exclusiveMaximum")):
+        pytest.xfail("config/schema.yaml has no range for nonlinear_transmissibility "
+                     "forced_response.cases[*].n yet (engineer nl adds the documented range)")
+    top = bounds.get("maximum", bounds.get("exclusiveMaximum"))
+    bad = 5.0 if 5.0 > top or (5.0 == top and "exclusiveMaximum" in bounds) else top * 2 + 1
+    with pytest.raises(ConfigError) as err:
+        validate_config(_edit(default_config, key, bad), schema)
+    message = str(err.value)
+    assert message.startswith(f"config error at {key}: {bad} is not allowed; must be ")
+    assert str(top) in message and "\n" not in message

@@ -70,7 +70,66 @@ def test_load_config_missing_empty_and_not_a_mapping(tmp_path):
     with pytest.raises(ConfigFileError, match="must be a mapping of study sections"):
         load_config(tmp_path / "list.yaml")
     (tmp_path / "empty.yaml").write_text("")
-    assert load_config(tmp_path / "empty.yaml") == {}
+    (tmp_path / "base.yaml").write_text("s:\n  enabled: true\n")
+    assert load_config(tmp_path / "base.yaml", tmp_path / "empty.yaml") == {
+        "s": {"enabled": True}}  # an empty overlay changes nothing
+
+
+@pytest.mark.parametrize(("text", "words"), [
+    ("", "the file holds no study sections (it is empty or only comments); a config file maps "
+         "each study id to its section"),
+    ("# nothing here\n", "the file holds no study sections"),
+    ("{}\n", "the file holds no study sections"),
+    ("- a\n- b\n", "must be a mapping of study sections, found a list of 2 item(s)"),
+    ("42\n", "must be a mapping of study sections, found the number 42"),
+    ("hello\n", "must be a mapping of study sections, found the text 'hello'"),
+])
+def test_config_file_that_is_no_mapping_is_refused_in_vibreports_words(tmp_path, capsys, text,
+                                                                       words):
+    """Issue 20: not Snakemake's "Config file must be given as JSON or YAML with keys at top
+    level", but the file and what is missing, from load_config, the CLI and the workflow."""
+    path = tmp_path / "config.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigFileError) as err:
+        load_config(path)
+    assert str(err.value) == f"config error at {path}: {words}" or \
+        str(err.value).startswith(f"config error at {path}: {words}")
+    code, _, stderr = _cli(capsys, "validate", str(path))
+    assert code == 2 and stderr.startswith(f"vibreport: config error at {path}: {words}")
+    assert stderr.count("\n") == 1
+
+    from types import SimpleNamespace
+
+    from vibreport.config import workflow_config
+
+    settings = SimpleNamespace(configfiles=(), replace_workflow_config=False, config={})
+    with pytest.raises(SystemExit) as exit_:
+        workflow_config(SimpleNamespace(config_settings=settings), path)
+    assert exit_.value.code == 2
+    assert capsys.readouterr().err.startswith(f"vibreport: config error at {path}: {words}")
+    # the configfile: directive reads the default even when --configfile replaces it
+    (tmp_path / "mine.yaml").write_text("s:\n  enabled: true\n")
+    settings.configfiles, settings.replace_workflow_config = [str(tmp_path / "mine.yaml")], True
+    with pytest.raises(SystemExit):
+        workflow_config(SimpleNamespace(config_settings=settings), path)
+    assert words in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_snakemake_with_an_empty_config_says_so_in_one_line(repo, tmp_path):
+    from wf_helpers import copy_repo, smk
+
+    wd = copy_repo(repo, tmp_path / "wd")
+    (wd / "config" / "config.yaml").write_text("")
+    proc = smk(wd, "-n", check=False)
+    assert proc.returncode == 2, proc.stdout + proc.stderr
+    assert proc.stderr.strip() == (
+        "vibreport: config error at config/config.yaml: the file holds no study sections (it "
+        "is empty or only comments); a config file maps each study id to its section "
+        "(central_difference:, feeder_bowl:, ... each with enabled: and its keys), as the "
+        "default config shipped with vibreport does")
+    assert "WorkflowError" not in proc.stdout + proc.stderr
+    assert not (wd / "results").exists()
 
 
 def test_load_config_merges_like_snakemake(tmp_path):
@@ -89,6 +148,44 @@ def test_repository_yaml_files_read_the_same_as_pyyaml(repo):
 
 
 # ----------------------------------------------------------------------------- values
+
+
+@pytest.mark.parametrize("text", [
+    "steel", "Stahl 1.4301", "café", "Ø 12 mm", "µm", "नमस्ते", "क्\u200dष", "می\u200cخواهم",
+    "👩\u200d💻", "emoji 🙂",
+])
+def test_ordinary_unicode_text_is_accepted(text):
+    """Letters of any script, symbols, and a zero-width (non-)joiner between letters or
+    emoji (where it belongs) are fine."""
+    check_values({"s": {"material": text}})
+
+
+@pytest.mark.parametrize(("text", "code"), [
+    ("steel\u202e", "U+202E RIGHT-TO-LEFT OVERRIDE"), ("a\u202ab", "U+202A LEFT-TO-RIGHT EMBEDDING"),
+    ("a\u2067b\u2069", "U+2067 RIGHT-TO-LEFT ISOLATE"), ("a\u200fb", "U+200F RIGHT-TO-LEFT MARK"),
+    ("a\u061cb", "U+061C ARABIC LETTER MARK"), ("\ufeffsteel", "U+FEFF ZERO WIDTH NO-BREAK SPACE"),
+    ("ste\u200bel", "U+200B ZERO WIDTH SPACE"), ("a\u2060b", "U+2060 WORD JOINER"),
+    ("st\u00adeel", "U+00AD SOFT HYPHEN"), ("\u200dsteel", "U+200D ZERO WIDTH JOINER"),
+    ("steel \u200c", "U+200C ZERO WIDTH NON-JOINER"),
+])
+def test_unicode_format_characters_are_refused_in_values_and_keys(text, code):
+    """Issue 20: a bidirectional override reached the pages raw; every Cf character is
+    refused with its code point, in values and in keys."""
+    with pytest.raises(ConfigError) as err:
+        check_values({"s": {"plates": {"material": text}}})
+    message = str(err.value)
+    assert message.startswith('config error at s.plates.material: "')
+    assert f"must not contain Unicode format characters ({code} at position " in message
+    assert message.isascii() and "\n" not in message  # the value is shown escaped
+    with pytest.raises(ConfigError, match=r"keys must not contain Unicode format characters"):
+        check_values({"s": {text: 1}})
+
+
+def test_c1_controls_and_line_separators_are_refused():
+    with pytest.raises(ConfigError, match=r"must not contain control characters .*U\+0085"):
+        check_values({"s": "a\x85b"})
+    with pytest.raises(ConfigError, match="must not contain line or paragraph separators"):
+        check_values({"s": "a\u2029b"})
 
 
 def test_full_match_pattern_and_strictly_decreasing():
@@ -175,6 +272,64 @@ def test_cli_validate_checks_disabled_sections(capsys, cfg_file, repo):
     assert code == 2 and "feeder_bowl.air_damping.l1_m" in err
     code, _, err = _cli(capsys, "run", "feeder_bowl", "--config", path, "--schema", schema)
     assert code == 2 and "feeder_bowl.air_damping.l1_m" in err and err.count("\n") == 1
+
+
+@pytest.mark.parametrize("where", ["proc", "below_a_file", "a_file"])
+def test_cli_run_out_that_cannot_be_a_folder_is_one_line(capsys, tmp_path, repo, where):
+    """Issue 20: --out /proc/... and --out below a regular file printed a traceback (the
+    job's logging) before the one line; now one line at --out, nothing is created."""
+    (tmp_path / "afile").write_text("x")
+    out = {"proc": "/proc/vibreport_out", "below_a_file": str(tmp_path / "afile" / "sub"),
+           "a_file": str(tmp_path / "afile")}[where]
+    code, stdout, err = _cli(capsys, "run", "vehicle_models", "--quick", "--out", out,
+                             "--config", str(repo / "config" / "config.yaml"))
+    assert code == 2 and stdout == ""
+    assert err.startswith(f'vibreport: config error at --out: "{out}" is not allowed; ')
+    assert err.count("\n") == 1 and "Traceback" not in err
+    why = {"proc": "no folder can be created in /proc (",
+           "below_a_file": f"{tmp_path / 'afile'} is a file, not a folder",
+           "a_file": "it is a file, not a folder"}[where]
+    assert why in err
+    assert not (tmp_path / ".vehicle_models.partial").exists()
+
+
+def test_cli_run_failure_on_the_terminal_has_no_traceback(capsys, monkeypatch, tmp_path, repo):
+    """An OSError while a study writes (a full disk) is one line, no logged traceback."""
+    import vibreport.study
+
+    def fail(*args, **kwargs):
+        raise OSError(28, "No space left on device", str(tmp_path / "out"))
+
+    monkeypatch.setattr(vibreport.study, "run_study", fail)
+    code, _, err = _cli(capsys, "run", "vehicle_models", "--quick", "--out", str(tmp_path),
+                        "--config", str(repo / "config" / "config.yaml"))
+    assert code == 2 and err == f"vibreport: error at {tmp_path / 'out'}: No space left on device\n"
+
+
+def test_cli_report_needs_results_unless_allow_empty(capsys, tmp_path, repo):
+    """Issue 20: a --results folder that does not exist (or holds no study) is refused in
+    one line and not created; --allow-empty renders the 'not built' cards on purpose."""
+    config = str(repo / "config" / "config.yaml")
+    missing = tmp_path / "nonexistent_results_dir"
+    code, _, err = _cli(capsys, "report", "--results", str(missing), "--config", config)
+    assert code == 2 and err.count("\n") == 1
+    assert err.startswith(f'vibreport: config error at --results: "{missing}" is not allowed; '
+                          "there is no such folder; run a study first")
+    assert "--allow-empty" in err and not missing.exists()
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    (empty / "notes.txt").write_text("x")
+    code, _, err = _cli(capsys, "report", "--results", str(empty), "--config", config)
+    assert code == 2 and "the folder holds no study results (no <study>/manifest.json)" in err
+    assert sorted(p.name for p in empty.iterdir()) == ["notes.txt"]
+    code, _, err = _cli(capsys, "report", "--results", str(empty / "notes.txt"),
+                        "--config", config)
+    assert code == 2 and "it is a file, not a folder of study results" in err
+    code, _, err = _cli(capsys, "report", "--results", str(missing), "--config", config,
+                        "--allow-empty")
+    assert code == 0, err
+    index = (missing / "report" / "index.html").read_text(encoding="utf-8")
+    assert 'class="card not-built"' in index
 
 
 def test_cli_validate_good_file(capsys, repo):

@@ -511,8 +511,8 @@ def load_config(*paths: str | Path, overrides: Mapping[str, Any] | None = None) 
     merged: dict[str, Any] = {}
     for i, path in enumerate(paths):
         data = load_yaml(path)
-        if data is None and i:
-            data = {}  # an empty overlay changes nothing
+        if i and (data is None or data == {}):
+            continue  # an empty overlay changes nothing
         check_top_level(data, path)
         _merge_into(merged, data)
     if overrides:
