@@ -172,7 +172,7 @@ def test_pages_state_the_rule_and_count_printed_rows_only(tmp_path, repo):
     md = (results / "report" / "report.md").read_text()
     page = (results / "report" / "toy.html").read_text()
     assert "1 printed values:" in index and "1 reproduced" in index
-    assert "Not counted (no printed number): 1 statement, 1 code rows." in index
+    assert "Not counted (not a printed number of the source): 1 statement, 1 code rows." in index
     for status in STATUSES:
         assert STATUS_MEANING[status] in index
         assert STATUS_MEANING[status] in md

@@ -46,6 +46,10 @@ def _logging_to(path: str | None):
     logging.captureWarnings(True)
     try:
         yield
+    except ConfigError as err:  # a valid input the study's method cannot handle: one line
+        if path:  # the job log; on the terminal the caller prints the one line
+            log.error("%s", err)
+        raise
     except Exception:
         log.exception("job failed")
         raise
@@ -79,13 +83,18 @@ def run_from_snakemake(smk) -> None:
     _use_threads(smk.threads)
     from vibreport.study import run_study
 
-    with _logging_to(smk.log[0] if smk.log else None):
-        log.info("study %s, code %s", smk.rule, smk.params.code)
-        quick = smk.params.get("quick")  # None: a full build
-        manifest = run_study(smk.rule, dict(smk.params.cfg), smk.output[0],
-                             quick=None if quick is None else list(quick),
-                             shards=smk.params.get("shards"))
-        log.info("wrote %d tables, %d figures", len(manifest["tables"]), len(manifest["figures"]))
+    try:
+        with _logging_to(smk.log[0] if smk.log else None):
+            log.info("study %s, code %s", smk.rule, smk.params.code)
+            quick = smk.params.get("quick")  # None: a full build
+            manifest = run_study(smk.rule, dict(smk.params.cfg), smk.output[0],
+                                 quick=None if quick is None else list(quick),
+                                 shards=smk.params.get("shards"))
+            log.info("wrote %d tables, %d figures", len(manifest["tables"]),
+                     len(manifest["figures"]))
+    except ConfigError as err:  # StudyStop: one line on the terminal, no traceback
+        print(f"vibreport: {smk.rule}: {err}", file=sys.stderr)
+        sys.exit(2)
 
 
 def shard_from_snakemake(smk) -> None:

@@ -38,7 +38,7 @@ if TYPE_CHECKING:
     from jsonschema.exceptions import ValidationError
 
 __all__ = [
-    "ConfigError", "ConfigFileError", "Cost", "check_budget", "check_costs", "check_values",
+    "ConfigError", "ConfigFileError", "Cost", "StudyStop", "check_budget", "check_costs", "check_values",
     "config_digest", "format_path", "load_config", "load_yaml", "merge_config", "parse_yaml",
     "quick_keys", "set_integers", "validate_schema",
 ]
@@ -69,6 +69,25 @@ class ConfigError(ValueError):
         if len(shown) > 200:
             shown = shown[:197] + "..."
         super().__init__(f"config error at {path}: {shown} is not allowed; {allowed}")
+
+
+class StudyStop(ConfigError):
+    """A valid input that a study's method cannot handle, found while computing.
+
+    Raised where the numerical method fails (no solution at a start point, a root
+    scan without roots, a grid that misses the system), with the input key to
+    change: the CLI and the workflow print it as one line and exit 2, no traceback::
+
+        study stopped at nonlinear_transmissibility.forced_response.omega: [10, 600]:
+        the grid lies entirely above the natural frequency 3.2 rad/s; widen it
+    """
+
+    def __init__(self, path: str, value: Any, message: str):
+        self.path, self.value, self.allowed = path, value, message
+        shown = json.dumps(value) if _jsonable(value) else repr(value)
+        if len(shown) > 200:
+            shown = shown[:197] + "..."
+        ValueError.__init__(self, f"study stopped at {path}: {shown}: {message}")
 
 
 class ConfigFileError(ConfigError):

@@ -149,8 +149,10 @@ class _Prose:
 
     BLOCKS = ("decision", "purpose", "model", "discussion", "ambiguities")
 
-    def __init__(self, env: jinja2.Environment, fmt: str, num: Numbering):
+    def __init__(self, env: jinja2.Environment, fmt: str, num: Numbering,
+                 claims: dict[str, dict[str, Any]] | None = None):
         self.env, self.fmt, self.num = env, fmt, num
+        self.claims = claims or {}
         self._md = _html_markdown() if fmt == "html" else None
 
     # helpers visible in the template section
@@ -182,13 +184,41 @@ class _Prose:
     def tab(self, name: str) -> str:
         return self._ref("tables", "Table", name)
 
+    def evidence(self, refs: list[str]) -> str:
+        """``Table 3.4, Figure 3.2`` for a claim's ``table:<name>``/``figure:<name>`` list."""
+        out = []
+        for e in refs:
+            kind, _, name = e.partition(":")
+            out.append(self.tab(name) if kind == "table" else self.fig(name))
+        return ", ".join(out)
+
+    def claim(self, cid: str) -> str:
+        """A claim of the study (``claims.csv``) as a sentence with its evidence."""
+        if cid not in self.claims:
+            raise KeyError(f"claim {cid!r} is not in the study's results")
+        c = self.claims[cid]
+        refs = self.evidence(c["evidence"])
+        text = c["claim"]
+        if not refs:
+            return text
+        if text.endswith("."):
+            return f"{text[:-1]} ({refs})."
+        return f"{text} ({refs})"
+
+    def inline(self, text: str) -> str:
+        """Markdown ``text`` as inline HTML (html) or GitHub Markdown (md)."""
+        if self.fmt == "md":
+            return gfm_math(text)
+        return self._md.renderInline(text)
+
     def render(self, template_name: str, context: dict[str, Any]) -> dict[str, str]:
         try:
             tpl = self.env.get_template(template_name)
         except jinja2.TemplateNotFound:
             return dict.fromkeys(self.BLOCKS, "")
         ctx = tpl.new_context({**context, "eq": self.eq, "eqref": self.eqref,
-                               "fig": self.fig, "tab": self.tab})
+                               "fig": self.fig, "tab": self.tab, "claim": self.claim,
+                               "claims": self.claims})
         out = {}
         for block in self.BLOCKS:
             text = "".join(tpl.blocks[block](ctx)) if block in tpl.blocks else ""
@@ -424,6 +454,10 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
     comparison = _read_csv(root / "source_comparison.csv")
     checks = _read_csv(root / "checks.csv")
     fixed_tables = {
+        "claims": ("Conclusions of this page, each computed by the study for the inputs "
+                   "used: the claim, its verdict, the number it rests on and the table or "
+                   "figure that shows it (about: inputs = this run's results; source = the "
+                   "source document). All rows are in the CSV."),
         "inputs": ("Inputs. Origin: source = printed in the source; inferred = derived from "
                    "the source with the evidence in the note; assumed = not in the source. "
                    "Inputs changed by the user are marked."),
@@ -435,7 +469,8 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
                    "failed. All checks, with expected and computed values, are in the CSV."),
     }
     for name in fixed_tables:
-        num.add("tables", name)
+        if name != "claims" or manifest.get("claims"):  # a study without claims: no table
+            num.add("tables", name)
     for t in manifest["tables"]:
         num.add("tables", t["name"])
     for f in manifest["figures"]:
@@ -452,9 +487,11 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
                        "header": list(df.columns), "rows": _rows(df, limit) if limit else [],
                        "n_rows": len(df), "truncated": limit < len(df),
                        "n_columns": n_columns})
-    figures = [{**f, "number": num.figures[f["name"]], "svg": prefix + f["svg"],
+    figures = [{**f, "number": num.figures[f["name"]],
+                "svg": prefix + f["svg"] if f.get("svg") else None,
                 "png": prefix + f["png"] if f.get("png") else None,
-                "data": [prefix + d for d in f["data"]], **_svg_size(root / f["svg"])}
+                "data": [prefix + d for d in f["data"]],
+                **(_svg_size(root / f["svg"]) if f.get("svg") else {"width": 0, "height": 0})}
                for f in manifest["figures"]]
     view = _comparison_view(comparison)
     inputs = [{**i, "value_text": fmt_number(i["value"]),
@@ -469,16 +506,35 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
                                        .str.startswith("quick build").sum())
                  if len(comparison) else 0}
 
+    claims = {c["id"]: c for c in manifest.get("claims") or []}
     prose_ctx = {"r": manifest["results"], "inputs": inputs, "manifest": manifest}
     env = _prose_env(template_dir)
     section = f"studies/{study_id}.md.j2"
-    prose = {"html": {k: Markup(v) for k, v in
-                      _Prose(env, "html", num).render(section, prose_ctx).items()},
-             "md": _Prose(env, "md", num).render(section, prose_ctx)}
+    html_prose = _Prose(env, "html", num, claims)
+    md_prose = _Prose(env, "md", num, claims)
+    prose = {"html": {k: Markup(v) for k, v in html_prose.render(section, prose_ctx).items()},
+             "md": md_prose.render(section, prose_ctx)}
+    claim_rows = {"html": [], "md": []}
+    for c in claims.values():
+        value = "" if c.get("value") is None else fmt_number(c["value"]) + (
+            f" {c['unit']}" if c.get("unit") else "")
+        claim_rows["html"].append({
+            "id": c["id"], "about": c["about"], "verdict": c["verdict"], "value": value,
+            "claim": Markup(html_prose.inline(c["claim"])),
+            "evidence": Markup(html_prose.inline(html_prose.evidence(c["evidence"])))})
+        claim_rows["md"].append({
+            "id": c["id"], "about": c["about"], "verdict": c["verdict"], "value": value,
+            "claim": md_prose.inline(" ".join(c["claim"].split()).replace("|", "\\|")),
+            "evidence": md_prose.evidence(c["evidence"])})
+    summary = claims["summary"]["claim"] if "summary" in claims else manifest["summary"]
+    changed_inputs = [i for i in inputs if i["changed"] and not i.get("reduced")]
     return {
         "id": study_id, "no": study_no, "title": manifest["title"],
         "source": manifest["source"], "source_title": manifest["source_title"],
-        "summary": manifest["summary"], "code": manifest["code"],
+        "summary": summary, "code": manifest["code"],
+        "claims": claim_rows, "claims_number": num.tables.get("claims"),
+        "claims_path": prefix + "claims.csv" if (root / "claims.csv").is_file() else None,
+        "changed_inputs": changed_inputs,
         "config_digest": manifest["config_digest"],
         "inputs": inputs, "inputs_number": num.tables["inputs"],
         "comparison_header": view["header"], "comparison": view["rows"],
@@ -532,7 +588,7 @@ def _md_cell(x: Any) -> str:
 
 def _md_study(c: dict[str, Any]) -> dict[str, Any]:
     """A study's context for report.md: captions HTML-escaped (cells go through md_cell)."""
-    return {**c, "prose": c["prose"]["md"],
+    return {**c, "prose": c["prose"]["md"], "claims": c["claims"]["md"],
             "figures": [{**f, "caption": md_escape(f["caption"], markdown=False)}
                         for f in c["figures"]],
             "tables": [{**t, "caption": md_escape(t["caption"], markdown=False)}
@@ -575,7 +631,8 @@ def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, templa
     html_env = _page_env(template_dir, autoescape=True)
     md_env = _page_env(template_dir, autoescape=False)
     contexts = [study_context(s, numbers[s], results_dir, template_dir) for s in studies]
-    html_ctx = [{**c, "prose": c["prose"]["html"]} for c in contexts]
+    html_ctx = [{**c, "prose": c["prose"]["html"], "claims": c["claims"]["html"]}
+                for c in contexts]
     md_ctx = [_md_study(c) for c in contexts]
     nav = [{"id": c["id"], "no": c["no"], "title": c["title"]} for c in html_ctx]
     # a quick build (config/quick.yaml) is marked on every page

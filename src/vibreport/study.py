@@ -50,6 +50,8 @@ if TYPE_CHECKING:
     import pandas as pd
 
 __all__ = [
+    "CLAIM_ABOUT",
+    "COUNTED_KINDS",
     "KINDS",
     "KIND_MEANING",
     "ORIGINS",
@@ -83,14 +85,24 @@ STATUS_MEANING = {
     "not_applicable": "the user changed an input the printed value depends on",
 }
 #: What a row of the source comparison is (``kind:`` in ``printed.yaml``, default ``printed``).
-KINDS = ("printed", "statement", "code", "reconstructed")
+KINDS = ("printed", "statement", "code", "reconstructed", "input", "circular", "structural")
 KIND_MEANING = {
     "printed": "a number the source prints; only these count in the status counts",
     "statement": "a claim or verdict of the source without a number of its own, turned into a "
                  "number by us (the quantity says how)",
     "code": "a value the source's code or settings imply, which the text does not print",
     "reconstructed": "a number the source printed but the OCR lost, reconstructed by us",
+    "input": "an input of the source echoed back (it checks nothing, so it is not counted)",
+    "circular": "a value derived from the number it is compared with (not a reproduction, "
+                "so it is not counted)",
+    "structural": "a structural zero or identity of the model, trivially reproduced (counted "
+                  "apart)",
 }
+#: Kinds that count in a study's status counts (the scorecard).
+COUNTED_KINDS = ("printed",)
+#: What a claim is about: this run's results, or the source document itself.
+CLAIM_ABOUT = ("inputs", "source")
+CLAIM_COLUMNS = ["id", "about", "claim", "verdict", "value", "unit", "evidence"]
 #: Where an input value comes from.
 ORIGINS = ("source", "inferred", "assumed")
 REPRODUCED_REL = 0.005
@@ -258,6 +270,10 @@ class StudyOutput:
     _checks: list[dict[str, Any]] = field(default_factory=list)
     _compared: set[str] = field(default_factory=set)
     _checks_not_applicable: list[dict[str, Any]] = field(default_factory=list)
+    _claims: list[dict[str, Any]] = field(default_factory=list)
+    #: False: figures are drawn (so a drawing error still fails the run) but not saved
+    #: (the property tests); their page entries then have no image
+    save_figures: bool = True
     #: saves the figures (:class:`vibreport.plotting.FigureSaver`); ``None``: one that
     #: saves them in this process, made on the first figure
     saver: Any = None
@@ -385,6 +401,42 @@ class StudyOutput:
         })
         return passed
 
+    # -- claims ---------------------------------------------------------------
+    def claim(self, cid: str, text: str, *, verdict: str, value: float | None = None,
+              unit: str = "", evidence: list[str] | tuple[str, ...] = (),
+              about: str = "inputs") -> dict[str, Any]:
+        """Record a conclusion of the page, computed by the study for the inputs used.
+
+        ``text`` is the whole sentence (Markdown, ``$...$`` maths), written from the
+        results; ``verdict`` the short computed word or phrase it rests on ("holds",
+        "worse", "+3.2 %"); ``value``/``unit`` the number; ``evidence`` the tables and
+        figures that show it (``"table:<name>"``, ``"figure:<name>"``, checked when the
+        study finishes). ``about="source"`` marks a statement about the source document
+        (its slips, its printed values) rather than about this run. Templates render a
+        claim with ``{{ claim("<id>") }}``; the page lists every claim in its
+        conclusions table, and the id ``summary`` is the index card's summary.
+        """
+        if about not in CLAIM_ABOUT:
+            raise ValueError(f"{self.info.id}: claim {cid}: about must be one of {CLAIM_ABOUT}")
+        if any(c["id"] == cid for c in self._claims):
+            raise ValueError(f"{self.info.id}: claim {cid} recorded twice")
+        if not str(text).strip() or not str(verdict).strip():
+            raise ValueError(f"{self.info.id}: claim {cid} needs a text and a verdict")
+        for e in evidence:
+            kind, _, name = str(e).partition(":")
+            if kind not in ("table", "figure") or not name:
+                raise ValueError(f"{self.info.id}: claim {cid}: evidence {e!r} must be "
+                                 "'table:<name>' or 'figure:<name>'")
+        if value is not None:
+            value = float(value)
+            if not math.isfinite(value):
+                raise ValueError(f"{self.info.id}: claim {cid}: value {value} is not finite")
+        row = {"id": cid, "about": about, "claim": " ".join(str(text).split()),
+               "verdict": str(verdict), "value": value, "unit": unit,
+               "evidence": list(evidence)}
+        self._claims.append(row)
+        return row
+
     # -- tables and figures ---------------------------------------------------
     def table(self, name: str, df: pd.DataFrame, caption: str, *, show: int | bool = 30,
               columns: list[str] | None = None) -> Path:
@@ -412,6 +464,10 @@ class StudyOutput:
         process, while the study goes on); :meth:`finish` waits for it. A quick
         build writes the SVG only (the PNG costs as much again); its pages link no PNG.
         """
+        if not self.save_figures:
+            self._figures.append({"name": name, "caption": caption, "svg": None, "png": None,
+                                  "data": [f"tables/{d}.csv" for d in (data or [])]})
+            return
         if self.saver is None:
             from vibreport.plotting import FigureSaver
 
@@ -438,8 +494,17 @@ class StudyOutput:
             for d in t.get("data", []):
                 if not (self.root / d).exists():
                     raise ValueError(f"{self.info.id}: figure {t['name']} cites missing {d}")
+        names = {"table": {t["name"] for t in self._tables},
+                 "figure": {f["name"] for f in self._figures}}
+        for c in self._claims:
+            for e in c["evidence"]:
+                kind, _, name = e.partition(":")
+                if name not in names[kind]:
+                    raise ValueError(f"{self.info.id}: claim {c['id']} cites missing {e}")
         write_csv(pd.DataFrame(self._comparison, columns=COMPARISON_COLUMNS),
                   self.root / "source_comparison.csv")
+        write_csv(pd.DataFrame([{**c, "evidence": " ".join(c["evidence"])} for c in self._claims],
+                               columns=CLAIM_COLUMNS), self.root / "claims.csv")
         write_csv(pd.DataFrame(self._checks, columns=CHECK_COLUMNS), self.root / "checks.csv")
         inputs = []
         for e in self.inputs:
@@ -453,7 +518,7 @@ class StudyOutput:
             "source_title": self.info.source_title, "summary": self.info.summary,
             "code": code, "config_digest": config_digest(self.cfg), "inputs": inputs,
             "tables": self._tables, "figures": self._figures,
-            "results": _plain(self.results),
+            "results": _plain(self.results), "claims": _plain(self._claims),
         }
         if self.is_quick:  # a full build's manifest stays as it was
             manifest["quick"] = {"reduced": sorted(self.reduced)}
@@ -562,14 +627,15 @@ def validate_config(config: Mapping[str, Any], schema: str | Path | Mapping,
 
 
 def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path,
-              quick: list[str] | None = None, shards: str | Path | None = None
-              ) -> dict[str, Any]:
+              quick: list[str] | None = None, shards: str | Path | None = None,
+              save_figures: bool = True) -> dict[str, Any]:
     """Validate ``cfg``, run the study and commit ``outdir`` atomically.
 
     ``quick`` (a quick build): the keys of ``cfg`` the quick build reduced
     (:func:`vibreport.config.quick_keys`); the pages then say which source values
     depend on them. ``shards``: the folder of the study's shard jobs' results
-    (:attr:`StudyOutput.shards`). Returns the manifest written to ``outdir/manifest.json``.
+    (:attr:`StudyOutput.shards`). ``save_figures=False`` draws every figure but saves
+    none (the property tests). Returns the manifest written to ``outdir/manifest.json``.
     """
     from vibreport import code_digest
     from vibreport.plotting import FigureSaver, style_context
@@ -585,10 +651,11 @@ def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path,
     tmp.mkdir(parents=True)
     try:
         # the saver's worker processes start now and save figures while the study computes
-        with FigureSaver() as saver:
+        with FigureSaver(**({} if save_figures else {"workers": 0})) as saver:
             out = StudyOutput(module.STUDY, cfg, tmp,
                               quick=None if quick is None else list(quick),
-                              shards=None if shards is None else Path(shards), saver=saver)
+                              shards=None if shards is None else Path(shards), saver=saver,
+                              save_figures=save_figures)
             with style_context():  # every figure of the study gets the project style
                 module.run(cfg, out)
             t_wait = time.perf_counter()
