@@ -4,10 +4,23 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import os
+
 import matplotlib
 import pytest
+from hypothesis import HealthCheck, settings
 
 matplotlib.use("Agg")
+
+# Hypothesis profiles (tests/test_property_inputs.py): `ci` is the default and what
+# .ci/run runs (derandomized, so CI is reproducible); `thorough` runs locally with
+# `--hypothesis-profile thorough` (or HYPOTHESIS_PROFILE=thorough).
+_SLOW_OK = [HealthCheck.too_slow, HealthCheck.data_too_large, HealthCheck.filter_too_much]
+settings.register_profile("ci", max_examples=10, derandomize=True, deadline=None,
+                          database=None, suppress_health_check=_SLOW_OK, print_blob=True)
+settings.register_profile("thorough", max_examples=100, deadline=None,
+                          suppress_health_check=_SLOW_OK, print_blob=True)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -35,6 +35,7 @@ dependencies:
       - GitPython==3.2.1
       - greenlet==3.5.6
       - humanfriendly==10.1
+      - hypothesis==6.155.2
       - idna==3.22
       - immutables==0.21
       - iniconfig==2.3.1
@@ -90,6 +91,7 @@ dependencies:
       - snakemake-interface-scheduler-plugins==2.0.2
       - snakemake-interface-storage-plugins==4.4.1
       - snakemake==9.27.1
+      - sortedcontainers==2.4.0
       - SQLAlchemy==2.0.59
       - sqlmodel==0.0.37
       - tabulate==0.10.0
