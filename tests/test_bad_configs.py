@@ -241,6 +241,15 @@ BUDGET_EDITS = [
     (f"{NL}.forced_response.omega.num", 100_000),
     (f"{NL}.time_domain.max_periods", 10**7),
     (f"{NL}.multi_harmonic.max_steps", 10**9),
+    (f"{NL}.time_domain.sweep.step", 1e-9),  # was a MemoryError building the grid to count it
+    (f"{NL}.time_domain.sweep.refine_step", 1e-12),
+    (f"{NL}.time_domain.sweep.refine_window", 1e12),
+    (f"{NL}.time_domain.sweep.omega[1]", 1e12),
+    (f"{BUMP}.spring_search.index_step", 1e-12),  # was a MemoryError (np.arange of 8e12)
+    (f"{BUMP}.spring_search.index_max", 1e12),
+    (f"{BUMP}.quarter_car.settle_time_s", 1e12),
+    (f"{VM}.road.bump.t_end", 1e12),
+    (f"{VM}.m4_rig.metrics_dt", 1e-12),
     (f"{BUMP}.quarter_car.time_step_s", 1.0e-12),
     (f"{BUMP}.damper.levels", 5000),
     (f"{BUMP}.spring.load_steps", 5000),

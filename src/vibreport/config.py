@@ -140,6 +140,9 @@ class Cost:
     value: Any
     estimate: float
     scaling: str = "linear"
+    #: further keys the share is proportional to, each ``(path, value, scaling)``: a record
+    #: length ``t_end`` beside its step ``dt``, a list of cases beside a grid size
+    factors: tuple = ()
 
 
 def check_costs(costs: list[Cost], budget: float, budget_key: str, *,
@@ -158,15 +161,16 @@ def check_costs(costs: list[Cost], budget: float, budget_key: str, *,
     for c in sorted(costs, key=lambda c: -float(c.estimate)):
         if not float(c.estimate) > 0:
             continue  # no share of the estimate: changing it cannot help
-        if c.scaling == "inverse":
-            kind = "step"
-        elif isinstance(c.value, list | tuple):
-            kind = "length"
-        elif isinstance(c.value, int) and not isinstance(c.value, bool):
-            kind = "count"
-        else:
-            kind = "number"
-        sizes.append(linear_size(c.path, c.value, float(c.estimate), total, kind))
+        for path, value, scaling in [(c.path, c.value, c.scaling), *c.factors]:
+            if scaling == "inverse":
+                kind = "step"
+            elif isinstance(value, list | tuple):
+                kind = "length"
+            elif isinstance(value, int) and not isinstance(value, bool):
+                kind = "count"
+            else:
+                kind = "number"
+            sizes.append(linear_size(path, value, float(c.estimate), total, kind))
     study = budget_key.split(".", 1)[0] if "." in budget_key else ""
     check_sizes(sizes or [linear_size(costs[0].path, costs[0].value, total, total)], total,
                 budget, budget_key, what=what, unit=unit, study=study)

@@ -582,7 +582,11 @@ def check_budgets(cfg: dict, inp: Inputs) -> None:
         Size(*qkey("dampers"), lambda n: per_case * len(qc.speeds)
              * (n + int(qc.recommended_spring)) * hp, "length")])
     sr = inp.search
-    nd, ni, nt = len(sr.d), len(sr.indices), len(sr.turns)
+
+    def n_indices(c_max: float = sr.C_max, c_step: float = sr.C_step) -> int:
+        return math.floor((c_max - sr.C_min) / c_step + 1e-9) + 1  # len(sr.indices), not built
+
+    nd, ni, nt = len(sr.d), n_indices(), sr.N_max - sr.N_min + 1
 
     def skey(k: str) -> tuple[str, Any]:
         return key(f"spring_search.{k}"), _get(cfg, f"spring_search.{k}")
@@ -591,10 +595,10 @@ def check_budgets(cfg: dict, inp: Inputs) -> None:
         Size(*skey("wire_diameters_m"), lambda n: n * ni * nt, "length"),
         Size(*skey("active_turns_max"), lambda x: nd * ni * (x - sr.N_min + 1),
              lowest=sr.N_min),
-        Size(*skey("index_max"), lambda x: nd * len(replace(sr, C_max=float(x)).indices) * nt,
-             "number", lowest=sr.C_min),
-        Size(*skey("index_step"), lambda x: nd * len(replace(sr, C_step=float(x)).indices) * nt,
-             "step", highest=max(sr.C_max - sr.C_min, sr.C_step))])
+        Size(*skey("index_max"), lambda x: nd * n_indices(c_max=float(x)) * nt, "number",
+             lowest=sr.C_min),
+        Size(*skey("index_step"), lambda x: nd * n_indices(c_step=float(x)) * nt, "step",
+             highest=max(sr.C_max - sr.C_min, sr.C_step))])
     check("max_bootstrap_samples", inp.cfd.bootstrap_samples, [
         Size(key("cfd.bootstrap_samples"), _get(cfg, "cfd.bootstrap_samples"), float,
              lowest=10)])

@@ -104,7 +104,9 @@ class Sweep:
     def max_points(self) -> int:
         """Upper bound of the points of one sweep direction (for the cost estimate)."""
         extra = 2 * math.ceil(2 * self.refine_window / self.refine_step) + 2
-        return len(self.coarse()) + (extra if self.refine_near_folds else 0)
+        lo, hi = self.omega
+        coarse = math.floor((hi - lo) / self.step + 1e-9) + 1  # len(self.coarse()), not built
+        return coarse + (extra if self.refine_near_folds else 0)
 
 
 @dataclass(frozen=True)
@@ -493,9 +495,20 @@ def _refuse_time_domain(c: dict, td: TimeDomain, extra_runs: int, cost: float,
         Size(f"{P}.{k}.sweep.step", c["sweep"]["step"],
              lambda x: runs(sweep=replace(sw, step=float(x))) * mp, "step",
              highest=sw.omega[1] - sw.omega[0]),
+        Size(f"{P}.{k}.sweep.omega[1]", c["sweep"]["omega"][1],
+             lambda x: runs(sweep=replace(sw, omega=(sw.omega[0], float(x)))) * mp, "number",
+             lowest=sw.omega[0] + sw.step),
         Size(f"{P}.{k}.prescribed_X_overlay.r", c["prescribed_X_overlay"]["r"],
              lambda n: runs(prescribed_X_overlay=replace(o, r=o.r[:n])) * mp, "length"),
     ]
+    if sw.refine_near_folds:
+        sizes[3:3] = [
+            Size(f"{P}.{k}.sweep.refine_step", c["sweep"]["refine_step"],
+                 lambda x: runs(sweep=replace(sw, refine_step=float(x))) * mp, "step",
+                 highest=sw.refine_window),
+            Size(f"{P}.{k}.sweep.refine_window", c["sweep"]["refine_window"],
+                 lambda x: runs(sweep=replace(sw, refine_window=float(x))) * mp, "number",
+                 lowest=sw.refine_step)]
     if td.unstable_start_omega:
         sizes.append(Size(f"{P}.{k}.unstable_start_omega", c["unstable_start_omega"],
                           lambda n: runs(unstable_start_omega=td.unstable_start_omega[:n]) * mp,
