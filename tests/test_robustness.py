@@ -116,7 +116,7 @@ def test_config_file_that_is_no_mapping_is_refused_in_vibreports_words(tmp_path,
 
 
 @pytest.mark.slow
-def test_snakemake_with_an_empty_config_says_so_in_one_line(repo, tmp_path):
+def test_snakemake_with_an_empty_config_or_a_bidi_override_says_so_in_one_line(repo, tmp_path):
     from wf_helpers import copy_repo, smk
 
     wd = copy_repo(repo, tmp_path / "wd")
@@ -129,6 +129,15 @@ def test_snakemake_with_an_empty_config_says_so_in_one_line(repo, tmp_path):
         "(central_difference:, feeder_bowl:, ... each with enabled: and its keys), as the "
         "default config shipped with vibreport does")
     assert "WorkflowError" not in proc.stdout + proc.stderr
+    assert not (wd / "results").exists()
+    # a refused value exits 2 as well (workflow/rules/common.smk), e.g. a bidi override
+    (wd / "config" / "config.yaml").write_text((repo / "config" / "config.yaml").read_text())
+    (tmp_path / "bidi.yaml").write_text('feeder_bowl:\n  plates:\n    material: "st\\u202eeel"\n')
+    proc = smk(wd, "-n", "--configfile", str(tmp_path / "bidi.yaml"), check=False)
+    assert proc.returncode == 2, proc.stdout + proc.stderr
+    assert proc.stderr.strip().splitlines()[-1].startswith(
+        'vibreport: config error at feeder_bowl.plates.material: "st\\u202eeel" is not allowed; '
+        "must not contain Unicode format characters (U+202E RIGHT-TO-LEFT OVERRIDE")
     assert not (wd / "results").exists()
 
 

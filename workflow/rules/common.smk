@@ -49,7 +49,8 @@ try:
         Path(".snakemake") / "vibreport",
     )
 except ConfigError as err:
-    sys.exit(f"vibreport: {err}")
+    print(f"vibreport: {err}", file=sys.stderr)
+    sys.exit(2)  # a user error: exit status 2, as the command line and workflow_config
 
 #: Studies known to the package that the config has a section for, in config order.
 STUDIES = [s for s in config if s in available_studies()]
