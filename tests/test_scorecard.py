@@ -225,3 +225,41 @@ def test_a_table_shows_chosen_columns_and_says_so(tmp_path, repo):
                  template_dir=repo / "templates", config={"toy": cfg}, repo=repo)
     page = (results / "report" / "toy.html").read_text()
     assert "2 of 3 columns shown" in page and "<th>b_duplicate_of_a</th>" not in page
+
+
+@pytest.mark.parametrize(("text", "digits"), [
+    ("0.0330", 3), ("110 000", 2), ("about 110 000", 2), ("5.673", 4), ("0.3", 1),
+    ("1.2e5", 2), ("100", 1), ("2.29 mm", 3), ("1/3", None), ("7.08 kN and 3 kN", None),
+])
+def test_significant_digits_of_printed_text(text, digits):
+    from vibreport.study import significant_digits
+
+    assert significant_digits(text) == digits
+
+
+@pytest.mark.parametrize("study", available_studies())
+def test_every_digits_entry_matches_the_text_as_printed(study):
+    """The digits rule, for every row of every study: ``digits`` is the count of
+    significant digits of ``printed_as``, the number as the source prints it; a
+    fraction such as "1/3" has no digits and takes the 0.5 %/5 % bands."""
+    from vibreport.study import load_printed, significant_digits
+
+    for pid, e in load_printed(study).items():
+        if e.get("digits") is None:
+            continue
+        assert "printed_as" in e, pid
+        assert significant_digits(str(e["printed_as"])) == e["digits"], pid
+
+
+def test_load_printed_refuses_digits_that_disagree_with_the_text(tmp_path, monkeypatch):
+    from vibreport import study as study_mod
+
+    bad = tmp_path / "printed.yaml"
+    bad.write_text("- {id: a, quantity: q, value: 0.333, digits: 1, printed_as: '1/3'}\n",
+                   encoding="utf-8")
+    monkeypatch.setattr(study_mod, "_data_file", lambda sid, name: bad)
+    with pytest.raises(ValueError, match="has None significant digit"):
+        study_mod.load_printed("toy")
+    bad.write_text("- {id: a, quantity: q, value: 0.03, digits: 1}\n", encoding="utf-8")
+    with pytest.raises(ValueError, match="digits needs printed_as"):
+        study_mod.load_printed("toy")

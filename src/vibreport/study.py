@@ -34,6 +34,7 @@ import importlib.metadata
 import json
 import logging
 import math
+import re
 import shutil
 import time
 from collections.abc import Mapping
@@ -67,6 +68,7 @@ __all__ = [
     "load_printed",
     "package_versions",
     "run_study",
+    "significant_digits",
     "status_contradiction",
     "validate_config",
     "validate_config_cached",
@@ -155,8 +157,39 @@ def load_printed(study_id: str) -> dict[str, dict[str, Any]]:
             raise ValueError(f"{path}: duplicate printed id {e['id']}")
         if e.setdefault("kind", "printed") not in KINDS:
             raise ValueError(f"{path}: {e['id']}: kind must be one of {KINDS}, not {e['kind']!r}")
+        if e.get("digits") is not None:  # the digits rule: the text as printed decides
+            shown = e.get("printed_as")
+            if shown is None:
+                raise ValueError(f"{path}: {e['id']}: digits needs printed_as (the text as the "
+                                 "source prints it)")
+            if significant_digits(str(shown)) != int(e["digits"]):
+                raise ValueError(f"{path}: {e['id']}: digits {e['digits']} but {shown!r} has "
+                                 f"{significant_digits(str(shown))} significant digit(s)")
         out[e["id"]] = e
     return out
+
+
+_NUMBER = re.compile(r"[-+]?(?:\d{1,3}(?:[ ,\u2009]\d{3})+|\d+)?(?:\.\d+)?(?:[eE][-+]?\d+)?")
+
+
+def significant_digits(text: str) -> int | None:
+    """Significant digits of a number as printed (``"0.0330"`` 3, ``"110 000"`` 2, ``"5.6"`` 2).
+
+    Leading zeros never count; trailing zeros of a number without a decimal point do
+    not either (``"110 000"`` is two digits). A fraction (``"1/3"``), or text with no
+    number or with several numbers, has none (``None``): such a value is judged by the
+    0.5 % / 5 % bands alone.
+    """
+    found = [m.group(0) for m in _NUMBER.finditer(text) if any(c.isdigit() for c in m.group(0))]
+    if len(found) != 1 or "/" in text:
+        return None
+    mantissa = re.split(r"[eE]", found[0].lstrip("+-"))[0].replace(" ", "").replace(",", "")
+    mantissa = mantissa.replace("\u2009", "")
+    if "." in mantissa:
+        digits = mantissa.replace(".", "").lstrip("0")
+        return len(digits) if digits else 1
+    digits = mantissa.lstrip("0").rstrip("0")
+    return len(digits) if digits else 1
 
 
 def get_path(cfg: Any, key: str) -> Any:
