@@ -32,7 +32,9 @@ def _literal(text: str) -> str:
     text = re.sub(r"{{.*?}}", " ", text, flags=re.DOTALL)
     text = re.sub(r"{%.*?%}", " ", text, flags=re.DOTALL)
     text = re.sub(r"\$\$.*?\$\$", " ", text, flags=re.DOTALL)
-    return re.sub(r"\$[^$]*\$", " ", text)
+    text = re.sub(r"\$[^$]*\$", " ", text)
+    text = re.sub(r"(?m)^\s*\d+\.\s", " ", text)  # the markers of a numbered list
+    return re.sub(r"(?i)what the source gets wrong", " ", text)  # a heading, not a verdict
 
 
 @pytest.mark.parametrize("path", TEMPLATES, ids=lambda p: p.name.split(".")[0])
