@@ -313,7 +313,10 @@ def _prose_env(template_dir: Path) -> jinja2.Environment:
 
 
 def _read_csv(path: Path) -> pd.DataFrame:
-    return pd.read_csv(path, keep_default_na=False, na_values=[""])
+    try:
+        return pd.read_csv(path, keep_default_na=False, na_values=[""])
+    except pd.errors.EmptyDataError:  # a table with no columns (nothing found)
+        return pd.DataFrame()
 
 
 def _rows(df: pd.DataFrame, limit: int | None = None) -> list[list[str]]:
@@ -527,6 +530,7 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
             "claim": md_prose.inline(" ".join(c["claim"].split()).replace("|", "\\|")),
             "evidence": md_prose.evidence(c["evidence"])})
     summary = claims["summary"]["claim"] if "summary" in claims else manifest["summary"]
+    summary = {"html": Markup(html_prose.inline(summary)), "md": md_prose.inline(summary)}
     changed_inputs = [i for i in inputs if i["changed"] and not i.get("reduced")]
     return {
         "id": study_id, "no": study_no, "title": manifest["title"],
@@ -589,6 +593,7 @@ def _md_cell(x: Any) -> str:
 def _md_study(c: dict[str, Any]) -> dict[str, Any]:
     """A study's context for report.md: captions HTML-escaped (cells go through md_cell)."""
     return {**c, "prose": c["prose"]["md"], "claims": c["claims"]["md"],
+            "summary": c["summary"]["md"],
             "figures": [{**f, "caption": md_escape(f["caption"], markdown=False)}
                         for f in c["figures"]],
             "tables": [{**t, "caption": md_escape(t["caption"], markdown=False)}
@@ -631,8 +636,8 @@ def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, templa
     html_env = _page_env(template_dir, autoescape=True)
     md_env = _page_env(template_dir, autoescape=False)
     contexts = [study_context(s, numbers[s], results_dir, template_dir) for s in studies]
-    html_ctx = [{**c, "prose": c["prose"]["html"], "claims": c["claims"]["html"]}
-                for c in contexts]
+    html_ctx = [{**c, "prose": c["prose"]["html"], "claims": c["claims"]["html"],
+                 "summary": c["summary"]["html"]} for c in contexts]
     md_ctx = [_md_study(c) for c in contexts]
     nav = [{"id": c["id"], "no": c["no"], "title": c["title"]} for c in html_ctx]
     # a quick build (config/quick.yaml) is marked on every page
