@@ -190,7 +190,9 @@ class Size:
     * ``"count"``: an integer, the estimate grows with it (largest value reported);
     * ``"number"``: a positive number, the estimate grows with it (largest reported);
     * ``"step"``: a positive number, the estimate grows as it shrinks (smallest reported);
-    * ``"length"``: a list whose length counts (largest length reported).
+    * ``"length"``: a list whose length counts (largest length reported);
+    * ``"derived"``: a value derived from the system (``auto``), listed among the keys
+      for which no value can be offered.
 
     ``lowest``/``highest``: the range the key itself accepts (a count or length
     at least 1 unless given; a step at most ``highest``); a key whose best value
@@ -257,6 +259,8 @@ def _round(x: float, up: bool) -> float:
 
 def _limit(size: Size, budget: float) -> Any:
     """The largest (smallest for a step) value of ``size`` that fits; None if none does."""
+    if size.kind == "derived":  # "auto": derived from the system, no value to offer
+        return None
     if size.kind in ("count", "length"):
         now = len(size.value) if size.kind == "length" else int(size.value)
         lo = int(size.lowest if size.lowest is not None else 1)
@@ -381,7 +385,10 @@ def linear_size(path: str, value: Any, share: float, total: float, kind: str = "
     or its inverse (``step``); the rest of the estimate stays as it is.
     """
     rest, share = float(total) - float(share), float(share)
-    now = float(len(value) if kind == "length" else value)
+    try:
+        now = float(len(value) if kind == "length" else value)
+    except (TypeError, ValueError):  # a derived value ("auto"): the user cannot lower it
+        return Size(path, value, lambda x: float(total), "derived", lowest, highest)
     if kind == "step":
         def cost(x):
             return rest + share * now / float(x)
