@@ -86,7 +86,7 @@ tuned_mass_dampers:
     height_m: 200.0
     plan_m: [30.0, 30.0]
     bulk_density_kg_m3: 240.0
-    mode_exponent: 1.228             # -, phi = (z/H)^beta
+    mode_exponent: auto              # -, phi = (z/H)^beta; auto: M_total/(2 beta + 1) = m/mu (1.228)
     mu: 0.02                         # -
     m_kg: 250000.0
     aref_10yr_mg: 20.0               # milli-g

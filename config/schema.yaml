@@ -236,7 +236,7 @@ properties:
           height_m: {$ref: "#/$defs/positive", description: "Building height, m."}
           plan_m: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2, description: "Plan dimensions, m."}
           bulk_density_kg_m3: {$ref: "#/$defs/positive", description: "Bulk density of the building, kg/m^3."}
-          mode_exponent: {$ref: "#/$defs/nonnegative", description: "beta of the mode shape (z/H)^beta, -."}
+          mode_exponent: {oneOf: [{$ref: "#/$defs/nonnegative"}, {const: auto}], description: "beta of the mode shape (z/H)^beta, -; auto: the beta for which M_total/(2 beta + 1) = m/mu (a number must give that mass)."}
           mu: {$ref: "#/$defs/positive", description: "Mass ratio m/M, -."}
           m_kg: {$ref: "#/$defs/positive", description: "TMD (water) mass, kg."}
           aref_10yr_mg: {$ref: "#/$defs/positive", description: "10-year peak acceleration without TMD, milli-g."}
@@ -296,7 +296,7 @@ properties:
                 additionalProperties: false
                 required: [system, dampers]
                 properties:
-                  system: {enum: [example_v2_250t, building_utube], description: "Primary system (a section of tuned_mass_dampers)."}
+                  system: {enum: [example_v2_250t], description: "Primary system: the Section 3 building (edit its section example_v2_250t)."}
                   dampers:
                     type: array
                     minItems: 1
@@ -318,7 +318,7 @@ properties:
                 additionalProperties: false
                 required: [system, dampers]
                 properties:
-                  system: {enum: [example_v2_250t, building_utube], description: "Primary system (a section of tuned_mass_dampers)."}
+                  system: {enum: [building_utube], description: "Primary system: the Section 4 building (edit its section building_utube)."}
                   dampers:
                     type: array
                     minItems: 1

@@ -36,8 +36,6 @@ def run_checks(out, *, inp: Inputs, locks: list[FrictionLock], s4: dict, runs: d
     linear_checks(out)
     linearisation_checks(out)
     friction_lock_checks(out, locks)
-    out.check("mode_exponent_mass", "M_total/(2 beta + 1) with the assumed beta against m/mu",
-              s4["M_kg"], s4["M_from_mode_exponent_kg"], 1e-3, rel=True)
     mc_checks(out, inp, runs, halving)
 
 

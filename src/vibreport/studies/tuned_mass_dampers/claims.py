@@ -2,9 +2,10 @@
 
 Each claim gets a metric on the sample-max (S) and the Gaussian (G) basis with a
 95 % half-width, the linearised value where one exists, an explicit criterion
-and a verdict. Half-widths of ratios use the delta method with the two terms
-treated as independent (conservative: common random numbers correlate them
-positively). A claim whose dampers are not configured is left out.
+and a verdict. Ratios of two dampers simulated on the same forces use the paired
+interval (:mod:`.paired`, common random numbers); other ratios use the delta
+method with the two terms treated as independent (conservative). A claim whose
+dampers or levels are not configured is left out.
 """
 
 from __future__ import annotations
@@ -16,6 +17,10 @@ import numpy as np
 import pandas as pd
 
 from .inputs import Inputs, calibrations
+from .paired import paired_ratio
+
+#: the source's "perception level" and the top of its claim (i) range, milli-g
+PERCEPTION_MG, CLAIM_I_TOP_MG = 5.0, 60.0
 
 Value = tuple[float, float]  #: (value, 95 % half-width)
 NAN2: Value = (float("nan"), float("nan"))
@@ -26,6 +31,8 @@ def _ci_col(q: str) -> str:
 
 
 def _ratio(a: Value, b: Value) -> Value:
+    if not b[0]:
+        return NAN2
     r = a[0] / b[0]
     return r, abs(r) * float(np.hypot(a[1] / a[0] if a[0] else 0.0, b[1] / b[0] if b[0] else 0.0))
 
@@ -37,6 +44,16 @@ class _Data:
     table: pd.DataFrame
     lin: dict
     scans: pd.DataFrame
+    points: dict
+
+    def paired(self, case, num, den, aref, method) -> Value:
+        """``num/den`` peak ratio on common random numbers with its paired half-width."""
+        p = self.points.get((case, num, aref, method))
+        q = self.points.get((case, den, aref, method))
+        if p is None or q is None:
+            return NAN2
+        r = paired_ratio(p, q)
+        return r.value, r.ci_paired
 
     def has(self, case: str, damper: str) -> bool:
         return bool(((self.table["case"] == case) & (self.table["damper"] == damper)).any())
@@ -49,6 +66,8 @@ class _Data:
 
     def lin_over_sim(self, case, damper, aref, method, q_sim, q_lin) -> Value:
         s = self.sim(case, damper, aref, method, q_sim)
+        if not s[0] or (case, damper, aref) not in self.lin:
+            return NAN2
         li = getattr(self.lin[(case, damper, aref)], q_lin)
         return li / s[0], li / s[0] * s[1] / s[0]
 
@@ -94,9 +113,14 @@ class _Claims:
         G = values.get("gaussian", NAN2)
         ok_s = bool(np.isfinite(S[0]) and holds(S[0]))
         ok_g = bool(np.isfinite(G[0]) and holds(G[0]))
-        verdict = ("reproduced (both bases)" if ok_s and ok_g else
-                   "reproduced on the sample-max basis only" if ok_s else
-                   "reproduced on the Gaussian basis only" if ok_g else "not reproduced")
+        if len(self.cals) == 1:
+            ok = ok_s if self.cals[0] == "sample_max" else ok_g
+            verdict = (f"{'reproduced' if ok else 'not reproduced'} (only the "
+                       f"{self.cals[0].replace('_', '-')} basis was run)")
+        else:
+            verdict = ("reproduced (both bases)" if ok_s and ok_g else
+                       "reproduced on the sample-max basis only" if ok_s else
+                       "reproduced on the Gaussian basis only" if ok_g else "not reproduced")
         if qualifier:
             verdict = f"{verdict}, but {qualifier}"
         self.rows.append({"id": cid, "claim": claim, "metric": metric, "source": source,
@@ -105,24 +129,35 @@ class _Claims:
                           "finding": finding})
 
 
-def _fig4_claims(cl: _Claims, d: _Data, inp: Inputs) -> dict[str, float]:
+def claim_i_levels(levels: list[float]) -> list[float]:
+    """Levels of claim (i): perception level to 60 milli-g, else every simulated level."""
+    inside = [a for a in levels if PERCEPTION_MG <= a <= CLAIM_I_TOP_MG]
+    return inside or list(levels)
+
+
+def _fig4_claims(cl: _Claims, d: _Data, inp: Inputs, levels4: list[float],
+                 decomp: pd.DataFrame) -> dict[str, float]:
     e3 = inp.example_v2_250t
-    levels = [float(a) for a in e3.aref_levels_mg if a >= 5]
+    levels = claim_i_levels(levels4)
     first = cl.cals[0]
     values: dict[str, float] = {}
     if not d.has("fig4", "v2"):
         return values
     if d.has("fig4", "linear"):
         def acc_ratio(c):
-            return [_ratio(d.sim("fig4", "v2", a, c, "a_peak_mg"),
-                           d.sim("fig4", "linear", a, c, "a_peak_mg")) for a in levels]
+            return [d.paired("fig4", "v2", "linear", a, c) for a in levels]
+
+        def worst(c):
+            return max(acc_ratio(c), key=lambda v: v[0])
+        sig = [r - h > 1 for r, h in acc_ratio(first)]
         cl.add("fig4_i", "(i) the V^2 system compares favourably with the optimised linear TMD "
                "from perception level to 60 milli-g",
-               "max over 5-60 mg of a_peak(V2)/a_peak(linear)", "'favourably'",
-               cl.metric(lambda c: max(acc_ratio(c))), np.nan,
+               f"max over {min(levels):g}-{max(levels):g} mg of a_peak(V2)/a_peak(linear)",
+               "'favourably'", cl.metric(worst), np.nan,
                "<= 1.15 (a threshold chosen by this study)", lambda x: x <= 1.15,
-               "the V^2 penalty: peaks " + _penalty(acc_ratio(first))
-               + " higher than the optimised linear TMD's at every level (S)")
+               "V^2 peaks " + _penalty(acc_ratio(first)) + " against the optimised linear "
+               f"TMD's (S); significantly higher (paired 95 % interval) at {sum(sig)} of "
+               f"{len(sig)} levels")
     C4 = next((x.C for x in inp.simulation.cases["fig4"].dampers
                if x.type == "V2"), None)
     if C4 is not None:
@@ -147,23 +182,21 @@ def _fig4_claims(cl: _Claims, d: _Data, inp: Inputs) -> dict[str, float]:
 
     finding = "a_lin/a_sim range (S): " + _span(lin_sim(first, "a_peak_mg", "a_hat_mg"))
     qualifier = ""
-    if d.has("fig4", "linear"):
-        # the linear TMD, for which the theory is exact, against its own simulation
-        gap_lin = 1 - _mean([d.lin_over_sim("fig4", "linear", a, first, "a_peak_mg",
-                                            "a_hat_mg") for a in levels])[0]
-        gap_v2 = under(first)[0]
-        values["fig4_iii_gap_linear"] = gap_lin
-        finding += (f"; the linear TMD, for which the theory is exact, shows a gap of "
-                    f"{gap_lin:.1%} on the same basis")
-        if abs(gap_lin - gap_v2) <= 0.05:
-            qualifier = ("a calibration artefact: the linear TMD shows the same gap, so it "
-                         "is not a linearisation error")
+    row = decomp[decomp["damper"] == "v2"] if len(decomp) else decomp
+    if len(row):
+        x = row.iloc[0]
+        finding += (f"; at {x.aref_mg:g} mg: gap {x.gap:+.1%} = zeta1 = 0 in zeta_e "
+                    f"{x.from_zeta1_0:+.1%}, rms {x.from_rms:+.1%}, peak factor "
+                    f"{x.peak_factor_bare:.3g} bare against {x.peak_factor_tmd:.3g} with the "
+                    f"TMD {x.from_peak_factor:+.1%}, residual {x.residual:+.1%}")
     cl.add("fig4_iii", "(iii) the linearised predictions of the peak accelerations are about "
            "10 % lower than those from the simulation",
-           "1 - mean over 5-60 mg of a_lin/a_sim (V2)", "0.10", cl.metric(under), np.nan,
+           f"1 - mean over {min(levels):g}-{max(levels):g} mg of a_lin/a_sim (V2)", "0.10",
+           cl.metric(under), np.nan,
            "0.05 to 0.15", lambda x: 0.05 <= x <= 0.15, finding, qualifier)
     cl.add("fig4_iv", "(iv) the predicted TMD motions of the linearised model are about 20 % "
-           "higher than the simulated ones", "mean over 5-60 mg of xr_lin/xr_sim - 1 (V2)",
+           "higher than the simulated ones",
+           f"mean over {min(levels):g}-{max(levels):g} mg of xr_lin/xr_sim - 1 (V2)",
            "0.20", cl.metric(over), np.nan, "0.10 to 0.30", lambda x: 0.10 <= x <= 0.30,
            "xr_lin/xr_sim range (S): " + _span(lin_sim(first, "xr_peak_m", "xr_hat_m")))
     a1000 = float(e3.aref_1000yr_mg)
@@ -171,7 +204,7 @@ def _fig4_claims(cl: _Claims, d: _Data, inp: Inputs) -> dict[str, float]:
         def motion_cut(c):
             r = _ratio(d.sim("fig4", "v2", a1000, c, "xr_peak_m"),
                        d.sim("fig4", "linear", a1000, c, "xr_peak_m"))
-            return 1 - r[0], r[1]
+            return 1 - r[0], r[1]  # independent terms: the stroke samples are not kept
         lin_cut = 1 - d.lin[("fig4", "v2", a1000)].xr_hat_m / d.lin[("fig4", "linear",
                                                                       a1000)].xr_hat_m
         cl.add("fig4_v", "(v) at the 1000-year return period the V^2 TMD motions are some 50 % "
@@ -228,11 +261,12 @@ def _fig6_claims(cl: _Claims, d: _Data, inp: Inputs) -> None:
                "a_lin/a_sim (S): " + _span(lin_sim(first, "a_peak_mg", "a_hat_mg"))
                + "; xr_lin/xr_sim (S): " + _span(lin_sim(first, "xr_peak_m", "xr_hat_m")))
     if d.has("fig6", "friction") and d.has("fig6", "v2"):
+        xv = d.lin[("fig6", "v2", a70)].xr_hat_m
         cl.add("fig6_friction_motion", "friction damper: large TMD motions at excitation levels "
                "well above the design point", f"xr(friction)/xr(V2) at {a70:g} mg", "'large'",
                cl.metric(lambda c: _ratio(d.sim("fig6", "friction", a70, c, "xr_peak_m"),
                                           d.sim("fig6", "v2", a70, c, "xr_peak_m"))),
-               d.lin[("fig6", "friction", a70)].xr_hat_m / d.lin[("fig6", "v2", a70)].xr_hat_m,
+               d.lin[("fig6", "friction", a70)].xr_hat_m / xv if xv > 0 else np.nan,
                ">= 2", lambda x: x >= 2)
 
         def falloff(c):
@@ -253,7 +287,8 @@ def _fig6_claims(cl: _Claims, d: _Data, inp: Inputs) -> None:
                d.lin[("fig6", "v2", a10)].a_hat_mg, f"<= {a_max:g}", lambda x: x <= a_max)
 
 
-def build_claims(inp: Inputs, table: pd.DataFrame, lin: dict, scans: pd.DataFrame):
+def build_claims(inp: Inputs, table: pd.DataFrame, lin: dict, scans: pd.DataFrame,
+                 points: list, levels4: list[float], decomp: pd.DataFrame):
     """The claims table and the values the template and the source comparison need.
 
     Returns
@@ -266,8 +301,9 @@ def build_claims(inp: Inputs, table: pd.DataFrame, lin: dict, scans: pd.DataFram
         reduces the design-level peak by at least 35 %, sample-max basis if run).
     """
     cl = _Claims(calibrations(inp.simulation))
-    data = _Data(table, lin, scans)
-    values = _fig4_claims(cl, data, inp)
+    data = _Data(table, lin, scans,
+                 {(p.case, p.damper, p.aref_mg, p.calibration): p for p in points})
+    values = _fig4_claims(cl, data, inp, levels4, decomp)
     _fig6_claims(cl, data, inp)
     s, g = values.get("min_reduction_S", np.nan), values.get("min_reduction_G", np.nan)
     values["min_reduction_holds"] = float((s if np.isfinite(s) else g) >= 0.35)

@@ -130,7 +130,7 @@ class BuildingUTube:
     height_m: float
     plan_m: tuple[float, float]
     bulk_density_kg_m3: float
-    mode_exponent: float
+    mode_exponent: float  #: derived from ``M = m/mu`` when the config says ``auto``
     mu: float
     m_kg: float
     aref_10yr_mg: float
@@ -301,8 +301,25 @@ def calibrations(sim: Simulation) -> tuple[str, ...]:
     return (first, *other) if sim.run_both_calibrations else (first,)
 
 
+def named_levels(sec: ExampleV2 | BuildingUTube) -> tuple[float, ...]:
+    """The reference levels a section names (design, 10-year, 1000-year), milli-g."""
+    names = ("aref_design_mg", "aref_10yr_mg", "aref_1000yr_mg")
+    return tuple(float(getattr(sec, n)) for n in names if hasattr(sec, n))
+
+
 def case_levels(inp: Inputs, case: str) -> list[float]:
-    return [float(a) for a in inp.section(inp.simulation.cases[case].system).aref_levels_mg]
+    """Simulated levels of a case: the listed ``aref_levels_mg`` plus the named levels.
+
+    The design, 10-year and 1000-year levels are always simulated, whether or not the
+    user lists them (the claims and the decision are read at them).
+    """
+    sec = inp.section(inp.simulation.cases[case].system)
+    return sorted({float(a) for a in sec.aref_levels_mg} | set(named_levels(sec)))
+
+
+def total_mass(sec: BuildingUTube) -> float:
+    """Building mass ``height x plan x bulk density``, kg."""
+    return sec.height_m * sec.plan_m[0] * sec.plan_m[1] * sec.bulk_density_kg_m3
 
 
 def estimate_cost(inp: Inputs) -> dict[str, int]:
@@ -322,6 +339,10 @@ def estimate_cost(inp: Inputs) -> dict[str, int]:
         g = case_grid(sim, system_of(inp, sim.cases[case].system))
         cost[name] = len(sim.optimisation_scans[name].values) * n * n_cal * g.n_steps
     sys6 = system_of(inp, sim.cases["fig6"].system)
+    if any(d.type == "V2" for d in sim.cases["fig6"].dampers):
+        # robustness: 3 detuned/as-built buildings, no TMD + V^2 at the 10-year level,
+        # grids within 5 % of the nominal one (:func:`.robustness.simulate_variants`)
+        cost["robustness"] = 3 * 2 * n * round(1.06 * case_grid(sim, sys6).n_steps)
     nh = sim.dt_halving_check_samples
     n_nonlin = sum(d.type != "linear" for d in sim.cases["fig6"].dampers)
     cost["dt_halving"] = n_nonlin * 2 * min(nh, n) * (1 + 2) * case_grid(sim, sys6).n_steps
@@ -364,9 +385,10 @@ def _build(cfg: dict[str, Any]) -> Inputs:
             "f", "zeta2_design")}, aref_levels_mg=_floats(e3["aref_levels_mg"])),
         building_utube=BuildingUTube(
             **{k: float(e4[k]) for k in (
-                "fO_Hz", "zeta1", "height_m", "bulk_density_kg_m3", "mode_exponent", "mu",
+                "fO_Hz", "zeta1", "height_m", "bulk_density_kg_m3", "mu",
                 "m_kg", "aref_10yr_mg", "a_max_mg", "a_design_target_mg", "aref_1000yr_mg",
                 "f")},
+            mode_exponent=_mode_exponent(e4),
             plan_m=(float(e4["plan_m"][0]), float(e4["plan_m"][1])),
             utube=UTube(**{k: (int(v) if k == "sealed_reservoirs" else float(v))
                            for k, v in u.items()}),
@@ -388,6 +410,33 @@ def _build(cfg: dict[str, Any]) -> Inputs:
             optimisation_scans={name: Scan(float(s["aref_mg"]), _floats(s["values"]))
                                 for name, s in sim["optimisation_scans"].items()}),
     )
+
+
+def _mode_exponent(e4: dict[str, Any]) -> float:
+    """beta of ``phi = (z/H)^beta``: ``auto`` gives the beta for which ``M_total/(2 beta + 1)``
+    is the generalised mass ``m/mu``."""
+    if e4["mode_exponent"] == "auto":
+        M_total = e4["height_m"] * e4["plan_m"][0] * e4["plan_m"][1] * e4["bulk_density_kg_m3"]
+        return float((M_total * e4["mu"] / e4["m_kg"] - 1) / 2)
+    return float(e4["mode_exponent"])
+
+
+def _check_generalised_mass(e4: dict[str, Any]) -> None:
+    """``m/mu`` must be a generalised mass the building can have; a set beta must give it."""
+    key = "building_utube"
+    M = e4["m_kg"] / e4["mu"]
+    M_total = e4["height_m"] * e4["plan_m"][0] * e4["plan_m"][1] * e4["bulk_density_kg_m3"]
+    _need(M <= M_total, f"{key}.mu", e4["mu"],
+          f"the generalised mass m/mu = {M:.4g} kg exceeds the building mass "
+          f"{M_total:.4g} kg (height x plan x bulk density); use mu >= "
+          f"{e4['m_kg'] / M_total:.4g}")
+    beta = e4["mode_exponent"]
+    if beta != "auto":
+        M_beta = M_total / (2 * beta + 1)
+        _need(abs(M_beta / M - 1) <= 1e-3, f"{key}.mode_exponent", beta,
+              f"gives the generalised mass M_total/(2 beta + 1) = {M_beta:.4g} kg, not "
+              f"m/mu = {M:.4g} kg; use mode_exponent: auto (beta = "
+              f"{(M_total / M - 1) / 2:.4g}) or mu = {e4['m_kg'] * (2 * beta + 1) / M_total:.4g}")
 
 
 #: an optimum (Fig. 3 rows, optimum_mu_values) costs about as much as this many chart points
@@ -442,6 +491,7 @@ def parse(cfg: dict[str, Any]) -> Inputs:
         _need(sec["zeta1"] > 0, f"{name}.zeta1", sec["zeta1"],
               "must be > 0 (the response ratio sqrt(zeta1/(zeta1 + zeta_e)) needs primary damping)")
         _need(sec["m_kg"] > 0, f"{name}.m_kg", sec["m_kg"], "must be > 0")
+    _check_generalised_mass(cfg["building_utube"])
     _need(cfg["example_v2_250t"]["zeta2_design"] > 0, "example_v2_250t.zeta2_design",
           cfg["example_v2_250t"]["zeta2_design"], "must be > 0")
     sim = cfg["simulation"]
@@ -458,6 +508,10 @@ def parse(cfg: dict[str, Any]) -> Inputs:
           f"hi must be below the Nyquist limit dt_per_period/2 = {sim['dt_per_period'] / 2:g}")
     need_param = {"linear": "zeta2", "V2": "C", "friction": "Fr"}
     for case in CASES:
+        types = [d["type"] for d in sim["cases"][case]["dampers"]]
+        for i, t in enumerate(types):
+            _need(t not in types[:i], f"simulation.cases.{case}.dampers[{i}].type", t,
+                  f"a second {t} damper in {case}; each damper type at most once per case")
         for i, d in enumerate(sim["cases"][case]["dampers"]):
             key = f"simulation.cases.{case}.dampers[{i}]"
             par = need_param[d["type"]]
@@ -467,7 +521,7 @@ def parse(cfg: dict[str, Any]) -> Inputs:
     for case in CASES:
         c = sim["cases"][case]
         sys = system_of(inp, c["system"])
-        levels = cfg[c["system"]]["aref_levels_mg"]
+        levels = case_levels(inp, case)
         for i, d in enumerate(c["dampers"]):
             if d["type"] == "friction":
                 key = f"simulation.cases.{case}.dampers[{i}]"
@@ -478,7 +532,8 @@ def parse(cfg: dict[str, Any]) -> Inputs:
                       f"use F_r < {d['Fr'] * max(levels) / lock:.4g} N")
     scan = sim["optimisation_scans"]["fig6_Fr"]
     sys6 = system_of(inp, sim["cases"]["fig6"]["system"])
-    f6 = 1 / (1 + sys6.mu)
+    fr6 = [d for d in sim["cases"]["fig6"]["dampers"] if d["type"] == "friction"]
+    f6 = fr6[0]["f"] if fr6 else 1 / (1 + sys6.mu)  # as simulation._scan_f
     for i, v in enumerate(scan["values"]):
         lock = friction_lock_mg(sys6, f6, v)
         _need(lock < scan["aref_mg"], f"simulation.optimisation_scans.fig6_Fr.values[{i}]", v,

@@ -157,10 +157,10 @@
   origin: source
   note: 'Section 4: 240 kg/m^3'
 - key: building_utube.mode_exponent
-  default: 1.228
+  default: auto
   unit: '-'
   origin: inferred
-  note: exponent lost in the OCR; 1.228 gives M = 12.5e6 kg = m/mu
+  note: "exponent lost in the OCR; auto: the beta with M_total/(2 beta + 1) = m/mu (1.228 for the defaults); a number that gives another mass is refused"
 - key: building_utube.mu
   default: 0.02
   unit: '-'

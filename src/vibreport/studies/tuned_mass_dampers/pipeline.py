@@ -2,12 +2,26 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
 
 from vibreport.numerics import tmd
 
-from . import chain, checks, claims, figures, linear_charts, simulation, source
-from .inputs import Inputs
+
+from . import (
+    chain,
+    checks,
+    claims,
+    figures,
+    gap,
+    linear_charts,
+    paired,
+    robustness,
+    simulation,
+    source,
+    verdicts,
+)
+from .inputs import Inputs, case_levels
 
 #: units of the Section 4 chain's quantities (the rest: -)
 S4_UNITS = {"M_total_kg": "kg", "M_kg": "kg", "M_from_mode_exponent_kg": "kg",
@@ -18,6 +32,18 @@ S4_UNITS = {"M_total_kg": "kg", "M_kg": "kg", "M_from_mode_exponent_kg": "kg",
             "sigma_R_1000yr_m": "m", "xr_hat_1000yr_m": "m", "rise_m": "m",
             "tube_stroke_m": "m", "v_max_m_s": "m/s", "p_max_kPa": "kPa",
             "orifice_dp_kPa": "kPa"}
+
+
+def finite_or_na(df: pd.DataFrame) -> pd.DataFrame:
+    """The table as written: a number that is undefined (NaN, infinite) reads ``n/a``."""
+    df = df.copy()
+    for c in df.columns:
+        if pd.api.types.is_float_dtype(df[c]):
+            bad = ~np.isfinite(df[c].to_numpy())
+            if bad.any():
+                df[c] = df[c].astype(object)
+                df.loc[bad, c] = "n/a"
+    return df
 
 
 def _kv_table(d: dict, units: dict) -> pd.DataFrame:
@@ -40,7 +66,11 @@ def execute(inp: Inputs, out) -> None:
     lin, lin_table, locks = chain.linearised_curves(inp)
     s4 = chain.section4_with_utube(inp)
     mc = simulation.monte_carlo(inp, lin, shards=getattr(out, "shards", None))
-    claims_df, claim_values = claims.build_claims(inp, mc.table, lin, mc.scan_df)
+    penalty = paired.penalty_table(mc.points)
+    decomp = gap.decomposition(mc.runs["fig4"], float(inp.example_v2_250t.aref_design_mg), lin)
+    robust = robustness.simulate_variants(inp, mc.runs["fig6"], s4["f_utube_Hz"])
+    claims_df, claim_values = claims.build_claims(inp, mc.table, lin, mc.scan_df, mc.points,
+                                                  case_levels(inp, "fig4"), decomp)
 
     # -- tables
     c2 = lc.fig2
@@ -75,7 +105,7 @@ def execute(inp: Inputs, out) -> None:
         "Section 3 chain (250 t V^2 TMD, 0.16 Hz): design point, reduction, peak motions and "
         "the V^2 coefficient C from the recomputed and from the printed sigma_r. "
         "response_ratio = a_hat/a_ref, reduction = 1 - a_hat/a_ref (as in every table)."))
-    out.table("linearised", lin_table, caption=(
+    out.table("linearised", finite_or_na(lin_table), caption=(
         "Linearised predictions (Rayleigh-energy equivalent zeta2, exact linear theory with "
         "zeta1 = 0 in zeta_e as in the source): peak acceleration a_hat and peak TMD motion "
         "x_hat_r = g_p sigma_r. state = 'no slip': the friction TMD is locked (a_hat = a_ref)."),
@@ -96,7 +126,7 @@ def execute(inp: Inputs, out) -> None:
         "maxima with a_ref the mean peak without TMD; gaussian = g_p sigma with the force PSD "
         "calibrated on the exact no-TMD variance. *_ci_* = 95 % confidence half-widths."),
         show=False)
-    out.table("monte_carlo_details", mc.details, caption=(
+    out.table("monte_carlo_details", finite_or_na(mc.details), caption=(
         "Monte Carlo details: rms over samples of the per-sample sigma of x1 and x_r, the "
         f"spread of {inp.simulation.batch_size}-sample batch means, and the mean 30-min peak "
         "factors max|x|/sigma."),
@@ -111,10 +141,31 @@ def execute(inp: Inputs, out) -> None:
         "Linearised predictions against the simulation at every level: peak "
         "acceleration and TMD motion, sample-max (S) and Gaussian (G) basis with 95 % "
         "half-widths."), show=60)
-    out.table("claims", claims_df, caption=(
+    out.table("paper_claims", finite_or_na(claims_df), caption=(
         "The source's claims about Figs 4 and 6 against the simulation (S = sample-max basis, "
-        "G = Gaussian basis; ci = 95 % half-width by the delta method, treating the ratio's "
-        "terms as independent, which is conservative under common random numbers)."))
+        "G = Gaussian basis; ci = 95 % half-width: paired on common random numbers for two "
+        "dampers on the same forces, else by the delta method with independent terms)."),
+        show=False)
+    out.table("v2_penalty", finite_or_na(penalty), caption=(
+        "V^2 against the optimised linear TMD at every simulated level: excess = "
+        "a_peak(V2)/a_peak(linear) - 1 with its 95 % half-width paired on the common random "
+        "numbers (ci_paired) and, for comparison, treating the two means as independent "
+        "(ci_independent); verdict 'higher'/'lower' where the paired interval excludes 0."),
+        show=False)
+    if len(decomp):
+        out.table("claim_iii_decomposition", finite_or_na(decomp), caption=(
+            "Claim (iii) on the sample-max basis at the Section 3 design level: the gap "
+            "a_lin/a_sim - 1 as the product of (1 + from_zeta1_0) (zeta1 = 0 in zeta_e), "
+            "(1 + from_rms) (exact linearised against simulated rms ratio), "
+            "(1 + from_peak_factor) (bare-building peak factor over the TMD response's) and "
+            "(1 + residual)."))
+    if len(robust):
+        out.table("robustness", finite_or_na(robust), caption=(
+            "The Section 4 V^2 design at the 10-year level on the headline's basis "
+            "(simulated, 95 % half-width) beside linear theory: building frequency off the "
+            "design value with the TMD unchanged, and the U-tube with its printed geometry's "
+            "frequency. change: against the design as tuned, with a paired 95 % half-width "
+            "(every variant draws its forces from the headline's seed)."))
 
     # -- source, checks, figures
     source.compare_all(out, inp=inp, s3=s3, s4=s4, claim_values=claim_values)
@@ -149,6 +200,6 @@ def execute(inp: Inputs, out) -> None:
         abs(g.sort_values("dt_s")[q].iloc[0] / g.sort_values("dt_s")[q].iloc[1] - 1)
         for _, g in pd.DataFrame(mc.halving).groupby(["damper", "calibration"])
         for q in ("a_peak_mg", "xr_peak_m")))
-    r["claims"] = claim_values
-    r["claims_rows"] = claims_df[["id", "verdict", "sim_S", "ci_S", "sim_G", "ci_G",
-                                  "finding"]].to_dict("records")
+    r["claims_values"] = claim_values
+    verdicts.emit(out, inp=inp, s3=s3, s4=s4, mc=mc, lin=lin, sens=sens, penalty=penalty,
+                  decomp=decomp, robust=robust, paper=claims_df)

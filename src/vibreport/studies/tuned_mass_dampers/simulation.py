@@ -79,6 +79,9 @@ class PointResult:
     batch_sd_a_mg: float
     peak_factor_x1: float
     peak_factor_xr: float
+    #: per-sample peak of Omega_O^2 |x1| (milli-g) and sigma of x1 (m), for paired comparisons
+    a_samples_mg: np.ndarray = field(default=None, repr=False, compare=False)
+    s1_samples_m: np.ndarray = field(default=None, repr=False, compare=False)
 
 
 def _rms_ci(sig: np.ndarray) -> tuple[float, float]:
@@ -118,6 +121,7 @@ def _point(case, damper_kind, label, param, aref, cal, sys: System, st: LaneStat
         batch_sd_a_mg=_batch_sd(a_s, batch) if cal == "sample_max" else float("nan"),
         peak_factor_x1=float(np.mean(mx1 / s1)),
         peak_factor_xr=float(np.mean(mxr / sr)) if np.all(sr > 0) else float("nan"),
+        a_samples_mg=np.asarray(a_s, dtype=float), s1_samples_m=np.asarray(s1, dtype=float),
     )
 
 
