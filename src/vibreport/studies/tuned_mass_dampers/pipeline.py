@@ -201,5 +201,16 @@ def execute(inp: Inputs, out) -> None:
         for _, g in pd.DataFrame(mc.halving).groupby(["damper", "calibration"])
         for q in ("a_peak_mg", "xr_peak_m")))
     r["claims_values"] = claim_values
+    e3, e4 = inp.example_v2_250t, inp.building_utube
+    r["sys"] = {"e3_m_kg": e3.m_kg, "e3_fO_Hz": e3.fO_Hz, "e3_aref_design_mg": e3.aref_design_mg,
+                "e4_fO_Hz": e4.fO_Hz, "e4_height_m": e4.height_m,
+                "e4_L_over_Le": e4.utube.L_over_Le, "e4_K_a_Pa": e4.utube.K_a_Pa,
+                "e4_mode_exponent": e4.mode_exponent,
+                "scan4_aref_mg": inp.simulation.optimisation_scans["fig4_C"].aref_mg,
+                "record_s": inp.simulation.record_s}
+    r["printed"] = verdicts.printed_values()
+    r["mc_basis_words"] = verdicts.BASIS[basis]
+    r["has_robustness"] = bool(len(robust))
+    r["paper_claim_ids"] = [f"paper_{c}" for c in claims_df["id"]]
     verdicts.emit(out, inp=inp, s3=s3, s4=s4, mc=mc, lin=lin, sens=sens, penalty=penalty,
                   decomp=decomp, robust=robust, paper=claims_df)

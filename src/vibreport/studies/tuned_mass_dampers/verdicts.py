@@ -188,13 +188,24 @@ def emit(out, *, inp: Inputs, s3: dict, s4: dict, mc, lin: dict, sens: pd.DataFr
             parts.append(f"{what}: {g(x.a_sim_mg)} ± {g(x.a_sim_ci_mg, 2)} milli-g simulated "
                          f"({pct(x.change)} ± {pct(x.change_ci, 1, False)} against the design), "
                          f"{g(x.a_lin_design_mg)} milli-g by linear theory; " + against(vv, "the limit"))
-        v = ("meets the limit in every variant" if all(w == "meets" for w in vs) else
-             "misses the limit in at least one variant" if "misses" in vs else
-             "not decided at this sample size in at least one variant")
+        det_v = [w for w, (_, x) in zip(vs, robust.iloc[1:].iterrows(), strict=True)
+                 if x.variant.startswith("building")]
+        ut_v = [w for w, (_, x) in zip(vs, robust.iloc[1:].iterrows(), strict=True)
+                if not x.variant.startswith("building")]
+
+        def summ(ws):
+            return ("meets" if all(w == "meets" for w in ws) else
+                    "misses" if "misses" in ws else "undecided")
+        v = f"detuned: {summ(det_v)}; U-tube as printed: {summ(ut_v)}"
+        parts[0] = parts[0][:1].upper() + parts[0][1:]
         claim("robustness", (
             f"**Robustness ({basis} basis, as the headline, {n} samples).** "
-            + "; ".join(parts) + f". The design {v}: the 95 % intervals are compared with "
-            f"the {g(e4.a_max_mg)} milli-g limit."),
+            + "; ".join(parts) + f". With the building frequency off by up to "
+            f"{pct(max(abs(f - 1) for f in robust['building_frequency_factor']), 0, False)} the "
+            f"design {'meets' if summ(det_v) == 'meets' else 'is not shown to meet'} the "
+            f"{g(e4.a_max_mg)} milli-g limit; with the U-tube as printed it "
+            f"{'meets' if summ(ut_v) == 'meets' else 'misses' if summ(ut_v) == 'misses' else 'is not shown to meet'} "
+            "it (95 % intervals against the limit)."),
             verdict=v, value=float(robust["a_sim_mg"].max()), unit="milli-g",
             evidence=["table:robustness"])
     else:
