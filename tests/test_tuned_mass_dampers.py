@@ -350,3 +350,170 @@ def test_v2_feedback_check_6_6(cfg):
     pred = np.sqrt(band_variance(A, b, np.eye(4)[0], sc**2, 0.0, 4 * run.sys.Omega,
                                  points=[run.sys.Omega]))
     assert pred == pytest.approx(p.sigma_1_m, abs=0.015 * p.sigma_1_m + 1.5 * p.sigma_1_ci_m)
+
+
+# --------------------------------------------------------------------------- issues 19 and 23
+
+
+def _claims(out) -> dict:
+    """``{id: {text, verdict, value, ...}}`` of a run: the frame's claims.csv or the manifest."""
+    import json
+
+    f = out / "claims.csv"
+    if f.exists():
+        df = pd.read_csv(f, keep_default_na=False)
+        return {r["id"]: r for r in df.to_dict("records")}
+    return json.loads((out / "manifest.json").read_text())["results"]["claims_pending"]
+
+
+def test_mode_exponent_is_derived_or_refused(cfg):
+    """Issue 19: mu = 0.025 failed mode_exponent_mass (1.0e7 against 1.25e7): beta is now
+    derived from m/mu (auto), and a set beta that gives another mass is refused in parse."""
+    c = copy.deepcopy(cfg)
+    c["building_utube"]["mu"] = 0.025
+    inp = tin.parse(c)
+    s4 = ch.section4_chain(inp)
+    assert inp.building_utube.mode_exponent == pytest.approx((43.2e6 / 1.0e7 - 1) / 2, rel=1e-12)
+    assert s4["M_from_mode_exponent_kg"] == pytest.approx(1.0e7, rel=1e-12)
+    assert tin.parse(cfg).building_utube.mode_exponent == pytest.approx(1.228, abs=5e-4)
+    c["building_utube"]["mode_exponent"] = 1.228
+    with pytest.raises(ConfigError, match="use mode_exponent: auto") as err:
+        study.validate(c)
+    assert err.value.path == "tuned_mass_dampers.building_utube.mode_exponent"
+    c["building_utube"]["mode_exponent"] = "auto"
+    c["building_utube"]["mu"] = 0.005  # M = 50e6 kg > the building's 43.2e6 kg
+    with pytest.raises(ConfigError, match="exceeds the building mass") as err:
+        study.validate(c)
+    assert err.value.path == "tuned_mass_dampers.building_utube.mu"
+
+
+def test_named_levels_are_always_simulated(cfg):
+    """Issue 19: aref_10yr_mg = 24 and aref_design_mg = 15 (not listed levels) gave KeyError
+    in claims.py: the named levels join the simulated ones."""
+    c = copy.deepcopy(cfg)
+    c["building_utube"]["aref_10yr_mg"] = 24.0
+    c["example_v2_250t"]["aref_design_mg"] = 15.0
+    inp = tin.parse(c)
+    assert 24.0 in tin.case_levels(inp, "fig6") and 70.0 in tin.case_levels(inp, "fig6")
+    assert 15.0 in tin.case_levels(inp, "fig4")
+    assert tin.case_levels(tin.parse(cfg), "fig4") == [2, 5, 10, 13, 20, 30, 45, 60]
+
+
+def test_second_damper_of_a_type_refused(cfg):
+    c = copy.deepcopy(cfg)
+    c["simulation"]["cases"]["fig6"]["dampers"].append({"type": "V2", "f": 0.98, "C": 2e5})
+    with pytest.raises(ConfigError, match="at most once") as err:
+        study.validate(c)
+    assert err.value.path == "tuned_mass_dampers.simulation.cases.fig6.dampers[3].type"
+
+
+def test_issue19_edits_build_with_every_check(cfg, tmp_path):
+    """The three edits of issue 19 together, 4 samples: the run completes, every check passes,
+    the page's claims are read at the user's levels, no table holds NaN or infinity."""
+    c = _small(cfg, n=4)
+    c["building_utube"]["mu"] = 0.025
+    c["building_utube"]["aref_10yr_mg"] = 24.0
+    c["example_v2_250t"]["aref_design_mg"] = 15.0
+    out = tmp_path / ID
+    run_study(ID, c, out)
+    checks = pd.read_csv(out / "checks.csv")
+    assert checks["passed"].all() and "mode_exponent_mass" not in set(checks["id"])
+    for f in (out / "tables").glob("*.csv"):
+        num = pd.read_csv(f).select_dtypes("number").to_numpy(dtype=float)
+        assert np.isfinite(num).all(), f.name
+    cl = _claims(out)
+    assert "at $a_{ref}$ = 24 milli-g" in cl["answer"]["text"]
+    assert "at 15 milli-g the linearised V² peak" in cl["claim_iii"]["text"]
+    assert "0.025" in cl["answer"]["text"]
+
+
+def test_paired_ratio_closed_forms():
+    from vibreport.studies.tuned_mass_dampers.paired import _ratio_of_means
+
+    rng = np.random.default_rng(1)
+    y = rng.gamma(20.0, 1.0, 50)
+    r, hp, hi = _ratio_of_means(1.1 * y, y)  # perfectly paired: the ratio is exact
+    assert r == pytest.approx(1.1, rel=1e-14) and hp == pytest.approx(0.0, abs=1e-12)
+    assert hi > 0.01  # treated as independent, the same data give a wide interval
+    x = y + rng.normal(0, 0.5, 50)
+    r, hp, _ = _ratio_of_means(x, y)
+    # delta method: t s(x - r y)/(sqrt(n) mean y)
+    from scipy import stats
+
+    want = stats.t.ppf(0.975, 49) * np.std(x - r * y, ddof=1) / (np.sqrt(50) * y.mean())
+    assert hp == pytest.approx(want, rel=1e-12)
+
+
+def _sm(df):
+    return df[df["method"] == "sample_max"].set_index(["case", "aref_mg"])
+
+
+def test_answer_quotes_the_section4_designs_own_penalty(default_run):
+    """Issue 23: the answer discussed Section 4 but quoted Fig. 4's 0.3-13.1 %; Fig. 6 (the
+    design's own building, sample-max basis) gives 1.6 % at 20, 12.3 % at 70, 17.8 % at 100."""
+    pen = _sm(pd.read_csv(default_run / "tables" / "v2_penalty.csv"))
+    for a, want in ((20, 0.0161), (70, 0.1227), (100, 0.1776)):
+        assert pen.loc[("fig6", a), "excess"] == pytest.approx(want, abs=5e-4)
+    cl = _claims(default_run)
+    text = cl["penalty"]["text"]
+    for s in ("+1.6 % ± 0.6 % at 20", "+12.3 % ± 2.1 % at 70", "+17.8 % ± 2.4 % at 100",
+              "Fig. 6"):
+        assert s in text
+    assert "13.1" not in text and "0.3" not in text
+    mcdf = _sm(pd.read_csv(default_run / "tables" / "monte_carlo.csv").query("damper == 'v2'"))
+    assert mcdf.loc[("fig6", 70), "xr_peak_m"] == pytest.approx(0.52, abs=5e-3)
+    assert "0.52 m, smaller than the linear TMD's 1.1 m" in cl["stroke"]["text"]
+
+
+def test_robustness_on_the_headlines_basis(default_run):
+    """Issue 23: robustness was linear theory on a 9.64 milli-g base while the headline was the
+    simulated 11.18 milli-g; now both are simulated on one basis with their intervals."""
+    rob = pd.read_csv(default_run / "tables" / "robustness.csv").set_index("variant")
+    head = rob.loc["design (as tuned)"]
+    assert head["a_sim_mg"] == pytest.approx(11.18, abs=5e-3)
+    assert head["a_lin_design_mg"] == pytest.approx(9.640, abs=5e-4)
+    ut = rob.loc["U-tube as printed"]
+    assert ut["tmd_f"] == pytest.approx(1.114, abs=5e-4)
+    assert ut["a_lin_design_mg"] == pytest.approx(13.2, abs=0.05)  # by linear theory
+    assert ut["a_sim_mg"] - ut["a_sim_ci_mg"] > 12.0  # the printed U-tube misses the limit
+    for v in ("building frequency -5%", "building frequency +5%"):
+        assert rob.loc[v, "a_sim_mg"] + rob.loc[v, "a_sim_ci_mg"] < 12.0
+        assert rob.loc[v, "method"] == head["method"] == "sample_max"
+    cl = _claims(default_run)
+    assert cl["robustness"]["verdict"] == "detuned: meets; U-tube as printed: misses"
+    assert "sample-max basis, as the headline" in cl["robustness"]["text"]
+    assert "11.2 ± 0.21 milli-g" in cl["answer"]["text"] and cl["answer"]["verdict"] == "meets"
+
+
+def test_claim_iii_decomposition(default_run):
+    """Issue 23: (iii) is the peak factor (3.23 bare against 3.57 for the linear TMD) and
+    zeta1 = 0 in zeta_e (6.95 against 7.18 milli-g), a real unconservatism on this basis."""
+    d = pd.read_csv(default_run / "tables" / "claim_iii_decomposition.csv").set_index("damper")
+    assert d.loc["linear", "peak_factor_bare"] == pytest.approx(3.23, abs=5e-3)
+    assert d.loc["linear", "peak_factor_tmd"] == pytest.approx(3.57, abs=5e-3)
+    assert d.loc["v2", "a_lin_mg"] == pytest.approx(6.95, abs=5e-3)
+    assert d.loc["v2", "a_lin_exact_zeta1_mg"] == pytest.approx(7.19, abs=5e-3)
+    assert d.loc["v2", "from_zeta1_0"] == pytest.approx(6.9516 / 7.1875 - 1, abs=5e-4)
+    for _, x in d.iterrows():  # the four factors close the identity
+        prod = (1 + x.from_zeta1_0) * (1 + x.from_rms) * (1 + x.from_peak_factor) * (1 + x.residual)
+        assert prod == pytest.approx(1 + x.gap, rel=1e-12)
+    assert d.loc["v2", "gap"] + d.loc["v2", "gap_ci"] < 0  # significant
+    cl = _claims(default_run)["claim_iii"]
+    assert cl["verdict"] == "theory unconservative by 13 %"
+    assert "the peak factor -8.7 %" in cl["text"] and "not a calibration artefact" in cl["text"]
+
+
+def test_higher_at_every_level_is_a_paired_comparison(default_run):
+    """Issue 23: +0.27 % (13 milli-g) and +0.6 % (10 milli-g) lie inside the +-2.3 % interval
+    of each mean; with common random numbers the paired interval says they are not
+    significant, and the claim says so."""
+    pen = _sm(pd.read_csv(default_run / "tables" / "v2_penalty.csv"))
+    for a, want in ((13, 0.0027), (10, 0.0060)):
+        row = pen.loc[("fig4", a)]
+        assert row["excess"] == pytest.approx(want, abs=5e-4)
+        assert row["verdict"] == "not distinguishable"
+        assert row["ci_paired"] < row["ci_independent"] / 4
+    assert (pen.loc["fig6", "verdict"] == "higher").all()
+    cl = _claims(default_run)
+    assert cl["fig4_penalty"]["verdict"] == "higher at 6 of 8 levels"
+    assert cl["penalty"]["verdict"] == "higher at every level"

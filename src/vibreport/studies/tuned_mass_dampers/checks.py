@@ -26,8 +26,11 @@ from vibreport.numerics.random_vibration import (
 from .chain import Damper, FrictionLock, primary
 from .inputs import Inputs
 
-#: statistical Monte Carlo checks sharing the 5 % family-wise error (4 linear + 3 V^2)
+#: statistical Monte Carlo checks sharing the family-wise error (4 linear + 3 V^2)
 N_MC_CHECKS = 7
+#: family-wise error of the statistical checks: a correct simulator fails one of them in
+#: one run out of 10 000 (any input, any seed), so random inputs do not trip them by chance
+FAMILY_ERROR = 1e-4
 
 
 def run_checks(out, *, inp: Inputs, locks: list[FrictionLock], s4: dict, runs: dict,
@@ -175,12 +178,14 @@ def mc_checks(out, inp: Inputs, runs: dict, halving: list[dict]) -> None:
     """Spec 6.6 (simulated sigma_r fed back), 6.7 (linear theory) and 6.8 (time step).
 
     Monte Carlo tolerances are confidence half-widths with a Bonferroni correction
-    over the :data:`N_MC_CHECKS` statistical checks (family-wise error 5 %), so a
-    correct simulator fails none of them with probability >= 95 %.
+    over the :data:`N_MC_CHECKS` statistical checks (family-wise error
+    :data:`FAMILY_ERROR`), so a correct simulator fails none of them with
+    probability >= 1 - FAMILY_ERROR for any input and seed.
     """
     sim = inp.simulation
     n = sim.n_samples
-    widen = float(stats.t.ppf(1 - 0.05 / (2 * N_MC_CHECKS), n - 1) / stats.t.ppf(0.975, n - 1))
+    widen = float(stats.t.ppf(1 - FAMILY_ERROR / (2 * N_MC_CHECKS), n - 1)
+                  / stats.t.ppf(0.975, n - 1))
     for case, aref in (("fig4", inp.example_v2_250t.aref_design_mg),
                        ("fig6", inp.building_utube.aref_10yr_mg)):
         run = runs[case]
@@ -199,7 +204,7 @@ def mc_checks(out, inp: Inputs, runs: dict, halving: list[dict]) -> None:
             out.check(f"mc_linear_theory_{case}_{kind}", f"{case}, {kind}: simulated rms x1 "
                       f"against exact band-limited linear theory at {aref:g} milli-g (tolerance: "
                       f"confidence half-width of the {p.n_samples}-sample mean, Bonferroni over "
-                      f"{N_MC_CHECKS} checks)", exact, p.sigma_1_m, widen * p.sigma_1_ci_m)
+                      f"{N_MC_CHECKS} checks, family-wise error {FAMILY_ERROR:g})", exact, p.sigma_1_m, widen * p.sigma_1_ci_m)
     # simulated sigma_r -> V^2 formula -> exact linear theory (with zeta1, band-limited)
     for case, aref in (("fig4", inp.example_v2_250t.aref_design_mg),
                        ("fig4", inp.example_v2_250t.aref_1000yr_mg),

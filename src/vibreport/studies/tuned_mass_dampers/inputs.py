@@ -181,7 +181,7 @@ class Simulation:
     dt_halving_check_samples: int
     n_shards: int  #: shard jobs per Monte Carlo task (:mod:`.shards`); results do not depend on it
     cases: dict[str, Case]
-    optimisation_scans: dict[str, Scan]
+    optimisation_scans: dict[str, Scan]  #: values include the configured damper's parameter
 
 
 @dataclass(frozen=True)
@@ -407,9 +407,17 @@ def _build(cfg: dict[str, Any]) -> Inputs:
             n_shards=int(sim["n_shards"]),
             cases={name: Case(c["system"], tuple(damper(d) for d in c["dampers"]))
                    for name, c in sim["cases"].items()},
-            optimisation_scans={name: Scan(float(s["aref_mg"]), _floats(s["values"]))
+            optimisation_scans={name: Scan(float(s["aref_mg"]), _scan_values(sim, name, s))
                                 for name, s in sim["optimisation_scans"].items()}),
     )
+
+
+def _scan_values(sim: dict[str, Any], name: str, scan: dict[str, Any]) -> tuple[float, ...]:
+    """A scan's values plus the configured damper's own parameter (the claims read it there)."""
+    case, kind = SCANS[name]
+    law, par = {"v2": ("V2", "C"), "friction": ("friction", "Fr")}[kind]
+    own = [float(d[par]) for d in sim["cases"][case]["dampers"] if d["type"] == law]
+    return tuple(sorted({float(v) for v in scan["values"]} | set(own)))
 
 
 def _mode_exponent(e4: dict[str, Any]) -> float:

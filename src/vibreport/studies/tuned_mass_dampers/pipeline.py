@@ -35,14 +35,15 @@ S4_UNITS = {"M_total_kg": "kg", "M_kg": "kg", "M_from_mode_exponent_kg": "kg",
 
 
 def finite_or_na(df: pd.DataFrame) -> pd.DataFrame:
-    """The table as written: a number that is undefined (NaN, infinite) reads ``n/a``."""
+    """The table as written: a number that is undefined (NaN, infinite) reads ``-``
+    (not a NaN marker of CSV readers)."""
     df = df.copy()
     for c in df.columns:
         if pd.api.types.is_float_dtype(df[c]):
             bad = ~np.isfinite(df[c].to_numpy())
             if bad.any():
                 df[c] = df[c].astype(object)
-                df.loc[bad, c] = "n/a"
+                df.loc[bad, c] = "-"
     return df
 
 

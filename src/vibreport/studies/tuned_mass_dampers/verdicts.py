@@ -366,9 +366,11 @@ def emit(out, *, inp: Inputs, s3: dict, s4: dict, mc, lin: dict, sens: pd.DataFr
     # -- the paper's claims, one by one
     for _, c in paper.iterrows():
         S = c.sim_S if cal == "sample_max" else c.sim_G
+        vals = "; ".join(f"{tag} {g(v)} ± {g(h, 2)}" for tag, v, h in
+                         (("S", c.sim_S, c.ci_S), ("G", c.sim_G, c.ci_G)) if np.isfinite(v))
         claim(f"paper_{c.id}", (
-            f"{c.claim}: **{c.verdict}** (criterion {c.criterion}; S {g(c.sim_S)} ± "
-            f"{g(c.ci_S, 2)}, G {g(c.sim_G)} ± {g(c.ci_G, 2)})"
+            f"{c.claim}: **{c.verdict}** (criterion {c.criterion}"
+            + (f"; {vals}" if vals else "") + ")"
             + (f"; {c.finding}" if isinstance(c.finding, str) and c.finding else "") + "."),
             verdict=c.verdict, value=S, evidence=["table:paper_claims"], about="source")
     bases = {b: [c.id for _, c in paper.iterrows() if b in c.verdict]
