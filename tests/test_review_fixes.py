@@ -126,12 +126,15 @@ def test_cd_accuracy_advice_and_resonance(default_results):
     assert r["below_resonance"]["errors"]["0.04"] == pytest.approx(-0.00944, abs=5e-5)
 
 
-def test_tmd_claims_read_as_penalty_and_calibration(default_results):
+def test_tmd_claims_read_as_penalty_and_decomposition(default_results):
     out = default_results("tuned_mass_dampers")
-    c = pd.read_csv(out / "tables" / "claims.csv").set_index("id")
-    assert "calibration artefact" in c.loc["fig4_iii", "verdict"]
-    assert "gap of 12.4%" in c.loc["fig4_iii", "finding"]  # the linear TMD, theory exact
-    assert "0.3 to 13.1 % higher" in c.loc["fig4_i", "finding"]
+    c = pd.read_csv(out / "tables" / "paper_claims.csv").set_index("id")
+    # issue 23: (iii) is the peak factor and zeta1 = 0, not a calibration artefact
+    assert "calibration artefact" not in c.loc["fig4_iii", "verdict"]
+    assert "peak factor 3.23 bare against 3.54 with the TMD -8.7%" in c.loc["fig4_iii", "finding"]
+    assert "0.3 to 13.1 % against" in c.loc["fig4_i", "finding"]
+    assert "significantly higher (paired 95 % interval) at 5 of 7 levels" in c.loc["fig4_i",
+                                                                                    "finding"]
     assert "chosen by this study" in c.loc["fig4_i", "criterion"]
     for name in ("fig4", "fig6"):
         assert "pseudo-acceleration" in _caption(out, name)

@@ -267,7 +267,7 @@ def test_tables_and_claims(default_run):
     s = mcdf[(mcdf["method"] == "sample_max") & (mcdf["damper"] == "none")]
     assert np.allclose(s["a_peak_mg"], s["aref_mg"])  # a_ref is the mean peak without TMD
     assert (mcdf["a_peak_ci_mg"] > 0).all()
-    claims = pd.read_csv(default_run / "tables" / "claims.csv").set_index("id")
+    claims = pd.read_csv(default_run / "tables" / "paper_claims.csv").set_index("id")
     # spec 4.2: (iii) and (iv) hold on the sample-max basis; (v) only there
     assert claims.loc["fig4_iii", "verdict"].startswith("reproduced on the sample-max")
     assert claims.loc["fig4_iv", "verdict"].startswith("reproduced on the sample-max")
