@@ -103,6 +103,8 @@ CASES = [
     (f"{TMD}.simulation.n_samples", 1, "must be >= 2"),
     (f"{TMD}.simulation.force_band_over_OmegaO", [0.0, 40.0], "Nyquist"),
     (f"{TMD}.simulation.calibration", "median", "must be one of"),
+    (f"{TMD}.building_utube.mode_exponent", 2.0, "use mode_exponent: auto"),
+    (f"{TMD}.building_utube.mu", 0.005, "exceeds the building mass"),
     (f"{FB}.bowl.mass_kg", -40.0, "must be > 0"),
     (f"{FB}.bowl.inertia_model", "cube", "must be one of"),
     (f"{FB}.plates.types.thick.inventory", -1, "must be >= 0"),

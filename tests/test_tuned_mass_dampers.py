@@ -214,16 +214,17 @@ def test_damper_without_its_parameter(cfg):
 def test_monte_carlo_over_budget_refused_before_running(cfg):
     c = copy.deepcopy(cfg)
     c["simulation"]["max_sample_steps"] = 1.0e8
-    with pytest.raises(ConfigError, match="estimated 2.5") as err:
+    with pytest.raises(ConfigError, match="estimated 2.68") as err:
         study.validate(c)
     assert err.value.path == "tuned_mass_dampers.simulation.n_samples"
-    assert "use n_samples <= 39 or raise the budget" in str(err.value)  # 1e8 / 2.53e6 per sample
+    # 1e8 / 2.68e6 per sample (the Monte Carlo, the scans, the halving and the robustness runs)
+    assert "use n_samples <= 37 or raise the budget" in str(err.value)
 
 
 def test_monte_carlo_budget_below_two_samples(cfg):
     c = copy.deepcopy(cfg)
     c["simulation"]["max_sample_steps"] = 1.0e6
-    with pytest.raises(ConfigError, match=r"raise the budget \(n_samples = 2 needs 5.0"):
+    with pytest.raises(ConfigError, match=r"raise the budget \(n_samples = 2 needs 5.37"):
         study.validate(c)
 
 
@@ -356,14 +357,11 @@ def test_v2_feedback_check_6_6(cfg):
 
 
 def _claims(out) -> dict:
-    """``{id: {text, verdict, value, ...}}`` of a run: the frame's claims.csv or the manifest."""
+    """``{id: {text, verdict, value, ...}}`` of a run (the manifest's claims)."""
     import json
 
-    f = out / "claims.csv"
-    if f.exists():
-        df = pd.read_csv(f, keep_default_na=False)
-        return {r["id"]: r for r in df.to_dict("records")}
-    return json.loads((out / "manifest.json").read_text())["results"]["claims_pending"]
+    claims = json.loads((out / "manifest.json").read_text())["claims"]
+    return {c["id"]: {**c, "text": c["claim"]} for c in claims}
 
 
 def test_mode_exponent_is_derived_or_refused(cfg):
@@ -517,3 +515,32 @@ def test_higher_at_every_level_is_a_paired_comparison(default_run):
     cl = _claims(default_run)
     assert cl["fig4_penalty"]["verdict"] == "higher at 6 of 8 levels"
     assert cl["penalty"]["verdict"] == "higher at every level"
+
+
+def _significant_digits(text: str) -> int:
+    """Significant digits of a number as printed ("110,000" -> 2, "0.16m" -> 2, "30%" -> 1):
+    leading zeros never count, trailing zeros of a whole number without a point do not."""
+    import re
+
+    num = re.search(r"\d[\d,]*(\.\d*)?|\.\d+", text).group(0).replace(",", "")
+    if "." in num:
+        return len(num.replace(".", "").lstrip("0"))
+    return len(num.strip("0")) or 1
+
+
+def test_printed_digits_match_the_text_as_printed():
+    """Issue 23: 'reproduced to the printed digits' only with digits = the significant digits
+    of the text as printed (printed_as); an echoed input is kind input, a value derived from
+    the number it is compared with is kind circular."""
+    from vibreport.study import load_printed
+
+    printed = load_printed(ID)
+    for pid, e in printed.items():
+        if "digits" in e:
+            assert "printed_as" in e, pid
+            assert e["digits"] == _significant_digits(e["printed_as"]), pid
+    assert printed["s3.C"]["printed_as"] == "110,000" and printed["s3.C"]["digits"] == 2
+    assert printed["s2.M_over_building_mass"]["digits"] == 1
+    assert printed["s3.aref_1000yr"]["kind"] == "input"
+    assert printed["s3.f"]["kind"] == "circular"
+    assert _significant_digits("0.648m") == 3 and _significant_digits("5,560") == 3

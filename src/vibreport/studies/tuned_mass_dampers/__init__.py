@@ -23,9 +23,9 @@ STUDY = StudyInfo(
     source_title=("B. J. Vickery, J. K. Galsworthy, R. Gerges, The Behaviour of Simple "
                   "Non-Linear Tuned Mass Dampers, CTBUH 6th World Congress, Melbourne, 2001, "
                   "pp. 691-700"),
-    summary=("Linear, V² and friction TMDs on a wind-excited building: the source's V² design meets "
-             "its 12 milli-g target at 0.3-13 % higher peaks than a linear TMD and a much "
-             "smaller stroke; the printed U-tube does not tune (0.223 Hz, not 0.196 Hz)."),
+    summary=("Linear, V² and friction TMDs on a wind-excited building: design charts, the "
+             "linearised design of two source examples and their Monte Carlo check (the "
+             "computed summary claim replaces this line)."),
 )
 
 

@@ -12,7 +12,7 @@ the lock-up check need them. No scipy, numba, matplotlib or pandas.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import StrEnum
 from typing import Any
 
@@ -24,6 +24,8 @@ P = "tuned_mass_dampers"  #: key-path prefix of error messages
 MG = 1e-3  #: milli-g in units of g
 CALIBRATIONS = ("sample_max", "gaussian")
 CASES = ("fig4", "fig6")
+#: building-frequency errors of the robustness runs (TMD unchanged)
+DETUNING = (-0.05, 0.05)
 SCANS = {"fig4_C": ("fig4", "v2"), "fig6_C": ("fig6", "v2"), "fig6_Fr": ("fig6", "friction")}
 
 
@@ -340,9 +342,11 @@ def estimate_cost(inp: Inputs) -> dict[str, int]:
         cost[name] = len(sim.optimisation_scans[name].values) * n * n_cal * g.n_steps
     sys6 = system_of(inp, sim.cases["fig6"].system)
     if any(d.type == "V2" for d in sim.cases["fig6"].dampers):
-        # robustness: 3 detuned/as-built buildings, no TMD + V^2 at the 10-year level,
-        # grids within 5 % of the nominal one (:func:`.robustness.simulate_variants`)
-        cost["robustness"] = 3 * 2 * n * round(1.06 * case_grid(sim, sys6).n_steps)
+        # robustness (:func:`.robustness.simulate_variants`): per detuned building a no-TMD
+        # and a V^2 run on its own grid, and the printed U-tube on the nominal grid
+        cost["robustness"] = n * case_grid(sim, sys6).n_steps + sum(
+            2 * n * case_grid(sim, replace(sys6, fO=sys6.fO * (1 + d))).n_steps
+            for d in DETUNING)
     nh = sim.dt_halving_check_samples
     n_nonlin = sum(d.type != "linear" for d in sim.cases["fig6"].dampers)
     cost["dt_halving"] = n_nonlin * 2 * min(nh, n) * (1 + 2) * case_grid(sim, sys6).n_steps

@@ -10,6 +10,7 @@
   where: "Section 2, p. 693: 'typically about 30 %'"
   depends_on: [building_utube.m_kg, building_utube.mu, building_utube.height_m, building_utube.plan_m, building_utube.bulk_density_kg_m3]
   digits: 1
+  printed_as: "30%"
   note: "a 'typical' value (one significant digit); M = m/mu = 12.5e6 kg against 43.2e6 kg gives 0.289, which rounds to the printed 0.3."
 - id: s2.f_opt_below_one
   kind: statement
@@ -92,12 +93,13 @@
   depends_on: [example_v2_250t.mu]
   note: "value lost; inferred. 1/0.99 - 1 = 0.0101 (the printed f has two digits); mu = 0.01 also gives zeta2 = sqrt(mu)/2 = 0.05 and M = 25e6 kg."
 - id: s3.f
+  kind: circular
   quantity: "tuning f = 1/(1+mu), Section 3"
   unit: "-"
   value: 0.99
   where: "Section 3, p. 696"
   depends_on: [example_v2_250t.mu]
-  note: ""
+  note: "circular: mu = 0.01 is lost in the OCR and inferred from this printed f (s3.mu), so 1/(1+mu) returns it by construction; not a reproduction."
 - id: s3.R
   kind: reconstructed
   quantity: "R at the Section 3 design (f = 0.99, zeta2 = 0.05)"
@@ -158,8 +160,10 @@
   where: "Section 3, p. 696"
   depends_on: [example_v2_250t, constants]
   digits: 2
+  printed_as: "110,000"
   note: "two significant figures; the inverted ratio omega_O/Omega_O gives 111 000 (+0.9 %), no ratio 112 100 (+1.9 %), the recomputed chain sigma_r 119 400 (+8.6 %). Section 4 fixes the ratio to f. The simulated optimum is flat around 110-130 k (optimisation scan)."
 - id: s3.aref_1000yr
+  kind: input
   quantity: "reference acceleration of the 1000-year return period, Fig. 4 building"
   unit: "milli-g"
   value: 45.0
@@ -273,6 +277,7 @@
   where: "Section 4, p. 699"
   depends_on: [building_utube.mu, building_utube.f, building_utube.zeta1, building_utube.aref_10yr_mg, building_utube.fO_Hz, constants]
   digits: 2
+  printed_as: "0.16m"
   note: "ours 0.162 m."
 - id: s4.a_over_d
   quantity: "a/d of the orifice plate"
@@ -288,6 +293,7 @@
   where: "Section 4, p. 699"
   depends_on: [building_utube, simulation.cases.fig6, constants]
   digits: 2
+  printed_as: "0.18m"
   note: "zeta2_eq = 0.159, zeta_e = 0.0259."
 - id: s4.xr_hat_1000yr
   quantity: "peak relative motion x_hat_r at the 1000-year level"

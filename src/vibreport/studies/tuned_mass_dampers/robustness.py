@@ -33,12 +33,10 @@ from vibreport.numerics.monte_carlo import (
 from vibreport.numerics.random_vibration import band_variance
 
 from .chain import Damper, linearised_response, performance, primary, zeta2_primary
-from .inputs import CASES, Inputs, calibrations, case_grid
+from .inputs import CASES, DETUNING, Inputs, calibrations, case_grid
 from .paired import paired_ratio
 from .simulation import CaseRun, _point, case_forces
 
-#: building-frequency errors simulated (TMD unchanged)
-DETUNING = (-0.05, 0.05)
 
 
 def _linear_design(run: CaseRun, f: float, factor: float, aref: float) -> float:

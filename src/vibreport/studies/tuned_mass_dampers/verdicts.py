@@ -33,9 +33,10 @@ def g(x: float, n: int = 3) -> str:
     """``x`` to ``n`` significant digits, thousands with a thin separator."""
     if not np.isfinite(x):
         return "n/a"
-    if abs(x) < 1e4:
-        return f"{x:.{n}g}"
-    return f"{float(f'{x:.{n}e}'):,.0f}".replace(",", " ")
+    s = f"{x:.{n}g}"
+    if "e" not in s or abs(x) < 1:
+        return s
+    return f"{float(s):,.0f}".replace(",", " " if abs(x) >= 1e4 else "")
 
 
 def against(v: str, limit: str) -> str:
@@ -63,13 +64,8 @@ class _Emitter:
               or (e.startswith("figure:") and e[7:] in self.figures)]
         value = None if value is None or not np.isfinite(value) else float(value)
         self.ids.append(cid)
-        if hasattr(self.out, "claim"):
-            self.out.claim(cid, text, verdict=verdict, value=value, unit=unit, evidence=ev,
-                           about=about)
-        else:  # the frame without out.claim: keep them for the template
-            self.out.results.setdefault("claims_pending", {})[cid] = {
-                "text": text, "verdict": verdict, "value": value, "unit": unit,
-                "evidence": ev, "about": about}
+        self.out.claim(cid, text, verdict=verdict, value=value, unit=unit, evidence=ev,
+                       about=about)
 
 
 def _point(mc, case, damper, aref, cal):
