@@ -494,7 +494,7 @@ def test_claim_iii_decomposition(default_run):
     assert d.loc["v2", "from_zeta1_0"] == pytest.approx(6.9516 / 7.1875 - 1, abs=5e-4)
     for _, x in d.iterrows():  # the four factors close the identity
         prod = (1 + x.from_zeta1_0) * (1 + x.from_rms) * (1 + x.from_peak_factor) * (1 + x.residual)
-        assert prod == pytest.approx(1 + x.gap, rel=1e-12)
+        assert prod == pytest.approx(1 + x.gap, rel=1e-9)  # the CSV holds 10 digits
     assert d.loc["v2", "gap"] + d.loc["v2", "gap_ci"] < 0  # significant
     cl = _claims(default_run)["claim_iii"]
     assert cl["verdict"] == "theory unconservative by 13 %"
