@@ -173,7 +173,7 @@ def draw_all(out, *, inp: Inputs, chart2: pd.DataFrame, f_opt2: float, fig3_data
     o6 = table[(table["case"] == "fig6") & (table["method"] != basis)]
     l4 = lin_df[lin_df["case"] == "fig4"]
     out.figure("fig4", response_figure(
-        f"Fig. 4: 250 t V² TMD, μ = {e3.mu:g}, f_O = {e3.fO_Hz:g} Hz", t4, l4, basis, None,
+        f"Fig. 4: {e3.m_kg / 1000:.3g} t V² TMD, μ = {e3.mu:g}, f_O = {e3.fO_Hz:g} Hz", t4, l4, basis, None,
         [(e3.aref_10yr_mg, "10 yr"), (e3.aref_1000yr_mg, "1000 yr")],
         [(e3.aref_design_mg, 6.95, 0.503)], o4), caption=(
         "Fig. 4 regenerated: peak building pseudo-acceleration Omega_O^2 x1 (upper) and peak TMD "
@@ -192,8 +192,10 @@ def draw_all(out, *, inp: Inputs, chart2: pd.DataFrame, f_opt2: float, fig3_data
         [(e4.aref_1000yr_mg, np.nan, 0.648)], o6), caption=(
         "Fig. 6 regenerated: simulated peak pseudo-acceleration Omega_O^2 x1 and TMD motion "
         "(lines with 95 % CI) "
-        "and the linearised predictions at 20 and 70 milli-g (squares), as in the source; "
-        "diamond: the source's 1000-year x_hat_r = 0.648 m."), data=["monte_carlo", "linearised"])
+        "and the linearised predictions at "
+        + " and ".join(f"{a:g}" for a in e4.linearized_points_mg)
+        + " milli-g (squares), as in the source; diamond: the source's 1000-year x_hat_r "
+        "= 0.648 m."), data=["monte_carlo", "linearised"])
     out.figure("optimisation_scans", scan_figure(scan_df, basis, {
         "fig4_C": 110000.0, "fig6_C": 279000.0, "fig6_Fr": 5560.0}), caption=(
         "Simulated optimisation of C and F_r with the linearised prediction; dotted: the "
