@@ -544,3 +544,16 @@ def test_printed_digits_match_the_text_as_printed():
     assert printed["s3.aref_1000yr"]["kind"] == "input"
     assert printed["s3.f"]["kind"] == "circular"
     assert _significant_digits("0.648m") == 3 and _significant_digits("5,560") == 3
+
+
+def test_fig2_own_normalisation_limit_at_f0():
+    """Found by the random-input loop: with zeta2_normalisation = own the closed form is 0/0 at
+    f = 0 (NaN in fig2_chart.csv); the limit is a detached mass: zeta_e = 0, R = 1."""
+    from vibreport.studies.tuned_mass_dampers.inputs import Fig2
+    from vibreport.studies.tuned_mass_dampers.linear_charts import fig2_chart
+
+    df = fig2_chart(Fig2(0.02, 0.0, 0.0, 1e-4, 3, (0.05,)), "own")
+    assert np.isfinite(df[["zeta_e", "R"]].to_numpy()).all()
+    assert df["zeta_e"].iloc[0] == 0.0 and df["R"].iloc[0] == 1.0
+    assert df["R"].iloc[1] == pytest.approx(1.0, abs=1e-6)  # continuous: f = 5e-5
+    assert df["zeta_e"].iloc[1] == pytest.approx(0.0, abs=1e-6)

@@ -33,11 +33,14 @@ def fig2_chart(c2: Fig2, norm: str) -> pd.DataFrame:
     rows = []
     for z in c2.zeta2_values:
         zp = zeta2_to_primary(z, f, norm)
-        # own normalisation at f = 0: no TMD spring and no damper; R is 0/0 there (NaN)
+        # own normalisation at f = 0: no TMD spring and no damper, the closed form is 0/0;
+        # the limit is a detached mass at rest: zeta_e = 0, x_r = -x_1 (R = 1)
         with np.errstate(invalid="ignore", divide="ignore"):
             h = tmd_h2_closed_form(mu, f, zp, c2.zeta1)
+        free = (f == 0) & (np.asarray(zp) == 0)
         rows.append(pd.DataFrame({"mu": mu, "zeta2": z, "zeta2_primary": zp, "f": f,
-                                  "zeta_e": h.zeta_e, "R": h.R}))
+                                  "zeta_e": np.where(free, 0.0, h.zeta_e),
+                                  "R": np.where(free, 1.0, h.R)}))
     return pd.concat(rows, ignore_index=True)
 
 
