@@ -213,5 +213,5 @@ def execute(inp: Inputs, out) -> None:
     r["mc_basis_words"] = verdicts.BASIS[basis]
     r["has_robustness"] = bool(len(robust))
     r["paper_claim_ids"] = [f"paper_{c}" for c in claims_df["id"]]
-    verdicts.emit(out, inp=inp, s3=s3, s4=s4, mc=mc, lin=lin, sens=sens, penalty=penalty,
+    verdicts.emit(out, inp=inp, chart2=chart2, s3=s3, s4=s4, mc=mc, lin=lin, sens=sens, penalty=penalty,
                   decomp=decomp, robust=robust, paper=claims_df)

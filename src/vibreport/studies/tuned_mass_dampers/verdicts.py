@@ -73,7 +73,8 @@ def _point(mc, case, damper, aref, cal):
                  and np.isclose(p.aref_mg, aref) and p.calibration == cal), None)
 
 
-def emit(out, *, inp: Inputs, s3: dict, s4: dict, mc, lin: dict, sens: pd.DataFrame,
+def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin: dict,
+         sens: pd.DataFrame,
          penalty: pd.DataFrame, decomp: pd.DataFrame, robust: pd.DataFrame,
          paper: pd.DataFrame) -> list[str]:
     """Every claim of the page; returns their ids."""
@@ -327,6 +328,17 @@ def emit(out, *, inp: Inputs, s3: dict, s4: dict, mc, lin: dict, sens: pd.DataFr
         evidence=["table:section4_chain"], about="source")
 
     # -- linear charts
+    peaks = chart2.loc[chart2.groupby("zeta2")["zeta_e"].idxmax(), "f"].to_numpy()
+    spread = float(peaks.max() - peaks.min())
+    same = spread <= 2 * float(np.diff(np.unique(chart2["f"])).max())  # within the grid step
+    claim("fig2_peaks", (
+        f"With $\\zeta_2$ normalised as `{inp.constants.zeta2_normalisation}` the $\\zeta_e$ "
+        f"curves of Fig. 2 peak at $f$ = {g(peaks.min(), 4)}"
+        + (f" to {g(peaks.max(), 4)}" if spread > 0 else "")
+        + (" (the same tuning within the chart's grid)." if same else
+           " (the optimum tuning moves with the damping).")),
+        verdict="same f" if same else "different f", value=spread,
+        evidence=["figure:fig2"])
     mu2 = inp.linear_charts.fig2.mu
     opt = tmd.h2_optimum(mu2)
     f_r, z_r = tmd.rule_design(mu2)
