@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 from scipy import optimize
 
+from vibreport.config import StudyStop
 from vibreport.numerics.linearization import parameter_for_zeta2, zeta2_equivalent
 from vibreport.numerics.monte_carlo import Primary, TmdSpec
 from vibreport.numerics.random_vibration import tmd_h2_closed_form, zeta2_to_primary
@@ -131,7 +132,9 @@ def linearised_response(sys: System, damper: Damper, aref_mg: float) -> Linearis
     if idx.size == 0:
         if damper.kind == "friction":
             return Linearised(aref_mg, np.inf, 0.0, 0.0, 0.0, aref_mg, 0.0, False)
-        raise RuntimeError(f"no linearised solution for {damper} at {aref_mg} mg")
+        raise StudyStop(f"tuned_mass_dampers.{sys.name}.aref_levels_mg", aref_mg,
+                        f"the linearised {damper.label} TMD has no solution sigma_r in "
+                        f"[1e-7, 1e2] m at this level; use levels between 0.1 and 1000 milli-g")
     i = idx[-1]
     s = optimize.brentq(h, grid[i], grid[i + 1], xtol=1e-15, rtol=1e-13, maxiter=200)
     z2 = z2_of(s)
