@@ -17,8 +17,8 @@
 - key: example_v2_250t.mu
   log_range: [0.005, 0.05]
 - key: example_v2_250t.zeta1
-  scale: [0.3, 3.0]
-  note: "primary damping 0.3 % to 3 %"
+  scale: [0.2, 5.0]
+  note: "primary damping 0.2 % to 5 %"
 - key: example_v2_250t.fO_Hz
   scale: [0.5, 2.0]
 - key: example_v2_250t.f
@@ -34,7 +34,7 @@
 - key: building_utube.fO_Hz
   scale: [0.5, 2.0]
 - key: building_utube.zeta1
-  scale: [0.3, 3.0]
+  scale: [0.2, 5.0]
 - key: building_utube.mu
   log_range: [0.012, 0.05]
 - key: building_utube.m_kg
@@ -51,9 +51,9 @@
 - key: building_utube.utube.H_m
   range: [0.5, 1.5]
 - key: simulation.cases.fig4.dampers[1].C
-  scale: [0.5, 2.0]
+  scale: [0.3, 3.0]
 - key: simulation.cases.fig6.dampers[1].C
-  scale: [0.5, 2.0]
+  scale: [0.3, 3.0]
 - key: simulation.cases.fig6.dampers[2].Fr
   scale: [0.5, 2.0]
 - key: simulation.cases.fig4.dampers[0].zeta2
