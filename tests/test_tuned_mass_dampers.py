@@ -557,3 +557,20 @@ def test_fig2_own_normalisation_limit_at_f0():
     assert df["zeta_e"].iloc[0] == 0.0 and df["R"].iloc[0] == 1.0
     assert df["R"].iloc[1] == pytest.approx(1.0, abs=1e-6)  # continuous: f = 5e-5
     assert df["zeta_e"].iloc[1] == pytest.approx(0.0, abs=1e-6)
+
+
+def test_windier_site_misses_and_says_so(cfg, tmp_path):
+    """The README's edit: a_ref(10 yr) = 24 milli-g with the source's damper. The page's answer
+    follows the simulation (13.5 milli-g against 12 with 100 samples): it misses, and the next
+    step is a redesign with the mass ratio the source's rule needs."""
+    c = _small(cfg, n=20)
+    c["building_utube"]["aref_10yr_mg"] = 24.0
+    out = tmp_path / ID
+    run_study(ID, c, out)
+    cl = _claims(out)
+    assert cl["answer"]["verdict"] == "misses"
+    assert cl["answer"]["value"] == pytest.approx(13.5, abs=0.6)  # 20 samples
+    assert "not the chain's design value for these inputs, 233 000" in cl["answer"]["text"]
+    mu_req = 16 * 0.01**2 * ((24 / 10) ** 2 - 1) ** 2
+    assert f"{mu_req:.3g}" == "0.0363" and "$\\mu \\ge$ 0.0363 (now 0.02)" in cl["next"]["text"]
+    assert cl["summary"]["verdict"] == "misses"

@@ -99,6 +99,7 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
 
     # -- the answer: the Section 4 V^2 design at the 10-year level
     head = _point(mc, "fig6", "v2", a10, cal)
+    tab_ref = "Section 4 chain"
     if head is not None:
         v = limit_verdict(head.a_peak_mg, head.a_peak_ci_mg, e4.a_max_mg)
         claim("answer", (
@@ -109,7 +110,10 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
             f"{n} samples, 95 % interval) at $a_{{ref}}$ = {g(a10)} milli-g: "
             + against(v, f"the {g(e4.a_max_mg)} milli-g limit")
             + (f" (the design target was {g(e4.a_design_target_mg)} milli-g)" if v == "meets"
-               else "") + "."),
+               else "") + "."
+            + (f" The simulated $C$ is not the chain's design value for these inputs, "
+               f"{g(s4['C'])} N/(m/s)² ({tab_ref})." if abs(d6['v2'].p / s4['C'] - 1) > 0.01
+               else "")),
             verdict=v, value=head.a_peak_mg, unit="milli-g",
             evidence=["figure:fig6", "table:monte_carlo"])
     else:
@@ -394,6 +398,16 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
 
     # -- what to do next
     steps = []
+    if head is not None and limit_verdict(head.a_peak_mg, head.a_peak_ci_mg, e4.a_max_mg) != "meets":
+        # the source's rule zeta_e = sqrt(mu)/4 with zeta1 = 0 for the design target
+        mu_req = 16 * e4.zeta1**2 * ((a10 / e4.a_design_target_mg) ** 2 - 1) ** 2
+        excess = head.a_peak_mg / lin[("fig6", "v2", a10)].a_hat_mg - 1
+        steps.append(f"redesign: the simulated 10-year peak {g(head.a_peak_mg)} milli-g is not "
+                     f"shown to meet the {g(e4.a_max_mg)} milli-g limit; by the source's rule "
+                     f"the {g(e4.a_design_target_mg)} milli-g design target needs "
+                     f"$\\mu \\ge$ {g(mu_req)} (now {g(e4.mu)}), and the simulated peak lies "
+                     f"{pct(abs(excess), 0, False)} {'above' if excess > 0 else 'below'} the "
+                     "linearised one (claim iii)")
     if not tunes:
         steps.append(f"retune the U-tube (air column {g(s4['H_tuned_m'])} m, or the reservoir "
                      f"area) to {g(f_req)} Hz")
@@ -413,7 +427,8 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
         need = max(pts["v2"].xr_peak_m, s4["rise_m"])
         steps.append(f"size the room for the 1000-year stroke of {g(need, 2)} m "
                      f"({'within' if need < free else 'beyond'} the {g(free)} m free space)")
-    claim("next", "**Next.** " + ("; ".join(steps) + "." if steps else "nothing further."),
+    text = "; ".join(steps) + "." if steps else "nothing further."
+    claim("next", "**Next.** " + text[:1].upper() + text[1:],
           verdict=f"{len(steps)} steps", value=len(steps))
 
     # -- the index card
