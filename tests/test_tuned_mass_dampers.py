@@ -517,22 +517,11 @@ def test_higher_at_every_level_is_a_paired_comparison(default_run):
     assert cl["penalty"]["verdict"] == "higher at every level"
 
 
-def _significant_digits(text: str) -> int:
-    """Significant digits of a number as printed ("110,000" -> 2, "0.16m" -> 2, "30%" -> 1):
-    leading zeros never count, trailing zeros of a whole number without a point do not."""
-    import re
-
-    num = re.search(r"\d[\d,]*(\.\d*)?|\.\d+", text).group(0).replace(",", "")
-    if "." in num:
-        return len(num.replace(".", "").lstrip("0"))
-    return len(num.strip("0")) or 1
-
-
 def test_printed_digits_match_the_text_as_printed():
     """Issue 23: 'reproduced to the printed digits' only with digits = the significant digits
     of the text as printed (printed_as); an echoed input is kind input, a value derived from
     the number it is compared with is kind circular."""
-    from vibreport.study import load_printed
+    from vibreport.study import load_printed, significant_digits as _significant_digits
 
     printed = load_printed(ID)
     for pid, e in printed.items():
