@@ -7,11 +7,12 @@ respect it, this guards a widened range.
 
 from __future__ import annotations
 
-#: configs that once failed (issue 19), kept as examples
+#: configs that once failed (issue 19, the local random-input loop), kept as examples
 EXAMPLES = [
-    {"building_utube": {"mu": 0.025}},                 # mode_exponent_mass failed
-    {"building_utube": {"aref_10yr_mg": 24.0}},        # KeyError ('fig6', 'friction', 24.0)
-    {"example_v2_250t": {"aref_design_mg": 15.0}},     # KeyError ('fig4', 'v2', 15.0)
+    {"building_utube.mu": 0.025},                      # mode_exponent_mass failed
+    {"building_utube.aref_10yr_mg": 24.0},             # KeyError ('fig6', 'friction', 24.0)
+    {"example_v2_250t.aref_design_mg": 15.0},          # KeyError ('fig4', 'v2', 15.0)
+    {"constants.zeta2_normalisation": "own"},          # NaN at f = 0 in fig2_chart.csv
 ]
 
 

@@ -6,6 +6,7 @@ import numpy as np
 import pandas as pd
 
 from vibreport.numerics import tmd
+from vibreport.progress import announce
 
 
 from . import (
@@ -21,7 +22,10 @@ from . import (
     source,
     verdicts,
 )
-from .inputs import Inputs, case_levels
+from .inputs import Inputs, case_levels, estimate_cost
+
+#: measured speed of the compiled kernel on one core (2.7e8 sample-steps in about 30 s)
+SAMPLE_STEPS_PER_S = 1.0e7
 
 #: units of the Section 4 chain's quantities (the rest: -)
 S4_UNITS = {"M_total_kg": "kg", "M_kg": "kg", "M_from_mode_exponent_kg": "kg",
@@ -66,6 +70,9 @@ def execute(inp: Inputs, out) -> None:
     s3 = chain.section3_chain(inp)
     lin, lin_table, locks = chain.linearised_curves(inp)
     s4 = chain.section4_with_utube(inp)
+    cost = sum(estimate_cost(inp).values())
+    announce("tuned_mass_dampers Monte Carlo", cost / SAMPLE_STEPS_PER_S,
+             key="tuned_mass_dampers.simulation.n_samples")
     mc = simulation.monte_carlo(inp, lin, shards=getattr(out, "shards", None))
     penalty = paired.penalty_table(mc.points)
     decomp = gap.decomposition(mc.runs["fig4"], float(inp.example_v2_250t.aref_design_mg), lin)

@@ -31,6 +31,7 @@ from vibreport.numerics.monte_carlo import (
     system_matrices,
 )
 from vibreport.numerics.random_vibration import band_variance
+from vibreport.progress import progress
 
 from .chain import Damper, linearised_response, performance, primary, zeta2_primary
 from .inputs import CASES, DETUNING, Inputs, calibrations, case_grid
@@ -68,7 +69,7 @@ def simulate_variants(inp: Inputs, run6: CaseRun, f_utube_Hz: float) -> pd.DataF
                 and p.aref_mg == a10)
     rows = [_row("design (as tuned)", 1.0, d.f, head, run6, d, a10, 0.0, 0.0)]
     n = sim.n_samples
-    for delta in DETUNING:
+    for delta in progress(DETUNING, "tuned_mass_dampers robustness", total=len(DETUNING)):
         sys = replace(run6.sys, fO=run6.sys.fO * (1 + delta))
         grid = case_grid(sim, sys)
         lo, hi = (x * sys.Omega for x in sim.force_band_over_OmegaO)

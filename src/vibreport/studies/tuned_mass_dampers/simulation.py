@@ -31,6 +31,7 @@ from vibreport.numerics.monte_carlo import (
     system_matrices,
 )
 from vibreport.numerics.random_vibration import band_variance
+from vibreport.progress import progress
 from vibreport.shards import shard_rows
 
 from .chain import Damper, damper_of, primary
@@ -265,7 +266,8 @@ def run_case(inp: Inputs, case: str, stats: StatsProvider | None = None) -> Case
         for a in run.levels:
             run.points.append(_point(case, "none", "no TMD", 0.0, a, cal, sys, run.none_stats,
                                      all_s, run.scale_for(cal, a), batch))
-    for task, d in zip(case_tasks[1:], run.dampers, strict=True):
+    for task, d in progress(zip(case_tasks[1:], run.dampers, strict=True),
+                            f"tuned_mass_dampers Monte Carlo {case}", total=len(run.dampers)):
         st = stats(task, run)
         run.sample_steps += st.max_x1.size * run.grid.n_steps
         if d.kind == "linear":
@@ -365,7 +367,9 @@ def monte_carlo(inp: Inputs, lin: dict, shards: Path | None = None) -> MonteCarl
 
         stats = from_files(inp, Path(shards))
     runs = {case: run_case(inp, case, stats) for case in CASES}
-    scans = {name: run_scan(inp, name, runs[case], stats) for name, (case, _) in SCANS.items()}
+    scans = {name: run_scan(inp, name, runs[case], stats)
+             for name, (case, _) in progress(SCANS.items(), "tuned_mass_dampers scans",
+                                             total=len(SCANS))}
     halving = dt_halving(inp, runs["fig6"], float(inp.building_utube.aref_1000yr_mg))
     points = [p for r in runs.values() for p in r.points]
     table = pd.DataFrame([{
