@@ -438,8 +438,10 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
                      f"{g(head.a_peak_mg)} ± {g(head.a_peak_ci_mg, 2)} milli-g against the "
                      f"{g(e4.a_max_mg)} milli-g limit ({limit_verdict(head.a_peak_mg, head.a_peak_ci_mg, e4.a_max_mg)})")
     if len(pen6):
-        parts.append(f"{pct(float(pen6['excess'].min()))} to {pct(float(pen6['excess'].max()))} "
-                     "higher peaks than a linear TMD on the same building")
+        parts.append(f"peaks {pct(float(pen6['excess'].min()))} to "
+                     f"{pct(float(pen6['excess'].max()))} against a linear TMD on the same "
+                     f"building ({g(float(pen6['aref_mg'].min()))} to "
+                     f"{g(float(pen6['aref_mg'].max()))} milli-g, {basis} basis)")
     parts.append(f"the U-tube geometry does not tune ({g(s4['f_utube_Hz'])} Hz, not "
                  f"{g(f_req)} Hz)" if not tunes else "the U-tube geometry tunes")
     claim("summary", "Linear, V² and friction TMDs on a wind-excited building: "
