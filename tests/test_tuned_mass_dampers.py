@@ -421,7 +421,10 @@ def test_issue19_edits_build_with_every_check(cfg, tmp_path):
         assert np.isfinite(num).all(), f.name
     cl = _claims(out)
     assert "at $a_{ref}$ = 24 milli-g" in cl["answer"]["text"]
-    assert "at 15 milli-g the linearised V² peak" in cl["claim_iii"]["text"]
+    # claim (iii) is about the source: with example_v2_250t.aref_design_mg edited it is not
+    # judged from the user's numbers (reviewer, defect 1)
+    assert cl["claim_iii"]["verdict"] == "not applicable: inputs changed"
+    assert "`example_v2_250t.aref_design_mg`" in cl["claim_iii"]["text"]
     assert "0.025" in cl["answer"]["text"]
 
 
@@ -563,3 +566,13 @@ def test_windier_site_misses_and_says_so(cfg, tmp_path):
     mu_req = 16 * 0.01**2 * ((24 / 10) ** 2 - 1) ** 2
     assert f"{mu_req:.3g}" == "0.0363" and "$\\mu \\ge$ 0.0363 (now 0.02)" in cl["next"]["text"]
     assert cl["summary"]["verdict"] == "misses"
+    # reviewer, defect 1: no verdict on the paper from the user's a_ref (it said C = 232 500
+    # "disagrees" with 279 000, fig6_margin "reproduced", "13 of 13 reproduced")
+    for cid in ("normalisation", "paper_fig6_margin", "paper_bases", "utube_tuning",
+                "s4_a_over_d"):
+        assert cl[cid]["verdict"] == "not applicable: inputs changed", cid
+        assert "`building_utube.aref_10yr_mg`" in cl[cid]["text"], cid
+        assert cl[cid]["value"] is None
+    # statements resting on Section 3 only are still evaluated at the source's inputs
+    assert cl["s3_xr_hat"]["verdict"] == "not reproduced"
+    assert cl["paper_fig4_iii"]["verdict"] != "not applicable: inputs changed"

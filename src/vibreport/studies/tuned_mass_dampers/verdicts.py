@@ -50,15 +50,49 @@ def pct(x: float, n: int = 1, sign: bool = True) -> str:
     return "n/a" if not np.isfinite(x) else f"{100 * x:{'+' if sign else ''}.{n}f} %"
 
 
+# Inputs that are the method, not the source's system: changing them leaves a statement
+# about the source evaluable (a finer step, more samples, another seed, the other basis).
+METHOD_KEYS = ("simulation.dt_per_period", "simulation.n_samples", "simulation.batch_size",
+               "simulation.seed", "simulation.calibration", "simulation.run_both_calibrations",
+               "simulation.max_sample_steps", "simulation.dt_halving_check_samples",
+               "simulation.n_shards", "simulation.optimisation_scans", "linear_charts",
+               "budget")
+SIM_SOURCE = ["simulation.record_s", "simulation.warmup_s", "simulation.force_band_over_OmegaO",
+              "simulation.cases"]
+# The source's inputs each statement about the source rests on.
+DEPS_S3 = ["constants", "example_v2_250t"]
+DEPS_S4 = ["constants", "building_utube"]
+DEPS_FIG4 = DEPS_S3 + SIM_SOURCE
+DEPS_FIG6 = DEPS_S4 + SIM_SOURCE
+NOT_APPLICABLE = "not applicable: inputs changed"
+
+
+def source_changed(out, deps: list[str]) -> list[str]:
+    """Changed source inputs among ``deps`` (method inputs and quick reductions excluded)."""
+    return [k for k in out.depends_changed(deps) if k not in out.reduced
+            and not any(k == m or k.startswith(m + ".") for m in METHOD_KEYS)]
+
+
 class _Emitter:
-    """``out.claim`` with the evidence restricted to what this run wrote."""
+    """``out.claim`` with the evidence restricted to what this run wrote.
+
+    A claim about the source (``about="source"``) with ``deps`` whose source inputs the user
+    changed is stated as not applicable: a verdict on the paper is never drawn from the
+    user's numbers.
+    """
 
     def __init__(self, out, tables: set[str], figures: set[str]):
         self.out, self.tables, self.figures = out, tables, figures
         self.ids: list[str] = []
 
     def __call__(self, cid: str, text: str, *, verdict: str, value=None, unit: str = "",
-                 evidence=(), about: str = "inputs") -> None:
+                 evidence=(), about: str = "inputs", deps: list[str] | None = None) -> None:
+        changed = source_changed(self.out, deps) if about == "source" and deps else []
+        if changed:
+            text = ("Not applicable for these inputs: this statement about the source is "
+                    "evaluated at the source's inputs only, and "
+                    + ", ".join(f"`{k}`" for k in changed) + " changed.")
+            verdict, value, unit = NOT_APPLICABLE, None, ""
         ev = [e for e in evidence
               if (e.startswith("table:") and e[6:] in self.tables)
               or (e.startswith("figure:") and e[7:] in self.figures)]
@@ -238,7 +272,7 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
         f"({pct(dev)}); an air column $H$ = {g(s4['H_tuned_m'])} m instead of "
         f"{g(e4.utube.H_m)} m would tune it."),
         verdict=v, value=dev, evidence=["table:section4_chain"],
-        about="source")
+        about="source", deps=DEPS_S4)
 
     # -- claim (iii): decomposition
     row = decomp[decomp["damper"] == "v2"] if len(decomp) else decomp
@@ -274,7 +308,7 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
             f"of the response the theory leaves out, not a calibration artefact ({v})."
             + lin_txt),
             verdict=v, value=x.gap, evidence=["table:claim_iii_decomposition"],
-            about="source")
+            about="source", deps=DEPS_FIG4)
     else:
         claim("claim_iii", "Claim (iii) is not decomposed in this run (it needs the sample-max "
               "basis and a V² damper in the Fig. 4 case).", verdict="not computed",
@@ -311,14 +345,14 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
         if abs(xr) > 0.005 else
         f"Section 3's $R\\hat x$ = {g(pv['s3.xr_hat'])} m is reproduced ({g(s3['xr_hat_m'])} m)."),
         verdict="not reproduced" if abs(xr) > 0.005 else "reproduced", value=xr,
-        evidence=["table:section3_chain"], about="source")
+        evidence=["table:section3_chain"], about="source", deps=DEPS_S3)
     ratio = pv["s4.a_over_d"] / s4["a_over_d"]
     claim("s4_a_over_d", (
         f"The printed $a/d$ = {g(pv['s4.a_over_d'])} is {g(ratio, 3)} times $a/d$ for "
         f"$a$ = {g(s4['a_2sigma_m'])} m and $d$ = {g(e4.utube.hole_d_m * 1e3)} mm "
         f"({g(s4['a_over_d'])})."),
         verdict=f"{g(ratio, 2)} times", value=ratio, evidence=["table:section4_chain"],
-        about="source")
+        about="source", deps=DEPS_S4)
     c_dev = s4["C"] / pv["s4.C"] - 1
     fr_dev = s4["Fr_N"] / pv["s4.Fr_opt"] - 1
     ok = abs(c_dev) < 0.01 and abs(fr_dev) < 0.01
@@ -329,7 +363,9 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
         + ("they agree to 1 %, which confirms this normalisation." if ok else
            "they do not agree to 1 %.")),
         verdict="agrees" if ok else "disagrees", value=c_dev,
-        evidence=["table:section4_chain"], about="source")
+        evidence=["table:section4_chain"], about="source",
+        deps=[d for d in DEPS_S4 if d != "constants"]
+        + ["constants.g_n", "constants.peak_factor", "constants.zeta_e_with_zeta1"])
 
     # -- linear charts
     peaks = chart2.loc[chart2.groupby("zeta2")["zeta_e"].idxmax(), "f"].to_numpy()
@@ -384,7 +420,8 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
             f"{c.claim}: **{c.verdict}** (criterion {c.criterion}"
             + (f"; {vals}" if vals else "") + ")"
             + (f"; {c.finding}" if isinstance(c.finding, str) and c.finding else "") + "."),
-            verdict=c.verdict, value=S, evidence=["table:paper_claims"], about="source")
+            verdict=c.verdict, value=S, evidence=["table:paper_claims"], about="source",
+            deps=DEPS_FIG6 if c.id.startswith("fig6") else DEPS_FIG4)
     bases = {b: [c.id for _, c in paper.iterrows() if b in c.verdict]
              for b in ("both bases", "sample-max basis only", "Gaussian basis only")}
     nrep = [c.id for _, c in paper.iterrows() if c.verdict.startswith("not reproduced")]
@@ -394,7 +431,7 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
         + (f"; {', '.join(nrep)} are not reproduced" if nrep else "") + "."
         if len(paper) else "No claim of the paper is testable with the configured dampers."),
         verdict=f"{len(paper) - len(nrep)} of {len(paper)} reproduced", value=len(paper) - len(nrep),
-        evidence=["table:paper_claims"], about="source")
+        evidence=["table:paper_claims"], about="source", deps=DEPS_FIG4 + DEPS_FIG6)
 
     # -- what to do next
     steps = []
