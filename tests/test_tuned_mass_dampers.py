@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import re
 import hashlib
 
 import numpy as np
@@ -466,6 +467,34 @@ def test_answer_quotes_the_section4_designs_own_penalty(default_run):
     assert "0.52 m, smaller than the linear TMD's 1.1 m" in cl["stroke"]["text"]
 
 
+def test_stroke_compares_the_reservoir_level_with_the_free_space(default_run):
+    """Reviewer, defect 2: the 0.52 m relative stroke was set against the U-tube's 1 m free
+    space, which is about the water level: the reservoir rises (L/L_e)(A_o/A_R) x_r =
+    0.95 (10/30) 0.52 = 0.165 m (0.2075 m linearised, spec 2.9)."""
+    cl = _claims(default_run)
+    mcdf = _sm(pd.read_csv(default_run / "tables" / "monte_carlo.csv").query("damper == 'v2'"))
+    rise = 0.95 * (10 * 1 / (10 * 3)) * mcdf.loc[("fig6", 70), "xr_peak_m"]
+    assert rise == pytest.approx(0.165, abs=2e-3)
+    assert cl["stroke"]["value"] == pytest.approx(rise, rel=1e-9)
+    assert cl["stroke"]["verdict"] == "fits"
+    text = cl["stroke"]["text"]
+    assert f"**{rise:.3g} m** (0.208 m linearised)" in text
+    assert "exceeds that space" not in text and "stops or a larger room" not in text
+    assert "size the room" not in cl["next"]["text"] and "free space" not in cl["next"]["text"]
+
+
+def test_small_free_space_is_a_next_step(cfg, tmp_path):
+    """A 0.15 m free space is below the 0.2075 m linearised rise: the stroke does not fit and
+    the next step says so, with the level rise (not the relative stroke)."""
+    c = _small(cfg, n=4)
+    c["building_utube"]["utube"]["free_space_m"] = 0.15
+    out = tmp_path / ID
+    run_study(ID, c, out)
+    cl = _claims(out)
+    assert cl["stroke"]["verdict"] == "does not fit"
+    assert "from 0.15 m to more than the 1000-year level rise of 0.208 m" in cl["next"]["text"]
+
+
 def test_robustness_on_the_headlines_basis(default_run):
     """Issue 23: robustness was linear theory on a 9.64 milli-g base while the headline was the
     simulated 11.18 milli-g; now both are simulated on one basis with their intervals."""
@@ -484,6 +513,15 @@ def test_robustness_on_the_headlines_basis(default_run):
     assert cl["robustness"]["verdict"] == "detuned: meets; U-tube as printed: misses"
     assert "sample-max basis, as the headline" in cl["robustness"]["text"]
     assert "11.2 ± 0.21 milli-g" in cl["answer"]["text"] and cl["answer"]["verdict"] == "meets"
+
+    # reviewer, defect 3: "by linear theory" quoted the exact-zeta1 linear-TMD column
+    # (10.3 / 10.4 / 13.2) for the V^2 design; the V^2 linearisation gives 10.10 / 10.35 / 13.51
+    for v, want in (("building frequency -5%", 10.10), ("building frequency +5%", 10.35),
+                    ("U-tube as printed", 13.51)):
+        assert rob.loc[v, "a_lin_v2_mg"] == pytest.approx(want, abs=0.006)
+        assert f"{rob.loc[v, 'a_lin_v2_mg']:.4g} milli-g by the V² linearisation" \
+            in cl["robustness"]["text"]
+    assert "by linear theory" not in cl["robustness"]["text"]
 
 
 def test_claim_iii_decomposition(default_run):
@@ -562,7 +600,14 @@ def test_windier_site_misses_and_says_so(cfg, tmp_path):
     cl = _claims(out)
     assert cl["answer"]["verdict"] == "misses"
     assert cl["answer"]["value"] == pytest.approx(13.5, abs=0.6)  # 20 samples
-    assert "not the chain's design value for these inputs, 233 000" in cl["answer"]["text"]
+    assert ("not the chain's design for these inputs in $C$ (design value 233 000 N/(m/s)², "
+            "simulated 279 000)") in cl["answer"]["text"]
+    assert "$f$ (rule" not in cl["answer"]["text"]  # mu unchanged: f = 0.98 is the rule
+    # reviewer, defect 5: the Fig. 6 excess at 24 milli-g is not claim (iii), which is the
+    # Fig. 4 gap at 13 milli-g
+    assert re.search(r"lies \d+ % above the linearised one at 24 milli-g \(Fig\. 6\); claim "
+                     r"\(iii\) is Fig\. 4's linearised-against-simulated gap, -1\d\.\d % at "
+                     r"13 milli-g", cl["next"]["text"]), cl["next"]["text"]
     mu_req = 16 * 0.01**2 * ((24 / 10) ** 2 - 1) ** 2
     assert f"{mu_req:.3g}" == "0.0363" and "$\\mu \\ge$ 0.0363 (now 0.02)" in cl["next"]["text"]
     assert cl["summary"]["verdict"] == "misses"
@@ -576,3 +621,40 @@ def test_windier_site_misses_and_says_so(cfg, tmp_path):
     # statements resting on Section 3 only are still evaluated at the source's inputs
     assert cl["s3_xr_hat"]["verdict"] == "not reproduced"
     assert cl["paper_fig4_iii"]["verdict"] != "not applicable: inputs changed"
+
+
+def test_answer_flags_both_off_design_parameters(cfg, tmp_path):
+    """Reviewer, defect 5: with mu = 0.03 the answer flagged C (design 454 000 against 279 000
+    simulated) but not f (rule 1/(1+mu) = 0.971 against 0.98 simulated): both now."""
+    c = _small(cfg, n=4)
+    c["building_utube"]["mu"] = 0.03
+    out = tmp_path / ID
+    run_study(ID, c, out)
+    text = _claims(out)["answer"]["text"]
+    assert f"{1 / 1.03:.3g}" == "0.971"
+    assert "$f$ (rule $1/(1+\\mu)$ = 0.971, simulated 0.98)" in text
+    assert "$C$ (design value 454 000 N/(m/s)², simulated 279 000)" in text
+
+
+def test_one_interval_rule_for_the_papers_claims(default_run):
+    """Reviewer, defect 4: fig4_i, ratio 1.13 +- 0.022 against '<= 1.15', reaches 1.152 and was
+    called reproduced; an interval that straddles the threshold cannot be decided."""
+    from vibreport.studies.tuned_mass_dampers.claims import decide
+
+    def le(x):
+        return x <= 1.15
+    assert decide((1.13, 0.022), le) is None
+    assert decide((1.13, 0.019), le) is True
+    assert decide((1.18, 0.02), le) is False
+    assert decide((0.10, 0.06), lambda x: 0.05 <= x <= 0.15) is None
+    assert decide((float("nan"), 0.1), le) is False
+    claims = pd.read_csv(default_run / "tables" / "paper_claims.csv").set_index("id")
+    r = claims.loc["fig4_i"]
+    assert r["sim_S"] == pytest.approx(1.13, abs=0.005) and r["sim_S"] + r["ci_S"] > 1.15
+    assert r["verdict"].startswith("cannot be decided on the sample-max basis (95 % interval)")
+    cl = _claims(default_run)
+    assert re.search(r"; (\w+, )*fig4_i(, \w+)* cannot be decided \(a 95 % interval straddles",
+                     cl["paper_bases"]["text"])
+    n = len(claims)
+    rep = int(claims["verdict"].str.startswith("reproduced").sum())
+    assert cl["paper_bases"]["verdict"] == f"{rep} of {n} reproduced" and rep < n

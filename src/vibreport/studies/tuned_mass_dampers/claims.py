@@ -99,6 +99,21 @@ def _span(values: list[Value]) -> str:
     return f"{min(v for v, _ in values):.3f}-{max(v for v, _ in values):.3f}"
 
 
+UNDECIDED = "cannot be decided"
+
+
+def decide(v: Value, holds: Callable[[float], bool]) -> bool | None:
+    """One rule for every criterion: ``True``/``False`` if the criterion holds/fails over the
+    whole 95 % interval ``v[0] +- v[1]`` (ends and centre), ``None`` if the interval straddles
+    a threshold; ``False`` without a value. A missing interval counts as zero width."""
+    x, h = v
+    if not np.isfinite(x):
+        return False
+    h = abs(h) if np.isfinite(h) else 0.0
+    res = {bool(holds(x - h)), bool(holds(x)), bool(holds(x + h))}
+    return res.pop() if len(res) == 1 else None
+
+
 class _Claims:
     def __init__(self, cals: tuple[str, ...]):
         self.cals, self.rows = cals, []
@@ -111,12 +126,19 @@ class _Claims:
             qualifier: str = "") -> None:
         S = values.get("sample_max", NAN2)
         G = values.get("gaussian", NAN2)
-        ok_s = bool(np.isfinite(S[0]) and holds(S[0]))
-        ok_g = bool(np.isfinite(G[0]) and holds(G[0]))
+        ok_s, ok_g = decide(S, holds), decide(G, holds)
+        word = {True: "reproduced", False: "not reproduced", None: UNDECIDED}
         if len(self.cals) == 1:
             ok = ok_s if self.cals[0] == "sample_max" else ok_g
-            verdict = (f"{'reproduced' if ok else 'not reproduced'} (only the "
+            verdict = (f"{word[ok]} (only the "
                        f"{self.cals[0].replace('_', '-')} basis was run)")
+        elif ok_s is None or ok_g is None:
+            verdict = ("cannot be decided on either basis (95 % intervals)"
+                       if ok_s is None and ok_g is None else
+                       f"cannot be decided on the sample-max basis (95 % interval), "
+                       f"{word[ok_g]} on the Gaussian basis" if ok_s is None else
+                       f"{word[ok_s]} on the sample-max basis, cannot be decided on the "
+                       "Gaussian basis (95 % interval)")
         else:
             verdict = ("reproduced (both bases)" if ok_s and ok_g else
                        "reproduced on the sample-max basis only" if ok_s else

@@ -136,6 +136,17 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
     tab_ref = "Section 4 chain"
     if head is not None:
         v = limit_verdict(head.a_peak_mg, head.a_peak_ci_mg, e4.a_max_mg)
+        # the simulated damper against the chain's design for these inputs: C to 1 %, f to
+        # the 0.5 % the printed 0.98 carries (the rule f = 1/(1+mu))
+        offs = []
+        if abs(d6["v2"].p / s4["C"] - 1) > 0.01:
+            offs.append(f"$C$ (design value {g(s4['C'])} N/(m/s)², simulated "
+                        f"{g(d6['v2'].p)})")
+        if abs(d6["v2"].f / s4["f_rule"] - 1) > 0.005:
+            offs.append(f"$f$ (rule $1/(1+\\mu)$ = {g(s4['f_rule'], 3)}, simulated "
+                        f"{g(d6['v2'].f, 3)})")
+        off_design = (" The simulated damper is not the chain's design for these inputs in "
+                      + " and ".join(offs) + f" ({tab_ref}).") if offs else ""
         claim("answer", (
             f"For the Section 4 building ({g(e4.fO_Hz)} Hz, $\\zeta_1$ = {pct(e4.zeta1, 1, False)}, "
             f"$\\mu$ = {g(e4.mu)}) the V² TMD tuned to $f$ = {g(d6['v2'].f, 4)} with "
@@ -145,9 +156,7 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
             + against(v, f"the {g(e4.a_max_mg)} milli-g limit")
             + (f" (the design target was {g(e4.a_design_target_mg)} milli-g)" if v == "meets"
                else "") + "."
-            + (f" The simulated $C$ is not the chain's design value for these inputs, "
-               f"{g(s4['C'])} N/(m/s)² ({tab_ref})." if abs(d6['v2'].p / s4['C'] - 1) > 0.01
-               else "")),
+            + off_design),
             verdict=v, value=head.a_peak_mg, unit="milli-g",
             evidence=["figure:fig6", "table:monte_carlo"])
     else:
@@ -184,27 +193,34 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
         claim("penalty", "The Fig. 6 case does not simulate both a V² and a linear TMD, so no "
               "penalty against the linear TMD is computed.", verdict="not simulated")
 
-    # -- strokes at the 1000-year level
+    # -- strokes at the 1000-year level; the U-tube's free space is about the water level in
+    # the reservoirs, which rises (L/L_e)(A_o/A_R) x_r (spec 2.9), not about x_r itself
     free = float(e4.utube.free_space_m)
+    u = e4.utube
+    level = float(u.L_over_Le * (u.B_m * u.D_m) / (u.B_m * u.W_m))
     pts = {k: _point(mc, "fig6", k, a1000, cal) for k in ("v2", "linear", "friction")}
+    rise_sim = rise_need = np.nan
     if pts["v2"] is not None:
         xv = pts["v2"].xr_peak_m
-        bits = [f"the V² TMD's peak stroke is {g(xv, 2)} m"]
+        rise_sim = level * xv
+        rise_need = max(rise_sim, float(s4["rise_m"]))
+        bits = [f"the V² TMD's peak relative stroke is {g(xv, 2)} m"]
         if pts["linear"] is not None:
             xl = pts["linear"].xr_peak_m
             bits.append(f"{'smaller' if xv < xl else 'larger'} than the linear TMD's "
                         f"{g(xl, 2)} m")
-        fits = "fits" if xv < free else "does not fit"
+        fits = "fits" if rise_need < free else "does not fit"
         text = (f"At the 1000-year level ($a_{{ref}}$ = {g(a1000)} milli-g, {basis} basis) "
-                + ", ".join(bits) + f"; it {fits} the {g(free)} m free space of the U-tube.")
+                + ", ".join(bits) + f"; in the U-tube it raises the reservoir water level by "
+                f"$(L/L_e)(A_o/A_R)\\,\\hat x_r$ = {g(level, 3)} × {g(xv, 2)} = "
+                f"**{g(rise_sim, 3)} m** ({g(float(s4['rise_m']), 3)} m linearised), which "
+                f"{fits} the {g(free)} m free space above the water.")
         if pts["friction"] is not None and xv > 0:
             xf = pts["friction"].xr_peak_m
-            text += (f" A friction TMD sized at the design point would move **{g(xf, 2)} m**, "
-                     f"{g(xf / xv, 2)} times the V² stroke, which "
-                     f"{'fits' if xf < free else 'exceeds'} that space"
-                     + ("" if xf < free else ": it needs stops or a larger room") + ".")
-        claim("stroke", text, verdict=fits, value=xv, unit="m",
-              evidence=["table:monte_carlo", "figure:fig6"])
+            text += (f" A friction TMD (a sliding mass, not the U-tube) sized at the design "
+                     f"point would move **{g(xf, 2)} m**, {g(xf / xv, 2)} times the V² stroke.")
+        claim("stroke", text, verdict=fits, value=rise_sim, unit="m",
+              evidence=["table:monte_carlo", "figure:fig6", "table:section4_chain"])
     else:
         claim("stroke", "No V² damper in the Fig. 6 case: no stroke is simulated.",
               verdict="not simulated")
@@ -222,7 +238,9 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
                     else f"the U-tube as printed ($f$ = {g(x.tmd_f, 4)})")
             parts.append(f"{what}: {g(x.a_sim_mg)} ± {g(x.a_sim_ci_mg, 2)} milli-g simulated "
                          f"({pct(x.change)} ± {pct(x.change_ci, 1, False)} against the design), "
-                         f"{g(x.a_lin_design_mg)} milli-g by linear theory; " + against(vv, "the limit"))
+                         f"{g(x.a_lin_v2_mg, 4)} milli-g by the V² linearisation (the source's method; "
+                         f"a linear TMD at the design point with exact $\\zeta_1$: "
+                         f"{g(x.a_lin_design_mg, 4)}); " + against(vv, "the limit"))
         det_v = [w for w, (_, x) in zip(vs, robust.iloc[1:].iterrows(), strict=True)
                  if x.variant.startswith("building")]
         ut_v = [w for w, (_, x) in zip(vs, robust.iloc[1:].iterrows(), strict=True)
@@ -424,13 +442,20 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
             deps=DEPS_FIG6 if c.id.startswith("fig6") else DEPS_FIG4)
     bases = {b: [c.id for _, c in paper.iterrows() if b in c.verdict]
              for b in ("both bases", "sample-max basis only", "Gaussian basis only")}
-    nrep = [c.id for _, c in paper.iterrows() if c.verdict.startswith("not reproduced")]
+    rep = [c.id for _, c in paper.iterrows() if c.verdict.startswith("reproduced")]
+    und = [c.id for _, c in paper.iterrows() if "cannot be decided" in c.verdict
+           and not c.verdict.startswith("reproduced")]
+    nrep = [c.id for _, c in paper.iterrows() if c.id not in rep and c.id not in und]
+    other = [i for i in rep if not any(i in v for v in bases.values())]
     claim("paper_bases", (
         "Of the paper's claims tested against the simulation, "
         + "; ".join(f"{', '.join(v)} hold on {k}" for k, v in bases.items() if v)
+        + (f"; {', '.join(other)} hold as qualified in the claims table" if other else "")
+        + (f"; {', '.join(und)} cannot be decided (a 95 % interval straddles the criterion)"
+           if und else "")
         + (f"; {', '.join(nrep)} are not reproduced" if nrep else "") + "."
         if len(paper) else "No claim of the paper is testable with the configured dampers."),
-        verdict=f"{len(paper) - len(nrep)} of {len(paper)} reproduced", value=len(paper) - len(nrep),
+        verdict=f"{len(rep)} of {len(paper)} reproduced", value=len(rep),
         evidence=["table:paper_claims"], about="source", deps=DEPS_FIG4 + DEPS_FIG6)
 
     # -- what to do next
@@ -439,12 +464,15 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
         # the source's rule zeta_e = sqrt(mu)/4 with zeta1 = 0 for the design target
         mu_req = 16 * e4.zeta1**2 * ((a10 / e4.a_design_target_mg) ** 2 - 1) ** 2
         excess = head.a_peak_mg / lin[("fig6", "v2", a10)].a_hat_mg - 1
+        d3 = decomp[decomp["damper"] == "v2"] if len(decomp) else decomp
+        iii_ref = (f"; claim (iii) is Fig. 4's linearised-against-simulated gap, {pct(float(d3['gap'].iloc[0]))} at "
+                   f"{g(float(d3['aref_mg'].iloc[0]))} milli-g" if len(d3) else "")
         steps.append(f"redesign: the simulated 10-year peak {g(head.a_peak_mg)} milli-g is not "
                      f"shown to meet the {g(e4.a_max_mg)} milli-g limit; by the source's rule "
                      f"the {g(e4.a_design_target_mg)} milli-g design target needs "
                      f"$\\mu \\ge$ {g(mu_req)} (now {g(e4.mu)}), and the simulated peak lies "
                      f"{pct(abs(excess), 0, False)} {'above' if excess > 0 else 'below'} the "
-                     "linearised one (claim iii)")
+                     f"linearised one at {g(a10)} milli-g (Fig. 6)" + iii_ref)
     if not tunes:
         steps.append(f"retune the U-tube (air column {g(s4['H_tuned_m'])} m, or the reservoir "
                      f"area) to {g(f_req)} Hz")
@@ -460,10 +488,9 @@ def emit(out, *, inp: Inputs, chart2: pd.DataFrame, s3: dict, s4: dict, mc, lin:
             steps.append("the building frequency may be off by "
                          + pct(float(np.max(np.abs(det['building_frequency_factor'] - 1))), 0,
                                False) + " without losing the limit; check it anyway")
-    if pts["v2"] is not None:
-        need = max(pts["v2"].xr_peak_m, s4["rise_m"])
-        steps.append(f"size the room for the 1000-year stroke of {g(need, 2)} m "
-                     f"({'within' if need < free else 'beyond'} the {g(free)} m free space)")
+    if np.isfinite(rise_need) and rise_need >= free:
+        steps.append(f"enlarge the free space above the reservoir water from {g(free)} m to "
+                     f"more than the 1000-year level rise of {g(rise_need, 3)} m")
     text = "; ".join(steps) + "." if steps else "nothing further."
     claim("next", "**Next.** " + text[:1].upper() + text[1:],
           verdict=f"{len(steps)} steps", value=len(steps))
