@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import re
 import hashlib
 
 import numpy as np
@@ -214,16 +215,17 @@ def test_damper_without_its_parameter(cfg):
 def test_monte_carlo_over_budget_refused_before_running(cfg):
     c = copy.deepcopy(cfg)
     c["simulation"]["max_sample_steps"] = 1.0e8
-    with pytest.raises(ConfigError, match="estimated 2.5") as err:
+    with pytest.raises(ConfigError, match="estimated 2.68") as err:
         study.validate(c)
     assert err.value.path == "tuned_mass_dampers.simulation.n_samples"
-    assert "use n_samples <= 39 or raise the budget" in str(err.value)  # 1e8 / 2.53e6 per sample
+    # 1e8 / 2.68e6 per sample (the Monte Carlo, the scans, the halving and the robustness runs)
+    assert "use n_samples <= 37 or raise the budget" in str(err.value)
 
 
 def test_monte_carlo_budget_below_two_samples(cfg):
     c = copy.deepcopy(cfg)
     c["simulation"]["max_sample_steps"] = 1.0e6
-    with pytest.raises(ConfigError, match=r"raise the budget \(n_samples = 2 needs 5.0"):
+    with pytest.raises(ConfigError, match=r"raise the budget \(n_samples = 2 needs 5.37"):
         study.validate(c)
 
 
@@ -267,7 +269,7 @@ def test_tables_and_claims(default_run):
     s = mcdf[(mcdf["method"] == "sample_max") & (mcdf["damper"] == "none")]
     assert np.allclose(s["a_peak_mg"], s["aref_mg"])  # a_ref is the mean peak without TMD
     assert (mcdf["a_peak_ci_mg"] > 0).all()
-    claims = pd.read_csv(default_run / "tables" / "claims.csv").set_index("id")
+    claims = pd.read_csv(default_run / "tables" / "paper_claims.csv").set_index("id")
     # spec 4.2: (iii) and (iv) hold on the sample-max basis; (v) only there
     assert claims.loc["fig4_iii", "verdict"].startswith("reproduced on the sample-max")
     assert claims.loc["fig4_iv", "verdict"].startswith("reproduced on the sample-max")
@@ -350,3 +352,309 @@ def test_v2_feedback_check_6_6(cfg):
     pred = np.sqrt(band_variance(A, b, np.eye(4)[0], sc**2, 0.0, 4 * run.sys.Omega,
                                  points=[run.sys.Omega]))
     assert pred == pytest.approx(p.sigma_1_m, abs=0.015 * p.sigma_1_m + 1.5 * p.sigma_1_ci_m)
+
+
+# --------------------------------------------------------------------------- issues 19 and 23
+
+
+def _claims(out) -> dict:
+    """``{id: {text, verdict, value, ...}}`` of a run (the manifest's claims)."""
+    import json
+
+    claims = json.loads((out / "manifest.json").read_text())["claims"]
+    return {c["id"]: {**c, "text": c["claim"]} for c in claims}
+
+
+def test_mode_exponent_is_derived_or_refused(cfg):
+    """Issue 19: mu = 0.025 failed mode_exponent_mass (1.0e7 against 1.25e7): beta is now
+    derived from m/mu (auto), and a set beta that gives another mass is refused in parse."""
+    c = copy.deepcopy(cfg)
+    c["building_utube"]["mu"] = 0.025
+    inp = tin.parse(c)
+    s4 = ch.section4_chain(inp)
+    assert inp.building_utube.mode_exponent == pytest.approx((43.2e6 / 1.0e7 - 1) / 2, rel=1e-12)
+    assert s4["M_from_mode_exponent_kg"] == pytest.approx(1.0e7, rel=1e-12)
+    assert tin.parse(cfg).building_utube.mode_exponent == pytest.approx(1.228, abs=5e-4)
+    c["building_utube"]["mode_exponent"] = 1.228
+    with pytest.raises(ConfigError, match="use mode_exponent: auto") as err:
+        study.validate(c)
+    assert err.value.path == "tuned_mass_dampers.building_utube.mode_exponent"
+    c["building_utube"]["mode_exponent"] = "auto"
+    c["building_utube"]["mu"] = 0.005  # M = 50e6 kg > the building's 43.2e6 kg
+    with pytest.raises(ConfigError, match="exceeds the building mass") as err:
+        study.validate(c)
+    assert err.value.path == "tuned_mass_dampers.building_utube.mu"
+
+
+def test_named_levels_are_always_simulated(cfg):
+    """Issue 19: aref_10yr_mg = 24 and aref_design_mg = 15 (not listed levels) gave KeyError
+    in claims.py: the named levels join the simulated ones."""
+    c = copy.deepcopy(cfg)
+    c["building_utube"]["aref_10yr_mg"] = 24.0
+    c["example_v2_250t"]["aref_design_mg"] = 15.0
+    inp = tin.parse(c)
+    assert 24.0 in tin.case_levels(inp, "fig6") and 70.0 in tin.case_levels(inp, "fig6")
+    assert 15.0 in tin.case_levels(inp, "fig4")
+    assert tin.case_levels(tin.parse(cfg), "fig4") == [2, 5, 10, 13, 20, 30, 45, 60]
+
+
+def test_second_damper_of_a_type_refused(cfg):
+    c = copy.deepcopy(cfg)
+    c["simulation"]["cases"]["fig6"]["dampers"].append({"type": "V2", "f": 0.98, "C": 2e5})
+    with pytest.raises(ConfigError, match="at most once") as err:
+        study.validate(c)
+    assert err.value.path == "tuned_mass_dampers.simulation.cases.fig6.dampers[3].type"
+
+
+def test_issue19_edits_build_with_every_check(cfg, tmp_path):
+    """The three edits of issue 19 together, 4 samples: the run completes, every check passes,
+    the page's claims are read at the user's levels, no table holds NaN or infinity."""
+    c = _small(cfg, n=4)
+    c["building_utube"]["mu"] = 0.025
+    c["building_utube"]["aref_10yr_mg"] = 24.0
+    c["example_v2_250t"]["aref_design_mg"] = 15.0
+    out = tmp_path / ID
+    run_study(ID, c, out)
+    checks = pd.read_csv(out / "checks.csv")
+    assert checks["passed"].all() and "mode_exponent_mass" not in set(checks["id"])
+    for f in (out / "tables").glob("*.csv"):
+        num = pd.read_csv(f).select_dtypes("number").to_numpy(dtype=float)
+        assert np.isfinite(num).all(), f.name
+    cl = _claims(out)
+    assert "at $a_{ref}$ = 24 milli-g" in cl["answer"]["text"]
+    # claim (iii) is about the source: with example_v2_250t.aref_design_mg edited it is not
+    # judged from the user's numbers (reviewer, defect 1)
+    assert cl["claim_iii"]["verdict"] == "not applicable: inputs changed"
+    assert "`example_v2_250t.aref_design_mg`" in cl["claim_iii"]["text"]
+    assert "0.025" in cl["answer"]["text"]
+
+
+def test_paired_ratio_closed_forms():
+    from vibreport.studies.tuned_mass_dampers.paired import _ratio_of_means
+
+    rng = np.random.default_rng(1)
+    y = rng.gamma(20.0, 1.0, 50)
+    r, hp, hi = _ratio_of_means(1.1 * y, y)  # perfectly paired: the ratio is exact
+    assert r == pytest.approx(1.1, rel=1e-14) and hp == pytest.approx(0.0, abs=1e-12)
+    assert hi > 0.01  # treated as independent, the same data give a wide interval
+    x = y + rng.normal(0, 0.5, 50)
+    r, hp, _ = _ratio_of_means(x, y)
+    # delta method: t s(x - r y)/(sqrt(n) mean y)
+    from scipy import stats
+
+    want = stats.t.ppf(0.975, 49) * np.std(x - r * y, ddof=1) / (np.sqrt(50) * y.mean())
+    assert hp == pytest.approx(want, rel=1e-12)
+
+
+def _sm(df):
+    return df[df["method"] == "sample_max"].set_index(["case", "aref_mg"])
+
+
+def test_answer_quotes_the_section4_designs_own_penalty(default_run):
+    """Issue 23: the answer discussed Section 4 but quoted Fig. 4's 0.3-13.1 %; Fig. 6 (the
+    design's own building, sample-max basis) gives 1.6 % at 20, 12.3 % at 70, 17.8 % at 100."""
+    pen = _sm(pd.read_csv(default_run / "tables" / "v2_penalty.csv"))
+    for a, want in ((20, 0.0161), (70, 0.1227), (100, 0.1776)):
+        assert pen.loc[("fig6", a), "excess"] == pytest.approx(want, abs=5e-4)
+    cl = _claims(default_run)
+    text = cl["penalty"]["text"]
+    for s in ("+1.6 % ± 0.6 % at 20", "+12.3 % ± 2.1 % at 70", "+17.8 % ± 2.4 % at 100",
+              "Fig. 6"):
+        assert s in text
+    assert "13.1" not in text and "0.3" not in text
+    mcdf = _sm(pd.read_csv(default_run / "tables" / "monte_carlo.csv").query("damper == 'v2'"))
+    assert mcdf.loc[("fig6", 70), "xr_peak_m"] == pytest.approx(0.52, abs=5e-3)
+    assert "0.52 m, smaller than the linear TMD's 1.1 m" in cl["stroke"]["text"]
+
+
+def test_stroke_compares_the_reservoir_level_with_the_free_space(default_run):
+    """Reviewer, defect 2: the 0.52 m relative stroke was set against the U-tube's 1 m free
+    space, which is about the water level: the reservoir rises (L/L_e)(A_o/A_R) x_r =
+    0.95 (10/30) 0.52 = 0.165 m (0.2075 m linearised, spec 2.9)."""
+    cl = _claims(default_run)
+    mcdf = _sm(pd.read_csv(default_run / "tables" / "monte_carlo.csv").query("damper == 'v2'"))
+    rise = 0.95 * (10 * 1 / (10 * 3)) * mcdf.loc[("fig6", 70), "xr_peak_m"]
+    assert rise == pytest.approx(0.165, abs=2e-3)
+    assert cl["stroke"]["value"] == pytest.approx(rise, rel=1e-9)
+    assert cl["stroke"]["verdict"] == "fits"
+    text = cl["stroke"]["text"]
+    assert f"**{rise:.3g} m** (0.208 m linearised)" in text
+    assert "exceeds that space" not in text and "stops or a larger room" not in text
+    assert "size the room" not in cl["next"]["text"] and "free space" not in cl["next"]["text"]
+
+
+def test_small_free_space_is_a_next_step(cfg, tmp_path):
+    """A 0.15 m free space is below the 0.2075 m linearised rise: the stroke does not fit and
+    the next step says so, with the level rise (not the relative stroke)."""
+    c = _small(cfg, n=4)
+    c["building_utube"]["utube"]["free_space_m"] = 0.15
+    out = tmp_path / ID
+    run_study(ID, c, out)
+    cl = _claims(out)
+    assert cl["stroke"]["verdict"] == "does not fit"
+    assert "from 0.15 m to more than the 1000-year level rise of 0.208 m" in cl["next"]["text"]
+
+
+def test_robustness_on_the_headlines_basis(default_run):
+    """Issue 23: robustness was linear theory on a 9.64 milli-g base while the headline was the
+    simulated 11.18 milli-g; now both are simulated on one basis with their intervals."""
+    rob = pd.read_csv(default_run / "tables" / "robustness.csv").set_index("variant")
+    head = rob.loc["design (as tuned)"]
+    assert head["a_sim_mg"] == pytest.approx(11.18, abs=5e-3)
+    assert head["a_lin_design_mg"] == pytest.approx(9.640, abs=5e-4)
+    ut = rob.loc["U-tube as printed"]
+    assert ut["tmd_f"] == pytest.approx(1.114, abs=5e-4)
+    assert ut["a_lin_design_mg"] == pytest.approx(13.2, abs=0.05)  # by linear theory
+    assert ut["a_sim_mg"] - ut["a_sim_ci_mg"] > 12.0  # the printed U-tube misses the limit
+    for v in ("building frequency -5%", "building frequency +5%"):
+        assert rob.loc[v, "a_sim_mg"] + rob.loc[v, "a_sim_ci_mg"] < 12.0
+        assert rob.loc[v, "method"] == head["method"] == "sample_max"
+    cl = _claims(default_run)
+    assert cl["robustness"]["verdict"] == "detuned: meets; U-tube as printed: misses"
+    assert "sample-max basis, as the headline" in cl["robustness"]["text"]
+    assert "11.2 ± 0.21 milli-g" in cl["answer"]["text"] and cl["answer"]["verdict"] == "meets"
+
+    # reviewer, defect 3: "by linear theory" quoted the exact-zeta1 linear-TMD column
+    # (10.3 / 10.4 / 13.2) for the V^2 design; the V^2 linearisation gives 10.10 / 10.35 / 13.51
+    for v, want in (("building frequency -5%", 10.10), ("building frequency +5%", 10.35),
+                    ("U-tube as printed", 13.51)):
+        assert rob.loc[v, "a_lin_v2_mg"] == pytest.approx(want, abs=0.006)
+        assert f"{rob.loc[v, 'a_lin_v2_mg']:.4g} milli-g by the V² linearisation" \
+            in cl["robustness"]["text"]
+    assert "by linear theory" not in cl["robustness"]["text"]
+
+
+def test_claim_iii_decomposition(default_run):
+    """Issue 23: (iii) is the peak factor (3.23 bare against 3.57 for the linear TMD) and
+    zeta1 = 0 in zeta_e (6.95 against 7.18 milli-g), a real unconservatism on this basis."""
+    d = pd.read_csv(default_run / "tables" / "claim_iii_decomposition.csv").set_index("damper")
+    assert d.loc["linear", "peak_factor_bare"] == pytest.approx(3.23, abs=5e-3)
+    assert d.loc["linear", "peak_factor_tmd"] == pytest.approx(3.57, abs=5e-3)
+    assert d.loc["v2", "a_lin_mg"] == pytest.approx(6.95, abs=5e-3)
+    assert d.loc["v2", "a_lin_exact_zeta1_mg"] == pytest.approx(7.19, abs=5e-3)
+    assert d.loc["v2", "from_zeta1_0"] == pytest.approx(6.9516 / 7.1875 - 1, abs=5e-4)
+    for _, x in d.iterrows():  # the four factors close the identity
+        prod = (1 + x.from_zeta1_0) * (1 + x.from_rms) * (1 + x.from_peak_factor) * (1 + x.residual)
+        assert prod == pytest.approx(1 + x.gap, rel=1e-9)  # the CSV holds 10 digits
+    assert d.loc["v2", "gap"] + d.loc["v2", "gap_ci"] < 0  # significant
+    cl = _claims(default_run)["claim_iii"]
+    assert cl["verdict"] == "theory unconservative by 13 %"
+    assert "the peak factor -8.7 %" in cl["text"] and "not a calibration artefact" in cl["text"]
+
+
+def test_higher_at_every_level_is_a_paired_comparison(default_run):
+    """Issue 23: +0.27 % (13 milli-g) and +0.6 % (10 milli-g) lie inside the +-2.3 % interval
+    of each mean; with common random numbers the paired interval says they are not
+    significant, and the claim says so."""
+    pen = _sm(pd.read_csv(default_run / "tables" / "v2_penalty.csv"))
+    for a, want in ((13, 0.0027), (10, 0.0060)):
+        row = pen.loc[("fig4", a)]
+        assert row["excess"] == pytest.approx(want, abs=5e-4)
+        assert row["verdict"] == "not distinguishable"
+        assert row["ci_paired"] < row["ci_independent"] / 4
+    assert (pen.loc["fig6", "verdict"] == "higher").all()
+    cl = _claims(default_run)
+    assert cl["fig4_penalty"]["verdict"] == "higher at 6 of 8 levels"
+    assert cl["penalty"]["verdict"] == "higher at every level"
+
+
+def test_printed_digits_match_the_text_as_printed():
+    """Issue 23: 'reproduced to the printed digits' only with digits = the significant digits
+    of the text as printed (printed_as); an echoed input is kind input, a value derived from
+    the number it is compared with is kind circular."""
+    from vibreport.study import load_printed, significant_digits as _significant_digits
+
+    printed = load_printed(ID)
+    for pid, e in printed.items():
+        if "digits" in e:
+            assert "printed_as" in e, pid
+            assert e["digits"] == _significant_digits(e["printed_as"]), pid
+    assert printed["s3.C"]["printed_as"] == "110,000" and printed["s3.C"]["digits"] == 2
+    assert printed["s2.M_over_building_mass"]["digits"] == 1
+    assert printed["s3.aref_1000yr"]["kind"] == "input"
+    assert printed["s3.f"]["kind"] == "circular"
+    assert _significant_digits("0.648m") == 3 and _significant_digits("5,560") == 3
+
+
+def test_fig2_own_normalisation_limit_at_f0():
+    """Found by the random-input loop: with zeta2_normalisation = own the closed form is 0/0 at
+    f = 0 (NaN in fig2_chart.csv); the limit is a detached mass: zeta_e = 0, R = 1."""
+    from vibreport.studies.tuned_mass_dampers.inputs import Fig2
+    from vibreport.studies.tuned_mass_dampers.linear_charts import fig2_chart
+
+    df = fig2_chart(Fig2(0.02, 0.0, 0.0, 1e-4, 3, (0.05,)), "own")
+    assert np.isfinite(df[["zeta_e", "R"]].to_numpy()).all()
+    assert df["zeta_e"].iloc[0] == 0.0 and df["R"].iloc[0] == 1.0
+    assert df["R"].iloc[1] == pytest.approx(1.0, abs=1e-6)  # continuous: f = 5e-5
+    assert df["zeta_e"].iloc[1] == pytest.approx(0.0, abs=1e-6)
+
+
+def test_windier_site_misses_and_says_so(cfg, tmp_path):
+    """The README's edit: a_ref(10 yr) = 24 milli-g with the source's damper. The page's answer
+    follows the simulation (13.5 milli-g against 12 with 100 samples): it misses, and the next
+    step is a redesign with the mass ratio the source's rule needs."""
+    c = _small(cfg, n=20)
+    c["building_utube"]["aref_10yr_mg"] = 24.0
+    out = tmp_path / ID
+    run_study(ID, c, out)
+    cl = _claims(out)
+    assert cl["answer"]["verdict"] == "misses"
+    assert cl["answer"]["value"] == pytest.approx(13.5, abs=0.6)  # 20 samples
+    assert ("not the chain's design for these inputs in $C$ (design value 233 000 N/(m/s)², "
+            "simulated 279 000)") in cl["answer"]["text"]
+    assert "$f$ (rule" not in cl["answer"]["text"]  # mu unchanged: f = 0.98 is the rule
+    # reviewer, defect 5: the Fig. 6 excess at 24 milli-g is not claim (iii), which is the
+    # Fig. 4 gap at 13 milli-g
+    assert re.search(r"lies \d+ % above the linearised one at 24 milli-g \(Fig\. 6\); claim "
+                     r"\(iii\) is Fig\. 4's linearised-against-simulated gap, -1\d\.\d % at "
+                     r"13 milli-g", cl["next"]["text"]), cl["next"]["text"]
+    mu_req = 16 * 0.01**2 * ((24 / 10) ** 2 - 1) ** 2
+    assert f"{mu_req:.3g}" == "0.0363" and "$\\mu \\ge$ 0.0363 (now 0.02)" in cl["next"]["text"]
+    assert cl["summary"]["verdict"] == "misses"
+    # reviewer, defect 1: no verdict on the paper from the user's a_ref (it said C = 232 500
+    # "disagrees" with 279 000, fig6_margin "reproduced", "13 of 13 reproduced")
+    for cid in ("normalisation", "paper_fig6_margin", "paper_bases", "utube_tuning",
+                "s4_a_over_d"):
+        assert cl[cid]["verdict"] == "not applicable: inputs changed", cid
+        assert "`building_utube.aref_10yr_mg`" in cl[cid]["text"], cid
+        assert cl[cid]["value"] is None
+    # statements resting on Section 3 only are still evaluated at the source's inputs
+    assert cl["s3_xr_hat"]["verdict"] == "not reproduced"
+    assert cl["paper_fig4_iii"]["verdict"] != "not applicable: inputs changed"
+
+
+def test_answer_flags_both_off_design_parameters(cfg, tmp_path):
+    """Reviewer, defect 5: with mu = 0.03 the answer flagged C (design 454 000 against 279 000
+    simulated) but not f (rule 1/(1+mu) = 0.971 against 0.98 simulated): both now."""
+    c = _small(cfg, n=4)
+    c["building_utube"]["mu"] = 0.03
+    out = tmp_path / ID
+    run_study(ID, c, out)
+    text = _claims(out)["answer"]["text"]
+    assert f"{1 / 1.03:.3g}" == "0.971"
+    assert "$f$ (rule $1/(1+\\mu)$ = 0.971, simulated 0.98)" in text
+    assert "$C$ (design value 454 000 N/(m/s)², simulated 279 000)" in text
+
+
+def test_one_interval_rule_for_the_papers_claims(default_run):
+    """Reviewer, defect 4: fig4_i, ratio 1.13 +- 0.022 against '<= 1.15', reaches 1.152 and was
+    called reproduced; an interval that straddles the threshold cannot be decided."""
+    from vibreport.studies.tuned_mass_dampers.claims import decide
+
+    def le(x):
+        return x <= 1.15
+    assert decide((1.13, 0.022), le) is None
+    assert decide((1.13, 0.019), le) is True
+    assert decide((1.18, 0.02), le) is False
+    assert decide((0.10, 0.06), lambda x: 0.05 <= x <= 0.15) is None
+    assert decide((float("nan"), 0.1), le) is False
+    claims = pd.read_csv(default_run / "tables" / "paper_claims.csv").set_index("id")
+    r = claims.loc["fig4_i"]
+    assert r["sim_S"] == pytest.approx(1.13, abs=0.005) and r["sim_S"] + r["ci_S"] > 1.15
+    assert r["verdict"].startswith("cannot be decided on the sample-max basis (95 % interval)")
+    cl = _claims(default_run)
+    assert re.search(r"; (\w+, )*fig4_i(, \w+)* cannot be decided \(a 95 % interval straddles",
+                     cl["paper_bases"]["text"])
+    n = len(claims)
+    rep = int(claims["verdict"].str.startswith("reproduced").sum())
+    assert cl["paper_bases"]["verdict"] == f"{rep} of {n} reproduced" and rep < n

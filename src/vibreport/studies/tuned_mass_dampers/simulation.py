@@ -31,6 +31,7 @@ from vibreport.numerics.monte_carlo import (
     system_matrices,
 )
 from vibreport.numerics.random_vibration import band_variance
+from vibreport.progress import progress
 from vibreport.shards import shard_rows
 
 from .chain import Damper, damper_of, primary
@@ -79,6 +80,9 @@ class PointResult:
     batch_sd_a_mg: float
     peak_factor_x1: float
     peak_factor_xr: float
+    #: per-sample peak of Omega_O^2 |x1| (milli-g) and sigma of x1 (m), for paired comparisons
+    a_samples_mg: np.ndarray = field(default=None, repr=False, compare=False)
+    s1_samples_m: np.ndarray = field(default=None, repr=False, compare=False)
 
 
 def _rms_ci(sig: np.ndarray) -> tuple[float, float]:
@@ -118,6 +122,7 @@ def _point(case, damper_kind, label, param, aref, cal, sys: System, st: LaneStat
         batch_sd_a_mg=_batch_sd(a_s, batch) if cal == "sample_max" else float("nan"),
         peak_factor_x1=float(np.mean(mx1 / s1)),
         peak_factor_xr=float(np.mean(mxr / sr)) if np.all(sr > 0) else float("nan"),
+        a_samples_mg=np.asarray(a_s, dtype=float), s1_samples_m=np.asarray(s1, dtype=float),
     )
 
 
@@ -261,7 +266,8 @@ def run_case(inp: Inputs, case: str, stats: StatsProvider | None = None) -> Case
         for a in run.levels:
             run.points.append(_point(case, "none", "no TMD", 0.0, a, cal, sys, run.none_stats,
                                      all_s, run.scale_for(cal, a), batch))
-    for task, d in zip(case_tasks[1:], run.dampers, strict=True):
+    for task, d in progress(zip(case_tasks[1:], run.dampers, strict=True),
+                            f"tuned_mass_dampers Monte Carlo {case}", total=len(run.dampers)):
         st = stats(task, run)
         run.sample_steps += st.max_x1.size * run.grid.n_steps
         if d.kind == "linear":
@@ -361,7 +367,9 @@ def monte_carlo(inp: Inputs, lin: dict, shards: Path | None = None) -> MonteCarl
 
         stats = from_files(inp, Path(shards))
     runs = {case: run_case(inp, case, stats) for case in CASES}
-    scans = {name: run_scan(inp, name, runs[case], stats) for name, (case, _) in SCANS.items()}
+    scans = {name: run_scan(inp, name, runs[case], stats)
+             for name, (case, _) in progress(SCANS.items(), "tuned_mass_dampers scans",
+                                             total=len(SCANS))}
     halving = dt_halving(inp, runs["fig6"], float(inp.building_utube.aref_1000yr_mg))
     points = [p for r in runs.values() for p in r.points]
     table = pd.DataFrame([{
