@@ -31,7 +31,7 @@ central_difference:
     sweep_dt: [0.01, 0.02, 0.04, 0.05, 0.08, 0.0885, 0.09, 0.1]  # s
     stability_dt: [0.08, 0.088, 0.0885, 0.09, 0.095, 0.1, 0.12]  # s, long runs
     stability_t_end: 60.0                           # s; growth just above the limit is slow
-    steady_state_window: [10.0, 20.0]               # s, amplitude measured in this window
+    steady_state_window: auto                       # or [start, end] in s; auto: from each run's decay
   comparison_methods:
     newmark_average_acceleration: {gamma: 0.5, beta: 0.25}
   sdof_car:                                         # single-DOF free vibration, car values

@@ -98,11 +98,13 @@ properties:
             items: {$ref: "#/$defs/positive"}
           stability_t_end: {$ref: "#/$defs/positive", description: "length of the stability runs, s"}
           steady_state_window:
-            description: "[start, end] of the steady-state amplitude window, s"
-            type: array
-            minItems: 2
-            maxItems: 2
-            items: {$ref: "#/$defs/nonnegative"}
+            description: "[start, end] of the steady-state amplitude window, s; or auto: each run's window starts when its free part has decayed by 1e-6 (from the method's spectral radius) and spans 10 load periods"
+            oneOf:
+              - const: auto
+              - type: array
+                minItems: 2
+                maxItems: 2
+                items: {$ref: "#/$defs/nonnegative"}
       comparison_methods:
         description: "methods compared with central difference"
         type: object

@@ -41,8 +41,9 @@ BAD = [
     (("system", "C"), [[700.0, -2800.0], [-2000.0, 12300.0]], "system.C", "symmetric"),
     (("system", "K"), np.eye(3).tolist(), "system.K", "2x2"),
     (("system", "K"), [[-3000.0, 0.0], [0.0, 51000.0]], "system.K", "semidefinite"),
-    # a0 M + a1 C = 625*50 + 12.5*(-2500) = 0 at dt = 0.04 s: P is singular
-    (("system", "C"), [[-2500.0, 0.0], [0.0, 12300.0]], "cases[0].dt", "singular"),
+    # a negative damping (a0 M + a1 C = 0 at dt = 0.04 s would make P singular) is refused
+    # first: the response grows and has no steady state; with C >= 0, P is never singular
+    (("system", "C"), [[-2500.0, 0.0], [0.0, 12300.0]], "system.C", "semidefinite"),
     (("cases", 1, "dt"), 0.0, "cases[1].dt", "> 0"),
     (("cases", 1, "dt"), -0.05, "cases[1].dt", "> 0"),
     (("cases", 0, "t_end"), 0.01, "cases[0].t_end", ">= dt"),
@@ -53,6 +54,9 @@ BAD = [
     (("initial_conditions", "v0"), [0.0, 0.0, 0.0], "initial_conditions.v0", "2 entries"),
     (("checks", "steady_state_window"), [20.0, 10.0], "checks.steady_state_window", "period"),
     (("checks", "convergence_dt"), [0.9, 0.02, 0.01], "checks.convergence_dt[0]", "half"),
+    (("checks", "convergence_dt"), [0.09, 0.02, 0.01], "checks.convergence_dt[0]",
+     "stability limit"),
+    (("sdof_car", "dt"), [0.25, 0.01], "sdof_car.dt[0]", "stability limit"),
     (("checks", "stability_t_end"), 1.0, "checks.stability_t_end", "20 steps"),
     (("sdof_car", "dt"), [0.02, 1.5], "sdof_car.dt[1]", "t_end"),
 ]
@@ -186,10 +190,12 @@ def test_three_dof_user_system(cfg, tmp_path):
 def test_stiff_system_blows_up_without_crashing(cfg, tmp_path):
     """K x 100: dt_crit = 0.00885 s, so every configured step is unstable and the long runs
     overflow to inf. The run still finishes (no warnings: pytest turns them into errors),
-    marks the cases unstable and records failing convergence checks instead of raising."""
+    marks the cases unstable; the convergence steps, below the limit, still fit order 2."""
     cfg = _small(cfg)
     cfg["system"]["K"] = [[300000.0, -120000.0], [-120000.0, 5100000.0]]
     cfg["checks"]["stability_t_end"] = 60.0
+    # convergence steps must be below the limit (refused otherwise); halve them past 0.00885
+    cfg["checks"]["convergence_dt"] = [0.004, 0.002, 0.001, 0.0005]
     _run(cfg, tmp_path / P)
     root = tmp_path / P
     st = pd.read_csv(root / "tables" / "stability.csv")
@@ -199,5 +205,6 @@ def test_stiff_system_blows_up_without_crashing(cfg, tmp_path):
     # growth measured on the finite part of the run still equals rho
     np.testing.assert_allclose(lr.observed_growth_factor, lr.spectral_radius, rtol=1e-6)
     checks = pd.read_csv(root / "checks.csv").set_index("id")
-    assert not checks.loc["order_central_difference", "passed"]
+    assert checks.passed.all(), checks[~checks.passed]
+    assert checks.loc["order_central_difference", "computed"] == pytest.approx(2.0, abs=0.05)
     assert checks.loc["growth_dt_0.1", "passed"]

@@ -72,7 +72,8 @@ class Checks:
     sweep_dt: tuple[float, ...]
     stability_dt: tuple[float, ...]
     stability_t_end: float  #: s
-    steady_state_window: tuple[float, float]  #: s, [start, end]
+    #: s, [start, end]; None: ``auto``, each run's window from the decay of its free part
+    steady_state_window: tuple[float, float] | None
 
 
 @dataclass(frozen=True)
@@ -160,6 +161,40 @@ def _system(cfg: dict[str, Any]) -> System:
                   v0=np.array(ic["v0"], float))
 
 
+#: mirrors of the ``auto`` window rule in :mod:`.steady_state` (kept numpy-only here)
+STEADY_EPS, MAX_LEAD_STEPS, WINDOW_PERIODS, MIN_WINDOW_STEPS = 1e-6, 50_000, 10, 20
+
+
+def cd_spectral_radius(M: np.ndarray, C: np.ndarray, K: np.ndarray, dt: float) -> float:
+    """Spectral radius of the central-difference amplification matrix (numpy only)."""
+    n = M.shape[0]
+    P = M / dt**2 + C / (2 * dt)
+    T, R = K - 2 * M / dt**2, M / dt**2 - C / (2 * dt)
+    A = np.block([[-np.linalg.solve(P, T), -np.linalg.solve(P, R)],
+                  [np.eye(n), np.zeros((n, n))]])
+    return float(np.max(np.abs(np.linalg.eigvals(A))))
+
+
+def steady_steps(cfg: dict[str, Any], dt: float) -> int:
+    """Steps of one steady-state simulation at ``dt`` (configured or ``auto`` window).
+
+    ``auto``: until the free part has decayed by STEADY_EPS at the central-difference rate
+    (at most MAX_LEAD_STEPS; Newmark's free part decays at the physical rate, no slower
+    in practice), then WINDOW_PERIODS load periods.
+    """
+    w = cfg["checks"]["steady_state_window"]
+    omega = float(cfg["load"]["omega"])
+    if w != "auto":
+        return int(math.ceil(float(w[1]) / dt)) + 1
+    s = cfg["system"]
+    M, C, K = (np.array(s[k], float) for k in ("M", "C", "K"))
+    rho = cd_spectral_radius(M, C, K, dt)
+    n0 = (min(int(math.ceil(math.log(STEADY_EPS) / math.log(rho))), MAX_LEAD_STEPS)
+          if rho < 1.0 else MAX_LEAD_STEPS)
+    return max(n0, 0) + max(int(math.ceil(WINDOW_PERIODS * 2 * math.pi / omega / dt)),
+                            MIN_WINDOW_STEPS) + 1
+
+
 def costs(cfg: dict[str, Any]) -> list[Cost]:
     """Cost estimate of every size a user can set: time steps x DOF over all runs.
 
@@ -171,7 +206,6 @@ def costs(cfg: dict[str, Any]) -> list[Cost]:
     p, chk, car = KEY, cfg["checks"], cfg["sdof_car"]
     n = len(cfg["system"]["M"])
     t_conv = max(c["t_end"] for c in cfg["cases"])
-    t1 = chk["steady_state_window"][1]
 
     def steps(dts, t_end):
         return sum(t_end / dt + 1 for dt in dts)
@@ -183,7 +217,8 @@ def costs(cfg: dict[str, Any]) -> list[Cost]:
         Cost(f"{p}.checks.convergence_dt[{conv.index(min(conv))}]", min(conv),
              n * steps(conv, t_conv), "inverse"),
         Cost(f"{p}.checks.steady_state_window", chk["steady_state_window"],
-             2 * n * steps(sorted({*sweep, *(c["dt"] for c in cfg["cases"])}), t1)),
+             2 * n * sum(steady_steps(cfg, dt)
+                         for dt in sorted({*sweep, *(c["dt"] for c in cfg["cases"])}))),
         Cost(f"{p}.checks.stability_t_end", chk["stability_t_end"],
              n * steps(chk["stability_dt"], chk["stability_t_end"])),
         Cost(f"{p}.sdof_car.t_end", car["t_end"],
@@ -206,6 +241,9 @@ def parse(cfg: dict[str, Any]) -> Inputs:
     if np.linalg.eigvalsh(M).min() <= 0:
         raise ConfigError(f"{p}.system.M", s["M"], "must be positive definite")
     _symmetric(C, f"{p}.system.C", s["C"])
+    if np.linalg.eigvalsh(C).min() < -1e-12 * max(1.0, np.abs(C).max()):
+        raise ConfigError(f"{p}.system.C", s["C"], "must be positive semidefinite (a "
+                          "negative damping makes the response grow: no steady state)")
     _symmetric(K, f"{p}.system.K", s["K"])
     if np.linalg.eigvalsh(K).min() < -1e-12 * max(1.0, np.abs(K).max()):
         raise ConfigError(f"{p}.system.K", s["K"], "must be positive semidefinite")
@@ -239,6 +277,13 @@ def parse(cfg: dict[str, Any]) -> Inputs:
         if dt > t_conv / 2:
             raise ConfigError(f"{p}.checks.convergence_dt[{j}]", dt,
                               f"must be <= half the longest case ({t_conv} s)")
+    w2 = np.linalg.eigvals(np.linalg.solve(M, K)).real.max()
+    dt_crit = 2.0 / math.sqrt(w2) if w2 > 0 else math.inf
+    for j, dt in enumerate(chk["convergence_dt"]):
+        if not dt < dt_crit:
+            raise ConfigError(f"{p}.checks.convergence_dt[{j}]", dt,
+                              f"must be below the stability limit 2/omega_max = {dt_crit:.6g} s "
+                              "of the system (an order cannot be fitted to an unstable run)")
     for name, t_end in (("convergence_dt", t_conv), ("sweep_dt", t_conv),
                         ("stability_dt", chk["stability_t_end"])):
         for j, dt in enumerate(chk[name]):
@@ -248,21 +293,29 @@ def parse(cfg: dict[str, Any]) -> Inputs:
         if chk["stability_t_end"] < 20 * dt:
             raise ConfigError(f"{p}.checks.stability_t_end", chk["stability_t_end"],
                               f"must be >= 20 steps of stability_dt[{j}] = {dt} s")
-    t0, t1 = chk["steady_state_window"]
-    period = 2 * math.pi / sys_.omega
-    if not t1 - t0 >= period:
-        raise ConfigError(f"{p}.checks.steady_state_window", chk["steady_state_window"],
-                          f"must be [start, end] with end - start >= one load period "
-                          f"({period:.4g} s)")
-    if t1 / min(chk["sweep_dt"] + [c["dt"] for c in cfg["cases"]]) > MAX_STEPS:
-        raise ConfigError(f"{p}.checks.steady_state_window", chk["steady_state_window"],
-                          f"end / smallest dt must be <= {MAX_STEPS} steps")
+    window = None
+    if chk["steady_state_window"] != "auto":
+        t0, t1 = chk["steady_state_window"]
+        period = 2 * math.pi / sys_.omega
+        if not t1 - t0 >= period:
+            raise ConfigError(f"{p}.checks.steady_state_window", chk["steady_state_window"],
+                              f"must be [start, end] with end - start >= one load period "
+                              f"({period:.4g} s), or auto")
+        if t1 / min(chk["sweep_dt"] + [c["dt"] for c in cfg["cases"]]) > MAX_STEPS:
+            raise ConfigError(f"{p}.checks.steady_state_window", chk["steady_state_window"],
+                              f"end / smallest dt must be <= {MAX_STEPS} steps")
+        window = (float(t0), float(t1))
 
     car = cfg["sdof_car"]
+    dt_car = 2.0 / math.sqrt(car["k_spring"] / car["m"])
     for j, dt in enumerate(car["dt"]):
         _steps(dt, car["t_end"], f"{p}.sdof_car.dt[{j}]")
         if dt > car["t_end"] / 2:
             raise ConfigError(f"{p}.sdof_car.dt[{j}]", dt, "must be <= sdof_car.t_end / 2")
+        if not dt < dt_car:
+            raise ConfigError(f"{p}.sdof_car.dt[{j}]", dt,
+                              f"must be below the stability limit 2/omega_n = {dt_car:.6g} s of "
+                              "the car (an order cannot be fitted to an unstable run)")
     check_costs(costs(cfg), cfg["budget"]["max_points"], f"{p}.budget.max_points",
                 what="points")
 
@@ -274,7 +327,7 @@ def parse(cfg: dict[str, Any]) -> Inputs:
         cases=tuple(Case(str(c["id"]), float(c["dt"]), float(c["t_end"])) for c in cfg["cases"]),
         checks=Checks(floats(chk["convergence_dt"]), floats(chk["sweep_dt"]),
                       floats(chk["stability_dt"]), float(chk["stability_t_end"]),
-                      (float(t0), float(t1))),
+                      window),
         newmark=Newmark(gamma, beta),
         sdof_car=SdofCar(
             m=float(car["m"]), k_spring=float(car["k_spring"]), k_tyre=float(car["k_tyre"]),

@@ -63,10 +63,10 @@
   origin: assumed
   note: "study setting: long enough for the slow growth at dt = 0.09 s (e-folding 7.5 s) to show"
 - key: checks.steady_state_window
-  default: [10.0, 20.0]
+  default: auto
   unit: s
   origin: assumed
-  note: "study setting: the transient (slowest decay 1.125 1/s) is below 1e-5 by t = 10 s"
+  note: "study setting: auto = each simulation's window starts when its free part has decayed by 1e-6 at the method's per-step spectral radius (at most 50000 steps) and spans 10 load periods; [start, end] fixes it (the spec used 10-20 s)"
 - key: comparison_methods.newmark_average_acceleration
   default: {gamma: 0.5, beta: 0.25}
   unit: "-"

@@ -72,10 +72,14 @@ def execute(inp: Inputs, out) -> None:
               caption="Long-run displacements (textbook central difference).", show=False)
     out.table("energy", energy, caption="Discrete energy identity of central difference: "
               "stored energy, input work, dissipation and the residual (J).", show=False)
-    t0, t1 = chk.steady_state_window
     out.table("steady_state", ss_sim,
               caption="Steady-state amplitude per DOF: discrete closed form and simulated "
-                      f"(harmonic fit over {t0:g}-{t1:g} s), against the exact amplitude.")
+                      "(harmonic fit over the window of each row: "
+                      + ("configured" if chk.steady_state_window else
+                         "auto, from the decay per step of each method's free solution")
+                      + "), against the exact amplitude; error_bound_m is the transient left "
+                      "in the window times the fit's gain (the check's tolerance). A "
+                      "simulation whose transient cannot decay within the record is left out.")
     out.table("steady_state_curve", ss_curve, caption="Closed-form discrete amplitude ratios.",
               show=False)
     out.table("dt_sweep", sweep, caption="Time-step sweep: stability, max error on the "
@@ -95,7 +99,8 @@ def execute(inp: Inputs, out) -> None:
 
     # -- checks and figures
     checks.run_checks(out, s=s, runs=runs, ref=ref, conv=conv, orders=orders, vorders=vorders,
-                      long_runs=long_runs, energy_rel=energy_rel, ss_sim=ss_sim, car=car)
+                      long_runs=long_runs, energy_rel=energy_rel, ss_sim=ss_sim, car=car,
+                      vconv=vconv)
     figures.draw_all(out, runs=runs, ref=ref, source_applicable=r["source_applicable"],
                      conv=conv, orders=orders, stability_curve=curve, dt_crit=s.dt_crit,
                      long_runs=long_runs, energy=energy, ss_curve=ss_curve, ss_sim=ss_sim, fr=fr,

@@ -7,6 +7,8 @@ steady-state window) and the dt sweep behind the source's time-step claim.
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -26,12 +28,134 @@ from .model import (
     spectral_radius,
 )
 
+try:  # the frame's progress log (frame update); a plain loop until it is merged
+    from vibreport.progress import progress
+except ImportError:  # pragma: no cover
+    def progress(iterable, stage, total=None):
+        return iterable
+
+
+#: free part of the response left at the start of an ``auto`` window, relative to its size
+STEADY_EPS = 1e-6
+#: at most this many steps before an ``auto`` window (a free part that decays more slowly,
+#: just below the stability limit, is left partly in the window and widens the tolerance)
+MAX_LEAD_STEPS = 50_000
+#: load periods in an ``auto`` window (and at least MIN_WINDOW_STEPS steps)
+WINDOW_PERIODS = 10
+MIN_WINDOW_STEPS = 20
+#: a simulated amplitude is checked against the closed form only where the transient left in
+#: the window is bounded below this share of the largest steady amplitude; elsewhere the
+#: record cannot show the steady state within the budget and the row is left out
+MEASURABLE = 1e-2
+#: round-off floor of the fit, relative to the amplitude
+ROUNDOFF = 1e-8
+
+
+def newmark_amplification(M, C, K, dt: float, gamma: float, beta: float) -> np.ndarray:
+    """One-step map of Newmark-beta on the free state ``[x_n; v_n]``, shape ``(2n, 2n)``.
+
+    ``a_n = -M^-1 (C v_n + K x_n)``; ``(M + gamma dt C + beta dt^2 K) a_{n+1} =
+    -C (v_n + (1 - gamma) dt a_n) - K (x_n + dt v_n + (1/2 - beta) dt^2 a_n)``; then
+    ``x_{n+1}``, ``v_{n+1}`` from the Newmark updates. Its spectral radius is the per-step
+    decay of a free (transient) solution.
+    """
+    M, C, K = (np.asarray(A, float) for A in (M, C, K))
+    n = M.shape[0]
+    Minv = np.linalg.inv(M)
+    Keff = M + gamma * dt * C + beta * dt**2 * K
+    I, Z = np.eye(n), np.zeros((n, n))
+    X, V = np.hstack([I, Z]), np.hstack([Z, I])         # x_n, v_n of the state
+    A = -Minv @ (C @ V + K @ X)                          # a_n
+    A1 = -np.linalg.solve(Keff, C @ (V + (1 - gamma) * dt * A)
+                          + K @ (X + dt * V + (0.5 - beta) * dt**2 * A))
+    X1 = X + dt * V + dt**2 * ((0.5 - beta) * A + beta * A1)
+    V1 = V + dt * ((1 - gamma) * A + gamma * A1)
+    return np.vstack([X1, V1])
+
+
+def fit_gain(t: np.ndarray, omega: float) -> float:
+    """Bound on the amplitude error of :func:`harmonic_fit` per unit of max |perturbation|.
+
+    The fit is linear, ``coef = A^+ x``; a perturbation ``e`` with ``max |e_k| = 1``
+    changes the sine and cosine coefficients by at most the 1-norms of their rows of
+    ``A^+``, and the amplitude ``hypot(a, b)`` by at most the hypot of the two.
+    """
+    A = np.column_stack([np.sin(omega * t), np.cos(omega * t), np.ones_like(t)])
+    pinv = np.linalg.pinv(A)
+    return float(np.hypot(np.abs(pinv[0]).sum(), np.abs(pinv[1]).sum()))
+
+
+def steady_window(rho: float, dt: float, omega: float,
+                  window: tuple[float, float] | None) -> tuple[int, int]:
+    """Steps ``(n0, n1)`` of the fit window: configured, or ``auto`` from the decay ``rho``.
+
+    ``auto``: ``n0`` steps until the free part has decayed by ``STEADY_EPS`` at the rate
+    ``rho`` per step (at most ``MAX_LEAD_STEPS``), then ``WINDOW_PERIODS`` load periods.
+    """
+    if window is not None:
+        t0, t1 = window
+        return int(round(t0 / dt)), itg.n_steps_for(dt, t1)
+    if rho < 1.0:
+        n0 = min(int(math.ceil(math.log(STEADY_EPS) / math.log(rho))), MAX_LEAD_STEPS)
+    else:
+        n0 = MAX_LEAD_STEPS
+    n_win = max(int(math.ceil(WINDOW_PERIODS * 2 * math.pi / omega / dt)), MIN_WINDOW_STEPS)
+    return max(n0, 0), max(n0, 0) + n_win
+
+
+@dataclass(frozen=True)
+class SteadyFit:
+    """A simulated steady-state amplitude and its error bound (one method, one dt)."""
+
+    method: str
+    dt: float
+    rho: float  #: per-step decay of the free part
+    n0: int  #: first step of the window
+    n1: int  #: last step of the window
+    amplitude: np.ndarray  #: fitted amplitude per DOF, m
+    transient_left: float  #: bound on max |free part| in the window, m
+    gain: float  #: fit_gain of the window
+
+    @property
+    def tolerance(self) -> np.ndarray:
+        """Bound on |fitted - discrete steady amplitude| per DOF, m."""
+        return self.gain * self.transient_left + ROUNDOFF * np.abs(self.amplitude)
+
+
+def simulate_steady(sys_: System, method: str, dt: float, nm: Newmark,
+                    window: tuple[float, float] | None) -> SteadyFit:
+    """Run ``method`` at ``dt`` through the window and fit the amplitude; bound its error.
+
+    The recurrence's solution is its discrete steady state plus a free part that decays
+    by ``rho`` (the spectral radius of the method's amplification matrix) per step. The
+    free part at the start is at most ``max|x| + |X|``, bounded here by ``2 max|x|`` over
+    the record (independent of the closed form it is checked against), so in the window it
+    is at most ``2 max|x| rho^n0``; :func:`fit_gain` turns that into an amplitude bound.
+    """
+    if method == "central_difference":
+        rho = spectral_radius(sys_, dt)
+    else:
+        rho = itg.spectral_radius(newmark_amplification(sys_.M, sys_.C, sys_.K, dt,
+                                                        nm.gamma, nm.beta))
+    n0, n1 = steady_window(rho, dt, sys_.omega, window)
+    h = run_cd(sys_, dt, n1, "current") if method == "central_difference" else \
+        run_newmark(sys_, dt, n1, nm)
+    t, x = h.t[n0:], h.x[n0:]
+    e0 = 2.0 * float(np.max(np.abs(h.x)))
+    left = e0 * min(rho, 1.0) ** n0
+    return SteadyFit(method, dt, rho, n0, n1, harmonic_fit(t, x, sys_.omega), left,
+                     fit_gain(t, sys_.omega))
+
 
 def steady_state(sys_: System, ex: linear.HarmonicExact, chk: Checks, cases: tuple[Case, ...],
                  dt_crit: float, t_err: float, nm: Newmark):
-    """Closed-form and simulated steady-state amplitudes, the closed-form curve, the dt sweep."""
+    """Closed-form and simulated steady-state amplitudes, the closed-form curve, the dt sweep.
+
+    Simulated rows are kept only where the transient left in the window is bounded below
+    ``MEASURABLE`` of the largest amplitude (see :func:`simulate_steady`); each carries
+    its window, the decay rate and the error bound that the checks use as tolerance.
+    """
     X = np.abs(ex.steady_amplitude)
-    t0, t1 = chk.steady_state_window
 
     def closed(method, dt):
         f = (itg.central_difference_harmonic_amplitude if method == "central_difference"
@@ -40,22 +164,26 @@ def steady_state(sys_: System, ex: linear.HarmonicExact, chk: Checks, cases: tup
 
     rows = []
     sim_dts = sorted({float(c.dt) for c in cases} | {float(d) for d in chk.sweep_dt})
-    for dt in sim_dts:
-        n = itg.n_steps_for(dt, t1)
-        runs = {"central_difference": run_cd(sys_, dt, n, "current"),
-                "newmark_average": run_newmark(sys_, dt, n, nm)}
-        for method, h in runs.items():
-            stable = method != "central_difference" or spectral_radius(sys_, dt) <= 1 + STABLE_TOL
-            if not stable:  # no steady state: the closed form describes one never reached
-                continue
-            w = h.t >= t0 - 1e-12
-            bases = [("closed_form", closed(method, dt)),
-                     ("simulation", harmonic_fit(h.t[w], h.x[w], sys_.omega))]
-            for basis, amp in bases:
+    for dt in progress(sim_dts, "central_difference steady state", total=len(sim_dts)):
+        for method in ("central_difference", "newmark_average"):
+            if method == "central_difference" and spectral_radius(sys_, dt) > 1 + STABLE_TOL:
+                continue  # no steady state: the closed form describes one never reached
+            cf = closed(method, dt)
+            sim = simulate_steady(sys_, method, dt, nm, chk.steady_state_window)
+            bases = [("closed_form", cf, None)]
+            if sim.gain * sim.transient_left <= MEASURABLE * float(np.max(cf)):
+                bases.append(("simulation", sim.amplitude, sim))
+            for basis, amp, fit in bases:
                 for d in range(sys_.n):
-                    rows.append({"method": method, "dt_s": dt, "dof": d + 1, "basis": basis,
-                                 "amplitude_m": amp[d], "exact_amplitude_m": X[d],
-                                 "amplitude_ratio": amp[d] / X[d]})
+                    rows.append({
+                        "method": method, "dt_s": dt, "dof": d + 1, "basis": basis,
+                        "amplitude_m": amp[d], "exact_amplitude_m": X[d],
+                        "amplitude_ratio": amp[d] / X[d],
+                        "window_start_s": dt * fit.n0 if fit else 0.0,
+                        "window_end_s": dt * fit.n1 if fit else 0.0,
+                        "free_decay_per_step": fit.rho if fit else 0.0,
+                        "transient_left_bound_m": fit.transient_left if fit else 0.0,
+                        "error_bound_m": float(fit.tolerance[d]) if fit else 0.0})
     sim = pd.DataFrame(rows)
 
     dts = np.linspace(0.01, 0.999, 100) * dt_crit
