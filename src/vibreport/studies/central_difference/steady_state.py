@@ -310,3 +310,55 @@ def dt_for_steady_error(sys_: System, dt_crit: float, target: float = 0.01) -> f
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if err(mid) <= target else (lo, mid)
     return lo
+
+
+def floor_sig(x: float, digits: int) -> float:
+    """``x`` rounded DOWN to ``digits`` significant digits (a bound that stays a bound)."""
+    if x <= 0 or not math.isfinite(x):
+        return x
+    e = math.floor(math.log10(x)) - digits + 1
+    v = math.floor(x / 10.0**e) * 10.0**e
+    return float(f"{v:.{digits}g}")
+
+
+def error_band_below_resonance(sys_: System, omega_peak: float, dt: float, dof: int = 0,
+                               n_grid: int = 400) -> dict[str, Any]:
+    """Where below the x_dof resonance central difference under- and overestimates.
+
+    The steady amplitude error ``e(w) = |X_cd(w)| / |X(w)| - 1`` on ``(0, omega_peak)``
+    (a grid of ``n_grid`` load frequencies, each sign change refined by ``brentq``):
+    ``under`` the intervals with ``e < 0``, ``over`` those with ``e > 0``, with the extreme
+    error in each and where it occurs.
+    """
+    from scipy.optimize import brentq
+
+    def err(w: float) -> float:
+        return _amplitude(sys_, "central_difference", w, dt, dof) / _amplitude(
+            sys_, "exact", w, 0.0, dof) - 1.0
+
+    w = np.linspace(omega_peak * 1e-3, omega_peak, n_grid)
+    e = np.array([err(v) for v in w])
+    edges = [float(w[0])]
+    for i in range(len(w) - 1):
+        if np.sign(e[i]) != np.sign(e[i + 1]) and e[i] != 0:
+            edges.append(float(brentq(err, w[i], w[i + 1], xtol=1e-12)))
+    edges.append(float(w[-1]))
+    under, over = [], []
+    for lo, hi in zip(edges[:-1], edges[1:], strict=True):
+        m = (w >= lo) & (w <= hi)
+        if not m.any():
+            continue
+        mid = err(0.5 * (lo + hi))
+        k = int(np.argmax(np.abs(e[m])))
+        seg = {"from_rad_s": lo, "to_rad_s": hi, "extreme_error": float(e[m][k]),
+               "at_rad_s": float(w[m][k])}
+        (under if mid < 0 else over).append(seg)
+    return {"dt_s": dt, "dof": dof + 1, "omega_peak_rad_s": omega_peak, "under": under,
+            "over": over}
+
+
+def _amplitude(sys_: System, method: str, w: float, dt: float, dof: int) -> float:
+    M, C, K, F0 = sys_.M, sys_.C, sys_.K, sys_.F0
+    if method == "exact":
+        return float(np.abs(linear.harmonic_steady_state_amplitude(M, C, K, F0, w))[dof])
+    return float(np.abs(itg.central_difference_harmonic_amplitude(M, C, K, F0, w, dt))[dof])
