@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from . import checks, figures, model, sdof_car, source, stability, steady_state
+from . import checks, figures, model, sdof_car, source, stability, steady_state, verdicts
 from .inputs import Inputs
 
 
@@ -127,3 +127,4 @@ def execute(inp: Inputs, out) -> None:
     r["dt_for_1pct_steady_error_s"] = steady_state.dt_for_steady_error(sys_, s.dt_crit, 0.01)
     r["early_time"] = model.early_time(runs, s.exact)
     r["sdof"] = {q: v for q, v, _ in car.properties}
+    verdicts.make_claims(out, sys_, r, [c.id for c in s.cases], long_runs=long_runs, car=car)
