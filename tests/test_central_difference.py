@@ -34,32 +34,45 @@ def cd(default_results):
 
 
 def test_status_counts(cd):
-    """All final matrices, loads and Example 2 values reproduced; the hand slips are source errors."""
-    counts = cd["comparison"].status.value_counts().to_dict()
-    assert counts == {"reproduced": 135, "source_error": 11}
-    assert set(cd["comparison"].kind) == {"printed"}
-    x = cd["comparison"][cd["comparison"].id.str.contains(r"\.x\[")]
+    """All final matrices, loads and Example 2 values reproduced; every component that
+    carries a hand slip is a source error (issue 23: one rule for the t = 0.12 and 0.16
+    rows); the 16 structural zeros are kind ``structural``, counted apart."""
+    comp = cd["comparison"]
+    counts = comp.groupby(["kind", "status"]).size().to_dict()
+    assert counts == {("printed", "reproduced"): 109, ("printed", "source_error"): 21,
+                      ("structural", "reproduced"): 16}
+    zeros = comp[comp.source_value == 0]
+    assert set(zeros.kind) == {"structural"} and len(zeros) == 16
+    x = comp[comp.id.str.contains(r"\.x\[")]
     assert len(x) == 14
-    assert x.status.value_counts().to_dict() == {"reproduced": 11, "source_error": 3}
+    assert x.status.value_counts().to_dict() == {"reproduced": 9, "source_error": 5}
     assert set(x[x.status == "source_error"].id) == {
-        "ex1.t0.08.x[0]", "ex1.t0.12.x[0]", "ex1.t0.16.x[0]"}
-    errors = cd["comparison"][cd["comparison"].status == "source_error"]
+        "ex1.t0.08.x[0]", "ex1.t0.12.x[0]", "ex1.t0.12.x[1]", "ex1.t0.16.x[0]",
+        "ex1.t0.16.x[1]"}
+    errors = comp[comp.status == "source_error"]
     assert errors.note.str.startswith("source error: ").all()
     # the five slips are each named on the row that carries them first
     named = " ".join(errors.note)
     for slip in ("32150", "12500", "0.02680 for 0.02660", "1.4112 instead of 14.112", "3050.64"):
         assert slip in named, slip
+    # issue 23: the rows of t = 0.16 carry their slip consistently; x2 rows carry x2 notes
+    t16 = comp[comp.id.str.startswith("ex1.t0.16.") & ~comp.id.str.contains(r"\.F\[")]
+    assert set(t16.status) == {"source_error"}
+    for row in t16[t16.id.str.endswith("[1]")].itertuples():
+        assert "x2" in row.note.split("source error: ")[1][:60], row.id
 
 
 @pytest.mark.parametrize(("pid", "status", "rel"), [
     # rel = (computed - printed)/printed from the spec's recomputed values (4 digits)
-    ("ex1.aM[0,0]", "source_error", 31250 / 32150 - 1),
-    ("ex1.cM[1,1]", "source_error", 9.0),
+    ("ex1.aM_diag[0]", "source_error", 31250 / 32150 - 1),
+    ("ex1.cM_diag[1]", "source_error", 9.0),
     ("ex1.t0.08.x[0]", "source_error", 0.0266026 / 0.02680 - 1),
     ("ex1.t0.12.x[0]", "source_error", 0.0568320 / 0.05717 - 1),
-    ("ex1.t0.12.x[1]", "reproduced", 0.0117067 / 0.01176 - 1),
+    ("ex1.t0.12.x[1]", "source_error", 0.0117067 / 0.01176 - 1),
     ("ex1.t0.16.x[0]", "source_error", 0.0922242 / 0.09213 - 1),
-    ("ex1.t0.16.minus_Tx[1]", "reproduced", 934.492 / 938.844 - 1),
+    ("ex1.t0.16.minus_Tx[1]", "source_error", 934.492 / 938.844 - 1),
+    ("ex1.t0.16.F_minus_Tx[0]", "source_error", 3850.2016 / 3857.6755 - 1),
+    ("ex1.t0.16.Fhat[0]", "source_error", 3052.5437 / 3055.5255 - 1),
     ("ex1.t0.16.Rx[1]", "source_error", 412.012 / 418.7875 - 1),
     ("ex1.Pinv[1,1]", "reproduced", 5.38721 / 5.39 - 1),
     ("ex2.t0.15.x[0]", "reproduced", 0.0918900 / 0.09188 - 1),
@@ -326,8 +339,8 @@ def test_results_for_the_template(cd):
     np.testing.assert_allclose(sorted(r["state_eigenvalues_real"]),
                                [-132.266, -2.48303, -1.12536, -1.12536], rtol=5e-6)
     assert r["load_phase_lead_deg"]["example_1"] == pytest.approx(28.6, abs=0.05)
-    assert r["displacement_counts"]["reproduced"] == 11
-    assert r["displacement_counts"]["source_error"] == 3
+    assert r["displacement_counts"]["reproduced"] == 9
+    assert r["displacement_counts"]["source_error"] == 5
     assert r["source_applicable"] is True
 
 
@@ -356,9 +369,41 @@ def test_prose_renders_with_the_findings(cd, repo, fmt):
 
     prose = study_context("central_difference", 1, cd["out"].parent, repo / "templates")["prose"]
     text = " ".join(prose[fmt].values())
-    for phrase in ("0.0885061", "load at the new time", "It is not a physical effect",
+    for phrase in ("0.0885061", "load at the new time", "numerical error, not physics",
                    "+4.64 %", "-8.55 %", "ASSUMED mass", "0.02680 for 0.02660", "1.4112",
-                   "Missing pages"):
+                   "Missing pages",
+                   # issue 23: the advice's digits keep it true; the band below resonance
+                   "Δt ≤ 0.0188 s", "5.46-9.43 rad/s", "below 5.46 rad/s"):
         assert phrase in text, phrase
     if fmt == "html":
         assert "<math" in text and "$" not in prose["html"]["model"]
+
+
+def test_claims_issue_23(cd, default_config):
+    """Issue 23: the printed step keeps the 1 % statement true (0.019 s gives +1.02 %), and
+    central difference underestimates x1 below resonance only in a band (positive again
+    below 5.46 rad/s, +0.02 % at 2 rad/s)."""
+    from vibreport.numerics import integrators as itg
+    from vibreport.numerics import linear
+    from vibreport.studies.central_difference import inputs as cdin
+
+    claims = {c["id"]: c for c in cd["manifest"]["claims"]}
+    assert claims["step_advice"]["value"] == pytest.approx(0.0188, abs=1e-12)
+    assert claims["step_advice"]["verdict"] == "Δt ≤ 0.0188 s"
+    sys_ = cdin.parse(default_config["central_difference"]).system
+    if True:
+        X = np.abs(linear.harmonic_steady_state_amplitude(sys_.M, sys_.C, sys_.K, sys_.F0,
+                                                          sys_.omega))
+
+        def err(dt):
+            a = np.abs(itg.central_difference_harmonic_amplitude(sys_.M, sys_.C, sys_.K,
+                                                                 sys_.F0, sys_.omega, dt))
+            return np.max(np.abs(a / X - 1))
+
+        assert err(0.0188) <= 0.01 < err(0.019)
+    bands = cd["r"]["below_resonance_bands"]
+    b04 = next(b for b in bands if b["dt_s"] == 0.04)
+    assert b04["under"][0]["from_rad_s"] == pytest.approx(5.459, abs=2e-3)
+    assert b04["over"][0]["extreme_error"] > 0
+    assert all(c["about"] in ("inputs", "source") for c in claims.values())
+    assert {"summary", "stability", "step_advice", "below_resonance", "next"} <= set(claims)

@@ -184,7 +184,8 @@ def test_pages_state_the_rule_and_count_printed_rows_only(tmp_path, repo):
 
 
 @pytest.mark.parametrize(("study", "kinds", "printed_status"), [
-    ("central_difference", {"printed": 146}, {"reproduced": 135, "source_error": 11}),
+    ("central_difference", {"printed": 130, "structural": 16},
+     {"reproduced": 109, "source_error": 21}),
     ("tuned_mass_dampers", {"printed": 27, "statement": 9, "reconstructed": 9},
      {"reproduced": 18, "close": 6, "not_reproducible": 3}),
     ("feeder_bowl", {"printed": 6, "code": 19, "reconstructed": 5, "statement": 3},

@@ -20,15 +20,24 @@
   where: "p. 37, L1489-1515"
   depends_on: []
   note: ""
-- id: ex1.aM
-  quantity: "a M, Example 1"
+- id: ex1.aM_diag
+  quantity: "a M, Example 1, diagonal"
   unit: kg/s^2
-  value: [[32150, 0], [0, 62500]]
+  value: [32150, 62500]
   where: "p. 38, L1516-1530"
   depends_on: [system.M]
   note: "P and R use the correct 31250 (the slip is printed twice, L1524 for P and L1607 for R)."
   source_error:
-    "[0,0]": "a M[0,0] = 625 x 50 = 31250 is printed 32150 (a digit transposition)."
+    "[0]": "a M[0,0] = 625 x 50 = 31250 is printed 32150 (a digit transposition)."
+- id: ex1.aM_offdiag
+  kind: structural
+  quantity: "a M, Example 1, off-diagonal entries (zero because M is diagonal)"
+  unit: kg/s^2
+  value: [0, 0]
+  where: "p. 38, L1516-1530"
+  depends_on: [system.M]
+  abs_tol: 1.0e-12
+  note: "a structural zero of a diagonal mass matrix, trivially reproduced"
 - id: ex1.bC
   quantity: "b C, Example 1"
   unit: N/m
@@ -43,15 +52,23 @@
   where: "p. 38"
   depends_on: [system.M, system.C]
   note: ""
-- id: ex1.cM
-  quantity: "c M, Example 1"
+- id: ex1.cM_diag
+  quantity: "c M, Example 1, diagonal"
   unit: kg/s^2
-  value: [[62500, 0], [0, 12500]]
+  value: [62500, 12500]
   where: "p. 38, L1568-1590"
   depends_on: [system.M]
   note: "T uses the correct 125000, so nothing downstream is affected."
   source_error:
-    "[1,1]": "c M[1,1] = 1250 x 100 = 125000 is printed 12500 (a dropped zero)."
+    "[1]": "c M[1,1] = 1250 x 100 = 125000 is printed 12500 (a dropped zero)."
+- id: ex1.cM_offdiag
+  kind: structural
+  quantity: "c M, Example 1, off-diagonal entries (zero because M is diagonal)"
+  unit: kg/s^2
+  value: [0, 0]
+  where: "p. 38, L1568-1590"
+  depends_on: [system.M]
+  note: "a structural zero of a diagonal mass matrix, trivially reproduced"
 - id: ex1.T
   quantity: "stiffness matrix T = K - c M, Example 1"
   unit: N/m
@@ -67,19 +84,21 @@
   depends_on: [system.M, system.C]
   note: "the text on p. 35 prints R = ma + cb (a sign typo); the example uses a M - b C. The -91250 sign is lost in the OCR but used in the arithmetic."
 - id: ex1.x_start
+  kind: structural
   quantity: "starting value x(-dt) = x0 - dt v0 + d a0, Example 1"
   unit: m
   value: [0, 0]
   where: "p. 38, L1627"
   depends_on: [system, load, initial_conditions]
-  note: ""
+  note: "zero from rest with F(0) = 0: a structural zero, trivially reproduced"
 - id: ex1.acc0
+  kind: structural
   quantity: "initial acceleration a0 = M^-1 (F(0) - C v0 - K x0), Example 1"
   unit: m/s^2
   value: [0, 0]
   where: "p. 37"
   depends_on: [system, load, initial_conditions]
-  note: ""
+  note: "zero from rest with F(0) = 0: a structural zero, trivially reproduced"
 - id: ex1.detP_terms
   quantity: "terms P11 P22 and P12 P21 of det P, Example 1"
   unit: N^2/m^2
@@ -165,18 +184,20 @@
   value: [1601.428, 453.22]
   where: "p. 41"
   depends_on: [system, load, initial_conditions]
-  note: "x2 carries the same slip within rounding."
+  note: "Every component that carries a named slip is a source_error, whatever its deviation (the rule of this study)."
   source_error:
     "[0]": "carries the slip in x1(0.08) (0.02680 printed for 0.02660); this step's own arithmetic is right."
+    "[1]": "x2 carries the slip in x1(0.08) (0.02680 printed for 0.02660) through the coupling; this step's own arithmetic is right."
 - id: ex1.t0.12.F_minus_Tx
   quantity: "partial sum F(0.12) - T x(0.08), Example 1"
   unit: N
   value: [2100.1755, 652.719]
   where: "p. 41, L2050-2071"
   depends_on: [system, load, initial_conditions]
-  note: "x2 carries the same slip within rounding."
+  note: "Every component that carries a named slip is a source_error, whatever its deviation (the rule of this study)."
   source_error:
     "[0]": "carries the slip in x1(0.08) (0.02680 printed for 0.02660); this step's own arithmetic is right."
+    "[1]": "x2 carries the slip in x1(0.08) (0.02680 printed for 0.02660) through the coupling; this step's own arithmetic is right."
 - id: ex1.t0.12.Rx
   quantity: "R x(0.04) (subtracted), step to t = 0.12 s, Example 1"
   unit: N
@@ -190,18 +211,20 @@
   value: [1875.3455, 542.7965]
   where: "p. 41, L1949"
   depends_on: [system, load, initial_conditions]
-  note: "x2 carries the same slip within rounding."
+  note: "Every component that carries a named slip is a source_error, whatever its deviation (the rule of this study)."
   source_error:
     "[0]": "carries the slip in x1(0.08) (0.02680 printed for 0.02660); this step's own arithmetic is right."
+    "[1]": "x2 carries the slip in x1(0.08) (0.02680 printed for 0.02660) through the coupling; this step's own arithmetic is right."
 - id: ex1.t0.12.x
   quantity: "x(0.12), Example 1"
   unit: m
   value: [0.05717, 0.01176]
   where: "p. 41, L2086"
   depends_on: [system, load, initial_conditions]
-  note: "x2 (-0.45 %) carries the same slip, within 0.5 %."
+  note: "Every component that carries a named slip is a source_error, whatever its deviation (the rule of this study)."
   source_error:
     "[0]": "carries the slip in x1(0.08) (0.02680 printed for 0.02660); this step's own arithmetic is right."
+    "[1]": "x2 carries the slip in x1(0.08) (0.02680 printed for 0.02660) through the coupling; this step's own arithmetic is right."
 - id: ex1.t0.16.F
   quantity: "F(0.16), step to t = 0.16 s, Example 1"
   unit: N
@@ -215,43 +238,51 @@
   value: [3403.0262, 938.844]
   where: "p. 42, L2193"
   depends_on: [system, load, initial_conditions]
-  note: "the printed value is within 0.22 % of the correct one by accident: the slip lowers it toward the value without the earlier x1(0.08) slip."
+  note: "Every component that carries a named slip is a source_error, whatever its deviation (the rule of this study). The printed x1 component is within 0.22 % of the correct one by accident: the slip lowers it toward the value without the earlier x1(0.08) slip."
   source_error:
     "[0]": "1200 x 0.01176 entered as 1.4112 instead of 14.112 (59500 x 0.05717 + 1.4112 = 3403.026; the step's own arithmetic gives 3415.727)."
+    "[1]": "x2 = 1200 x 0.05717 + 74000 x 0.01176 = 938.844 is this step's own arithmetic (replay exact), but it carries the slip in x1(0.08) through x(0.12)."
 - id: ex1.t0.16.F_minus_Tx
   quantity: "partial sum F(0.16) - T x(0.12), Example 1"
   unit: N
   value: [3857.6755, 1120.7035]
   where: "p. 42"
   depends_on: [system, load, initial_conditions]
-  note: "F - T x carries the 1.4112-for-14.112 slip of -T x(0.12); within 0.5 % of the correct value by the same accident."
+  note: "Every component that carries a named slip is a source_error, whatever its deviation (the rule of this study)."
+  source_error:
+    "[0]": "carries the slip 1200 x 0.01176 entered as 1.4112 instead of 14.112 in -T x(0.12) (59500 x 0.05717 + 1.4112 = 3403.026; the step's own arithmetic gives 3415.727); within 0.5 % of the correct value by accident."
+    "[1]": "x2 carries the slip in x1(0.08) through x(0.12); this component's own arithmetic is right."
 - id: ex1.t0.16.Rx
   quantity: "R x(0.08) (subtracted), step to t = 0.16 s, Example 1"
   unit: N
   value: [802.15, 418.7875]
   where: "p. 42"
   depends_on: [system, load, initial_conditions]
-  note: ""
+  note: "Every component that carries a named slip is a source_error, whatever its deviation (the rule of this study)."
   source_error:
-    "[0]": "carries the slip in x(0.08) (0.02680 printed for 0.02660); this step's own arithmetic is right."
-    "[1]": "carries the slip in x1(0.08) (0.02680 printed for 0.02660); this step's own arithmetic is right."
+    "[0]": "carries the slip in x1(0.08) (0.02680 printed for 0.02660); this step's own arithmetic is right."
+    "[1]": "x2 = R[1,0] x1(0.08) + R[1,1] x2(0.08) carries the slip in x1(0.08) (0.02680 printed for 0.02660); this step's own arithmetic is right."
 - id: ex1.t0.16.Fhat
   quantity: "effective force F(0.16) - T x(0.12) - R x(0.08), Example 1"
   unit: N
   value: [3055.5255, 701.916]
   where: "p. 42"
   depends_on: [system, load, initial_conditions]
-  note: "within 0.5 % of the correct value by compensating errors (the x1(0.08) slip and the 1.4112 slip)."
+  note: "Every component that carries a named slip is a source_error, whatever its deviation (the rule of this study)."
+  source_error:
+    "[0]": "carries both the x1(0.08) slip and the 1.4112-for-14.112 slip of -T x(0.12), which compensate to within 0.5 % of the correct value."
+    "[1]": "x2 carries the slip in x1(0.08) through x(0.08) and x(0.12); this component's own arithmetic is right."
 - id: ex1.t0.16.x
   quantity: "x(0.16), Example 1"
   unit: m
   value: [0.09213, 0.01817]
   where: "p. 42, L2239"
   depends_on: [system, load, initial_conditions]
-  note: "the printed x1 is within 0.1 % of the correct value only because the errors cancel."
+  note: "Every component that carries a named slip is a source_error, whatever its deviation (the rule of this study). The printed x1 is within 0.1 % of the correct value only because the errors cancel."
+# ------------------------------------------------------------------ Example 2, dt = 0.05 s
   source_error:
     "[0]": "the x1 product line uses 3050.64 instead of the printed F-hat 3055.5255 (29.12 x 3050.64 + 4.71 x 701.916 = 92140.7e-6)."
-# ------------------------------------------------------------------ Example 2, dt = 0.05 s
+    "[1]": "x2 = 4.71 x 3055.5255 + 5.39 x 701.916 (e-6) is this step's own arithmetic, but it carries the x1(0.08) and 1.4112 slips through F-hat."
 - id: ex2.constants
   quantity: "integration constants a, b, c, d, Example 2"
   unit: "1/s^2, 1/s, 1/s^2, s^2"
@@ -259,13 +290,21 @@
   where: "p. 46, L2440-2462"
   depends_on: []
   note: ""
-- id: ex2.aM
-  quantity: "a M, Example 2"
+- id: ex2.aM_diag
+  quantity: "a M, Example 2, diagonal"
   unit: kg/s^2
-  value: [[20000, 0], [0, 40000]]
+  value: [20000, 40000]
   where: "p. 47"
   depends_on: [system.M]
   note: ""
+- id: ex2.aM_offdiag
+  kind: structural
+  quantity: "a M, Example 2, off-diagonal entries (zero because M is diagonal)"
+  unit: kg/s^2
+  value: [0, 0]
+  where: "p. 47"
+  depends_on: [system.M]
+  note: "a structural zero of a diagonal mass matrix, trivially reproduced"
 - id: ex2.bC
   quantity: "b C, Example 2"
   unit: N/m
@@ -280,13 +319,21 @@
   where: "p. 47, L2465"
   depends_on: [system.M, system.C]
   note: ""
-- id: ex2.cM
-  quantity: "c M, Example 2"
+- id: ex2.cM_diag
+  quantity: "c M, Example 2, diagonal"
   unit: kg/s^2
-  value: [[40000, 0], [0, 80000]]
+  value: [40000, 80000]
   where: "p. 47"
   depends_on: [system.M]
   note: ""
+- id: ex2.cM_offdiag
+  kind: structural
+  quantity: "c M, Example 2, off-diagonal entries (zero because M is diagonal)"
+  unit: kg/s^2
+  value: [0, 0]
+  where: "p. 47"
+  depends_on: [system.M]
+  note: "a structural zero of a diagonal mass matrix, trivially reproduced"
 - id: ex2.T
   quantity: "stiffness matrix T = K - c M, Example 2"
   unit: N/m
@@ -302,19 +349,21 @@
   depends_on: [system.M, system.C]
   note: ""
 - id: ex2.x_start
+  kind: structural
   quantity: "starting value x(-dt), Example 2"
   unit: m
   value: [0, 0]
   where: "p. 47, L2574"
   depends_on: [system, load, initial_conditions]
-  note: ""
+  note: "zero from rest with F(0) = 0: a structural zero, trivially reproduced"
 - id: ex2.acc0
+  kind: structural
   quantity: "initial acceleration a0, Example 2"
   unit: m/s^2
   value: [0, 0]
   where: "p. 46"
   depends_on: [system, load, initial_conditions]
-  note: ""
+  note: "zero from rest with F(0) = 0: a structural zero, trivially reproduced"
 - id: ex2.detP_terms
   quantity: "terms P11 P22 and P12 P21 of det P, Example 2"
   unit: N^2/m^2

@@ -28,7 +28,7 @@ SOURCE_FIGURES = {
     "example_2": ("Figure 3", "Displacement against time step of 0.05", "Time Steps", 0.05),
 }
 
-_PID = re.compile(r"^(ex\d)\.(?:t([0-9.]+)\.)?(\w+)$")
+_PID = re.compile(r"^(ex\d)\.(?:t([0-9.]+)\.)?(\w+(?:_(?:diag|offdiag))?)$")
 
 
 @dataclass(frozen=True)
@@ -42,7 +42,16 @@ class SourceChain:
     history: itg.TimeHistory
 
     def system_quantity(self, name: str) -> np.ndarray:
-        """A system-level printed quantity (``constants``, ``aM``, ``P``, ``detP`` ...)."""
+        """A system-level printed quantity (``constants``, ``aM``, ``P``, ``detP`` ...).
+
+        ``<name>_diag`` / ``<name>_offdiag``: the diagonal / the off-diagonal entries (row by
+        row) of a matrix quantity, so that structural zeros are an entry of their own.
+        """
+        for part in ("_diag", "_offdiag"):
+            if name.endswith(part):
+                A = self.system_quantity(name[: -len(part)])
+                mask = np.eye(A.shape[0], dtype=bool)
+                return A[mask] if part == "_diag" else A[~mask]
         c = self.consts
         if name == "detP_terms":
             P = c.P
