@@ -188,8 +188,8 @@ def test_pages_state_the_rule_and_count_printed_rows_only(tmp_path, repo):
      {"reproduced": 109, "source_error": 21}),
     ("tuned_mass_dampers", {"printed": 27, "statement": 9, "reconstructed": 9},
      {"reproduced": 18, "close": 6, "not_reproducible": 3}),
-    ("feeder_bowl", {"printed": 6, "code": 19, "reconstructed": 5, "statement": 3},
-     {"reproduced": 2, "close": 1, "not_reproducible": 3}),
+    ("feeder_bowl", {"printed": 4, "code": 19, "reconstructed": 6, "statement": 3, "input": 1},
+     {"reproduced": 1, "close": 1, "not_reproducible": 2}),
 ])
 def test_scorecard_of_the_landed_studies(study, kinds, printed_status, default_results):
     """What the cards count: printed rows only (issue: code values and OCR reconstructions

@@ -135,7 +135,8 @@ def worked_example(p: Params, set_a: tuple[int, int], set_b: tuple[int, int],
             "procedure": cal.method, "M0_N_m": cal.M0, "I_O_kg_m2": cal.I_O,
             "M0_error": cal.M0 / truth.M0 - 1, "I_O_error": cal.I_O / truth.I_O - 1,
             "error_gain_M0": gm, "error_gain_I_O": gi if key != "one_amplitude" else 0.0,
-            "chosen_set": pick.label if pick else "none",
+            "chosen_set": (pick.label + (" (above resonance)" if pick.above_resonance else ""))
+            if pick else "none",
             "theta_predicted_rad": pick.theta if pick else float("nan"),
             "theta_true_rad": true_pick.theta if true_pick else float("nan"),
             "true_within_limit": bool(true_pick and true_pick.within_limit),
@@ -145,7 +146,8 @@ def worked_example(p: Params, set_a: tuple[int, int], set_b: tuple[int, int],
     rows["truth"] = {
         "procedure": f"truth ({truth_label})", "M0_N_m": truth.M0, "I_O_kg_m2": truth.I_O,
         "M0_error": 0.0, "I_O_error": 0.0, "error_gain_M0": 0.0, "error_gain_I_O": 0.0,
-        "chosen_set": truth_res.best.label if truth_res.best else "none",
+        "chosen_set": (truth_res.best.label + (" (above resonance)" if truth_res.best.above_resonance
+                                               else "")) if truth_res.best else "none",
         "theta_predicted_rad": truth_res.best.theta if truth_res.best else float("nan"),
         "theta_true_rad": truth_res.best.theta if truth_res.best else float("nan"),
         "true_within_limit": bool(truth_res.best), "same_choice_as_truth": True}

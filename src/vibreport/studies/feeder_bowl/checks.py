@@ -167,7 +167,9 @@ def run_checks(out, *, inp: Inputs, p: Params, res: SearchResult,
     out.results["zeta_air_formulas_redesign_max"] = max(zetas)
     out.check("C10.air_negligible", f"largest amplitude change 1 - Theta_d/Theta of the three "
               f"air-damping formulas at {d.label} (zeta up to {max(zetas):.2g}) is below 1e-6",
-              0.0, dmax, 1e-6)
+              0.0, dmax, 1e-6,
+              pinned_to=["air_damping", "bowl", "plates", "configurations.redesign",
+                         "excitation", "assumed_not_from_source.air_density_kg_m3"])
     out.results["zeta_air_all_formulas_max"] = max(
         sdof.damping_ratio(p.I_O, c, s.k_eq)
         for c in air_damping_variants(inp, p.omega).values() for s in res.sets)
@@ -182,10 +184,11 @@ def run_checks(out, *, inp: Inputs, p: Params, res: SearchResult,
     wf_f = inp.excitation.forcing_waveform
     sol = integrate_eom(p, d.k_eq, 0.0, [0.0, 0.0], 0.1, waveform=wf_f)
     tt = np.linspace(0.0, 0.1, 2001)
-    dev = np.abs(sol.sol(tt)[0] - sdof.harmonic_response_from_rest(
-        p.I_O, 0.0, d.k_eq, p.M0, p.omega, tt, wf_f)).max()
+    ref = sdof.harmonic_response_from_rest(p.I_O, 0.0, d.k_eq, p.M0, p.omega, tt, wf_f)
+    dev = np.abs(sol.sol(tt)[0] - ref).max()
     out.check("C12.startup_closed_form", "undamped response from rest: closed form vs DOP853 "
-              "over 0.1 s, rad", 0.0, dev, 1e-9)
+              "over 0.1 s, rad (tolerance 1e-8 of the largest |theta|: the integrator's rtol "
+              "accumulated over the window)", 0.0, dev, 1e-8 * float(np.abs(ref).max()))
     # C13: elasticities that follow from the structure of eq. (14)
     out.check("C13.elasticity_M0", "d ln Theta / d ln F0 = 1", 1.0,
               elasticity(p, "amplitude", d.n_thick, d.n_thin), 1e-6, rel=True)

@@ -2,9 +2,18 @@
 
 from __future__ import annotations
 
-from . import checks, design, figures, responses, source, strength
+from . import calibration, checks, design, figures, responses, source, strength, verdicts
 from .inputs import Inputs
-from .model import amplitude_label, evaluate, params_of, search, set_summary
+from .model import (
+    air_damping_variants,
+    amplitude_label,
+    damping_reduction,
+    evaluate,
+    params_of,
+    search,
+    set_summary,
+)
+from vibreport.numerics import sdof
 
 
 def execute(inp: Inputs, out) -> None:
@@ -120,6 +129,27 @@ def execute(inp: Inputs, out) -> None:
         "states its own amplitude reading and M0; the rows are separate models, not to be "
         "combined)."), show=True)
 
+    # -- calibration: two measurements give M0 and I_O (worked example: the other inertia
+    # model as the truth, measured on the original set and the first trial's set)
+    o, one = confs["original"], confs["one_removed"]
+    other_inertia = 1.0 if p.inertia_factor != 1.0 else 0.5
+    truth_label = "thin-ring inertia" if other_inertia == 1.0 else "solid-disc inertia"
+    second = (one.n_thick, one.n_thin) if (one.n_thick, one.n_thin) != (o.n_thick, o.n_thin) \
+        else (max(o.n_thick - 1, 0), o.n_thin if o.n_thick > 1 else max(o.n_thin - 1, 1))
+    we = calibration.worked_example(p, (o.n_thick, o.n_thin), second, inp.search.n_thick,
+                                    inp.search.n_thin, other_inertia, truth_label,
+                                    asm.design_margin)
+    r["calibration"] = we.rows
+    out.table("calibration_example", we.table, caption=(
+        f"Calibration worked example: the {truth_label} taken as the truth, its amplitude and "
+        f"natural frequency of {we.measured.label} and the amplitude of {we.second.label} taken "
+        "as measurements; M0 and I_O from each procedure, the set the recalibrated search "
+        "picks, its predicted and its true amplitude. error_gain_*: the worst relative error of "
+        "the result per unit relative error of every measurement."), show=True)
+    zetas = [sdof.damping_ratio(p.I_O, c, chosen.k_eq)
+             for c in air_damping_variants(inp, p.omega).values()]
+    dmax_air = max(damping_reduction(chosen.beta, z) for z in zetas)
+
     # -- source, checks, figures
     source.compare_all(out, inp=inp, p=p, confs=confs, res=res, t=t_fig)
     checks.run_checks(out, inp=inp, p=p, res=res, confs=confs, t=t_fig)
@@ -128,3 +158,4 @@ def execute(inp: Inputs, out) -> None:
                      f_alt=asm.drive_frequency_alt_Hz, f_min=inp.frf.f_min_Hz,
                      f_max=inp.frf.f_max_Hz, design=chart, design_margin=asm.design_margin,
                      chosen=chosen, su=su, stress=stress, sy=sy, se=se, rb=rb)
+    verdicts.make_claims(out, p=p, r=r, chosen=chosen, we=we, dmax_air=dmax_air)

@@ -145,7 +145,7 @@
   value: 1.145221e+7
   where: "inferred: the redesign plus the three removed thick plates"
   depends_on: [plates.youngs_modulus_Pa, plates.length_m, plates.width_m, plates.boundary_condition, plates.types.thick.thickness_m, plates.types.thin.thickness_m, configurations.original]
-  note: "not printed: the original set is inferred as the redesign plus the three removed thick plates"
+  note: "not printed: the value under the original set inferred as the redesign plus the three removed thick plates (8+1)"
 - id: original.fn
   kind: reconstructed
   quantity: "natural frequency of the original set 8+1 (inferred)"
@@ -153,7 +153,7 @@
   value: 120.434
   where: "inferred: the redesign plus the three removed thick plates"
   depends_on: &wn_original [plates.youngs_modulus_Pa, plates.length_m, plates.width_m, plates.boundary_condition, plates.types.thick.thickness_m, plates.types.thin.thickness_m, configurations.original, bowl.radius_m, bowl.mass_kg, bowl.inertia_model]
-  note: "not printed: value under the inferred 8+1 set"
+  note: "not printed: the value under the inferred original set 8+1"
 - id: original.beta
   kind: reconstructed
   quantity: "frequency ratio of the original set 8+1 (inferred)"
@@ -161,14 +161,15 @@
   value: 0.498197
   where: "inferred: the redesign plus the three removed thick plates"
   depends_on: [plates.youngs_modulus_Pa, plates.length_m, plates.width_m, plates.boundary_condition, plates.types.thick.thickness_m, plates.types.thin.thickness_m, configurations.original, bowl.radius_m, bowl.mass_kg, bowl.inertia_model, excitation.frequency_Hz]
-  note: "not printed: value under the inferred 8+1 set"
+  note: "not printed: the value under the inferred original set 8+1"
 - id: original.theta
+  kind: reconstructed
   quantity: "steady amplitude of the original set (Fig. 3; text: 'currently [lost] rad')"
   unit: rad
   value: .nan
   where: "text p. 71; Fig. 3"
   depends_on: [plates.youngs_modulus_Pa, plates.length_m, plates.width_m, plates.boundary_condition, plates.types.thick.thickness_m, plates.types.thin.thickness_m, configurations.original, bowl.radius_m, bowl.mass_kg, bowl.inertia_model, excitation.frequency_Hz, excitation.amplitude, excitation.amplitude_kind]
-  note: "the number is lost in the OCR ('our total displacement is currently rad'); not reproducible from the text; the computed value is the one under the inferred 8+1 set"
+  note: "not printed legibly: the number is lost in the OCR ('our total displacement is currently rad'), so there is no source value; ours is the reconstruction under the inferred original set 8+1"
 - id: one_removed.theta
   kind: reconstructed
   quantity: "steady amplitude with one thick plate removed, 7+1 (first trial)"
@@ -176,7 +177,7 @@
   value: 0.0529330
   where: "text p. 71 (no number printed)"
   depends_on: [plates.youngs_modulus_Pa, plates.length_m, plates.width_m, plates.boundary_condition, plates.types.thick.thickness_m, plates.types.thin.thickness_m, configurations.one_removed, bowl.radius_m, bowl.mass_kg, bowl.inertia_model, excitation.frequency_Hz, excitation.amplitude, excitation.amplitude_kind]
-  note: "inferred: the value under the inferred 8+1 original minus one thick plate"
+  note: "not printed: the value under the inferred original set 8+1 minus one thick plate (the text's first trial)"
 - id: one_removed.fn
   kind: reconstructed
   quantity: "natural frequency with one thick plate removed, 7+1"
@@ -184,8 +185,9 @@
   value: 112.948
   where: "text p. 71 (no number printed)"
   depends_on: [plates.youngs_modulus_Pa, plates.length_m, plates.width_m, plates.boundary_condition, plates.types.thick.thickness_m, plates.types.thin.thickness_m, configurations.one_removed, bowl.radius_m, bowl.mass_kg, bowl.inertia_model]
-  note: "inferred, as one_removed.theta"
+  note: "not printed: the value under the inferred original set 8+1 minus one thick plate (the text's first trial)"
 - id: claim.one_third.stiffness
+  printed_as: "1/3"
   quantity: "'only 1/3 of the total desired change', read as the share of the stiffness change to 0.09 rad given by one thick plate"
   unit: "-"
   value: 0.3333333333333333
@@ -193,6 +195,7 @@
   depends_on: &chain_all [plates.youngs_modulus_Pa, plates.length_m, plates.width_m, plates.boundary_condition, plates.types.thick.thickness_m, plates.types.thin.thickness_m, configurations.original, configurations.one_removed, bowl.radius_m, bowl.mass_kg, bowl.inertia_model, excitation.frequency_Hz, excitation.amplitude, excitation.amplitude_kind, constraint.theta_max_rad]
   note: "stiffness reading: one thick plate supplies k1/dk_needed = 0.317 of the stiffness change that gives 0.09 rad exactly; this is 5.02 % below 1/3, just outside the 5 % band of 'close'. It fits the text's own logic '1/3 per plate, therefore three plates' (three plates give 95.0 % of the change)."
 - id: claim.one_third.displacement
+  printed_as: "1/3"
   quantity: "'only 1/3 of the total desired change in maximum displacement', read as the share of the change in Theta to 0.09 rad"
   unit: "-"
   value: 0.3333333333333333
@@ -230,12 +233,13 @@
   depends_on: [plates.youngs_modulus_Pa, plates.length_m, plates.width_m, plates.boundary_condition, plates.types.thick.thickness_m, plates.types.thin.thickness_m, configurations.redesign, bowl.radius_m, bowl.mass_kg, bowl.inertia_model, excitation.frequency_Hz, excitation.amplitude, excitation.amplitude_kind, assumed_not_from_source.yield_strength_Pa]
   note: "not supported: the source has no stress model; sigma = 3 E t1 R Theta / (2 l^2) = 3104 MPa, about 12 times an assumed 250 MPa yield (mild steel, not from the source)"
 - id: theta_max
+  kind: input
   quantity: "allowed angular amplitude (electromagnet-bowl gap)"
   unit: rad
   value: 0.09
   where: "text p. 71"
   depends_on: [constraint.theta_max_rad]
-  note: "stated; physically doubtful: the rim travel R theta_max = 20.6 mm is about 20 times a typical magnet gap, and the code's unused x = 0.001 m would give 0.00437 rad"
+  note: "an input echoed back (the study's constraint.theta_max_rad), not a reproduction. Stated; physically doubtful: the rim travel R theta_max = 20.6 mm is about 20 times a typical magnet gap, and the code's unused x = 0.001 m would give 0.00437 rad"
 - id: fig.t_end
   kind: code
   quantity: "end of the time window of Figs. 3/4"

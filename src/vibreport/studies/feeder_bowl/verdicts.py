@@ -1,0 +1,206 @@
+"""feeder_bowl verdicts: every conclusion of the page as a computed ``out.claim``.
+
+Written from the results of this run; statements about the source document carry
+``about="source"`` and are made only while the inputs they rest on are the source's.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from .calibration import WorkedExample
+from .model import Params, PlateSet
+
+
+def _pct(x: float, n: int = 1) -> str:
+    return f"{100 * x:.{n}f} %"
+
+
+def make_claims(out, *, p: Params, r: dict[str, Any], chosen: PlateSet,
+                we: WorkedExample, dmax_air: float) -> None:
+    """Record every claim of the page."""
+    red, orig = r["redesign"], r["original"]
+    st = r["stress"]
+    src_red = not out.depends_changed(out.printed["redesign.theta"].get("depends_on"))
+    n_sets, n_feas = r["n_sets"], r["n_feasible"]
+    best = r["best"]
+
+    # -- the answer
+    if best and r["best_is_redesign"]:
+        verdict, what = "best feasible set", (f"the best feasible set of the {n_sets} in the "
+                                              "inventory")
+    elif red["within_limit"]:
+        verdict, what = "feasible, not the best", (f"within the limit but not the best set "
+                                                   f"({best['label']}, $\\Theta$ = "
+                                                   f"{best['theta_rad']:.3g} rad)")
+    else:
+        verdict, what = "over the limit", "over the limit"
+    out.claim("answer", f"Under the configured model the redesign **{red['label']}** "
+              f"({red['n_thick']} thick plates and {red['n_thin']} thin) is {what}: $\\Theta$ = "
+              f"{red['theta_rad']:.3g} rad, a margin of {_pct(red['margin'])} to the "
+              f"{p.theta_max:g} rad limit. That margin rests on the drive moment $M_0$ = "
+              f"{p.M0:.5g} N·m and the inertia $I_O$ = {p.I_O:.4g} kg·m², neither of them "
+              "measured.", verdict=verdict, value=red["theta_rad"], unit="rad",
+              evidence=["table:configurations", "figure:design_chart"])
+
+    # -- what does not depend on M0: the yield amplitude against the limit
+    ty = st["thick_yield_theta_rad"] if chosen.n_thick else st["thin_yield_theta_rad"]
+    ratio = p.theta_max / ty
+    beyond = ratio > 1
+    sig = chosen.stress_max / 1e6
+    out.claim("yield", "What does not depend on $M_0$: a "
+              + ("thick" if chosen.n_thick else "thin") + f" plate yields at $\\theta$ = "
+              f"{ty:.2g} rad, so the {p.theta_max:g} rad limit is {ratio:.3g} times "
+              + ("beyond" if beyond else "within") + f" yield ({chosen.label}: {sig:.4g} MPa "
+              f"against an assumed {st['yield_MPa']:.3g} MPa). "
+              + ("Plates that reach the limit amplitude yield; the target, not only the plate "
+                 "count, has to change." if beyond else
+                 "Plates that reach the limit amplitude stay below yield."),
+              verdict="limit beyond yield" if beyond else "limit within yield", value=ratio,
+              evidence=["table:plate_stress", "figure:plate_stress"])
+
+    # -- statements about the source (only with its inputs)
+    if src_red:
+        out.claim("source_exactly", f"\"Exactly 0.09 rad\" is {red['theta_rad']:.3g} rad in the "
+                  f"source's own code, {100 * abs(red['theta_rad'] / 0.09 - 1):.1f} % "
+                  + ("below" if red["theta_rad"] < 0.09 else "above") + " it, and the script as printed "
+                  "does not run (it assigns `Theta` and uses `theta`).",
+                  verdict=f"{100 * (red['theta_rad'] / 0.09 - 1):+.1f} %",
+                  value=red["theta_rad"], unit="rad", evidence=["figure:fig4"], about="source")
+        fos = st["chosen_thick_MPa"] / st["yield_MPa"]
+        out.claim("source_no_damage", "\"Without causing damage to the spring\" is "
+                  + ("not supported" if fos > 1 else "supported") + f": the thick plates of "
+                  f"{red['label']} would carry {fos:.3g} times the assumed yield stress.",
+                  verdict="not supported" if fos > 1 else "supported", value=fos,
+                  evidence=["table:plate_stress"], about="source")
+    decay = r["air_damping"]["source_code"]["decay_time_s"]
+    days = decay / 86400
+    out.claim("source_transient", "\"The particular solution dominates\" "
+              + ("does not follow" if decay > 60 else "follows") + " from the source's own air "
+              f"damping: the start-up transient decays with a time constant of {decay:.3g} s "
+              f"({days:.3g} days), and the start-up peak reaches about $2\\Theta$.",
+              verdict="does not follow" if decay > 60 else "follows", value=decay, unit="s",
+              evidence=["table:air_damping"],
+              about="inputs" if out.depends_changed(
+                  out.printed["claim.transient_ignored"].get("depends_on")) else "source")
+
+    # -- next: two measurements, the formula, and the worked example
+    rows = we.rows
+    one, af, two, tr = (rows["one_amplitude"], rows["amplitude_and_frequency"],
+                        rows["two_amplitudes"], rows["truth"])
+    a, b = we.measured, we.second
+    ok_two = two["same_choice_as_truth"] and af["same_choice_as_truth"]
+    out.claim("next", "One amplitude cannot calibrate the model: $1/\\Theta = (k_T R^2 - "
+              "I_O\\omega^2)/M_0$ has two unknowns, $M_0$ and $I_O$. Measure two things on the "
+              f"existing bowl: either (1) the amplitude $\\Theta_a$ of the {a.label} set at the "
+              "drive and its natural frequency $f_a$ (a tap or ring-down test with the magnet "
+              "off), which give $I_O = k_a/(2\\pi f_a)^2$ and $M_0 = \\Theta_a\\,|k_a - I_O"
+              "\\omega^2|$; or (2) the amplitudes of two plate sets on the same side of "
+              f"resonance, here {a.label} and {b.label}, which give $M_0 = (k_a - k_b)/"
+              "(1/\\Theta_a - 1/\\Theta_b)$ and $I_O = (k_a - M_0/\\Theta_a)/\\omega^2$ "
+              "($k = k_T R^2$). Then rerun the search with these $M_0$ and $I_O$ and take the "
+              "largest amplitude within the limit. Worked example, with the "
+              f"{we.truth_label} as the truth: the measured $\\Theta_a$ = {a.theta:.3g} rad "
+              f"calibrates $M_0$ to {one['M0_N_m']:.5g} N·m under the configured inertia, "
+              f"which picks {one['chosen_set']} (predicted {one['theta_predicted_rad']:.3g} rad, "
+              f"true {one['theta_true_rad']:.3g} rad, "
+              + ("within" if one["true_within_limit"] else "over") + " the limit); procedure "
+              f"(1) recovers $M_0$ = {af['M0_N_m']:.5g} N·m and $I_O$ = {af['I_O_kg_m2']:.4g} "
+              f"kg·m² and picks {af['chosen_set']}, procedure (2) picks {two['chosen_set']}, "
+              f"the truth's choice is {tr['chosen_set']}. A 1 % error in each measurement "
+              f"moves $M_0$ by up to {af['error_gain_M0']:.2g} % with (1) and "
+              f"{two['error_gain_M0']:.2g} % with (2): take the second set far from the first "
+              "in stiffness, and set the target from the plate stress, not only from the "
+              "magnet gap.",
+              verdict="two measurements needed" if ok_two else "calibration ambiguous",
+              value=two["M0_N_m"], unit="N m", evidence=["table:calibration_example"])
+
+    # -- discussion verdicts
+    if best:
+        out.claim("search", f"Of the {n_sets} plate sets, {n_feas} keep the steady amplitude "
+                  f"within the limit; the largest feasible amplitude is **{best['label']}** "
+                  f"($\\Theta$ = {best['theta_rad']:.4g} rad, margin {_pct(best['margin'])})"
+                  + (", the source's redesign: under the configured model its choice is the "
+                     "best in the inventory." if r["best_is_redesign"] else
+                     f", not the source's redesign {red['label']}."),
+                  verdict="redesign is best" if r["best_is_redesign"] else "redesign not best",
+                  value=best["theta_rad"], unit="rad",
+                  evidence=["table:configurations", "figure:design_chart"])
+    else:
+        out.claim("search", f"None of the {n_sets} plate sets keeps the steady amplitude within "
+                  "the limit.", verdict="no feasible set", value=0.0,
+                  evidence=["table:configurations"])
+    mc = r["plausibility"]["mass_controlled_theta_rad"]
+    out.claim("above_resonance", "Above resonance $\\Theta > M_0/(I_O\\omega^2)$ = "
+              f"{mc:.4g} rad (the mass-controlled limit), "
+              + (f"above the {p.theta_max:g} rad limit, so no set above resonance can be "
+                 "feasible." if mc > p.theta_max else
+                 f"below the {p.theta_max:g} rad limit, so sets above resonance can be "
+                 "feasible (a start-up then passes through resonance)."),
+              verdict="none feasible above resonance" if mc > p.theta_max else
+              "feasible above resonance possible", value=mc, unit="rad",
+              evidence=["figure:design_chart"])
+    out.claim("damping", f"The largest amplitude change from air damping over the three "
+              f"formulas is {dmax_air:.2g} at {chosen.label}: \"damping negligible\" "
+              + ("holds" if dmax_air < 1e-6 else "does not hold") + " for every formula.",
+              verdict="negligible" if dmax_air < 1e-6 else "not negligible", value=dmax_air,
+              evidence=["table:air_damping", "table:damped_amplitudes"])
+    su = r["startup"]
+    pk = su["peaks"][-1]
+    exceeds = pk["peak_rad"] > p.theta_max
+    out.claim("startup", f"Started from rest, {su['set']} peaks at {pk['peak_rad']:.4g} rad with "
+              f"an assumed $\\zeta$ = {pk['zeta']:.2g} (undamped bound $2\\Theta$ = "
+              f"{su['bound_cos_rad']:.4g} rad): the gap limit is "
+              + ("exceeded during start-up unless the drive ramps up (soft start)."
+                 if exceeds else "kept during start-up."),
+              verdict="exceeded at start-up" if exceeds else "kept at start-up",
+              value=pk["peak_rad"], unit="rad", evidence=["figure:startup", "table:startup_peaks"])
+    v = r["variants"]
+    survives = [k for k in ("amplitude", "boundary", "inertia")
+                if k in v and v[k]["redesign_is_best"]]
+    out.claim("variants", "The source's ambiguities change the answer: the best set is "
+              f"{v['amplitude']['best_set']} with the {v['amplitude']['variant']}, "
+              f"{v['boundary']['best_set']} with {v['boundary']['variant']}"
+              + (f" and {v['inertia']['best_set']} with the {v['inertia']['variant']}"
+                 if "inertia" in v else "")
+              + f"; the redesign {red['label']} stays the best in "
+              + (f"{len(survives)} of these variants." if survives else "none of them."),
+              verdict=f"redesign best in {len(survives)} of {3 if 'inertia' in v else 2}",
+              value=len(survives), evidence=["table:variants"])
+    # -- "1/3" (about the source, with its inputs)
+    if not out.depends_changed(out.printed["claim.one_third.stiffness"].get("depends_on")):
+        sk, sd = r["share_stiffness_one_plate"], r["share_displacement_one_plate"]
+        s3 = r["share_displacement_of_three"]
+        out.claim("one_third", f"Read as stiffness, removing one thick plate supplies {sk:.3g} "
+                  "of the change needed to reach the limit from the inferred original "
+                  f"({100 * abs(sk * 3 - 1):.2f} % {'below' if sk < 1 / 3 else 'above'} 1/3), "
+                  "which fits the text's reasoning \"1/3 per plate, therefore three plates\"; "
+                  f"read as displacement it is {sd:.3g}. Because $1/\Theta$ is linear in the "
+                  "plate count, the first plate's share of a three-plate change in $\Theta$ is "
+                  + (f"{s3:.3g}, below 1/3, " if math.isfinite(s3) else "below 1/3 ")
+                  + "so the displacement reading cannot hold together with \"three plates "
+                  "give exactly 0.09\".", verdict="stiffness reading fits",
+                  value=sk, evidence=["table:derived_chain"], about="source")
+    rb = r["robustness"]
+    el = rb["elasticities"]
+    worst = max(el, key=lambda k: abs(el[k]))
+    use_up = chosen.margin > 0 and abs(el[worst]) * 0.01 >= chosen.margin
+    out.claim("robustness", f"The amplitude of {rb['set']} is most sensitive to the "
+              f"{worst} (elasticity {el[worst]:.3g}): a 1 % error in it changes $\Theta$ by "
+              f"{abs(el[worst]):.3g} %, "
+              + ("more than" if use_up else "less than") + f" the margin of "
+              f"{_pct(chosen.margin)}; the assumed ±{rb['tol_mm']:.2g} mm thickness tolerance "
+              f"moves $\Theta$ between {rb['theta_tol_low_rad']:.3g} and "
+              f"{rb['theta_tol_high_rad']:.3g} rad, "
+              + ("beyond" if max(rb["theta_tol_high_rad"], rb["theta_tol_low_rad"])
+                 > p.theta_max else "within") + " the limit.",
+              verdict="margin used up by 1 %" if use_up else "margin holds 1 %",
+              value=el[worst], evidence=["table:sensitivity", "figure:sensitivity"])
+    out.claim("summary", f"Of {n_sets} plate sets, {n_feas} stay within the {p.theta_max:g} rad "
+              "limit" + (f" and {best['label']} gives the largest amplitude" if best else "")
+              + f"; but $M_0$ and $I_O$ are unmeasured, and a plate yields at {ty:.2g} rad: "
+              "calibrate with two measurements and set the target from the plate stress.",
+              verdict=best["label"] if best else "no feasible set",
+              value=best["theta_rad"] if best else None, unit="rad",
+              evidence=["table:configurations"])
