@@ -279,7 +279,8 @@ class _Out:
         self.results = dict(results)
         self.rows = []
 
-    def check(self, cid, description, expected, computed, tolerance, *, rel=False):
+    def check(self, cid, description, expected, computed, tolerance, *, rel=False,
+              pinned_to=None):
         bound = tolerance * abs(expected) if rel else tolerance
         self.rows.append((cid, abs(computed - expected) <= bound, expected, computed))
         return self.rows[-1][1]
@@ -369,3 +370,31 @@ def test_assumed_endurance_limit_follows_from_the_assumed_ultimate_strength():
 
     # spec 3: 0.5 Su k_a with k_a = 57.7 Su^-0.718 at Su = 400 MPa gives about 156 MPa
     assert marin_endurance_hot_rolled(4.0e8) / 1e6 == pytest.approx(156.29, abs=5e-3)
+
+
+def test_calibration_formulas_recover_the_truth(p):
+    """M0 and I_O from (amplitude, natural frequency) and from two amplitudes, exactly; the
+    disc-calibrated single amplitude of the issue: 0.0664 rad -> 5+1 predicted 0.128 rad,
+    truth 0.235 rad."""
+    import dataclasses
+
+    from vibreport.studies.feeder_bowl import calibration as cal
+
+    truth = dataclasses.replace(p, inertia_factor=1.0)  # thin ring
+    a, b = fbm.evaluate(truth, 8, 1), fbm.evaluate(truth, 7, 1)
+    assert a.theta == pytest.approx(0.0664, abs=5e-5)
+    c1 = cal.from_amplitude_and_frequency(a.k_eq, a.theta, a.f_n, p.omega)
+    c2 = cal.from_two_amplitudes(a.k_eq, a.theta, b.k_eq, b.theta, p.omega)
+    for c in (c1, c2):
+        assert c.M0 == pytest.approx(truth.M0, rel=1e-12)
+        assert c.I_O == pytest.approx(truth.I_O, rel=1e-12)
+    c0 = cal.from_one_amplitude(a.k_eq, a.theta, p.I_O, p.omega)
+    q = cal.params_with(p, c0.M0, c0.I_O)
+    assert fbm.evaluate(q, 5, 1).theta == pytest.approx(0.128, abs=5e-4)
+    assert fbm.evaluate(truth, 5, 1).theta == pytest.approx(0.235, abs=5e-4)
+    # above resonance the sign flips: two sets above resonance still recover the truth
+    hi = dataclasses.replace(truth, f=300.0)
+    a, b = fbm.evaluate(hi, 3, 0), fbm.evaluate(hi, 2, 0)
+    assert a.above_resonance and b.above_resonance
+    c = cal.from_two_amplitudes(a.k_eq, a.theta, b.k_eq, b.theta, hi.omega, above_resonance=True)
+    assert c.M0 == pytest.approx(hi.M0, rel=1e-10) and c.I_O == pytest.approx(hi.I_O, rel=1e-10)

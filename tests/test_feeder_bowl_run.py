@@ -77,9 +77,13 @@ def test_report_section_renders(outdir, tmp_path):
     build_report(studies=["feeder_bowl"], results_dir=outdir.parent, out_dir=tmp_path / "report",
                  template_dir=ROOT / "templates", config={})
     md = (tmp_path / "report" / "report.md").read_text(encoding="utf-8")
-    assert "The set with the largest feasible amplitude is **5+1**" in md
-    assert "exactly the source's redesign" in md
+    assert "the largest feasible amplitude is **5+1**" in md
+    assert "the source's redesign: under the configured model its choice is the best" in md
     assert "None" not in md
+    # issue 23: the advice needs two measurements, with the formula and the worked example
+    assert "One amplitude cannot calibrate the model" in md
+    assert "picks 7+0 (predicted 0.0838 rad, true 0.0964 rad, over the limit)" in md
+    assert "Plates sized for that amplitude break" not in md and "is optimal" not in md
     html = (tmp_path / "report" / "feeder_bowl.html").read_text(encoding="utf-8")
     assert html.count('class="equation"') == 4
 
@@ -123,3 +127,18 @@ def test_changed_inputs_run_and_every_check_still_passes(cfg, tmp_path, case):
     run_study("feeder_bowl", c, tmp_path / "fb")
     checks = pd.read_csv(tmp_path / "fb" / "checks.csv")
     assert checks["passed"].all(), checks.loc[~checks["passed"], "id"].tolist()
+
+
+def test_calibration_worked_example(outdir):
+    """Issue 23: under the thin-ring truth, M0 from Theta(8+1) = 0.0664 rad with the disc
+    model predicts 0.128 rad for 5+1 (truth 0.235) and picks 7+0 (0.096 rad, over the limit);
+    both two-measurement procedures recover M0 and I_O and the truth's choice."""
+    cal = pd.read_csv(outdir / "tables" / "calibration_example.csv").set_index("key")
+    one = cal.loc["one_amplitude"]
+    assert one.chosen_set == "7+0" and not one.true_within_limit
+    assert one.theta_true_rad == pytest.approx(0.0964, abs=5e-4)
+    for key in ("amplitude_and_frequency", "two_amplitudes"):
+        row = cal.loc[key]
+        assert row.M0_N_m == pytest.approx(20000.0, rel=1e-9)
+        assert row.I_O_kg_m2 == pytest.approx(40.0 * 0.2286**2, rel=1e-9)  # m R^2
+        assert bool(row.same_choice_as_truth) and bool(row.true_within_limit)

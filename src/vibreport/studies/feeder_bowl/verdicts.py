@@ -176,8 +176,8 @@ def make_claims(out, *, p: Params, r: dict[str, Any], chosen: PlateSet,
                   "of the change needed to reach the limit from the inferred original "
                   f"({100 * abs(sk * 3 - 1):.2f} % {'below' if sk < 1 / 3 else 'above'} 1/3), "
                   "which fits the text's reasoning \"1/3 per plate, therefore three plates\"; "
-                  f"read as displacement it is {sd:.3g}. Because $1/\Theta$ is linear in the "
-                  "plate count, the first plate's share of a three-plate change in $\Theta$ is "
+                  f"read as displacement it is {sd:.3g}. Because $1/\\Theta$ is linear in the "
+                  "plate count, the first plate's share of a three-plate change in $\\Theta$ is "
                   + (f"{s3:.3g}, below 1/3, " if math.isfinite(s3) else "below 1/3 ")
                   + "so the displacement reading cannot hold together with \"three plates "
                   "give exactly 0.09\".", verdict="stiffness reading fits",
@@ -187,11 +187,11 @@ def make_claims(out, *, p: Params, r: dict[str, Any], chosen: PlateSet,
     worst = max(el, key=lambda k: abs(el[k]))
     use_up = chosen.margin > 0 and abs(el[worst]) * 0.01 >= chosen.margin
     out.claim("robustness", f"The amplitude of {rb['set']} is most sensitive to the "
-              f"{worst} (elasticity {el[worst]:.3g}): a 1 % error in it changes $\Theta$ by "
+              f"{worst} (elasticity {el[worst]:.3g}): a 1 % error in it changes $\\Theta$ by "
               f"{abs(el[worst]):.3g} %, "
               + ("more than" if use_up else "less than") + f" the margin of "
               f"{_pct(chosen.margin)}; the assumed ±{rb['tol_mm']:.2g} mm thickness tolerance "
-              f"moves $\Theta$ between {rb['theta_tol_low_rad']:.3g} and "
+              f"moves $\\Theta$ between {rb['theta_tol_low_rad']:.3g} and "
               f"{rb['theta_tol_high_rad']:.3g} rad, "
               + ("beyond" if max(rb["theta_tol_high_rad"], rb["theta_tol_low_rad"])
                  > p.theta_max else "within") + " the limit.",
