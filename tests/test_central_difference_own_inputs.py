@@ -91,7 +91,7 @@ def test_auto_window_follows_the_decay():
     n0, n1 = steady_window(0.955242, 0.04, 12.5, None)
     assert n0 == math.ceil(math.log(1e-6) / math.log(0.955242))
     assert (n1 - n0) * 0.04 == pytest.approx(10 * 2 * math.pi / 12.5, abs=0.04)
-    assert steady_window(0.99995, 0.0885, 12.5, None)[0] == 50_000
+    assert steady_window(0.99995, 0.0885, 12.5, None) is None  # 276000 steps: not simulated
     assert steady_window(0.9, 0.04, 12.5, (10.0, 20.0)) == (250, 500)
 
 
@@ -102,8 +102,10 @@ def test_omega_20_step_near_the_limit_is_left_out_not_failed(cfg):
     cfg["load"]["omega"] = 20.0
     inp = cdin.parse(cfg)
     sys_ = inp.system
-    near = simulate_steady(sys_, "central_difference", 0.0885, inp.newmark, None)
-    assert near.rho == pytest.approx(0.99995, abs=2e-5)
+    assert spectral_radius(sys_, 0.0885) == pytest.approx(0.99995, abs=2e-5)
+    assert simulate_steady(sys_, "central_difference", 0.0885, inp.newmark, None) is None
+    # a fixed 10-20 s window leaves the free part in it: the bound says so
+    near = simulate_steady(sys_, "central_difference", 0.0885, inp.newmark, (10.0, 20.0))
     X = np.abs(itg.central_difference_harmonic_amplitude(sys_.M, sys_.C, sys_.K, sys_.F0,
                                                          20.0, 0.0885))
     assert near.gain * near.transient_left > MEASURABLE * X.max()

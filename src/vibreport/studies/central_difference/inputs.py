@@ -179,7 +179,7 @@ def steady_steps(cfg: dict[str, Any], dt: float) -> int:
     """Steps of one steady-state simulation at ``dt`` (configured or ``auto`` window).
 
     ``auto``: until the free part has decayed by STEADY_EPS at the central-difference rate
-    (at most MAX_LEAD_STEPS; Newmark's free part decays at the physical rate, no slower
+    (none if that takes more than MAX_LEAD_STEPS; Newmark's free part decays at the physical rate, no slower
     in practice), then WINDOW_PERIODS load periods.
     """
     w = cfg["checks"]["steady_state_window"]
@@ -189,8 +189,11 @@ def steady_steps(cfg: dict[str, Any], dt: float) -> int:
     s = cfg["system"]
     M, C, K = (np.array(s[k], float) for k in ("M", "C", "K"))
     rho = cd_spectral_radius(M, C, K, dt)
-    n0 = (min(int(math.ceil(math.log(STEADY_EPS) / math.log(rho))), MAX_LEAD_STEPS)
-          if rho < 1.0 else MAX_LEAD_STEPS)
+    if not rho < 1.0:
+        return 0
+    n0 = int(math.ceil(math.log(STEADY_EPS) / math.log(rho)))
+    if n0 > MAX_LEAD_STEPS:
+        return 0  # not simulated: the free part cannot decay within the budget
     return max(n0, 0) + max(int(math.ceil(WINDOW_PERIODS * 2 * math.pi / omega / dt)),
                             MIN_WINDOW_STEPS) + 1
 

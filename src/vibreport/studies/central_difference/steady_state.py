@@ -38,7 +38,7 @@ except ImportError:  # pragma: no cover
 #: free part of the response left at the start of an ``auto`` window, relative to its size
 STEADY_EPS = 1e-6
 #: at most this many steps before an ``auto`` window (a free part that decays more slowly,
-#: just below the stability limit, is left partly in the window and widens the tolerance)
+#: just below the stability limit, cannot be waited out: that step is not simulated)
 MAX_LEAD_STEPS = 50_000
 #: load periods in an ``auto`` window (and at least MIN_WINDOW_STEPS steps)
 WINDOW_PERIODS = 10
@@ -85,22 +85,32 @@ def fit_gain(t: np.ndarray, omega: float) -> float:
     return float(np.hypot(np.abs(pinv[0]).sum(), np.abs(pinv[1]).sum()))
 
 
+def auto_lead_steps(rho: float) -> int | None:
+    """Steps until a free part decaying by ``rho`` per step is down by ``STEADY_EPS``;
+    ``None`` if that takes more than ``MAX_LEAD_STEPS`` (or never, ``rho >= 1``)."""
+    if not rho < 1.0:
+        return None
+    n0 = int(math.ceil(math.log(STEADY_EPS) / math.log(rho)))
+    return max(n0, 0) if n0 <= MAX_LEAD_STEPS else None
+
+
 def steady_window(rho: float, dt: float, omega: float,
-                  window: tuple[float, float] | None) -> tuple[int, int]:
+                  window: tuple[float, float] | None) -> tuple[int, int] | None:
     """Steps ``(n0, n1)`` of the fit window: configured, or ``auto`` from the decay ``rho``.
 
     ``auto``: ``n0`` steps until the free part has decayed by ``STEADY_EPS`` at the rate
-    ``rho`` per step (at most ``MAX_LEAD_STEPS``), then ``WINDOW_PERIODS`` load periods.
+    ``rho`` per step, then ``WINDOW_PERIODS`` load periods; ``None`` when that needs more
+    than ``MAX_LEAD_STEPS`` lead steps (just below the stability limit, or undamped): no
+    record within the budget shows the steady state, so none is simulated.
     """
     if window is not None:
         t0, t1 = window
         return int(round(t0 / dt)), itg.n_steps_for(dt, t1)
-    if rho < 1.0:
-        n0 = min(int(math.ceil(math.log(STEADY_EPS) / math.log(rho))), MAX_LEAD_STEPS)
-    else:
-        n0 = MAX_LEAD_STEPS
+    n0 = auto_lead_steps(rho)
+    if n0 is None:
+        return None
     n_win = max(int(math.ceil(WINDOW_PERIODS * 2 * math.pi / omega / dt)), MIN_WINDOW_STEPS)
-    return max(n0, 0), max(n0, 0) + n_win
+    return n0, n0 + n_win
 
 
 @dataclass(frozen=True)
@@ -123,7 +133,7 @@ class SteadyFit:
 
 
 def simulate_steady(sys_: System, method: str, dt: float, nm: Newmark,
-                    window: tuple[float, float] | None) -> SteadyFit:
+                    window: tuple[float, float] | None) -> SteadyFit | None:
     """Run ``method`` at ``dt`` through the window and fit the amplitude; bound its error.
 
     The recurrence's solution is its discrete steady state plus a free part that decays
@@ -137,7 +147,10 @@ def simulate_steady(sys_: System, method: str, dt: float, nm: Newmark,
     else:
         rho = itg.spectral_radius(newmark_amplification(sys_.M, sys_.C, sys_.K, dt,
                                                         nm.gamma, nm.beta))
-    n0, n1 = steady_window(rho, dt, sys_.omega, window)
+    win = steady_window(rho, dt, sys_.omega, window)
+    if win is None:
+        return None
+    n0, n1 = win
     h = run_cd(sys_, dt, n1, "current") if method == "central_difference" else \
         run_newmark(sys_, dt, n1, nm)
     t, x = h.t[n0:], h.x[n0:]
@@ -171,7 +184,8 @@ def steady_state(sys_: System, ex: linear.HarmonicExact, chk: Checks, cases: tup
             cf = closed(method, dt)
             sim = simulate_steady(sys_, method, dt, nm, chk.steady_state_window)
             bases = [("closed_form", cf, None)]
-            if sim.gain * sim.transient_left <= MEASURABLE * float(np.max(cf)):
+            if sim is not None and sim.gain * sim.transient_left <= MEASURABLE * float(
+                    np.max(cf)):
                 bases.append(("simulation", sim.amplitude, sim))
             for basis, amp, fit in bases:
                 for d in range(sys_.n):
