@@ -160,7 +160,7 @@ def test_stability_table(cd):
 
 def test_long_runs(cd):
     """Spec 6.3: e-folding times 7.47/1.85/1.12/0.51 s, |x| > 1 m at 58.1/13.9/8.1/3.2 s."""
-    lr = cd["table"]("stability_long_run").set_index("dt_s")
+    lr = cd["table"]("stability_growth").set_index("dt_s")
     expected = {0.09: (7.47, 58.1), 0.095: (1.85, 13.9), 0.1: (1.12, 8.1), 0.12: (0.51, 3.2)}
     for dt, (efold, t1) in expected.items():
         # printed with 2-3 significant digits: half a unit of the last one
@@ -226,10 +226,9 @@ def test_dt_sweep_table(cd):
         assert row.max_error_source_convention_m == pytest.approx(se, rel=1e-3)
         assert row.max_error_newmark_average_m == pytest.approx(nme, rel=1e-3)
         assert row.peak_x1_newmark_average_m == pytest.approx(nmp, abs=5e-6)
-        if row.stable:
-            assert row.steady_error_x1_central_difference == pytest.approx(sscd, abs=5e-5)
-        else:  # unstable: no steady state (the spec's 0.3442 is the closed form of none)
-            assert np.isnan(row.steady_error_x1_central_difference)
+        # unstable: the closed form of a steady state never reached (spec: +26.81 %, +34.42 %
+        # "not reached"); the stable column says so, the cell stays finite
+        assert row.steady_error_x1_central_difference == pytest.approx(sscd, abs=5e-5)
         assert row.steady_error_x1_newmark_average == pytest.approx(ssnm, abs=5e-5)
     assert not s.loc[0.09, "stable"] and s.loc[0.0885, "stable"]
 

@@ -201,9 +201,13 @@ def test_stiff_system_blows_up_without_crashing(cfg, tmp_path):
     st = pd.read_csv(root / "tables" / "stability.csv")
     assert not st.stable.any()
     lr = pd.read_csv(root / "tables" / "stability_long_run.csv")
-    assert np.isinf(lr.max_abs_x_m).all()
+    assert lr.overflowed.all() and np.isfinite(lr.max_abs_x_finite_m).all()
     # growth measured on the finite part of the run still equals rho
-    np.testing.assert_allclose(lr.observed_growth_factor, lr.spectral_radius, rtol=1e-6)
+    gr = pd.read_csv(root / "tables" / "stability_growth.csv")
+    np.testing.assert_allclose(gr.observed_growth_factor, gr.spectral_radius, rtol=1e-6)
+    for f in (root / "tables").glob("*.csv"):  # no NaN or infinity in any table
+        num = pd.read_csv(f).select_dtypes("number")
+        assert np.isfinite(num.to_numpy(float)).all(), f.name
     checks = pd.read_csv(root / "checks.csv").set_index("id")
     assert checks.passed.all(), checks[~checks.passed]
     assert checks.loc["order_central_difference", "computed"] == pytest.approx(2.0, abs=0.05)

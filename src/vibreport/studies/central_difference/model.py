@@ -110,7 +110,8 @@ def system_table(s: Setup) -> tuple[pd.DataFrame, dict[str, Any]]:
 def damped_modes_table(lam: np.ndarray) -> pd.DataFrame:
     """The eigenvalues of the state matrix as damped modes: an oscillating pair gives the
     natural frequency |lambda|, damping ratio -Re/|lambda| and damped frequency Im; a real
-    root (an overdamped mode) gives a time constant -1/Re."""
+    root (an overdamped mode) gives a time constant -1/Re (its |lambda| and -Re/|lambda| = 1
+    are listed formally, its damped frequency is 0)."""
     rows = []
     for v in sorted(lam, key=lambda z: (abs(z.imag) == 0, -z.real)):
         if v.imag < 0:
@@ -119,10 +120,9 @@ def damped_modes_table(lam: np.ndarray) -> pd.DataFrame:
         wn = abs(v)
         rows.append({"eigenvalue_real_1_s": v.real, "eigenvalue_imag_rad_s": v.imag,
                      "kind": "oscillating pair" if osc else "real (overdamped)",
-                     "omega_n_rad_s": wn if osc else float("nan"),
-                     "zeta": -v.real / wn if osc else float("nan"),
-                     "f_d_Hz": v.imag / (2 * np.pi) if osc else float("nan"),
-                     "time_constant_s": -1.0 / v.real})
+                     "omega_n_rad_s": wn, "zeta": -v.real / wn if wn > 0 else 1.0,
+                     "f_d_Hz": v.imag / (2 * np.pi),
+                     "time_constant_s": -1.0 / v.real if v.real < 0 else 0.0})
     return pd.DataFrame(rows)
 
 
@@ -169,6 +169,13 @@ def max_error(x: np.ndarray, exact: np.ndarray) -> float:
     with np.errstate(invalid="ignore"):
         err = np.abs(x - exact)
     return float(np.max(err)) if np.all(np.isfinite(err)) else math.inf
+
+
+def finite_max(values: np.ndarray) -> float:
+    """Largest finite value (0 if none): for tables of runs that may overflow."""
+    v = np.asarray(values, float)
+    v = v[np.isfinite(v)]
+    return float(v.max()) if v.size else 0.0
 
 
 def fitted_order(dts, errors) -> float:

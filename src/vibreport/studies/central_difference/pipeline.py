@@ -65,8 +65,13 @@ def execute(inp: Inputs, out) -> None:
     out.table("stability", stability.stability_table(runs, long_runs, s.dt_crit),
               caption="Spectral radius (per-step growth factor) of each case and stability run.")
     out.table("stability_long_run", stability.long_run_table(long_runs),
-              caption="Summary of the long stability runs: growth of the free part of the "
-                      "solution and the first time |x| exceeds 1 m.")
+              caption="Summary of the long stability runs: growth rate ln(rho)/dt of the free "
+                      "part (negative: it decays), the largest finite |x|, and whether the run "
+                      "overflowed or exceeded 1 m.")
+    out.table("stability_growth", stability.growth_table(long_runs),
+              caption="Unstable long runs whose growth was measured: observed per-step growth "
+                      "of the free part against the spectral radius, e-folding time and the "
+                      "first time |x| exceeds 1 m (the run's end where exceeds_1m is false).")
     out.table("stability_curve", curve, caption="Spectral radius against dt.", show=False)
     out.table("stability_histories", stability.histories_table(long_runs),
               caption="Long-run displacements (textbook central difference).", show=False)
@@ -83,8 +88,9 @@ def execute(inp: Inputs, out) -> None:
     out.table("steady_state_curve", ss_curve, caption="Closed-form discrete amplitude ratios.",
               show=False)
     out.table("dt_sweep", sweep, caption="Time-step sweep: stability, max error on the "
-              f"[0, {ref.t_max:g}] s grid, positive peak of x1, steady-state amplitude error "
-              "of x1.")
+              f"[0, {ref.t_max:g} s] grid (over the finite part of a run that overflowed), "
+              "positive peak of x1, steady-state amplitude error of x1 from the closed form "
+              "(a steady state an unstable step never reaches).")
     out.table("frequency_response", fr, caption="Steady-state amplitude per DOF against the "
               "load frequency: exact, and the discrete closed forms at each stable case dt.",
               show=False)

@@ -93,22 +93,48 @@ def stability_table(runs, long_runs, dt_crit) -> pd.DataFrame:
 
 
 def long_run_table(long_runs: list[LongRun]) -> pd.DataFrame:
-    return pd.DataFrame([{
-        "dt_s": lr.dt, "t_end_s": float(lr.history.t[-1]), "spectral_radius": lr.rho,
-        "stable": lr.stable,
-        "e_folding_time_s": lr.dt / math.log(lr.rho) if lr.rho > 1 + STABLE_TOL else math.nan,
-        "observed_growth_factor": lr.observed_growth, "max_abs_x_m": lr.max_abs_x,
-        "t_first_above_1m_s": lr.t_first_above_1m} for lr in long_runs])
+    """One row per long run, every cell finite: the growth rate ``ln(rho)/dt`` (1/s, negative
+    for a decaying free part), the largest finite |x| and whether the run overflowed."""
+    rows = []
+    for lr in long_runs:
+        absx = np.abs(lr.history.x)
+        finite = absx[np.isfinite(absx)]
+        rows.append({
+            "dt_s": lr.dt, "t_end_s": float(lr.history.t[-1]), "spectral_radius": lr.rho,
+            "stable": lr.stable, "log_growth_per_s": math.log(lr.rho) / lr.dt,
+            "max_abs_x_finite_m": float(finite.max()) if finite.size else 0.0,
+            "overflowed": bool(finite.size < absx.size),
+            "exceeds_1m": bool(math.isfinite(lr.t_first_above_1m))})
+    return pd.DataFrame(rows)
+
+
+def growth_table(long_runs: list[LongRun]) -> pd.DataFrame:
+    """The unstable long runs whose growth was measured: observed per-step growth against
+    the spectral radius, e-folding time, and the first time |x| > 1 m (end of run if never:
+    see ``exceeds_1m``)."""
+    rows = [{"dt_s": lr.dt, "spectral_radius": lr.rho,
+             "observed_growth_factor": lr.observed_growth,
+             "e_folding_time_s": lr.dt / math.log(lr.rho),
+             "exceeds_1m": bool(math.isfinite(lr.t_first_above_1m)),
+             "t_first_above_1m_s": (lr.t_first_above_1m if math.isfinite(lr.t_first_above_1m)
+                                    else float(lr.history.t[-1]))}
+            for lr in long_runs if not lr.stable and math.isfinite(lr.observed_growth)]
+    return pd.DataFrame(rows, columns=["dt_s", "spectral_radius", "observed_growth_factor",
+                                       "e_folding_time_s", "exceeds_1m",
+                                       "t_first_above_1m_s"])
 
 
 def histories_table(long_runs: list[LongRun]) -> pd.DataFrame:
+    """Long-run displacements up to the last finite step of each run."""
     frames = []
     for lr in long_runs:
         h = lr.history
+        ok = np.all(np.isfinite(h.x), axis=1)
+        k = int(np.argmin(ok)) if not ok.all() else len(ok)
         n = h.x.shape[1]
-        frames.append(pd.DataFrame({"dt_s": lr.dt, "t_s": np.repeat(h.t, n),
-                                    "dof": np.tile(np.arange(1, n + 1), len(h.t)),
-                                    "x_m": h.x.reshape(-1)}))
+        frames.append(pd.DataFrame({"dt_s": lr.dt, "t_s": np.repeat(h.t[:k], n),
+                                    "dof": np.tile(np.arange(1, n + 1), k),
+                                    "x_m": h.x[:k].reshape(-1)}))
     return pd.concat(frames, ignore_index=True)
 
 

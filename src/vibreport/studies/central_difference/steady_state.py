@@ -21,8 +21,8 @@ from .inputs import Case, Checks, Newmark, System
 from .model import (
     STABLE_TOL,
     Setup,
+    finite_max,
     harmonic_fit,
-    max_error,
     run_cd,
     run_newmark,
     spectral_radius,
@@ -218,16 +218,21 @@ def steady_state(sys_: System, ex: linear.HarmonicExact, chk: Checks, cases: tup
         nmk = run_newmark(sys_, dt, n, nm)
         rho = spectral_radius(sys_, dt)
         stable = rho <= 1 + STABLE_TOL
-        cd_err = closed("central_difference", dt)[0] / X[0] - 1 if stable else float("nan")
+        cd_err = closed("central_difference", dt)[0] / X[0] - 1  # never reached if unstable
+        with np.errstate(invalid="ignore", over="ignore"):
+            errs = {m: finite_max(np.abs(h.x - x_ex)) for m, h in
+                    (("central_difference", cd), ("source_convention", src),
+                     ("newmark_average", nmk))}
         srows.append({
             "dt_s": float(dt), "dt_over_dt_crit": dt / dt_crit, "spectral_radius": rho,
             "stable": stable,
-            "max_error_central_difference_m": max_error(cd.x, x_ex),
-            "max_error_source_convention_m": max_error(src.x, x_ex),
-            "max_error_newmark_average_m": max_error(nmk.x, x_ex),
-            "peak_x1_central_difference_m": float(np.max(cd.x[:, 0])),
-            "peak_x1_newmark_average_m": float(np.max(nmk.x[:, 0])),
-            "steady_error_x1_central_difference": cd_err,  # blank when unstable
+            "overflowed": bool(not np.all(np.isfinite(cd.x))),
+            "max_error_central_difference_m": errs["central_difference"],
+            "max_error_source_convention_m": errs["source_convention"],
+            "max_error_newmark_average_m": errs["newmark_average"],
+            "peak_x1_central_difference_m": finite_max(cd.x[:, 0]),
+            "peak_x1_newmark_average_m": finite_max(nmk.x[:, 0]),
+            "steady_error_x1_central_difference": cd_err,
             "steady_error_x1_newmark_average": closed("newmark_average", dt)[0] / X[0] - 1})
     return sim, curve, pd.DataFrame(srows)
 

@@ -38,6 +38,8 @@ def make_claims(out, sys_: System, r: dict[str, Any], case_ids: list[str],
     dtc = r["dt_crit_s"]
     wmax = float(np.max(r["omega_n_rad_s"]))
     cases = r["cases"]
+    steady = {cid: v for cid, v in r["steady"].items()
+              if v["central_difference"] and v["newmark_average"]}  # stable cases only
     w_f = sys_.omega
     w_peak = next(p["omega_peak_rad_s"] for p in r["resonance_peaks"] if p["method"] == "exact")
     above = w_f > w_peak
@@ -61,12 +63,13 @@ def make_claims(out, sys_: System, r: dict[str, Any], case_ids: list[str],
     dt_print = floor_sig(dt_acc, 3)
     r["dt_advice_printed_s"] = dt_print
     errs = [f"{_pct(s['central_difference'][0])} in $x_1$ for {cid.replace('_', ' ')}"
-            for cid, s in r["steady"].items()]
+            for cid, s in steady.items()]
     binds = dt_print >= dtc
     out.claim("step_advice", f"For at most {100 * ADVICE_ERROR:g} % steady-state amplitude "
               f"error in every DOF at the load frequency {w_f:.4g} rad/s, use "
-              f"**Δt ≤ {dt_print:.3g} s** (the largest such step is {dt_acc:.5g} s; the "
-              f"configured cases give {_list(errs)}; the error grows as $\\Delta t^2$), with the "
+              f"**Δt ≤ {dt_print:.3g} s** (the largest such step is {dt_acc:.5g} s"
+              + (f"; the stable configured cases give {_list(errs)}" if errs else "")
+              + "; the error grows as $\\Delta t^2$), with the "
               "load sampled at the current time as in the textbook scheme and the source's own "
               f"derivation. At that step the stability limit {dtc:.4g} s "
               + ("binds as well." if binds else "does not bind; accuracy, not stability, sets "
@@ -92,8 +95,14 @@ def make_claims(out, sys_: System, r: dict[str, Any], case_ids: list[str],
                   value=n_err, evidence=["table:source_replay"], about="source")
 
     # -- "a larger time step gives a larger response": the sign at this load frequency
-    signs = [s["central_difference"][0] for s in r["steady"].values()]
-    nm = [s["newmark_average"][0] for s in r["steady"].values()]
+    signs = [s["central_difference"][0] for s in steady.values()]
+    nm = [s["newmark_average"][0] for s in steady.values()]
+    if not signs:  # no stable case: the stable steps of the sweep
+        rows = sorted((w for w in r["sweep"] if w["stable"]), key=lambda w: w["dt_s"])
+        signs = [w["steady_error_x1_central_difference"] for w in rows]
+        nm = [w["steady_error_x1_newmark_average"] for w in rows]
+    if not signs:
+        signs, nm = [0.0], [0.0]
     grows = all(e > 0 for e in signs) and all(np.diff([abs(e) for e in signs]) >= 0) \
         if len(signs) > 1 else all(e > 0 for e in signs)
     side = "above" if above else "below"

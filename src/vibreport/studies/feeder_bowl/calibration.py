@@ -137,8 +137,8 @@ def worked_example(p: Params, set_a: tuple[int, int], set_b: tuple[int, int],
             "error_gain_M0": gm, "error_gain_I_O": gi if key != "one_amplitude" else 0.0,
             "chosen_set": (pick.label + (" (above resonance)" if pick.above_resonance else ""))
             if pick else "none",
-            "theta_predicted_rad": pick.theta if pick else float("nan"),
-            "theta_true_rad": true_pick.theta if true_pick else float("nan"),
+            "theta_predicted_rad": pick.theta if pick else 0.0,
+            "theta_true_rad": true_pick.theta if true_pick else 0.0,
             "true_within_limit": bool(true_pick and true_pick.within_limit),
             "same_choice_as_truth": bool(pick and truth_res.best
                                          and pick.label == truth_res.best.label),
@@ -148,8 +148,8 @@ def worked_example(p: Params, set_a: tuple[int, int], set_b: tuple[int, int],
         "M0_error": 0.0, "I_O_error": 0.0, "error_gain_M0": 0.0, "error_gain_I_O": 0.0,
         "chosen_set": (truth_res.best.label + (" (above resonance)" if truth_res.best.above_resonance
                                                else "")) if truth_res.best else "none",
-        "theta_predicted_rad": truth_res.best.theta if truth_res.best else float("nan"),
-        "theta_true_rad": truth_res.best.theta if truth_res.best else float("nan"),
+        "theta_predicted_rad": truth_res.best.theta if truth_res.best else 0.0,
+        "theta_true_rad": truth_res.best.theta if truth_res.best else 0.0,
         "true_within_limit": bool(truth_res.best), "same_choice_as_truth": True}
     table = pd.DataFrame([{"key": k, **v} for k, v in rows.items()])
     return WorkedExample(truth_label, truth, ta, tb, table, rows)

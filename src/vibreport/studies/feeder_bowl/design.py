@@ -61,8 +61,9 @@ def configurations_frame(p: Params, res: SearchResult, confs: dict[str, PlateSet
             "k_eq_N_m_rad": s.k_eq, "f_n_Hz": s.f_n, "fn_over_f": 1.0 / s.beta,
             "resonance_margin": 1.0 / s.beta - 1.0,
             "DAF": s.daf, "zeta_air": s.zeta_air, "theta_air_rad": s.theta_air,
-            "sigma_thick_MPa": s.sigma_thick / 1e6 if s.n_thick else float("nan"),
-            "sigma_thin_MPa": s.sigma_thin / 1e6 if s.n_thin else float("nan"),
+            # the stress a plate of each type carries at R Theta (would carry, if not fitted)
+            "sigma_thick_MPa": s.sigma_thick / 1e6,
+            "sigma_thin_MPa": s.sigma_thin / 1e6,
             "startup_peak_bound_rad": 2.0 * s.theta,
             "startup_within_limit": bool(2.0 * s.theta <= p.theta_max),
             "above_resonance": s.above_resonance,

@@ -106,7 +106,10 @@ def robustness(inp: Inputs, p: Params, s: PlateSet) -> Robustness:
     th_thinner = theta_of(replace(p, t1=p.t1 - tol, t2=p.t2 - tol), s.n_thick, s.n_thin)
     th_thicker = theta_of(replace(p, t1=p.t1 + tol, t2=p.t2 + tol), s.n_thick, s.n_thin)
     rows.append({"input": "both plate thicknesses", "case": f"+-{tol * 1e3:g} mm (assumed)",
-                 "elasticity": float("nan"), "theta_low_rad": th_thinner,
+                 # both thicknesses scaled together: the sum of their elasticities
+                 "elasticity": sum(r["elasticity"] for r in rows
+                                   if r["input"].endswith(("thickness t1", "thickness t2"))),
+                 "theta_low_rad": th_thinner,
                  "theta_high_rad": th_thicker,
                  "within_limit_both": bool(max(th_thinner, th_thicker) <= p.theta_max)})
     df = pd.DataFrame(rows)
@@ -115,7 +118,7 @@ def robustness(inp: Inputs, p: Params, s: PlateSet) -> Robustness:
     results = {
         "set": s.label,
         "elasticities": {lab: e for lab, e in zip(df["input"], df["elasticity"], strict=True)
-                         if math.isfinite(e)},
+                         if math.isfinite(e) and lab != "both plate thicknesses"},
         "tol_mm": tol * 1e3, "theta_tol_low_rad": th_thicker, "theta_tol_high_rad": th_thinner,
         "f_at_limit_Hz": f_lim, "f_at_limit_rel": f_lim / p.f - 1,
         "added_mass_at_limit_kg": m_lim,
@@ -167,10 +170,10 @@ def variants(inp: Inputs, p: Params, confs: dict[str, PlateSet]) -> Variants:
                "theta_original_rad": o.theta, "beta_original": o.beta,
                "theta_redesign_rad": d.theta, "beta_redesign": d.beta,
                "best_set": rs.best.label if rs.best else "none",
-               "theta_best_rad": rs.best.theta if rs.best else float("nan"),
-               "beta_best": rs.best.beta if rs.best else float("nan"),
+               "theta_best_rad": rs.best.theta if rs.best else 0.0,
+               "beta_best": rs.best.beta if rs.best else 0.0,
                "best_below_resonance": rs.best_below.label if rs.best_below else "none",
-               "theta_best_below_rad": rs.best_below.theta if rs.best_below else float("nan"),
+               "theta_best_below_rad": rs.best_below.theta if rs.best_below else 0.0,
                "redesign_is_best": bool(rs.best and rs.best.label == d.label)}
         rows.append(row)
         summary[key] = row
