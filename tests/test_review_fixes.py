@@ -87,8 +87,10 @@ def test_cd_unstable_steps_have_no_steady_state(default_results):
     sweep = pd.read_csv(out / "tables" / "dt_sweep.csv")
     unstable = sweep[~sweep.stable]
     assert set(unstable.dt_s) == {0.09, 0.1}
-    assert unstable.steady_error_x1_central_difference.isna().all()
-    assert sweep[sweep.stable].steady_error_x1_central_difference.notna().all()
+    # the closed form of a steady state never reached: finite, marked by stable = False
+    # (no NaN in a table, issue 19), and said so in the caption
+    assert np.isfinite(sweep.steady_error_x1_central_difference).all()
+    assert "never reaches" in _caption(out, "dt_sweep")
     assert "unstable and has no steady state" in _caption(out, "steady_state")
 
 

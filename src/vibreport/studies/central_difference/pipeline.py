@@ -83,8 +83,9 @@ def execute(inp: Inputs, out) -> None:
                       + ("configured" if chk.steady_state_window else
                          "auto, from the decay per step of each method's free solution")
                       + "), against the exact amplitude; error_bound_m is the transient left "
-                      "in the window times the fit's gain (the check's tolerance). A "
-                      "simulation whose transient cannot decay within the record is left out.")
+                      "in the window times the fit's gain (the check's tolerance). A step that "
+                      "is unstable and has no steady state is left out, and so is a simulation "
+                      "whose transient cannot decay within the record.")
     out.table("steady_state_curve", ss_curve, caption="Closed-form discrete amplitude ratios.",
               show=False)
     out.table("dt_sweep", sweep, caption="Time-step sweep: stability, max error on the "
