@@ -192,7 +192,7 @@ feeder_bowl:
     resonance_band_fraction: 0.2   # flag sets with f_n within +-20 % of the drive frequency
   frf:
     f_min_Hz: 0.0                  # Hz
-    f_max_Hz: 150.0                # Hz
+    f_max_Hz: auto                 # Hz, or auto: 1.25 x max(drive, alt. drive, stiffest set's f_n)
     n_points: 3001                 # frequencies
   assumed_not_from_source:         # every value here is labelled "assumed" in the outputs
     yield_strength_Pa: 2.5e+8      # Pa, typical hot-rolled mild steel (ASTM A36 minimum yield)

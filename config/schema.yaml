@@ -477,7 +477,11 @@ properties:
         required: [f_min_Hz, f_max_Hz, n_points]
         properties:
           f_min_Hz: {$ref: "#/$defs/nonnegative", description: "lowest frequency, Hz"}
-          f_max_Hz: {$ref: "#/$defs/positive", description: "highest frequency, Hz"}
+          f_max_Hz:
+            description: "highest frequency, Hz; auto: 1.25 x the largest of the drive, the alternative drive and the natural frequency of the stiffest set in the search"
+            oneOf:
+              - {$ref: "#/$defs/positive"}
+              - const: auto
           n_points: {type: integer, minimum: 2, description: "number of frequencies"}
       assumed_not_from_source:
         description: "values the source does not give (labelled assumed in every output)"

@@ -11,6 +11,7 @@ cost estimate :func:`costs`, checked against ``budget.max_points``.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from enum import StrEnum
 from typing import Any
@@ -223,7 +224,9 @@ def _check(cfg: dict[str, Any]) -> None:
     if not tr["startup_t_end_s"] > tr["t_start_s"] + tr["t_step_s"]:
         raise _err("time_response.startup_t_end_s", tr["startup_t_end_s"],
                    "must exceed time_response.t_start_s by more than one t_step_s")
-    frf = cfg["frf"]
+    frf = dict(cfg["frf"])
+    if frf["f_max_Hz"] == "auto":
+        frf["f_max_Hz"] = auto_f_max(cfg)
     if not frf["f_max_Hz"] > frf["f_min_Hz"] >= 0:
         raise _err("frf.f_max_Hz", frf["f_max_Hz"],
                    f"must be > frf.f_min_Hz ({frf['f_min_Hz']}) >= 0")
@@ -242,6 +245,23 @@ def _check(cfg: dict[str, Any]) -> None:
         raise _err("assumed_not_from_source.thickness_tolerance_m", asm["thickness_tolerance_m"],
                    "must be smaller than the thinnest plate")
 
+
+
+def auto_f_max(cfg: dict[str, Any]) -> float:
+    """``frf.f_max_Hz: auto``: 1.25 x the largest of the drive, the alternative drive and the
+    natural frequency of the stiffest plate set the search covers, Hz."""
+    pl, b = cfg["plates"], cfg["bowl"]
+    c = 3.0 if pl["boundary_condition"] == "cantilever" else 12.0
+
+    def k(t: float) -> float:
+        return c * pl["youngs_modulus_Pa"] * pl["width_m"] * t**3 / 12.0 / pl["length_m"] ** 3
+
+    n1, n2 = cfg["search"]["n_thick"][1], cfg["search"]["n_thin"][1]
+    k_max = n1 * k(pl["types"]["thick"]["thickness_m"]) + n2 * k(pl["types"]["thin"]["thickness_m"])
+    factor = 0.5 if b["inertia_model"] == "solid_disc" else 1.0
+    f_n = math.sqrt(k_max / (factor * b["mass_kg"])) / (2 * math.pi)  # k_max R^2 / (f m R^2)
+    return 1.25 * max(cfg["excitation"]["frequency_Hz"],
+                      cfg["assumed_not_from_source"]["drive_frequency_alt_Hz"], f_n)
 
 
 def costs(cfg: dict[str, Any]) -> list[Cost]:
@@ -299,7 +319,8 @@ def parse(cfg: dict[str, Any]) -> Inputs:
         search=Search((int(se["n_thick"][0]), int(se["n_thick"][1])),
                       (int(se["n_thin"][0]), int(se["n_thin"][1])), str(se["objective"]),
                       bool(se["report_above_resonance"]), float(se["resonance_band_fraction"])),
-        frf=Frf(float(fr["f_min_Hz"]), float(fr["f_max_Hz"]), int(fr["n_points"])),
+        frf=Frf(float(fr["f_min_Hz"]), float(fr["f_max_Hz"]) if fr["f_max_Hz"] != "auto"
+                else auto_f_max(cfg), int(fr["n_points"])),
         assumed_not_from_source=Assumed(
             **{k: float(asm[k]) for k in (
                 "yield_strength_Pa", "ultimate_strength_Pa", "endurance_limit_Pa", "zeta_frf",

@@ -39,7 +39,7 @@
 - {key: search.report_above_resonance, default: true, unit: "-", origin: assumed, note: "report sets above resonance, flagged"}
 - {key: search.resonance_band_fraction, default: 0.2, unit: "-", origin: assumed, note: "flag sets with f_n within +-20 % of the drive"}
 - {key: frf.f_min_Hz, default: 0.0, unit: Hz, origin: assumed, note: "frequency-response plot range"}
-- {key: frf.f_max_Hz, default: 150.0, unit: Hz, origin: assumed, note: "covers 60 and 120 Hz and every natural frequency of the inventory"}
+- {key: frf.f_max_Hz, default: auto, unit: Hz, origin: assumed, note: "auto: 1.25 x the largest of the drive frequency, the alternative drive and the natural frequency of the stiffest set searched, so the plot covers both drives and every resonance of the inventory (150.5 Hz for the source's bowl)"}
 - {key: frf.n_points, default: 3001, unit: frequencies, origin: assumed, note: "0.05 Hz spacing"}
 - {key: assumed_not_from_source.yield_strength_Pa, default: 2.5e+8, unit: Pa, origin: assumed, note: "typical hot-rolled mild steel (ASTM A36 minimum yield); not from the source"}
 - {key: assumed_not_from_source.ultimate_strength_Pa, default: 4.0e+8, unit: Pa, origin: assumed, note: "lower end for hot-rolled mild steel; not from the source"}
