@@ -19,9 +19,9 @@ from .stability import LongRun, dt_at_unit_rho
 def run_checks(out, *, s: Setup, runs: list[CaseRun], ref: Reference, conv: pd.DataFrame,
                orders: dict[str, float], vorders: dict[str, float], long_runs: list[LongRun],
                energy_rel: dict, ss_sim: pd.DataFrame, car: SdofResult,
-               vconv: pd.DataFrame | None = None) -> None:
+               vconv: pd.DataFrame | None = None, shift: pd.DataFrame | None = None) -> None:
     """Every check of the study, in order."""
-    convergence_checks(out, s, conv, orders, vorders, ref, vconv)
+    convergence_checks(out, s, conv, orders, vorders, ref, vconv, shift)
     exact_checks(out, s, runs, ref)
     stability_checks(out, s, long_runs)
     for (case_id, method), value in energy_rel.items():
@@ -60,7 +60,8 @@ def order_tolerance(dts, errors, expected: float, floor: float = 0.05) -> float:
 
 def convergence_checks(out, s: Setup, conv: pd.DataFrame, orders: dict[str, float],
                        vorders: dict[str, float], ref: Reference,
-                       vconv: pd.DataFrame | None = None) -> None:
+                       vconv: pd.DataFrame | None = None,
+                       shift: pd.DataFrame | None = None) -> None:
     """Fitted orders of displacement and velocity (tolerance from the local orders), and the
     small-dt error of the source's system (pinned: a number for the default inputs)."""
     dts = s.chk.convergence_dt
@@ -72,10 +73,23 @@ def convergence_checks(out, s: Setup, conv: pd.DataFrame, orders: dict[str, floa
 
     for method, expected in (("central_difference", 2.0), ("source_convention", 1.0),
                              ("newmark_average", 2.0)):
+        # the source convention's error is the textbook error (order 2) plus the late-load
+        # error (order 1): its order against the exact solution is 1 only where the second
+        # dominates, as for the source's system from rest; elsewhere see order_source_shift
+        pin = (["system", "load", "initial_conditions", "cases", "checks.convergence_dt"]
+               if method == "source_convention" else None)
         out.check(f"order_{method}", f"fitted convergence order of {METHOD_LABELS[method]} "
                   f"over dt = {', '.join(f'{d:g}' for d in small)} s (tolerance: 0.05 plus "
                   "the local orders' distance from the asymptote)", expected,
-                  orders[method], tol(conv, "max_abs_error_m", method, expected))
+                  orders[method], tol(conv, "max_abs_error_m", method, expected),
+                  pinned_to=pin)
+    if shift is not None and len(shift) and float(shift.max_abs_difference_m.max()) > 0:
+        g = shift[shift.dt_s.isin(small)]
+        out.check("order_source_shift", "fitted order of the source convention's deviation "
+                  "from the textbook scheme, max |x_src - x_cd| (the load one step late: "
+                  "order 1 for any system and start)", 1.0,
+                  fitted_order(g.dt_s, g.max_abs_difference_m),
+                  order_tolerance(g.dt_s, g.max_abs_difference_m, 1.0))
     for method, order in vorders.items():
         t = tol(vconv, "max_abs_error_m_s", method, 2.0) if vconv is not None else 0.05
         out.check(f"velocity_order_{method}", f"fitted convergence order of the velocity, "

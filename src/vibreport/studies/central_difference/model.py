@@ -262,6 +262,20 @@ def convergence(sys_: System, ex, dts, t_end: float, nm: Newmark) -> tuple[pd.Da
     return conv, fitted_orders(conv, dts, "max_abs_error_m")
 
 
+def source_shift_convergence(sys_: System, dts, t_end: float) -> pd.DataFrame:
+    """Max |x_src - x_cd| over the grid against dt: the deviation of the source's convention
+    (load one step late) from the textbook scheme, first order for any system, start and
+    nonzero load (it is the scheme's response to F(t + dt) - F(t) = O(dt)), while each
+    scheme's own error against the exact solution is only asymptotically of order 1 or 2."""
+    rows = []
+    for dt in dts:
+        n = itg.n_steps_for(dt, t_end)
+        diff = max_error(run_cd(sys_, dt, n, "new").x, run_cd(sys_, dt, n, "current").x)
+        rows.append({"method": "source_minus_textbook", "dt_s": float(dt),
+                     "max_abs_difference_m": diff})
+    return pd.DataFrame(rows)
+
+
 def fitted_orders(conv: pd.DataFrame, dts, column: str) -> dict[str, float]:
     """Fitted order per method over the four smallest dt."""
     small = sorted(dts)[: min(4, len(dts))]

@@ -22,6 +22,7 @@ def execute(inp: Inputs, out) -> None:
     dts = chk.convergence_dt
     conv, orders = model.convergence(sys_, s.exact, dts, ref.t_max, s.nm)
     vconv, vorders = model.velocity_convergence(sys_, s.exact, dts, ref.t_max, s.nm)
+    shift = model.source_shift_convergence(sys_, dts, ref.t_max)
     long_runs = [stability.long_run(sys_, dt, chk.stability_t_end) for dt in chk.stability_dt]
     curve = stability.rho_curve(sys_, s.dt_crit, runs, long_runs)
     energy, energy_rel = model.energy_table(sys_, runs)
@@ -62,6 +63,9 @@ def execute(inp: Inputs, out) -> None:
     out.table("velocity_convergence", vconv, caption="Max velocity error: centred "
               "central-difference velocities (x_n+1 - x_n-1)/(2 dt) at t_0..t_N-1 and Newmark's "
               f"integrated velocities, grid points in [0, {ref.t_max:g}] s, all DOFs.")
+    out.table("source_shift_convergence", shift, caption="Max |x_src - x_cd| over the grid "
+              f"points in [0, {ref.t_max:g}] s: the deviation of the source's convention from "
+              "the textbook scheme (first order in dt).", show=False)
     out.table("stability", stability.stability_table(runs, long_runs, s.dt_crit),
               caption="Spectral radius (per-step growth factor) of each case and stability run.")
     out.table("stability_long_run", stability.long_run_table(long_runs),
@@ -107,7 +111,7 @@ def execute(inp: Inputs, out) -> None:
     # -- checks and figures
     checks.run_checks(out, s=s, runs=runs, ref=ref, conv=conv, orders=orders, vorders=vorders,
                       long_runs=long_runs, energy_rel=energy_rel, ss_sim=ss_sim, car=car,
-                      vconv=vconv)
+                      vconv=vconv, shift=shift)
     figures.draw_all(out, runs=runs, ref=ref, source_applicable=r["source_applicable"],
                      conv=conv, orders=orders, stability_curve=curve, dt_crit=s.dt_crit,
                      long_runs=long_runs, energy=energy, ss_curve=ss_curve, ss_sim=ss_sim, fr=fr,
