@@ -17,8 +17,11 @@ import math
 import numpy as np
 from hypothesis import strategies as st
 
-#: failures found by the local loop, kept as explicit examples (section overrides)
-EXAMPLES: list[dict] = []
+#: failures found by the local loop, kept as explicit examples (section overrides).
+#: 1: a 2-DOF system started off rest with a tiny load: the source convention's error is
+#: dominated by the textbook O(dt^2) part, its fitted order 1.5 failed order 1 +- 0.45;
+#: fixed by pinning that check and checking the order of x_src - x_cd instead.
+EXAMPLES: list[dict] = [{"system": {"M": [[2.2, 0.0], [0.0, 116.11422783322229]], "C": [[235.47539573453466, -130.12748492737285], [-130.12748492737285, 918.1553276675178]], "K": [[158436.05752752785, -93481.64658199169], [-93481.64658199169, 93481.64658199169]]}, "load": {"amplitude": [0.006495441094553617, -5.208223496624303e-249], "omega": 32.90017258179436}, "initial_conditions": {"x0": [0.005565738748217485, 0.00460403727510607], "v0": [2.225073858507e-311, -3.7368650411596476e-28]}, "cases": [{"id": "case_1", "dt": 0.002775077768331627, "t_end": 0.6939822769238115}, {"id": "case_2", "dt": 0.0037087439621680185, "t_end": 0.6939822769238115}], "checks": {"convergence_dt": [0.0014856284442492798, 0.0007428142221246399, 0.00037140711106231996, 0.00018570355553115998], "sweep_dt": [0.0024760474070821326, 0.0018291215543061001], "stability_dt": [0.005792622302123756, 0.003867520563135295], "stability_t_end": 14.856284442492797, "steady_state_window": "auto"}}]
 
 
 def _floats(lo, hi):
