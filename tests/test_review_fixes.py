@@ -90,7 +90,8 @@ def test_cd_unstable_steps_have_no_steady_state(default_results):
     # the closed form of a steady state never reached: finite, marked by stable = False
     # (no NaN in a table, issue 19), and said so in the caption
     assert np.isfinite(sweep.steady_error_x1_central_difference).all()
-    assert "never reaches" in _caption(out, "dt_sweep")
+    tables = {t["name"]: t.get("caption", "") for t in _manifest(out)["tables"]}
+    assert "never reaches" in tables["dt_sweep"]
     assert "unstable and has no steady state" in _caption(out, "steady_state")
 
 
