@@ -72,7 +72,7 @@ CASES = [
     (f"{FB}.time_response.n_points", 1_000_000_000, "largest allowed value: 170137"),
     (f"{FB}.time_response.t_step_s", 1e-9, "smallest allowed value: 3.918e-05"),
     (f"{CD}.cases", [{"id": f"c{i}", "dt": 0.04, "t_end": 1.0} for i in range(20_000)],
-     ("budget central_difference.budget.max_points = 2e+06; largest allowed length: 12583 (now "
+     ("budget central_difference.budget.max_points = 2e+06; largest allowed length: 12613 (now "
       "20000)")),
     (f"{CD}.budget.max_points", NAN, "must be a finite number"),
     (f"{FB}.assumed_not_from_source.zeta_startup", [0.01, 0.02, 0.03, 0.04, 0.05],
