@@ -179,7 +179,8 @@ def steady_steps(cfg: dict[str, Any], dt: float) -> int:
     """Steps of one steady-state simulation at ``dt`` (configured or ``auto`` window).
 
     ``auto``: until the free part has decayed by STEADY_EPS at the central-difference rate
-    (none if that takes more than MAX_LEAD_STEPS; Newmark's free part decays at the physical rate, no slower
+    (none if that takes more than MAX_LEAD_STEPS; Newmark's free part decays at the
+    physical rate, no slower
     in practice), then WINDOW_PERIODS load periods.
     """
     w = cfg["checks"]["steady_state_window"]

@@ -146,8 +146,9 @@ def worked_example(p: Params, set_a: tuple[int, int], set_b: tuple[int, int],
     rows["truth"] = {
         "procedure": f"truth ({truth_label})", "M0_N_m": truth.M0, "I_O_kg_m2": truth.I_O,
         "M0_error": 0.0, "I_O_error": 0.0, "error_gain_M0": 0.0, "error_gain_I_O": 0.0,
-        "chosen_set": (truth_res.best.label + (" (above resonance)" if truth_res.best.above_resonance
-                                               else "")) if truth_res.best else "none",
+        "chosen_set": (truth_res.best.label
+                       + (" (above resonance)" if truth_res.best.above_resonance else ""))
+        if truth_res.best else "none",
         "theta_predicted_rad": truth_res.best.theta if truth_res.best else 0.0,
         "theta_true_rad": truth_res.best.theta if truth_res.best else 0.0,
         "true_within_limit": bool(truth_res.best), "same_choice_as_truth": True}

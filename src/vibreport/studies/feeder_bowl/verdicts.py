@@ -64,7 +64,8 @@ def make_claims(out, *, p: Params, r: dict[str, Any], chosen: PlateSet,
     if src_red:
         out.claim("source_exactly", f"\"Exactly 0.09 rad\" is {red['theta_rad']:.3g} rad in the "
                   f"source's own code, {100 * abs(red['theta_rad'] / 0.09 - 1):.1f} % "
-                  + ("below" if red["theta_rad"] < 0.09 else "above") + " it, and the script as printed "
+                  + ("below" if red["theta_rad"] < 0.09 else "above")
+                  + " it, and the script as printed "
                   "does not run (it assigns `Theta` and uses `theta`).",
                   verdict=f"{100 * (red['theta_rad'] / 0.09 - 1):+.1f} %",
                   value=red["theta_rad"], unit="rad", evidence=["figure:fig4"], about="source")
