@@ -9,7 +9,11 @@ from __future__ import annotations
 
 from hypothesis import strategies as st
 
-EXAMPLES: list[dict] = []
+#: failures found by the local loop, kept as explicit examples (section overrides).
+#: 1: a one-thick-plate stock where the original set and the first trial lie on opposite
+#: sides of resonance: the two-amplitude calibration gave a negative inertia and a traceback;
+#: fixed by taking the second set on the same side (or none) and dropping invalid calibrations.
+EXAMPLES: list[dict] = [{'bowl': {'mass_kg': 44.053642176452016, 'radius_m': 0.3741564718538054, 'diameter_m': 0.4572, 'inertia_model': 'thin_ring'}, 'plates': {'material': 'hot_rolled_mild_steel', 'youngs_modulus_Pa': 192357689970.82413, 'length_m': 0.13743, 'width_m': 0.14274835048329929, 'boundary_condition': 'fixed_guided', 'types': {'thick': {'thickness_m': 0.01021503669082999, 'inventory': 1}, 'thin': {'thickness_m': 0.004137895954992311, 'inventory': 0}}}, 'excitation': {'frequency_Hz': 60.0, 'amplitude': 20000.0, 'amplitude_kind': 'force', 'forcing_waveform': 'cos', 'plotted_waveform': 'sin'}, 'constraint': {'theta_max_rad': 0.12005086919657795, 'applies_to': 'steady_state_amplitude', 'x_max_m_code': 0.001}, 'configurations': {'original': {'n_thick': 1, 'n_thin': 0}, 'one_removed': {'n_thick': 1, 'n_thin': 0}, 'redesign': {'n_thick': 1, 'n_thin': 0}}, 'search': {'n_thick': [0, 1], 'n_thin': [0, 0], 'objective': 'max_theta_within_limit', 'report_above_resonance': True, 'resonance_band_fraction': 0.2}, 'air_damping': {'viscosity_Pa_s': 6.686062894260639e-06, 'd_m': 0.1524, 'h_m': 0.1524, 'l1_m': 0.2032, 'formula': 'source_code'}}]
 
 
 def adjust(draw, cfg: dict) -> dict:

@@ -101,7 +101,7 @@ class WorkedExample:
     truth_label: str
     truth: Params
     measured: PlateSet  #: set a under the truth
-    second: PlateSet  #: set b under the truth
+    second: PlateSet | None  #: set b under the truth (None: no second set on a's side)
     table: pd.DataFrame
     rows: dict[str, dict]
 
@@ -114,19 +114,30 @@ def worked_example(p: Params, set_a: tuple[int, int], set_b: tuple[int, int],
     the truth's."""
     truth = replace(p, inertia_factor=truth_inertia_factor)
     ta, tb = evaluate(truth, *set_a), evaluate(truth, *set_b)
+    if tb.above_resonance != ta.above_resonance or tb.k_eq == ta.k_eq:
+        # the two-amplitude formula needs both sets on the same side of resonance: take the
+        # set of the search on a's side farthest from it in stiffness (None: only a there)
+        same = [s for s in search(truth, n_thick_range, n_thin_range).sets
+                if s.above_resonance == ta.above_resonance and s.k_eq != ta.k_eq
+                and math.isfinite(s.theta)]
+        tb = max(same, key=lambda s: abs(s.k_eq - ta.k_eq)) if same else None
     truth_res = search(truth, n_thick_range, n_thin_range, design_margin=design_margin)
     w = p.omega
     above = ta.above_resonance
     procs = [
-        (lambda th: from_one_amplitude(ta.k_eq, th, p.I_O, w), (ta.theta,)),
-        (lambda th, f: from_amplitude_and_frequency(ta.k_eq, th, f, w), (ta.theta, ta.f_n)),
-        (lambda tha, thb: from_two_amplitudes(ta.k_eq, tha, tb.k_eq, thb, w, above),
-         (ta.theta, tb.theta)),
+        ("one_amplitude", lambda th: from_one_amplitude(ta.k_eq, th, p.I_O, w), (ta.theta,)),
+        ("amplitude_and_frequency",
+         lambda th, f: from_amplitude_and_frequency(ta.k_eq, th, f, w), (ta.theta, ta.f_n)),
     ]
-    cals = [(proc(*meas), error_gain(proc, meas)) for proc, meas in procs]
-    keys = ("one_amplitude", "amplitude_and_frequency", "two_amplitudes")
+    if tb is not None:
+        procs.append(("two_amplitudes",
+                      lambda tha, thb: from_two_amplitudes(ta.k_eq, tha, tb.k_eq, thb, w, above),
+                      (ta.theta, tb.theta)))
+    cals = [(key, proc(*meas), error_gain(proc, meas)) for key, proc, meas in procs]
+    # a calibration is usable only with a positive moment and inertia
+    cals = [c for c in cals if c[1].M0 > 0 and c[1].I_O > 0]
     rows = {}
-    for key, (cal, (gm, gi)) in zip(keys, cals, strict=True):
+    for key, cal, (gm, gi) in cals:
         q = params_with(p, cal.M0, cal.I_O)
         res = search(q, n_thick_range, n_thin_range, design_margin=design_margin)
         pick = res.best

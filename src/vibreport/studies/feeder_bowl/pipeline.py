@@ -142,8 +142,9 @@ def execute(inp: Inputs, out) -> None:
     r["calibration"] = we.rows
     out.table("calibration_example", we.table, caption=(
         f"Calibration worked example: the {truth_label} taken as the truth, its amplitude and "
-        f"natural frequency of {we.measured.label} and the amplitude of {we.second.label} taken "
-        "as measurements; M0 and I_O from each procedure, the set the recalibrated search "
+        f"natural frequency of {we.measured.label}"
+        + (f" and the amplitude of {we.second.label}" if we.second else "")
+        + " taken as measurements; M0 and I_O from each procedure, the set the recalibrated search "
         "picks, its predicted and its true amplitude. error_gain_*: the worst relative error of "
         "the result per unit relative error of every measurement."), show=True)
     zetas = [sdof.damping_ratio(p.I_O, c, chosen.k_eq)

@@ -88,34 +88,46 @@ def make_claims(out, *, p: Params, r: dict[str, Any], chosen: PlateSet,
 
     # -- next: two measurements, the formula, and the worked example
     rows = we.rows
-    one, af, two, tr = (rows["one_amplitude"], rows["amplitude_and_frequency"],
-                        rows["two_amplitudes"], rows["truth"])
+    one, af, two, tr = (rows.get("one_amplitude"), rows.get("amplitude_and_frequency"),
+                        rows.get("two_amplitudes"), rows["truth"])
     a, b = we.measured, we.second
-    ok_two = two["same_choice_as_truth"] and af["same_choice_as_truth"]
-    out.claim("next", "One amplitude cannot calibrate the model: $1/\\Theta = (k_T R^2 - "
-              "I_O\\omega^2)/M_0$ has two unknowns, $M_0$ and $I_O$. Measure two things on the "
-              f"existing bowl: either (1) the amplitude $\\Theta_a$ of the {a.label} set at the "
-              "drive and its natural frequency $f_a$ (a tap or ring-down test with the magnet "
-              "off), which give $I_O = k_a/(2\\pi f_a)^2$ and $M_0 = \\Theta_a\\,|k_a - I_O"
-              "\\omega^2|$; or (2) the amplitudes of two plate sets on the same side of "
-              f"resonance, here {a.label} and {b.label}, which give $M_0 = (k_a - k_b)/"
-              "(1/\\Theta_a - 1/\\Theta_b)$ and $I_O = (k_a - M_0/\\Theta_a)/\\omega^2$ "
-              "($k = k_T R^2$). Then rerun the search with these $M_0$ and $I_O$ and take the "
-              "largest amplitude within the limit. Worked example, with the "
-              f"{we.truth_label} as the truth: the measured $\\Theta_a$ = {a.theta:.3g} rad "
-              f"calibrates $M_0$ to {one['M0_N_m']:.5g} N·m under the configured inertia, "
-              f"which picks {one['chosen_set']} (predicted {one['theta_predicted_rad']:.3g} rad, "
-              f"true {one['theta_true_rad']:.3g} rad, "
-              + ("within" if one["true_within_limit"] else "over") + " the limit); procedure "
-              f"(1) recovers $M_0$ = {af['M0_N_m']:.5g} N·m and $I_O$ = {af['I_O_kg_m2']:.4g} "
-              f"kg·m² and picks {af['chosen_set']}, procedure (2) picks {two['chosen_set']}, "
-              f"the truth's choice is {tr['chosen_set']}. A 1 % error in each measurement "
-              f"moves $M_0$ by up to {af['error_gain_M0']:.2g} % with (1) and "
-              f"{two['error_gain_M0']:.2g} % with (2): take the second set far from the first "
-              "in stiffness, and set the target from the plate stress, not only from the "
-              "magnet gap.",
+    ok = [r for r in (af, two) if r is not None]
+    ok_two = bool(ok) and all(r["same_choice_as_truth"] for r in ok)
+    parts = ["One amplitude cannot calibrate the model: $1/\\Theta = (k_T R^2 - "
+             "I_O\\omega^2)/M_0$ has two unknowns, $M_0$ and $I_O$. Measure two things on the "
+             f"existing bowl: either (1) the amplitude $\\Theta_a$ of the {a.label} set at the "
+             "drive and its natural frequency $f_a$ (a tap or ring-down test with the magnet "
+             "off), which give $I_O = k_a/(2\\pi f_a)^2$ and $M_0 = \\Theta_a\\,|k_a - I_O"
+             "\\omega^2|$; or (2) the amplitudes of two plate sets on the same side of "
+             "resonance" + (f", here {a.label} and {b.label}," if b else ",")
+             + " which give $M_0 = s\\,(k_a - k_b)/(1/\\Theta_a - 1/\\Theta_b)$ and "
+             "$I_O = (k_a - s M_0/\\Theta_a)/\\omega^2$ ($k = k_T R^2$; $s = +1$ below "
+             "resonance, $-1$ above). Then rerun the search with these $M_0$ and $I_O$ and "
+             "take the largest amplitude within the limit. Worked example, with the "
+             f"{we.truth_label} as the truth:"]
+    if one is not None:
+        parts.append(f"the measured $\\Theta_a$ = {a.theta:.3g} rad calibrates $M_0$ to "
+                     f"{one['M0_N_m']:.5g} N·m under the configured inertia, which picks "
+                     f"{one['chosen_set']} (predicted {one['theta_predicted_rad']:.3g} rad, true "
+                     f"{one['theta_true_rad']:.3g} rad, "
+                     + ("within" if one["true_within_limit"] else "over") + " the limit);")
+    if af is not None:
+        parts.append(f"procedure (1) recovers $M_0$ = {af['M0_N_m']:.5g} N·m and $I_O$ = "
+                     f"{af['I_O_kg_m2']:.4g} kg·m² and picks {af['chosen_set']};")
+    if two is not None:
+        parts.append(f"procedure (2) picks {two['chosen_set']};")
+    parts.append(f"the truth's choice is {tr['chosen_set']}.")
+    gains = [f"{r['error_gain_M0']:.2g} % with ({i})" for i, r in ((1, af), (2, two))
+             if r is not None]
+    if gains:
+        parts.append("A 1 % error in each measurement moves $M_0$ by up to "
+                     + " and ".join(gains) + ": take the second set far from the first in "
+                     "stiffness.")
+    parts.append("Set the target from the plate stress, not only from the magnet gap.")
+    out.claim("next", " ".join(parts),
               verdict="two measurements needed" if ok_two else "calibration ambiguous",
-              value=two["M0_N_m"], unit="N m", evidence=["table:calibration_example"])
+              value=(two or af or tr)["M0_N_m"], unit="N m",
+              evidence=["table:calibration_example"])
 
     # -- discussion verdicts
     if best:
