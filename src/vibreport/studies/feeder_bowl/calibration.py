@@ -104,6 +104,8 @@ class WorkedExample:
     second: PlateSet | None  #: set b under the truth (None: no second set on a's side)
     table: pd.DataFrame
     rows: dict[str, dict]
+    truth_best: PlateSet | None = None  #: the truth's choice
+    truth_best_below: PlateSet | None = None  #: the truth's best set below resonance
 
 
 def worked_example(p: Params, set_a: tuple[int, int], set_b: tuple[int, int],
@@ -164,4 +166,5 @@ def worked_example(p: Params, set_a: tuple[int, int], set_b: tuple[int, int],
         "theta_true_rad": truth_res.best.theta if truth_res.best else 0.0,
         "true_within_limit": bool(truth_res.best), "same_choice_as_truth": True}
     table = pd.DataFrame([{"key": k, **v} for k, v in rows.items()])
-    return WorkedExample(truth_label, truth, ta, tb, table, rows)
+    return WorkedExample(truth_label, truth, ta, tb, table, rows, truth_res.best,
+                         truth_res.best_below)

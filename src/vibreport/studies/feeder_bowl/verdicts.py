@@ -10,11 +10,30 @@ import math
 from typing import Any
 
 from .calibration import WorkedExample
-from .model import Params, PlateSet
+from .model import Params, PlateSet, set_summary
 
 
 def _pct(x: float, n: int = 1) -> str:
     return f"{100 * x:.{n}f} %"
+
+
+def _set_text(s: dict[str, Any], p: Params) -> str:
+    """"**5+1** ($\\Theta$ = 0.0856 rad, $\\beta$ = 0.779, margin 4.9 % to the 0.09 rad limit)"."""
+    return (f"**{s['label']}** ($\\Theta$ = {s['theta_rad']:.3g} rad, $\\beta$ = "
+            f"{s['beta']:.3g}, margin {_pct(s['margin'])} to the {p.theta_max:g} rad limit)")
+
+
+def _above_text(s: dict[str, Any], below: dict[str, Any] | None, p: Params) -> str:
+    """"." for a set below resonance; for one above, the run-up warning and the best set
+    below resonance."""
+    if not s["above_resonance"]:
+        return "."
+    return (f". It runs above resonance ($\\beta$ = {s['beta']:.3g} > 1: $f_n$ = "
+            f"{s['f_n_Hz']:.3g} Hz against the {p.f:g} Hz drive, air damping $\\zeta$ = "
+            f"{s['zeta_air']:.2g}), so every run-up passes through resonance and needs a fast "
+            "or damped start; "
+            + (f"the best set below resonance is {_set_text(below, p)}." if below else
+               "no set below resonance is within the limit."))
 
 
 def make_claims(out, *, p: Params, r: dict[str, Any], chosen: PlateSet,
@@ -26,22 +45,33 @@ def make_claims(out, *, p: Params, r: dict[str, Any], chosen: PlateSet,
     n_sets, n_feas = r["n_sets"], r["n_feasible"]
     best = r["best"]
 
-    # -- the answer
-    if best and r["best_is_redesign"]:
-        verdict, what = "best feasible set", (f"the best feasible set of the {n_sets} in the "
-                                              "inventory")
-    elif red["within_limit"]:
-        verdict, what = "feasible, not the best", (f"within the limit but not the best set "
-                                                   f"({best['label']}, $\\Theta$ = "
-                                                   f"{best['theta_rad']:.3g} rad)")
+    # -- the answer: the chosen set with Theta, beta and margin; a set above resonance is
+    # flagged (the run-up passes through resonance) and the best set below it given
+    if best:
+        text = (f"Under the configured model the best set of the {n_sets} in the inventory is "
+                f"{_set_text(best, p)}" + _above_text(best, r.get("best_below"), p))
+        if r["best_is_redesign"]:
+            verdict = "best feasible set"
+            text += " This is the source's redesign."
+        else:
+            verdict = ("feasible, not the best" if red["within_limit"]
+                       else "redesign over the limit")
+            text += (f" The source's redesign {red['label']} ({red['n_thick']} thick plates "
+                     f"and {red['n_thin']} thin) is "
+                     + ("within the limit but not the best" if red["within_limit"]
+                        else "over the limit")
+                     + f": $\\Theta$ = {red['theta_rad']:.3g} rad, margin "
+                     f"{_pct(red['margin'])}.")
     else:
-        verdict, what = "over the limit", "over the limit"
-    out.claim("answer", f"Under the configured model the redesign **{red['label']}** "
-              f"({red['n_thick']} thick plates and {red['n_thin']} thin) is {what}: $\\Theta$ = "
-              f"{red['theta_rad']:.3g} rad, a margin of {_pct(red['margin'])} to the "
-              f"{p.theta_max:g} rad limit. That margin rests on the drive moment $M_0$ = "
+        verdict = "no feasible set"
+        text = (f"Under the configured model none of the {n_sets} sets in the inventory stays "
+                f"within the {p.theta_max:g} rad limit; the source's redesign {red['label']} "
+                f"gives $\\Theta$ = {red['theta_rad']:.3g} rad, a margin of "
+                f"{_pct(red['margin'])}.")
+    out.claim("answer", text + f" These margins rest on the drive moment $M_0$ = "
               f"{p.M0:.5g} N·m and the inertia $I_O$ = {p.I_O:.4g} kg·m², neither of them "
-              "measured.", verdict=verdict, value=red["theta_rad"], unit="rad",
+              "measured.", verdict=verdict,
+              value=best["theta_rad"] if best else red["theta_rad"], unit="rad",
               evidence=["table:configurations", "figure:design_chart"])
 
     # -- what does not depend on M0: the yield amplitude against the limit
@@ -116,7 +146,13 @@ def make_claims(out, *, p: Params, r: dict[str, Any], chosen: PlateSet,
                      f"{af['I_O_kg_m2']:.4g} kg·m² and picks {af['chosen_set']};")
     if two is not None:
         parts.append(f"procedure (2) picks {two['chosen_set']};")
-    parts.append(f"the truth's choice is {tr['chosen_set']}.")
+    tb = we.truth_best
+    if tb is None:
+        parts.append(f"the truth's choice is {tr['chosen_set']}.")
+    else:
+        tbs = set_summary(tb)
+        parts.append(f"the truth's choice is {_set_text(tbs, p)}" + _above_text(
+            tbs, set_summary(we.truth_best_below) if we.truth_best_below else None, p))
     gains = [f"{r['error_gain_M0']:.2g} % with ({i})" for i, r in ((1, af), (2, two))
              if r is not None]
     if gains:
