@@ -47,3 +47,24 @@ def test_next_warns_that_the_worked_example_choice_runs_above_resonance(claims):
     assert "the truth's choice is **1+0** ($\\Theta$ = 0.0889 rad, $\\beta$ = 2.03, margin " \
         "1.2 %" in nxt
     assert "passes through resonance" in nxt and "**7+1** ($\\Theta$ = 0.0872 rad" in nxt
+
+
+def test_robustness_compares_like_with_like(default_config, claims):
+    from dataclasses import replace
+
+    from vibreport.studies.feeder_bowl import inputs as fbi
+    from vibreport.studies.feeder_bowl import model as fbm
+
+    p = fbm.params_of(fbi.parse(copy.deepcopy(default_config["feeder_bowl"])))
+    # Theta(5+1) = 0.0856 must rise 5.14 % to 0.09; Theta(l + 1 %) = 0.08992 is still below
+    assert fbm.theta_of(replace(p, l=p.l * 1.01), 5, 1) == pytest.approx(0.08992, abs=5e-6)
+    e = fbm.error_to_limit(p, "l", 5, 1)
+    assert e == pytest.approx(0.01017, abs=5e-5)
+    assert fbm.theta_of(replace(p, l=p.l * (1 + e)), 5, 1) == pytest.approx(0.09, rel=1e-9)
+    # the drive frequency: the closed-form inverse gives 62.27 Hz, +3.78 %
+    d = fbm.evaluate(p, 5, 1)
+    assert fbm.error_to_limit(p, "f", 5, 1) == pytest.approx(
+        fbm.drive_frequency_at_limit(p, d) / p.f - 1, rel=1e-8)
+    rb = claims["default"].loc["robustness"]
+    assert "must rise by 5.14 %" in rb.claim and "a 1.02 % error in the plate length l" in rb.claim
+    assert "1 % error" not in rb.claim and rb.verdict == "1.02 % error in l uses up the margin"

@@ -337,6 +337,32 @@ def theta_of(p: Params, n_thick: int, n_thin: int) -> float:
     return evaluate(p, n_thick, n_thin).theta
 
 
+def error_to_limit(p: Params, field: str, n_thick: int, n_thin: int,
+                   max_error: float = 0.5) -> float:
+    """The smallest relative error in input ``field`` (either sign, at most ``max_error``)
+    that brings the set's ``Theta`` to ``theta_max``: a scan of the relative error on a
+    geometric grid in both directions, the first crossing refined with ``brentq``. NaN if no
+    error within ``max_error`` reaches the limit; 0 if the set is already over it."""
+    from scipy.optimize import brentq
+
+    x = getattr(p, field)
+
+    def g(e: float) -> float:
+        return theta_of(replace(p, **{field: x * (1 + e)}), n_thick, n_thin) - p.theta_max
+
+    if g(0.0) >= 0:
+        return 0.0
+    grid = [0.0] + [max_error * 10.0 ** (-k / 40) for k in range(240, -1, -1)]
+    best = math.nan
+    for sign in (1.0, -1.0):
+        for a, b in zip(grid[:-1], grid[1:], strict=True):
+            if g(sign * b) >= 0:
+                e = brentq(lambda v: g(sign * v), a, b, xtol=1e-14, rtol=1e-12)
+                best = e if not math.isfinite(best) else min(best, e)
+                break
+    return best
+
+
 def elasticity(p: Params, field: str, n_thick: int, n_thin: int, h: float = 1e-6) -> float:
     """``d ln Theta / d ln x`` for the Params field ``x``, by central differences in ``ln x``."""
     x = getattr(p, field)

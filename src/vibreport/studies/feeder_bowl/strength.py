@@ -18,6 +18,7 @@ from .design import configurations_frame
 from .inputs import Inputs
 from .model import (
     SENSITIVITY_INPUTS,
+    error_to_limit,
     Params,
     PlateSet,
     SearchResult,
@@ -122,6 +123,10 @@ def robustness(inp: Inputs, p: Params, s: PlateSet) -> Robustness:
         "tol_mm": tol * 1e3, "theta_tol_low_rad": th_thicker, "theta_tol_high_rad": th_thinner,
         "f_at_limit_Hz": f_lim, "f_at_limit_rel": f_lim / p.f - 1,
         "added_mass_at_limit_kg": m_lim,
+        # the relative error in each input that alone brings Theta to the limit
+        "error_to_limit": {label: error_to_limit(p, field, s.n_thick, s.n_thin)
+                           for field, label in SENSITIVITY_INPUTS},
+        "theta_rise_to_limit": p.theta_max / s.theta - 1 if s.theta > 0 else math.nan,
     }
     return Robustness(df, step, tol, results)
 

@@ -234,18 +234,32 @@ def make_claims(out, *, p: Params, r: dict[str, Any], chosen: PlateSet,
     rb = r["robustness"]
     el = rb["elasticities"]
     worst = max(el, key=lambda k: abs(el[k]))
-    use_up = chosen.margin > 0 and abs(el[worst]) * 0.01 >= chosen.margin
-    out.claim("robustness", f"The amplitude of {rb['set']} is most sensitive to the "
-              f"{worst} (elasticity {el[worst]:.3g}): a 1 % error in it changes $\\Theta$ by "
-              f"{abs(el[worst]):.3g} %, "
-              + ("more than" if use_up else "less than") + f" the margin of "
-              f"{_pct(chosen.margin)}; the assumed ±{rb['tol_mm']:.2g} mm thickness tolerance "
-              f"moves $\\Theta$ between {rb['theta_tol_low_rad']:.3g} and "
-              f"{rb['theta_tol_high_rad']:.3g} rad, "
-              + ("beyond" if max(rb["theta_tol_high_rad"], rb["theta_tol_low_rad"])
-                 > p.theta_max else "within") + " the limit.",
-              verdict="margin used up by 1 %" if use_up else "margin holds 1 %",
-              value=el[worst], evidence=["table:sensitivity", "figure:sensitivity"])
+    # like with like: the error in each input that alone brings Theta to the limit
+    etl = {k: v for k, v in rb["error_to_limit"].items() if math.isfinite(v)}
+    tol_txt = (f"; the assumed ±{rb['tol_mm']:.2g} mm thickness tolerance moves $\\Theta$ "
+               f"between {rb['theta_tol_low_rad']:.3g} and {rb['theta_tol_high_rad']:.3g} rad, "
+               + ("beyond" if max(rb["theta_tol_high_rad"], rb["theta_tol_low_rad"])
+                  > p.theta_max else "within") + " the limit.")
+    if chosen.margin <= 0:
+        text = (f"{rb['set']} is already over the limit ($\\Theta$ = {chosen.theta:.4g} rad); "
+                f"its amplitude is most sensitive to the {worst} (elasticity {el[worst]:.3g})")
+        verdict, value = "over the limit", 0.0
+    elif etl:
+        crit = min(etl, key=etl.get)
+        e = etl[crit]
+        text = (f"The amplitude of {rb['set']} is most sensitive to the {worst} (elasticity "
+                f"{el[worst]:.3g}). $\\Theta$ must rise by {_pct(rb['theta_rise_to_limit'], 2)} "
+                f"to reach the {p.theta_max:g} rad limit (margin {_pct(chosen.margin)} of the "
+                f"limit): a {_pct(e, 2)} error in the {crit} alone uses up the margin"
+                + (", the smallest such error of the inputs" if len(etl) > 1 else ""))
+        verdict, value = f"{_pct(e, 2)} error in {crit.split()[-1]} uses up the margin", e
+    else:
+        text = (f"The amplitude of {rb['set']} is most sensitive to the {worst} (elasticity "
+                f"{el[worst]:.3g}); no error up to 50 % in any single input brings it to the "
+                "limit")
+        verdict, value = "margin holds 50 %", None
+    out.claim("robustness", text + tol_txt, verdict=verdict, value=value,
+              evidence=["table:sensitivity", "figure:sensitivity"])
     out.claim("summary", f"Of {n_sets} plate sets, {n_feas} stay within the {p.theta_max:g} rad "
               "limit" + (f" and {best['label']} gives the largest amplitude" if best else "")
               + f"; but $M_0$ and $I_O$ are unmeasured, and a plate yields at {ty:.2g} rad: "
