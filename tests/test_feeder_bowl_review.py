@@ -68,3 +68,23 @@ def test_robustness_compares_like_with_like(default_config, claims):
     rb = claims["default"].loc["robustness"]
     assert "must rise by 5.14 %" in rb.claim and "a 1.02 % error in the plate length l" in rb.claim
     assert "1 % error" not in rb.claim and rb.verdict == "1.02 % error in l uses up the margin"
+
+
+def test_above_resonance_counts_the_feasible_sets(claims):
+    # 60 kg: M0/(I_O w^2) = 0.08976 < 0.09, yet none of the 6 sets above resonance is
+    # feasible (the softest, 0+1, gives 0.0995 rad)
+    ab = claims["mass_60"].loc["above_resonance"]
+    assert "0.08976 rad" in ab.claim and "of the 6 sets above resonance searched, none is" \
+        in ab.claim and "sets above resonance can be feasible" not in ab.claim
+    assert ab.verdict == "0 of 6 feasible above resonance"
+    ring = claims["thin_ring"].loc["above_resonance"]
+    assert ring.verdict == "2 of 8 feasible above resonance", ring.claim  # 0+1 and 1+0
+
+
+def test_one_third_claim_agrees_with_the_scorecard(claims):
+    ot = claims["default"].loc["one_third"]
+    # k1/dk_needed = 0.317, 5.02 % below 1/3: not_reproducible (outside the 5 % band)
+    assert "0.317" in ot.claim and "5.02 % below 1/3" in ot.claim
+    assert "outside the 5 % band" in ot.claim and "`not_reproducible`" in ot.claim
+    assert "fits" not in ot.claim and "fits" not in ot.verdict
+    assert ot.verdict == "stiffness reading not reproducible, closest (-5.02 %)"

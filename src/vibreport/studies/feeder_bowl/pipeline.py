@@ -53,6 +53,8 @@ def execute(inp: Inputs, out) -> None:
         r[name] = set_summary(s)
     r["n_sets"] = len(res.sets)
     r["n_feasible"] = sum(s.within_limit for s in res.sets)
+    r["n_above"] = sum(s.above_resonance for s in res.sets)
+    r["n_feasible_above"] = sum(s.within_limit and s.above_resonance for s in res.sets)
     for key, s in (("best", res.best), ("best_below", res.best_below),
                    ("best_margin", res.best_margin)):
         r[key] = set_summary(s) if s else None

@@ -9,6 +9,8 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from vibreport.study import CLOSE_REL, default_status
+
 from .calibration import WorkedExample
 from .model import Params, PlateSet, set_summary
 
@@ -181,15 +183,20 @@ def make_claims(out, *, p: Params, r: dict[str, Any], chosen: PlateSet,
                   "the limit.", verdict="no feasible set", value=0.0,
                   evidence=["table:configurations"])
     mc = r["plausibility"]["mass_controlled_theta_rad"]
+    n_ab, n_fa = r["n_above"], r["n_feasible_above"]
+    if mc > p.theta_max:
+        tail = (f"above the {p.theta_max:g} rad limit, so no set above resonance can be "
+                "feasible.")
+        verdict = "none feasible above resonance"
+    else:
+        tail = (f"below the {p.theta_max:g} rad limit, so a set soft enough to lie far "
+                f"above resonance can be feasible; of the {n_ab} sets above resonance searched, "
+                + (f"{n_fa} " + ("is" if n_fa == 1 else "are") + " (a start-up then passes "
+                   "through resonance)." if n_fa else "none is."))
+        verdict = f"{n_fa} of {n_ab} feasible above resonance"
     out.claim("above_resonance", "Above resonance $\\Theta > M_0/(I_O\\omega^2)$ = "
-              f"{mc:.4g} rad (the mass-controlled limit), "
-              + (f"above the {p.theta_max:g} rad limit, so no set above resonance can be "
-                 "feasible." if mc > p.theta_max else
-                 f"below the {p.theta_max:g} rad limit, so sets above resonance can be "
-                 "feasible (a start-up then passes through resonance)."),
-              verdict="none feasible above resonance" if mc > p.theta_max else
-              "feasible above resonance possible", value=mc, unit="rad",
-              evidence=["figure:design_chart"])
+              f"{mc:.4g} rad (the mass-controlled limit), " + tail,
+              verdict=verdict, value=mc, unit="rad", evidence=["figure:design_chart"])
     out.claim("damping", f"The largest amplitude change from air damping over the three "
               f"formulas is {dmax_air:.2g} at {chosen.label}: \"damping negligible\" "
               + ("holds" if dmax_air < 1e-6 else "does not hold") + " for every formula.",
@@ -221,15 +228,25 @@ def make_claims(out, *, p: Params, r: dict[str, Any], chosen: PlateSet,
     if not out.depends_changed(out.printed["claim.one_third.stiffness"].get("depends_on")):
         sk, sd = r["share_stiffness_one_plate"], r["share_displacement_one_plate"]
         s3 = r["share_displacement_of_three"]
+        # the scorecard's status of the stiffness reading, by the frame's rule
+        dev = 3 * sk - 1
+        status = default_status(1 / 3, sk, dev)
+        band = {"reproduced": "within the 0.5 % of a reproduction",
+                "close": f"within the {100 * CLOSE_REL:g} % band of a close match"}.get(
+            status, f"outside the {100 * CLOSE_REL:g} % band of a close match")
         out.claim("one_third", f"Read as stiffness, removing one thick plate supplies {sk:.3g} "
-                  "of the change needed to reach the limit from the inferred original "
-                  f"({100 * abs(sk * 3 - 1):.2f} % {'below' if sk < 1 / 3 else 'above'} 1/3), "
-                  "which fits the text's reasoning \"1/3 per plate, therefore three plates\"; "
-                  f"read as displacement it is {sd:.3g}. Because $1/\\Theta$ is linear in the "
+                  "of the change needed to reach the limit from the inferred original, "
+                  f"{100 * abs(dev):.2f} % {'below' if sk < 1 / 3 else 'above'} 1/3 and so "
+                  f"{band} (`{status}` on the scorecard); this reading comes closest to the "
+                  "text's reasoning \"1/3 per plate, therefore three plates\". Read as "
+                  f"displacement it is {sd:.3g}. Because $1/\\Theta$ is linear in the "
                   "plate count, the first plate's share of a three-plate change in $\\Theta$ is "
                   + (f"{s3:.3g}, below 1/3, " if math.isfinite(s3) else "below 1/3 ")
                   + "so the displacement reading cannot hold together with \"three plates "
-                  "give exactly 0.09\".", verdict="stiffness reading fits",
+                  "give exactly 0.09\".",
+                  verdict=("stiffness reading " + status.replace("_", " ")
+                           + (f", closest ({100 * dev:+.2f} %)" if status != "reproduced"
+                              else "")),
                   value=sk, evidence=["table:derived_chain"], about="source")
     rb = r["robustness"]
     el = rb["elasticities"]
