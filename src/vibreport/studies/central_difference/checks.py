@@ -73,7 +73,7 @@ def convergence_checks(out, s: Setup, conv: pd.DataFrame, orders: dict[str, floa
 
     for method, expected in (("central_difference", 2.0), ("source_convention", 1.0),
                              ("newmark_average", 2.0)):
-        # the source convention's error is the textbook error (order 2) plus the late-load
+        # the source convention's error is the textbook error (order 2) plus the early-load
         # error (order 1): its order against the exact solution is 1 only where the second
         # dominates, as for the source's system from rest; elsewhere see order_source_shift
         pin = (["system", "load", "initial_conditions", "cases", "checks.convergence_dt"]
@@ -86,7 +86,7 @@ def convergence_checks(out, s: Setup, conv: pd.DataFrame, orders: dict[str, floa
     if shift is not None and len(shift) and float(shift.max_abs_difference_m.max()) > 0:
         g = shift[shift.dt_s.isin(small)]
         out.check("order_source_shift", "fitted order of the source convention's deviation "
-                  "from the textbook scheme, max |x_src - x_cd| (the load one step late: "
+                  "from the textbook scheme, max |x_src - x_cd| (the load one step early: "
                   "order 1 for any system and start)", 1.0,
                   fitted_order(g.dt_s, g.max_abs_difference_m),
                   order_tolerance(g.dt_s, g.max_abs_difference_m, 1.0))

@@ -262,9 +262,21 @@ def convergence(sys_: System, ex, dts, t_end: float, nm: Newmark) -> tuple[pd.Da
     return conv, fitted_orders(conv, dts, "max_abs_error_m")
 
 
+#: the time level of the load each convention samples in the step to t_{n+1}: the textbook
+#: scheme ``current`` (t_n), the source's worked examples ``new`` (t_{n+1})
+LOAD_TIME_LEVEL = {"current": 0, "new": 1}
+SOURCE_LOAD, TEXTBOOK_LOAD = "new", "current"
+
+
+def source_load_timing() -> str:
+    """"early" or "late": when the source's examples sample the load against the textbook."""
+    lead = LOAD_TIME_LEVEL[SOURCE_LOAD] - LOAD_TIME_LEVEL[TEXTBOOK_LOAD]
+    return "early" if lead > 0 else "late" if lead < 0 else "at the same time"
+
+
 def source_shift_convergence(sys_: System, dts, t_end: float) -> pd.DataFrame:
     """Max |x_src - x_cd| over the grid against dt: the deviation of the source's convention
-    (load one step late) from the textbook scheme, first order for any system, start and
+    (load taken one step early, at the new time) from the textbook scheme, first order for any system, start and
     nonzero load (it is the scheme's response to F(t + dt) - F(t) = O(dt)), while each
     scheme's own error against the exact solution is only asymptotically of order 1 or 2."""
     rows = []

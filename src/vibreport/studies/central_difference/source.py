@@ -157,8 +157,19 @@ def compare_all(sys_: System, out) -> tuple[pd.DataFrame, dict[str, Any]]:
         "source_applicable": not out.depends_changed(["system", "load", "initial_conditions"]),
         "source_counts": status_counts(rows),
         "displacement_counts": status_counts([row for row in rows if ".x[" in row["id"]]),
+        # the scorecard's counts: structural zeros, inputs and circular values apart
+        "scorecard_counts": status_counts([row for row in rows
+                                           if row.get("kind") not in UNCOUNTED_KINDS]),
+        "scorecard_displacement_counts": status_counts(
+            [row for row in rows if ".x[" in row["id"]
+             and row.get("kind") not in UNCOUNTED_KINDS]),
+        "structural_ids": [row["id"] for row in rows if row.get("kind") == "structural"],
     }
     return replay, results
+
+
+#: printed.yaml kinds the scorecard counts apart (not reproductions)
+UNCOUNTED_KINDS = ("input", "circular", "structural")
 
 
 def status_counts(rows: list[dict]) -> dict[str, int]:

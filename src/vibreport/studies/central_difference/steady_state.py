@@ -295,7 +295,10 @@ def resonance_peaks(sys_: System, fr: pd.DataFrame) -> list[dict[str, Any]]:
         lo, hi = w[max(i - 1, 0)], w[min(i + 1, len(w) - 1)]
         res = minimize_scalar(lambda v, m=method, d=dt: -_x1_amplitude(sys_, m, v, d),
                               bounds=(lo, hi), method="bounded", options={"xatol": 1e-9})
-        peaks.append({"method": method, "dt_s": float(dt), "omega_peak_rad_s": float(res.x)})
+        # a maximum at an end of the swept band is no resonance peak
+        peaks.append({"method": method, "dt_s": float(dt), "omega_peak_rad_s": float(res.x),
+                      "is_peak": bool(0 < i < len(w) - 1),
+                      "band_from_rad_s": float(w[0]), "band_to_rad_s": float(w[-1])})
     w0 = next(p["omega_peak_rad_s"] for p in peaks if p["method"] == "exact")
     for p in peaks:
         p["shift"] = p["omega_peak_rad_s"] / w0 - 1
@@ -329,6 +332,16 @@ def dt_for_steady_error(sys_: System, dt_crit: float, target: float = 0.01) -> f
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if err(mid) <= target else (lo, mid)
     return lo
+
+
+def steady_errors(sys_: System, dt: float) -> np.ndarray:
+    """Central-difference steady amplitude error ``|X_cd|/|X| - 1`` of every DOF at the
+    configured load frequency (discrete closed form)."""
+    X = np.abs(linear.harmonic_steady_state_amplitude(sys_.M, sys_.C, sys_.K, sys_.F0,
+                                                      sys_.omega))
+    a = np.abs(itg.central_difference_harmonic_amplitude(sys_.M, sys_.C, sys_.K, sys_.F0,
+                                                         sys_.omega, dt))
+    return a / X - 1
 
 
 def floor_sig(x: float, digits: int) -> float:

@@ -12,7 +12,8 @@ from typing import Any
 import numpy as np
 
 from .inputs import System
-from .steady_state import error_band_below_resonance, floor_sig
+from .model import source_load_timing
+from .steady_state import error_band_below_resonance, floor_sig, steady_errors
 
 #: the steady-state amplitude error the step advice keeps (every DOF, at the load frequency)
 ADVICE_ERROR = 0.01
@@ -32,6 +33,27 @@ def _list(items: list[str]) -> str:
     return ", ".join(items[:-1]) + " and " + items[-1]
 
 
+def _structural_names(ids: list[str]) -> str:
+    """"aM_offdiag, cM_offdiag, x_start and acc0 of examples 1 and 2, 2 components each"."""
+    import re
+
+    base: dict[str, set[str]] = {}
+    comps: dict[str, int] = {}
+    for pid in ids:
+        m = re.match(r"(ex\d)\.(.+?)(\[\d+\])?$", pid)
+        ex, q = (m.group(1), m.group(2)) if m else ("", pid)
+        base.setdefault(q, set()).add(ex)
+        comps[q] = comps.get(q, 0) + 1
+    groups: dict[tuple[str, ...], list[str]] = {}
+    for q, exs in base.items():
+        groups.setdefault(tuple(sorted(e[2:] for e in exs if e)), []).append(f"`{q}`")
+    names = []
+    for exs, qs in groups.items():
+        which = ("examples " if len(exs) > 1 else "example ") + _list(list(exs)) if exs else ""
+        names.append(_list(qs) + (f" of {which}" if which else ""))
+    return "; ".join(names) + f": {len(ids)} components"
+
+
 def make_claims(out, sys_: System, r: dict[str, Any], case_ids: list[str],
                 long_runs=(), car=None) -> None:
     """Record every claim of the page from the results ``r`` (``out.results``)."""
@@ -41,8 +63,12 @@ def make_claims(out, sys_: System, r: dict[str, Any], case_ids: list[str],
     steady = {cid: v for cid, v in r["steady"].items()
               if v["central_difference"] and v["newmark_average"]}  # stable cases only
     w_f = sys_.omega
-    w_peak = next(p["omega_peak_rad_s"] for p in r["resonance_peaks"] if p["method"] == "exact")
+    ex_peak = next(p for p in r["resonance_peaks"] if p["method"] == "exact")
+    w_peak = ex_peak["omega_peak_rad_s"]
+    has_peak = ex_peak.get("is_peak", True)  # a maximum at an end of the sweep is no peak
     above = w_f > w_peak
+    band = (f"{ex_peak.get('band_from_rad_s', 0.0):.4g}-{ex_peak.get('band_to_rad_s', 0.0):.4g} "
+            "rad/s")
 
     # -- stability of the configured cases
     parts = [f"{cid.replace('_', ' ')} runs at Δt = {_g(c['dt_s'])} s, "
@@ -62,12 +88,16 @@ def make_claims(out, sys_: System, r: dict[str, Any], case_ids: list[str],
     dt_acc = r["dt_for_1pct_steady_error_s"]
     dt_print = floor_sig(dt_acc, 3)
     r["dt_advice_printed_s"] = dt_print
-    errs = [f"{_pct(s['central_difference'][0])} in $x_1$ for {cid.replace('_', ' ')}"
+    # the DOF whose error sets the step (the largest error at the largest such step)
+    gov = int(np.argmax(np.abs(steady_errors(sys_, dt_acc))))
+    r["dt_advice_governing_dof"] = gov + 1
+    errs = [f"{_pct(s['central_difference'][gov])} in $x_{gov + 1}$ for {cid.replace('_', ' ')}"
             for cid, s in steady.items()]
     binds = dt_print >= dtc
     out.claim("step_advice", f"For at most {100 * ADVICE_ERROR:g} % steady-state amplitude "
               f"error in every DOF at the load frequency {w_f:.4g} rad/s, use "
-              f"**Δt ≤ {dt_print:.3g} s** (the largest such step is {dt_acc:.5g} s"
+              f"**Δt ≤ {dt_print:.3g} s** (the largest such step is {dt_acc:.5g} s, set by "
+              f"$x_{gov + 1}$"
               + (f"; the stable configured cases give {_list(errs)}" if errs else "")
               + "; the error grows as $\\Delta t^2$), with the "
               "load sampled at the current time as in the textbook scheme and the source's own "
@@ -105,12 +135,18 @@ def make_claims(out, sys_: System, r: dict[str, Any], case_ids: list[str],
         signs, nm = [0.0], [0.0]
     grows = all(e > 0 for e in signs) and all(np.diff([abs(e) for e in signs]) >= 0) \
         if len(signs) > 1 else all(e > 0 for e in signs)
-    side = "above" if above else "below"
+    side = ((f"lies above the $x_1$ resonance ({w_peak:.4g} rad/s)" if above else
+             f"lies below the $x_1$ resonance ({w_peak:.4g} rad/s)") if has_peak else
+            f"meets no $x_1$ resonance: the swept band {band} has no $x_1$ resonance peak "
+            "(the $x_1$ amplitude is largest at the "
+            + ("low" if abs(w_peak - ex_peak.get("band_from_rad_s", w_peak))
+               <= abs(w_peak - ex_peak.get("band_to_rad_s", w_peak)) else "high")
+            + f" end of the band, {w_peak:.4g} rad/s)")
     verdict = ("holds here, as numerical error" if grows else "does not hold here")
     out.claim("timestep_claim", "\"A larger time step gives a larger response\" is numerical "
               "error, not physics (the exact response does not depend on Δt), and its sign "
-              f"depends on the forcing: the load frequency {w_f:.4g} rad/s lies {side} the "
-              f"$x_1$ resonance ({w_peak:.4g} rad/s), and central difference "
+              f"depends on the forcing: the load frequency {w_f:.4g} rad/s {side}, and central "
+              "difference "
               + ("overestimates" if all(e > 0 for e in signs) else
                  "underestimates" if all(e < 0 for e in signs) else "changes sign in")
               + f" the steady amplitude of $x_1$ ({_list([_pct(e) for e in signs])} for the "
@@ -123,7 +159,7 @@ def make_claims(out, sys_: System, r: dict[str, Any], case_ids: list[str],
 
     # -- below the resonance: the band where central difference underestimates
     dts = sorted({float(c["dt_s"]) for c in cases.values() if c["stable"]})
-    bands = [error_band_below_resonance(sys_, w_peak, dt) for dt in dts]
+    bands = [error_band_below_resonance(sys_, w_peak, dt) for dt in dts] if has_peak else []
     r["below_resonance_bands"] = bands
     txt = []
     for b in bands:
@@ -133,11 +169,24 @@ def make_claims(out, sys_: System, r: dict[str, Any], case_ids: list[str],
         ov = [(f"below {s['to_rad_s']:.3g} rad/s" if s["from_rad_s"] <= w_lo * (1 + 1e-9) else
                f"{s['from_rad_s']:.3g}-{s['to_rad_s']:.3g} rad/s")
               + f" (at most {_pct(s['extreme_error'], 3)})" for s in b["over"]]
-        txt.append(f"at Δt = {_g(b['dt_s'])} s it underestimates the $x_1$ amplitude for load "
-                   f"frequencies {_list(u) if u else 'nowhere'}"
-                   + (f" and overestimates it at {_list(ov)}" if ov else ""))
-    if bands:
-        out.claim("below_resonance", "Below the $x_1$ resonance the sign is not uniform: "
+        head = f"at Δt = {_g(b['dt_s'])} s it "
+        if u:
+            txt.append(head + f"underestimates the $x_1$ amplitude for load frequencies "
+                       f"{_list(u)}" + (f" and overestimates it at {_list(ov)}" if ov else ""))
+        elif ov:
+            txt.append(head + "never underestimates the $x_1$ amplitude below the resonance: "
+                       f"it overestimates it at {_list(ov)}")
+        else:
+            txt.append(head + "reproduces the $x_1$ amplitude below the resonance")
+    if not has_peak:
+        out.claim("below_resonance", f"The swept band {band} has no $x_1$ resonance peak, so "
+                  "there is no band below a resonance to state; the sign of the error at the "
+                  "load frequency is stated above.", verdict="no resonance in the band",
+                  evidence=["figure:frequency_response", "table:frequency_response"])
+    elif bands:
+        uniform = all(not b["under"] or not b["over"] for b in bands)
+        out.claim("below_resonance", "Below the $x_1$ resonance the sign is "
+                  + ("uniform" if uniform else "not uniform") + ": "
                   + "; ".join(txt) + ".", verdict="band stated",
                   value=bands[0]["under"][0]["from_rad_s"] if bands[0]["under"] else None,
                   unit="rad/s", evidence=["figure:frequency_response",
@@ -145,10 +194,16 @@ def make_claims(out, sys_: System, r: dict[str, Any], case_ids: list[str],
 
     # -- next step
     out.claim("next", f"Integrate with Δt ≤ {dt_print:.3g} s and the textbook load sampling, "
-              "and check the amplitude error at the forcing frequencies of interest on both "
-              f"sides of the resonance. The stability limit, {dtc:.4g} s, is "
+              "and check the amplitude error at the forcing frequencies of interest"
+              + (" on both sides of the resonance" if has_peak else "")
+              + f". The stability limit, {dtc:.4g} s, is "
               f"{dtc / dt_print:.3g} times that step"
-              + (": it binds only for a stiffer model." if not binds else "."),
+              + ((": " + _list([f"{cid.replace('_', ' ')} (Δt = {_g(c['dt_s'])} s, ρ = "
+                                f"{c['rho']:.5g})" for cid, c in cases.items()
+                                if not c["stable"]])
+                  + (" exceeds it and is" if n_unstable == 1 else " exceed it and are")
+                  + " unstable.") if n_unstable else
+                 (": it binds only for a stiffer model." if not binds else ".")),
               verdict="accuracy sets the step" if not binds else "stability sets the step",
               value=dt_print, unit="s", evidence=["table:dt_sweep"])
 
@@ -178,11 +233,19 @@ def make_claims(out, sys_: System, r: dict[str, Any], case_ids: list[str],
                   value=cd_v[-1], unit="m", evidence=["table:response"])
     # -- source numbers (about the source), only where its inputs are the ones used
     if r.get("source_applicable"):
-        sc, dc = r["source_counts"], r["displacement_counts"]
-        out.claim("source_numbers", f"Of the {sc['total']} printed components, "
-                  f"{sc.get('reproduced', 0)} are reproduced and {sc.get('source_error', 0)} "
-                  f"are wrong because of a hand slip; of the {dc['total']} printed displacement "
-                  f"components, {dc.get('reproduced', 0)} are reproduced and "
+        sc = r.get("scorecard_counts", r["source_counts"])
+        dc = r.get("scorecard_displacement_counts", r["displacement_counts"])
+        st = r.get("structural_ids", [])
+        others = [f"{sc[k]} {k.replace('_', ' ')}" for k in ("close", "not_reproducible",
+                                                             "not_applicable") if sc.get(k)]
+        out.claim("source_numbers", f"Of the {sc['total']} printed components the scorecard "
+                  f"counts, {sc.get('reproduced', 0)} are reproduced and "
+                  f"{sc.get('source_error', 0)} are wrong because of a hand slip"
+                  + (f" ({_list(others)})" if others else "")
+                  + (f"; {len(st)} structural zeros are counted apart as trivially "
+                     f"reproduced ({_structural_names(st)})" if st else "")
+                  + f". Of the {dc['total']} printed displacement components, "
+                  f"{dc.get('reproduced', 0)} are reproduced and "
                   f"{dc.get('source_error', 0)} are source errors. The step replay locates five "
                   "slips in Example 1: x1(0.08 s) printed 0.02680 for 0.02660 (carried into "
                   "t = 0.12 s, where that step's own arithmetic is right); at t = 0.16 s "
@@ -226,6 +289,6 @@ def make_claims(out, sys_: System, r: dict[str, Any], case_ids: list[str],
     out.claim("summary", f"Central difference is stable below Δt = {dtc:.3g} s, but accuracy "
               f"sets the step: Δt ≤ {dt_print:.3g} s keeps the steady amplitude within "
               f"{100 * ADVICE_ERROR:g} %; the source's worked examples sample the load one step "
-              "late, which makes them first order.",
+              f"{source_load_timing()}, which makes them first order.",
               verdict=f"Δt ≤ {dt_print:.3g} s", value=dt_print, unit="s",
               evidence=["table:dt_sweep"])
