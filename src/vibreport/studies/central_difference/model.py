@@ -276,7 +276,8 @@ def source_load_timing() -> str:
 
 def source_shift_convergence(sys_: System, dts, t_end: float) -> pd.DataFrame:
     """Max |x_src - x_cd| over the grid against dt: the deviation of the source's convention
-    (load taken one step early, at the new time) from the textbook scheme, first order for any system, start and
+    (load taken one step early, at the new time) from the textbook scheme, first order for any
+    system, start and
     nonzero load (it is the scheme's response to F(t + dt) - F(t) = O(dt)), while each
     scheme's own error against the exact solution is only asymptotically of order 1 or 2."""
     rows = []
