@@ -85,3 +85,18 @@ def test_source_numbers_quote_the_scorecard(runs):
     assert "Of the 146" not in t and "125 are reproduced" not in t
     assert "16 structural zeros" in t and "`aM_offdiag`, `cM_offdiag`, `x_start` and `acc0` " \
         "of examples 1 and 2: 16 components" in t
+
+
+def test_page_without_a_resonance_peak_renders(runs, tmp_path):
+    from pathlib import Path
+
+    from vibreport.report import build_report
+
+    root = Path(__file__).resolve().parents[1]
+    build_report(studies=[P], results_dir=runs["stiff_x2"].parent, out_dir=tmp_path / "rep",
+                 template_dir=root / "templates", config={})
+    md = (tmp_path / "rep" / "report.md").read_text(encoding="utf-8")
+    # (the page writes maths as $`x_1`$)
+    assert "has no $`x_1`$ resonance peak, so there is no band below a resonance" in md
+    assert "moves by" not in md
+    assert "frequencies nowhere" not in md

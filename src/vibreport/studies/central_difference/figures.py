@@ -207,7 +207,10 @@ def fig_steady_state(curve: pd.DataFrame, sim: pd.DataFrame, dt_crit: float):
 
 def _peak_shift_text(peaks: list[dict]) -> str:
     """The resonance-peak shift of x1 per method and dt, in numbers (too small to see)."""
-    w0 = next(p["omega_peak_rad_s"] for p in peaks if p["method"] == "exact")
+    ex = next(p for p in peaks if p["method"] == "exact")
+    w0 = ex["omega_peak_rad_s"]
+    if not ex.get("is_peak", True):
+        return "No resonance peak of x1 in the swept band."
     parts = [f"{METHOD_LABELS[p['method']].split(',')[0]} at dt = {p['dt_s']:g} s "
              f"{p['omega_peak_rad_s']:.3f} rad/s ({100 * p['shift']:+.2f} %)"
              for p in peaks if p["method"] != "exact"]
