@@ -31,7 +31,7 @@ central_difference:
     sweep_dt: [0.01, 0.02, 0.04, 0.05, 0.08, 0.0885, 0.09, 0.1]  # s
     stability_dt: [0.08, 0.088, 0.0885, 0.09, 0.095, 0.1, 0.12]  # s, long runs
     stability_t_end: 60.0                           # s; growth just above the limit is slow
-    steady_state_window: [10.0, 20.0]               # s, amplitude measured in this window
+    steady_state_window: auto                       # or [start, end] in s; auto: from each run's decay
   comparison_methods:
     newmark_average_acceleration: {gamma: 0.5, beta: 0.25}
   sdof_car:                                         # single-DOF free vibration, car values
@@ -192,7 +192,7 @@ feeder_bowl:
     resonance_band_fraction: 0.2   # flag sets with f_n within +-20 % of the drive frequency
   frf:
     f_min_Hz: 0.0                  # Hz
-    f_max_Hz: 150.0                # Hz
+    f_max_Hz: auto                 # Hz, or auto: 1.25 x max(drive, alt. drive, stiffest set's f_n)
     n_points: 3001                 # frequencies
   assumed_not_from_source:         # every value here is labelled "assumed" in the outputs
     yield_strength_Pa: 2.5e+8      # Pa, typical hot-rolled mild steel (ASTM A36 minimum yield)

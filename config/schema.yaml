@@ -98,11 +98,13 @@ properties:
             items: {$ref: "#/$defs/positive"}
           stability_t_end: {$ref: "#/$defs/positive", description: "length of the stability runs, s"}
           steady_state_window:
-            description: "[start, end] of the steady-state amplitude window, s"
-            type: array
-            minItems: 2
-            maxItems: 2
-            items: {$ref: "#/$defs/nonnegative"}
+            description: "[start, end] of the steady-state amplitude window, s; or auto: each run's window starts when its free part has decayed by 1e-6 (from the method's spectral radius) and spans 10 load periods"
+            oneOf:
+              - const: auto
+              - type: array
+                minItems: 2
+                maxItems: 2
+                items: {$ref: "#/$defs/nonnegative"}
       comparison_methods:
         description: "methods compared with central difference"
         type: object
@@ -475,7 +477,11 @@ properties:
         required: [f_min_Hz, f_max_Hz, n_points]
         properties:
           f_min_Hz: {$ref: "#/$defs/nonnegative", description: "lowest frequency, Hz"}
-          f_max_Hz: {$ref: "#/$defs/positive", description: "highest frequency, Hz"}
+          f_max_Hz:
+            description: "highest frequency, Hz; auto: 1.25 x the largest of the drive, the alternative drive and the natural frequency of the stiffest set in the search"
+            oneOf:
+              - {$ref: "#/$defs/positive"}
+              - const: auto
           n_points: {type: integer, minimum: 2, description: "number of frequencies"}
       assumed_not_from_source:
         description: "values the source does not give (labelled assumed in every output)"

@@ -110,7 +110,8 @@ def system_table(s: Setup) -> tuple[pd.DataFrame, dict[str, Any]]:
 def damped_modes_table(lam: np.ndarray) -> pd.DataFrame:
     """The eigenvalues of the state matrix as damped modes: an oscillating pair gives the
     natural frequency |lambda|, damping ratio -Re/|lambda| and damped frequency Im; a real
-    root (an overdamped mode) gives a time constant -1/Re."""
+    root (an overdamped mode) gives a time constant -1/Re (its |lambda| and -Re/|lambda| = 1
+    are listed formally, its damped frequency is 0)."""
     rows = []
     for v in sorted(lam, key=lambda z: (abs(z.imag) == 0, -z.real)):
         if v.imag < 0:
@@ -119,10 +120,9 @@ def damped_modes_table(lam: np.ndarray) -> pd.DataFrame:
         wn = abs(v)
         rows.append({"eigenvalue_real_1_s": v.real, "eigenvalue_imag_rad_s": v.imag,
                      "kind": "oscillating pair" if osc else "real (overdamped)",
-                     "omega_n_rad_s": wn if osc else float("nan"),
-                     "zeta": -v.real / wn if osc else float("nan"),
-                     "f_d_Hz": v.imag / (2 * np.pi) if osc else float("nan"),
-                     "time_constant_s": -1.0 / v.real})
+                     "omega_n_rad_s": wn, "zeta": -v.real / wn if wn > 0 else 1.0,
+                     "f_d_Hz": v.imag / (2 * np.pi),
+                     "time_constant_s": -1.0 / v.real if v.real < 0 else 0.0})
     return pd.DataFrame(rows)
 
 
@@ -169,6 +169,13 @@ def max_error(x: np.ndarray, exact: np.ndarray) -> float:
     with np.errstate(invalid="ignore"):
         err = np.abs(x - exact)
     return float(np.max(err)) if np.all(np.isfinite(err)) else math.inf
+
+
+def finite_max(values: np.ndarray) -> float:
+    """Largest finite value (0 if none): for tables of runs that may overflow."""
+    v = np.asarray(values, float)
+    v = v[np.isfinite(v)]
+    return float(v.max()) if v.size else 0.0
 
 
 def fitted_order(dts, errors) -> float:
@@ -253,6 +260,33 @@ def convergence(sys_: System, ex, dts, t_end: float, nm: Newmark) -> tuple[pd.Da
                          "max_abs_error_m": max_error(h.x, x_ex)})
     conv = pd.DataFrame(rows)
     return conv, fitted_orders(conv, dts, "max_abs_error_m")
+
+
+#: the time level of the load each convention samples in the step to t_{n+1}: the textbook
+#: scheme ``current`` (t_n), the source's worked examples ``new`` (t_{n+1})
+LOAD_TIME_LEVEL = {"current": 0, "new": 1}
+SOURCE_LOAD, TEXTBOOK_LOAD = "new", "current"
+
+
+def source_load_timing() -> str:
+    """"early" or "late": when the source's examples sample the load against the textbook."""
+    lead = LOAD_TIME_LEVEL[SOURCE_LOAD] - LOAD_TIME_LEVEL[TEXTBOOK_LOAD]
+    return "early" if lead > 0 else "late" if lead < 0 else "at the same time"
+
+
+def source_shift_convergence(sys_: System, dts, t_end: float) -> pd.DataFrame:
+    """Max |x_src - x_cd| over the grid against dt: the deviation of the source's convention
+    (load taken one step early, at the new time) from the textbook scheme, first order for any
+    system, start and
+    nonzero load (it is the scheme's response to F(t + dt) - F(t) = O(dt)), while each
+    scheme's own error against the exact solution is only asymptotically of order 1 or 2."""
+    rows = []
+    for dt in dts:
+        n = itg.n_steps_for(dt, t_end)
+        diff = max_error(run_cd(sys_, dt, n, "new").x, run_cd(sys_, dt, n, "current").x)
+        rows.append({"method": "source_minus_textbook", "dt_s": float(dt),
+                     "max_abs_difference_m": diff})
+    return pd.DataFrame(rows)
 
 
 def fitted_orders(conv: pd.DataFrame, dts, column: str) -> dict[str, float]:

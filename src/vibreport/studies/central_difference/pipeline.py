@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from . import checks, figures, model, sdof_car, source, stability, steady_state
+from . import checks, figures, model, sdof_car, source, stability, steady_state, verdicts
 from .inputs import Inputs
 
 
@@ -22,6 +22,7 @@ def execute(inp: Inputs, out) -> None:
     dts = chk.convergence_dt
     conv, orders = model.convergence(sys_, s.exact, dts, ref.t_max, s.nm)
     vconv, vorders = model.velocity_convergence(sys_, s.exact, dts, ref.t_max, s.nm)
+    shift = model.source_shift_convergence(sys_, dts, ref.t_max)
     long_runs = [stability.long_run(sys_, dt, chk.stability_t_end) for dt in chk.stability_dt]
     curve = stability.rho_curve(sys_, s.dt_crit, runs, long_runs)
     energy, energy_rel = model.energy_table(sys_, runs)
@@ -62,25 +63,39 @@ def execute(inp: Inputs, out) -> None:
     out.table("velocity_convergence", vconv, caption="Max velocity error: centred "
               "central-difference velocities (x_n+1 - x_n-1)/(2 dt) at t_0..t_N-1 and Newmark's "
               f"integrated velocities, grid points in [0, {ref.t_max:g}] s, all DOFs.")
+    out.table("source_shift_convergence", shift, caption="Max |x_src - x_cd| over the grid "
+              f"points in [0, {ref.t_max:g}] s: the deviation of the source's convention from "
+              "the textbook scheme (first order in dt).", show=False)
     out.table("stability", stability.stability_table(runs, long_runs, s.dt_crit),
               caption="Spectral radius (per-step growth factor) of each case and stability run.")
     out.table("stability_long_run", stability.long_run_table(long_runs),
-              caption="Summary of the long stability runs: growth of the free part of the "
-                      "solution and the first time |x| exceeds 1 m.")
+              caption="Summary of the long stability runs: growth rate ln(rho)/dt of the free "
+                      "part (negative: it decays), the largest finite |x|, and whether the run "
+                      "overflowed or exceeded 1 m.")
+    out.table("stability_growth", stability.growth_table(long_runs),
+              caption="Unstable long runs whose growth was measured: observed per-step growth "
+                      "of the free part against the spectral radius, e-folding time and the "
+                      "first time |x| exceeds 1 m (the run's end where exceeds_1m is false).")
     out.table("stability_curve", curve, caption="Spectral radius against dt.", show=False)
     out.table("stability_histories", stability.histories_table(long_runs),
               caption="Long-run displacements (textbook central difference).", show=False)
     out.table("energy", energy, caption="Discrete energy identity of central difference: "
               "stored energy, input work, dissipation and the residual (J).", show=False)
-    t0, t1 = chk.steady_state_window
     out.table("steady_state", ss_sim,
               caption="Steady-state amplitude per DOF: discrete closed form and simulated "
-                      f"(harmonic fit over {t0:g}-{t1:g} s), against the exact amplitude.")
+                      "(harmonic fit over the window of each row: "
+                      + ("configured" if chk.steady_state_window else
+                         "auto, from the decay per step of each method's free solution")
+                      + "), against the exact amplitude; error_bound_m is the transient left "
+                      "in the window times the fit's gain (the check's tolerance). A step that "
+                      "is unstable and has no steady state is left out, and so is a simulation "
+                      "whose transient cannot decay within the record.")
     out.table("steady_state_curve", ss_curve, caption="Closed-form discrete amplitude ratios.",
               show=False)
     out.table("dt_sweep", sweep, caption="Time-step sweep: stability, max error on the "
-              f"[0, {ref.t_max:g}] s grid, positive peak of x1, steady-state amplitude error "
-              "of x1.")
+              f"[0, {ref.t_max:g} s] grid (over the finite part of a run that overflowed), "
+              "positive peak of x1, steady-state amplitude error of x1 from the closed form "
+              "(a steady state an unstable step never reaches).")
     out.table("frequency_response", fr, caption="Steady-state amplitude per DOF against the "
               "load frequency: exact, and the discrete closed forms at each stable case dt.",
               show=False)
@@ -95,7 +110,8 @@ def execute(inp: Inputs, out) -> None:
 
     # -- checks and figures
     checks.run_checks(out, s=s, runs=runs, ref=ref, conv=conv, orders=orders, vorders=vorders,
-                      long_runs=long_runs, energy_rel=energy_rel, ss_sim=ss_sim, car=car)
+                      long_runs=long_runs, energy_rel=energy_rel, ss_sim=ss_sim, car=car,
+                      vconv=vconv, shift=shift)
     figures.draw_all(out, runs=runs, ref=ref, source_applicable=r["source_applicable"],
                      conv=conv, orders=orders, stability_curve=curve, dt_crit=s.dt_crit,
                      long_runs=long_runs, energy=energy, ss_curve=ss_curve, ss_sim=ss_sim, fr=fr,
@@ -122,3 +138,4 @@ def execute(inp: Inputs, out) -> None:
     r["dt_for_1pct_steady_error_s"] = steady_state.dt_for_steady_error(sys_, s.dt_crit, 0.01)
     r["early_time"] = model.early_time(runs, s.exact)
     r["sdof"] = {q: v for q, v, _ in car.properties}
+    verdicts.make_claims(out, sys_, r, [c.id for c in s.cases], long_runs=long_runs, car=car)
