@@ -440,7 +440,13 @@ bump_loads_and_sizing:
     lead_time_s: 0.02              # s before the wheel reaches the profile
     settle_time_s: 1.0             # s after the profile (long enough for the landing after a lift-off)
     history_points: 300            # samples per case in the long-form history table
-  spring_search:                   # extension 7.5 (linear helical spring under the corrected load)
+  requirements:                    # the recommended design (beyond the source; every value assumed)
+    ride_frequency_Hz: [1.0, 1.5]  # Hz, rear ride-frequency target band (two-wheeler practice)
+    static_sag_fraction: 0.3       # static strut compression / strut travel damper.stroke_m
+    damping_ratio: 0.3             # target damping ratio of the design damper
+    damping_reference_velocity_m_s: 0.5  # m/s, wheel velocity at which the power-law damper has it
+    shock_layout: mono             # mono (one strut) | twin (two struts share the wheel load)
+  spring_search:                   # extension 7.5 (linear helical spring meeting the requirements)
     wire_diameters_m: [0.008, 0.009, 0.010, 0.011, 0.012, 0.0127, 0.014, 0.015, 0.016, 0.018, 0.020, 0.022, 0.025]
     index_min: 4.0
     index_max: 12.0
@@ -448,9 +454,7 @@ bump_loads_and_sizing:
     active_turns_min: 3
     active_turns_max: 20
     density_kg_m3: 8280.0          # assumed, Inconel X-750
-    free_length_max_m: 0.30        # assumed envelope (the strut length B)
-    clash_allowance: 0.15          # assumed: coil clearance at full load, fraction of the working deflection
-    rate_max_factor: 2.0           # assumed: rate between P_max/stroke and this factor times it
+    installed_length_max_m: 0.30   # assumed envelope: the spring's installed (preloaded) length fits the strut length B
     static_design_factor: 1.2      # assumed
     fatigue_design_factor: 1.0     # assumed
   assumed_not_from_source:         # label "assumed" wherever used

@@ -1257,7 +1257,7 @@ properties:
     description: "Bump loads, strut force, spring, piston rod and non-linear damper of a two-wheeler rear suspension (source 001, 3.6 and 3.8)"
     type: object
     additionalProperties: false
-    required: [enabled, constants, vehicle, sudden_bump, gradual_bump, strut, spring, rod, damper, cfd, sensitivity, quarter_car, spring_search, assumed_not_from_source, budget]
+    required: [enabled, constants, vehicle, sudden_bump, gradual_bump, strut, spring, rod, damper, cfd, sensitivity, quarter_car, requirements, spring_search, assumed_not_from_source, budget]
     properties:
       enabled: {type: boolean, description: "run this study"}
       constants:
@@ -1421,11 +1421,22 @@ properties:
           lead_time_s: {$ref: "#/$defs/nonnegative", description: "time before the wheel reaches the profile (s; assumed)"}
           settle_time_s: {$ref: "#/$defs/positive", description: "time after the profile (s; assumed)"}
           history_points: {type: integer, minimum: 1, description: "samples per case of the history table (-; assumed)"}
+      requirements:
+        description: "requirements of the recommended design (assumed, not from the source)"
+        type: object
+        additionalProperties: false
+        required: [ride_frequency_Hz, static_sag_fraction, damping_ratio, damping_reference_velocity_m_s, shock_layout]
+        properties:
+          ride_frequency_Hz: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2, description: "rear ride-frequency band [low, high] (Hz; assumed)"}
+          static_sag_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "static strut compression / strut travel (-; assumed)"}
+          damping_ratio: {$ref: "#/$defs/positive", description: "target damping ratio of the design damper (-; assumed)"}
+          damping_reference_velocity_m_s: {$ref: "#/$defs/positive", description: "wheel velocity at which the damper's secant rate gives the damping ratio (m/s; assumed)"}
+          shock_layout: {enum: [mono, twin], description: "one strut or two sharing the wheel load"}
       spring_search:
         description: "spring_search"
         type: object
         additionalProperties: false
-        required: [wire_diameters_m, index_min, index_max, index_step, active_turns_min, active_turns_max, density_kg_m3, free_length_max_m, clash_allowance, rate_max_factor, static_design_factor, fatigue_design_factor]
+        required: [wire_diameters_m, index_min, index_max, index_step, active_turns_min, active_turns_max, density_kg_m3, installed_length_max_m, static_design_factor, fatigue_design_factor]
         properties:
           wire_diameters_m: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: "candidate wire diameters (m; assumed)"}
           index_min: {$ref: "#/$defs/positive", description: "C >= 4 (manufacturable) (-; assumed)"}
@@ -1434,9 +1445,7 @@ properties:
           active_turns_min: {type: integer, minimum: 1, description: "fewest active turns (-; assumed)"}
           active_turns_max: {type: integer, minimum: 1, description: "most active turns (-; assumed)"}
           density_kg_m3: {$ref: "#/$defs/positive", description: "Inconel X-750 density (kg/m^3; assumed)"}
-          free_length_max_m: {$ref: "#/$defs/positive", description: "envelope: the strut length B (m; assumed)"}
-          clash_allowance: {$ref: "#/$defs/nonnegative", description: "coil clearance at full load, fraction of the working deflection (-; assumed)"}
-          rate_max_factor: {$ref: "#/$defs/positive", description: "rate window P_max/stroke .. factor x P_max/stroke (-; assumed)"}
+          installed_length_max_m: {$ref: "#/$defs/positive", description: "envelope: installed (preloaded, top-out) spring length <= the strut length B (m; assumed)"}
           static_design_factor: {$ref: "#/$defs/positive", description: "required S_sy/tau_max (-; assumed)"}
           fatigue_design_factor: {$ref: "#/$defs/positive", description: "required fatigue f_s (-; assumed)"}
       assumed_not_from_source:

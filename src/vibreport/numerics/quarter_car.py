@@ -6,12 +6,21 @@ Model (heights upward from static equilibrium, road height ``z_r(t)``)::
     m_s z_s'' = F_susp - m_s g
     m_u z_u'' = F_tyre - F_susp - m_u g
     F_susp = k max(delta, 0)^m + c sgn(w)|w|^n,   delta = delta0 + z_u - z_s,  w = z_u' - z_s'
+             (for n < 1 the damper is linear, c w_r^(n-1) w, below |w| = w_r, see below)
     F_tyre = max(k_t (s0 + z_r - z_u) + c_t (z_r' - z_u'), 0)   if s0 + z_r - z_u > 0, else 0
 
 ``delta0`` and ``s0`` are the static compressions (``k delta0^m = m_s g``, ``k_t s0 =
 (m_s + m_u) g``), so the state starts at rest in equilibrium. The spring cannot pull (it
 leaves its seat at ``delta < 0``) and the tyre cannot pull (lift-off). The road height and
 its rate are sampled at the half steps: arrays of length ``2 N + 1`` at ``t = k dt/2``.
+
+A damper law with n < 1 has an infinite slope at w = 0: an explicit integrator cannot hold the
+car at rest (round-off velocities of 1e-15 m/s meet a damping rate c |w|^(n-1) far beyond the
+step's stability limit, and the state chatters; the chatter grows as n falls). Below the
+regularisation velocity ``w_r = (2 c dt / mu)^(1/(1-n))`` (mu the reduced mass of the two
+masses) the damper is therefore linear, with the slope c w_r^(n-1) = mu/(2 dt): the linear
+rate times dt/mu is 0.5, inside RK4's stability interval. The force changes by at most
+``c w_r^n`` (returned as ``damper_regularisation_force``), for the defaults below 1e-9 N.
 
 SI units throughout. No matplotlib here.
 """
@@ -54,6 +63,21 @@ class QuarterCarRun:
     min_F_tyre: float
     lift_off: bool  #: the tyre force reached zero at some step
     lift_off_time: float  #: total time with the tyre off the road, s
+    damper_regularisation_velocity: float = 0.0  #: w_r, m/s (0: none, n >= 1)
+    damper_regularisation_force: float = 0.0  #: c w_r^n, the largest force change, N
+    peak_spring_deflection: float = 0.0  #: max delta (static included), m
+    min_spring_deflection: float = 0.0  #: min delta, m
+    peak_damper_velocity: float = 0.0  #: max |w|, m/s
+    peak_damper_force: float = 0.0  #: max |F_damper|, N
+    peak_spring_force: float = 0.0  #: max spring force, N
+
+
+def regularisation_velocity(p: QuarterCarParams, dt: float) -> float:
+    """w_r = (2 c dt/mu)^(1/(1-n)) for n < 1 (mu the reduced mass), else 0."""
+    if p.n >= 1.0 or p.c <= 0.0:
+        return 0.0
+    mu = p.m_s * p.m_u / (p.m_s + p.m_u)
+    return (2.0 * p.c * dt / mu) ** (1.0 / (1.0 - p.n))
 
 
 def static_compressions(p: QuarterCarParams) -> tuple[float, float]:
@@ -62,12 +86,15 @@ def static_compressions(p: QuarterCarParams) -> tuple[float, float]:
 
 
 @njit(cache=True, inline="always")
-def _forces(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0):  # pragma: no cover - compiled
+def _forces(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0, wr):  # pragma: no cover - compiled
     delta = d0 + y[2] - y[0]
     w = y[3] - y[1]
     fs = k * delta**m if delta > 0.0 else 0.0
     aw = abs(w)
-    fd = c * aw**n if w > 0.0 else (-c * aw**n if w < 0.0 else 0.0)
+    if aw < wr:
+        fd = c * wr ** (n - 1.0) * w
+    else:
+        fd = c * aw**n if w > 0.0 else (-c * aw**n if w < 0.0 else 0.0)
     comp = s0 + zr - y[2]
     ft = 0.0
     if comp > 0.0:
@@ -77,8 +104,8 @@ def _forces(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0):  # pragma: no cover 
 
 
 @njit(cache=True, inline="always")
-def _deriv(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0, g, out):  # pragma: no cover
-    fsu, ft = _forces(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0)
+def _deriv(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g, out):  # pragma: no cover
+    fsu, ft = _forces(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0, wr)
     out[0] = y[1]
     out[1] = fsu / ms - g
     out[2] = y[3]
@@ -87,7 +114,7 @@ def _deriv(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0, g, out):  # pragma: no
 
 
 @njit(cache=True)
-def _kernel(zr, vr, dt, stride, ms, mu, k, m, c, n, kt, ct, d0, s0, g):  # pragma: no cover
+def _kernel(zr, vr, dt, stride, ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g):  # pragma: no cover
     n_steps = (zr.shape[0] - 1) // 2
     n_rec = n_steps // stride + 1
     rec = np.zeros((n_rec, 6))
@@ -97,11 +124,14 @@ def _kernel(zr, vr, dt, stride, ms, mu, k, m, c, n, kt, ct, d0, s0, g):  # pragm
     k3 = np.zeros(4)
     k4 = np.zeros(4)
     tmp = np.zeros(4)
-    peaks = np.zeros(6)  # F_susp max, F_tyre max, |a_s| max, |a_u| max, F_tyre min, off time
+    # F_susp max, F_tyre max, |a_s| max, |a_u| max, F_tyre min, off time,
+    # delta max, delta min, |w| max, |F_damper| max, F_spring max
+    peaks = np.zeros(11)
     peaks[4] = 1e300
+    peaks[7] = 1e300
     j = 0
     for i in range(n_steps + 1):
-        fsu, ft = _deriv(y, zr[2 * i], vr[2 * i], ms, mu, k, m, c, n, kt, ct, d0, s0, g, k1)
+        fsu, ft = _deriv(y, zr[2 * i], vr[2 * i], ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g, k1)
         peaks[0] = max(peaks[0], fsu)
         peaks[1] = max(peaks[1], ft)
         peaks[2] = max(peaks[2], abs(k1[1]))
@@ -109,6 +139,13 @@ def _kernel(zr, vr, dt, stride, ms, mu, k, m, c, n, kt, ct, d0, s0, g):  # pragm
         peaks[4] = min(peaks[4], ft)
         if ft <= 0.0:
             peaks[5] += dt
+        delta = d0 + y[2] - y[0]
+        fsp = k * delta**m if delta > 0.0 else 0.0
+        peaks[6] = max(peaks[6], delta)
+        peaks[7] = min(peaks[7], delta)
+        peaks[8] = max(peaks[8], abs(y[3] - y[1]))
+        peaks[9] = max(peaks[9], abs(fsu - fsp))
+        peaks[10] = max(peaks[10], fsp)
         if i % stride == 0 and j < n_rec:
             rec[j, 0] = i * dt
             rec[j, 1] = y[0]
@@ -121,13 +158,13 @@ def _kernel(zr, vr, dt, stride, ms, mu, k, m, c, n, kt, ct, d0, s0, g):  # pragm
             break
         for q in range(4):
             tmp[q] = y[q] + 0.5 * dt * k1[q]
-        _deriv(tmp, zr[2 * i + 1], vr[2 * i + 1], ms, mu, k, m, c, n, kt, ct, d0, s0, g, k2)
+        _deriv(tmp, zr[2 * i + 1], vr[2 * i + 1], ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g, k2)
         for q in range(4):
             tmp[q] = y[q] + 0.5 * dt * k2[q]
-        _deriv(tmp, zr[2 * i + 1], vr[2 * i + 1], ms, mu, k, m, c, n, kt, ct, d0, s0, g, k3)
+        _deriv(tmp, zr[2 * i + 1], vr[2 * i + 1], ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g, k3)
         for q in range(4):
             tmp[q] = y[q] + dt * k3[q]
-        _deriv(tmp, zr[2 * i + 2], vr[2 * i + 2], ms, mu, k, m, c, n, kt, ct, d0, s0, g, k4)
+        _deriv(tmp, zr[2 * i + 2], vr[2 * i + 2], ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g, k4)
         for q in range(4):
             y[q] += dt / 6.0 * (k1[q] + 2.0 * k2[q] + 2.0 * k3[q] + k4[q])
     return rec[:j], peaks
@@ -143,10 +180,15 @@ def simulate(p: QuarterCarParams, z_road: np.ndarray, v_road: np.ndarray, dt: fl
     n_steps = (z_road.size - 1) // 2
     stride = max(1, n_steps // max(record_points - 1, 1))
     d0, s0 = static_compressions(p)
+    wr = regularisation_velocity(p, dt)
     rec, pk = _kernel(z_road, v_road, float(dt), int(stride), p.m_s, p.m_u, p.k, p.m, p.c, p.n,
-                      p.k_t, p.c_t, d0, s0, p.g)
+                      p.k_t, p.c_t, d0, s0, wr, p.g)
     return QuarterCarRun(t=rec[:, 0], z_s=rec[:, 1], z_u=rec[:, 2], a_s=rec[:, 3],
                          F_susp=rec[:, 4], F_tyre=rec[:, 5], peak_F_susp=float(pk[0]),
                          peak_F_tyre=float(pk[1]), peak_a_s=float(pk[2]), peak_a_u=float(pk[3]),
                          min_F_tyre=float(pk[4]), lift_off=bool(pk[4] <= 0.0),
-                         lift_off_time=float(pk[5]))
+                         lift_off_time=float(pk[5]), damper_regularisation_velocity=wr,
+                         damper_regularisation_force=p.c * wr**p.n,
+                         peak_spring_deflection=float(pk[6]), min_spring_deflection=float(pk[7]),
+                         peak_damper_velocity=float(pk[8]), peak_damper_force=float(pk[9]),
+                         peak_spring_force=float(pk[10]))

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import pandas as pd
 
 from . import damper as dmp
-from . import loads, springs
+from . import design, loads, springs
 from .inputs import Inputs, Resolution
 
 NAN = float("nan")
@@ -124,7 +124,12 @@ def _rod(c: Column, rod, cocr_yield: tuple[float, float]) -> None:
     c.v["P_c"] = P_c
     c.v["d_min"] = float(loads.euler_diameter(P_c, rod.C_end, rod.E, rod.l_e))
     c.v["P_cr_adopted"] = float(loads.euler_load(rod.d_adopted, rod.C_end, rod.E, rod.l_e))
-    c.v["fos_buckling"] = c.v["P_cr_adopted"] / c.v["P_max"]
+    # the column formula the slenderness calls for (Johnson below the transition), at the low
+    # end of the assumed yield range; the source (as_source) uses Euler
+    c.v["P_cr_column"] = float(design.column_load(rod.d_adopted, rod.l_e, rod.C_end, rod.E,
+                                                  cocr_yield[0]))
+    c.v["fos_buckling"] = (c.v["P_cr_adopted"] if c.name == "as_source"
+                           else c.v["P_cr_column"]) / c.v["P_max"]
     c.v["slenderness"] = loads.slenderness(rod.l_e, rod.d_adopted)
     c.v["lambda_c_low"] = loads.transition_slenderness(rod.E, cocr_yield[1])
     c.v["stress_at_Pc"] = P_c / (math.pi * c.v["d_min"] ** 2 / 4)  # in the Euler-sized rod
@@ -277,6 +282,8 @@ ROWS = [
     ("rod", "P_c", "design buckling load n_s P", "kN", 1e-3),
     ("rod", "d_min", "Euler minimum diameter", "mm", 1e3),
     ("rod", "P_cr_adopted", "Euler load of the adopted rod", "kN", 1e-3),
+    ("rod", "P_cr_column", "column load of the adopted rod (Johnson below the transition, low "
+     "assumed yield)", "kN", 1e-3),
     ("rod", "slenderness", "slenderness l_e/(d/4) of the adopted rod", "-", 1.0),
     ("rod", "lambda_c_low", "Euler-Johnson transition (CoCr yield high end, assumed)", "-", 1.0),
     ("rod", "stress_at_Pc", "direct stress at P_c in the Euler-sized rod", "MPa", 1e-6),
@@ -300,7 +307,7 @@ ROWS = [
     ("spring fatigue", "S_sy", "S_sy", "MPa", 1e-6),
     ("spring fatigue", "S_line", "endurance ordinate of the fatigue line", "MPa", 1e-6),
     ("spring fatigue", "fos_fatigue", "verdict: fatigue factor of safety f_s", "-", 1.0),
-    ("rod", "fos_buckling", "verdict: rod buckling FoS P_cr(adopted)/P (required n_s)", "-", 1.0),
+    ("rod", "fos_buckling", "verdict: rod buckling FoS P_cr/P (as source: Euler; else the column formula; required n_s)", "-", 1.0),
     ("rod", "fos_rod_yield", "verdict: rod direct stress FoS (assumed allowable, required n_s)",
      "-", 1.0),
     ("damper", "C_d", "damping coefficient C_d = F_max/V_max^n", "N (s/m)^0.8", 1.0),

@@ -11,10 +11,10 @@ import math
 
 import numpy as np
 
-from vibreport.numerics.quarter_car import QuarterCarParams, simulate
+from vibreport.numerics.quarter_car import QuarterCarParams, simulate, static_compressions
 
 from . import damper as dmp
-from . import loads, springs
+from . import design, loads, springs
 from .inputs import Inputs
 
 #: dimensions as exponents of (M, L, T)
@@ -51,7 +51,7 @@ def _default_vehicle(inp: Inputs) -> bool:
     return (v.m_vehicle, v.m_rider, v.m_pillion, v.g, g.L) == (113.0, 100.0, 100.0, 9.81, 3.7)
 
 
-def run_checks(out, inp: Inputs, chain_cols, valve, designs, sens) -> None:
+def run_checks(out, inp: Inputs, chain_cols, valve, designs, sens, lay, des) -> None:
     c = out.check
     # 1 units
     c("units.source_gradual", "the source's r h (pi omega/theta)^2 is not an acceleration "
@@ -240,6 +240,9 @@ def run_checks(out, inp: Inputs, chain_cols, valve, designs, sens) -> None:
       float(loads.shm_accel_textbook(0.1, 3.7, 25 / 3.6)), 0.005)
     c("irc.entry_step", "entry slope 0.108: vertical-velocity step 1.36 m/s at 45 km/h", 1.36,
       12.5 * loads.circular_hump_entry_slope(3.7, R), 0.01)
+    c("irc.crest_sign", "crest load of the circular hump W - m v^2/(R + r) < W (the "
+      "centripetal acceleration of a convex arc points down; 1 = holds)", 1.0,
+      float(quarter_car_chain_irc(inp) < chain_cols["corrected_chain"].v["W"]), 0)
     # quarter car: equilibrium and time-step halving
     qc, sp = inp.quarter_car, inp.spring
     m_rear = chain_cols["corrected_chain"].v["m"]
@@ -247,8 +250,14 @@ def run_checks(out, inp: Inputs, chain_cols, valve, designs, sens) -> None:
                          c=chain_cols["corrected_chain"].v["C_d"], n=dp.n, k_t=qc.k_t,
                          c_t=qc.c_t, g=veh.g)
     flat = simulate(p, np.zeros(2001), np.zeros(2001), 1e-5, 10)
-    c("qc.equilibrium", "flat road: the quarter car stays at rest (max |a_body|, m/s^2)", 0.0,
-      flat.peak_a_s, 1e-6)
+    d0, s0 = static_compressions(p)
+    # round-off of the static state: the residual accelerations at t = 0, which a damped
+    # linearised system at rest can at most double, plus a few ulps of g
+    res = (abs(p.k * d0**p.m - p.m_s * p.g) / p.m_s
+           + abs(p.k_t * s0 - (p.m_s + p.m_u) * p.g) / p.m_u)
+    tol = 4 * res + 16 * np.finfo(float).eps * p.g
+    c("qc.equilibrium", "flat road: the quarter car stays at rest (max |a_body|, m/s^2; "
+      "tolerance 4 x the static round-off residual)", 0.0, flat.peak_a_s, tol)
     from .quarter_car import profile
 
     def peak(dt):
@@ -258,17 +267,58 @@ def run_checks(out, inp: Inputs, chain_cols, valve, designs, sens) -> None:
         return simulate(p, z, 12.5 * s, dt, 10).peak_F_susp
 
     c("qc.dt_halving", "peak suspension force over the raised cosine: dt and dt/2 agree "
-      "(rel. 1e-4)", peak(qc.dt / 2), peak(qc.dt), 1e-4, rel=True)
-    # 7.5 search: the lightest feasible design passes every check, and its rate is G d^4/(8 D^3 N)
-    best = designs[designs["lightest_feasible"]]
-    if len(best):
-        b = best.iloc[0]
-        c("search.lightest_checks", "the lightest feasible spring passes the rate, static, "
-          "fatigue and solid-length checks (1 = all)", 1.0, float(bool(
-              b["rate_ok"] and b["static_ok"] and b["fatigue_ok"] and b["solid_length_ok"])), 0)
-        c("search.rate", "its rate equals G d^4/(8 D^3 N)", float(springs.spring_rate(
-            inp.spring.G, b["wire_diameter_m"], b["mean_diameter_m"], b["active_turns"])),
-          float(b["rate_N_m"]), 1e-12, rel=True)
+      "(rel. 1e-4, spec value for the default quarter car)", peak(qc.dt / 2), peak(qc.dt),
+      1e-4, rel=True, pinned_to=["quarter_car", "spring", "damper", "vehicle", "constants",
+                                 "rod", "strut"])
+    # rod: Johnson meets Euler at the transition; the column diameter inverts the column load
+    E, Sy = inp.rod.E, inp.assumed.cocr_yield[0]
+    lt = design.transition_slenderness(E, Sy)
+    d_t = 4 * inp.rod.l_e / (lt * math.sqrt(inp.rod.C_end))  # rod diameter at the transition
+    A_t = math.pi * d_t**2 / 4
+    c("rod.johnson_euler_transition", "at the transition slenderness Johnson's S_y/2 equals "
+      "Euler's pi^2 E/lambda^2", Sy / 2, math.pi**2 * E / lt**2, 1e-12, rel=True)
+    c("rod.johnson_continuity", "column load is continuous at the transition (Johnson side "
+      "vs Euler side, rel.)", A_t * math.pi**2 * E / lt**2, float(design.column_load(
+          d_t * (1 + 1e-9), inp.rod.l_e, inp.rod.C_end, E, Sy)), 1e-8, rel=True)
+    for P in (1e3, 5e4, 1e6):
+        dP = design.column_diameter(P, inp.rod.l_e, inp.rod.C_end, E, Sy)
+        c(f"rod.column_round_trip_{P:.0e}", f"column_load(column_diameter(P)) = P at P = {P:g} N",
+          P, float(design.column_load(dP, inp.rod.l_e, inp.rod.C_end, E, Sy)), 1e-9, rel=True)
+    c("rod.johnson_example", "Johnson, d = 10 mm, l_e = 0.1 m, C = 2, E = 258 GPa, S_y = "
+      "500 MPa: 37.73 kN (issue 21)", 37.73e3,
+      float(design.column_load(0.01, 0.1, 2.0, 258e9, 500e6)), 10.0)
+    # EN 13906-1 clearance and spring relations
+    c("spring.en13906_example", "S_a for D = 120 mm, d = 20 mm, n = 7: (0.0015 x 720 + 2) x 7 "
+      "= 21.56 mm", 21.56e-3, float(design.en13906_min_clearance(0.12, 0.02, 7)), 1e-9)
+    k_lo = lay.strut_rate_for(inp.requirements.ride_frequency[0])
+    if math.isfinite(k_lo):
+        c("spring.ride_frequency_round_trip", "ride_frequency(strut_rate_for(f_low)) = f_low",
+          inp.requirements.ride_frequency[0], float(lay.ride_frequency(k_lo)), 1e-9, rel=True)
+    if des is not None:
+        b = des.spring
+        c("spring.design_rate", "the design spring's rate equals G d^4/(8 D^3 N)",
+          float(springs.spring_rate(inp.spring.G, b["wire_diameter_m"], b["mean_diameter_m"],
+                                    b["active_turns"])), float(b["rate_N_m"]), 1e-12, rel=True)
+        c("spring.design_sag", "preload + rate x static compression = static strut force",
+          lay.P_static, b["preload_N"] + b["rate_N_m"] * b["static_compression_m"], 1e-9,
+          rel=True)
+        c("spring.design_clearance", "free length - deflection at full travel - solid length "
+          "= EN 13906-1 S_a", b["en13906_clearance_m"], b["free_length_m"] - b["preload_N"]
+          / b["rate_N_m"] - inp.damper.stroke - b["solid_length_m"], 1e-9 * b["free_length_m"])
         lighter = designs[designs["mass_kg"] < b["mass_kg"]]
         c("search.none_lighter", "no lighter candidate is feasible (count)", 0.0,
           float(lighter["feasible"].sum()), 0)
+        k_w = lay.wheel_coefficient(b["rate_N_m"], 1.0)
+        c_sec = lay.wheel_coefficient(des.C_d, dp.n) * inp.requirements.V_ref ** (dp.n - 1)
+        c("damper.damping_ratio", "the design damper's secant rate at V_ref gives the target "
+          "damping ratio c/(2 sqrt(k_w m_s))", inp.requirements.damping_ratio,
+          c_sec / (2 * math.sqrt(k_w * lay.m_s)), 1e-12, rel=True)
+
+
+def quarter_car_chain_irc(inp: Inputs) -> float:
+    from .quarter_car import chain_force
+
+    veh = inp.vehicle
+    m = loads.rear_mass(veh.m_vehicle, veh.m_rider, veh.m_pillion, veh.share_vr, veh.share_p)
+    return chain_force("irc_circular", inp.sudden.v, m=m, W=m * veh.g, r=veh.r, Y=inp.sudden.Y,
+                       L=inp.gradual.L, h=inp.gradual.h, t_c=inp.sudden.t_c)

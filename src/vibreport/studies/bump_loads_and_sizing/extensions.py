@@ -45,21 +45,6 @@ def bump_sensitivity(inp: Inputs) -> pd.DataFrame:
     return pd.concat(parts, ignore_index=True)
 
 
-def search_spec(inp: Inputs, P_min: float, P_max: float) -> springs.SearchSpec:
-    a, sr = inp.assumed, inp.search
-    return springs.SearchSpec(
-        P_min=P_min, P_max=P_max, stroke=inp.damper.stroke, G=inp.spring.G,
-        S_sy=a.ssy_ratio * a.S_ut, S_se=a.sse_ratio * a.S_ut, density=sr.density,
-        free_length_max=sr.free_length_max, clash=sr.clash, rate_max_factor=sr.rate_max_factor,
-        static_factor=sr.static_factor, fatigue_factor=sr.fatigue_factor)
-
-
-def spring_designs(inp: Inputs, P_min: float, P_max: float) -> pd.DataFrame:
-    sr = inp.search
-    return springs.design_search(search_spec(inp, P_min, P_max), sr.d, sr.indices,
-                                 sr.turns.astype(float))
-
-
 def cf_uncertainty(inp: Inputs, C_d: float) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     cfd, n = inp.cfd, inp.damper.n
     loo = dmp.leave_one_out(cfd.V, cfd.F, C_d, n)

@@ -168,64 +168,90 @@ def fig_bump_force_heatmaps(out, df: pd.DataFrame) -> None:
             for j in range(len(hs)):
                 ax.text(j, i, f"{Z[i, j] / 1e3:.3g}", ha="center", va="center", fontsize=6,
                         color="w" if Z[i, j] < 0.6 * np.nanmax(Z) else "k")
-        ax.set_title(title, fontsize="small")
+        ax.set_title(f"{title} (own colour scale, max {np.nanmax(Z) / 1e3:.3g} kN)",
+                     fontsize="small")
         ax.set_xlabel("bump height (mm)")
         ax.set_ylabel("speed (km/h)")
         fig.colorbar(im, ax=ax, label="vertical force (kN)")
     out.figure("bump_force_heatmaps", fig, data=["bump_sensitivity"], caption=(
         "Vertical bump force m a + W against speed and bump height, textbook and as source. "
-        "The source's gradual formula scales like the textbook but is 12.8 times larger in "
-        "its dynamic part; the source's edge formula falls with the edge height (and goes "
-        "negative), which is non-physical."))
+        "Each panel has its own colour scale (its maximum in the title): compare the printed "
+        "numbers, not the colours, across panels. The source's edge formula falls with the "
+        "edge height (and goes negative), which is non-physical."))
+
+
+SPRING_WORDS = {"source_cubic": "source's cubic spring", "design_linear": "recommended spring"}
+DAMPER_WORDS = {"as_source": "source's damper (180.3 kN sizing)",
+                "corrected_chain": "damper sized from the corrected chain",
+                "design": "recommended damper"}
+PROFILE_WORDS = {"square_edge": "square edge", "raised_cosine": "raised-cosine bump",
+                 "irc_circular": "IRC circular hump"}
 
 
 def fig_quarter_car(out, inp: Inputs, cases) -> None:
     v0 = inp.quarter_car.speeds[0]
     sel = [c for c in cases if c.speed == v0]
     fig, axes = new_figure(len({c.profile for c in sel}), 1, figsize=(8, 8), sharex=False)
-    beta = math.asin(inp.strut.A / inp.strut.B)
+    beta = inp.strut.beta
     for ax, prof in zip(np.atleast_1d(axes), dict.fromkeys(c.profile for c in sel),
                         strict=True):
+        top = 0.0
         for c in [c for c in sel if c.profile == prof]:
-            ax.plot(c.run.t * 1e3, c.run.F_susp / math.cos(beta) / 1e3,
-                    label=f"{c.spring} spring, damper {c.damper.value}")
-        chain = next(c for c in sel if c.profile == prof).chain_F_v / math.cos(beta)
-        ax.axhline(chain / 1e3, color="k", ls="--", lw=1, label="chain m a + W along the strut")
-        ax.set_title(f"{prof} at {3.6 * v0:.0f} km/h", fontsize="small")
+            F = c.run.F_susp / (c.n_struts * math.cos(beta)) / 1e3
+            top = max(top, float(np.max(F)))
+            ax.plot(c.run.t * 1e3, F, label=f"{SPRING_WORDS.get(c.spring, c.spring)}, "
+                    f"{DAMPER_WORDS.get(c.damper, c.damper)}")
+        first = next(c for c in sel if c.profile == prof)
+        chain = first.chain_F_v / math.cos(beta) / 1e3
+        word = ("chain crest load W - m v^2/(R + r) along the strut" if prof == "irc_circular"
+                else "chain m a + W along the strut")
+        if 0 <= chain <= 1.5 * top or (prof == "irc_circular" and abs(chain) <= 1.5 * top):
+            ax.axhline(chain, color="k", ls="--", lw=1, label=f"{word}: {chain:.3g} kN")
+        else:
+            ax.text(0.99, 0.95, f"{word}: {chain:.3g} kN (off scale)", transform=ax.transAxes,
+                    ha="right", va="top", fontsize="x-small")
+        ax.set_ylim(min(0.0, chain if abs(chain) <= 1.5 * top else 0.0) - 0.05 * top,
+                    1.1 * top if top > 0 else 1.0)
+        ax.set_title(f"{PROFILE_WORDS.get(prof, prof)} at {3.6 * v0:.3g} km/h",
+                     fontsize="small")
         ax.set_ylabel("strut force (kN)")
-    np.atleast_1d(axes)[0].legend(fontsize="x-small", loc="center left")
+        ax.legend(fontsize="x-small", loc="upper right")
     np.atleast_1d(axes)[-1].set_xlabel("time t (ms)")
     out.figure("quarter_car_strut_force", fig, data=["quarter_car_history", "quarter_car_bump"],
                caption=(
-                   "Quarter-car strut force over the three profiles (tyre data and unsprung mass "
-                   "assumed) for the source's cubic spring with both dampers and for the "
-                   "search's lightest linear spring with the corrected damper, with the chain's "
-                   "m a + W. The source's spring (1.27 mm static "
-                   "deflection) makes the suspension nearly rigid: the body rides on the tyre "
-                   "and the wheel leaves the road."))
+                   "Quarter-car strut force over the three profiles at the first configured "
+                   "speed (tyre data and unsprung mass assumed) for the source's cubic spring "
+                   "with its dampers and for the recommended spring and damper, with the "
+                   "chain's load of the same profile (dashed, or stated when off scale)."))
 
 
 def fig_spring_designs(out, designs) -> None:
-    fig, ax = new_figure(figsize=(7, 4.5))
-    bad = designs[~designs["feasible"]]
+    from .design import SPRING_CHECKS
+
+    fig, ax = new_figure(figsize=(7.5, 4.8))
+    for i, chk in enumerate(SPRING_CHECKS):
+        d = designs[designs["first_failed_check"] == chk]
+        if len(d):
+            ax.plot(d["rate_N_m"] / 1e3, d["mass_kg"], ".", ms=2, color=f"C{i + 1}",
+                    label=f"ruled out by {chk.replace('_', ' ')} ({len(d)})", rasterized=True)
     ok = designs[designs["feasible"]]
-    ax.plot(bad["rate_N_m"] / 1e3, bad["mass_kg"], ".", color="0.8", ms=2, label="infeasible",
-            rasterized=True)
-    ax.plot(ok["rate_N_m"] / 1e3, ok["mass_kg"], ".", color="C0", ms=4, label="feasible")
+    ax.plot(ok["rate_N_m"] / 1e3, ok["mass_kg"], "o", color="C0", ms=4,
+            label=f"feasible ({len(ok)})")
     best = designs[designs["lightest_feasible"]]
     if len(best):
         b = best.iloc[0]
-        ax.plot([b["rate_N_m"] / 1e3], [b["mass_kg"]], "*", color="C3", ms=12,
+        ax.plot([b["rate_N_m"] / 1e3], [b["mass_kg"]], "*", color="k", ms=12,
                 label=f"lightest feasible: d = {1e3 * b['wire_diameter_m']:.3g} mm, "
                       f"C = {b['spring_index']:g}, N = {int(b['active_turns'])}")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("spring rate k (N/mm)")
     ax.set_ylabel("spring mass (kg)")
-    ax.legend(fontsize="small")
+    ax.legend(fontsize="x-small")
     out.figure("spring_designs", fig, data=["spring_designs"], caption=(
-        "Spring design search under the corrected load: every candidate (wire diameter, "
-        "index 4-12, active turns), the feasible ones and the lightest."))
+        "Spring search against the requirements: every candidate (wire diameter, index, active "
+        "turns) coloured by the first check that rules it out (ride frequency, sag, static, "
+        "fatigue, installed length), the feasible ones and the lightest."))
 
 
 def fig_cf_uncertainty(out, inp: Inputs, boot, loo, cols) -> None:

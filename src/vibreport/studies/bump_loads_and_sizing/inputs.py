@@ -193,9 +193,7 @@ class SpringSearch:
     N_min: int
     N_max: int
     density: float
-    free_length_max: float
-    clash: float
-    rate_max_factor: float
+    installed_length_max: float
     static_factor: float
     fatigue_factor: float
 
@@ -207,6 +205,24 @@ class SpringSearch:
     @property
     def turns(self) -> np.ndarray:
         return np.arange(self.N_min, self.N_max + 1)
+
+
+class ShockLayout(StrEnum):
+    MONO = "mono"  #: one strut carries the wheel
+    TWIN = "twin"  #: two struts share it
+
+
+@dataclass(frozen=True)
+class Requirements:
+    ride_frequency: tuple[float, float]  #: Hz band
+    sag_fraction: float
+    damping_ratio: float
+    V_ref: float  #: m/s
+    layout: ShockLayout
+
+    @property
+    def n_struts(self) -> int:
+        return 2 if self.layout is ShockLayout.TWIN else 1
 
 
 @dataclass(frozen=True)
@@ -235,6 +251,7 @@ class Inputs:
     quarter_car: QuarterCar
     search: SpringSearch
     assumed: Assumed
+    requirements: Requirements
 
 
 # ----------------------------------------------------------------------------- helpers
@@ -386,7 +403,19 @@ def parse(cfg: dict[str, Any]) -> Inputs:
     if not ass.sse_ratio < ass.ssy_ratio:
         raise _err("assumed_not_from_source.sse_over_sut", ass.sse_ratio,
                    f"must be < assumed_not_from_source.ssy_over_sut = {ass.ssy_ratio:g}")
-    inp = Inputs(veh, sud, gra, strut, sp, rod, dmp, cfd, sens, qc, search, ass)
+    req = Requirements(
+        ride_frequency=_pair(cfg, "requirements.ride_frequency_Hz"),
+        sag_fraction=_num(cfg, "requirements.static_sag_fraction", hi=1.0, hi_open=True),
+        damping_ratio=_num(cfg, "requirements.damping_ratio"),
+        V_ref=_num(cfg, "requirements.damping_reference_velocity_m_s"),
+        layout=_enum(cfg, "requirements.shock_layout", ShockLayout))
+    m_s = veh.share_vr * (veh.m_vehicle + veh.m_rider) + veh.share_p * veh.m_pillion - qc.m_u
+    f_tyre = math.sqrt(qc.k_t / m_s) / (2 * math.pi)
+    if req.ride_frequency[0] >= f_tyre:
+        raise _err("requirements.ride_frequency_Hz", list(req.ride_frequency),
+                   f"the band must start below the tyre-alone frequency {f_tyre:.3g} Hz "
+                   "(sprung mass on quarter_car.tyre_stiffness_N_m): no spring rate reaches it")
+    inp = Inputs(veh, sud, gra, strut, sp, rod, dmp, cfd, sens, qc, search, ass, req)
     check_budgets(cfg, inp)
     return inp
 
@@ -504,9 +533,7 @@ def _search(cfg: dict) -> SpringSearch:
         N_min=_int(cfg, "spring_search.active_turns_min", 1),
         N_max=_int(cfg, "spring_search.active_turns_max", 1),
         density=_num(cfg, "spring_search.density_kg_m3"),
-        free_length_max=_num(cfg, "spring_search.free_length_max_m"),
-        clash=_num(cfg, "spring_search.clash_allowance", lo_open=False),
-        rate_max_factor=_num(cfg, "spring_search.rate_max_factor", lo=1.0, lo_open=False),
+        installed_length_max=_num(cfg, "spring_search.installed_length_max_m"),
         static_factor=_num(cfg, "spring_search.static_design_factor"),
         fatigue_factor=_num(cfg, "spring_search.fatigue_design_factor"))
     if s.C_min <= 1.0:

@@ -495,21 +495,36 @@
   unit: kg/m^3
   origin: assumed
   note: Inconel X-750 density
-- key: spring_search.free_length_max_m
+- key: spring_search.installed_length_max_m
   default: 0.3
   unit: m
   origin: assumed
-  note: 'envelope: the strut length B'
-- key: spring_search.clash_allowance
-  default: 0.15
+  note: 'envelope: the installed (preloaded, top-out) spring length fits the strut length B'
+- key: requirements.ride_frequency_Hz
+  default: [1.0, 1.5]
+  unit: Hz
+  origin: assumed
+  note: rear ride-frequency target band (sprung mass on the wheel rate in series with the tyre); drives the spring search
+- key: requirements.static_sag_fraction
+  default: 0.3
   unit: '-'
   origin: assumed
-  note: coil clearance at full load, fraction of the working deflection
-- key: spring_search.rate_max_factor
-  default: 2.0
+  note: static strut compression as a fraction of the strut travel damper.stroke_m; sets the spring preload
+- key: requirements.damping_ratio
+  default: 0.3
   unit: '-'
   origin: assumed
-  note: rate window P_max/stroke .. factor x P_max/stroke
+  note: damping ratio of the design damper at the reference wheel velocity
+- key: requirements.damping_reference_velocity_m_s
+  default: 0.5
+  unit: m/s
+  origin: assumed
+  note: wheel velocity at which the power-law damper's secant rate gives the damping ratio
+- key: requirements.shock_layout
+  default: mono
+  unit: '-'
+  origin: assumed
+  note: mono (one strut) or twin (two struts share the wheel load and the rates)
 - key: spring_search.static_design_factor
   default: 1.2
   unit: '-'

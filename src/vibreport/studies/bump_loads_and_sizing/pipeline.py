@@ -3,7 +3,7 @@ figures -> results for the report."""
 
 from __future__ import annotations
 
-from . import chain, checks, extensions, figures, loads, quarter_car, source, summary
+from . import chain, checks, claims, design, extensions, figures, loads, quarter_car, source, summary
 from . import damper as dmp
 from .inputs import Inputs
 
@@ -14,10 +14,23 @@ def execute(inp: Inputs, out) -> None:
     dp = inp.damper
     valve = dmp.valve_table(A["P_max"], A["C_d"], dp.n, dp.levels, dp.s_coef, dp.s_power,
                             dp.D0_anchor, dp.V0_anchor, dp.A_rod, dp.A_piston, dp.rho, dp.Cq)
-    designs = extensions.spring_designs(inp, T["P_min"], T["P_max"])
+    lay = design.layout(inp, T["m"])
+    designs = design.spring_search(inp, lay)
     best = designs[designs["lightest_feasible"]]
-    cases = quarter_car.run_cases(inp, {"as_source": A["C_d"], "corrected_chain": T["C_d"]},
-                                  float(best["rate_N_m"].iloc[0]) if len(best) else None)
+    spring = best.iloc[0].to_dict() if len(best) else None
+    C_d_src = {"as_source": A["C_d"], "corrected_chain": T["C_d"]}
+    variants = [quarter_car.Variant("source_cubic", d.value, inp.spring.k3, inp.spring.m_exp,
+                                    C_d_src[d.value]) for d in inp.quarter_car.dampers]
+    C_d_design = None
+    if spring is not None:
+        C_d_design = design.design_damper_coefficient(inp, lay, spring["rate_N_m"])
+        variants.append(quarter_car.Variant("design_linear", "design", spring["rate_N_m"], 1.0,
+                                            C_d_design, lay.n_struts))
+    cases = quarter_car.run_cases(inp, variants)
+    des = None if spring is None else design.evaluate(
+        inp, lay, spring, C_d_design,
+        [(c.profile, c.speed, c.run) for c in cases if c.spring == "design_linear"])
+    index_range = design.index_range_table(inp, T["P_max"])
     loo, boot, cf_sum = extensions.cf_uncertainty(inp, A["C_d"])
     sens = extensions.bump_sensitivity(inp)
 
@@ -56,20 +69,33 @@ def execute(inp: Inputs, out) -> None:
         "Vertical bump force against speed and bump height: gradual bump textbook (raised "
         "cosine, m = 206.5 kg) and as source (206 r h (2v/r)^2 + 2060), and the sudden edge "
         "(rigid wheel, t_c fixed) textbook u(t_c)/t_c and as source (v - u)/t_c."))
-    qt = quarter_car.peak_table(cases, S["beta"])
+    qt = quarter_car.peak_table(cases, S["beta"], T["W"])
     out.table("quarter_car_bump", qt, show=True, caption=(
         "Quarter-car simulation (tyre data and unsprung mass assumed) over the three profiles: "
-        "peak strut force (suspension force / cos beta), peak body acceleration and wheel "
-        "lift-off, next to the chain's m a + W for the same profile and speed."))
+        "peak strut force (vertical suspension force / (struts x cos beta)), peak body "
+        "acceleration and wheel lift-off, next to the chain's vertical load for the same profile "
+        "and speed: m a + W for the square edge and the raised cosine, the crest load "
+        "W - m v^2/(R + r) for the circular hump (the ratio there is to W). Every row is shown."))
     out.table("quarter_car_history", quarter_car.history_table(cases), show=False, caption=(
         "Time histories of the quarter-car cases (long form)."))
     out.table("spring_designs", designs, show=False, caption=(
-        "Spring design search under the corrected load (every candidate, every check, "
-        "feasible; the lightest feasible marked). Strengths assumed (not from the source)."))
-    out.table("recommended_design", summary.recommended_design(inp, cols, designs), show=True,
-              caption=("The design the source made next to the design that should have been "
-                       "made: corrected chain, and the lightest feasible spring of the search "
-                       "(strengths assumed)."))
+        "Spring search against the requirements (every candidate, every check, the first "
+        "check it fails, the lightest feasible marked): ride frequency in the band, sag, static "
+        "stress and fatigue at full strut travel, EN 13906-1 coil clearance inside the installed "
+        "length. Strengths assumed (not from the source)."))
+    out.table("recommended_design", summary.recommended_design(inp, cols, des, lay), show=True,
+              caption=("The design the source made next to the recommended design (requirements "
+                       "first, every part checked at the envelope of the simulated bumps; "
+                       "strengths assumed)."))
+    if des is not None:
+        out.table("design_checks", des.checks, show=len(des.checks), caption=(
+            "The recommended design checked in every simulated case (all rows): strut travel, "
+            "rod direct stress and column load with the rod's safety factor, damper piston "
+            "pressure at the simulated peak damper force, and whether the strut extends past "
+            "top-out (not modelled as a stop; information). margin = limit / value."))
+    out.table("spring_index_range", index_range, show=True, caption=(
+        "The source's wire under the corrected strut force over the index range 4-12: the "
+        "static factor with the slip-corrected strength."))
     out.table("material_data", extensions.material_table(inp), show=True, caption=(
         "Material data: the source's values, with the x1000 slip corrected, next to realistic "
         "ranges (assumed, to be confirmed from a datasheet; not from the source)."))
@@ -82,8 +108,9 @@ def execute(inp: Inputs, out) -> None:
 
     # -- source comparison, checks, figures
     source.compare_all(out, inp, cols, valve)
-    checks.run_checks(out, inp, cols, valve, designs, sens)
+    checks.run_checks(out, inp, cols, valve, designs, sens, lay, des)
     figures.draw_all(out, inp, cols, valve, cases, designs, boot, loo, sens, hub, profiles)
 
-    # -- results for the report
-    summary.results(out.results, inp, cols, valve, qt, designs, cf_sum, loo)
+    # -- results and claims for the report
+    summary.results(out.results, inp, cols, valve, qt, designs, cf_sum, loo, des, lay)
+    claims.make_all(out, inp, cols, qt, des, lay, designs, index_range)

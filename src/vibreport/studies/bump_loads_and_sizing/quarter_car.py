@@ -17,7 +17,7 @@ import pandas as pd
 from vibreport.numerics.quarter_car import QuarterCarParams, QuarterCarRun, simulate
 
 from . import loads
-from .inputs import DamperChoice, Inputs
+from .inputs import Inputs
 
 PROFILES = ("square_edge", "raised_cosine", "irc_circular")
 
@@ -64,35 +64,60 @@ def profile_length(name: str, *, r: float, Y: float, L: float) -> float:
 
 def chain_force(name: str, v: float, *, m: float, W: float, r: float, Y: float, L: float,
                 h: float, t_c: float) -> float:
-    """The chain's textbook vertical m a + W for the profile (rigid wheel, no tyre)."""
+    """The chain's textbook vertical load for the profile (rigid wheel, no tyre).
+
+    square_edge: m u(t_c)/t_c + W. raised_cosine: m a_max + W with the upward peak
+    acceleration at the troughs. irc_circular: at the crest of a convex arc the centripetal
+    acceleration v^2/(R + r) points down, so the load there is W - m v^2/(R + r) (negative: the
+    rigid wheel leaves the arc); the upward load of the arc is the slope step at the entry,
+    impulsive for a rigid wheel, which this formula does not give.
+    """
     if name == "square_edge":
         u = float(loads.edge_hub_speed(r, Y, v, t_c))
         return m * u / t_c + W
     if name == "raised_cosine":
         return m * float(loads.shm_accel_textbook(h, L, v)) + W
     R = (L**2 / 4 + h**2) / (2 * h)
-    return m * float(loads.circular_hump_accel(v, R, r)) + W
+    return W - m * float(loads.circular_hump_accel(v, R, r))
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One suspension: a strut spring k x^m and damper c V^n, n_struts struts at beta."""
+    spring: str  #: "source_cubic" or "design_linear"
+    damper: str  #: the damper's name (a DamperChoice value or "design")
+    k: float  #: per strut, N/m^m
+    m: float
+    c: float  #: per strut, N (s/m)^n
+    n_struts: int = 1
 
 
 @dataclass(frozen=True)
 class Case:
     profile: str
     speed: float
-    damper: DamperChoice
+    damper: str
     spring: str
     height: float
     run: QuarterCarRun
     chain_F_v: float
+    n_struts: int = 1
 
 
-def run_cases(inp: Inputs, C_d: dict[str, float],
-              recommended_rate: float | None = None) -> list[Case]:
-    """Every profile x speed x suspension; C_d by damper choice (N (s/m)^n).
+def wheel_params(var: Variant, *, beta: float, n: float, m_s: float, m_u: float, k_t: float,
+                 c_t: float, g: float) -> QuarterCarParams:
+    """The strut laws at the wheel (motion ratio cos beta): strut compression x = cos(beta) z,
+    force along the strut F, vertical force n_struts F cos(beta), so k x^m acts as
+    n_struts k cos^(m+1)(beta) z^m and c V^n as n_struts c cos^(n+1)(beta) w^n."""
+    cb = math.cos(beta)
+    return QuarterCarParams(m_s=m_s, m_u=m_u, k=var.n_struts * var.k * cb ** (var.m + 1),
+                            m=var.m, c=var.n_struts * var.c * cb ** (n + 1), n=n, k_t=k_t,
+                            c_t=c_t, g=g)
 
-    The suspensions are the source's cubic spring with each configured damper, and, with
-    ``recommended_rate`` (N/m), a linear spring of that rate with the corrected C_d.
-    """
-    qc, veh, sp = inp.quarter_car, inp.vehicle, inp.spring
+
+def run_cases(inp: Inputs, variants: list[Variant]) -> list[Case]:
+    """Every profile x speed x suspension variant."""
+    qc, veh = inp.quarter_car, inp.vehicle
     m_rear = loads.rear_mass(veh.m_vehicle, veh.m_rider, veh.m_pillion, veh.share_vr,
                              veh.share_p)
     W = m_rear * veh.g
@@ -106,35 +131,40 @@ def run_cases(inp: Inputs, C_d: dict[str, float],
             n = math.ceil(t_end / qc.dt)
             t = np.arange(2 * n + 1) * (qc.dt / 2)
             z, s = profile(name, v * (t - qc.lead), r=r, Y=Y, L=L, h=h)
-            variants = [(dch, "source_cubic", sp.k3, sp.m_exp) for dch in qc.dampers]
-            if qc.recommended_spring and recommended_rate is not None:
-                variants.append((DamperChoice.CORRECTED, "recommended_linear", recommended_rate,
-                                 1.0))
             F_chain = chain_force(name, v, m=m_rear, W=W, r=r, Y=Y, L=L, h=h,
                                   t_c=inp.sudden.t_c)
-            for dch, spring, k, m_exp in variants:
-                p = QuarterCarParams(m_s=m_rear - qc.m_u, m_u=qc.m_u, k=k, m=m_exp,
-                                     c=C_d[dch.value], n=inp.damper.n, k_t=qc.k_t, c_t=qc.c_t,
-                                     g=veh.g)
+            for var in variants:
+                p = wheel_params(var, beta=inp.strut.beta, n=inp.damper.n, m_s=m_rear - qc.m_u,
+                                 m_u=qc.m_u, k_t=qc.k_t, c_t=qc.c_t, g=veh.g)
                 run = simulate(p, z, v * s, qc.dt, qc.history_points)
-                cases.append(Case(name, v, dch, spring, height, run, F_chain))
+                cases.append(Case(name, v, var.damper, var.spring, height, run, F_chain,
+                                  var.n_struts))
     return cases
 
 
-def peak_table(cases: list[Case], beta: float) -> pd.DataFrame:
+def peak_table(cases: list[Case], beta: float, W: float) -> pd.DataFrame:
+    """Peaks per case; strut force = vertical suspension force/(n_struts cos beta).
+
+    ``ratio_sim_to_chain`` divides by the chain's load where it is an upward load (the square
+    edge and the raised cosine) and by the static load W over the circular hump, whose crest
+    load W - m v^2/(R + r) is below W (the chain gives no upward load there).
+    """
     rows = []
     for c in cases:
+        ref = c.chain_F_v if c.profile != "irc_circular" else W
         rows.append({
             "profile": c.profile, "speed_m_s": c.speed, "bump_height_m": c.height,
-            "peak_strut_force_N": c.run.peak_F_susp / math.cos(beta),
+            "peak_strut_force_N": c.run.peak_F_susp / (c.n_struts * math.cos(beta)),
             "peak_body_acc_m_s2": c.run.peak_a_s, "lift_off": c.run.lift_off,
-            "damper": c.damper.value, "spring": c.spring,
+            "damper": c.damper, "spring": c.spring,
             "peak_suspension_force_vertical_N": c.run.peak_F_susp,
             "peak_tyre_force_N": c.run.peak_F_tyre, "peak_wheel_acc_m_s2": c.run.peak_a_u,
             "lift_off_time_s": c.run.lift_off_time,
-            "chain_m_a_plus_W_N": c.chain_F_v,
+            "min_spring_deflection_m": c.run.min_spring_deflection * math.cos(beta),
+            "peak_damper_velocity_m_s": c.run.peak_damper_velocity * math.cos(beta),
+            "chain_vertical_load_N": c.chain_F_v,
             "chain_strut_force_N": c.chain_F_v / math.cos(beta),
-            "ratio_sim_to_chain": c.run.peak_F_susp / c.chain_F_v,
+            "ratio_sim_to_chain": c.run.peak_F_susp / ref,
         })
     return pd.DataFrame(rows)
 
@@ -144,7 +174,7 @@ def history_table(cases: list[Case]) -> pd.DataFrame:
     for c in cases:
         r = c.run
         parts.append(pd.DataFrame({
-            "profile": c.profile, "speed_m_s": c.speed, "damper": c.damper.value,
+            "profile": c.profile, "speed_m_s": c.speed, "damper": c.damper,
             "spring": c.spring, "t_s": r.t,
             "body_z_m": r.z_s, "wheel_z_m": r.z_u, "body_acc_m_s2": r.a_s,
             "suspension_force_N": r.F_susp, "tyre_force_N": r.F_tyre}))

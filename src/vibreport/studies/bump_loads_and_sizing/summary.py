@@ -24,7 +24,7 @@ def cfd_table(inp: Inputs, C_d: float) -> pd.DataFrame:
                          "fit_r2_log": fit.r2_log, "C_f": fit.A / C_d})
 
 
-def results(r: dict, inp: Inputs, cols, valve, qt, designs, cf_sum, loo) -> None:
+def results(r: dict, inp: Inputs, cols, valve, qt, designs, cf_sum, loo, des, lay) -> None:
     A, S, T = (cols[c].v for c in chain.COLUMNS)
     keys = ("W", "m", "u_c", "a_sudden", "F_sudden", "a_gradual", "F_v", "F_s", "P_max",
             "P_min", "delta", "k_sec", "k_tan", "delta_static", "P_c", "d_min", "P_cr_adopted",
@@ -84,19 +84,15 @@ def results(r: dict, inp: Inputs, cols, valve, qt, designs, cf_sum, loo) -> None
     r["spring_C_corrected"] = inp.spring.C_corrected
     r["spring_d_mm"] = 1e3 * inp.spring.d
     r["spring_C_needed_600"] = wire_for_allowable(inp, T["P_max"], 600e6)
-    feas = designs[designs["feasible"]]
     r["n_candidates"] = len(designs)
-    r["n_feasible"] = len(feas)
-    best = designs[designs["lightest_feasible"]]
-    r["best_spring"] = None if best.empty else {
-        "d_mm": 1e3 * float(best["wire_diameter_m"].iloc[0]),
-        "C": float(best["spring_index"].iloc[0]), "N": int(best["active_turns"].iloc[0]),
-        "D_mm": 1e3 * float(best["mean_diameter_m"].iloc[0]),
-        "rate_N_mm": 1e-3 * float(best["rate_N_m"].iloc[0]),
-        "mass_kg": float(best["mass_kg"].iloc[0]),
-        "static_fos": float(best["static_fos"].iloc[0]),
-        "fatigue_fos": float(best["fatigue_fos"].iloc[0]),
-        "free_length_mm": 1e3 * float(best["free_length_m"].iloc[0])}
+    r["n_feasible"] = int(designs["feasible"].sum())
+    r["design"] = None if des is None else {
+        "F_design_N": des.F_design, "dynamic_factor": des.dynamic_factor,
+        "envelope_case": des.envelope_case, "d_rod_mm": 1e3 * des.d_rod,
+        "d_piston_mm": 1e3 * des.d_piston, "C_d": des.C_d,
+        "spring": {k: (float(v) if isinstance(v, int | float | np.floating | np.integer)
+                       and not isinstance(v, bool) else v) for k, v in des.spring.items()}}
+    r["n_struts"] = lay.n_struts
     a = inp.assumed
     r["S_ut_MPa"], r["S_sy_MPa"], r["S_se_MPa"] = (1e-6 * a.S_ut, 1e-6 * a.ssy_ratio * a.S_ut,
                                                    1e-6 * a.sse_ratio * a.S_ut)
@@ -107,17 +103,6 @@ def results(r: dict, inp: Inputs, cols, valve, qt, designs, cf_sum, loo) -> None
     r["qc_edge_max_strut_N"] = float(qt.loc[qt["profile"] == "square_edge",
                                             "peak_strut_force_N"].max())
     r["qc_all_lift_off"] = bool(qt["lift_off"].all())
-    smooth = qt[qt["profile"] != "square_edge"]
-    rec = smooth[smooth["spring"] == "recommended_linear"]
-    src = smooth[smooth["spring"] == "source_cubic"]
-    r["qc_recommended"] = None if rec.empty else {
-        "max_strut_N": float(rec["peak_strut_force_N"].max()),
-        "max_body_acc": float(rec["peak_body_acc_m_s2"].max()),
-        "src_max_strut_N": float(src["peak_strut_force_N"].max()),
-        "src_max_body_acc": float(src["peak_body_acc_m_s2"].max()),
-        "lift_off_all": bool(rec["lift_off"].all()),
-        "static_sag_mm": 1e3 * (T["m"] - qc.m_u) * inp.vehicle.g / float(
-            designs.loc[designs["lightest_feasible"], "rate_N_m"].iloc[0])}
     r["qc_peak_max_N"] = float(qt["peak_strut_force_N"].max())
     r["edge_rigid_kin_F"] = inp.vehicle.m_source * abs(float(loads.EdgeGeometry(
         inp.vehicle.r, inp.sudden.Y, inp.sudden.v).du_dt(inp.sudden.t_c))) + inp.vehicle.W_source
@@ -135,40 +120,74 @@ def wire_for_allowable(inp: Inputs, P: float, allowable: float) -> float:
     return 1e3 * math.sqrt(float(wahl_factor(C)) * 8 * P * C / (math.pi * allowable))
 
 
-def recommended_design(inp: Inputs, cols, designs: pd.DataFrame) -> pd.DataFrame:
-    """What the source designed next to what the corrected chain and the search give."""
+def recommended_design(inp: Inputs, cols, des, lay) -> pd.DataFrame:
+    """What the source designed next to the recommended design (NaN where none exists)."""
     A, T = cols["as_source"].v, cols["corrected_chain"].v
-    sp, rod = inp.spring, inp.rod
-    best = designs[designs["lightest_feasible"]]
-    b = best.iloc[0] if len(best) else None
+    sp, rod, dp = inp.spring, inp.rod, inp.damper
+    nan = float("nan")
+    b = des.spring if des is not None else None
+
+    def g(key, scale=1.0):
+        return nan if b is None else scale * float(b[key])
+
     rows = [
-        ("design strut force", "kN", 1e-3 * A["P_max"], 1e-3 * T["F_s"],
-         "corrected chain (g = 9.81, raised-cosine SHM, F_v/cos beta)"),
-        ("piston-rod diameter required", "mm", 1e3 * A["d_min"],
-         1e3 * max(T["d_min"], T["d_yield"]),
-         ("source: Euler only (printed 9.89 mm, its formula gives this value); corrected: the "
-         "larger of Euler and the assumed allowable stress")),
-        ("piston-rod diameter adopted", "mm", 1e3 * rod.d_adopted, 1e3 * rod.d_adopted,
-         "10 mm is adequate only under the corrected load"),
-        ("spring wire diameter", "mm", 1e3 * sp.d, np.nan if b is None else
-         1e3 * b["wire_diameter_m"], "corrected: lightest feasible of the search"),
-        ("spring mean diameter", "mm", 1e3 * sp.D_static_source, np.nan if b is None else
-         1e3 * b["mean_diameter_m"], "source: D of its static check (C = 0.94)"),
-        ("spring index C", "-", sp.D_static_source / sp.d, np.nan if b is None else
-         b["spring_index"], "manufacturable range 4 <= C <= 12"),
-        ("spring active turns", "-", sp.N, np.nan if b is None else b["active_turns"], ""),
-        ("spring rate at the design load", "N/mm", 1e-3 * A["k_sec"], np.nan if b is None else
-         1e-3 * b["rate_N_m"], "source: secant rate of its cubic law; corrected: linear spring"),
-        ("spring static factor of safety", "-", A["fos_static"], np.nan if b is None else
-         b["static_fos"], "source: d^2 for d^3 and a x1000 slip; corrected: S_sy/tau_max"),
-        ("spring fatigue factor of safety", "-", A["fos_fatigue"], np.nan if b is None else
-         b["fatigue_fos"], "corrected: S_se/2 line with assumed strengths"),
-        ("spring mass", "kg", np.nan, np.nan if b is None else b["mass_kg"], ""),
-        ("damping coefficient C_d", "N (s/m)^0.8", A["C_d"], T["C_d"], "F_max/V_max^n"),
-        ("pressure on the 30 mm piston at F_max", "MPa", 1e-6 * A["dp_piston"],
-         1e-6 * T["dp_piston"], f"assumed practical limit {1e-6 * inp.damper.p_limit:g} MPa"),
-        ("valve diameter at V_max", "mm", 1e3 * A["D_valve0"], 1e3 * T["D_valve0"],
-         "source: Table 3.1; corrected: ideal orifice, oil density assumed"),
+        ("design strut force", "kN", 1e-3 * A["P_max"],
+         nan if des is None else 1e-3 * des.F_design,
+         "recommended: envelope of the simulated peak strut forces of the design"
+         + ("" if des is None else f" ({des.envelope_case})")),
+        ("dynamic factor (design load / static strut force)", "-", A["P_max"] / A["P_min"],
+         nan if des is None else des.dynamic_factor, "static strut force "
+         f"{1e-3 * lay.P_static:.4g} kN per strut for the recommended design"),
+        ("corrected chain strut force (reference)", "kN", nan, 1e-3 * T["F_s"],
+         "textbook chain: raised-cosine m a + W along the strut; not a design load"),
+        ("struts", "-", 1, lay.n_struts, f"shock layout {inp.requirements.layout.value}"),
+        ("piston-rod diameter", "mm", 1e3 * rod.d_adopted, nan if des is None else
+         1e3 * des.d_rod, "recommended: direct stress and column load at the design load with "
+         f"the factor {rod.n_s:g}, rounded up to 0.5 mm"),
+        ("spring wire diameter", "mm", 1e3 * sp.d, g("wire_diameter_m", 1e3), ""),
+        ("spring mean diameter", "mm", 1e3 * sp.D_static_source, g("mean_diameter_m", 1e3),
+         "source: D of its static check (C = D/d below 1)"),
+        ("spring outer diameter", "mm", nan, g("outer_diameter_m", 1e3), ""),
+        ("spring index C", "-", sp.D_static_source / sp.d, g("spring_index"),
+         "manufacturable range 4 <= C <= 12"),
+        ("spring active turns", "-", sp.N, g("active_turns"), "total turns = active + 2 "
+         "(closed and ground ends)"),
+        ("spring rate", "N/mm", 1e-3 * A["k_sec"], g("rate_N_m", 1e-3),
+         "source: secant rate of its cubic law; recommended: linear, along the strut"),
+        ("ride frequency", "Hz", nan, g("ride_frequency_Hz"),
+         f"requirement {inp.requirements.ride_frequency[0]:g}-"
+         f"{inp.requirements.ride_frequency[1]:g} Hz (wheel rate in series with the tyre)"),
+        ("spring preload at top-out", "N", nan, g("preload_N"), "sets the static sag"),
+        ("static strut compression (sag)", "mm", 1e3 * A["delta_static"],
+         g("static_compression_m", 1e3), f"strut travel {1e3 * dp.stroke:g} mm"),
+        ("spring free length", "mm", nan, g("free_length_m", 1e3), ""),
+        ("spring installed length (top-out)", "mm", nan, g("installed_length_m", 1e3),
+         f"at most {1e3 * inp.search.installed_length_max:g} mm"),
+        ("spring solid length", "mm", nan, g("solid_length_m", 1e3), "(active + 2) d"),
+        ("EN 13906-1 minimum coil clearance at full travel", "mm", nan,
+         g("en13906_clearance_m", 1e3), "S_a = (0.0015 D^2/d + 0.1 d) n, kept at full travel"),
+        ("spring force at full travel", "N", nan, g("force_full_travel_N"), ""),
+        ("spring static factor at full travel", "-", A["fos_static"], g("static_fos"),
+         "S_sy/tau with the Wahl factor; source: d^2 for d^3 and a x1000 slip"),
+        ("spring fatigue factor, S_se/2 line (governs the search)", "-", A["fos_fatigue"],
+         g("fatigue_fos"), "top-out to full travel every cycle (infinite life)"),
+        ("spring fatigue factor, Zimmerli data on Gerber", "-", nan,
+         g("fatigue_fos_zimmerli_gerber"), "second method (Shigley 10-28, unpeened)"),
+        ("spring L0/D", "-", nan, g("slenderness_L0_over_D"), "guided on the damper body"),
+        ("spring surge frequency", "Hz", nan, g("surge_frequency_Hz"), ""),
+        ("spring mass", "kg", nan, g("mass_kg"), ""),
+        (f"damping coefficient C_d (n = {dp.n:g})", "N (s/m)^n", A["C_d"],
+         nan if des is None else des.C_d, "source: F_max/V_max^n; recommended: damping ratio "
+         f"{inp.requirements.damping_ratio:g} at {inp.requirements.V_ref:g} m/s wheel velocity"),
+        ("damper piston diameter", "mm", 2e3 * dp.r_piston, nan if des is None else
+         1e3 * des.d_piston, "recommended: the pressure limit at the simulated peak damper force"),
+        ("peak damper force (simulated)", "kN", 1e-3 * A["P_max"], nan if des is None else
+         1e-3 * des.F_damper_peak, "source: the full strut force on the damper"),
+        ("peak damper velocity (simulated)", "m/s", dp.V_max, nan if des is None else
+         des.V_damper_peak, "source: V_max assumed"),
+        ("piston pressure at the peak damper force", "MPa", 1e-6 * A["dp_piston"],
+         nan if des is None else 1e-6 * des.F_damper_peak / (math.pi * des.d_piston**2 / 4),
+         f"assumed limit {1e-6 * dp.p_limit:g} MPa"),
     ]
-    return pd.DataFrame(rows, columns=["item", "unit", "source_design", "corrected_design",
+    return pd.DataFrame(rows, columns=["item", "unit", "source_design", "recommended_design",
                                        "note"])
