@@ -35,7 +35,8 @@ def execute(inp: Inputs, out) -> None:
     sens = extensions.bump_sensitivity(inp)
 
     # -- tables
-    out.table("design_chain", chain.chain_table(cols), show=80, caption=(
+    chain_rows = chain.chain_table(cols)
+    out.table("design_chain", chain_rows, show=len(chain_rows), caption=(
         "The design chain three ways. as_source: the formula variant, error included, that "
         "reproduces each printed number. textbook: each step done correctly with the upstream "
         "values as printed (2060 N, 206 kg, 180.3 kN; the strut step takes the as-source "
@@ -70,7 +71,7 @@ def execute(inp: Inputs, out) -> None:
         "cosine, m = 206.5 kg) and as source (206 r h (2v/r)^2 + 2060), and the sudden edge "
         "(rigid wheel, t_c fixed) textbook u(t_c)/t_c and as source (v - u)/t_c."))
     qt = quarter_car.peak_table(cases, S["beta"], T["W"])
-    out.table("quarter_car_bump", qt, show=True, caption=(
+    out.table("quarter_car_bump", qt, show=len(qt), caption=(
         "Quarter-car simulation (tyre data and unsprung mass assumed) over the three profiles: "
         "peak strut force (vertical suspension force / (struts x cos beta)), peak body "
         "acceleration and wheel lift-off, next to the chain's vertical load for the same profile "

@@ -38,6 +38,25 @@ def results(r: dict, inp: Inputs, cols, valve, qt, designs, cf_sum, loo, des, la
     r["tb"]["fos_fatigue_halving_only"] = S["fos_fatigue_halving_only"]
     r["tb"]["fos_fatigue_consistent_index"] = S["fos_fatigue_consistent_index"]
     r["beta_deg"] = math.degrees(S["beta"])
+    sp, dp, veh = inp.spring, inp.damper, inp.vehicle
+    r["inp"] = {"k3_N_mm3": 1e-9 * sp.k3, "m_exp": sp.m_exp, "n": dp.n, "rho": dp.rho,
+                "Cq": dp.Cq, "g": veh.g, "g_source": veh.g_source, "W_source": veh.W_source,
+                "m_source": veh.m_source, "edge_mm": 1e3 * inp.sudden.Y,
+                "speed_kmh": 3.6 * inp.sudden.v, "h_mm": 1e3 * inp.gradual.h,
+                "L_m": inp.gradual.L, "stroke_mm": 1e3 * dp.stroke, "V_max": dp.V_max,
+                "beta_source_deg": math.degrees(inp.strut.beta_source),
+                "s_coef_mm": 1e3 * dp.s_coef, "s_power": dp.s_power,
+                "theta_source": inp.gradual.theta_source, "levels": dp.levels,
+                "N": sp.N, "d_mm": 1e3 * sp.d, "C_corrected": sp.C_corrected,
+                "fatigue_factor": inp.search.fatigue_factor,
+                "static_factor": inp.search.static_factor,
+                "f_band": list(inp.requirements.ride_frequency),
+                "sag_fraction": inp.requirements.sag_fraction,
+                "zeta": inp.requirements.damping_ratio, "V_ref": inp.requirements.V_ref,
+                "layout": inp.requirements.layout.value, "n_s": inp.rod.n_s,
+                "cocr_yield_MPa": [1e-6 * x for x in inp.assumed.cocr_yield],
+                "p_limit_MPa": 1e-6 * dp.p_limit}
+    r["printed"] = {"P_max_kN": 1e-3 * sp.P_max}
     r["ratio_design_load"] = A["P_max"] / T["F_s"]
     r["ratio_gradual"] = A["F_v"] / S["F_v"]
     r["ratio_strut"] = A["F_s"] / S["F_s"]
