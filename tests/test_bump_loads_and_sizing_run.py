@@ -22,7 +22,9 @@ CONTRACTS = {
     "spring_designs": ["wire_diameter_m", "spring_index", "active_turns"],
     "valve_table": ["i"],
     "cfd_fit": ["velocity_m_s"],
-    "recommended_design": ["item", "unit", "source_design", "corrected_design", "note"],
+    "recommended_design": ["item", "unit", "source_design", "recommended_design", "note"],
+    "design_checks": ["case", "profile", "speed_m_s", "check", "value", "limit", "unit", "margin",
+                      "passed"],
 }
 
 
@@ -118,13 +120,29 @@ def test_results_and_timing_free_manifest(out):
     m = json.loads((out / "manifest.json").read_text())
     r = m["results"]
     assert r["ratio_design_load"] == pytest.approx(25.45, abs=0.01)
-    assert r["best_spring"] is not None
+    assert r["design"] is not None
     assert r["n_reverse_corrected"] == 2
     assert r["qc_peak_max_N"] < 0.25 * 180300
-    rec = r["qc_recommended"]
-    assert rec["max_strut_N"] < rec["src_max_strut_N"]
-    assert rec["static_sag_mm"] == pytest.approx(
-        1e3 * (206.5 - 15.0) * 9.81 / (1e3 * r["best_spring"]["rate_N_mm"]), rel=1e-9)
+    # issue 21: the design load is the envelope of the design's simulated cases
+    qt = pd.read_csv(out / "tables" / "quarter_car_bump.csv")
+    des = qt[qt["spring"] == "design_linear"]
+    assert r["design"]["F_design_N"] == pytest.approx(des["peak_strut_force_N"].max(), rel=1e-12)
+    assert r["design"]["F_design_N"] > r["cc"]["F_s"]
+    ch = pd.read_csv(out / "tables" / "design_checks.csv")
+    rod = ch[ch["check"].str.startswith("rod") | ch["check"].str.startswith("damper")]
+    assert rod["passed"].all()  # rod and piston are sized to the envelope
+    # the claims name the design and the bumps it does not survive
+    cl = r["claims"]
+    failed = ch[~ch["passed"] & ~ch["check"].str.startswith("top-out")]
+    if failed.empty:
+        assert cl["design"]["verdict"] == "survives every simulated bump"
+    else:
+        for case in set(failed["case"]):
+            assert case in cl["design"]["verdict"]
+    assert "Johnson" in cl["rod_column"]["text"]
+    assert cl["circular_crest"]["value"] == pytest.approx(169.1, abs=0.5)
+    assert cl["spring_static_index"]["verdict"] == "safe for C <= 5"
+    assert cl["lift_off"]["verdict"] == "physics"
     names = {f["name"] for f in m["figures"]}
     assert {"hub_trajectory", "hub_velocity", "bump_profile", "valve_diameter", "cfd_vs_theory",
             "bump_force_heatmaps", "quarter_car_strut_force"} <= names

@@ -281,14 +281,15 @@ def evaluate(inp: Inputs, lay: Layout, spring: dict, C_d: float, runs: list) -> 
                 ("damper piston pressure", p["F_damper"] / A_p, dp.p_limit, "Pa", "max")):
             rows.append({"case": p["case"], "profile": p["profile"], "speed_m_s": p["speed_m_s"],
                          "check": check, "value": value, "limit": limit, "unit": unit,
-                         "margin": limit / value if value > 0 else math.inf,
+                         "margin": limit / value if value > 0 else np.finfo(float).max,
                          "passed": bool(value <= limit * (1 + 1e-12))})
         rows.append({"case": p["case"], "profile": p["profile"], "speed_m_s": p["speed_m_s"],
                      "check": "top-out (strut stays above full extension)", "value": -p["x_min"],
-                     "limit": 0.0, "unit": "m", "margin": math.nan if p["x_min"] < 0 else
-                     math.inf, "passed": bool(p["x_min"] >= 0)})
+                     "limit": 0.0, "unit": "m", "margin": p["x_min"] / lay.stroke,
+                     "passed": bool(p["x_min"] >= 0)})
     ch = pd.DataFrame(rows)
-    ch["margin"] = ch["margin"].replace([math.inf, -math.inf], np.nan)
+    big = np.finfo(float).max
+    ch["margin"] = ch["margin"].clip(upper=big)
     survival = ch[ch["check"] != "top-out (strut stays above full extension)"]
     failed = survival[~survival["passed"]]
     not_survived = [(case, list(g["check"])) for case, g in failed.groupby("case", sort=False)]

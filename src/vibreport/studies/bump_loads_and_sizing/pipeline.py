@@ -93,7 +93,8 @@ def execute(inp: Inputs, out) -> None:
             "The recommended design checked in every simulated case (all rows): strut travel, "
             "rod direct stress and column load with the rod's safety factor, damper piston "
             "pressure at the simulated peak damper force, and whether the strut extends past "
-            "top-out (not modelled as a stop; information). margin = limit / value."))
+            "top-out (not modelled as a stop; information). margin = limit / value; for top-out, "
+            "the lowest strut compression as a fraction of the travel (negative: tops out)."))
     out.table("spring_index_range", index_range, show=True, caption=(
         "The source's wire under the corrected strut force over the index range 4-12: the "
         "static factor with the slip-corrected strength."))

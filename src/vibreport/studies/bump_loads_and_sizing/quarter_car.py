@@ -162,6 +162,8 @@ def peak_table(cases: list[Case], beta: float, W: float) -> pd.DataFrame:
             "lift_off_time_s": c.run.lift_off_time,
             "min_spring_deflection_m": c.run.min_spring_deflection * math.cos(beta),
             "peak_damper_velocity_m_s": c.run.peak_damper_velocity * math.cos(beta),
+            "damper_regularisation_force_N": c.run.damper_regularisation_force
+            / (c.n_struts * math.cos(beta)),
             "chain_vertical_load_N": c.chain_F_v,
             "chain_strut_force_N": c.chain_F_v / math.cos(beta),
             "ratio_sim_to_chain": c.run.peak_F_susp / ref,
