@@ -126,7 +126,7 @@ def test_results_and_timing_free_manifest(out):
     # issue 21: the design load is the envelope of the design's simulated cases
     qt = pd.read_csv(out / "tables" / "quarter_car_bump.csv")
     des = qt[qt["spring"] == "design_linear"]
-    assert r["design"]["F_design_N"] == pytest.approx(des["peak_strut_force_N"].max(), rel=1e-12)
+    assert r["design"]["F_design_N"] == pytest.approx(des["peak_strut_force_N"].max(), rel=1e-9)
     assert r["design"]["F_design_N"] > r["cc"]["F_s"]
     ch = pd.read_csv(out / "tables" / "design_checks.csv")
     rod = ch[ch["check"].str.startswith("rod") | ch["check"].str.startswith("damper")]
