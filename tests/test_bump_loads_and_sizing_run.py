@@ -103,7 +103,7 @@ def test_printed_values_and_kinds(out):
     base = cmp["id"].str.replace(r"\[.*\]$", "", regex=True)
     assert set(base) == set(kinds)
     status = dict(zip(cmp["id"], cmp["status"], strict=True))
-    for pid in ("s4.02_W", "s4.06_a_sudden", "s4.10_alpha", "s4.11_a_gradual", "s4.16_F_strut",
+    for pid in ("s4.02_W", "s4.03_m", "s4.06_a_sudden", "s4.10_alpha", "s4.11_a_gradual", "s4.16_F_strut",
                 "s4.18_k", "s4.27_K_max", "s4.28_tau_static", "s4.29_FoS_static", "s4.35_fs"):
         assert status[pid] == "source_error", pid
     for pid in ("s4.04_D_wheel", "s4.09_omega", "s4.19_P_c", "s4.21_D1", "s4.25_D5",
@@ -112,6 +112,10 @@ def test_printed_values_and_kinds(out):
     for pid in ("s4.20_d_rod", "s4.37_load_383", "s4.38_A_rod", "s4.41_t"):
         assert status[pid] == "not_reproducible", pid
     assert status["s4.05_u"] == "close"
+    # issue 21: one rule for the same slip; statements read as the source wrote them
+    assert status["s4.03_m"] == "source_error"
+    assert status["claim.laminar"] == "reproduced"
+    assert status["claim.worst_case"] == "reproduced"
     se = cmp[cmp["status"] == "source_error"]
     assert se["note"].str.contains("extbook|Reverses|corrected").all()
 

@@ -32,7 +32,8 @@
   depends_on:
   - vehicle
   - constants
-  note: The source takes m = 2060/10 = 206 kg; ours is the textbook 206.5 kg.
+  source_error: 'the same g = 10 slip as s4.02: m = 2060/10 = 206 kg; textbook (0.5 (113 + 100) + 100) = 206.5 kg.'
+  note: 'Textbook: 206.5 kg.'
 - id: s4.04_D_wheel
   quantity: wheel diameter
   unit: mm
@@ -394,7 +395,7 @@
   note: 'Not reproducible: a typo for 180.3 kN (with 150.3 kN, d = 9.745 mm).'
 - id: s4.38_A_rod
   quantity: rod area (no unit printed)
-  unit: '?'
+  unit: dm^2 (reading)
   value: 0.0077136
   where: 3.8.3, OCR line 1566
   kind: printed
@@ -403,7 +404,7 @@
   - spring.P_max_N
   note: 'Not reproducible: no unit; read as 77.136 mm^2 it means d = 9.910 mm, which matches neither load
     (81.69 or 74.59 mm^2), nor d = 9.89 mm (76.82 mm^2), nor d = 10 mm (78.54 mm^2). Computed value shown:
-    the Euler-sized rod area in m^2.'
+    the Euler-sized rod area in the same reading (dm^2 = 1e4 mm^2), so the deviation compares like with like.'
 - id: s4.39_a_p
   quantity: piston deceleration a_p
   unit: m/s^2
@@ -592,19 +593,15 @@
   depends_on: []
   note: 'Not reproducible: the settings printed later give 100 x 1.5e-7 s = 1.5e-5 s, 100 times shorter.'
 - id: claim.worst_case
-  quantity: the sudden bump (case 1) is the worst case
-  unit: '-'
-  value: .nan
+  quantity: speed of case 1, introduced by 'Worst case scenario is'
+  unit: km/h
+  value: 45.0
   where: 3.6.1, OCR line 1175
   kind: statement
   depends_on:
-  - sudden_bump
-  - vehicle
-  - gradual_bump
   - sudden_bump.speed_m_s
-  - vehicle
-  note: The chain continues with case 2 (61.7 kN), not with case 1 (141.1 kN as source; 295 kN textbook).
-    Either design force is 20-40 times the corrected strut force.
+  note: "'Worst case scenario is' introduces case 1's inputs (45 km/h, 127 mm, 6 ms); it compares nothing.
+    The chain then continues with case 2 (the gradual bump)."
 - id: claim.spring_static_safe
   quantity: '''Hence spring is safe'' (static)'
   unit: '-'
@@ -638,13 +635,16 @@
     40 Euler does not govern (stress at P_c 3311 MPa). The 10 mm rod is adequate only under the corrected
     load (FoS 35 in buckling).
 - id: claim.laminar
-  quantity: valves designed for laminar flow
+  quantity: the real valve flow turns turbulent (source 3.8 conclusion 'changes from laminar to turbulent'; 1 = turbulent)
   unit: '-'
-  value: .nan
-  where: 3.8, OCR lines 1519, 1583
+  value: 1.0
+  where: 3.8, OCR lines 1519, 1583, 1704
   kind: statement
   depends_on:
   - damper
   - spring.P_max_N
-  note: 'With the textbook orifice the jet velocity is 766 m/s at 2 m/s; for any fork-oil viscosity of
-    1e-5 to 1e-4 m^2/s the orifice Reynolds number is of order 1e4-1e5: turbulent.'
+  - assumed_not_from_source.oil_viscosity_m2_s
+  note: 'The valves are sized for laminar flow (lines 1519, 1583), and the source itself says the real flow
+    changes from laminar to turbulent (line 1704). Computed: 1 if the smallest orifice Reynolds number of the
+    textbook valve table over the assumed viscosities exceeds 2300 (the flow is turbulent somewhere
+    in the table, as the source says).'

@@ -27,7 +27,7 @@ def compare_all(out, inp: Inputs, cols: dict[str, Column], valve: ValveTable) ->
     deg = 180 / math.pi
     out.compare("s4.01_W1", A["W1"], status=SE)
     out.compare("s4.02_W", A["W_rule"], status=SE)
-    out.compare("s4.03_m", S["m"])
+    out.compare("s4.03_m", S["m"])  # source_error named in printed.yaml (g = 10)
     out.compare("s4.04_D_wheel", 1e3 * veh.wheel_diameter)
     out.compare("s4.05_u", S["u_c"],
                 note=f"t at |u| = 8.45 m/s: "
@@ -67,7 +67,7 @@ def compare_all(out, inp: Inputs, cols: dict[str, Column], valve: ValveTable) ->
     out.compare("s4.35_fs", A["fos_fatigue"], status=SE)
     out.compare("s4.36_C_d", A["C_d"])
     out.compare("s4.37_load_383", 1e-3 * A["P_max"], status=NR)
-    out.compare("s4.38_A_rod", math.pi * A["d_min"] ** 2 / 4, status=NR)
+    out.compare("s4.38_A_rod", 1e2 * math.pi * A["d_min"] ** 2 / 4, status=NR)  # m^2 -> dm^2
     out.compare("s4.39_a_p", A["a_p"])
     out.compare("s4.40_quad", A["a_p"] / 2)
     out.compare("s4.41_t", A["t_travel"], status=NR)
@@ -82,9 +82,14 @@ def compare_all(out, inp: Inputs, cols: dict[str, Column], valve: ValveTable) ->
     out.compare("s4.48_C_d_req", A["C_d_req"])
     out.compare("s4.49_t_cfd", 100 * 1.5e-7, status=NR)
     nan = float("nan")
-    for pid in ("claim.worst_case", "claim.spring_static_safe", "claim.fatigue_safe",
-                "claim.rod_10mm", "claim.laminar"):
+    for pid in ("claim.spring_static_safe", "claim.fatigue_safe", "claim.rod_10mm"):
         out.compare(pid, nan, status=SE)
+    out.compare("claim.worst_case", 3.6 * sud.v)
+    vd = valve.jet_velocity * valve.D_textbook
+    nu = inp.assumed.oil_viscosity
+    re_lo, re_hi = float(np.min(vd) / nu[1]), float(np.max(vd) / nu[0])
+    out.compare("claim.laminar", float(re_hi > 2300.0),
+                note=f"Orifice Reynolds numbers of the table: {re_lo:.2g} to {re_hi:.2g}.")
 
 
 def _fit(a, n: int) -> np.ndarray:
