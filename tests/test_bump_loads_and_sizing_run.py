@@ -136,14 +136,14 @@ def test_results_and_timing_free_manifest(out):
     rod = ch[ch["check"].str.startswith("rod") | ch["check"].str.startswith("damper")]
     assert rod["passed"].all()  # rod and piston are sized to the envelope
     # the claims name the design and the bumps it does not survive
-    cl = r["claims"]
+    cl = {c["id"]: c for c in m["claims"]}
     failed = ch[~ch["passed"] & ~ch["check"].str.startswith("top-out")]
     if failed.empty:
         assert cl["design"]["verdict"] == "survives every simulated bump"
     else:
         for case in set(failed["case"]):
             assert case in cl["design"]["verdict"]
-    assert "Johnson" in cl["rod_column"]["text"]
+    assert "Johnson" in cl["rod_column"]["claim"]
     assert cl["circular_crest"]["value"] == pytest.approx(169.1, abs=0.5)
     assert cl["spring_static_index"]["verdict"] == "safe for C <= 5"
     assert cl["lift_off"]["verdict"] == "physics"

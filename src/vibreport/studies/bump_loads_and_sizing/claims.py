@@ -1,8 +1,6 @@
 """Every verdict of the ``bump_loads_and_sizing`` page as a computed claim (``out.claim``).
 
 The sentences are built here from the results of this run; the template only renders them.
-Until the frame's ``out.claim`` exists, :func:`claim` keeps them in ``out.results["claims"]``
-(same fields), and the template reads them from there.
 """
 
 from __future__ import annotations
@@ -18,12 +16,11 @@ from .inputs import Inputs
 
 def claim(out, cid: str, text: str, *, verdict: str, value=None, unit: str = "",
           evidence=(), about: str = "inputs") -> None:
-    if hasattr(out, "claim"):
-        out.claim(cid, text, verdict=verdict, value=value, unit=unit, evidence=list(evidence),
-                  about=about)
-    store = out.results.setdefault("claims", {})
-    store[cid] = {"text": text, "verdict": verdict, "value": value, "unit": unit,
-                  "evidence": list(evidence), "about": about}
+    """``out.claim`` with a non-finite value dropped (the sentence says "n/a" then)."""
+    if value is not None and not math.isfinite(float(value)):
+        value = None
+    out.claim(cid, text, verdict=verdict, value=value, unit=unit, evidence=list(evidence),
+              about=about)
 
 
 def _g(x: float, n: int = 3) -> str:
@@ -56,7 +53,7 @@ def make_all(out, inp: Inputs, cols, qt: pd.DataFrame, des, lay, designs: pd.Dat
         claim(out, "design", f"No candidate of the spring search meets every requirement "
               f"({why}); no design is recommended, and the page shows the source's spring only. "
               "Widen the search grid, the ride-frequency band or the installed-length limit.",
-              verdict="no design", evidence=["table:spring_designs"])
+              verdict="no design", evidence=["table:spring_designs", "figure:spring_designs"])
         claim(out, "design_load", "No design load: without a design spring there is no "
               "simulated envelope of the recommended design.", verdict="none",
               evidence=["table:spring_designs"])
@@ -110,7 +107,8 @@ def make_all(out, inp: Inputs, cols, qt: pd.DataFrame, des, lay, designs: pd.Dat
                    f"simulated envelope {_kN(des.F_design)} of the recommended design, which "
                    + ("survives every simulated bump." if not des.not_survived else
                       "does not survive " + _join([c for c, _ in des.not_survived]) + "."))
-    claim(out, "summary", summary, verdict="see page", evidence=["table:recommended_design"])
+    claim(out, "summary", summary, verdict="see page", evidence=[
+        "table:recommended_design" if des is not None else "table:spring_designs"])
 
     # -- rod: Johnson or Euler by the slenderness
     lam = float(design.effective_slenderness(rod.l_e, rod.d_adopted, rod.C_end))

@@ -84,11 +84,12 @@ def execute(inp: Inputs, out) -> None:
         "check it fails, the lightest feasible marked): ride frequency in the band, sag, static "
         "stress and fatigue at full strut travel, EN 13906-1 coil clearance inside the installed "
         "length. Strengths assumed (not from the source)."))
-    out.table("recommended_design", summary.recommended_design(inp, cols, des, lay), show=True,
-              caption=("The design the source made next to the recommended design (requirements "
-                       "first, every part checked at the envelope of the simulated bumps; "
-                       "strengths assumed)."))
     if des is not None:
+        out.table("recommended_design", summary.recommended_design(inp, cols, des, lay),
+                  show=True, caption=(
+                      "The design the source made next to the recommended design "
+                      "(requirements first, every part checked at the envelope of the "
+                      "simulated bumps; strengths assumed)."))
         out.table("design_checks", des.checks, show=len(des.checks), caption=(
             "The recommended design checked in every simulated case (all rows): strut travel, "
             "rod direct stress and column load with the rod's safety factor, damper piston "

@@ -14,8 +14,8 @@
 - key: vehicle.mass_rider_kg
   scale: [0.6, 1.3]
 - key: vehicle.mass_pillion_kg
-  scale: [0.0, 1.2]
-  note: "0 = no pillion"
+  range: [0.0, 120.0]
+  note: "kg; 0 = no pillion"
 - key: quarter_car.unsprung_mass_kg
   scale: [0.6, 1.8]
 - key: quarter_car.tyre_stiffness_N_m
