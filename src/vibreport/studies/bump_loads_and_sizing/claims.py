@@ -178,6 +178,20 @@ def make_all(out, inp: Inputs, cols, qt: pd.DataFrame, des, lay, designs: pd.Dat
               f"{_g(float(sp['static_fos']))} at full travel.",
               verdict="safe" if min(f1, f2) >= inp.search.fatigue_factor else "method-dependent",
               value=f1, evidence=["table:recommended_design", "table:spring_designs"])
+        e = loads.EdgeGeometry(inp.vehicle.r, inp.sudden.Y, inp.sudden.v)
+        f_edge = 1.0 / e.t_climb
+        f_surge = float(sp["surge_frequency_Hz"])
+        claim(out, "spring_surge", f"The recommended spring's surge frequency is "
+              f"{_g(f_surge)} Hz; the square edge is climbed in {_g(1e3 * e.t_climb)} ms "
+              f"(an input near {_g(f_edge)} Hz at {_g(3.6 * inp.sudden.v)} km/h over "
+              f"{_g(1e3 * inp.sudden.Y)} mm), so "
+              + ("the edge excites the spring's surge band: coil clash and surge stresses need "
+                 "a test or a stiffer, smaller-diameter spring" if f_surge < 2 * f_edge else
+                 "the edge input stays below the surge band")
+              + f". If it ever went solid (no bump stop), its stress would give the factor "
+              f"{_g(float(sp['static_fos_at_solid']))} on S_sy.",
+              verdict="surge risk" if f_surge < 2 * f_edge else "clear of surge",
+              value=f_surge, unit="Hz", evidence=["table:recommended_design"])
 
     # -- the circular hump's crest load, lift-off
     gra, veh = inp.gradual, inp.vehicle

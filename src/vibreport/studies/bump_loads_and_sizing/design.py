@@ -186,6 +186,7 @@ def spring_search(inp: Inputs, lay: Layout) -> pd.DataFrame:
     S_a = en13906_min_clearance(D, dd, NN)
     L_solid = (NN + 2) * dd  # closed and ground ends: n + 2 total turns
     L0 = L_solid + S_a + s_max
+    tau_solid = Kw * springs.nominal_shear(k * (L0 - L_solid), D, dd)  # if it ever goes solid
     mass = sr.density * (math.pi * dd**2 / 4) * math.pi * D * (NN + 2)
     df = pd.DataFrame({
         "wire_diameter_m": dd, "spring_index": CC, "active_turns": NN.astype(int),
@@ -194,6 +195,7 @@ def spring_search(inp: Inputs, lay: Layout) -> pd.DataFrame:
         "force_full_travel_N": P_full, "tau_full_travel_Pa": tau_full,
         "static_fos": S_sy / tau_full, "tau_m_Pa": tau_m, "tau_a_Pa": tau_a,
         "fatigue_fos": fs, "fatigue_fos_zimmerli_gerber": fs_z,
+        "tau_solid_Pa": tau_solid, "static_fos_at_solid": S_sy / tau_solid,
         "en13906_clearance_m": S_a, "solid_length_m": L_solid, "free_length_m": L0,
         "installed_length_m": L0 - x_pre, "slenderness_L0_over_D": L0 / D,
         "surge_frequency_Hz": surge_frequency(dd, D, NN, G, sr.density), "mass_kg": mass,

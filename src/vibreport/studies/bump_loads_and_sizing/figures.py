@@ -15,7 +15,8 @@ from . import loads
 from .inputs import Inputs
 
 
-def draw_all(out, inp: Inputs, cols, valve, cases, designs, boot, loo, sens, hub, profiles) -> None:
+def draw_all(out, inp: Inputs, cols, valve, cases, designs, boot, loo, sens, hub, profiles,
+             des=None, curve=None) -> None:
     fig_hub_trajectory(out, inp, hub)
     fig_hub_velocity(out, inp, hub)
     fig_bump_profile(out, inp, profiles)
@@ -25,6 +26,30 @@ def draw_all(out, inp: Inputs, cols, valve, cases, designs, boot, loo, sens, hub
     fig_quarter_car(out, inp, cases)
     fig_spring_designs(out, designs)
     fig_cf_uncertainty(out, inp, boot, loo, cols)
+    if des is not None and curve is not None:
+        fig_damper_curve(out, inp, des, curve)
+
+
+def fig_damper_curve(out, inp: Inputs, des, curve: pd.DataFrame) -> None:
+    fig, ax = new_figure(figsize=(7, 4.5))
+    for col, label in (("force_design_N", "recommended damper"),
+                       ("force_corrected_chain_N", "damper sized from the corrected chain"),
+                       ("force_as_source_N", "source's damper")):
+        ax.plot(curve["velocity_m_s"], curve[col] / 1e3, label=label)
+    A_p = math.pi * des.d_piston**2 / 4
+    ax.axhline(inp.damper.p_limit * A_p / 1e3, color="k", ls=":", lw=1,
+               label=f"pressure limit on the {1e3 * des.d_piston:.3g} mm piston")
+    ax.axvline(des.V_damper_peak, color="C3", ls="--", lw=1,
+               label=f"simulated peak strut velocity {des.V_damper_peak:.3g} m/s")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("strut velocity V (m/s), compression and rebound alike")
+    ax.set_ylabel("damper force per strut (kN)")
+    ax.legend(fontsize="x-small")
+    out.figure("damper_curve", fig, data=["damper_curve"], caption=(
+        "Force-velocity curves F = C_d V^n of the three dampers (the law is the same in "
+        "compression and rebound), the recommended damper's simulated peak velocity and the "
+        "force at the piston pressure limit."))
 
 
 def fig_hub_trajectory(out, inp: Inputs, path: pd.DataFrame) -> None:

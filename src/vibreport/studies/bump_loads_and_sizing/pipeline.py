@@ -3,8 +3,12 @@ figures -> results for the report."""
 
 from __future__ import annotations
 
-from . import chain, checks, claims, design, extensions, figures, loads, quarter_car, source, summary
+import numpy as np
+import pandas as pd
+
+from . import chain, checks, claims, design, extensions, figures, loads, quarter_car, source
 from . import damper as dmp
+from . import summary
 from .inputs import Inputs
 
 
@@ -112,7 +116,17 @@ def execute(inp: Inputs, out) -> None:
     # -- source comparison, checks, figures
     source.compare_all(out, inp, cols, valve)
     checks.run_checks(out, inp, cols, valve, designs, sens, lay, des)
-    figures.draw_all(out, inp, cols, valve, cases, designs, boot, loo, sens, hub, profiles)
+    curve = None
+    if des is not None:
+        V = np.geomspace(1e-2, max(dp.V_max, 2 * des.V_damper_peak), 121)
+        curve = pd.DataFrame({"velocity_m_s": V, "force_design_N": des.C_d * V**dp.n,
+                              "force_corrected_chain_N": T["C_d"] * V**dp.n,
+                              "force_as_source_N": A["C_d"] * V**dp.n})
+        out.table("damper_curve", curve, show=False, caption=(
+            "Force-velocity curves of the dampers, per strut (same law in compression and "
+            "rebound)."))
+    figures.draw_all(out, inp, cols, valve, cases, designs, boot, loo, sens, hub, profiles,
+                     des, curve)
 
     # -- results and claims for the report
     summary.results(out.results, inp, cols, valve, qt, designs, cf_sum, loo, des, lay)

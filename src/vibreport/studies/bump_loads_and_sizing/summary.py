@@ -193,7 +193,10 @@ def recommended_design(inp: Inputs, cols, des, lay) -> pd.DataFrame:
         ("spring fatigue factor, Zimmerli data on Gerber", "-", nan,
          g("fatigue_fos_zimmerli_gerber"), "second method (Shigley 10-28, unpeened)"),
         ("spring L0/D", "-", nan, g("slenderness_L0_over_D"), "guided on the damper body"),
-        ("spring surge frequency", "Hz", nan, g("surge_frequency_Hz"), ""),
+        ("spring surge frequency", "Hz", nan, g("surge_frequency_Hz"), "d/(2 pi n D^2) "
+         "sqrt(G/(2 rho)), both ends fixed"),
+        ("spring static factor if it went solid", "-", nan, g("static_fos_at_solid"),
+         "S_sy/tau at solid length (no bump stop)"),
         ("spring mass", "kg", nan, g("mass_kg"), ""),
         (f"damping coefficient C_d (n = {dp.n:g})", "N (s/m)^n", A["C_d"],
          nan if des is None else des.C_d, "source: F_max/V_max^n; recommended: damping ratio "
