@@ -23,8 +23,9 @@ STUDY = StudyInfo(
                   "passive suspension system. M.E. thesis, Engineering Design, Anna University, "
                   "Chennai. Sections 3.6 and 3.8"),
     summary=("Bump loads, strut force, spring, piston rod and damper of a rear suspension: the "
-             "printed 180.3 kN design load is about 25 times the corrected 7.1 kN, and once "
-             "corrected the spring's 'safe' verdicts reverse."),
+             "source's chain reproduced and corrected, and a design from stated requirements "
+             "checked at the envelope of simulated bumps (the computed claim 'summary' "
+             "replaces this line on the index card)."),
 )
 
 
