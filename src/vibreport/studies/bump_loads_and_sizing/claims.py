@@ -41,13 +41,23 @@ def _join(items: list[str]) -> str:
 
 
 def make_all(out, inp: Inputs, cols, qt: pd.DataFrame, des, lay, designs: pd.DataFrame,
-             index_range: pd.DataFrame) -> None:
+             index_range: pd.DataFrame, simulated: bool = True) -> None:
     A, S, T = (cols[c].v for c in chain.COLUMNS)
     rod, dp, req = inp.rod, inp.damper, inp.requirements
     S_y_lo, S_y_hi = inp.assumed.cocr_yield
 
     # -- the design load and the design
-    if des is None:
+    if des is None and not simulated:
+        claim(out, "design", "The spring search found a spring, but quarter_car.recommended_spring "
+              "is false: the design is not simulated, so no design load and no design is "
+              "recommended; set it to true.", verdict="not simulated",
+              evidence=["table:spring_designs"])
+        claim(out, "design_load", "No design load: the recommended design is not simulated.",
+              verdict="none", evidence=["table:spring_designs"])
+        summary = (f"Bump loads and sizing of a rear suspension: the printed "
+                   f"{_kN(A['P_max'], 4)} design load rests on three slips (corrected chain "
+                   f"{_kN(T['F_s'])}); the recommended design is not simulated.")
+    elif des is None:
         fails = designs["first_failed_check"].value_counts()
         why = _join([f"{n} fail {c.replace('_', ' ')} first" for c, n in fails.items()])
         claim(out, "design", f"No candidate of the spring search meets every requirement "

@@ -26,6 +26,9 @@ def execute(inp: Inputs, out) -> None:
     variants = [quarter_car.Variant("source_cubic", d.value, inp.spring.k3, inp.spring.m_exp,
                                     C_d_src[d.value]) for d in inp.quarter_car.dampers]
     C_d_design = None
+    found = spring is not None
+    if not inp.quarter_car.recommended_spring:
+        spring = None  # the design is checked by simulation or not at all
     if spring is not None:
         C_d_design = design.design_damper_coefficient(inp, lay, spring["rate_N_m"])
         variants.append(quarter_car.Variant("design_linear", "design", spring["rate_N_m"], 1.0,
@@ -130,4 +133,5 @@ def execute(inp: Inputs, out) -> None:
 
     # -- results and claims for the report
     summary.results(out.results, inp, cols, valve, qt, designs, cf_sum, loo, des, lay)
-    claims.make_all(out, inp, cols, qt, des, lay, designs, index_range)
+    claims.make_all(out, inp, cols, qt, des, lay, designs, index_range,
+                    simulated=inp.quarter_car.recommended_spring or not found)
