@@ -179,13 +179,19 @@ def make_all(out, inp: Inputs, cols, qt: pd.DataFrame, des, lay, designs: pd.Dat
     if des is not None:
         sp = des.spring
         f1, f2 = float(sp["fatigue_fos"]), float(sp["fatigue_fos_zimmerli_gerber"])
+        other = [c + "_ok" for c in design.SPRING_CHECKS if c != "fatigue"]
+        alt = designs[designs[other].all(axis=1)
+                      & (designs["fatigue_fos_zimmerli_gerber"] >= inp.search.fatigue_factor)]
+        alt_txt = "" if alt.empty else (
+            f" (with Zimmerli-Gerber as the criterion the lightest spring would weigh "
+            f"{_g(float(alt['mass_kg'].min()))} kg instead of {_g(float(sp['mass_kg']))} kg)")
         claim(out, "spring_fatigue_design", f"The recommended spring (strengths assumed: "
               f"S_ut = {_g(inp.assumed.S_ut * 1e-6, 4)} MPa) has the fatigue factor {_g(f1)} on "
               f"the S_se/2 line with S_se = {_g(inp.assumed.sse_ratio)} S_ut (the search's "
               f"criterion, top-out to full travel every cycle) and {_g(f2)} with Zimmerli's data "
               f"on the Gerber line: the method alone moves the factor by {_g(f2 / f1)} times, so "
-              "the wire's fatigue data decide how light the spring can be; static factor "
-              f"{_g(float(sp['static_fos']))} at full travel.",
+              "the wire's fatigue data decide how light the spring can be"
+              + alt_txt + f"; static factor {_g(float(sp['static_fos']))} at full travel.",
               verdict="safe" if min(f1, f2) >= inp.search.fatigue_factor else "method-dependent",
               value=f1, evidence=["table:recommended_design", "table:spring_designs"])
         e = loads.EdgeGeometry(inp.vehicle.r, inp.sudden.Y, inp.sudden.v)
