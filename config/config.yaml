@@ -446,6 +446,9 @@ bump_loads_and_sizing:
     damping_ratio: 0.3             # target damping ratio of the design damper
     damping_reference_velocity_m_s: 0.5  # m/s, wheel velocity at which the power-law damper has it
     shock_layout: mono             # mono (one strut) | twin (two struts share the wheel load)
+    bump_stop_length_m: 0.02       # m, elastomer bump stop over the last part of the strut travel
+    bump_stop_force_factor: 10.0   # bump-stop force at full travel / static strut force (quadratic)
+    top_out_rate_factor: 100.0     # top-out stop rate / spring rate
   spring_search:                   # extension 7.5 (linear helical spring meeting the requirements)
     wire_diameters_m: [0.008, 0.009, 0.010, 0.011, 0.012, 0.0127, 0.014, 0.015, 0.016, 0.018, 0.020, 0.022, 0.025]
     index_min: 4.0

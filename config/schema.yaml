@@ -1425,13 +1425,16 @@ properties:
         description: "requirements of the recommended design (assumed, not from the source)"
         type: object
         additionalProperties: false
-        required: [ride_frequency_Hz, static_sag_fraction, damping_ratio, damping_reference_velocity_m_s, shock_layout]
+        required: [ride_frequency_Hz, static_sag_fraction, damping_ratio, damping_reference_velocity_m_s, shock_layout, bump_stop_length_m, bump_stop_force_factor, top_out_rate_factor]
         properties:
           ride_frequency_Hz: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2, description: "rear ride-frequency band [low, high] (Hz; assumed)"}
           static_sag_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "static strut compression / strut travel (-; assumed)"}
           damping_ratio: {$ref: "#/$defs/positive", description: "target damping ratio of the design damper (-; assumed)"}
           damping_reference_velocity_m_s: {$ref: "#/$defs/positive", description: "wheel velocity at which the damper's secant rate gives the damping ratio (m/s; assumed)"}
           shock_layout: {enum: [mono, twin], description: "one strut or two sharing the wheel load"}
+          bump_stop_length_m: {$ref: "#/$defs/positive", description: "elastomer bump stop over the last part of the strut travel (m; assumed)"}
+          bump_stop_force_factor: {type: number, exclusiveMinimum: 1, description: "bump-stop force at full travel / static strut force, quadratic (-; assumed)"}
+          top_out_rate_factor: {$ref: "#/$defs/positive", description: "top-out stop rate / spring rate (-; assumed)"}
       spring_search:
         description: "spring_search"
         type: object

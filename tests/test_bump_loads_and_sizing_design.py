@@ -122,16 +122,19 @@ def test_evaluate_sizes_rod_and_piston_to_the_envelope(inp):
     df = design.spring_search(inp, lay)
     sp = df[df["lightest_feasible"]].iloc[0].to_dict()
     C_d = design.design_damper_coefficient(inp, lay, sp["rate_N_m"])
-    cases = quarter_car.run_cases(inp, [Variant("design_linear", "design", sp["rate_N_m"], 1.0,
-                                                C_d)])
+    cases = quarter_car.run_cases(inp, [design.design_variant(inp, lay, sp, C_d)])
     runs = [(c.profile, c.speed, c.run) for c in cases]
     des = design.evaluate(inp, lay, sp, C_d, runs)
-    peaks = [c.run.peak_F_susp / math.cos(lay.beta) for c in cases]
+    # the envelope over the cases whose bump stop does not bottom
+    x_pre = sp["preload_N"] / sp["rate_N_m"]
+    peaks = [c.run.peak_F_susp / math.cos(lay.beta) for c in cases
+             if c.run.peak_spring_deflection * math.cos(lay.beta) - x_pre <= inp.damper.stroke]
     assert des.F_design == pytest.approx(max(peaks), rel=1e-12)
     assert des.dynamic_factor == pytest.approx(des.F_design / lay.P_static)
     ch = des.checks
-    assert ch[ch["check"].str.startswith(("rod", "damper"))]["passed"].all()
-    # with the defaults the square edge bottoms the strut (no bump stop): named, not hidden
+    survived = ch[ch["case"].isin(des.survived)]
+    assert survived[survived["check"].str.startswith(("rod", "damper", "strut"))]["passed"].all()
+    # with the defaults the square edge bottoms the bump stop: named, not hidden
     assert {c for c, _ in des.not_survived} == {"square edge at 45 km/h", "square edge at 25 km/h"}
 
 
@@ -147,3 +150,27 @@ def test_ranges_yaml_keys_exist(default_config):
         node = cfg
         for part in e["key"].replace("[*]", "").split("."):
             node = node[part]
+
+
+def test_bump_stop_force_is_the_quadratic_law_at_the_deepest_point():
+    p = QuarterCarParams(m_s=190.0, m_u=15.0, k=1e4, m=1.0, c=500.0, n=1.0, k_t=2e5, c_t=100.0,
+                         bs_delta=0.2, k_bs=2e7)
+    d0, s0 = static_compressions(p)
+    n = 20000
+    dt = 1e-5
+    t = np.arange(2 * n + 1) * dt / 2
+    z = np.where(t > 0.01, 0.12, 0.0)  # a 120 mm step: the stop must engage
+    run = simulate(p, z, np.zeros_like(z), dt, 10)
+    assert run.peak_spring_deflection > 0.2
+    assert run.peak_bump_stop_force == pytest.approx(2e7 * (run.peak_spring_deflection - 0.2) ** 2,
+                                                     rel=1e-12)
+
+
+def test_stops_through_the_motion_ratio():
+    beta = math.asin(1 / 3)
+    cb = math.cos(beta)
+    p = wheel_params(Variant("x", "y", 1e4, 1.0, 800.0, 2, s_bs=0.09, k_bs=5e7, s_to=0.01,
+                             k_to=1e6), beta=beta, n=0.8, m_s=190.0, m_u=15.0, k_t=2e5,
+                     c_t=100.0, g=9.81)
+    assert p.bs_delta == pytest.approx(0.09 / cb) and p.to_delta == pytest.approx(0.01 / cb)
+    assert p.k_bs == pytest.approx(2 * 5e7 * cb**3) and p.k_to == pytest.approx(2 * 1e6 * cb**2)

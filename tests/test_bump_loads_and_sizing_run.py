@@ -126,18 +126,22 @@ def test_results_and_timing_free_manifest(out):
     assert r["ratio_design_load"] == pytest.approx(25.45, abs=0.01)
     assert r["design"] is not None
     assert r["n_reverse_corrected"] == 2
-    assert r["qc_peak_max_N"] < 0.25 * 180300
     # issue 21: the design load is the envelope of the design's simulated cases
     qt = pd.read_csv(out / "tables" / "quarter_car_bump.csv")
+    src = qt[qt["spring"] == "source_cubic"]
+    assert src["peak_strut_force_N"].max() < 0.25 * 180300  # far below the printed load
     des = qt[qt["spring"] == "design_linear"]
-    assert r["design"]["F_design_N"] == pytest.approx(des["peak_strut_force_N"].max(), rel=1e-9)
-    assert r["design"]["F_design_N"] > r["cc"]["F_s"]
     ch = pd.read_csv(out / "tables" / "design_checks.csv")
-    rod = ch[ch["check"].str.startswith("rod") | ch["check"].str.startswith("damper")]
-    assert rod["passed"].all()  # rod and piston are sized to the envelope
+    travel = ch[ch["check"].str.startswith("strut travel")].set_index("case")["passed"]
+    survived = des[[travel[f"{p.replace('_', ' ')} at {3.6 * v:.3g} km/h"]
+                    for p, v in zip(des["profile"], des["speed_m_s"], strict=True)]]
+    assert r["design"]["F_design_N"] == pytest.approx(survived["peak_strut_force_N"].max(),
+                                                      rel=1e-9)
+    ok = ch[ch["case"].isin(travel[travel].index)]
+    assert ok[~ok["check"].str.startswith("top-out")]["passed"].all()  # sized to the envelope
     # the claims name the design and the bumps it does not survive
     cl = {c["id"]: c for c in m["claims"]}
-    failed = ch[~ch["passed"] & ~ch["check"].str.startswith("top-out")]
+    failed = ch[~ch["passed"] & ~ch["check"].str.startswith("top-out")]  # information only
     if failed.empty:
         assert cl["design"]["verdict"] == "survives every simulated bump"
     else:

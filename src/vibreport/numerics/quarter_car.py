@@ -46,6 +46,14 @@ class QuarterCarParams:
     k_t: float  #: tyre radial stiffness, N/m
     c_t: float  #: tyre damping, N s/m
     g: float = 9.81
+    #: bump stop: engages at the spring deflection bs_delta (m, vertical), force k_bs (delta -
+    #: bs_delta)^2 (N/m^2); inf = none
+    bs_delta: float = float("inf")
+    k_bs: float = 0.0
+    #: top-out stop: engages below the spring deflection to_delta, force -k_to (to_delta -
+    #: delta) (N/m); -inf = none
+    to_delta: float = float("-inf")
+    k_to: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -69,7 +77,8 @@ class QuarterCarRun:
     min_spring_deflection: float = 0.0  #: min delta, m
     peak_damper_velocity: float = 0.0  #: max |w|, m/s
     peak_damper_force: float = 0.0  #: max |F_damper|, N
-    peak_spring_force: float = 0.0  #: max spring force, N
+    peak_spring_force: float = 0.0  #: max spring force (stops included), N
+    peak_bump_stop_force: float = 0.0  #: max bump-stop force, N
 
 
 def regularisation_velocity(p: QuarterCarParams, dt: float) -> float:
@@ -86,10 +95,14 @@ def static_compressions(p: QuarterCarParams) -> tuple[float, float]:
 
 
 @njit(cache=True, inline="always")
-def _forces(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0, wr):  # pragma: no cover - compiled
+def _forces(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0, wr, st):  # pragma: no cover - compiled
     delta = d0 + y[2] - y[0]
     w = y[3] - y[1]
     fs = k * delta**m if delta > 0.0 else 0.0
+    if delta > st[0]:
+        fs += st[1] * (delta - st[0]) ** 2
+    elif delta < st[2]:
+        fs -= st[3] * (st[2] - delta)
     aw = abs(w)
     if aw < wr:
         fd = c * wr ** (n - 1.0) * w
@@ -104,8 +117,8 @@ def _forces(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0, wr):  # pragma: no co
 
 
 @njit(cache=True, inline="always")
-def _deriv(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g, out):  # pragma: no cover
-    fsu, ft = _forces(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0, wr)
+def _deriv(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0, wr, st, g, out):  # pragma: no cover
+    fsu, ft = _forces(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0, wr, st)
     out[0] = y[1]
     out[1] = fsu / ms - g
     out[2] = y[3]
@@ -114,7 +127,7 @@ def _deriv(y, zr, vr, ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g, out):  # pragma
 
 
 @njit(cache=True)
-def _kernel(zr, vr, dt, stride, ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g):  # pragma: no cover
+def _kernel(zr, vr, dt, stride, ms, mu, k, m, c, n, kt, ct, d0, s0, wr, st, g):  # pragma: no cover
     n_steps = (zr.shape[0] - 1) // 2
     n_rec = n_steps // stride + 1
     rec = np.zeros((n_rec, 6))
@@ -125,13 +138,13 @@ def _kernel(zr, vr, dt, stride, ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g):  # p
     k4 = np.zeros(4)
     tmp = np.zeros(4)
     # F_susp max, F_tyre max, |a_s| max, |a_u| max, F_tyre min, off time,
-    # delta max, delta min, |w| max, |F_damper| max, F_spring max
-    peaks = np.zeros(11)
+    # delta max, delta min, |w| max, |F_damper| max, F_spring max, bump-stop force max
+    peaks = np.zeros(12)
     peaks[4] = 1e300
     peaks[7] = 1e300
     j = 0
     for i in range(n_steps + 1):
-        fsu, ft = _deriv(y, zr[2 * i], vr[2 * i], ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g, k1)
+        fsu, ft = _deriv(y, zr[2 * i], vr[2 * i], ms, mu, k, m, c, n, kt, ct, d0, s0, wr, st, g, k1)
         peaks[0] = max(peaks[0], fsu)
         peaks[1] = max(peaks[1], ft)
         peaks[2] = max(peaks[2], abs(k1[1]))
@@ -141,11 +154,17 @@ def _kernel(zr, vr, dt, stride, ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g):  # p
             peaks[5] += dt
         delta = d0 + y[2] - y[0]
         fsp = k * delta**m if delta > 0.0 else 0.0
+        if delta < st[2]:
+            fsp -= st[3] * (st[2] - delta)
+        if delta > st[0]:
+            fsp += st[1] * (delta - st[0]) ** 2
         peaks[6] = max(peaks[6], delta)
         peaks[7] = min(peaks[7], delta)
         peaks[8] = max(peaks[8], abs(y[3] - y[1]))
         peaks[9] = max(peaks[9], abs(fsu - fsp))
         peaks[10] = max(peaks[10], fsp)
+        if delta > st[0]:
+            peaks[11] = max(peaks[11], st[1] * (delta - st[0]) ** 2)
         if i % stride == 0 and j < n_rec:
             rec[j, 0] = i * dt
             rec[j, 1] = y[0]
@@ -158,13 +177,13 @@ def _kernel(zr, vr, dt, stride, ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g):  # p
             break
         for q in range(4):
             tmp[q] = y[q] + 0.5 * dt * k1[q]
-        _deriv(tmp, zr[2 * i + 1], vr[2 * i + 1], ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g, k2)
+        _deriv(tmp, zr[2 * i + 1], vr[2 * i + 1], ms, mu, k, m, c, n, kt, ct, d0, s0, wr, st, g, k2)
         for q in range(4):
             tmp[q] = y[q] + 0.5 * dt * k2[q]
-        _deriv(tmp, zr[2 * i + 1], vr[2 * i + 1], ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g, k3)
+        _deriv(tmp, zr[2 * i + 1], vr[2 * i + 1], ms, mu, k, m, c, n, kt, ct, d0, s0, wr, st, g, k3)
         for q in range(4):
             tmp[q] = y[q] + dt * k3[q]
-        _deriv(tmp, zr[2 * i + 2], vr[2 * i + 2], ms, mu, k, m, c, n, kt, ct, d0, s0, wr, g, k4)
+        _deriv(tmp, zr[2 * i + 2], vr[2 * i + 2], ms, mu, k, m, c, n, kt, ct, d0, s0, wr, st, g, k4)
         for q in range(4):
             y[q] += dt / 6.0 * (k1[q] + 2.0 * k2[q] + 2.0 * k3[q] + k4[q])
     return rec[:j], peaks
@@ -181,8 +200,9 @@ def simulate(p: QuarterCarParams, z_road: np.ndarray, v_road: np.ndarray, dt: fl
     stride = max(1, n_steps // max(record_points - 1, 1))
     d0, s0 = static_compressions(p)
     wr = regularisation_velocity(p, dt)
+    st = np.array([p.bs_delta, p.k_bs, p.to_delta, p.k_to])
     rec, pk = _kernel(z_road, v_road, float(dt), int(stride), p.m_s, p.m_u, p.k, p.m, p.c, p.n,
-                      p.k_t, p.c_t, d0, s0, wr, p.g)
+                      p.k_t, p.c_t, d0, s0, wr, st, p.g)
     return QuarterCarRun(t=rec[:, 0], z_s=rec[:, 1], z_u=rec[:, 2], a_s=rec[:, 3],
                          F_susp=rec[:, 4], F_tyre=rec[:, 5], peak_F_susp=float(pk[0]),
                          peak_F_tyre=float(pk[1]), peak_a_s=float(pk[2]), peak_a_u=float(pk[3]),
@@ -191,4 +211,4 @@ def simulate(p: QuarterCarParams, z_road: np.ndarray, v_road: np.ndarray, dt: fl
                          damper_regularisation_force=p.c * wr**p.n,
                          peak_spring_deflection=float(pk[6]), min_spring_deflection=float(pk[7]),
                          peak_damper_velocity=float(pk[8]), peak_damper_force=float(pk[9]),
-                         peak_spring_force=float(pk[10]))
+                         peak_spring_force=float(pk[10]), peak_bump_stop_force=float(pk[11]))

@@ -73,7 +73,7 @@ def make_all(out, inp: Inputs, cols, qt: pd.DataFrame, des, lay, designs: pd.Dat
     else:
         sp = des.spring
         ch = des.checks
-        surv = ch[ch["check"] != "top-out (strut stays above full extension)"]
+        surv = ch[ch["check"] != "top-out stop engaged (information)"]
         ok = surv[surv["passed"]]
         margins = ok.groupby("check")["margin"].min()
         mtxt = "; ".join(f"{c} {_g(m)}" for c, m in margins.items())
@@ -93,19 +93,21 @@ def make_all(out, inp: Inputs, cols, qt: pd.DataFrame, des, lay, designs: pd.Dat
             verdict = "does not survive " + _join([c for c, _ in des.not_survived])
             text = (f"Recommended design: {parts}. It passes every check in "
                     f"{_join(des.survived) or 'no case'} (smallest margins: {mtxt}), but it "
-                    f"does **not** survive {failed}: the strut runs out of travel, and the force "
-                    "after bottoming needs a bump stop, which the quarter car does not model.")
+                    f"does **not** survive {failed}: the bump stop bottoms (a longer or stiffer "
+                    "stop, more travel or a stiffer spring is needed; the force after that is "
+                    "not modelled).")
         else:
             verdict = "survives every simulated bump"
             text = (f"Recommended design: {parts}. It passes every check the page makes in "
                     f"every simulated case (smallest margins: {mtxt}).")
         claim(out, "design", text, verdict=verdict, value=des.F_design, unit="N",
               evidence=["table:recommended_design", "table:design_checks"])
-        bottom = ("" if not des.not_survived else " In " + _join([c for c, _ in des.not_survived])
-                  + " the strut bottoms; the simulated force there is a lower bound, since the "
-                  "bump stop is not modelled.")
+        bottom = ("" if not des.envelope_over_survived else " The envelope is taken over the "
+                  "cases the design survives; in " + _join([c for c, _ in des.not_survived])
+                  + " the bump stop bottoms and the model gives no force.")
         claim(out, "design_load", f"Design load {_kN(des.F_design)} per strut: the envelope "
-              f"of the simulated peak strut forces of the recommended design ({des.envelope_case}"
+              f"of the simulated peak strut forces (spring, damper and stops) of the recommended "
+              f"design ({des.envelope_case}"
               f"), a dynamic factor of {_g(des.dynamic_factor)} on the static strut force "
               f"{_kN(lay.P_static, 4)}; it is {_g(des.F_design / T['F_s'])} times the corrected "
               f"chain's single-case m a + W along the strut ({_kN(T['F_s'])}): a single case is "

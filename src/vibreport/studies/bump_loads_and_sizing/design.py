@@ -9,8 +9,8 @@ wheel with ``n_struts k cos^(m+1) beta`` and a damper ``c V^n`` with ``n_struts 
 
 Spring (linear helical, per strut): candidates (d, C, N) of the search grid; the rate must put
 the ride frequency (sprung mass on the wheel rate in series with the tyre) inside the band; the
-preload gives the target sag; the spring is checked at full strut travel (the largest force it
-can see without a bump stop): static stress with the Wahl factor, fatigue between top-out and
+preload gives the target sag; the spring is checked at full strut travel (the largest
+compression before the bump stop bottoms): static stress with the Wahl factor, fatigue between top-out and
 full travel, the EN 13906-1 minimum coil clearance S_a = (0.0015 D^2/d + 0.1 d) n at full
 travel inside the free-length limit. The lightest feasible candidate is the design spring.
 
@@ -202,7 +202,7 @@ def spring_search(inp: Inputs, lay: Layout) -> pd.DataFrame:
     })
     lo, hi = req.ride_frequency
     df["ride_frequency_ok"] = (f >= lo) & (f <= hi)
-    df["sag_ok"] = x_static <= lay.stroke
+    df["sag_ok"] = x_static <= lay.stroke - req.bump_stop_length
     df["static_ok"] = df["static_fos"] >= sr.static_factor
     df["fatigue_ok"] = df["fatigue_fos"] >= sr.fatigue_factor
     df["installed_length_ok"] = L0 - x_pre <= sr.installed_length_max
@@ -232,11 +232,28 @@ class Design:
     F_design: float  #: envelope of the simulated peak strut forces, N
     dynamic_factor: float  #: F_design / static strut force
     envelope_case: str
+    envelope_over_survived: bool  #: the envelope excludes the bottomed cases
     F_damper_peak: float
     V_damper_peak: float
     checks: pd.DataFrame  #: per case and check: value, limit, margin, passed
     survived: list  #: case labels without a failed check
     not_survived: list  #: (case, failed checks)
+
+
+def design_variant(inp: Inputs, lay: Layout, spring: dict, C_d: float):
+    """The recommended suspension for the quarter car: linear spring with its preload, the
+    design damper, a quadratic bump stop over the last bump_stop_length of the travel (its
+    force at full travel bump_stop_force_factor x the static strut force) and a linear
+    top-out stop (rate top_out_rate_factor x the spring rate)."""
+    from .quarter_car import Variant
+
+    req = inp.requirements
+    k = float(spring["rate_N_m"])
+    x_pre = float(spring["preload_N"]) / k
+    L = req.bump_stop_length
+    return Variant("design_linear", "design", k, 1.0, C_d, lay.n_struts,
+                   s_bs=x_pre + lay.stroke - L, k_bs=req.bump_stop_force_factor * lay.P_static
+                   / L**2, s_to=x_pre, k_to=req.top_out_rate_factor * k)
 
 
 def case_label(profile: str, speed: float) -> str:
@@ -263,9 +280,13 @@ def evaluate(inp: Inputs, lay: Layout, spring: dict, C_d: float, runs: list) -> 
             "x_max": run.peak_spring_deflection * lay.cos - x_pre,
             "x_min": run.min_spring_deflection * lay.cos - x_pre})
     pk = pd.DataFrame(peaks)
-    i_env = int(pk["F_strut"].idxmax())
+    # the envelope of the cases the strut travel survives (beyond a bottomed bump stop the
+    # model has no force); all cases if none survives
+    keep = pk["x_max"] <= lay.stroke * (1 + 1e-12)
+    env = pk[keep] if keep.any() else pk
+    i_env = int(env["F_strut"].idxmax())
     F_env = float(pk["F_strut"].iloc[i_env])
-    F_d_env = float(pk["F_damper"].max())
+    F_d_env = float(env["F_damper"].max())
     d_rod = max(rod.d_adopted, round_up(max(
         math.sqrt(4 * rod.n_s * F_env / (math.pi * rod.allowable)),
         column_diameter(rod.n_s * F_env, rod.l_e, rod.C_end, rod.E, S_y)), 0.5e-3))
@@ -276,7 +297,7 @@ def evaluate(inp: Inputs, lay: Layout, spring: dict, C_d: float, runs: list) -> 
     rows = []
     for p in peaks:
         for check, value, limit, unit, sense in (
-                ("strut travel (no bottoming)", p["x_max"], lay.stroke, "m", "max"),
+                ("strut travel (bump stop not bottomed)", p["x_max"], lay.stroke, "m", "max"),
                 ("rod direct stress x safety factor", rod.n_s * p["F_strut"] / A_rod,
                  rod.allowable, "Pa", "max"),
                 ("rod column load / safety factor", rod.n_s * p["F_strut"], P_cr, "N", "max"),
@@ -286,18 +307,19 @@ def evaluate(inp: Inputs, lay: Layout, spring: dict, C_d: float, runs: list) -> 
                          "margin": limit / value if value > 0 else np.finfo(float).max,
                          "passed": bool(value <= limit * (1 + 1e-12))})
         rows.append({"case": p["case"], "profile": p["profile"], "speed_m_s": p["speed_m_s"],
-                     "check": "top-out (strut stays above full extension)", "value": -p["x_min"],
+                     "check": "top-out stop engaged (information)", "value": -p["x_min"],
                      "limit": 0.0, "unit": "m", "margin": p["x_min"] / lay.stroke,
                      "passed": bool(p["x_min"] >= 0)})
     ch = pd.DataFrame(rows)
     big = np.finfo(float).max
     ch["margin"] = ch["margin"].clip(upper=big)
-    survival = ch[ch["check"] != "top-out (strut stays above full extension)"]
+    survival = ch[ch["check"] != "top-out stop engaged (information)"]
     failed = survival[~survival["passed"]]
     not_survived = [(case, list(g["check"])) for case, g in failed.groupby("case", sort=False)]
     survived = [p["case"] for p in peaks if p["case"] not in set(failed["case"])]
     return Design(spring=spring, C_d=C_d, d_rod=d_rod, d_piston=d_piston, F_design=F_env,
                   dynamic_factor=F_env / lay.P_static, envelope_case=peaks[i_env]["case"],
+                  envelope_over_survived=bool(keep.any() and not keep.all()),
                   F_damper_peak=F_d_env, V_damper_peak=float(pk["V_damper"].max()), checks=ch,
                   survived=survived, not_survived=not_survived)
 

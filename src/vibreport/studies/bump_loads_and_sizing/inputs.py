@@ -219,6 +219,9 @@ class Requirements:
     damping_ratio: float
     V_ref: float  #: m/s
     layout: ShockLayout
+    bump_stop_length: float  #: m of strut travel
+    bump_stop_force_factor: float  #: force at full travel / static strut force
+    top_out_rate_factor: float  #: top-out stop rate / spring rate
 
     @property
     def n_struts(self) -> int:
@@ -408,7 +411,14 @@ def parse(cfg: dict[str, Any]) -> Inputs:
         sag_fraction=_num(cfg, "requirements.static_sag_fraction", hi=1.0, hi_open=True),
         damping_ratio=_num(cfg, "requirements.damping_ratio"),
         V_ref=_num(cfg, "requirements.damping_reference_velocity_m_s"),
-        layout=_enum(cfg, "requirements.shock_layout", ShockLayout))
+        layout=_enum(cfg, "requirements.shock_layout", ShockLayout),
+        bump_stop_length=_num(cfg, "requirements.bump_stop_length_m"),
+        bump_stop_force_factor=_num(cfg, "requirements.bump_stop_force_factor", lo=1.0),
+        top_out_rate_factor=_num(cfg, "requirements.top_out_rate_factor"))
+    if req.bump_stop_length + req.sag_fraction * dmp.stroke >= dmp.stroke:
+        raise _err("requirements.bump_stop_length_m", req.bump_stop_length,
+                   f"must be < the travel left after the sag, (1 - static_sag_fraction) x "
+                   f"damper.stroke_m = {(1 - req.sag_fraction) * dmp.stroke:.4g} m")
     m_s = veh.share_vr * (veh.m_vehicle + veh.m_rider) + veh.share_p * veh.m_pillion - qc.m_u
     f_tyre = math.sqrt(qc.k_t / m_s) / (2 * math.pi)
     if req.ride_frequency[0] >= f_tyre:

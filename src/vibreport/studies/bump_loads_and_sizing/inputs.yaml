@@ -525,6 +525,21 @@
   unit: '-'
   origin: assumed
   note: mono (one strut) or twin (two struts share the wheel load and the rates)
+- key: requirements.bump_stop_length_m
+  default: 0.02
+  unit: m
+  origin: assumed
+  note: elastomer bump stop over the last part of the strut travel (quadratic force)
+- key: requirements.bump_stop_force_factor
+  default: 10.0
+  unit: '-'
+  origin: assumed
+  note: bump-stop force at full travel / static strut force
+- key: requirements.top_out_rate_factor
+  default: 100.0
+  unit: '-'
+  origin: assumed
+  note: top-out stop rate / spring rate
 - key: spring_search.static_design_factor
   default: 1.2
   unit: '-'

@@ -31,8 +31,7 @@ def execute(inp: Inputs, out) -> None:
         spring = None  # the design is checked by simulation or not at all
     if spring is not None:
         C_d_design = design.design_damper_coefficient(inp, lay, spring["rate_N_m"])
-        variants.append(quarter_car.Variant("design_linear", "design", spring["rate_N_m"], 1.0,
-                                            C_d_design, lay.n_struts))
+        variants.append(design.design_variant(inp, lay, spring, C_d_design))
     cases = quarter_car.run_cases(inp, variants)
     des = None if spring is None else design.evaluate(
         inp, lay, spring, C_d_design,
@@ -100,9 +99,9 @@ def execute(inp: Inputs, out) -> None:
         out.table("design_checks", des.checks, show=len(des.checks), caption=(
             "The recommended design checked in every simulated case (all rows): strut travel, "
             "rod direct stress and column load with the rod's safety factor, damper piston "
-            "pressure at the simulated peak damper force, and whether the strut extends past "
-            "top-out (not modelled as a stop; information). margin = limit / value; for top-out, "
-            "the lowest strut compression as a fraction of the travel (negative: tops out)."))
+            "pressure at the simulated peak damper force, and whether the top-out stop engages "
+            "(information). margin = limit / value; for the top-out stop, the lowest strut "
+            "compression as a fraction of the travel (negative: the stop is engaged)."))
     out.table("spring_index_range", index_range, show=True, caption=(
         "The source's wire under the corrected strut force over the index range 4-12: the "
         "static factor with the slip-corrected strength."))

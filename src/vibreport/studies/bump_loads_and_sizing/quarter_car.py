@@ -90,6 +90,13 @@ class Variant:
     m: float
     c: float  #: per strut, N (s/m)^n
     n_struts: int = 1
+    #: stops in strut coordinates (spring deflection from free length s, m): the bump stop
+    #: engages at s_bs with F = k_bs (s - s_bs)^2 (N/m^2), the top-out stop below s_to with
+    #: F = -k_to (s_to - s) (N/m); none by default
+    s_bs: float = float("inf")
+    k_bs: float = 0.0
+    s_to: float = float("-inf")
+    k_to: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -110,9 +117,11 @@ def wheel_params(var: Variant, *, beta: float, n: float, m_s: float, m_u: float,
     force along the strut F, vertical force n_struts F cos(beta), so k x^m acts as
     n_struts k cos^(m+1)(beta) z^m and c V^n as n_struts c cos^(n+1)(beta) w^n."""
     cb = math.cos(beta)
-    return QuarterCarParams(m_s=m_s, m_u=m_u, k=var.n_struts * var.k * cb ** (var.m + 1),
-                            m=var.m, c=var.n_struts * var.c * cb ** (n + 1), n=n, k_t=k_t,
-                            c_t=c_t, g=g)
+    ns = var.n_struts
+    return QuarterCarParams(m_s=m_s, m_u=m_u, k=ns * var.k * cb ** (var.m + 1),
+                            m=var.m, c=ns * var.c * cb ** (n + 1), n=n, k_t=k_t,
+                            c_t=c_t, g=g, bs_delta=var.s_bs / cb, k_bs=ns * var.k_bs * cb**3,
+                            to_delta=var.s_to / cb, k_to=ns * var.k_to * cb**2)
 
 
 def run_cases(inp: Inputs, variants: list[Variant]) -> list[Case]:

@@ -39,3 +39,9 @@
   range: [0.15, 0.6]
 - key: requirements.shock_layout
   choices: [mono, twin]
+- key: requirements.bump_stop_length_m
+  range: [0.01, 0.03]
+- key: requirements.bump_stop_force_factor
+  log_range: [3.0, 30.0]
+- key: requirements.top_out_rate_factor
+  log_range: [20.0, 300.0]

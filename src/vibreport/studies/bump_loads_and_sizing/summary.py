@@ -54,6 +54,7 @@ def results(r: dict, inp: Inputs, cols, valve, qt, designs, cf_sum, loo, des, la
                 "sag_fraction": inp.requirements.sag_fraction,
                 "zeta": inp.requirements.damping_ratio, "V_ref": inp.requirements.V_ref,
                 "layout": inp.requirements.layout.value, "n_s": inp.rod.n_s,
+                "bump_stop_length": inp.requirements.bump_stop_length,
                 "cocr_yield_MPa": [1e-6 * x for x in inp.assumed.cocr_yield],
                 "p_limit_MPa": 1e-6 * dp.p_limit}
     r["printed"] = {"P_max_kN": 1e-3 * sp.P_max}
