@@ -174,3 +174,24 @@ def test_stops_through_the_motion_ratio():
                      c_t=100.0, g=9.81)
     assert p.bs_delta == pytest.approx(0.09 / cb) and p.to_delta == pytest.approx(0.01 / cb)
     assert p.k_bs == pytest.approx(2 * 5e7 * cb**3) and p.k_to == pytest.approx(2 * 1e6 * cb**2)
+
+
+def test_regularisation_velocity_for_n_close_to_one():
+    """Draw 16 of the local loop: n = 0.999 with the source's damper overflowed (1.4^1000)."""
+    for n in (0.99, 0.999, 0.99999):
+        p = QuarterCarParams(m_s=191.5, m_u=15.0, k=1e12, m=3.0, c=1.03e5, n=n, k_t=2e5,
+                             c_t=100.0)
+        w = regularisation_velocity(p, 1e-4)
+        assert 0 < w <= 10.0 * (1 + 1e-12)
+        run = simulate(p, np.zeros(2001), np.zeros(2001), 1e-4, 10)
+        assert np.isfinite(run.peak_a_s) and run.peak_a_s < 1e-9
+
+
+def test_regularisation_force_bound():
+    from vibreport.numerics.quarter_car import regularisation_force
+
+    p = QuarterCarParams(m_s=191.5, m_u=15.0, k=1e12, m=3.0, c=4068.0, n=0.6, k_t=2e5, c_t=100.0)
+    wr = 1e-3
+    w = np.linspace(0, wr, 200001)
+    brute = np.max(p.c * w**p.n - p.c * wr ** (p.n - 1) * w)
+    assert regularisation_force(p, wr) == pytest.approx(brute, rel=1e-6)

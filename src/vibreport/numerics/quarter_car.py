@@ -20,17 +20,22 @@ step's stability limit, and the state chatters; the chatter grows as n falls). B
 regularisation velocity ``w_r = (2 c dt / mu)^(1/(1-n))`` (mu the reduced mass of the two
 masses) the damper is therefore linear, with the slope c w_r^(n-1) = mu/(2 dt): the linear
 rate times dt/mu is 0.5, inside RK4's stability interval. The force changes by at most
-``c w_r^n`` (returned as ``damper_regularisation_force``), for the defaults below 1e-9 N.
+``c w_r^n (1 - n) n^(n/(1-n))`` (returned as ``damper_regularisation_force``), for the
+defaults below 1e-6 N.
 
 SI units throughout. No matplotlib here.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
+
+#: largest regularisation velocity, m/s
+W_R_MAX = 10.0
 
 __all__ = ["QuarterCarParams", "QuarterCarRun", "simulate", "static_compressions"]
 
@@ -72,7 +77,7 @@ class QuarterCarRun:
     lift_off: bool  #: the tyre force reached zero at some step
     lift_off_time: float  #: total time with the tyre off the road, s
     damper_regularisation_velocity: float = 0.0  #: w_r, m/s (0: none, n >= 1)
-    damper_regularisation_force: float = 0.0  #: c w_r^n, the largest force change, N
+    damper_regularisation_force: float = 0.0  #: the largest force change, N
     peak_spring_deflection: float = 0.0  #: max delta (static included), m
     min_spring_deflection: float = 0.0  #: min delta, m
     peak_damper_velocity: float = 0.0  #: max |w|, m/s
@@ -86,7 +91,17 @@ def regularisation_velocity(p: QuarterCarParams, dt: float) -> float:
     if p.n >= 1.0 or p.c <= 0.0:
         return 0.0
     mu = p.m_s * p.m_u / (p.m_s + p.m_u)
-    return (2.0 * p.c * dt / mu) ** (1.0 / (1.0 - p.n))
+    # in logs (n close to 1 gives a huge exponent), capped at W_R_MAX: beyond it the linear
+    # branch would cover every velocity of a vehicle anyway
+    log_wr = math.log(2.0 * p.c * dt / mu) / (1.0 - p.n)
+    return math.exp(min(log_wr, math.log(W_R_MAX)))
+
+
+def regularisation_force(p: QuarterCarParams, wr: float) -> float:
+    """Largest |c |w|^n - c w_r^(n-1) |w|| over |w| < w_r: c w_r^n (1 - n) n^(n/(1-n)), N."""
+    if wr <= 0.0 or p.n >= 1.0:
+        return 0.0
+    return p.c * wr**p.n * (1.0 - p.n) * p.n ** (p.n / (1.0 - p.n))
 
 
 def static_compressions(p: QuarterCarParams) -> tuple[float, float]:
@@ -208,7 +223,7 @@ def simulate(p: QuarterCarParams, z_road: np.ndarray, v_road: np.ndarray, dt: fl
                          peak_F_tyre=float(pk[1]), peak_a_s=float(pk[2]), peak_a_u=float(pk[3]),
                          min_F_tyre=float(pk[4]), lift_off=bool(pk[4] <= 0.0),
                          lift_off_time=float(pk[5]), damper_regularisation_velocity=wr,
-                         damper_regularisation_force=p.c * wr**p.n,
+                         damper_regularisation_force=regularisation_force(p, wr),
                          peak_spring_deflection=float(pk[6]), min_spring_deflection=float(pk[7]),
                          peak_damper_velocity=float(pk[8]), peak_damper_force=float(pk[9]),
                          peak_spring_force=float(pk[10]), peak_bump_stop_force=float(pk[11]))

@@ -242,6 +242,18 @@ def make_all(out, inp: Inputs, cols, qt: pd.DataFrame, des, lay, designs: pd.Dat
           f"leaves its seat) and in {n_des} of {len(qt_des)} with the recommended spring.",
           verdict="physics" if a_cos > g else "spring-dependent", value=a_cos, unit="m/s^2",
           evidence=["table:quarter_car_bump"])
+    rel = qt["damper_regularisation_force_N"] / qt["peak_strut_force_N"]
+    i_reg = int(rel.idxmax())
+    reg, share = float(qt["damper_regularisation_force_N"].iloc[i_reg]), float(rel.iloc[i_reg])
+    claim(out, "damper_regularisation", (
+        f"The damper law with n = {_g(dp.n, 4)} is used as it is; " if reg == 0 else
+        f"Below the regularisation velocity the damper law with n = {_g(dp.n, 4)} is linear "
+        "(an explicit step cannot hold a law with infinite slope at rest); the largest force "
+        f"change it makes is {_g(reg)} N, {_g(100 * share)} % of that case's peak strut "
+        "force; ") + ("negligible." if share < 0.01 else "not negligible: reduce "
+                           "quarter_car.time_step_s."),
+          verdict="negligible" if share < 0.01 else "not negligible", value=reg, unit="N",
+          evidence=["table:quarter_car_bump"])
     ratio = float(qt_src["ratio_sim_to_chain"].max()) if len(qt_src) else math.nan
     claim(out, "qc_source_spring", f"With the source's cubic spring the simulated peak strut "
           f"force reaches {_kN(float(qt_src['peak_strut_force_N'].max()) if len(qt_src) else math.nan)}"
