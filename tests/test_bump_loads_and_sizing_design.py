@@ -112,9 +112,9 @@ def test_damper_at_rest_for_any_exponent(n):
     assert run.peak_a_s <= 4 * res + 16 * np.finfo(float).eps * p.g
     w_r = regularisation_velocity(p, 1e-5)
     assert (w_r == 0.0) == (n >= 1.0)
-    if n < 1:  # the linear branch's rate times dt / mu is 0.5
+    if n < 1:  # the linear branch's rate times dt / mu is 2 (RK4 is stable up to 2.785)
         mu = 191.5 * 15.0 / 206.5
-        assert 4068.0 * w_r ** (n - 1) * 1e-5 / mu == pytest.approx(0.5, rel=1e-9)
+        assert 4068.0 * w_r ** (n - 1) * 1e-5 / mu == pytest.approx(2.0, rel=1e-9)
 
 
 def test_evaluate_sizes_rod_and_piston_to_the_envelope(inp):
@@ -182,7 +182,7 @@ def test_regularisation_velocity_for_n_close_to_one():
         p = QuarterCarParams(m_s=191.5, m_u=15.0, k=1e12, m=3.0, c=1.03e5, n=n, k_t=2e5,
                              c_t=100.0)
         w = regularisation_velocity(p, 1e-4)
-        assert 0 < w <= 10.0 * (1 + 1e-12)
+        assert 0 <= w <= 10.0 * (1 + 1e-12)  # underflows to 0 (no regularisation) when small
         run = simulate(p, np.zeros(2001), np.zeros(2001), 1e-4, 10)
         assert np.isfinite(run.peak_a_s) and run.peak_a_s < 1e-9
 

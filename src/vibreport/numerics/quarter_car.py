@@ -17,9 +17,10 @@ its rate are sampled at the half steps: arrays of length ``2 N + 1`` at ``t = k 
 A damper law with n < 1 has an infinite slope at w = 0: an explicit integrator cannot hold the
 car at rest (round-off velocities of 1e-15 m/s meet a damping rate c |w|^(n-1) far beyond the
 step's stability limit, and the state chatters; the chatter grows as n falls). Below the
-regularisation velocity ``w_r = (2 c dt / mu)^(1/(1-n))`` (mu the reduced mass of the two
-masses) the damper is therefore linear, with the slope c w_r^(n-1) = mu/(2 dt): the linear
-rate times dt/mu is 0.5, inside RK4's stability interval. The force changes by at most
+regularisation velocity ``w_r = (c dt / (2 mu))^(1/(1-n))`` (mu the reduced mass of the two
+masses) the damper is therefore linear, with the slope c w_r^(n-1) = 2 mu/dt: the linear
+rate times dt/mu is 2, inside RK4's stability interval (2.785 on the negative real axis;
+the amplification factor there is 1/3). The force changes by at most
 ``c w_r^n (1 - n) n^(n/(1-n))`` (returned as ``damper_regularisation_force``), for the
 defaults below 1e-6 N.
 
@@ -87,13 +88,13 @@ class QuarterCarRun:
 
 
 def regularisation_velocity(p: QuarterCarParams, dt: float) -> float:
-    """w_r = (2 c dt/mu)^(1/(1-n)) for n < 1 (mu the reduced mass), else 0."""
+    """w_r = (c dt/(2 mu))^(1/(1-n)) for n < 1 (mu the reduced mass), else 0."""
     if p.n >= 1.0 or p.c <= 0.0:
         return 0.0
     mu = p.m_s * p.m_u / (p.m_s + p.m_u)
     # in logs (n close to 1 gives a huge exponent), capped at W_R_MAX: beyond it the linear
     # branch would cover every velocity of a vehicle anyway
-    log_wr = math.log(2.0 * p.c * dt / mu) / (1.0 - p.n)
+    log_wr = math.log(p.c * dt / (2.0 * mu)) / (1.0 - p.n)
     return math.exp(min(log_wr, math.log(W_R_MAX)))
 
 
