@@ -133,7 +133,9 @@ def test_results_and_timing_free_manifest(out):
     des = qt[qt["spring"] == "design_linear"]
     ch = pd.read_csv(out / "tables" / "design_checks.csv")
     travel = ch[ch["check"].str.startswith("strut travel")].set_index("case")["passed"]
-    survived = des[[travel[f"{p.replace('_', ' ')} at {3.6 * v:.3g} km/h"]
+    from vibreport.studies.bump_loads_and_sizing.design import case_label
+
+    survived = des[[travel[case_label(p, v)]
                     for p, v in zip(des["profile"], des["speed_m_s"], strict=True)]]
     assert r["design"]["F_design_N"] == pytest.approx(survived["peak_strut_force_N"].max(),
                                                       rel=1e-9)

@@ -206,7 +206,7 @@ def make_all(out, inp: Inputs, cols, qt: pd.DataFrame, des, lay, designs: pd.Dat
               + ("the edge excites the spring's surge band: coil clash and surge stresses need "
                  "a test or a stiffer, smaller-diameter spring" if f_surge < 2 * f_edge else
                  "the edge input stays below the surge band")
-              + f". If it ever went solid (no bump stop), its stress would give the factor "
+              + f". If it ever went solid, its stress would give the factor "
               f"{_g(float(sp['static_fos_at_solid']))} on S_sy.",
               verdict="surge risk" if f_surge < 2 * f_edge else "clear of surge",
               value=f_surge, unit="Hz", evidence=["table:recommended_design"])

@@ -256,8 +256,12 @@ def design_variant(inp: Inputs, lay: Layout, spring: dict, C_d: float):
                    / L**2, s_to=x_pre, k_to=req.top_out_rate_factor * k)
 
 
+CASE_WORDS = {"square_edge": "square edge", "raised_cosine": "raised cosine",
+              "irc_circular": "IRC circular hump"}
+
+
 def case_label(profile: str, speed: float) -> str:
-    return f"{profile.replace('_', ' ')} at {3.6 * speed:.3g} km/h"
+    return f"{CASE_WORDS.get(profile, profile.replace('_', ' '))} at {3.6 * speed:.3g} km/h"
 
 
 def evaluate(inp: Inputs, lay: Layout, spring: dict, C_d: float, runs: list) -> Design:
