@@ -97,7 +97,8 @@ def test_verdicts_reverse(out):
 def test_printed_values_and_kinds(out):
     printed = yaml.safe_load((Path(bump_loads_and_sizing.__file__).parent / "printed.yaml").read_text())
     kinds = {e["id"]: e["kind"] for e in printed}
-    assert set(kinds.values()) <= {"printed", "statement", "code", "reconstructed"}
+    assert set(kinds.values()) <= {"printed", "statement", "code", "reconstructed", "input"}
+    assert kinds["claim.worst_case"] == "input"  # it echoes the case-1 speed
     assert sum(k == "printed" for k in kinds.values()) >= 48
     cmp = pd.read_csv(out / "source_comparison.csv", keep_default_na=False)
     base = cmp["id"].str.replace(r"\[.*\]$", "", regex=True)

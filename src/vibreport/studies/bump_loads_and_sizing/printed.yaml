@@ -597,7 +597,7 @@
   unit: km/h
   value: 45.0
   where: 3.6.1, OCR line 1175
-  kind: statement
+  kind: input
   depends_on:
   - sudden_bump.speed_m_s
   note: "'Worst case scenario is' introduces case 1's inputs (45 km/h, 127 mm, 6 ms); it compares nothing.
