@@ -73,7 +73,7 @@ def test_bad_input_names_the_key(cfg, key, value, path, words):
     ("quarter_car.history_points", 50000, "quarter_car.history_points",
      "budget.max_history_rows"),
     ("cfd.bootstrap_samples", 10**7, "cfd.bootstrap_samples", "budget.max_bootstrap_samples"),
-    ("spring_search.active_turns_max", 100000, "spring_search.wire_diameters_m",
+    ("spring_search.active_turns_max", 100000, "spring_search.active_turns_max",
      "budget.max_spring_candidates"),
     ("sensitivity.speeds_m_s", [1.0 + i for i in range(3000)], "sensitivity.speeds_m_s",
      "budget.max_sensitivity_cells"),
