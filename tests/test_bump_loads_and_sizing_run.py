@@ -22,7 +22,9 @@ CONTRACTS = {
     "spring_designs": ["wire_diameter_m", "spring_index", "active_turns"],
     "valve_table": ["i"],
     "cfd_fit": ["velocity_m_s"],
-    "recommended_design": ["item", "unit", "source_design", "corrected_design", "note"],
+    "recommended_design": ["item", "unit", "source_design", "recommended_design", "note"],
+    "design_checks": ["case", "profile", "speed_m_s", "check", "value", "limit", "unit", "margin",
+                      "passed"],
 }
 
 
@@ -95,13 +97,14 @@ def test_verdicts_reverse(out):
 def test_printed_values_and_kinds(out):
     printed = yaml.safe_load((Path(bump_loads_and_sizing.__file__).parent / "printed.yaml").read_text())
     kinds = {e["id"]: e["kind"] for e in printed}
-    assert set(kinds.values()) <= {"printed", "statement", "code", "reconstructed"}
+    assert set(kinds.values()) <= {"printed", "statement", "code", "reconstructed", "input"}
+    assert kinds["claim.worst_case"] == "input"  # it echoes the case-1 speed
     assert sum(k == "printed" for k in kinds.values()) >= 48
     cmp = pd.read_csv(out / "source_comparison.csv", keep_default_na=False)
     base = cmp["id"].str.replace(r"\[.*\]$", "", regex=True)
     assert set(base) == set(kinds)
     status = dict(zip(cmp["id"], cmp["status"], strict=True))
-    for pid in ("s4.02_W", "s4.06_a_sudden", "s4.10_alpha", "s4.11_a_gradual", "s4.16_F_strut",
+    for pid in ("s4.02_W", "s4.03_m", "s4.06_a_sudden", "s4.10_alpha", "s4.11_a_gradual", "s4.16_F_strut",
                 "s4.18_k", "s4.27_K_max", "s4.28_tau_static", "s4.29_FoS_static", "s4.35_fs"):
         assert status[pid] == "source_error", pid
     for pid in ("s4.04_D_wheel", "s4.09_omega", "s4.19_P_c", "s4.21_D1", "s4.25_D5",
@@ -110,6 +113,10 @@ def test_printed_values_and_kinds(out):
     for pid in ("s4.20_d_rod", "s4.37_load_383", "s4.38_A_rod", "s4.41_t"):
         assert status[pid] == "not_reproducible", pid
     assert status["s4.05_u"] == "close"
+    # issue 21: one rule for the same slip; statements read as the source wrote them
+    assert status["s4.03_m"] == "source_error"
+    assert status["claim.laminar"] == "reproduced"
+    assert status["claim.worst_case"] == "reproduced"
     se = cmp[cmp["status"] == "source_error"]
     assert se["note"].str.contains("extbook|Reverses|corrected").all()
 
@@ -118,13 +125,35 @@ def test_results_and_timing_free_manifest(out):
     m = json.loads((out / "manifest.json").read_text())
     r = m["results"]
     assert r["ratio_design_load"] == pytest.approx(25.45, abs=0.01)
-    assert r["best_spring"] is not None
+    assert r["design"] is not None
     assert r["n_reverse_corrected"] == 2
-    assert r["qc_peak_max_N"] < 0.25 * 180300
-    rec = r["qc_recommended"]
-    assert rec["max_strut_N"] < rec["src_max_strut_N"]
-    assert rec["static_sag_mm"] == pytest.approx(
-        1e3 * (206.5 - 15.0) * 9.81 / (1e3 * r["best_spring"]["rate_N_mm"]), rel=1e-9)
+    # issue 21: the design load is the envelope of the design's simulated cases
+    qt = pd.read_csv(out / "tables" / "quarter_car_bump.csv")
+    src = qt[qt["spring"] == "source_cubic"]
+    assert src["peak_strut_force_N"].max() < 0.25 * 180300  # far below the printed load
+    des = qt[qt["spring"] == "design_linear"]
+    ch = pd.read_csv(out / "tables" / "design_checks.csv")
+    travel = ch[ch["check"].str.startswith("strut travel")].set_index("case")["passed"]
+    from vibreport.studies.bump_loads_and_sizing.design import case_label
+
+    survived = des[[travel[case_label(p, v)]
+                    for p, v in zip(des["profile"], des["speed_m_s"], strict=True)]]
+    assert r["design"]["F_design_N"] == pytest.approx(survived["peak_strut_force_N"].max(),
+                                                      rel=1e-9)
+    ok = ch[ch["case"].isin(travel[travel].index)]
+    assert ok[~ok["check"].str.startswith("top-out")]["passed"].all()  # sized to the envelope
+    # the claims name the design and the bumps it does not survive
+    cl = {c["id"]: c for c in m["claims"]}
+    failed = ch[~ch["passed"] & ~ch["check"].str.startswith("top-out")]  # information only
+    if failed.empty:
+        assert cl["design"]["verdict"] == "survives every simulated bump"
+    else:
+        for case in set(failed["case"]):
+            assert case in cl["design"]["verdict"]
+    assert "Johnson" in cl["rod_column"]["claim"]
+    assert cl["circular_crest"]["value"] == pytest.approx(169.1, abs=0.5)
+    assert cl["spring_static_index"]["verdict"] == "safe for C <= 5"
+    assert cl["lift_off"]["verdict"] == "physics"
     names = {f["name"] for f in m["figures"]}
     assert {"hub_trajectory", "hub_velocity", "bump_profile", "valve_diameter", "cfd_vs_theory",
             "bump_force_heatmaps", "quarter_car_strut_force"} <= names
