@@ -230,8 +230,12 @@ vehicle_models:
     random:                        # ISO 8608 random road (extension, assumed)
       classes: [A, B, C, D]        # A/B "good road", C/D "not so good" (source Q2 v, Q3 v)
       speeds_km_h: [30, 50, 80]    # km/h
-      f_min_Hz: 0.5                # Hz, integration band
-      f_max_Hz: 80.0               # Hz
+      f_min_Hz: auto               # Hz or auto: lowest natural frequency / mode_margin
+      f_max_Hz: auto               # Hz or auto: highest natural frequency x mode_margin
+      mode_margin: 4.0             # the auto band reaches this factor beyond the outer modes
+      spatial_band_cyc_m: [0.011, 2.83]  # cycle/m, ISO 8608's spatial range (band clipped to v n)
+      tyre_contact_length: 0.2     # m, tyre envelopment: road averaged over the contact patch
+      convergence_rel_tol: 0.02    # a value is converged if widening either limit by 2 changes it less
       waviness: 2.0                # ISO 8608 w
       n_psd_points: 800            # frequencies of the PSD figures
       realisation:                 # time-domain cross-check (random-phase sinusoids)
@@ -268,6 +272,8 @@ vehicle_models:
     c_r: 0.0                       # N s/m
     c_f_road: 5000.0               # N s/m, assumed axle damping for the road runs (2 x m2b c2)
     c_r_road: 5000.0               # N s/m
+    seat_x_behind_cg: 0.8          # m, driver's seat behind the CG (assumed)
+    seat_height_above_cg: 0.5      # m, seat surface above the CG (assumed)
   m2b_quarter_car:
     m1: 60.0                       # kg, unsprung, assumed
     m2: 500.0                      # kg, sprung (quarter of 2000 kg), assumed

@@ -620,6 +620,10 @@ properties:
             - speeds_km_h
             - f_min_Hz
             - f_max_Hz
+            - mode_margin
+            - spatial_band_cyc_m
+            - tyre_contact_length
+            - convergence_rel_tol
             - waviness
             - n_psd_points
             - realisation
@@ -647,11 +651,31 @@ properties:
                   type: number
                 description: speeds of the random-road runs [km/h; assumed]
               f_min_Hz:
-                type: number
-                description: lower end of the integration band (spec section 7) [Hz; assumed]
+                oneOf:
+                - type: number
+                - const: auto
+                description: lower end of the integration band, or auto = lowest natural frequency / mode_margin [Hz; assumed]
               f_max_Hz:
+                oneOf:
+                - type: number
+                - const: auto
+                description: upper end of the integration band, or auto = highest natural frequency x mode_margin [Hz; assumed]
+              mode_margin:
                 type: number
-                description: upper end of the integration band (spec section 7) [Hz; assumed]
+                description: factor by which the auto band reaches beyond the lowest and highest mode [-; assumed]
+              spatial_band_cyc_m:
+                type: array
+                minItems: 2
+                maxItems: 2
+                items:
+                  type: number
+                description: ISO 8608 spatial range [n_min, n_max]; the band is clipped to v n_min .. v n_max [cycle/m; assumed]
+              tyre_contact_length:
+                type: number
+                description: tyre envelopment, the road averaged over a contact patch of this length (0 = point contact) [m; assumed]
+              convergence_rel_tol:
+                type: number
+                description: a ride value is converged if halving the lower or doubling the upper band limit changes it by less [-; assumed]
               waviness:
                 type: number
                 description: ISO 8608 waviness w = 2 [-; assumed]
@@ -845,6 +869,8 @@ properties:
         - c_r
         - c_f_road
         - c_r_road
+        - seat_x_behind_cg
+        - seat_height_above_cg
         properties:
           m:
             type: number
@@ -876,6 +902,12 @@ properties:
           c_r_road:
             type: number
             description: rear axle damping used only for the road runs (2 x m2b c2) [N s/m; assumed]
+          seat_x_behind_cg:
+            type: number
+            description: driver's seat behind the CG, for the seat-point ISO 2631-1 a_v [m; assumed]
+          seat_height_above_cg:
+            type: number
+            description: seat surface above the CG (pitch gives fore-aft motion there) [m; assumed]
       m2b_quarter_car:
         type: object
         additionalProperties: false

@@ -394,25 +394,119 @@ def test_wk_against_iso_table():
     assert iso2631.comfort_band(3.0) == "extremely uncomfortable"
 
 
-def test_ride_indicative_values_and_quadrature(inp):  # spec section 7
+def test_ride_indicative_values_and_quadrature(inp):  # spec section 7, issue 22 band
     rr = inp.road.random
     v = 50 / 3.6
     models = ride.ride_models(inp, v)
     gB, gC = (np.sqrt(iso8608.class_gd0(c)) for c in "BC")
     m2b = ride.rms_per_class(models["m2b"], v, rr)
     m3 = ride.rms_per_class(models["m3"], v, rr)
-    assert m2b[0] * gB == pytest.approx(0.40, abs=5e-3)
-    assert m2b[0] * gC == pytest.approx(0.80, abs=5e-3)
-    assert m3[0] * gB == pytest.approx(0.056, abs=5e-4)
-    assert m3[0] * gC == pytest.approx(0.11, abs=5e-3)
+    # M2b body: the spec's 0.40 / 0.80 (its 0.5-80 Hz band holds both M2b modes)
+    assert m2b[0] * gB == pytest.approx(0.39, abs=5e-3)
+    assert m2b[0] * gC == pytest.approx(0.78, abs=5e-3)
+    # M3 seat: 0.5 Hz cut the 0.496 Hz body mode (0.1117); over a band holding it 0.1333
+    assert m3[0] * gC == pytest.approx(0.1333, abs=5e-4)
+    assert m3[2] * gC == pytest.approx(0.0260, abs=2e-4)  # travel 26.0 mm, not 19.4
     ad = ride.rms_per_class(models["m2b"], v, rr, adaptive=True)
     assert ad == pytest.approx(m2b, rel=1e-7)
 
 
+def test_ride_band_contains_every_mode_and_converges(inp):
+    """Issue 22: the band holds every mode with margin; both limits are tested."""
+    rr = inp.road.random
+    v = 50 / 3.6
+    for name, ch in ride.ride_models(inp, v).items():
+        f = chains.modes(ch).omega / (2 * np.pi)
+        cv = ride.convergence(ch, v, rr)
+        assert cv.bd.f_lo <= f[0] / 2 and cv.bd.f_hi >= 2 * f[-1], name
+        assert cv.bd.f_lo >= v * rr.spatial_band[0] - 1e-12  # ISO 8608 spatial range
+        assert cv.bd.f_hi <= v * rr.spatial_band[1] + 1e-12
+        assert cv.converged[0], name  # a_w converges for every model
+    # M2b (c1 = 0) converges in every output; M3's tyre load (c1 on the road) need not
+    assert ride.convergence(ride.ride_models(inp, v)["m2b"], v, rr).converged.all()
+
+
+def test_ride_flags_quantities_that_do_not_converge(inp):
+    """M2a's axle force and unweighted acceleration grow with the upper limit (dampers on the
+    road, white road velocity): flagged with the reason, not reported as converged."""
+    comfort, conv = ride.comfort_table(inp)
+    row = conv[(conv.model == "m2a") & (conv.quantity == "tyre_force") & (conv.speed_km_h == 50)]
+    assert not bool(row.converged.iloc[0])
+    assert "damper or tyre acts on the road velocity" in row.reason.iloc[0]
+    c = comfort[(comfort.model == "m2a") & (comfort.speed_km_h == 50)]
+    assert "front-axle spring + damper force" in c.not_converged.iloc[0]
+
+
+def test_tyre_envelopment_is_a_moving_average(inp):
+    rr = inp.road.random
+    v = 10.0
+    L = rr.contact_length
+    assert ride.road_shape(np.array([1e-6]), v, rr)[0] == pytest.approx(1.0, abs=1e-9)
+    assert ride.road_shape(np.array([v / L]), v, rr)[0] == pytest.approx(0.0, abs=1e-12)
+    n = 1.3
+    assert ride.road_shape(np.array([v * n]), v, rr)[0] == pytest.approx(
+        abs(np.sin(np.pi * n * L) / (np.pi * n * L)), rel=1e-12)
+
+
+def test_m2a_columns_name_what_they_are(inp):
+    """Issue 22: M2a has no unsprung mass; its numbers are not in the travel/tyre columns."""
+    comfort, _ = ride.comfort_table(inp)
+    m2a = comfort[comfort.model == "m2a"]
+    assert m2a.travel_rms_m.isna().all() and m2a.tyre_load_rms_N.isna().all()
+    assert m2a.axle_force_rms_N.notna().all() and m2a.axle_deflection_rms_m.notna().all()
+    m2b = comfort[comfort.model == "m2b"]
+    assert m2b.axle_force_rms_N.isna().all() and m2b.travel_rms_m.notna().all()
+    assert ride.OUTPUT_NAMES["m2a"][3] == "front-axle spring + damper force"
+
+
+def test_m2a_seat_point_multi_axis(inp):
+    """Issue 22: a seat 0.8 m behind, 0.5 m above the CG, class C, 50 km/h, 0.1-80 Hz, point
+    contact: W_k z = 0.765, W_d x = 0.16, a_v = 0.78."""
+    from dataclasses import replace
+
+    rr = replace(inp.road.random, f_min_Hz=0.1, f_max_Hz=80.0, contact_length=0.0,
+                 spatial_band=(1e-4, 100.0))
+    v = 50 / 3.6
+    ch = ride.ride_models(inp, v)["m2a"]
+    s = ride.rms_per_class(ch, v, rr, frf=lambda f: ride.seat_point_frf(ch, f, v, rr, 0.8, 0.5))
+    s = s * np.sqrt(iso8608.class_gd0("C"))
+    assert s[0] == pytest.approx(0.765, abs=2e-3)
+    assert s[1] == pytest.approx(0.160, abs=2e-3)
+    assert np.hypot(*s) == pytest.approx(0.78, abs=5e-3)
+    assert abs(iso2631.W_D.response(1.0)) == pytest.approx(1.011, abs=1e-3)  # ISO Table 3
+    assert abs(iso2631.W_D.response(2.0)) == pytest.approx(0.890, abs=1e-3)
+
+
+def test_payload_sweep_with_a_band_holding_the_body_mode(inp):
+    """Issue 22: M3 a_w drops 33 % (not 56 %), its travel rises 23.7 -> 30.0 mm; M2b travel
+    8.0 -> 10.3 mm."""
+    df = ride.payload_table(inp)
+    m3 = df[(df.model == "m3") & (df.parameter == "sprung_mass_kg")].sort_values("value")
+    assert m3.a_w_m_s2.iloc[-1] / m3.a_w_m_s2.iloc[0] - 1 == pytest.approx(-0.33, abs=0.01)
+    assert 1e3 * m3.travel_rms_m.iloc[0] == pytest.approx(23.7, abs=0.1)
+    assert 1e3 * m3.travel_rms_m.iloc[-1] == pytest.approx(30.0, abs=0.1)
+    m2b = df[(df.model == "m2b")].sort_values("value")
+    assert 1e3 * m2b.travel_rms_m.iloc[0] == pytest.approx(8.0, abs=0.1)
+    assert 1e3 * m2b.travel_rms_m.iloc[-1] == pytest.approx(10.3, abs=0.1)
+    assert (m3.band_lo_Hz < m3.f1_Hz / 2).all()
+    assert m2b.suspension_sag_m.iloc[-1] == pytest.approx(200 * 9.81 / 35000, rel=1e-12)
+
+
 def test_realisation_matches_psd(inp):
     for r in ride.realisations(inp):
-        assert r.time == pytest.approx(r.psd, rel=0.01)
+        assert r.time == pytest.approx(r.grid, rel=0.01)
         assert r.grid == pytest.approx(r.psd, rel=1e-3)
+
+
+def test_iso2631_ratio_tests(inp):
+    """MTVV/a_w and VDV/(a_w T^1/4) of the realisations (ISO 2631-1 6.3.1)."""
+    T = inp.road.random.realisation_duration
+    df = ride.ratio_table(ride.realisations(inp), T)
+    for r in df.itertuples():
+        assert r.mtvv_ratio >= 1.0 - 1e-9  # a running r.m.s. max >= the overall r.m.s.
+        assert r.rms_adequate == (r.mtvv_ratio <= 1.5 and r.vdv_ratio <= 1.75)
+    a = np.sin(np.linspace(0, 200 * np.pi, 100001))
+    assert ride.running_rms_max(a, 1e-3) == pytest.approx(np.sqrt(0.5), rel=1e-3)
 
 
 def test_lti_modal_matches_lsim():
@@ -435,4 +529,5 @@ def test_realisation_of_an_undamped_quarter_car_still_runs(inp):
     und = replace(inp, m2b=replace(inp.m2b, c1=0.0, c2=0.0))
     reals = {r.model: r for r in ride.realisations(und)}
     assert np.all(np.isfinite(reals["m2b"].time))
+    assert not reals["m2b"].periodic  # the time-domain check is then not applied
     assert reals["m3"].time == pytest.approx(reals["m3"].psd, rel=0.01)  # others unchanged

@@ -19,7 +19,7 @@ from functools import cached_property
 
 import numpy as np
 
-__all__ = ["COMFORT_BANDS", "W_K", "Weighting", "comfort_band", "crest_factor",
+__all__ = ["COMFORT_BANDS", "W_D", "W_K", "Weighting", "comfort_band", "crest_factor",
            "vibration_dose_value", "weighted_rms"]
 
 
@@ -82,6 +82,10 @@ class Weighting:
 #: ISO 2631-1 Table 3: W_k (vertical acceleration, z axis, seated/standing/recumbent).
 W_K = Weighting(f1=0.4, f2=100.0, f3=12.5, f4=12.5, Q4=0.63, f5=2.37, Q5=0.91, f6=3.35,
                 Q6=0.91)
+
+#: ISO 2631-1 Table 3: W_d (horizontal acceleration, x and y axes, seated). It has no upward
+#: step: the fourth factor is 1 (f5 = f6 with Q5 = Q6).
+W_D = Weighting(f1=0.4, f2=100.0, f3=2.0, f4=2.0, Q4=0.63, f5=1e6, Q5=1.0, f6=1e6, Q6=1.0)
 
 #: ISO 2631-1 Annex C: likely reactions in public transport (overlapping ranges, m/s^2).
 COMFORT_BANDS = (

@@ -94,13 +94,15 @@ def response_variance_adaptive(h: Callable[[np.ndarray], np.ndarray], v: float, 
 
 
 def realisation(v: float, gd0: float, f_lo: float, f_hi: float, duration: float, fs: float,
-                rng: np.random.Generator, delays=(0.0,)) -> tuple[np.ndarray, ...]:
+                rng: np.random.Generator, delays=(0.0,), shape=None) -> tuple[np.ndarray, ...]:
     """A random-phase sum of sinusoids of the road at the wheels.
 
     Components at ``f_k = k/duration`` inside ``[f_lo, f_hi]`` with amplitude
     ``sqrt(2 G(f_k) df w_k)`` (trapezoid weights ``w_k``: 1/2 at the two band edges)
     and independent uniform phases; a wheel ``delay`` later
     sees the same profile shifted in time. Built by one inverse FFT per wheel.
+    ``shape(f)``, if given, multiplies the amplitudes (an effective road: another
+    waviness, a tyre envelopment filter).
 
     Returns
     -------
@@ -122,6 +124,8 @@ def realisation(v: float, gd0: float, f_lo: float, f_hi: float, duration: float,
     if idx.size:
         edge[idx[[0, -1]]] = 0.5  # trapezoid weights: the band edges carry half a bin
     amp[inside] = np.sqrt(2.0 * temporal_psd(f[inside], v, gd0) * df * edge[inside])
+    if shape is not None:
+        amp[inside] *= np.asarray(shape(f[inside]), dtype=float)
     phase = rng.uniform(0.0, 2.0 * np.pi, size=f.size)
     t = np.arange(n) / fs
     ys, yds = [], []

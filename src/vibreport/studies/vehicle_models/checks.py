@@ -401,10 +401,21 @@ def _ride(c: Computed, out) -> None:
         ad = ride.rms_per_class(ch, v, rr, adaptive=True)
         out.check(f"ISO-8608.quad.{name}", f"{name}: panel Gauss-Legendre a_w = adaptive "
                   "Gauss-Kronrod (21 points)", ad[0], gl[0], 1e-7, rel=True)
+    dt = 1.0 / rr.realisation_fs_Hz
     for r in c.realisations:
+        # the record is one period of a periodic road: its mean square is the grid sum
+        # (Parseval); the first-order-hold simulation errs by about (w_hi dt)^2/12
+        tol_t = max(1e-3, 2 * (2 * np.pi * r.band_hi_Hz * dt) ** 2 / 12)
         for j, q in enumerate(ride.OUTPUTS):
-            out.check(f"ISO-8608.time.{r.model}.{q}", f"{r.model} class {r.road_class} "
-                      f"{r.speed_km_h:g} km/h: r.m.s. {q}, time-domain realisation = PSD "
-                      "integral", r.psd[j], r.time[j], 0.01, rel=True)
+            if r.periodic:
+                out.check(f"ISO-8608.time.{r.model}.{q}", f"{r.model} class {r.road_class} "
+                          f"{r.speed_km_h:g} km/h: r.m.s. {q}, time-domain realisation = sum "
+                          "over its frequency grid (Parseval; FOH error)", r.grid[j], r.time[j],
+                          tol_t, rel=True)
+            est = abs(r.grid[j] - r.grid_coarse[j]) / max(abs(r.grid[j]), 1e-300)
+            out.check(f"ISO-8608.grid.{r.model}.{q}", f"{r.model}: r.m.s. {q}, sum over the "
+                      "realisation's grid (trapezoid) = PSD integral (tolerance: 3 x the "
+                      "trapezoid-Simpson difference, at least 1e-4)", r.psd[j], r.grid[j],
+                      max(3 * est, 1e-4), rel=True)
     gd = [iso8608.class_gd0(x) for x in ("A", "B")]
     out.check("ISO-8608.classes", "class B / class A level = 4", 4.0, gd[1] / gd[0], 1e-12)

@@ -71,8 +71,8 @@ class Bump:
 class RandomRoad:
     classes: tuple[str, ...]
     speeds_km_h: np.ndarray
-    f_min_Hz: float
-    f_max_Hz: float
+    f_min_Hz: float | None  #: None: auto, lowest mode / mode_margin
+    f_max_Hz: float | None  #: None: auto, highest mode x mode_margin
     waviness: float
     n_psd_points: int
     realisation_class: str
@@ -80,6 +80,10 @@ class RandomRoad:
     realisation_duration: float
     realisation_fs_Hz: float
     seed: int
+    mode_margin: float = 4.0
+    spatial_band: tuple[float, float] = (0.011, 2.83)  #: ISO 8608 spatial range, cycle/m
+    contact_length: float = 0.2  #: m, moving-average tyre envelopment
+    convergence_rel_tol: float = 0.02
 
 
 @dataclass(frozen=True)
@@ -121,6 +125,8 @@ class M2a:
     c_r: float
     c_f_road: float
     c_r_road: float
+    seat_x_behind_cg: float = 0.8
+    seat_height_above_cg: float = 0.5
 
     @property
     def l_r(self) -> float:
@@ -328,7 +334,9 @@ def parse(cfg: dict[str, Any]) -> Inputs:
               k_r=r.pos("m2a_pitch_bounce.k_r"), c_f=r.nonneg("m2a_pitch_bounce.c_f"),
               c_r=r.nonneg("m2a_pitch_bounce.c_r"),
               c_f_road=r.pos("m2a_pitch_bounce.c_f_road"),
-              c_r_road=r.pos("m2a_pitch_bounce.c_r_road"))
+              c_r_road=r.pos("m2a_pitch_bounce.c_r_road"),
+              seat_x_behind_cg=r.num("m2a_pitch_bounce.seat_x_behind_cg"),
+              seat_height_above_cg=r.num("m2a_pitch_bounce.seat_height_above_cg"))
     if not m2a.l_f < m2a.wheelbase:
         raise ConfigError(r.path("m2a_pitch_bounce.l_f"), m2a.l_f,
                           f"must be < m2a_pitch_bounce.wheelbase ({m2a.wheelbase:g} m)")
@@ -391,18 +399,26 @@ def _parse_road(r: _Reader) -> Road:
                               "unknown road class; must be one of " + ", ".join(ROAD_CLASSES))
     if len(set(classes)) != len(classes):
         raise ConfigError(r.path(f"{q}.classes"), classes, "must not repeat a class")
-    f_min, f_max = r.pos(f"{q}.f_min_Hz"), r.pos(f"{q}.f_max_Hz")
-    if not f_max > f_min:
+    f_min = _auto_or_pos(r, f"{q}.f_min_Hz")
+    f_max = _auto_or_pos(r, f"{q}.f_max_Hz")
+    if f_min is not None and f_max is not None and not f_max > f_min:
         raise ConfigError(r.path(f"{q}.f_max_Hz"), f_max, f"must be > {q}.f_min_Hz ({f_min:g})")
     fs = r.pos(f"{q}.realisation.fs_Hz")
-    if not fs > 2 * f_max:
+    if f_max is not None and not fs > 2 * f_max:
         raise ConfigError(r.path(f"{q}.realisation.fs_Hz"), fs,
                           f"must be > 2 * {q}.f_max_Hz = {2 * f_max:g} Hz (Nyquist)")
     duration = r.pos(f"{q}.realisation.duration")
-    if not duration * f_min >= 10:
+    if f_min is not None and not duration * f_min >= 10:
         raise ConfigError(r.path(f"{q}.realisation.duration"), duration,
                           f"must be >= 10 / {q}.f_min_Hz = {10 / f_min:g} s (10 cycles of the "
                           "lowest frequency)")
+    band = r.array(f"{q}.spatial_band_cyc_m", lo=0.0, lo_open=True, min_len=2)
+    if len(band) != 2 or not band[0] < band[1]:
+        raise ConfigError(r.path(f"{q}.spatial_band_cyc_m"), band.tolist(),
+                          "must be [n_min, n_max] with 0 < n_min < n_max (cycle/m)")
+    margin = r.num(f"{q}.mode_margin", lo=1.0, lo_open=True)
+    contact = r.nonneg(f"{q}.tyre_contact_length")
+    conv = r.num(f"{q}.convergence_rel_tol", lo=0.0, lo_open=True, hi=1.0, hi_open=True)
     seed = r.integer(f"{q}.realisation.seed", 0)
     rnd = RandomRoad(classes=tuple(classes),
                      speeds_km_h=r.array(f"{q}.speeds_km_h", lo=0.0, lo_open=True, unique=True),
@@ -410,8 +426,17 @@ def _parse_road(r: _Reader) -> Road:
                      n_psd_points=r.integer(f"{q}.n_psd_points", 10),
                      realisation_class=_road_class(r, f"{q}.realisation.road_class"),
                      realisation_speed_km_h=r.pos(f"{q}.realisation.speed_km_h"),
-                     realisation_duration=duration, realisation_fs_Hz=fs, seed=seed)
+                     realisation_duration=duration, realisation_fs_Hz=fs, seed=seed,
+                     mode_margin=margin, spatial_band=(float(band[0]), float(band[1])),
+                     contact_length=contact, convergence_rel_tol=conv)
     return Road(sine=sine, bump=bump, random=rnd, g=r.pos("road.g"))
+
+
+def _auto_or_pos(r: _Reader, key: str) -> float | None:
+    """A positive number, or ``auto`` (None: derived from the system at run time)."""
+    if r.raw(key) == "auto":
+        return None
+    return r.pos(key)
 
 
 def _dt_below(r: _Reader, key: str, dt: float, t_end: float) -> None:

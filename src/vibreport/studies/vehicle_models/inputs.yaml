@@ -108,15 +108,35 @@
   origin: assumed
   note: speeds of the random-road runs
 - key: road.random.f_min_Hz
-  default: 0.5
+  default: auto
   unit: Hz
   origin: assumed
-  note: lower end of the integration band (spec section 7)
+  note: lower end of the integration band, or auto = lowest natural frequency / mode_margin
 - key: road.random.f_max_Hz
-  default: 80.0
+  default: auto
   unit: Hz
   origin: assumed
-  note: upper end of the integration band (spec section 7)
+  note: upper end of the integration band, or auto = highest natural frequency x mode_margin
+- key: road.random.mode_margin
+  default: 4.0
+  unit: "-"
+  origin: assumed
+  note: factor by which the auto band reaches beyond the lowest and highest mode
+- key: road.random.spatial_band_cyc_m
+  default: [0.011, 2.83]
+  unit: cycle/m
+  origin: assumed
+  note: ISO 8608 spatial range [n_min, n_max]; the band is clipped to v n_min .. v n_max
+- key: road.random.tyre_contact_length
+  default: 0.2
+  unit: m
+  origin: assumed
+  note: tyre envelopment, the road averaged over a contact patch of this length (0 = point contact)
+- key: road.random.convergence_rel_tol
+  default: 0.02
+  unit: "-"
+  origin: assumed
+  note: a ride value is converged if halving the lower or doubling the upper band limit changes it by less
 - key: road.random.waviness
   default: 2.0
   unit: '-'
@@ -248,6 +268,16 @@
   unit: N s/m
   origin: assumed
   note: rear axle damping used only for the road runs (2 x m2b c2)
+- key: m2a_pitch_bounce.seat_x_behind_cg
+  default: 0.8
+  unit: m
+  origin: assumed
+  note: driver's seat behind the CG, for the seat-point ISO 2631-1 a_v
+- key: m2a_pitch_bounce.seat_height_above_cg
+  default: 0.5
+  unit: m
+  origin: assumed
+  note: seat surface above the CG (pitch gives fore-aft motion there)
 - key: m2b_quarter_car.m1
   default: 60.0
   unit: kg

@@ -45,6 +45,7 @@ class Computed:
     m5_cases: list[roller.RollerCase]
     m5_plausible: list[roller.RollerCase]
     comfort: pd.DataFrame
+    convergence: pd.DataFrame
     realisations: list[ride.Realisation]
     payload: pd.DataFrame
 
@@ -76,7 +77,8 @@ def compute(inp: Inputs) -> Computed:
         m4_force=rig.ram_force(inp.m4),
         m5_coded=roller.source_as_coded(inp.m5), m5_cases=roller.sensitivity(inp.m5),
         m5_plausible=roller.plausible(inp.m5),
-        comfort=ride.comfort_table(inp), realisations=ride.realisations(inp),
+        **dict(zip(("comfort", "convergence"), ride.comfort_table(inp), strict=True)),
+        realisations=ride.realisations(inp),
         payload=ride.payload_table(inp))
 
 

@@ -245,11 +245,25 @@ def write_all(c: Computed, out) -> None:
              for x in [c.m5_coded, *c.m5_cases]]
     out.table("m5_step_time", thin_groups(pd.concat(steps), "variant", 1501), "M5 step responses",
               show=False)
-    out.table("ride_comfort", c.comfort, "ISO 8608 random road: ISO 2631-1 W_k r.m.s., "
-              "suspension travel and dynamic tyre load (PSD integration)")
+    out.table("ride_comfort", c.comfort, "ISO 8608 random road, with assumed inputs: ISO 2631-1 "
+              "W_k r.m.s. a_w, r.m.s. suspension travel and dynamic tyre load (M2b, M3), "
+              "front-axle deflection and axle force (M2a, which has no unsprung mass), the M2a "
+              "seat point a_v (W_k vertical, W_d fore-aft); integrated over a band from the "
+              "models' modes clipped to ISO 8608's spatial range, tyre envelopment applied; "
+              "not_converged names the values that depend on the band limits",
+              columns=["model", "road_class", "speed_km_h", "a_w_m_s2", "seat_a_v_m_s2",
+                       "travel_rms_m", "dyn_load_ratio", "axle_deflection_rms_m",
+                       "comfort_band", "band_lo_Hz", "band_hi_Hz", "not_converged"])
+    out.table("ride_convergence", c.convergence, "Band convergence of every ride r.m.s. value: "
+              "relative change when the lower limit is halved or the upper doubled (mode band "
+              "and ISO 8608 spatial limit together)", show=False)
     out.table("ride_realisation", ride.realisation_table(c.realisations),
-              "Time-domain realisation against the PSD integral")
-    out.table("payload", c.payload, "Payload sensitivity of natural frequencies and comfort")
+              "Time-domain realisation against the PSD integral (same band)")
+    out.table("ride_ratios", ride.ratio_table(c.realisations, inp.road.random.realisation_duration),
+              "ISO 2631-1 6.3.1 on the realisations: crest factor, MTVV/a_w (r.m.s. adequate "
+              "below 1.5) and VDV/(a_w T^1/4) (below 1.75)")
+    out.table("payload", c.payload, "Payload sensitivity of natural frequencies, comfort, "
+              "suspension travel and static sag (band derived per payload)")
     rr = inp.road.random
     out.table("m2a_wheelbase", ride.wheelbase_filter(inp, float(rr.realisation_speed_km_h)),
               "M2a wheelbase filtering: gains with and without the rear-wheel delay", show=False)
