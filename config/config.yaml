@@ -322,6 +322,10 @@ vehicle_models:
     actuator_lag_tau: 0.02         # s, assumed (only for the ultimate-cycle ZN variant)
     actuator_lag_tau_sensitivity: [0.01, 0.05]  # s, assumed
     metrics: {rise: [0.1, 0.9], settle_band: 0.02}
+    tracking_band_Hz: [0.5, 5.0]   # Hz, assumed test band of the rig (tracking |T|, phase)
+    tracking_tolerance: 0.05       # assumed: largest | |T| - 1 | accepted over the test band
+    M_s_max: 2.0                   # assumed: largest sensitivity peak accepted (with the lag)
+    gain_scan_factors: [0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0]  # x all three gains
     gain_sets:                     # extra gain rows of pid_step.csv (assumed); this one is unstable
       - {id: unstable_example, kp: 350.0, ki: 30000.0, kd: 50.0}
   m5_roller:                       # source Q5

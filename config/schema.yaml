@@ -1040,6 +1040,10 @@ properties:
         type: object
         additionalProperties: false
         required:
+        - tracking_band_Hz
+        - tracking_tolerance
+        - M_s_max
+        - gain_scan_factors
         - m
         - k
         - c
@@ -1141,6 +1145,25 @@ properties:
               settle_band:
                 type: number
                 description: rise-time limits and settling band (python-control step_info defaults) [-; assumed]
+          tracking_band_Hz:
+            type: array
+            minItems: 2
+            maxItems: 2
+            items:
+              type: number
+            description: test band of the rig, where |T| and the phase are judged [Hz; assumed]
+          tracking_tolerance:
+            type: number
+            description: largest amplitude error | |T| - 1 | accepted over the test band [-; assumed]
+          M_s_max:
+            type: number
+            description: largest sensitivity peak M_s accepted (loop with the actuator lag) [-; assumed]
+          gain_scan_factors:
+            type: array
+            minItems: 1
+            items:
+              type: number
+            description: factors applied to all three source gains in the tracking/M_s scan [-; assumed]
           gain_sets:
             type: array
             items:

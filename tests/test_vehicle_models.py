@@ -340,6 +340,44 @@ def test_m4_variants_and_force(inp):  # C-M4-7, C-M4-8, PID practice
         [5.61e3, 7.01e3, 18.2e3, 108.7e3, 434.3e3], rel=2e-3)
 
 
+def test_m4_tracking_is_the_real_defect(inp):
+    """Issue 22: |T| = 0.886 / 0.901 / 0.908 at 0.5 / 1 / 2 Hz (the pole at -0.859 beside the
+    zero at -1); derivative on the measurement cuts the bandwidth 47.2 -> 6.6 rad/s and |T| at
+    2 and 5 Hz to 0.46 and 0.18; M_s = 1.42 with the 0.02 s lag."""
+    _G, _C, L, T = rig.source_loop(inp.m4)
+    mag, _ph = rig.tracking(T, [0.5, 1.0, 2.0, 5.0])
+    assert mag == pytest.approx([0.886, 0.901, 0.908, 0.814], abs=1e-3)
+    num, den = [50, 350, 300], [1, 60, 400, 300]  # second method: the polynomials
+    s = 2j * np.pi * np.array([0.5, 1.0, 2.0])
+    assert mag[:3] == pytest.approx(np.abs(np.polyval(num, s) / np.polyval(den, s)), rel=1e-12)
+    d = rig.closed_loop("dom", 350, 300, 50, inp.m4,
+                        structure="PI-D (derivative on measurement)")
+    assert float(control.bandwidth(d.T)) == pytest.approx(6.6, abs=0.05)
+    assert float(control.bandwidth(T)) == pytest.approx(47.1, abs=0.1)
+    assert rig.tracking(d.T, [2.0, 5.0])[0] == pytest.approx([0.46, 0.18], abs=0.01)
+    lagged = rig.closed_loop("lag", 350, 300, 50, inp.m4, lag_tau=0.02)
+    assert rig.sensitivity_peak(lagged.L)[0] == pytest.approx(1.42, abs=0.005)
+    pm = rig.margins(lagged.L, lagged.T).pm_deg
+    assert pm == pytest.approx(56, abs=0.5)
+    assert rig.sensitivity_peak(lagged.L)[0] >= 1 / (2 * np.sin(np.radians(pm) / 2)) - 1e-9
+    # the zeros of T are -1 and -6 (Fig. 4.14's title), not -ki/kp
+    assert np.sort(T.zeros().real) == pytest.approx([-6.0, -1.0], abs=1e-9)
+
+
+def test_m4_pid_step_reports_the_local_maximum_and_Ku_units(inp):
+    """Issue 22: pid_step gave the record lengths as peak times; Ku needs units."""
+    r = rig.closed_loop("source", 350, 300, 50, inp.m4)
+    t, y = rig.first_local_max(r.t, r.y)
+    assert (t, y) == pytest.approx((0.102, 0.9193), abs=5e-4)
+    row = rig.loop_table([r], inp.m4).iloc[0]
+    assert row.first_local_max_time_s == pytest.approx(0.102, abs=5e-4)
+    u = rig.ultimate(inp.m4, 0.02)
+    assert u.Ku * inp.m4.m == pytest.approx(67.1e3, abs=50)  # 610 (N/kg)/m x 110 kg
+    scan = rig.gain_scan(inp.m4, np.array([1.0, 4.0]))
+    assert scan.tracking_error_max.iloc[1] < scan.tracking_error_max.iloc[0]
+    assert scan.M_s_with_lag.iloc[1] > scan.M_s_with_lag.iloc[0]
+
+
 def test_m4_unstable_gains_reported_not_crashing(inp):
     r = rig.closed_loop("bad", 350, 30_000, 50, inp.m4)
     assert not r.stable

@@ -297,6 +297,28 @@ def _m4(c: Computed, out) -> None:
     rise = ex.crossing(hi, grid) - ex.crossing(lo, grid)
     out.check("C-M4-3.rise", "step_info rise time = exact (partial fractions)", rise,
               src.info["RiseTime"], 2 * dt)
+    tl, yl = rig.first_local_max(src.t, src.y)
+    if np.isfinite(tl):
+        te, ye = ex.first_peak(grid)
+        if np.isfinite(te):  # tolerance: the parabola's error, |y''| dt^2
+            curv = abs(float(ex.dy(np.array([te + dt]))[0] - ex.dy(np.array([te]))[0])) / dt
+            out.check("C-M4-3.local_max", "first local maximum of the step record (parabola "
+                      "through 3 samples) = exact (partial fractions)", ye, yl,
+                      1e-9 + curv * dt**2)
+    f_t = np.asarray(p.force_frequencies_Hz, dtype=float)
+    if f_t.size:
+        s_t = 2j * np.pi * f_t
+        nT, dT = np.asarray(T.num[0][0], float), np.asarray(T.den[0][0], float)
+        out.check("C-M4-9.tracking", "|T(j w)| by python-control = the polynomial ratio "
+                  "(max relative difference)", 0.0,
+                  float(np.max(np.abs(rig.tracking(T, f_t)[0]
+                                      / np.abs(np.polyval(nT, s_t) / np.polyval(dT, s_t))
+                                      - 1.0))), 1e-9)
+    Ms, _ = rig.sensitivity_peak(c.m4_L)
+    if np.isfinite(c.m4_margins.pm_deg) and c.m4_margins.pm_deg > 0:
+        bound = 1.0 / (2.0 * np.sin(np.radians(c.m4_margins.pm_deg) / 2.0))
+        out.check("C-M4-9.Ms", "M_s >= 1/(2 sin(PM/2)), |S| at the gain crossover (shortfall)",
+                  0.0, max(0.0, bound - Ms), 1e-9)
     settle = ex.crossing(0, grid, last=True, of_band=p.settle_band)
     out.check("C-M4-3.settling", "step_info settling time = exact", settle,
               src.info["SettlingTime"], 2 * dt)

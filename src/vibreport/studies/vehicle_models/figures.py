@@ -151,10 +151,16 @@ def _bump(c, out):
         axes[0].plot(g.t_s, 1e3 * g.body_m, lw=0.9, label=lab)
         axes[1].plot(g.t_s, g.body_acc_m_s2, lw=0.9, label=lab)
         axes[2].plot(g.t_s, g.tyre_force_N / 1e3, lw=0.9, label=lab)
-        lift = g.tyre_force_N < 0
-        if lift.any():
-            axes[2].fill_between(g.t_s, 0, g.tyre_force_N.min() / 1e3, where=lift, alpha=0.15,
-                                 color=axes[2].lines[-1].get_color())
+        lift = (g.tyre_force_N < 0).to_numpy()
+        if lift.any():  # every lift-off interval as a band over the whole force axis
+            col = axes[2].lines[-1].get_color()
+            t = g.t_s.to_numpy()
+            edges = np.flatnonzero(np.diff(np.concatenate([[0], lift.astype(int), [0]])))
+            for a, b in zip(edges[::2], edges[1::2], strict=True):
+                t0, t1 = t[a], t[min(b, t.size - 1)]
+                width = max(t1 - t0, 0.01)  # at least 10 ms wide, visible at this scale
+                axes[2].axvspan(t0, t0 + width, color=col, alpha=0.35, lw=0)
+                axes[0].axvspan(t0, t0 + width, color=col, alpha=0.2, lw=0)
     axes[2].axhline(0, color="k", lw=1, label="lift-off threshold")
     axes[0].set_ylabel("body (seat for m3) [mm]")
     axes[1].set_ylabel("acceleration [m/s^2]")
@@ -248,11 +254,25 @@ def _m4_step(c, out):
         ax.axvline(r.info["SettlingTime"], color="0.4", ls=":",
                    label=f"settling {r.info['SettlingTime']:.3g} s, rise "
                    f"{r.info['RiseTime']:.3g} s")
+    zeros = np.sort(np.real(np.roots([c.inp.m4.kd, c.inp.m4.kp, c.inp.m4.ki]))) if \
+        c.inp.m4.kd != 0 else np.array([-c.inp.m4.ki / c.inp.m4.kp])
+    slow = max(r.poles, key=lambda z: z.real) if len(r.poles) else np.nan
+    if r.stable:
+        tl, yl = rig_first_local_max(r)
+        if np.isfinite(tl):
+            ax.plot(tl, yl, "o", color="C3", label=f"first local maximum {yl:.3g} at {tl:.3g} s")
     ax.set(xlabel="time t [s]", ylabel="table displacement / reference [-]",
-           title="PID rig, closed-loop step (slow pole near the zero at -ki/kp)")
+           title=f"PID rig, closed-loop step: slowest pole {np.real(slow):.3g}, zeros of T "
+           + ", ".join(f"{z:.3g}" for z in zeros))
     ax.legend(fontsize=8)
     out.figure("m4_step", fig, "Closed-loop step of the source loop (python-control).",
                data=["m4_step_time", "pid_step"])
+
+
+def rig_first_local_max(r):
+    from .rig import first_local_max
+
+    return first_local_max(r.t, r.y)
 
 
 def _m4_zn(c, out):

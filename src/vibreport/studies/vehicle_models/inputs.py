@@ -199,6 +199,10 @@ class M4:
     rise_limits: tuple[float, float]
     settle_band: float
     gain_sets: tuple[GainSet, ...]
+    tracking_band_Hz: tuple[float, float] = (0.5, 5.0)
+    tracking_tolerance: float = 0.05
+    M_s_max: float = 2.0
+    gain_scan_factors: tuple[float, ...] = (0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0)
 
 
 @dataclass(frozen=True)
@@ -492,6 +496,10 @@ def _parse_m4(r: _Reader) -> M4:
     _dt_below(r, f"{p}.metrics_dt", metrics_dt, t_end_long)
     t_end, dt = r.pos(f"{p}.t_end"), r.pos(f"{p}.dt")
     _dt_below(r, f"{p}.dt", dt, t_end)
+    tb = r.array(f"{p}.tracking_band_Hz", lo=0.0, lo_open=True, min_len=2)
+    if len(tb) != 2 or not tb[0] < tb[1]:
+        raise ConfigError(r.path(f"{p}.tracking_band_Hz"), tb.tolist(),
+                          "must be [f_lo, f_hi] with 0 < f_lo < f_hi (Hz)")
     ref = r.num(f"{p}.reference_step")
     if ref == 0:
         raise ConfigError(r.path(f"{p}.reference_step"), ref, "must be non-zero")
@@ -509,7 +517,12 @@ def _parse_m4(r: _Reader) -> M4:
               rise_limits=(float(rise[0]), float(rise[1])),
               settle_band=r.num(f"{p}.metrics.settle_band", lo=0.0, lo_open=True, hi=1.0,
                                 hi_open=True),
-              gain_sets=tuple(gain_sets))
+              gain_sets=tuple(gain_sets), tracking_band_Hz=(float(tb[0]), float(tb[1])),
+              tracking_tolerance=r.num(f"{p}.tracking_tolerance", lo=0.0, lo_open=True,
+                                       hi=1.0, hi_open=True),
+              M_s_max=r.num(f"{p}.M_s_max", lo=1.0, lo_open=True),
+              gain_scan_factors=tuple(float(x) for x in r.array(
+                  f"{p}.gain_scan_factors", lo=0.0, lo_open=True, unique=True)))
 
 
 def _parse_m5(r: _Reader) -> M5:

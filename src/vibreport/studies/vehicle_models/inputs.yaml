@@ -514,6 +514,26 @@
   unit: '-'
   origin: assumed
   note: rise-time limits and settling band (python-control step_info defaults)
+- key: m4_rig.tracking_band_Hz
+  default: [0.5, 5.0]
+  unit: Hz
+  origin: assumed
+  note: test band of the rig, where |T| and the phase are judged
+- key: m4_rig.tracking_tolerance
+  default: 0.05
+  unit: "-"
+  origin: assumed
+  note: largest amplitude error | |T| - 1 | accepted over the test band
+- key: m4_rig.M_s_max
+  default: 2.0
+  unit: "-"
+  origin: assumed
+  note: largest sensitivity peak M_s accepted (loop with the actuator lag)
+- key: m4_rig.gain_scan_factors
+  default: [0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0]
+  unit: "-"
+  origin: assumed
+  note: factors applied to all three source gains in the tracking/M_s scan
 - key: m4_rig.gain_sets
   default:
   - id: unstable_example

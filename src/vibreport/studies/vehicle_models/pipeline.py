@@ -41,6 +41,7 @@ class Computed:
     m4_reaction: rig.ReactionCurve
     m4_ultimate: list[rig.Ultimate]
     m4_force: rig.RamForce
+    m4_scan: pd.DataFrame
     m5_coded: roller.RollerCase
     m5_cases: list[roller.RollerCase]
     m5_plausible: list[roller.RollerCase]
@@ -75,6 +76,7 @@ def compute(inp: Inputs) -> Computed:
                      *[rig.ultimate(inp.m4, float(t))
                        for t in inp.m4.actuator_lag_tau_sensitivity]],
         m4_force=rig.ram_force(inp.m4),
+        m4_scan=rig.gain_scan(inp.m4, np.asarray(inp.m4.gain_scan_factors)),
         m5_coded=roller.source_as_coded(inp.m5), m5_cases=roller.sensitivity(inp.m5),
         m5_plausible=roller.plausible(inp.m5),
         **dict(zip(("comfort", "convergence"), ride.comfort_table(inp), strict=True)),
@@ -102,19 +104,23 @@ def _m4_rows(inp: Inputs) -> list[rig.LoopResult]:
     other = (PlantForm.PHYSICAL if p.plant_form is PlantForm.SOURCE_MASS_NORMALISED
              else PlantForm.SOURCE_MASS_NORMALISED)
     rows = [
-        rig.closed_loop("source", p.kp, p.ki, p.kd, p),
-        rig.closed_loop(f"source gains on the {other} plant", p.kp, p.ki, p.kd, p, form=other),
+        rig.closed_loop("source", p.kp, p.ki, p.kd, p, role="source"),
+        rig.closed_loop(f"source gains on the {other} plant", p.kp, p.ki, p.kd, p, form=other,
+                        role="other_form"),
         rig.closed_loop("source, derivative on measurement", p.kp, p.ki, p.kd, p,
-                        structure="PI-D (derivative on measurement)"),
+                        structure="PI-D (derivative on measurement)", role="d_on_measurement"),
         rig.closed_loop("ZN reaction curve", kp_zn, ki_zn, kd_zn, p,
-                        form=PlantForm.SOURCE_MASS_NORMALISED),
+                        form=PlantForm.SOURCE_MASS_NORMALISED, role="zn_reaction"),
         rig.closed_loop("Cohen-Coon", kp_cc, ki_cc, kd_cc, p,
-                        form=PlantForm.SOURCE_MASS_NORMALISED),
+                        form=PlantForm.SOURCE_MASS_NORMALISED, role="cohen_coon"),
         rig.closed_loop(f"ZN ultimate cycle, lag {p.actuator_lag_tau:g} s", float(zn_u.Kp),
                         float(zn_u.ki), float(zn_u.kd), p, form=PlantForm.SOURCE_MASS_NORMALISED,
-                        lag_tau=p.actuator_lag_tau),
+                        lag_tau=p.actuator_lag_tau, role="zn_ultimate"),
+        rig.closed_loop(f"source, lag {p.actuator_lag_tau:g} s", p.kp, p.ki, p.kd, p,
+                        lag_tau=p.actuator_lag_tau, role="source_lag"),
     ]
-    rows += [rig.closed_loop(g.id, g.kp, g.ki, g.kd, p) for g in p.gain_sets]
+    rows += [rig.closed_loop(g.id, g.kp, g.ki, g.kd, p, role=f"user:{g.id}")
+             for g in p.gain_sets]
     return rows
 
 

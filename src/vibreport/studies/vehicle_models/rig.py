@@ -58,6 +58,9 @@ class LoopResult:
     steady_state: float  # final value theorem (nan if unstable)
     t: np.ndarray
     y: np.ndarray
+    T: object = None  # the closed loop Y/R (python-control)
+    L: object = None  # the loop gain C G (python-control)
+    role: str = ""  # stable id of the row: source, other_form, d_on_measurement, ...
 
 
 METRIC_KEYS = ("RiseTime", "SettlingTime", "Overshoot", "Peak", "PeakTime", "SettlingMin",
@@ -96,7 +99,7 @@ def horizon(T, p: M4) -> np.ndarray:
 
 def closed_loop(name: str, kp: float, ki: float, kd: float, p: M4, *,
                 form: PlantForm | None = None, lag_tau: float | None = None,
-                structure: str = "PID (ideal derivative)") -> LoopResult:
+                structure: str = "PID (ideal derivative)", role: str = "") -> LoopResult:
     G = plant(p, form)
     if lag_tau is not None:
         G = G * lag(lag_tau)
@@ -106,12 +109,14 @@ def closed_loop(name: str, kp: float, ki: float, kd: float, p: M4, *,
         T = control.minreal(control.tf([kp, ki], [1, 0]) * G / den, verbose=False)
     else:
         T = control.feedback(pid(kp, ki, kd) * G, 1)
+    L = pid(kp, ki, kd) * G
     t = horizon(T, p)
     info, ss, y = step_metrics(T, t, p)
     return LoopResult(gains=name, kp=kp, ki=ki, kd=kd,
                       plant=str(form or p.plant_form) + (f" + lag {lag_tau:g} s" if lag_tau else ""),
                       structure=structure, poles=np.sort_complex(T.poles()),
-                      stable=is_stable(T), info=info, steady_state=ss, t=t, y=y)
+                      stable=is_stable(T), info=info, steady_state=ss, t=t, y=y, T=T, L=L,
+                      role=role or name)
 
 
 def source_loop(p: M4):
@@ -265,18 +270,95 @@ def ram_force(p: M4) -> RamForce:
                     else float("nan"), sine=sine)
 
 
-def loop_table(rows: list[LoopResult]) -> pd.DataFrame:
+def first_local_max(t: np.ndarray, y: np.ndarray) -> tuple[float, float]:
+    """(time, value) of the first interior local maximum of a record (nan if none), refined
+    by the parabola through the three samples around it."""
+    if y.size < 3 or not np.all(np.isfinite(y)):
+        return float("nan"), float("nan")
+    d = np.diff(y)
+    idx = np.flatnonzero((d[:-1] > 0) & (d[1:] <= 0))
+    if not idx.size:
+        return float("nan"), float("nan")
+    i = int(idx[0]) + 1
+    y0, y1, y2 = y[i - 1], y[i], y[i + 1]
+    den = y0 - 2 * y1 + y2
+    x = 0.5 * (y0 - y2) / den if den != 0 else 0.0
+    h = t[i + 1] - t[i]
+    return float(t[i] + x * h), float(y1 - 0.25 * (y0 - y2) * x)
+
+
+def sensitivity_peak(L, w_lo: float = 1e-3, w_hi: float = 1e5, n: int = 4001
+                     ) -> tuple[float, float]:
+    """M_s = max |1/(1 + L(jw))| and its frequency (dense grid, refined by bounded search)."""
+    from scipy.optimize import minimize_scalar
+
+    w = np.geomspace(w_lo, w_hi, n)
+    S = 1.0 / np.abs(1.0 + L.frequency_response(w).complex.ravel())
+    i = int(np.argmax(S))
+    lo, hi = w[max(i - 1, 0)], w[min(i + 1, n - 1)]
+    res = minimize_scalar(lambda x: -1.0 / abs(1.0 + complex(control.evalfr(L, 1j * x))),
+                          bounds=(lo, hi), method="bounded", options={"xatol": 1e-10 * hi})
+    return float(max(-res.fun, S[i])), float(res.x)
+
+
+def tracking(T, f_Hz) -> tuple[np.ndarray, np.ndarray]:
+    """|T(j 2 pi f)| and its phase (deg) at the frequencies ``f_Hz``."""
+    fr = T.frequency_response(2 * np.pi * np.asarray(f_Hz, dtype=float)).complex.ravel()
+    return np.abs(fr), np.degrees(np.angle(fr))
+
+
+def band_tracking(T, f_lo: float, f_hi: float, n: int = 400) -> tuple[float, float]:
+    """Worst amplitude error max | |T| - 1 | and worst phase lag (deg) over a test band."""
+    f = np.geomspace(f_lo, f_hi, n)
+    mag, ph = tracking(T, f)
+    return float(np.max(np.abs(mag - 1.0))), float(np.max(-ph))
+
+
+def loop_table(rows: list[LoopResult], p: M4 | None = None) -> pd.DataFrame:
     out = []
     for r in rows:
         i = r.info
-        out.append({"gains": r.gains, "rise_time_s": i["RiseTime"],
-                    "overshoot_pct": i["Overshoot"], "settling_time_s": i["SettlingTime"],
-                    "steady_state": r.steady_state, "kp": r.kp, "ki": r.ki, "kd": r.kd,
-                    "plant": r.plant, "structure": r.structure, "stable": r.stable,
-                    "peak": i["Peak"], "peak_time_s": i["PeakTime"],
-                    "poles": " ".join(_cfmt(z) for z in r.poles),
-                    "record_s": float(r.t[-1])})
+        tl, yl = first_local_max(r.t, r.y) if r.stable else (float("nan"), float("nan"))
+        row = {"gains": r.gains, "rise_time_s": i["RiseTime"],
+               "overshoot_pct": i["Overshoot"], "settling_time_s": i["SettlingTime"],
+               "steady_state": r.steady_state, "kp": r.kp, "ki": r.ki, "kd": r.kd,
+               "plant": r.plant, "structure": r.structure, "stable": r.stable,
+               "first_local_max": yl, "first_local_max_time_s": tl,
+               "max_over_record": i["Peak"], "time_of_max_over_record_s": i["PeakTime"],
+               "poles": " ".join(_cfmt(z) for z in r.poles),
+               "record_s": float(r.t[-1])}
+        if p is not None:
+            stable = r.stable
+            row["bandwidth_rad_s"] = float(control.bandwidth(r.T)) if stable else float("nan")
+            lo, hi = p.tracking_band_Hz
+            err, lagd = band_tracking(r.T, lo, hi) if stable else (float("nan"),) * 2
+            row["tracking_error_max"] = err
+            row["phase_lag_max_deg"] = lagd
+            row["M_s"] = sensitivity_peak(r.L)[0] if stable else float("nan")
+        out.append(row)
     return pd.DataFrame(out)
+
+
+def gain_scan(p: M4, factors: np.ndarray) -> pd.DataFrame:
+    """All three source gains scaled by one factor: tracking over the test band, M_s with and
+    without the actuator lag (the loop a rig engineer would check before raising gains)."""
+    G = plant(p)
+    Gl = G * lag(p.actuator_lag_tau)
+    lo, hi = p.tracking_band_Hz
+    rows = []
+    for k in factors:
+        C = pid(k * p.kp, k * p.ki, k * p.kd)
+        T = control.feedback(C * G, 1)
+        Tl = control.feedback(C * Gl, 1)
+        st, stl = is_stable(T), is_stable(Tl)
+        err, lagd = band_tracking(T, lo, hi) if st else (float("nan"),) * 2
+        errl, lagl = band_tracking(Tl, lo, hi) if stl else (float("nan"),) * 2
+        rows.append({"gain_factor": float(k), "stable": st, "tracking_error_max": err,
+                     "phase_lag_max_deg": lagd, "M_s": sensitivity_peak(C * G)[0] if st
+                     else float("nan"), "stable_with_lag": stl,
+                     "tracking_error_max_with_lag": errl, "phase_lag_max_deg_with_lag": lagl,
+                     "M_s_with_lag": sensitivity_peak(C * Gl)[0] if stl else float("nan")})
+    return pd.DataFrame(rows)
 
 
 def _cfmt(z: complex) -> str:

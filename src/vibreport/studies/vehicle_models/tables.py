@@ -176,8 +176,10 @@ def m4_tables(c: Computed) -> dict[str, pd.DataFrame]:
         idx = thin(int(keep.sum()), 2501)
         steps.append(pd.DataFrame({"gains": r.gains, "t_s": r.t[keep][idx], "y": r.y[keep][idx]}))
     u = c.m4_ultimate
-    zn = pd.DataFrame([{"actuator_lag_s": x.tau, "Ku": x.Ku, "Ku_closed_form": x.Ku_closed_form,
-                        "omega_u_rad_s": x.wu, "Pu_s": x.Pu} for x in u])
+    zn = pd.DataFrame([{"actuator_lag_s": x.tau, "Ku_N_kg_per_m": x.Ku,
+                        "Ku_closed_form_N_kg_per_m": x.Ku_closed_form,
+                        "Ku_force_N_per_m": x.Ku * p.m, "omega_u_rad_s": x.wu, "Pu_s": x.Pu}
+                       for x in u])
     rules = rig.zn_ultimate_rules(u[1].Ku, u[1].Pu)
     rules.insert(0, "plant", f"G with lag {p.actuator_lag_tau:g} s")
     w = np.geomspace(0.1, 1000.0, 1500)
@@ -187,7 +189,13 @@ def m4_tables(c: Computed) -> dict[str, pd.DataFrame]:
     f = c.m4_force
     idx = np.union1d(thin(f.t.size, 2501), np.arange(min(50, f.t.size)))  # keep the kick
     force = pd.DataFrame({"t_s": f.t[idx], "ram_force_N": f.F[idx]})
-    return {"pid_step": rig.loop_table(c.m4_rows), "m4_step_time": pd.concat(steps),
+    mag, ph = rig.tracking(c.m4_T, p.force_frequencies_Hz)
+    track = pd.DataFrame({"frequency_Hz": p.force_frequencies_Hz, "T_magnitude": mag,
+                          "amplitude_error": mag - 1.0, "T_phase_deg": ph,
+                          "in_test_band": (p.force_frequencies_Hz >= p.tracking_band_Hz[0])
+                          & (p.force_frequencies_Hz <= p.tracking_band_Hz[1])})
+    return {"pid_step": rig.loop_table(c.m4_rows, p), "m4_tracking": track,
+            "m4_gain_scan": c.m4_scan, "m4_step_time": pd.concat(steps),
             "m4_ultimate": zn, "m4_zn_rules": rules, "m4_loop_bode": bode,
             "m4_force_time": force, "m4_force_sine": f.sine}
 
@@ -235,7 +243,8 @@ def write_all(c: Computed, out) -> None:
                                     "f_T_N": m2c.f_T, "T_undamped": m2c.T_undamped}]),
               "M2c forced example (undamped, f0 inferred)")
     for name, df in m4_tables(c).items():
-        show = name in ("pid_step", "m4_ultimate", "m4_zn_rules", "m4_force_sine")
+        show = name in ("pid_step", "m4_ultimate", "m4_zn_rules", "m4_force_sine",
+                        "m4_tracking", "m4_gain_scan")
         out.table(name, df, _M4_CAPTIONS[name], show=show)
     out.table("m5_cases", roller.case_table([c.m5_coded, *c.m5_cases, *c.m5_plausible]),
               "M5 roller mechanism: as coded, corrected (pulley-diameter sensitivity), "
@@ -271,9 +280,16 @@ def write_all(c: Computed, out) -> None:
 
 _M4_CAPTIONS = {
     "pid_step": "Closed-loop step metrics (python-control step_info; final value by the "
-                "final-value theorem; NaN = unstable loop)",
+                "final-value theorem; NaN = unstable loop); first_local_max: the first local "
+                "maximum of the step; tracking over the test band and the sensitivity peak "
+                "M_s",
+    "m4_tracking": "Source loop: closed-loop |T(j w)| and phase at the listed frequencies (a "
+                   "rig must reproduce the commanded motion)",
+    "m4_gain_scan": "All three source gains scaled by one factor: worst tracking error and "
+                    "phase lag over the test band, and M_s, without and with the actuator lag",
     "m4_step_time": "Closed-loop step responses",
-    "m4_ultimate": "Ultimate gain and period (none without an actuator lag)",
+    "m4_ultimate": "Ultimate gain (in the mass-normalised loop's (N/kg)/m, and times m in "
+                   "N/m) and period (none without an actuator lag)",
     "m4_zn_rules": "Ziegler-Nichols ultimate-cycle gains on the plant with the actuator lag",
     "m4_loop_bode": "Open-loop L = C G of the source loop",
     "m4_force_time": "Ram force for the stroke step (derivative filter N)",
