@@ -226,6 +226,7 @@ vehicle_models:
       speeds_km_h: [10, 30, 50]    # km/h
       t_end: 3.0                   # s, record length after the bump starts
       dt: 0.001                    # s, output step
+      tyre_damping_sensitivity: 50.0  # N s/m added to c1: the lift-off margin's sensitivity
     g: 9.81                        # m/s^2
     random:                        # ISO 8608 random road (extension, assumed)
       classes: [A, B, C, D]        # A/B "good road", C/D "not so good" (source Q2 v, Q3 v)

@@ -579,6 +579,7 @@ properties:
             type: object
             additionalProperties: false
             required:
+            - tyre_damping_sensitivity
             - shape
             - height
             - length
@@ -609,6 +610,9 @@ properties:
               dt:
                 type: number
                 description: output step of the bump responses [s; assumed]
+              tyre_damping_sensitivity:
+                type: number
+                description: tyre damping added to c1 for the sensitivity of the lift-off margin [N s/m; assumed]
           g:
             type: number
             description: standard gravity, for the static tyre load [m/s^2; assumed]

@@ -195,6 +195,26 @@ def test_m2b_bump_and_lift_off(inp):  # C-M2b-7
 # --------------------------------------------------------------------------- M2c, M3
 
 
+def test_lift_off_is_a_margin_with_sensitivity(inp):
+    """Issue 22: at 30 km/h the minimum contact force is -62 N (1.1 % of 5494 N) for 5.6 ms;
+    50 N s/m of tyre damping gives +16 N; the last peak before lift-off is 7.19 m/s^2, the
+    8.12 quoted comes after it (0.119 s against lift-off at 0.099 s)."""
+    ch = chains.quarter_car(inp.m2b)
+    b = chains.bump_response(ch, inp.road.bump, 30.0, inp.road.g)
+    assert b.min_contact_force == pytest.approx(-62, abs=3)
+    assert b.min_contact_force / b.static_load == pytest.approx(-0.011, abs=0.001)
+    assert b.lift_off_duration == pytest.approx(5.6e-3, abs=0.3e-3)
+    assert b.t_lift_off == pytest.approx(0.099, abs=1.5e-3)
+    assert b.peak_acc_before_lift_off == pytest.approx(7.19, abs=0.02)
+    assert b.peak_body_acc == pytest.approx(8.12, abs=0.02)
+    assert b.t_peak_acc == pytest.approx(0.119, abs=1.5e-3)
+    bs = chains.bump_response(chains.with_tyre_damping(ch, 50.0), inp.road.bump, 30.0,
+                              inp.road.g)
+    assert bs.min_contact_force == pytest.approx(16, abs=3) and not bs.lift_off
+    t = np.linspace(0, 1, 1001)
+    assert chains.negative_time(t, np.sin(2 * np.pi * t)) == pytest.approx(0.5, abs=1e-6)
+
+
 def test_m2c(inp):  # C-M2c-1
     x = body.forced_example(inp.m2c)
     assert x.dyn_stiffness == pytest.approx(1.572536e7, rel=1e-7)

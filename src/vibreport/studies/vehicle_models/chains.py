@@ -253,6 +253,10 @@ class BumpResult:
     lift_off: bool
     t_lift_off: float  # first time of F_t < 0 (nan without lift-off)
     history: dict
+    min_contact_force: float = float("nan")  # static + dynamic, N
+    lift_off_duration: float = 0.0  # total time with F_t < 0, s
+    peak_acc_before_lift_off: float = float("nan")  # max |body acc| before lift-off
+    t_peak_acc: float = float("nan")  # time of the overall peak body acceleration
 
 
 def bump_response(ch: Chain, b: Bump, v_kmh: float, g: float, *, method: str = "modal"
@@ -265,12 +269,45 @@ def bump_response(ch: Chain, b: Bump, v_kmh: float, g: float, *, method: str = "
     travel = h["x"][ch.travel[0]] - h["x"][ch.travel[1]]
     F = h["tyre_force_dyn"]
     lift = F + static < 0
-    return BumpResult(speed_km_h=v_kmh, peak_body_acc=float(np.max(np.abs(h["a"][ch.body_dof]))),
+    acc = np.abs(h["a"][ch.body_dof])
+    i_lift = int(np.argmax(lift)) if lift.any() else t.size
+    return BumpResult(speed_km_h=v_kmh, peak_body_acc=float(np.max(acc)),
                       max_travel=float(np.max(np.abs(travel))),
                       min_tyre_force_dyn=float(F.min()), static_load=static,
                       lift_off=bool(lift.any()),
-                      t_lift_off=float(t[np.argmax(lift)]) if lift.any() else float("nan"),
-                      history={**h, "travel": travel})
+                      t_lift_off=float(t[i_lift]) if lift.any() else float("nan"),
+                      history={**h, "travel": travel},
+                      min_contact_force=float(F.min() + static),
+                      lift_off_duration=negative_time(t, F + static),
+                      peak_acc_before_lift_off=float(np.max(acc[:max(i_lift, 1)])),
+                      t_peak_acc=float(t[int(np.argmax(acc))]))
+
+
+def negative_time(t: np.ndarray, F: np.ndarray) -> float:
+    """Total time with ``F < 0``, crossings by linear interpolation between samples."""
+    neg = F < 0
+    if not neg.any():
+        return 0.0
+    total = 0.0
+    for i in range(t.size - 1):
+        a, b = F[i], F[i + 1]
+        h = t[i + 1] - t[i]
+        if a < 0 and b < 0:
+            total += h
+        elif (a < 0) != (b < 0):
+            x = a / (a - b)  # crossing at t_i + x h
+            total += x * h if a < 0 else (1 - x) * h
+    return float(total)
+
+
+def with_tyre_damping(ch: Chain, dc: float) -> Chain:
+    """The same chain with ``dc`` more tyre damping (the lift-off sensitivity)."""
+    dof, k, c = ch.tyre
+    C = ch.C.copy()
+    C[dof, dof] += dc
+    Cr = ch.Cr.copy()
+    Cr[dof, 0] += dc
+    return replace(ch, C=C, Cr=Cr, tyre=(dof, k, c + dc))
 
 
 # --------------------------------------------------------------------------- M2a closed forms

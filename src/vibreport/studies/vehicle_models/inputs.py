@@ -65,6 +65,7 @@ class Bump:
     speeds_km_h: np.ndarray
     t_end: float
     dt: float
+    tyre_damping_sensitivity: float = 50.0  #: N s/m added to c1 for the lift-off sensitivity
 
 
 @dataclass(frozen=True)
@@ -391,7 +392,8 @@ def _parse_road(r: _Reader) -> Road:
     r.choice(f"{b}.shape", ("one_minus_cosine",))
     bump = Bump(height=r.pos(f"{b}.height"), length=r.pos(f"{b}.length"),
                 speeds_km_h=r.array(f"{b}.speeds_km_h", lo=0.0, lo_open=True, unique=True),
-                t_end=r.pos(f"{b}.t_end"), dt=r.pos(f"{b}.dt"))
+                t_end=r.pos(f"{b}.t_end"), dt=r.pos(f"{b}.dt"),
+                tyre_damping_sensitivity=r.pos(f"{b}.tyre_damping_sensitivity"))
     _dt_below(r, f"{b}.dt", bump.dt, bump.t_end)
     q = "road.random"
     classes = r.raw(f"{q}.classes")
@@ -574,7 +576,7 @@ def cost_estimates(inp: Inputs) -> dict[str, list[Cost]]:
         Cost("m1_sdof.free_vibration.n_points", m1.free_n_points, len(m1.free_zetas)),
         Cost("road.sine.time_history_dt", rd.sine.time_history_dt,
              2 * n_hist * rd.sine.time_history_t_end, inverse=True),  # m2b ODE + lsim
-        Cost("road.bump.dt", rd.bump.dt, 3 * n_bump * rd.bump.t_end, inverse=True),
+        Cost("road.bump.dt", rd.bump.dt, 5 * n_bump * rd.bump.t_end, inverse=True),
         Cost("m4_rig.metrics_dt", m4.metrics_dt, n_m4_rows * m4.t_end_long, inverse=True),
         Cost("m4_rig.long_n_points", m4.long_n_points, n_m4_rows),
         Cost("m5_roller.step_n_points", m5.step_n_points, 2 + 2 * len(m5.d_sensitivity)),

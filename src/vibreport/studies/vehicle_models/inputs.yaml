@@ -85,6 +85,11 @@
   unit: s
   origin: assumed
   note: output step of the bump responses
+- key: road.bump.tyre_damping_sensitivity
+  default: 50.0
+  unit: N s/m
+  origin: assumed
+  note: tyre damping added to c1 for the sensitivity of the lift-off margin
 - key: road.g
   default: 9.81
   unit: m/s^2

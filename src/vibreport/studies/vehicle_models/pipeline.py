@@ -32,6 +32,7 @@ class Computed:
     m3_modes: dict[float, chains.Modes]
     m3_peaks: dict[float, tuple[float, float]]
     bumps: dict[str, list[chains.BumpResult]]
+    bumps_sens: dict[str, list[chains.BumpResult]]  # with more tyre damping
     sine_hist: dict[float, dict]
     m4_G: Any
     m4_L: Any
@@ -59,6 +60,10 @@ def compute(inp: Inputs) -> Computed:
     bump_models = {"m2b": m2b, "m3": m3[float(inp.m3.k2_cases[0])]}
     bumps = {n: [chains.bump_response(ch, inp.road.bump, v, inp.road.g)
                  for v in inp.road.bump.speeds_km_h] for n, ch in bump_models.items()}
+    dc = inp.road.bump.tyre_damping_sensitivity
+    bumps_sens = {n: [chains.bump_response(chains.with_tyre_damping(ch, dc), inp.road.bump, v,
+                                           inp.road.g) for v in inp.road.bump.speeds_km_h]
+                  for n, ch in bump_models.items()}
     sine_hist = {float(v): sine_history(inp, m2b, float(v))
                  for v in inp.road.sine.time_history_speeds_km_h}
     G, _, L, T = rig.source_loop(inp.m4)
@@ -69,7 +74,7 @@ def compute(inp: Inputs) -> Computed:
         m2b_peak=chains.peak_gain(m2b, 1, 0.1, 1000.0),
         m3=m3, m3_modes={k: chains.modes(ch) for k, ch in m3.items()},
         m3_peaks={k: chains.peak_gain(ch, 2, 0.1, 1000.0) for k, ch in m3.items()},
-        bumps=bumps, sine_hist=sine_hist, m4_G=G, m4_L=L, m4_T=T,
+        bumps=bumps, bumps_sens=bumps_sens, sine_hist=sine_hist, m4_G=G, m4_L=L, m4_T=T,
         m4_margins=rig.margins(L, T), m4_rows=_m4_rows(inp),
         m4_reaction=rig.reaction_curve(rig.plant(inp.m4, PlantForm.SOURCE_MASS_NORMALISED)),
         m4_ultimate=[rig.ultimate(inp.m4, None), rig.ultimate(inp.m4, inp.m4.actuator_lag_tau),

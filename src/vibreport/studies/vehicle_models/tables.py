@@ -103,6 +103,28 @@ def bump_table(c: Computed) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def bump_margin_table(c: Computed) -> pd.DataFrame:
+    """Lift-off as a margin: min contact force, duration, sensitivity to tyre damping."""
+    dc = c.inp.road.bump.tyre_damping_sensitivity
+    rows = []
+    for model, res in c.bumps.items():
+        for b, bs in zip(res, c.bumps_sens[model], strict=True):
+            rows.append({"model": model, "speed_km_h": b.speed_km_h,
+                         "static_load_N": b.static_load,
+                         "min_contact_force_N": b.min_contact_force,
+                         "margin_of_static": b.min_contact_force / b.static_load,
+                         "lift_off": b.lift_off, "t_lift_off_s": b.t_lift_off,
+                         "lift_off_duration_s": b.lift_off_duration,
+                         "peak_body_acc_m_s2": b.peak_body_acc, "t_peak_acc_s": b.t_peak_acc,
+                         "peak_acc_before_lift_off_m_s2": b.peak_acc_before_lift_off,
+                         "extra_tyre_damping_N_s_m": dc,
+                         "min_contact_force_with_extra_damping_N": bs.min_contact_force,
+                         "lift_off_with_extra_damping": bs.lift_off,
+                         "dFmin_dc1_N_per_N_s_m": (bs.min_contact_force - b.min_contact_force)
+                         / dc})
+    return pd.DataFrame(rows)
+
+
 #: the bump histories at every step while the wheel crosses the bump and for this long
 #: after it (s), every ``BUMP_TAIL_STRIDE``-th step later (the free decay: a 4 ms step
 #: still gives about 20 samples per wheel-hop period)
@@ -235,6 +257,9 @@ def write_all(c: Computed, out) -> None:
     out.table("m2b_source_sweep", sweep_table(c),
               "The source's sweep '0.5 to 0.75 in steps of 0.05' read as input frequency")
     out.table("bump", bump_table(c), "1 - cos bump: peaks, tyre force, lift-off, W_k peak and VDV")
+    out.table("bump_margin", bump_margin_table(c), "Lift-off as a margin: minimum contact "
+              "force (static + dynamic) against the static load, time off the road, the peak "
+              "acceleration before lift-off, and the change with a little tyre damping")
     out.table("bump_time", bump_time_table(c), "Bump time histories (every step until 0.3 s after "
               "the bump, every 4th later)", show=False)
     m2c = c.m2c
