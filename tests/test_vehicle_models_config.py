@@ -157,3 +157,18 @@ def test_unstable_or_physical_rig_runs_through(cfg, tmp_path, change):
         assert "not_applicable" in set(comp.status)
     else:  # no printed value depends on the plant form (the coefficients are c/m, k/m)
         assert "not_applicable" not in set(comp.status)
+
+
+def test_audit_counts_only_printed_numbers(repo):
+    """Issue 22: inputs echoed back are kind input, back-solved ones circular; the unchecked
+    statements are not labelled not_reproducible; q3.eigen_value shows no arbitrary value."""
+    from vibreport.study import load_printed
+
+    printed = {e["id"]: e for e in load_printed("vehicle_models")}
+    for pid in ("q1.road_amplitude", "q1.speed_limit", "q1.k_c", "q2.forced_inputs",
+                "q2.sweep", "q3.table", "q4.gains", "q4.time_grid", "q5.inputs"):
+        assert printed[pid]["kind"] == "input", pid
+    for pid in ("q1.rate_constant", "q2.eigen_value", "q2.f_T"):
+        assert printed[pid]["kind"] == "circular", pid
+    assert "0.0248 N" in printed["q2.x"]["note"]
+    assert "10 s" not in printed["q4.zn_used"]["note"]  # computed from the inputs instead

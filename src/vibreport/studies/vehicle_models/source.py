@@ -29,7 +29,7 @@ def compare_all(c: Computed, out) -> None:
     out.compare("q1.k_c", [src.k, src.c])
     out.compare("q1.damp", [c.m1["source"].wn, c.m1["source"].zeta])
     out.compare("q1.damped_free_formula", NAN, status="source_error")
-    out.compare("q1.fourth_power_law", NAN, status="not_reproducible")
+    out.compare("q1.fourth_power_law", NAN, status="not_applicable")
     # Q2
     out.compare("q2.eigen_value", c.m2b_cf.source_det,
                 note=f"Our det(K - w^2 M) at the natural frequencies, relative to k1 k2: "
@@ -45,7 +45,9 @@ def compare_all(c: Computed, out) -> None:
     k2 = list(m3.k2_cases) + [np.nan] * max(0, 3 - len(m3.k2_cases))
     table = [m3.k1 / 1e3, m3.m1, *(x / 1e3 for x in k2[:3]), m3.c1 / 1e3, m3.m3, m3.k3 / 1e3]
     out.compare("q3.table", table)
-    out.compare("q3.eigen_value", -(m3.k1**2), status="not_reproducible")
+    out.compare("q3.eigen_value", NAN, status="not_reproducible",
+                note=f"With the inputs used: -k1^2 = {-(m3.k1**2):.5g}, -k3^2 = "
+                     f"{-(m3.k3**2):.5g}.")
     out.compare("q3.typo_m1", NAN, status="source_error")
     # Q4
     p = inp.m4
@@ -57,7 +59,14 @@ def compare_all(c: Computed, out) -> None:
     rules = rig.zn_ultimate_rules(1.0, 1.0)
     out.compare("q4.zn_rules", [rules.Kp[0], rules.Kp[1], 1.0 / rules.Ti_s[1], rules.Kp[2],
                                 rules.Ti_s[2], 1.0 / rules.Td_s[2]])
-    out.compare("q4.zn_used", NAN, status="source_error")
+    rc = c.m4_reaction
+    zn = next(r for r in c.m4_rows if r.role == "zn_reaction")
+    out.compare("q4.zn_used", NAN, status="source_error",
+                note=f"With the inputs used: s^2 + {p.c / p.m:.4g} s + ({p.k / p.m:.4g} + K) is "
+                     f"Hurwitz for every K > {-p.k / p.m:.4g}. The reaction-curve method "
+                     f"(L = {rc.L:.4g} s, T = {rc.T:.4g} s) gives kp = {zn.kp:.4g}, ki = "
+                     f"{zn.ki:.4g}, kd = {zn.kd:.3g} ({zn.info['Overshoot']:.3g} % overshoot), "
+                     "not the source's gains.")
     # Q5
     m5 = inp.m5
     out.compare("q5.inputs", [m5.m1, m5.m2, m5.k1, m5.k2, m5.c1, m5.c2, m5.J0])
@@ -68,7 +77,7 @@ def compare_all(c: Computed, out) -> None:
     out.compare("q5.Wn", corr.wn, status="source_error",
                 note=f"Computed value = the corrected w_n for d = {corr.d:g} m; the code's "
                      f"formula gives {c.m5_coded.wn:.6g} rad/s (m5_cases.csv).")
-    out.compare("q5.pendulum", NAN, status="not_reproducible")
+    out.compare("q5.pendulum", NAN, status="not_applicable")
 
 
 def _det_note(c: Computed) -> str:
