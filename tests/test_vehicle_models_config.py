@@ -164,7 +164,7 @@ def test_audit_counts_only_printed_numbers(repo):
     statements are not labelled not_reproducible; q3.eigen_value shows no arbitrary value."""
     from vibreport.study import load_printed
 
-    printed = {e["id"]: e for e in load_printed("vehicle_models")}
+    printed = load_printed("vehicle_models")
     for pid in ("q1.road_amplitude", "q1.speed_limit", "q1.k_c", "q2.forced_inputs",
                 "q2.sweep", "q3.table", "q4.gains", "q4.time_grid", "q5.inputs"):
         assert printed[pid]["kind"] == "input", pid
