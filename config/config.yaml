@@ -237,6 +237,7 @@ vehicle_models:
       spatial_band_cyc_m: [0.011, 2.83]  # cycle/m, ISO 8608's spatial range (band clipped to v n)
       tyre_contact_length: 0.2     # m, tyre envelopment: road averaged over the contact patch
       convergence_rel_tol: 0.02    # a value is converged if widening either limit by 2 changes it less
+      travel_limit_m: 0.08         # m, suspension travel to the bump stop (assumed)
       waviness: 2.0                # ISO 8608 w
       n_psd_points: 800            # frequencies of the PSD figures
       realisation:                 # time-domain cross-check (random-phase sinusoids)
@@ -287,6 +288,9 @@ vehicle_models:
       values: [0.5, 0.55, 0.6, 0.65, 0.7, 0.75]
       quantity: input_frequency
       unit: Hz                     # Hz | rad/s (assumed)
+    carpet:                        # ride/handling carpet (class and speed of payload), assumed
+      k2_factors: [0.5, 0.7, 1.0, 1.4, 2.0]  # x k2
+      c2_factors: [0.5, 0.7, 1.0, 1.4, 2.0]  # x c2
   m2c_forced_example:              # source Q2 v
     k: 50000.0                     # N/m ("50k")
     m: 1000.0                      # kg
@@ -326,6 +330,7 @@ vehicle_models:
     tracking_band_Hz: [0.5, 5.0]   # Hz, assumed test band of the rig (tracking |T|, phase)
     tracking_tolerance: 0.05       # assumed: largest | |T| - 1 | accepted over the test band
     M_s_max: 2.0                   # assumed: largest sensitivity peak accepted (with the lag)
+    overshoot_limit_pct: 10.0      # assumed: largest step overshoot a rig accepts, %
     gain_scan_factors: [0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0]  # x all three gains
     gain_sets:                     # extra gain rows of pid_step.csv (assumed); this one is unstable
       - {id: unstable_example, kp: 350.0, ki: 30000.0, kd: 50.0}

@@ -628,6 +628,7 @@ properties:
             - spatial_band_cyc_m
             - tyre_contact_length
             - convergence_rel_tol
+            - travel_limit_m
             - waviness
             - n_psd_points
             - realisation
@@ -677,6 +678,9 @@ properties:
               tyre_contact_length:
                 type: number
                 description: tyre envelopment, the road averaged over a contact patch of this length (0 = point contact) [m; assumed]
+              travel_limit_m:
+                type: number
+                description: suspension travel to the bump stop, for the probability of reaching it [m; assumed]
               convergence_rel_tol:
                 type: number
                 description: a ride value is converged if halving the lower or doubling the upper band limit changes it by less [-; assumed]
@@ -916,6 +920,7 @@ properties:
         type: object
         additionalProperties: false
         required:
+        - carpet
         - m1
         - m2
         - k1
@@ -946,6 +951,23 @@ properties:
           k3:
             type: number
             description: k3 of the source's undamped X1/F1; 0 for a quarter car [N/m; source]
+          carpet:
+            type: object
+            additionalProperties: false
+            required: [k2_factors, c2_factors]
+            properties:
+              k2_factors:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+                description: factors on k2 of the ride/handling carpet [-; assumed]
+              c2_factors:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+                description: factors on c2 of the ride/handling carpet [-; assumed]
           source_sweep:
             type: object
             additionalProperties: false
@@ -1047,6 +1069,7 @@ properties:
         - tracking_band_Hz
         - tracking_tolerance
         - M_s_max
+        - overshoot_limit_pct
         - gain_scan_factors
         - m
         - k
@@ -1162,6 +1185,9 @@ properties:
           M_s_max:
             type: number
             description: largest sensitivity peak M_s accepted (loop with the actuator lag) [-; assumed]
+          overshoot_limit_pct:
+            type: number
+            description: largest step overshoot a rig accepts [%; assumed]
           gain_scan_factors:
             type: array
             minItems: 1

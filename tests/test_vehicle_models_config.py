@@ -156,7 +156,7 @@ def test_unstable_or_physical_rig_runs_through(cfg, tmp_path, change):
     if "ki" in change:  # the printed gains depend on ki
         assert "not_applicable" in set(comp.status)
     else:  # no printed value depends on the plant form (the coefficients are c/m, k/m)
-        assert "not_applicable" not in set(comp.status)
+        assert "not_applicable" not in set(comp[comp.kind != "statement"].status)
 
 
 def test_audit_counts_only_printed_numbers(repo):
@@ -172,3 +172,54 @@ def test_audit_counts_only_printed_numbers(repo):
         assert printed[pid]["kind"] == "circular", pid
     assert "0.0248 N" in printed["q2.x"]["note"]
     assert "10 s" not in printed["q4.zn_used"]["note"]  # computed from the inputs instead
+
+
+def _build_and_render(repo, tmp_path, edits):
+    """Run the quick build with ``edits`` (dotted keys), render the page; return (out, prose)."""
+    from vibreport.config import load_config
+    from vibreport.report import study_context
+
+    cfg = load_config(repo / "config" / "config.yaml",
+                      repo / "config" / "quick.yaml")["vehicle_models"]
+    for k, v in edits.items():
+        set_path(cfg, k, v)
+    out = tmp_path / "vehicle_models"
+    run_study("vehicle_models", cfg, out, quick=[], save_figures=False)
+    ctx = study_context("vehicle_models", 4, tmp_path, repo / "templates")
+    return out, " ".join(ctx["prose"]["md"].values())
+
+
+@pytest.mark.slow
+def test_physical_plant_form_builds_and_renders(repo, tmp_path):
+    """Issue 19: plant_form: physical failed the report with an UndefinedError."""
+    out, md = _build_and_render(repo, tmp_path, {"m4_rig.plant_form": "physical"})
+    assert pd.read_csv(out / "checks.csv").passed.astype(str).eq("True").all()
+    assert "110 s^2 + 1100 s + 5500" in md  # the physical plant, rendered from the inputs
+    assert "source_mass_normalised plant" in md  # the other form's row is named by its form
+
+
+@pytest.mark.slow
+def test_edited_rig_is_what_the_page_says(repo, tmp_path):
+    """Issue 19: m = 130, k = 6500 built but the page kept 1/(s^2 + 10 s + 50), 5.5 kN/m and
+    the q4.zn_used note kept c/m = 10 (it is 8.46)."""
+    out, md = _build_and_render(repo, tmp_path, {"m4_rig.m": 130.0, "m4_rig.k": 6500.0})
+    assert "s^2 + 8.46154 s + 50" in md
+    assert "s^2 + 10 s + 50" not in md
+    assert "k = 6.5 kN per metre" in md and "k = 5.5 kN" not in md
+    comp = pd.read_csv(out / "source_comparison.csv", keep_default_na=False)
+    note = comp.loc[comp.id == "q4.zn_used", "note"].iloc[0]
+    assert "8.462 s" in note and "10 s" not in note
+    assert pd.read_csv(out / "checks.csv").passed.astype(str).eq("True").all()
+
+
+def test_template_holds_no_verdict_or_input_value(repo):
+    """Every verdict and input value of the page comes from a claim or from the results."""
+    import re
+
+    text = (repo / "templates" / "studies" / "vehicle_models.md.j2").read_text()
+    bare = re.sub(r"\{\{.*?\}\}|\{%.*?%\}", "", text, flags=re.S)
+    for literal in ("5.5 kN", "10s + 50", "10 s + 50", "25 t", "1.58e-9", "0.5–80", "7.946",
+                    "−3.0976e10", "6 m", "5 cm", "10 mm", "worse", "better", "km/h the wheel lifts",
+                    "not uncomfortable", "fairly uncomfortable", "harmful", "robust",
+                    "reproduced exactly", "45–50 %", "2.5 kN", "0.02 kN"):
+        assert literal not in bare, literal

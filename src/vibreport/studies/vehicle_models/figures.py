@@ -21,7 +21,7 @@ def _read(out, name: str) -> pd.DataFrame:
 def draw_all(c: Computed, out) -> None:
     for fn in (_m1_step, _m1_bode, _m1_free, _m1_ratio, _road_sweep, _m2b_sine, _bump,
                _m2b_frf, _m2b_modes, _m2a_modes, _m3_modes, _m4_step, _m4_zn, _m4_force,
-               _m4_bode, _m5, _ride, _payload, _wheelbase):
+               _m4_bode, _m5, _ride, _carpet, _payload, _wheelbase):
         fn(c, out)
 
 
@@ -116,10 +116,16 @@ def _road_sweep(c, out):
     g = df[df.model == "m2b"]
     a1.plot(g.speed_km_h, 1e3 * g.travel_amplitude_m, "s--", ms=3, label="m2b travel")
     a1.plot(g.speed_km_h, 1e3 * g.tyre_deflection_m, "^--", ms=3, label="m2b tyre deflection")
+    rate = 2 * np.pi / (3.6 * c.inp.road.sine.wavelength)
     for x in (c.m1["source"],):
-        a1.axvline(x.wn / (2 * np.pi / (3.6 * c.inp.road.sine.wavelength)), color="0.5", ls=":",
-                   label="M1 source resonance speed")
-    a1.set(xlabel="speed [km/h]", ylabel="amplitude [mm]", title="road sine 10 mm, 6 m")
+        from .body import transmissibility_peak
+
+        r_pk = 1.0 if x.zeta == 0 else transmissibility_peak(x.zeta)[0]
+        a1.axvline(x.wn / rate, color="0.5", ls=":", label="M1 source: w_n speed")
+        a1.axvline(r_pk * x.wn / rate, color="0.3", ls="--", label="M1 source: |Z/Y| peak speed")
+    a1.set(xlabel="speed [km/h]", ylabel="amplitude [mm]",
+           title=f"road sine {1e3 * c.inp.road.sine.amplitude:g} mm, "
+           f"{c.inp.road.sine.wavelength:g} m")
     a2.set(xlabel="speed [km/h]", ylabel="body acceleration amplitude [m/s^2]")
     a1.legend(fontsize=7)
     a2.legend(fontsize=7)
@@ -346,15 +352,55 @@ def _ride(c, out):
     for ax, (model, g) in zip(axes, df.groupby("model", sort=False), strict=False):
         for cls, gg in g.groupby("road_class"):
             ax.plot(gg.speed_km_h, gg.a_w_m_s2, "o-", label=f"class {cls}")
-        for name, lo, _ in iso2631.COMFORT_BANDS[1:]:
-            ax.axhline(lo, color="0.7", lw=0.7)
-            ax.text(ax.get_xlim()[0] if False else g.speed_km_h.min(), lo, name, fontsize=6,
-                    va="bottom")
+        for i, (name, lo, hi) in enumerate(iso2631.COMFORT_BANDS):
+            top = hi if np.isfinite(hi) else 4 * lo
+            # Annex C's ranges overlap and are indicative: shaded, no hard limits
+            ax.axhspan(max(lo, 1e-3), top, xmin=0.9 - 0.08 * (i % 2), xmax=1.0 - 0.08 * (i % 2),
+                       color=f"C{i}", alpha=0.25, lw=0)
+            ax.text(g.speed_km_h.max(), np.sqrt(max(lo, 1e-2) * top), name, fontsize=6,
+                    ha="right", va="center", color="0.3")
+        if model == "m2a":
+            for cls, gg in g.groupby("road_class"):
+                ax.plot(gg.speed_km_h, gg.seat_a_v_m_s2, "s--", ms=3, color="0.4", lw=0.7,
+                        label="seat a_v" if cls == g.road_class.iloc[0] else None)
         ax.set(xlabel="speed [km/h]", title=f"{model}: {g.location.iloc[0]}", yscale="log")
     axes[0].set_ylabel("W_k weighted r.m.s. a_w [m/s^2]")
     axes[0].legend(fontsize=7)
     out.figure("ride_comfort", fig, "ISO 2631-1 weighted r.m.s. acceleration on ISO 8608 "
-               "roads, with the Annex C comfort thresholds.", data=["ride_comfort"])
+               "roads (assumed inputs), with Annex C's overlapping, indicative reaction ranges "
+               "shaded at the right (meant for public transport); M2a also at the seat point "
+               "(a_v of W_k vertical and W_d fore-aft).", data=["ride_comfort"])
+
+
+def _carpet(c, out):
+    df = _read(out, "m2b_carpet")
+    if df.empty:
+        return
+    k = np.sort(df.k2_N_m.unique())
+    cc = np.sort(df.c2_N_s_m.unique())
+    fig, axes = new_figure(1, 3, figsize=(13, 4))
+    lim = c.inp.road.random.travel_limit_m
+    for ax, col, lab in zip(axes, ("a_w_m_s2", "travel_rms_m", "dyn_load_ratio"),
+                            ("a_w [m/s^2]", "travel r.m.s. [mm]", "sigma_F / F_static [-]"),
+                            strict=True):
+        Z = df.pivot(index="c2_N_s_m", columns="k2_N_m", values=col).loc[cc, k].to_numpy()
+        if col == "travel_rms_m":
+            Z = 1e3 * Z
+        if k.size > 1 and cc.size > 1:
+            cs = ax.contourf(k / 1e3, cc, Z, levels=12, cmap="viridis")
+            fig.colorbar(cs, ax=ax, label=lab)
+            T = df.pivot(index="c2_N_s_m", columns="k2_N_m", values="travel_rms_m").loc[
+                cc, k].to_numpy()
+            if np.nanmin(3 * T) < lim < np.nanmax(3 * T):
+                ax.contour(k / 1e3, cc, 3 * T, levels=[lim], colors="w", linestyles="--")
+        else:
+            ax.plot(k / 1e3 if k.size > 1 else cc, Z.ravel(), "o-")
+        ax.plot(c.inp.m2b.k2 / 1e3, c.inp.m2b.c2, "r*", ms=10, label="inputs used")
+        ax.set(xlabel="suspension stiffness k2 [kN/m]", ylabel="damping c2 [N s/m]", title=lab)
+    axes[0].legend(fontsize=7)
+    out.figure("m2b_carpet", fig, "M2b ride/handling carpet with assumed inputs: a_w, "
+               "suspension travel and relative dynamic tyre load over k2 and c2; dashed: 3 sigma "
+               "travel = the assumed travel to the bump stop.", data=["m2b_carpet"])
 
 
 def _payload(c, out):

@@ -85,6 +85,7 @@ class RandomRoad:
     spatial_band: tuple[float, float] = (0.011, 2.83)  #: ISO 8608 spatial range, cycle/m
     contact_length: float = 0.2  #: m, moving-average tyre envelopment
     convergence_rel_tol: float = 0.02
+    travel_limit_m: float = 0.08  #: suspension travel to the bump stop, m
 
 
 @dataclass(frozen=True)
@@ -145,6 +146,8 @@ class M2b:
     k3: float
     sweep_values: np.ndarray
     sweep_unit: SweepUnit
+    carpet_k2_factors: tuple[float, ...] = (0.5, 0.7, 1.0, 1.4, 2.0)
+    carpet_c2_factors: tuple[float, ...] = (0.5, 0.7, 1.0, 1.4, 2.0)
 
 
 @dataclass(frozen=True)
@@ -203,6 +206,7 @@ class M4:
     tracking_band_Hz: tuple[float, float] = (0.5, 5.0)
     tracking_tolerance: float = 0.05
     M_s_max: float = 2.0
+    overshoot_limit_pct: float = 10.0
     gain_scan_factors: tuple[float, ...] = (0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0)
 
 
@@ -350,7 +354,11 @@ def parse(cfg: dict[str, Any]) -> Inputs:
               k2=r.pos(f"{q}.k2"), c1=r.nonneg(f"{q}.c1"), c2=r.nonneg(f"{q}.c2"),
               k3=r.nonneg(f"{q}.k3"),
               sweep_values=r.array(f"{q}.source_sweep.values", lo=0.0, lo_open=True),
-              sweep_unit=SweepUnit(r.choice(f"{q}.source_sweep.unit", tuple(SweepUnit))))
+              sweep_unit=SweepUnit(r.choice(f"{q}.source_sweep.unit", tuple(SweepUnit))),
+              carpet_k2_factors=tuple(float(x) for x in r.array(
+                  f"{q}.carpet.k2_factors", lo=0.0, lo_open=True, unique=True)),
+              carpet_c2_factors=tuple(float(x) for x in r.array(
+                  f"{q}.carpet.c2_factors", lo=0.0, lo_open=True, unique=True)))
     r.choice(f"{q}.source_sweep.quantity", ("input_frequency",))
     f = "m2c_forced_example"
     m2c = M2c(k=r.pos(f"{f}.k"), m=r.pos(f"{f}.m"), omega=r.pos(f"{f}.omega"),
@@ -434,7 +442,8 @@ def _parse_road(r: _Reader) -> Road:
                      realisation_speed_km_h=r.pos(f"{q}.realisation.speed_km_h"),
                      realisation_duration=duration, realisation_fs_Hz=fs, seed=seed,
                      mode_margin=margin, spatial_band=(float(band[0]), float(band[1])),
-                     contact_length=contact, convergence_rel_tol=conv)
+                     contact_length=contact, convergence_rel_tol=conv,
+                     travel_limit_m=r.pos(f"{q}.travel_limit_m"))
     return Road(sine=sine, bump=bump, random=rnd, g=r.pos("road.g"))
 
 
@@ -523,6 +532,7 @@ def _parse_m4(r: _Reader) -> M4:
               tracking_tolerance=r.num(f"{p}.tracking_tolerance", lo=0.0, lo_open=True,
                                        hi=1.0, hi_open=True),
               M_s_max=r.num(f"{p}.M_s_max", lo=1.0, lo_open=True),
+              overshoot_limit_pct=r.nonneg(f"{p}.overshoot_limit_pct"),
               gain_scan_factors=tuple(float(x) for x in r.array(
                   f"{p}.gain_scan_factors", lo=0.0, lo_open=True, unique=True)))
 

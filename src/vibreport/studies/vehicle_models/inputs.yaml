@@ -137,6 +137,11 @@
   unit: m
   origin: assumed
   note: tyre envelopment, the road averaged over a contact patch of this length (0 = point contact)
+- key: road.random.travel_limit_m
+  default: 0.08
+  unit: m
+  origin: assumed
+  note: suspension travel to the bump stop, for the probability of reaching it
 - key: road.random.convergence_rel_tol
   default: 0.02
   unit: "-"
@@ -318,6 +323,16 @@
   unit: N/m
   origin: source
   note: k3 of the source's undamped X1/F1; 0 for a quarter car
+- key: m2b_quarter_car.carpet.k2_factors
+  default: [0.5, 0.7, 1.0, 1.4, 2.0]
+  unit: "-"
+  origin: assumed
+  note: factors on k2 of the ride/handling carpet (class and speed of payload)
+- key: m2b_quarter_car.carpet.c2_factors
+  default: [0.5, 0.7, 1.0, 1.4, 2.0]
+  unit: "-"
+  origin: assumed
+  note: factors on c2 of the ride/handling carpet
 - key: m2b_quarter_car.source_sweep.values
   default:
   - 0.5
@@ -534,6 +549,11 @@
   unit: "-"
   origin: assumed
   note: largest sensitivity peak M_s accepted (loop with the actuator lag)
+- key: m4_rig.overshoot_limit_pct
+  default: 10.0
+  unit: "%"
+  origin: assumed
+  note: largest step overshoot a rig accepts
 - key: m4_rig.gain_scan_factors
   default: [0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0]
   unit: "-"

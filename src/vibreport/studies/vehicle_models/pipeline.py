@@ -10,7 +10,7 @@ import pandas as pd
 
 from vibreport.study import StudyOutput
 
-from . import body, chains, checks, figures, ride, rig, roller, source, tables
+from . import body, chains, checks, claims, figures, ride, rig, roller, source, tables
 from .inputs import Inputs, PlantForm
 
 
@@ -50,6 +50,7 @@ class Computed:
     convergence: pd.DataFrame
     realisations: list[ride.Realisation]
     payload: pd.DataFrame
+    carpet: pd.DataFrame
 
 
 def compute(inp: Inputs) -> Computed:
@@ -86,7 +87,7 @@ def compute(inp: Inputs) -> Computed:
         m5_plausible=roller.plausible(inp.m5),
         **dict(zip(("comfort", "convergence"), ride.comfort_table(inp), strict=True)),
         realisations=ride.realisations(inp),
-        payload=ride.payload_table(inp))
+        payload=ride.payload_table(inp), carpet=ride.carpet_table(inp))
 
 
 def sine_history(inp: Inputs, ch: chains.Chain, v_kmh: float, method: str = "modal") -> dict:
@@ -136,4 +137,5 @@ def execute(inp: Inputs, out: StudyOutput) -> None:
     source.compare_all(c, out)
     checks.run_checks(c, out)
     figures.draw_all(c, out)
+    claims.make_all(c, out)
     out.results.update(tables.results(c))

@@ -269,6 +269,13 @@ def comfort_table(inp: Inputs) -> tuple[pd.DataFrame, pd.DataFrame]:
                        "axle_force_rms_N": np.nan if quarter else s[3],
                        "seat_a_wz_m_s2": np.nan, "seat_a_wx_m_s2": np.nan,
                        "seat_a_v_m_s2": np.nan}
+                if quarter:
+                    from scipy.special import erfc
+
+                    row["p_travel_exceeds_limit"] = float(
+                        erfc(rr.travel_limit_m / (np.sqrt(2.0) * s[2])))
+                else:
+                    row["p_travel_exceeds_limit"] = np.nan
                 if seat is not None:
                     sz, sx = seat.rms * g
                     row.update(seat_a_wz_m_s2=sz, seat_a_wx_m_s2=sx,
@@ -281,7 +288,11 @@ def comfort_table(inp: Inputs) -> tuple[pd.DataFrame, pd.DataFrame]:
                            band_hi_Hz=cv.bd.f_hi,
                            not_converged="; ".join(bad) if bad else "none")
                 rows.append(row)
-    return pd.DataFrame(rows), pd.DataFrame(conv)
+    df = pd.DataFrame(rows)
+    first = ["model", "road_class", "speed_km_h", "a_w_m_s2", "travel_rms_m", "tyre_load_rms_N",
+             "comfort_band"]
+    df = df[first + [col for col in df.columns if col not in first]]
+    return df, pd.DataFrame(conv)
 
 
 # --------------------------------------------------------------------------- state space
@@ -492,6 +503,25 @@ def payload_table(inp: Inputs) -> pd.DataFrame:
     for ms in pl.seat_masses:
         add("m3", "seat_mass_kg", ms, chains.seat_car(replace(inp.m3, m3=ms), k2m3), k2m3,
             ms - inp.m3.m3)
+    return pd.DataFrame(rows)
+
+
+def carpet_table(inp: Inputs) -> pd.DataFrame:
+    """M2b k2 x c2 carpet on the payload's class and speed: a_w, travel, sigma_F/F_static."""
+    pl, rr, p = inp.payload, inp.road.random, inp.m2b
+    v = pl.speed_km_h / 3.6
+    gd = np.sqrt(iso8608.class_gd0(pl.road_class))
+    rows = []
+    for fk in p.carpet_k2_factors:
+        for fc in p.carpet_c2_factors:
+            q = replace(p, k2=p.k2 * fk, c2=p.c2 * fc)
+            ch = chains.quarter_car(q)
+            s = rms_per_class(ch, v, rr) * gd
+            static = chains.static_load(ch, inp.road.g)
+            rows.append({"k2_factor": fk, "c2_factor": fc, "k2_N_m": q.k2, "c2_N_s_m": q.c2,
+                         "a_w_m_s2": s[0], "travel_rms_m": s[2],
+                         "dyn_load_ratio": s[3] / static, "road_class": pl.road_class,
+                         "speed_km_h": pl.speed_km_h})
     return pd.DataFrame(rows)
 
 

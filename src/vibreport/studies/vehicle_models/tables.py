@@ -15,6 +15,36 @@ if TYPE_CHECKING:
     from .pipeline import Computed
 
 
+def _peak_r(zeta: float) -> float:
+    """Frequency ratio of the |Z/Y| peak (1 without damping)."""
+    return 1.0 if zeta == 0 else body.transmissibility_peak(zeta)[0]
+
+
+def _num(x: float) -> str:
+    """A coefficient for the LaTeX of an equation (6 significant digits, no exponent)."""
+    return f"{x:.6g}"
+
+
+def _poly(coef) -> str:
+    """LaTeX of a polynomial in s with the leading coefficient first."""
+    n = len(coef) - 1
+    terms = []
+    for i, a in enumerate(coef):
+        if a == 0:
+            continue
+        pw = n - i
+        mono = "" if pw == 0 else "s" if pw == 1 else f"s^{pw}"
+        a_txt = "" if (abs(a - 1) < 1e-12 and pw > 0) else _num(abs(a))
+        sign = "-" if a < 0 else "+"
+        terms.append((sign, f"{a_txt} {mono}".strip()))
+    if not terms:
+        return "0"
+    out = ("-" if terms[0][0] == "-" else "") + terms[0][1]
+    for sign, t in terms[1:]:
+        out += f" {sign} {t}"
+    return out
+
+
 def thin(n: int, n_max: int) -> np.ndarray:
     """Indices of at most ``n_max`` evenly spread samples of ``n`` (first and last kept)."""
     if n <= n_max:
@@ -93,13 +123,20 @@ def bump_table(c: Computed) -> pd.DataFrame:
         for b in res:
             dt = c.inp.road.bump.dt
             aw = ride.weight_wk(b.history["a"][c.m2b.body_dof if model == "m2b" else 2], dt)
+            T = float(b.history["t"][-1] - b.history["t"][0]) + dt
+            a_rms = float(np.sqrt(np.mean(aw**2)))
+            mtvv = ride.running_rms_max(aw, dt)
+            vdv = iso2631.vibration_dose_value(aw, dt)
             rows.append({"model": model, "speed_km_h": b.speed_km_h,
                          "peak_body_acc_m_s2": b.peak_body_acc, "max_travel_m": b.max_travel,
                          "min_tyre_force_dyn_N": b.min_tyre_force_dyn,
                          "static_load_N": b.static_load, "lift_off": b.lift_off,
                          "t_lift_off_s": b.t_lift_off,
                          "peak_weighted_acc_m_s2": float(np.max(np.abs(aw))),
-                         "vdv_m_s175": iso2631.vibration_dose_value(aw, dt)})
+                         "vdv_m_s175": vdv, "a_w_record_m_s2": a_rms, "mtvv_m_s2": mtvv,
+                         "mtvv_ratio": mtvv / a_rms, "vdv_ratio": vdv / (a_rms * T**0.25),
+                         "rms_adequate": bool(mtvv / a_rms <= 1.5
+                                              and vdv / (a_rms * T**0.25) <= 1.75)})
     return pd.DataFrame(rows)
 
 
@@ -231,8 +268,10 @@ def write_all(c: Computed, out) -> None:
         "omega_d_rad_s": x.wd, "rise_time_s": x.step["RiseTime"],
         "overshoot_pct": x.step["Overshoot"], "peak_time_s": x.step["PeakTime"],
         "settling_time_s": x.step["SettlingTime"], "bandwidth_rad_s": x.bandwidth,
-        "peak_gain": float(x.mag.max()), "resonance_speed_km_h":
-            x.wn / body.rate_constant(inp.road.sine.wavelength)} for x in cases]),
+        "peak_gain": float(x.mag.max()), "omega_n_speed_km_h":
+            x.wn / body.rate_constant(inp.road.sine.wavelength),
+        "transmissibility_peak_speed_km_h": _peak_r(x.zeta) * x.wn
+            / body.rate_constant(inp.road.sine.wavelength)} for x in cases]),
         "M1 cases: poles, damping and step metrics (python-control damp and step_info)")
     out.table("m1_step", thin_groups(body.step_table(cases), "case", 3001),
               "M1 unit road-step responses Z/Y (every n-th sample of the step_info record)",
@@ -296,6 +335,9 @@ def write_all(c: Computed, out) -> None:
     out.table("ride_ratios", ride.ratio_table(c.realisations, inp.road.random.realisation_duration),
               "ISO 2631-1 6.3.1 on the realisations: crest factor, MTVV/a_w (r.m.s. adequate "
               "below 1.5) and VDV/(a_w T^1/4) (below 1.75)")
+    out.table("m2b_carpet", c.carpet, "M2b ride/handling carpet (k2 x c2; class and speed of "
+              "the payload sweep): W_k a_w, r.m.s. suspension travel and relative dynamic tyre "
+              "load sigma_F/F_static", show=False)
     out.table("payload", c.payload, "Payload sensitivity of natural frequencies, comfort, "
               "suspension travel and static sag (band derived per payload)")
     rr = inp.road.random
@@ -338,7 +380,30 @@ def results(c: Computed) -> dict[str, Any]:
     b2 = c.bumps["m2b"]
     corr = next(x for x in c.m5_cases if abs(x.d - inp.m5.d) < 1e-12) if any(
         abs(x.d - inp.m5.d) < 1e-12 for x in c.m5_cases) else c.m5_cases[0]
+    p4 = inp.m4
+    if p4.plant_form.value == "physical":
+        g_latex = (f"G_p = \\frac{{1}}{{{_num(p4.m)} s^2 + {_num(p4.c)} s + {_num(p4.k)}}}")
+        plant_words = "the physical plant"
+    else:
+        g_latex = (f"G = \\frac{{1}}{{s^2 + (c/m)s + k/m}} = \\frac{{1}}{{s^2 + "
+                   f"{_num(p4.c / p4.m)} s + {_num(p4.k / p4.m)}}}")
+        plant_words = "the mass-normalised plant (the source's code)"
+    model = {
+        "Y0_mm": 1e3 * inp.road.sine.amplitude, "wavelength": inp.road.sine.wavelength,
+        "source_rate": inp.road.sine.source_rate_constant,
+        "bump_h_cm": 100 * inp.road.bump.height, "bump_L": inp.road.bump.length,
+        "m4_G": g_latex, "m4_plant_words": plant_words,
+        "m4_T": (f"T(s) = \\frac{{{_num(p4.kd)} s^2 + {_num(p4.kp)} s + {_num(p4.ki)}}}"
+                 f"{{{_poly(np.asarray(c.m4_T.den[0][0], float))}}}"),
+        "classes": ", ".join(sorted(rr.classes, key="ABCDEFGH".index)),
+        "spatial": list(rr.spatial_band), "contact": rr.contact_length,
+        "margin": rr.mode_margin, "tol": rr.convergence_rel_tol,
+        "band_lo": float(c.convergence.band_lo_Hz.min()),
+        "band_hi": float(c.convergence.band_hi_Hz.max()),
+        "f_min": rr.f_min_Hz, "f_max": rr.f_max_Hz,
+    }
     return {
+        "model": model,
         "m1": {n: {"wn": x.wn, "f_n": x.wn / (2 * np.pi), "zeta": x.zeta, "wd": x.wd,
                    "overshoot": x.step["Overshoot"], "rise": x.step["RiseTime"],
                    "settling": x.step["SettlingTime"], "peak_time": x.step["PeakTime"],
