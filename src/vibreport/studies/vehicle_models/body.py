@@ -86,7 +86,13 @@ def analyse_case(name: str, p: Sdof, m1: M1) -> SdofCase:
     fr = control.frequency_response(G, w)
     mag = np.abs(fr.complex).ravel()
     phase = np.degrees(np.unwrap(np.angle(fr.complex).ravel()))
-    return SdofCase(name=name, p=p, wn=float(wn_all[0]), zeta=float(zeta_all[0]),
+    # damp() gives w_n and zeta per pole; for an overdamped case (two real poles) those are
+    # the poles' magnitudes and 1, so w_n and zeta are taken from their definitions there
+    if np.any(np.abs(np.imag(poles)) > 0):
+        wn, zeta = float(wn_all[0]), float(zeta_all[0])
+    else:
+        wn, zeta = float(np.sqrt(p.k / p.m)), float(p.c / (2 * np.sqrt(p.k * p.m)))
+    return SdofCase(name=name, p=p, wn=wn, zeta=zeta,
                     c_cr=sdof.critical_damping(p.m, p.k), wd=float(abs(poles[0].imag)),
                     poles=np.asarray(poles), dc_gain=float(control.dcgain(G)), step=info,
                     t=t, y=y, w=w, mag=mag,

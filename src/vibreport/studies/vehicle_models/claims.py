@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from vibreport.numerics import iso8608
+from vibreport.numerics import iso2631, iso8608
 
 from . import body, ride
 
@@ -91,6 +91,10 @@ def _converged(c: Computed, model: str, v: float, quantity: str) -> bool:
     r = _row(c.convergence, model=model, quantity=quantity)
     r = r[np.isclose(r.speed_km_h.to_numpy(dtype=float), v)]
     return bool(r.converged.iloc[0])
+
+
+def _zeta(z: float) -> str:
+    return sig(z, 2) if np.isfinite(z) else "overdamped"
 
 
 def _first_upper(text: str) -> str:
@@ -304,8 +308,8 @@ def _m1(c: Computed, out) -> None:
               f"For the source case damp() gives ω_n = {sig(src.wn, 4)} rad/s and ζ = "
               f"{sig(src.zeta)}. The unit road step overshoots by {sig(os_)} % (rise "
               f"{sig(src.step['RiseTime'])} s, 2 % settling {sig(src.step['SettlingTime'])} s), "
-              f"{cmp} than the {sig(zf)} % of a zero-free second-order system with the same ζ, "
-              "because of the damper zero at −k/c.",
+              f"{cmp} than the {sig(zf)} % of a zero-free second-order system with the same ζ"
+              + (", because of the damper zero at −k/c." if os_ > zf else "."),
               verdict=cmp, value=os_, unit="%", evidence=["figure:m1_step", "table:m1_cases"])
     parts = []
     for case in (src, pq):
@@ -375,7 +379,7 @@ def _m2b(c: Computed, out) -> None:
     z = c.m2b_modes.zeta
     out.claim("m2b_modes",
               f"The quarter car has modes at {sig(f[0], 4)} and {sig(f[1], 4)} Hz with damping "
-              f"ratios {sig(z[0])} and {sig(z[1])}; mode-shape ratios x1/x2 = "
+              f"ratios {_zeta(z[0])} and {_zeta(z[1])}; mode-shape ratios x1/x2 = "
               f"{sig(c.m2b_cf.ratio[0])} (bounce) and {sig(c.m2b_cf.ratio[1])} (wheel hop).",
               verdict="two modes", value=float(f[0]), unit="Hz",
               evidence=["table:modes", "figure:m2b_modes", "figure:m2b_frf"])
@@ -449,7 +453,7 @@ def _m3(c: Computed, out) -> None:
     out.claim("m3_modes",
               f"M3 (k2 = {sig(k2)} N/m): natural frequencies {sig(f[0])}, {sig(f[1])} and "
               f"{sig(f[2])} Hz (body, seat, wheel hop), damping ratios "
-              f"{', '.join(sig(x, 2) for x in z)}.",
+              f"{', '.join(_zeta(x) for x in z)}.",
               verdict="three modes", value=float(f[0]), unit="Hz",
               evidence=["figure:m3_modes", "table:modes"])
     v = _ride_speed(c)
@@ -458,14 +462,20 @@ def _m3(c: Computed, out) -> None:
     lim = c.inp.road.random.travel_limit_m
     sigma = worst.travel_rms_m
     risky = 3 * sigma > lim
-    out.claim("m3_comfort_travel",
-              f"The seat of M3 is \"{worst.comfort_band}\" on class {classes[-1]} at "
-              f"{sig(v, 2)} km/h (a_w = {sig(worst.a_w_m_s2, 2)} m/s²), but only because the "
-              f"body is soft and lightly damped (ζ = {sig(z[0], 2)} at {sig(f[0])} Hz): its "
-              f"suspension travel is {sig(1e3 * sigma)} mm r.m.s. (3σ = {sig(3e3 * sigma)} mm "
-              f"against the assumed {sig(1e3 * lim)} mm to the bump stop; it reaches the stop "
-              f"with probability {sig(worst.p_travel_exceeds_limit, 2)})"
-              + (": bump-stop territory." if risky else "."),
+    soft = "soft, lightly damped" if np.isfinite(z[0]) and z[0] < 0.2 else "body"
+    text = (f"The seat of M3 is \"{worst.comfort_band}\" on class {classes[-1]} at "
+            f"{sig(v, 2)} km/h (a_w = {sig(worst.a_w_m_s2, 2)} m/s²; {soft} mode at "
+            f"{sig(f[0])} Hz, ζ = {_zeta(z[0])}); its suspension travel is "
+            f"{sig(1e3 * sigma)} mm r.m.s. (3σ = {sig(3e3 * sigma)} mm against the assumed "
+            f"{sig(1e3 * lim)} mm to the bump stop, which it reaches with probability "
+            f"{sig(worst.p_travel_exceeds_limit, 2)})")
+    if risky and worst.comfort_band == iso2631.comfort_band(0.0):
+        text += ": the comfort is bought with travel, in bump-stop territory."
+    elif risky:
+        text += ": bump-stop territory."
+    else:
+        text += "."
+    out.claim("m3_comfort_travel", text,
               verdict="travel exceeds the bump-stop clearance at 3σ" if risky
               else "travel within the clearance at 3σ",
               value=float(3 * sigma), unit="m", evidence=["table:ride_comfort"])
@@ -521,8 +531,10 @@ def _m4(c: Computed, out) -> None:
     a1, a0 = p.c / p.m, p.k / p.m
     out.claim("m4_no_ultimate",
               f"With P control the characteristic polynomial s² + {sig(a1)} s + ({sig(a0)} + K) "
-              f"is stable for every K > −{sig(a0)}, so no ultimate gain exists and the source's "
-              "ultimate-cycle table cannot be applied to the bare plant.",
+              + (f"is stable for every K > −{sig(a0)}" if a1 > 0 else
+                 f"oscillates undamped for every K > −{sig(a0)}")
+              + ", so no finite ultimate gain exists and the source's ultimate-cycle table "
+              "cannot be applied to the bare plant.",
               verdict="no ultimate gain", evidence=["table:m4_ultimate"])
     lim = p.overshoot_limit_pct
     alt = [r for r in c.m4_rows if r.role in ("zn_reaction", "cohen_coon", "zn_ultimate")]

@@ -226,7 +226,7 @@ def ultimate(p: M4, tau: float | None) -> Ultimate:
 
 def zn_ultimate_rules(Ku: float, Pu: float) -> pd.DataFrame:
     """The classic ultimate-cycle table (source Q4 iii) as gains."""
-    rows = [("P", 0.5 * Ku, np.inf, 0.0), ("PI", 0.45 * Ku, Pu / 1.2, 0.0),
+    rows = [("P", 0.5 * Ku, np.nan, 0.0), ("PI", 0.45 * Ku, Pu / 1.2, 0.0),
             ("PID", 0.6 * Ku, Pu / 2, Pu / 8)]
     out = []
     for name, kp, Ti, Td in rows:

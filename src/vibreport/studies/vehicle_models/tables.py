@@ -235,9 +235,13 @@ def m4_tables(c: Computed) -> dict[str, pd.DataFrame]:
         idx = thin(int(keep.sum()), 2501)
         steps.append(pd.DataFrame({"gains": r.gains, "t_s": r.t[keep][idx], "y": r.y[keep][idx]}))
     u = c.m4_ultimate
-    zn = pd.DataFrame([{"actuator_lag_s": x.tau, "Ku_N_kg_per_m": x.Ku,
-                        "Ku_closed_form_N_kg_per_m": x.Ku_closed_form,
-                        "Ku_force_N_per_m": x.Ku * p.m, "omega_u_rad_s": x.wu, "Pu_s": x.Pu}
+    def fin(v):  # no finite ultimate gain: NaN, with ultimate_gain_exists False
+        return v if np.isfinite(v) else np.nan
+
+    zn = pd.DataFrame([{"actuator_lag_s": x.tau, "ultimate_gain_exists": bool(np.isfinite(x.Ku)),
+                        "Ku_N_kg_per_m": fin(x.Ku),
+                        "Ku_closed_form_N_kg_per_m": fin(x.Ku_closed_form),
+                        "Ku_force_N_per_m": fin(x.Ku * p.m), "omega_u_rad_s": x.wu, "Pu_s": x.Pu}
                        for x in u])
     rules = rig.zn_ultimate_rules(u[1].Ku, u[1].Pu)
     rules.insert(0, "plant", f"G with lag {p.actuator_lag_tau:g} s")
