@@ -589,3 +589,14 @@ def test_realisation_of_an_undamped_quarter_car_still_runs(inp):
     assert np.all(np.isfinite(reals["m2b"].time))
     assert not reals["m2b"].periodic  # the time-domain check is then not applied
     assert reals["m3"].time == pytest.approx(reals["m3"].psd, rel=0.01)  # others unchanged
+
+
+def test_overdamped_m1_case_keeps_the_definitions(inp):
+    """A random draw (c x 8) made damp() report the real poles' magnitudes as w_n."""
+    from vibreport.studies.vehicle_models.inputs import Sdof
+
+    p = Sdof(m=500.0, k=29200.0, c=19735.0)
+    x = body.analyse_case("heavy", p, inp.m1)
+    assert x.wn == pytest.approx(np.sqrt(p.k / p.m), rel=1e-12)
+    assert x.zeta == pytest.approx(p.c / (2 * np.sqrt(p.k * p.m)), rel=1e-12)
+    assert np.prod(x.poles).real == pytest.approx(p.k / p.m, rel=1e-9)
