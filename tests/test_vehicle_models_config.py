@@ -49,7 +49,19 @@ def cfg(repo):
      "vehicle_models.m4_rig.gain_sets[0].id"),
     ("road.bump.dt", 5.0, "vehicle_models.road.bump.dt"),
     ("m1_sdof.step.n_points", 1, "vehicle_models.m1_sdof.step.n_points"),
+    ("m4_rig.c", 0.0, "vehicle_models.m4_rig.c"),
+    ("road.random.spatial_band_cyc_m", [2.0, 1.0], "vehicle_models.road.random.spatial_band_cyc_m"),
+    ("road.random.f_min_Hz", "low", "vehicle_models.road.random.f_min_Hz"),
 ])
+
+
+def test_undamped_ride_models_are_refused(cfg):
+    """A random road drives an undamped mode to an unbounded response: refused in parse."""
+    set_path(cfg, "m2b_quarter_car.c1", 0.0)
+    set_path(cfg, "m2b_quarter_car.c2", 0.0)
+    with pytest.raises(ConfigError) as err:
+        inputs.parse(cfg)
+    assert err.value.path == "vehicle_models.m2b_quarter_car.c2"
 def test_bad_input_names_the_key(cfg, key, value, path):
     set_path(cfg, key, value)
     with pytest.raises(ConfigError) as err:

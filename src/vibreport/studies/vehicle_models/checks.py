@@ -84,8 +84,11 @@ def _m1(c: Computed, out) -> None:
             ex = m1_step_exact(p)
             grid = np.linspace(0, x.t[-1], 20001)
             tp, yp = ex.first_peak(grid)
+            dt_s = x.t[1] - x.t[0]  # the sampled peak misses the true one by |y''| dt^2/8
             out.check(f"C-M1-4.{name}.overshoot", f"{name}: step_info overshoot = exact peak "
-                      "(partial fractions), %", 100 * (yp - 1), x.step["Overshoot"], 1e-3)
+                      "(partial fractions), % (tolerance 1e-3 + 100 x 2 w_n^2 dt^2/8)",
+                      100 * (yp - 1), x.step["Overshoot"],
+                      1e-3 + 100 * 2 * x.wn**2 * dt_s**2 / 8)
             dt = x.t[1] - x.t[0]
             out.check(f"C-M1-4.{name}.peak_time", f"{name}: step_info peak time = exact",
                       tp, x.step["PeakTime"], dt)
@@ -216,10 +219,11 @@ def _m2b(c: Computed, out) -> None:
     b = c.bumps["m2b"][0]
     bo = chains.bump_response(ch, c.inp.road.bump, b.speed_km_h, c.inp.road.g, method="ode")
     # the modal method holds the input linear between samples: error up to (w_b dt)^2/8
-    w_b = 2 * np.pi * (b.speed_km_h / 3.6) / c.inp.road.bump.length
+    w_b = max(2 * np.pi * (b.speed_km_h / 3.6) / c.inp.road.bump.length, float(md.omega[-1]))
     tol_b = 2e-3 + 2 * (w_b * c.inp.road.bump.dt) ** 2 / 8
     out.check("C-M2b-7.acc", f"bump {b.speed_km_h:g} km/h: peak body acceleration, modal "
-              "simulation = ODE (tolerance 2e-3 + 2 (w_b dt)^2/8)", bo.peak_body_acc,
+              "simulation = ODE (tolerance 2e-3 + 2 (w dt)^2/8, w the bump's or the highest mode's "
+              "frequency)", bo.peak_body_acc,
               b.peak_body_acc, tol_b, rel=True)
     out.check("C-M2b-7.tyre", f"bump {b.speed_km_h:g} km/h: min dynamic tyre force, modal "
               "simulation = ODE (same tolerance)", bo.min_tyre_force_dyn, b.min_tyre_force_dyn,
@@ -452,6 +456,8 @@ def _ride(c: Computed, out) -> None:
                           "over its frequency grid (Parseval; FOH error)", r.grid[j], r.time[j],
                           tol_t, rel=True)
             est = abs(r.grid[j] - r.grid_coarse[j]) / max(abs(r.grid[j]), 1e-300)
+            if not r.resolves_modes:  # fewer than 4 grid lines across a resonance
+                continue
             out.check(f"ISO-8608.grid.{r.model}.{q}", f"{r.model}: r.m.s. {q}, sum over the "
                       "realisation's grid (trapezoid) = PSD integral (tolerance: 3 x the "
                       "trapezoid-Simpson difference, at least 1e-3)", r.psd[j], r.grid[j],

@@ -688,11 +688,15 @@ def _ride(c: Computed, out) -> None:
               + (("needed for " + ", ".join(bad.model)) if len(bad) else "not needed here")
               + ".", verdict="VDV needed" if len(bad) else "r.m.s. adequate",
               value=float(rt.mtvv_ratio.max()), evidence=["table:ride_ratios"])
-    worst = c.realisations and max(abs(float(x)) for x in ride.realisation_table(
-        c.realisations).rel_difference)
+    rtab = ride.realisation_table(c.realisations)
+    worst = float(rtab.rel_difference.abs().max())
+    coarse = sorted(set(rtab.model[~rtab.record_resolves_modes.astype(bool)]))
     out.claim("ride_realisation",
               "A seeded random-phase realisation of the road, simulated exactly in the time "
-              f"domain, gives the PSD integrals to within {pct(worst, 2)}.",
+              f"domain, gives the PSD integrals to within {pct(worst, 2)}"
+              + (f"; for {', '.join(coarse)} the record is too short to resolve a lightly damped "
+                 "mode (fewer than 4 frequency lines across its half-power band), so only its "
+                 "own grid sum is compared" if coarse else "") + ".",
               verdict=f"within {pct(worst, 2)}", value=worst,
               evidence=["table:ride_realisation"])
     _carpet(c, out)

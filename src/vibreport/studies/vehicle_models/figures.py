@@ -376,6 +376,7 @@ def _carpet(c, out):
     df = _read(out, "m2b_carpet")
     if df.empty:
         return
+    df = df.drop_duplicates(subset=["k2_N_m", "c2_N_s_m"])  # c2 = 0: every factor the same
     k = np.sort(df.k2_N_m.unique())
     cc = np.sort(df.c2_N_s_m.unique())
     fig, axes = new_figure(1, 3, figsize=(13, 4))

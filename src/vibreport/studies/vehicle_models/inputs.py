@@ -360,6 +360,10 @@ def parse(cfg: dict[str, Any]) -> Inputs:
               carpet_c2_factors=tuple(float(x) for x in r.array(
                   f"{q}.carpet.c2_factors", lo=0.0, lo_open=True, unique=True)))
     r.choice(f"{q}.source_sweep.quantity", ("input_frequency",))
+    if m2b.c1 == 0 and m2b.c2 == 0:
+        raise ConfigError(r.path(f"{q}.c2"), m2b.c2,
+                          "an undamped quarter car (c1 = c2 = 0) has an unbounded response at "
+                          "its modes on a random road; give c2 > 0")
     f = "m2c_forced_example"
     m2c = M2c(k=r.pos(f"{f}.k"), m=r.pos(f"{f}.m"), omega=r.pos(f"{f}.omega"),
               c=r.nonneg(f"{f}.c"), f0=r.pos(f"{f}.f0"))
@@ -368,6 +372,10 @@ def parse(cfg: dict[str, Any]) -> Inputs:
             k2_cases=r.array(f"{s}.k2_cases", lo=0.0, lo_open=True, unique=True),
             k3=r.pos(f"{s}.k3"), c1=r.nonneg(f"{s}.c1"), c2=r.nonneg(f"{s}.c2"),
             c3=r.nonneg(f"{s}.c3"))
+    if m3.c1 == 0 and m3.c2 == 0 and m3.c3 == 0:
+        raise ConfigError(r.path(f"{s}.c2"), m3.c2,
+                          "an undamped seat model (c1 = c2 = c3 = 0) has an unbounded response "
+                          "at its modes on a random road; give c2 > 0")
     m4 = _parse_m4(r)
     m5 = _parse_m5(r)
     p = "payload"
@@ -514,7 +522,11 @@ def _parse_m4(r: _Reader) -> M4:
     ref = r.num(f"{p}.reference_step")
     if ref == 0:
         raise ConfigError(r.path(f"{p}.reference_step"), ref, "must be non-zero")
-    return M4(m=r.pos(f"{p}.m"), k=r.pos(f"{p}.k"), c=r.nonneg(f"{p}.c"), kp=r.num(f"{p}.kp"),
+    if r.num(f"{p}.c") <= 0:
+        raise ConfigError(r.path(f"{p}.c"), r.raw(f"{p}.c"),
+                          "must be > 0: the reaction-curve and ultimate-gain tuning need a "
+                          "decaying open-loop step")
+    return M4(m=r.pos(f"{p}.m"), k=r.pos(f"{p}.k"), c=r.pos(f"{p}.c"), kp=r.num(f"{p}.kp"),
               ki=r.num(f"{p}.ki"), kd=r.num(f"{p}.kd"),
               plant_form=PlantForm(r.choice(f"{p}.plant_form", tuple(PlantForm))),
               t_end=t_end, dt=dt, t_end_long=t_end_long, metrics_dt=metrics_dt,

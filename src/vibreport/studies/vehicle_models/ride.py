@@ -360,6 +360,7 @@ class Realisation:
     grid_coarse: np.ndarray  # on every other grid frequency (the Riemann sum's error estimate)
     time: np.ndarray  # from the time-domain simulation (periodic steady state)
     periodic: bool  # False: undamped, simulated from rest over two periods
+    resolves_modes: bool  # >= 4 grid lines across every half-power band in the record's band
     crest_factor: float
     mtvv: float  # maximum 1 s running r.m.s. of a_w, m/s^2
     vdv: float  # vibration dose value of the record, m/s^1.75
@@ -427,10 +428,14 @@ def realisations(inp: Inputs) -> list[Realisation]:
         dens = H2 * (iso8608.temporal_psd(fk, v, gd0))[:, None]
         coarse = np.sqrt(np.abs(simpson(dens, x=fk, axis=0)))
         keep = min(n, 10 * int(rr.realisation_fs_Hz))
+        md = chains.modes(ch)
+        inband = (md.omega / (2 * np.pi) >= bd.f_lo) & (md.omega / (2 * np.pi) <= bd.f_hi)
+        bw = 2 * md.zeta[inband] * md.omega[inband] / (2 * np.pi)  # half-power widths, Hz
+        resolves = bool(np.all(np.isfinite(bw)) and np.all(bw * rr.realisation_duration >= 4))
         out.append(Realisation(model=name, road_class=rr.realisation_class,
                                speed_km_h=rr.realisation_speed_km_h, band_lo_Hz=bd.f_lo,
                                band_hi_Hz=bd.f_hi, psd=psd, grid=grid, grid_coarse=coarse,
-                               time=time, periodic=periodic,
+                               time=time, periodic=periodic, resolves_modes=resolves,
                                crest_factor=iso2631.crest_factor(aw),
                                mtvv=running_rms_max(aw, dt),
                                vdv=iso2631.vibration_dose_value(aw, dt),
@@ -447,7 +452,8 @@ def realisation_table(reals: list[Realisation]) -> pd.DataFrame:
                          "meaning": OUTPUT_NAMES[r.model][j], "band_lo_Hz": r.band_lo_Hz,
                          "band_hi_Hz": r.band_hi_Hz, "psd_integral": r.psd[j],
                          "psd_on_grid": r.grid[j], "time_domain": r.time[j],
-                         "rel_difference": r.time[j] / r.psd[j] - 1.0})
+                         "rel_difference": r.time[j] / r.psd[j] - 1.0,
+                         "record_resolves_modes": r.resolves_modes})
     return pd.DataFrame(rows)
 
 
