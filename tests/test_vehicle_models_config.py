@@ -54,6 +54,13 @@ def cfg(repo):
     ("road.random.f_min_Hz", "low", "vehicle_models.road.random.f_min_Hz"),
 ])
 
+def test_bad_input_names_the_key(cfg, key, value, path):
+    set_path(cfg, key, value)
+    with pytest.raises(ConfigError) as err:
+        inputs.parse(cfg)
+    assert err.value.path == path
+    assert str(err.value).startswith(f"config error at {path}:")
+
 
 def test_undamped_ride_models_are_refused(cfg):
     """A random road drives an undamped mode to an unbounded response: refused in parse."""
@@ -62,12 +69,6 @@ def test_undamped_ride_models_are_refused(cfg):
     with pytest.raises(ConfigError) as err:
         inputs.parse(cfg)
     assert err.value.path == "vehicle_models.m2b_quarter_car.c2"
-def test_bad_input_names_the_key(cfg, key, value, path):
-    set_path(cfg, key, value)
-    with pytest.raises(ConfigError) as err:
-        inputs.parse(cfg)
-    assert err.value.path == path
-    assert str(err.value).startswith(f"config error at {path}:")
 
 
 def test_missing_key_is_named(cfg):
