@@ -147,7 +147,7 @@ def _decision(c: Computed, out) -> None:
     m2b = [(_comfort(c, "m2b", k, v)) for k in classes]
     m3 = _comfort(c, "m3", cls, v)
     out.claim("ride_numbers",
-              f"**With assumed inputs** (sprung mass {sig(inp.m2b.m2)} kg, the M2b defaults): "
+              f"**With assumed inputs** (sprung mass {sig(inp.m2b.m2)} kg and the other M2b inputs): "
               f"the quarter-car body mode is at {sig(md2b[0])} Hz and wheel hop at "
               f"{sig(md2b[1])} Hz; the two pitch-bounce modes of the whole body are at "
               f"{sig(md2a[0])} and {sig(md2a[1])} Hz. On the {sig(inp.road.sine.wavelength, 2)} m "
