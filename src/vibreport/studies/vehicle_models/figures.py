@@ -355,9 +355,12 @@ def _ride(c, out):
         for i, (name, lo, hi) in enumerate(iso2631.COMFORT_BANDS):
             top = hi if np.isfinite(hi) else 4 * lo
             # Annex C's ranges overlap and are indicative: shaded, no hard limits
-            ax.axhspan(max(lo, 1e-3), top, xmin=0.9 - 0.08 * (i % 2), xmax=1.0 - 0.08 * (i % 2),
-                       color=f"C{i}", alpha=0.25, lw=0)
-            ax.text(g.speed_km_h.max(), np.sqrt(max(lo, 1e-2) * top), name, fontsize=6,
+            floor = 0.5 * float(g.a_w_m_s2.min())  # keep the axis on the data
+            if top <= floor:
+                continue
+            ax.axhspan(max(lo, floor), top, xmin=0.9 - 0.08 * (i % 2),
+                       xmax=1.0 - 0.08 * (i % 2), color=f"C{i}", alpha=0.25, lw=0)
+            ax.text(g.speed_km_h.max(), np.sqrt(max(lo, floor) * top), name, fontsize=6,
                     ha="right", va="center", color="0.3")
         if model == "m2a":
             for cls, gg in g.groupby("road_class"):
