@@ -149,6 +149,9 @@ def test_default_run_contract(default_results):
     assert status["q2.x"] == "source_error"
     assert status["q3.eigen_value"] == "not_reproducible"
     assert status["q4.max_force"] == "source_error"
+    claims = pd.read_csv(out / "claims.csv")
+    assert not claims.claim.str.contains(r"[{}]").any()  # every sentence fully formatted
+    assert set(claims.about) == {"inputs", "source"} and "summary" in set(claims.id)
 
 
 @pytest.mark.slow

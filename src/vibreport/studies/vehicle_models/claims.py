@@ -235,7 +235,7 @@ def _rig_verdict(c: Computed, out) -> None:
     ok = err <= tol
     text = (f"Judged as a rig, by its tracking: the source loop's |T| is "
             f"{', '.join(sig(x) for x in mag)} at {', '.join(sig(f, 2) for f in ff)} Hz, an "
-            "amplitude error of up to {pct(err, 2)} over the test band with "
+            f"amplitude error of up to {pct(err, 2)} over the test band with "
             f"a phase lag of up to {sig(lag_, 2)}°; ")
     if np.isfinite(np.real(near)) and abs(near - slow) < 0.25 * abs(slow):
         text += (f"the cause is the slow closed-loop pole at {sig(np.real(slow))} beside the "
