@@ -313,7 +313,7 @@ def _m4(c: Computed, out) -> None:
     out.check("C-M4-3.rise", "step_info rise time = exact (partial fractions)", rise,
               src.info["RiseTime"], 2 * dt)
     tl, yl = rig.first_local_max(src.t, src.y)
-    if np.isfinite(tl):
+    if np.isfinite(tl) and rig.resolves(src):
         te, ye = ex.first_peak(grid)
         if np.isfinite(te):  # tolerance: the drop of the record's samples around the vertex
             i = int(np.argmin(np.abs(src.t - tl)))

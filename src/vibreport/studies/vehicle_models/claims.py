@@ -497,7 +497,7 @@ def _m4(c: Computed, out) -> None:
 
     if r0.stable:
         y2 = float(np.interp(p.t_end, r0.t, r0.y))
-        tl, yl = rig.first_local_max(r0.t, r0.y)
+        tl, yl = rig.first_local_max_exact(r0.T, float(r0.t[-1]))
         out.claim("m4_step",
                   "The closed-loop poles are " + ", ".join(rig._cfmt(z) for z in r0.poles)
                   + f". The step rises in {sig(r0.info['RiseTime'], 2)} s"

@@ -276,9 +276,9 @@ def _m4_step(c, out):
 
 
 def rig_first_local_max(r):
-    from .rig import first_local_max
+    from .rig import first_local_max_exact
 
-    return first_local_max(r.t, r.y)
+    return first_local_max_exact(r.T, float(r.t[-1]))
 
 
 def _m4_zn(c, out):

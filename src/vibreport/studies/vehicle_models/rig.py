@@ -287,6 +287,24 @@ def first_local_max(t: np.ndarray, y: np.ndarray) -> tuple[float, float]:
     return float(t[i] + x * h), float(y1 - 0.25 * (y0 - y2) * x)
 
 
+def first_local_max_exact(T, t_end: float) -> tuple[float, float]:
+    """(time, value) of the first local maximum of the step of ``T`` from its partial
+    fractions, on a grid that resolves the fastest pole (nan if none before ``t_end``)."""
+    from vibreport.numerics.step_exact import ExactStep
+
+    num = np.asarray(T.num[0][0], float)
+    den = np.asarray(T.den[0][0], float)
+    fast = float(np.max(np.abs(T.poles()))) if len(T.poles()) else 1.0
+    n = int(min(max(20001, 40 * t_end * fast / (2 * np.pi)), 2_000_001))
+    return ExactStep(num / den[0], den / den[0]).first_peak(np.linspace(0.0, t_end, n))
+
+
+def resolves(r: LoopResult) -> bool:
+    """The record's step is below a tenth of the fastest pole's period."""
+    fast = float(np.max(np.abs(r.poles))) if len(r.poles) else 0.0
+    return fast == 0 or (r.t[1] - r.t[0]) < 0.1 * 2 * np.pi / fast
+
+
 def sensitivity_peak(L, w_lo: float = 1e-3, w_hi: float = 1e5, n: int = 4001
                      ) -> tuple[float, float]:
     """M_s = max |1/(1 + L(jw))| and its frequency (dense grid, refined by bounded search)."""
@@ -318,7 +336,8 @@ def loop_table(rows: list[LoopResult], p: M4 | None = None) -> pd.DataFrame:
     out = []
     for r in rows:
         i = r.info
-        tl, yl = first_local_max(r.t, r.y) if r.stable else (float("nan"), float("nan"))
+        tl, yl = (first_local_max_exact(r.T, float(r.t[-1])) if r.stable
+                  else (float("nan"), float("nan")))
         row = {"gains": r.gains, "rise_time_s": i["RiseTime"],
                "overshoot_pct": i["Overshoot"], "settling_time_s": i["SettlingTime"],
                "steady_state": r.steady_state, "kp": r.kp, "ki": r.ki, "kd": r.kd,
