@@ -17,6 +17,7 @@
   unit: rad/s per km/h
   value: 0.2909
   digits: 4
+  printed_as: "0.2909"
   where: "Q1 iii: w_b = ... = 0.2909 v rad/s"
   depends_on: [road.sine.wavelength]
   note: "circular: lambda = 6 m is back-solved from this number (5.9998 m), so agreeing with it checks nothing. The printed unit chain '[1/3600][hour/3600 s][2 pi/cycle]' is garbled: it lacks 1000 m/km and 1/lambda."
