@@ -105,8 +105,11 @@ def modes(ch: Chain) -> Modes:
         up = up[np.argsort(np.abs(up))]
         dw = np.abs(up)
         z = -up.real / np.abs(up)
-        if len(up) != len(omega):  # an overdamped mode: fall back to nan
-            dw, z = np.full_like(omega, np.nan), np.full_like(omega, np.nan)
+        if len(up) != len(omega):  # an overdamped mode: no damped frequency; the damping
+            # ratio of each undamped mode from the modal damping phi' C phi / (2 w)
+            dw = np.full_like(omega, np.nan)
+            z = np.array([phi[:, i] @ ch.C @ phi[:, i] / (2 * omega[i])
+                          for i in range(len(omega))])
     return Modes(omega=omega, shapes=shapes, phi_mass=phi, damped_omega=dw, zeta=z)
 
 

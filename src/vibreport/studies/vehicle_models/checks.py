@@ -171,7 +171,7 @@ def _m2b(c: Computed, out) -> None:
     phi = md.phi_mass
     out.check("C-M2b-2.orth", "M-orthogonality phi1' M phi2 = 0", 0.0,
               phi[:, 0] @ ch.M @ phi[:, 1], 1e-12)
-    if not np.allclose(ch.C, 0) and np.all(np.isfinite(md.zeta)):  # both modes oscillate
+    if not np.allclose(ch.C, 0) and np.all(np.isfinite(md.damped_omega)):  # both oscillate
         pol = np.roots(quarter_car_delta(p))
         pol = pol[pol.imag > 0]
         pol = pol[np.argsort(np.abs(pol))]

@@ -94,7 +94,9 @@ def _converged(c: Computed, model: str, v: float, quantity: str) -> bool:
 
 
 def _zeta(z: float) -> str:
-    return sig(z, 2) if np.isfinite(z) else "overdamped"
+    if not np.isfinite(z):
+        return "undefined"
+    return sig(z, 2) + (" (overdamped)" if z >= 1 else "")
 
 
 def _first_upper(text: str) -> str:
