@@ -147,7 +147,11 @@ def quarter_car_delta(p, damped: bool = True) -> np.ndarray:
 
 
 def quarter_car_x2_tf(p) -> tuple[np.ndarray, np.ndarray]:
-    return np.polymul([p.c1, p.k1], [p.c2, p.k2]), quarter_car_delta(p)
+    """X2/Y; numerator coefficients below 1e-12 of the largest dropped (a tiny c1 would give
+    scipy a badly conditioned leading coefficient)."""
+    num = np.polymul([p.c1, p.k1], [p.c2, p.k2])
+    num = np.where(np.abs(num) < 1e-12 * np.max(np.abs(num)), 0.0, num)
+    return np.trim_zeros(num, "f"), quarter_car_delta(p)
 
 
 def _m2b(c: Computed, out) -> None:
