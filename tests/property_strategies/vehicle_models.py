@@ -158,4 +158,9 @@ EXAMPLES = [
      'road.random.realisation.speed_km_h': 31.510976,
      'road.random.speeds_km_h': [31.109321, 51.848868, 82.958189],
      'road.sine.time_history_t_end': 7.828049},
+    # harness (ci profile): a shrunk tyre damping c1 = 1e-42 made lsim refuse X2/Y
+    {'m2a_pitch_bounce.c_r_road': 676.67,
+     'm2b_quarter_car.c1': 1.14633e-42,
+     'm2b_quarter_car.c2': 3353.34,
+     'm3_seat.m2': 189.922},
 ]
