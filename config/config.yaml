@@ -226,12 +226,18 @@ vehicle_models:
       speeds_km_h: [10, 30, 50]    # km/h
       t_end: 3.0                   # s, record length after the bump starts
       dt: 0.001                    # s, output step
+      tyre_damping_sensitivity: 50.0  # N s/m added to c1: the lift-off margin's sensitivity
     g: 9.81                        # m/s^2
     random:                        # ISO 8608 random road (extension, assumed)
       classes: [A, B, C, D]        # A/B "good road", C/D "not so good" (source Q2 v, Q3 v)
       speeds_km_h: [30, 50, 80]    # km/h
-      f_min_Hz: 0.5                # Hz, integration band
-      f_max_Hz: 80.0               # Hz
+      f_min_Hz: auto               # Hz or auto: lowest natural frequency / mode_margin
+      f_max_Hz: auto               # Hz or auto: highest natural frequency x mode_margin
+      mode_margin: 4.0             # the auto band reaches this factor beyond the outer modes
+      spatial_band_cyc_m: [0.011, 2.83]  # cycle/m, ISO 8608's spatial range (band clipped to v n)
+      tyre_contact_length: 0.2     # m, tyre envelopment: road averaged over the contact patch
+      convergence_rel_tol: 0.02    # a value is converged if widening either limit by 2 changes it less
+      travel_limit_m: 0.08         # m, suspension travel to the bump stop (assumed)
       waviness: 2.0                # ISO 8608 w
       n_psd_points: 800            # frequencies of the PSD figures
       realisation:                 # time-domain cross-check (random-phase sinusoids)
@@ -268,6 +274,8 @@ vehicle_models:
     c_r: 0.0                       # N s/m
     c_f_road: 5000.0               # N s/m, assumed axle damping for the road runs (2 x m2b c2)
     c_r_road: 5000.0               # N s/m
+    seat_x_behind_cg: 0.8          # m, driver's seat behind the CG (assumed)
+    seat_height_above_cg: 0.5      # m, seat surface above the CG (assumed)
   m2b_quarter_car:
     m1: 60.0                       # kg, unsprung, assumed
     m2: 500.0                      # kg, sprung (quarter of 2000 kg), assumed
@@ -280,6 +288,9 @@ vehicle_models:
       values: [0.5, 0.55, 0.6, 0.65, 0.7, 0.75]
       quantity: input_frequency
       unit: Hz                     # Hz | rad/s (assumed)
+    carpet:                        # ride/handling carpet (class and speed of payload), assumed
+      k2_factors: [0.5, 0.7, 1.0, 1.4, 2.0]  # x k2
+      c2_factors: [0.5, 0.7, 1.0, 1.4, 2.0]  # x c2
   m2c_forced_example:              # source Q2 v
     k: 50000.0                     # N/m ("50k")
     m: 1000.0                      # kg
@@ -316,6 +327,11 @@ vehicle_models:
     actuator_lag_tau: 0.02         # s, assumed (only for the ultimate-cycle ZN variant)
     actuator_lag_tau_sensitivity: [0.01, 0.05]  # s, assumed
     metrics: {rise: [0.1, 0.9], settle_band: 0.02}
+    tracking_band_Hz: [0.5, 5.0]   # Hz, assumed test band of the rig (tracking |T|, phase)
+    tracking_tolerance: 0.05       # assumed: largest | |T| - 1 | accepted over the test band
+    M_s_max: 2.0                   # assumed: largest sensitivity peak accepted (with the lag)
+    overshoot_limit_pct: 10.0      # assumed: largest step overshoot a rig accepts, %
+    gain_scan_factors: [0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0]  # x all three gains
     gain_sets:                     # extra gain rows of pid_step.csv (assumed); this one is unstable
       - {id: unstable_example, kp: 350.0, ki: 30000.0, kd: 50.0}
   m5_roller:                       # source Q5

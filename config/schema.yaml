@@ -585,6 +585,7 @@ properties:
             type: object
             additionalProperties: false
             required:
+            - tyre_damping_sensitivity
             - shape
             - height
             - length
@@ -615,6 +616,9 @@ properties:
               dt:
                 type: number
                 description: output step of the bump responses [s; assumed]
+              tyre_damping_sensitivity:
+                type: number
+                description: tyre damping added to c1 for the sensitivity of the lift-off margin [N s/m; assumed]
           g:
             type: number
             description: standard gravity, for the static tyre load [m/s^2; assumed]
@@ -626,6 +630,11 @@ properties:
             - speeds_km_h
             - f_min_Hz
             - f_max_Hz
+            - mode_margin
+            - spatial_band_cyc_m
+            - tyre_contact_length
+            - convergence_rel_tol
+            - travel_limit_m
             - waviness
             - n_psd_points
             - realisation
@@ -653,11 +662,34 @@ properties:
                   type: number
                 description: speeds of the random-road runs [km/h; assumed]
               f_min_Hz:
-                type: number
-                description: lower end of the integration band (spec section 7) [Hz; assumed]
+                oneOf:
+                - type: number
+                - const: auto
+                description: lower end of the integration band, or auto = lowest natural frequency / mode_margin [Hz; assumed]
               f_max_Hz:
+                oneOf:
+                - type: number
+                - const: auto
+                description: upper end of the integration band, or auto = highest natural frequency x mode_margin [Hz; assumed]
+              mode_margin:
                 type: number
-                description: upper end of the integration band (spec section 7) [Hz; assumed]
+                description: factor by which the auto band reaches beyond the lowest and highest mode [-; assumed]
+              spatial_band_cyc_m:
+                type: array
+                minItems: 2
+                maxItems: 2
+                items:
+                  type: number
+                description: ISO 8608 spatial range [n_min, n_max]; the band is clipped to v n_min .. v n_max [cycle/m; assumed]
+              tyre_contact_length:
+                type: number
+                description: tyre envelopment, the road averaged over a contact patch of this length (0 = point contact) [m; assumed]
+              travel_limit_m:
+                type: number
+                description: suspension travel to the bump stop, for the probability of reaching it [m; assumed]
+              convergence_rel_tol:
+                type: number
+                description: a ride value is converged if halving the lower or doubling the upper band limit changes it by less [-; assumed]
               waviness:
                 type: number
                 description: ISO 8608 waviness w = 2 [-; assumed]
@@ -851,6 +883,8 @@ properties:
         - c_r
         - c_f_road
         - c_r_road
+        - seat_x_behind_cg
+        - seat_height_above_cg
         properties:
           m:
             type: number
@@ -882,10 +916,17 @@ properties:
           c_r_road:
             type: number
             description: rear axle damping used only for the road runs (2 x m2b c2) [N s/m; assumed]
+          seat_x_behind_cg:
+            type: number
+            description: driver's seat behind the CG, for the seat-point ISO 2631-1 a_v [m; assumed]
+          seat_height_above_cg:
+            type: number
+            description: seat surface above the CG (pitch gives fore-aft motion there) [m; assumed]
       m2b_quarter_car:
         type: object
         additionalProperties: false
         required:
+        - carpet
         - m1
         - m2
         - k1
@@ -916,6 +957,23 @@ properties:
           k3:
             type: number
             description: k3 of the source's undamped X1/F1; 0 for a quarter car [N/m; source]
+          carpet:
+            type: object
+            additionalProperties: false
+            required: [k2_factors, c2_factors]
+            properties:
+              k2_factors:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+                description: factors on k2 of the ride/handling carpet [-; assumed]
+              c2_factors:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+                description: factors on c2 of the ride/handling carpet [-; assumed]
           source_sweep:
             type: object
             additionalProperties: false
@@ -1014,6 +1072,11 @@ properties:
         type: object
         additionalProperties: false
         required:
+        - tracking_band_Hz
+        - tracking_tolerance
+        - M_s_max
+        - overshoot_limit_pct
+        - gain_scan_factors
         - m
         - k
         - c
@@ -1115,6 +1178,28 @@ properties:
               settle_band:
                 type: number
                 description: rise-time limits and settling band (python-control step_info defaults) [-; assumed]
+          tracking_band_Hz:
+            type: array
+            minItems: 2
+            maxItems: 2
+            items:
+              type: number
+            description: test band of the rig, where |T| and the phase are judged [Hz; assumed]
+          tracking_tolerance:
+            type: number
+            description: largest amplitude error | |T| - 1 | accepted over the test band [-; assumed]
+          M_s_max:
+            type: number
+            description: largest sensitivity peak M_s accepted (loop with the actuator lag) [-; assumed]
+          overshoot_limit_pct:
+            type: number
+            description: largest step overshoot a rig accepts [%; assumed]
+          gain_scan_factors:
+            type: array
+            minItems: 1
+            items:
+              type: number
+            description: factors applied to all three source gains in the tracking/M_s scan [-; assumed]
           gain_sets:
             type: array
             items:

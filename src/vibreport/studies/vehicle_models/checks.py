@@ -49,8 +49,14 @@ def _m1(c: Computed, out) -> None:
     for name, x in c.m1.items():
         p, tag = x.p, f"C-M1-1.{name}"
         sigma = p.c / (2 * p.m)
-        out.check(f"{tag}.re", f"{name}: Re(pole) of damp() = -c/(2m)", -sigma,
-                  x.poles[0].real, 1e-9, rel=True)
+        if x.zeta >= 1:  # two real poles: their sum and product
+            out.check(f"{tag}.sum", f"{name}: sum of the (real) poles = -c/m", -p.c / p.m,
+                      float(np.sum(x.poles).real), 1e-9, rel=True)
+            out.check(f"{tag}.prod", f"{name}: product of the (real) poles = k/m", p.k / p.m,
+                      float(np.prod(x.poles).real), 1e-9, rel=True)
+        else:
+            out.check(f"{tag}.re", f"{name}: Re(pole) of damp() = -c/(2m)", -sigma,
+                      x.poles[0].real, 1e-9, rel=True)
         out.check(f"{tag}.wn", f"{name}: w_n of damp() = sqrt(k/m)", np.sqrt(p.k / p.m), x.wn,
                   1e-9, rel=True)
         out.check(f"{tag}.zeta", f"{name}: zeta of damp() = c/(2 sqrt(k m))",
@@ -78,8 +84,11 @@ def _m1(c: Computed, out) -> None:
             ex = m1_step_exact(p)
             grid = np.linspace(0, x.t[-1], 20001)
             tp, yp = ex.first_peak(grid)
+            dt_s = x.t[1] - x.t[0]  # the sampled peak misses the true one by |y''| dt^2/8
             out.check(f"C-M1-4.{name}.overshoot", f"{name}: step_info overshoot = exact peak "
-                      "(partial fractions), %", 100 * (yp - 1), x.step["Overshoot"], 1e-3)
+                      "(partial fractions), % (tolerance 1e-3 + 100 x 2 w_n^2 dt^2/8)",
+                      100 * (yp - 1), x.step["Overshoot"],
+                      1e-3 + 100 * 2 * x.wn**2 * dt_s**2 / 8)
             dt = x.t[1] - x.t[0]
             out.check(f"C-M1-4.{name}.peak_time", f"{name}: step_info peak time = exact",
                       tp, x.step["PeakTime"], dt)
@@ -138,7 +147,11 @@ def quarter_car_delta(p, damped: bool = True) -> np.ndarray:
 
 
 def quarter_car_x2_tf(p) -> tuple[np.ndarray, np.ndarray]:
-    return np.polymul([p.c1, p.k1], [p.c2, p.k2]), quarter_car_delta(p)
+    """X2/Y; numerator coefficients below 1e-12 of the largest dropped (a tiny c1 would give
+    scipy a badly conditioned leading coefficient)."""
+    num = np.polymul([p.c1, p.k1], [p.c2, p.k2])
+    num = np.where(np.abs(num) < 1e-12 * np.max(np.abs(num)), 0.0, num)
+    return np.trim_zeros(num, "f"), quarter_car_delta(p)
 
 
 def _m2b(c: Computed, out) -> None:
@@ -162,7 +175,7 @@ def _m2b(c: Computed, out) -> None:
     phi = md.phi_mass
     out.check("C-M2b-2.orth", "M-orthogonality phi1' M phi2 = 0", 0.0,
               phi[:, 0] @ ch.M @ phi[:, 1], 1e-12)
-    if not np.allclose(ch.C, 0):
+    if not np.allclose(ch.C, 0) and np.all(np.isfinite(md.damped_omega)):  # both oscillate
         pol = np.roots(quarter_car_delta(p))
         pol = pol[pol.imag > 0]
         pol = pol[np.argsort(np.abs(pol))]
@@ -209,10 +222,16 @@ def _m2b(c: Computed, out) -> None:
     # C-M2b-7: bump by the modal simulation against the ODE; lift-off flag consistent
     b = c.bumps["m2b"][0]
     bo = chains.bump_response(ch, c.inp.road.bump, b.speed_km_h, c.inp.road.g, method="ode")
+    # the modal method holds the input linear between samples: error up to (w_b dt)^2/8
+    w_b = max(2 * np.pi * (b.speed_km_h / 3.6) / c.inp.road.bump.length, float(md.omega[-1]))
+    tol_b = 2e-3 + 2 * (w_b * c.inp.road.bump.dt) ** 2 / 8
     out.check("C-M2b-7.acc", f"bump {b.speed_km_h:g} km/h: peak body acceleration, modal "
-              "simulation = ODE", bo.peak_body_acc, b.peak_body_acc, 2e-3, rel=True)
+              "simulation = ODE (tolerance 2e-3 + 2 (w dt)^2/8, w the bump's or the highest mode's "
+              "frequency)", bo.peak_body_acc,
+              b.peak_body_acc, tol_b, rel=True)
     out.check("C-M2b-7.tyre", f"bump {b.speed_km_h:g} km/h: min dynamic tyre force, modal "
-              "simulation = ODE", bo.min_tyre_force_dyn, b.min_tyre_force_dyn, 2e-3, rel=True)
+              "simulation = ODE (same tolerance)", bo.min_tyre_force_dyn, b.min_tyre_force_dyn,
+              tol_b, rel=True)
     for bb in c.bumps["m2b"]:
         out.check(f"C-M2b-7.lift{bb.speed_km_h:g}", f"bump {bb.speed_km_h:g} km/h: lift-off flag "
                   "= (min dynamic tyre force < -static load)",
@@ -297,6 +316,30 @@ def _m4(c: Computed, out) -> None:
     rise = ex.crossing(hi, grid) - ex.crossing(lo, grid)
     out.check("C-M4-3.rise", "step_info rise time = exact (partial fractions)", rise,
               src.info["RiseTime"], 2 * dt)
+    tl, yl = rig.first_local_max(src.t, src.y)
+    if np.isfinite(tl) and rig.resolves(src):
+        te, ye = ex.first_peak(grid)
+        if np.isfinite(te):  # tolerance: the drop of the record's samples around the vertex
+            i = int(np.argmin(np.abs(src.t - tl)))
+            near = src.y[max(i - 1, 0):i + 2]
+            out.check("C-M4-3.local_max", "first local maximum of the step record (parabola "
+                      "through 3 samples) = exact (partial fractions); tolerance: the spread "
+                      "of the samples around it", ye, yl,
+                      1e-9 + float(np.max(np.abs(near - yl))))
+    f_t = np.asarray(p.force_frequencies_Hz, dtype=float)
+    if f_t.size:
+        s_t = 2j * np.pi * f_t
+        nT, dT = np.asarray(T.num[0][0], float), np.asarray(T.den[0][0], float)
+        out.check("C-M4-9.tracking", "|T(j w)| by python-control = the polynomial ratio "
+                  "(max relative difference)", 0.0,
+                  float(np.max(np.abs(rig.tracking(T, f_t)[0]
+                                      / np.abs(np.polyval(nT, s_t) / np.polyval(dT, s_t))
+                                      - 1.0))), 1e-9)
+    Ms, _ = rig.sensitivity_peak(c.m4_L)
+    if np.isfinite(c.m4_margins.pm_deg) and c.m4_margins.pm_deg > 0:
+        bound = 1.0 / (2.0 * np.sin(np.radians(c.m4_margins.pm_deg) / 2.0))
+        out.check("C-M4-9.Ms", "M_s >= 1/(2 sin(PM/2)), |S| at the gain crossover (shortfall)",
+                  0.0, max(0.0, bound - Ms), 1e-9)
     settle = ex.crossing(0, grid, last=True, of_band=p.settle_band)
     out.check("C-M4-3.settling", "step_info settling time = exact", settle,
               src.info["SettlingTime"], 2 * dt)
@@ -318,8 +361,9 @@ def _m4(c: Computed, out) -> None:
     a1, a0 = p.c / p.m, p.k / p.m
     K = np.geomspace(1e-3, 1e9, 400)
     hurwitz = np.all([np.all(np.roots([1.0, a1, a0 + k]).real < 0) for k in K])
-    out.check("C-M4-5.hurwitz", "P control s^2 + (c/m) s + (k/m + K) Hurwitz for K = 1e-3..1e9 "
-              "(1 = yes)", 1.0, float(hurwitz), 0.0)
+    if a1 > 0:  # without damping P control is marginally stable for every gain
+        out.check("C-M4-5.hurwitz", "P control s^2 + (c/m) s + (k/m + K) Hurwitz for "
+                  "K = 1e-3..1e9 (1 = yes)", 1.0, float(hurwitz), 0.0)
     out.check("C-M4-5.gm", "gain margin of the bare plant is infinite (1 = yes)", 1.0,
               float(not np.isfinite(c.m4_ultimate[0].Ku)), 0.0)
     # C-M4-6: ultimate gain with lag, and the reaction-curve inflection
@@ -332,8 +376,11 @@ def _m4(c: Computed, out) -> None:
     sig = a1 / 2
     if a0 > sig**2:
         wd = np.sqrt(a0 - sig**2)
+        G0 = rig.plant(p, PlantForm.SOURCE_MASS_NORMALISED)
+        step_t = 8.0 / float(np.min(-np.real(G0.poles()))) / 50000  # reaction_curve's grid
         out.check("C-M4-6.inflection", "inflection of the open-loop step = peak of the impulse "
-                  "response atan(wd/sigma)/wd", np.arctan2(wd, sig) / wd, rc.t_inflection, 2e-5)
+                  "response atan(wd/sigma)/wd (tolerance: the record's step)",
+                  np.arctan2(wd, sig) / wd, rc.t_inflection, step_t)
     # C-M4-7: the other plant form's characteristic polynomial
     phys = rig.plant(p, PlantForm.PHYSICAL)
     char = np.polyadd(np.polymul([p.m, p.c, p.k], [1.0, 0.0]), [p.kd, p.kp, p.ki])
@@ -401,10 +448,23 @@ def _ride(c: Computed, out) -> None:
         ad = ride.rms_per_class(ch, v, rr, adaptive=True)
         out.check(f"ISO-8608.quad.{name}", f"{name}: panel Gauss-Legendre a_w = adaptive "
                   "Gauss-Kronrod (21 points)", ad[0], gl[0], 1e-7, rel=True)
+    dt = 1.0 / rr.realisation_fs_Hz
     for r in c.realisations:
+        # the record is one period of a periodic road: its mean square is the grid sum
+        # (Parseval); the first-order-hold simulation errs by about (w_hi dt)^2/12
+        tol_t = max(1e-3, 2 * (2 * np.pi * r.band_hi_Hz * dt) ** 2 / 12)
         for j, q in enumerate(ride.OUTPUTS):
-            out.check(f"ISO-8608.time.{r.model}.{q}", f"{r.model} class {r.road_class} "
-                      f"{r.speed_km_h:g} km/h: r.m.s. {q}, time-domain realisation = PSD "
-                      "integral", r.psd[j], r.time[j], 0.01, rel=True)
+            if r.periodic:
+                out.check(f"ISO-8608.time.{r.model}.{q}", f"{r.model} class {r.road_class} "
+                          f"{r.speed_km_h:g} km/h: r.m.s. {q}, time-domain realisation = sum "
+                          "over its frequency grid (Parseval; FOH error)", r.grid[j], r.time[j],
+                          tol_t, rel=True)
+            est = abs(r.grid[j] - r.grid_coarse[j]) / max(abs(r.grid[j]), 1e-300)
+            if not r.resolves_modes:  # fewer than 4 grid lines across a resonance
+                continue
+            out.check(f"ISO-8608.grid.{r.model}.{q}", f"{r.model}: r.m.s. {q}, sum over the "
+                      "realisation's grid (trapezoid) = PSD integral (tolerance: 3 x the "
+                      "trapezoid-Simpson difference, at least 1e-3)", r.psd[j], r.grid[j],
+                      max(3 * est, 1e-3), rel=True)
     gd = [iso8608.class_gd0(x) for x in ("A", "B")]
     out.check("ISO-8608.classes", "class B / class A level = 4", 4.0, gd[1] / gd[0], 1e-12)

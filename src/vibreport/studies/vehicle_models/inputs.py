@@ -65,14 +65,15 @@ class Bump:
     speeds_km_h: np.ndarray
     t_end: float
     dt: float
+    tyre_damping_sensitivity: float = 50.0  #: N s/m added to c1 for the lift-off sensitivity
 
 
 @dataclass(frozen=True)
 class RandomRoad:
     classes: tuple[str, ...]
     speeds_km_h: np.ndarray
-    f_min_Hz: float
-    f_max_Hz: float
+    f_min_Hz: float | None  #: None: auto, lowest mode / mode_margin
+    f_max_Hz: float | None  #: None: auto, highest mode x mode_margin
     waviness: float
     n_psd_points: int
     realisation_class: str
@@ -80,6 +81,11 @@ class RandomRoad:
     realisation_duration: float
     realisation_fs_Hz: float
     seed: int
+    mode_margin: float = 4.0
+    spatial_band: tuple[float, float] = (0.011, 2.83)  #: ISO 8608 spatial range, cycle/m
+    contact_length: float = 0.2  #: m, moving-average tyre envelopment
+    convergence_rel_tol: float = 0.02
+    travel_limit_m: float = 0.08  #: suspension travel to the bump stop, m
 
 
 @dataclass(frozen=True)
@@ -121,6 +127,8 @@ class M2a:
     c_r: float
     c_f_road: float
     c_r_road: float
+    seat_x_behind_cg: float = 0.8
+    seat_height_above_cg: float = 0.5
 
     @property
     def l_r(self) -> float:
@@ -138,6 +146,8 @@ class M2b:
     k3: float
     sweep_values: np.ndarray
     sweep_unit: SweepUnit
+    carpet_k2_factors: tuple[float, ...] = (0.5, 0.7, 1.0, 1.4, 2.0)
+    carpet_c2_factors: tuple[float, ...] = (0.5, 0.7, 1.0, 1.4, 2.0)
 
 
 @dataclass(frozen=True)
@@ -193,6 +203,11 @@ class M4:
     rise_limits: tuple[float, float]
     settle_band: float
     gain_sets: tuple[GainSet, ...]
+    tracking_band_Hz: tuple[float, float] = (0.5, 5.0)
+    tracking_tolerance: float = 0.05
+    M_s_max: float = 2.0
+    overshoot_limit_pct: float = 10.0
+    gain_scan_factors: tuple[float, ...] = (0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0)
 
 
 @dataclass(frozen=True)
@@ -328,7 +343,9 @@ def parse(cfg: dict[str, Any]) -> Inputs:
               k_r=r.pos("m2a_pitch_bounce.k_r"), c_f=r.nonneg("m2a_pitch_bounce.c_f"),
               c_r=r.nonneg("m2a_pitch_bounce.c_r"),
               c_f_road=r.pos("m2a_pitch_bounce.c_f_road"),
-              c_r_road=r.pos("m2a_pitch_bounce.c_r_road"))
+              c_r_road=r.pos("m2a_pitch_bounce.c_r_road"),
+              seat_x_behind_cg=r.num("m2a_pitch_bounce.seat_x_behind_cg"),
+              seat_height_above_cg=r.num("m2a_pitch_bounce.seat_height_above_cg"))
     if not m2a.l_f < m2a.wheelbase:
         raise ConfigError(r.path("m2a_pitch_bounce.l_f"), m2a.l_f,
                           f"must be < m2a_pitch_bounce.wheelbase ({m2a.wheelbase:g} m)")
@@ -337,8 +354,16 @@ def parse(cfg: dict[str, Any]) -> Inputs:
               k2=r.pos(f"{q}.k2"), c1=r.nonneg(f"{q}.c1"), c2=r.nonneg(f"{q}.c2"),
               k3=r.nonneg(f"{q}.k3"),
               sweep_values=r.array(f"{q}.source_sweep.values", lo=0.0, lo_open=True),
-              sweep_unit=SweepUnit(r.choice(f"{q}.source_sweep.unit", tuple(SweepUnit))))
+              sweep_unit=SweepUnit(r.choice(f"{q}.source_sweep.unit", tuple(SweepUnit))),
+              carpet_k2_factors=tuple(float(x) for x in r.array(
+                  f"{q}.carpet.k2_factors", lo=0.0, lo_open=True, unique=True)),
+              carpet_c2_factors=tuple(float(x) for x in r.array(
+                  f"{q}.carpet.c2_factors", lo=0.0, lo_open=True, unique=True)))
     r.choice(f"{q}.source_sweep.quantity", ("input_frequency",))
+    if m2b.c1 == 0 and m2b.c2 == 0:
+        raise ConfigError(r.path(f"{q}.c2"), m2b.c2,
+                          "an undamped quarter car (c1 = c2 = 0) has an unbounded response at "
+                          "its modes on a random road; give c2 > 0")
     f = "m2c_forced_example"
     m2c = M2c(k=r.pos(f"{f}.k"), m=r.pos(f"{f}.m"), omega=r.pos(f"{f}.omega"),
               c=r.nonneg(f"{f}.c"), f0=r.pos(f"{f}.f0"))
@@ -347,6 +372,10 @@ def parse(cfg: dict[str, Any]) -> Inputs:
             k2_cases=r.array(f"{s}.k2_cases", lo=0.0, lo_open=True, unique=True),
             k3=r.pos(f"{s}.k3"), c1=r.nonneg(f"{s}.c1"), c2=r.nonneg(f"{s}.c2"),
             c3=r.nonneg(f"{s}.c3"))
+    if m3.c1 == 0 and m3.c2 == 0 and m3.c3 == 0:
+        raise ConfigError(r.path(f"{s}.c2"), m3.c2,
+                          "an undamped seat model (c1 = c2 = c3 = 0) has an unbounded response "
+                          "at its modes on a random road; give c2 > 0")
     m4 = _parse_m4(r)
     m5 = _parse_m5(r)
     p = "payload"
@@ -379,7 +408,8 @@ def _parse_road(r: _Reader) -> Road:
     r.choice(f"{b}.shape", ("one_minus_cosine",))
     bump = Bump(height=r.pos(f"{b}.height"), length=r.pos(f"{b}.length"),
                 speeds_km_h=r.array(f"{b}.speeds_km_h", lo=0.0, lo_open=True, unique=True),
-                t_end=r.pos(f"{b}.t_end"), dt=r.pos(f"{b}.dt"))
+                t_end=r.pos(f"{b}.t_end"), dt=r.pos(f"{b}.dt"),
+                tyre_damping_sensitivity=r.pos(f"{b}.tyre_damping_sensitivity"))
     _dt_below(r, f"{b}.dt", bump.dt, bump.t_end)
     q = "road.random"
     classes = r.raw(f"{q}.classes")
@@ -391,18 +421,26 @@ def _parse_road(r: _Reader) -> Road:
                               "unknown road class; must be one of " + ", ".join(ROAD_CLASSES))
     if len(set(classes)) != len(classes):
         raise ConfigError(r.path(f"{q}.classes"), classes, "must not repeat a class")
-    f_min, f_max = r.pos(f"{q}.f_min_Hz"), r.pos(f"{q}.f_max_Hz")
-    if not f_max > f_min:
+    f_min = _auto_or_pos(r, f"{q}.f_min_Hz")
+    f_max = _auto_or_pos(r, f"{q}.f_max_Hz")
+    if f_min is not None and f_max is not None and not f_max > f_min:
         raise ConfigError(r.path(f"{q}.f_max_Hz"), f_max, f"must be > {q}.f_min_Hz ({f_min:g})")
     fs = r.pos(f"{q}.realisation.fs_Hz")
-    if not fs > 2 * f_max:
+    if f_max is not None and not fs > 2 * f_max:
         raise ConfigError(r.path(f"{q}.realisation.fs_Hz"), fs,
                           f"must be > 2 * {q}.f_max_Hz = {2 * f_max:g} Hz (Nyquist)")
     duration = r.pos(f"{q}.realisation.duration")
-    if not duration * f_min >= 10:
+    if f_min is not None and not duration * f_min >= 10:
         raise ConfigError(r.path(f"{q}.realisation.duration"), duration,
                           f"must be >= 10 / {q}.f_min_Hz = {10 / f_min:g} s (10 cycles of the "
                           "lowest frequency)")
+    band = r.array(f"{q}.spatial_band_cyc_m", lo=0.0, lo_open=True, min_len=2)
+    if len(band) != 2 or not band[0] < band[1]:
+        raise ConfigError(r.path(f"{q}.spatial_band_cyc_m"), band.tolist(),
+                          "must be [n_min, n_max] with 0 < n_min < n_max (cycle/m)")
+    margin = r.num(f"{q}.mode_margin", lo=1.0, lo_open=True)
+    contact = r.nonneg(f"{q}.tyre_contact_length")
+    conv = r.num(f"{q}.convergence_rel_tol", lo=0.0, lo_open=True, hi=1.0, hi_open=True)
     seed = r.integer(f"{q}.realisation.seed", 0)
     rnd = RandomRoad(classes=tuple(classes),
                      speeds_km_h=r.array(f"{q}.speeds_km_h", lo=0.0, lo_open=True, unique=True),
@@ -410,8 +448,18 @@ def _parse_road(r: _Reader) -> Road:
                      n_psd_points=r.integer(f"{q}.n_psd_points", 10),
                      realisation_class=_road_class(r, f"{q}.realisation.road_class"),
                      realisation_speed_km_h=r.pos(f"{q}.realisation.speed_km_h"),
-                     realisation_duration=duration, realisation_fs_Hz=fs, seed=seed)
+                     realisation_duration=duration, realisation_fs_Hz=fs, seed=seed,
+                     mode_margin=margin, spatial_band=(float(band[0]), float(band[1])),
+                     contact_length=contact, convergence_rel_tol=conv,
+                     travel_limit_m=r.pos(f"{q}.travel_limit_m"))
     return Road(sine=sine, bump=bump, random=rnd, g=r.pos("road.g"))
+
+
+def _auto_or_pos(r: _Reader, key: str) -> float | None:
+    """A positive number, or ``auto`` (None: derived from the system at run time)."""
+    if r.raw(key) == "auto":
+        return None
+    return r.pos(key)
 
 
 def _dt_below(r: _Reader, key: str, dt: float, t_end: float) -> None:
@@ -467,10 +515,18 @@ def _parse_m4(r: _Reader) -> M4:
     _dt_below(r, f"{p}.metrics_dt", metrics_dt, t_end_long)
     t_end, dt = r.pos(f"{p}.t_end"), r.pos(f"{p}.dt")
     _dt_below(r, f"{p}.dt", dt, t_end)
+    tb = r.array(f"{p}.tracking_band_Hz", lo=0.0, lo_open=True, min_len=2)
+    if len(tb) != 2 or not tb[0] < tb[1]:
+        raise ConfigError(r.path(f"{p}.tracking_band_Hz"), tb.tolist(),
+                          "must be [f_lo, f_hi] with 0 < f_lo < f_hi (Hz)")
     ref = r.num(f"{p}.reference_step")
     if ref == 0:
         raise ConfigError(r.path(f"{p}.reference_step"), ref, "must be non-zero")
-    return M4(m=r.pos(f"{p}.m"), k=r.pos(f"{p}.k"), c=r.nonneg(f"{p}.c"), kp=r.num(f"{p}.kp"),
+    if r.num(f"{p}.c") <= 0:
+        raise ConfigError(r.path(f"{p}.c"), r.raw(f"{p}.c"),
+                          "must be > 0: the reaction-curve and ultimate-gain tuning need a "
+                          "decaying open-loop step")
+    return M4(m=r.pos(f"{p}.m"), k=r.pos(f"{p}.k"), c=r.pos(f"{p}.c"), kp=r.num(f"{p}.kp"),
               ki=r.num(f"{p}.ki"), kd=r.num(f"{p}.kd"),
               plant_form=PlantForm(r.choice(f"{p}.plant_form", tuple(PlantForm))),
               t_end=t_end, dt=dt, t_end_long=t_end_long, metrics_dt=metrics_dt,
@@ -484,7 +540,13 @@ def _parse_m4(r: _Reader) -> M4:
               rise_limits=(float(rise[0]), float(rise[1])),
               settle_band=r.num(f"{p}.metrics.settle_band", lo=0.0, lo_open=True, hi=1.0,
                                 hi_open=True),
-              gain_sets=tuple(gain_sets))
+              gain_sets=tuple(gain_sets), tracking_band_Hz=(float(tb[0]), float(tb[1])),
+              tracking_tolerance=r.num(f"{p}.tracking_tolerance", lo=0.0, lo_open=True,
+                                       hi=1.0, hi_open=True),
+              M_s_max=r.num(f"{p}.M_s_max", lo=1.0, lo_open=True),
+              overshoot_limit_pct=r.nonneg(f"{p}.overshoot_limit_pct"),
+              gain_scan_factors=tuple(float(x) for x in r.array(
+                  f"{p}.gain_scan_factors", lo=0.0, lo_open=True, unique=True)))
 
 
 def _parse_m5(r: _Reader) -> M5:
@@ -542,7 +604,7 @@ def cost_estimates(inp: Inputs) -> dict[str, list[Cost]]:
              others=(("road.sine.time_history_t_end", rd.sine.time_history_t_end, None),
                      ("road.sine.time_history_speeds_km_h",
                       rd.sine.time_history_speeds_km_h.tolist(), "length"))),
-        Cost("road.bump.dt", rd.bump.dt, 3 * n_bump * rd.bump.t_end, inverse=True,
+        Cost("road.bump.dt", rd.bump.dt, 5 * n_bump * rd.bump.t_end, inverse=True,
              others=(("road.bump.t_end", rd.bump.t_end, None),
                      ("road.bump.speeds_km_h", rd.bump.speeds_km_h.tolist(), "length"))),
         Cost("m4_rig.metrics_dt", m4.metrics_dt, n_m4_rows * m4.t_end_long, inverse=True,
@@ -576,8 +638,11 @@ def _check_budget(inp: Inputs) -> None:
               "m1_sdof.step.n_points": 2, "m1_sdof.bode.n_points": 2,
               "m1_sdof.ratio_plots.n_points": 2, "m4_rig.long_n_points": 100,
               "m5_roller.step_n_points": 100,
-              "road.random.realisation.duration": 10 / rd.random.f_min_Hz,
-              "road.random.realisation.fs_Hz": 2 * rd.random.f_max_Hz}
+              # with an auto band (None) parse accepts any positive value
+              "road.random.realisation.duration": (10 / rd.random.f_min_Hz
+                                                   if rd.random.f_min_Hz is not None else None),
+              "road.random.realisation.fs_Hz": (2 * rd.random.f_max_Hz
+                                                if rd.random.f_max_Hz is not None else None)}
     highest = {"road.sine.time_history_dt": rd.sine.time_history_t_end,
                "road.bump.dt": rd.bump.t_end}
     for bkey, terms in cost_estimates(inp).items():

@@ -85,6 +85,11 @@
   unit: s
   origin: assumed
   note: output step of the bump responses
+- key: road.bump.tyre_damping_sensitivity
+  default: 50.0
+  unit: N s/m
+  origin: assumed
+  note: tyre damping added to c1 for the sensitivity of the lift-off margin
 - key: road.g
   default: 9.81
   unit: m/s^2
@@ -108,15 +113,40 @@
   origin: assumed
   note: speeds of the random-road runs
 - key: road.random.f_min_Hz
-  default: 0.5
+  default: auto
   unit: Hz
   origin: assumed
-  note: lower end of the integration band (spec section 7)
+  note: lower end of the integration band, or auto = lowest natural frequency / mode_margin
 - key: road.random.f_max_Hz
-  default: 80.0
+  default: auto
   unit: Hz
   origin: assumed
-  note: upper end of the integration band (spec section 7)
+  note: upper end of the integration band, or auto = highest natural frequency x mode_margin
+- key: road.random.mode_margin
+  default: 4.0
+  unit: "-"
+  origin: assumed
+  note: factor by which the auto band reaches beyond the lowest and highest mode
+- key: road.random.spatial_band_cyc_m
+  default: [0.011, 2.83]
+  unit: cycle/m
+  origin: assumed
+  note: ISO 8608 spatial range [n_min, n_max]; the band is clipped to v n_min .. v n_max
+- key: road.random.tyre_contact_length
+  default: 0.2
+  unit: m
+  origin: assumed
+  note: tyre envelopment, the road averaged over a contact patch of this length (0 = point contact)
+- key: road.random.travel_limit_m
+  default: 0.08
+  unit: m
+  origin: assumed
+  note: suspension travel to the bump stop, for the probability of reaching it
+- key: road.random.convergence_rel_tol
+  default: 0.02
+  unit: "-"
+  origin: assumed
+  note: a ride value is converged if halving the lower or doubling the upper band limit changes it by less
 - key: road.random.waviness
   default: 2.0
   unit: '-'
@@ -248,6 +278,16 @@
   unit: N s/m
   origin: assumed
   note: rear axle damping used only for the road runs (2 x m2b c2)
+- key: m2a_pitch_bounce.seat_x_behind_cg
+  default: 0.8
+  unit: m
+  origin: assumed
+  note: driver's seat behind the CG, for the seat-point ISO 2631-1 a_v
+- key: m2a_pitch_bounce.seat_height_above_cg
+  default: 0.5
+  unit: m
+  origin: assumed
+  note: seat surface above the CG (pitch gives fore-aft motion there)
 - key: m2b_quarter_car.m1
   default: 60.0
   unit: kg
@@ -283,6 +323,16 @@
   unit: N/m
   origin: source
   note: k3 of the source's undamped X1/F1; 0 for a quarter car
+- key: m2b_quarter_car.carpet.k2_factors
+  default: [0.5, 0.7, 1.0, 1.4, 2.0]
+  unit: "-"
+  origin: assumed
+  note: factors on k2 of the ride/handling carpet (class and speed of payload)
+- key: m2b_quarter_car.carpet.c2_factors
+  default: [0.5, 0.7, 1.0, 1.4, 2.0]
+  unit: "-"
+  origin: assumed
+  note: factors on c2 of the ride/handling carpet
 - key: m2b_quarter_car.source_sweep.values
   default:
   - 0.5
@@ -484,6 +534,31 @@
   unit: '-'
   origin: assumed
   note: rise-time limits and settling band (python-control step_info defaults)
+- key: m4_rig.tracking_band_Hz
+  default: [0.5, 5.0]
+  unit: Hz
+  origin: assumed
+  note: test band of the rig, where |T| and the phase are judged
+- key: m4_rig.tracking_tolerance
+  default: 0.05
+  unit: "-"
+  origin: assumed
+  note: largest amplitude error | |T| - 1 | accepted over the test band
+- key: m4_rig.M_s_max
+  default: 2.0
+  unit: "-"
+  origin: assumed
+  note: largest sensitivity peak M_s accepted (loop with the actuator lag)
+- key: m4_rig.overshoot_limit_pct
+  default: 10.0
+  unit: "%"
+  origin: assumed
+  note: largest step overshoot a rig accepts
+- key: m4_rig.gain_scan_factors
+  default: [0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0]
+  unit: "-"
+  origin: assumed
+  note: factors applied to all three source gains in the tracking/M_s scan
 - key: m4_rig.gain_sets
   default:
   - id: unstable_example

@@ -10,7 +10,7 @@ import pandas as pd
 
 from vibreport.study import StudyOutput
 
-from . import body, chains, checks, figures, ride, rig, roller, source, tables
+from . import body, chains, checks, claims, figures, ride, rig, roller, source, tables
 from .inputs import Inputs, PlantForm
 
 
@@ -32,6 +32,7 @@ class Computed:
     m3_modes: dict[float, chains.Modes]
     m3_peaks: dict[float, tuple[float, float]]
     bumps: dict[str, list[chains.BumpResult]]
+    bumps_sens: dict[str, list[chains.BumpResult]]  # with more tyre damping
     sine_hist: dict[float, dict]
     m4_G: Any
     m4_L: Any
@@ -41,12 +42,15 @@ class Computed:
     m4_reaction: rig.ReactionCurve
     m4_ultimate: list[rig.Ultimate]
     m4_force: rig.RamForce
+    m4_scan: pd.DataFrame
     m5_coded: roller.RollerCase
     m5_cases: list[roller.RollerCase]
     m5_plausible: list[roller.RollerCase]
     comfort: pd.DataFrame
+    convergence: pd.DataFrame
     realisations: list[ride.Realisation]
     payload: pd.DataFrame
+    carpet: pd.DataFrame
 
 
 def compute(inp: Inputs) -> Computed:
@@ -57,6 +61,10 @@ def compute(inp: Inputs) -> Computed:
     bump_models = {"m2b": m2b, "m3": m3[float(inp.m3.k2_cases[0])]}
     bumps = {n: [chains.bump_response(ch, inp.road.bump, v, inp.road.g)
                  for v in inp.road.bump.speeds_km_h] for n, ch in bump_models.items()}
+    dc = inp.road.bump.tyre_damping_sensitivity
+    bumps_sens = {n: [chains.bump_response(chains.with_tyre_damping(ch, dc), inp.road.bump, v,
+                                           inp.road.g) for v in inp.road.bump.speeds_km_h]
+                  for n, ch in bump_models.items()}
     sine_hist = {float(v): sine_history(inp, m2b, float(v))
                  for v in inp.road.sine.time_history_speeds_km_h}
     G, _, L, T = rig.source_loop(inp.m4)
@@ -67,17 +75,19 @@ def compute(inp: Inputs) -> Computed:
         m2b_peak=chains.peak_gain(m2b, 1, 0.1, 1000.0),
         m3=m3, m3_modes={k: chains.modes(ch) for k, ch in m3.items()},
         m3_peaks={k: chains.peak_gain(ch, 2, 0.1, 1000.0) for k, ch in m3.items()},
-        bumps=bumps, sine_hist=sine_hist, m4_G=G, m4_L=L, m4_T=T,
+        bumps=bumps, bumps_sens=bumps_sens, sine_hist=sine_hist, m4_G=G, m4_L=L, m4_T=T,
         m4_margins=rig.margins(L, T), m4_rows=_m4_rows(inp),
         m4_reaction=rig.reaction_curve(rig.plant(inp.m4, PlantForm.SOURCE_MASS_NORMALISED)),
         m4_ultimate=[rig.ultimate(inp.m4, None), rig.ultimate(inp.m4, inp.m4.actuator_lag_tau),
                      *[rig.ultimate(inp.m4, float(t))
                        for t in inp.m4.actuator_lag_tau_sensitivity]],
         m4_force=rig.ram_force(inp.m4),
+        m4_scan=rig.gain_scan(inp.m4, np.asarray(inp.m4.gain_scan_factors)),
         m5_coded=roller.source_as_coded(inp.m5), m5_cases=roller.sensitivity(inp.m5),
         m5_plausible=roller.plausible(inp.m5),
-        comfort=ride.comfort_table(inp), realisations=ride.realisations(inp),
-        payload=ride.payload_table(inp))
+        **dict(zip(("comfort", "convergence"), ride.comfort_table(inp), strict=True)),
+        realisations=ride.realisations(inp),
+        payload=ride.payload_table(inp), carpet=ride.carpet_table(inp))
 
 
 def sine_history(inp: Inputs, ch: chains.Chain, v_kmh: float, method: str = "modal") -> dict:
@@ -100,19 +110,23 @@ def _m4_rows(inp: Inputs) -> list[rig.LoopResult]:
     other = (PlantForm.PHYSICAL if p.plant_form is PlantForm.SOURCE_MASS_NORMALISED
              else PlantForm.SOURCE_MASS_NORMALISED)
     rows = [
-        rig.closed_loop("source", p.kp, p.ki, p.kd, p),
-        rig.closed_loop(f"source gains on the {other} plant", p.kp, p.ki, p.kd, p, form=other),
+        rig.closed_loop("source", p.kp, p.ki, p.kd, p, role="source"),
+        rig.closed_loop(f"source gains on the {other} plant", p.kp, p.ki, p.kd, p, form=other,
+                        role="other_form"),
         rig.closed_loop("source, derivative on measurement", p.kp, p.ki, p.kd, p,
-                        structure="PI-D (derivative on measurement)"),
+                        structure="PI-D (derivative on measurement)", role="d_on_measurement"),
         rig.closed_loop("ZN reaction curve", kp_zn, ki_zn, kd_zn, p,
-                        form=PlantForm.SOURCE_MASS_NORMALISED),
+                        form=PlantForm.SOURCE_MASS_NORMALISED, role="zn_reaction"),
         rig.closed_loop("Cohen-Coon", kp_cc, ki_cc, kd_cc, p,
-                        form=PlantForm.SOURCE_MASS_NORMALISED),
+                        form=PlantForm.SOURCE_MASS_NORMALISED, role="cohen_coon"),
         rig.closed_loop(f"ZN ultimate cycle, lag {p.actuator_lag_tau:g} s", float(zn_u.Kp),
                         float(zn_u.ki), float(zn_u.kd), p, form=PlantForm.SOURCE_MASS_NORMALISED,
-                        lag_tau=p.actuator_lag_tau),
+                        lag_tau=p.actuator_lag_tau, role="zn_ultimate"),
+        rig.closed_loop(f"source, lag {p.actuator_lag_tau:g} s", p.kp, p.ki, p.kd, p,
+                        lag_tau=p.actuator_lag_tau, role="source_lag"),
     ]
-    rows += [rig.closed_loop(g.id, g.kp, g.ki, g.kd, p) for g in p.gain_sets]
+    rows += [rig.closed_loop(g.id, g.kp, g.ki, g.kd, p, role=f"user:{g.id}")
+             for g in p.gain_sets]
     return rows
 
 
@@ -123,4 +137,5 @@ def execute(inp: Inputs, out: StudyOutput) -> None:
     source.compare_all(c, out)
     checks.run_checks(c, out)
     figures.draw_all(c, out)
+    claims.make_all(c, out)
     out.results.update(tables.results(c))

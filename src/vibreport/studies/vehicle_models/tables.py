@@ -15,6 +15,36 @@ if TYPE_CHECKING:
     from .pipeline import Computed
 
 
+def _peak_r(zeta: float) -> float:
+    """Frequency ratio of the |Z/Y| peak (1 without damping)."""
+    return 1.0 if zeta == 0 else body.transmissibility_peak(zeta)[0]
+
+
+def _num(x: float) -> str:
+    """A coefficient for the LaTeX of an equation (6 significant digits, no exponent)."""
+    return f"{x:.6g}"
+
+
+def _poly(coef) -> str:
+    """LaTeX of a polynomial in s with the leading coefficient first."""
+    n = len(coef) - 1
+    terms = []
+    for i, a in enumerate(coef):
+        if a == 0:
+            continue
+        pw = n - i
+        mono = "" if pw == 0 else "s" if pw == 1 else f"s^{pw}"
+        a_txt = "" if (abs(a - 1) < 1e-12 and pw > 0) else _num(abs(a))
+        sign = "-" if a < 0 else "+"
+        terms.append((sign, f"{a_txt} {mono}".strip()))
+    if not terms:
+        return "0"
+    out = ("-" if terms[0][0] == "-" else "") + terms[0][1]
+    for sign, t in terms[1:]:
+        out += f" {sign} {t}"
+    return out
+
+
 def thin(n: int, n_max: int) -> np.ndarray:
     """Indices of at most ``n_max`` evenly spread samples of ``n`` (first and last kept)."""
     if n <= n_max:
@@ -93,13 +123,42 @@ def bump_table(c: Computed) -> pd.DataFrame:
         for b in res:
             dt = c.inp.road.bump.dt
             aw = ride.weight_wk(b.history["a"][c.m2b.body_dof if model == "m2b" else 2], dt)
+            T = float(b.history["t"][-1] - b.history["t"][0]) + dt
+            a_rms = float(np.sqrt(np.mean(aw**2)))
+            mtvv = ride.running_rms_max(aw, dt)
+            vdv = iso2631.vibration_dose_value(aw, dt)
             rows.append({"model": model, "speed_km_h": b.speed_km_h,
                          "peak_body_acc_m_s2": b.peak_body_acc, "max_travel_m": b.max_travel,
                          "min_tyre_force_dyn_N": b.min_tyre_force_dyn,
                          "static_load_N": b.static_load, "lift_off": b.lift_off,
                          "t_lift_off_s": b.t_lift_off,
                          "peak_weighted_acc_m_s2": float(np.max(np.abs(aw))),
-                         "vdv_m_s175": iso2631.vibration_dose_value(aw, dt)})
+                         "vdv_m_s175": vdv, "a_w_record_m_s2": a_rms, "mtvv_m_s2": mtvv,
+                         "mtvv_ratio": mtvv / a_rms, "vdv_ratio": vdv / (a_rms * T**0.25),
+                         "rms_adequate": bool(mtvv / a_rms <= 1.5
+                                              and vdv / (a_rms * T**0.25) <= 1.75)})
+    return pd.DataFrame(rows)
+
+
+def bump_margin_table(c: Computed) -> pd.DataFrame:
+    """Lift-off as a margin: min contact force, duration, sensitivity to tyre damping."""
+    dc = c.inp.road.bump.tyre_damping_sensitivity
+    rows = []
+    for model, res in c.bumps.items():
+        for b, bs in zip(res, c.bumps_sens[model], strict=True):
+            rows.append({"model": model, "speed_km_h": b.speed_km_h,
+                         "static_load_N": b.static_load,
+                         "min_contact_force_N": b.min_contact_force,
+                         "margin_of_static": b.min_contact_force / b.static_load,
+                         "lift_off": b.lift_off, "t_lift_off_s": b.t_lift_off,
+                         "lift_off_duration_s": b.lift_off_duration,
+                         "peak_body_acc_m_s2": b.peak_body_acc, "t_peak_acc_s": b.t_peak_acc,
+                         "peak_acc_before_lift_off_m_s2": b.peak_acc_before_lift_off,
+                         "extra_tyre_damping_N_s_m": dc,
+                         "min_contact_force_with_extra_damping_N": bs.min_contact_force,
+                         "lift_off_with_extra_damping": bs.lift_off,
+                         "dFmin_dc1_N_per_N_s_m": (bs.min_contact_force - b.min_contact_force)
+                         / dc})
     return pd.DataFrame(rows)
 
 
@@ -176,8 +235,14 @@ def m4_tables(c: Computed) -> dict[str, pd.DataFrame]:
         idx = thin(int(keep.sum()), 2501)
         steps.append(pd.DataFrame({"gains": r.gains, "t_s": r.t[keep][idx], "y": r.y[keep][idx]}))
     u = c.m4_ultimate
-    zn = pd.DataFrame([{"actuator_lag_s": x.tau, "Ku": x.Ku, "Ku_closed_form": x.Ku_closed_form,
-                        "omega_u_rad_s": x.wu, "Pu_s": x.Pu} for x in u])
+    def fin(v):  # no finite ultimate gain: NaN, with ultimate_gain_exists False
+        return v if np.isfinite(v) else np.nan
+
+    zn = pd.DataFrame([{"actuator_lag_s": x.tau, "ultimate_gain_exists": bool(np.isfinite(x.Ku)),
+                        "Ku_N_kg_per_m": fin(x.Ku),
+                        "Ku_closed_form_N_kg_per_m": fin(x.Ku_closed_form),
+                        "Ku_force_N_per_m": fin(x.Ku * p.m), "omega_u_rad_s": x.wu, "Pu_s": x.Pu}
+                       for x in u])
     rules = rig.zn_ultimate_rules(u[1].Ku, u[1].Pu)
     rules.insert(0, "plant", f"G with lag {p.actuator_lag_tau:g} s")
     w = np.geomspace(0.1, 1000.0, 1500)
@@ -187,7 +252,13 @@ def m4_tables(c: Computed) -> dict[str, pd.DataFrame]:
     f = c.m4_force
     idx = np.union1d(thin(f.t.size, 2501), np.arange(min(50, f.t.size)))  # keep the kick
     force = pd.DataFrame({"t_s": f.t[idx], "ram_force_N": f.F[idx]})
-    return {"pid_step": rig.loop_table(c.m4_rows), "m4_step_time": pd.concat(steps),
+    mag, ph = rig.tracking(c.m4_T, p.force_frequencies_Hz)
+    track = pd.DataFrame({"frequency_Hz": p.force_frequencies_Hz, "T_magnitude": mag,
+                          "amplitude_error": mag - 1.0, "T_phase_deg": ph,
+                          "in_test_band": (p.force_frequencies_Hz >= p.tracking_band_Hz[0])
+                          & (p.force_frequencies_Hz <= p.tracking_band_Hz[1])})
+    return {"pid_step": rig.loop_table(c.m4_rows, p), "m4_tracking": track,
+            "m4_gain_scan": c.m4_scan, "m4_step_time": pd.concat(steps),
             "m4_ultimate": zn, "m4_zn_rules": rules, "m4_loop_bode": bode,
             "m4_force_time": force, "m4_force_sine": f.sine}
 
@@ -201,8 +272,10 @@ def write_all(c: Computed, out) -> None:
         "omega_d_rad_s": x.wd, "rise_time_s": x.step["RiseTime"],
         "overshoot_pct": x.step["Overshoot"], "peak_time_s": x.step["PeakTime"],
         "settling_time_s": x.step["SettlingTime"], "bandwidth_rad_s": x.bandwidth,
-        "peak_gain": float(x.mag.max()), "resonance_speed_km_h":
-            x.wn / body.rate_constant(inp.road.sine.wavelength)} for x in cases]),
+        "peak_gain": float(x.mag.max()), "omega_n_speed_km_h":
+            x.wn / body.rate_constant(inp.road.sine.wavelength),
+        "transmissibility_peak_speed_km_h": _peak_r(x.zeta) * x.wn
+            / body.rate_constant(inp.road.sine.wavelength)} for x in cases]),
         "M1 cases: poles, damping and step metrics (python-control damp and step_info)")
     out.table("m1_step", thin_groups(body.step_table(cases), "case", 3001),
               "M1 unit road-step responses Z/Y (every n-th sample of the step_info record)",
@@ -227,6 +300,9 @@ def write_all(c: Computed, out) -> None:
     out.table("m2b_source_sweep", sweep_table(c),
               "The source's sweep '0.5 to 0.75 in steps of 0.05' read as input frequency")
     out.table("bump", bump_table(c), "1 - cos bump: peaks, tyre force, lift-off, W_k peak and VDV")
+    out.table("bump_margin", bump_margin_table(c), "Lift-off as a margin: minimum contact "
+              "force (static + dynamic) against the static load, time off the road, the peak "
+              "acceleration before lift-off, and the change with a little tyre damping")
     out.table("bump_time", bump_time_table(c), "Bump time histories (every step until 0.3 s after "
               "the bump, every 4th later)", show=False)
     m2c = c.m2c
@@ -235,7 +311,8 @@ def write_all(c: Computed, out) -> None:
                                     "f_T_N": m2c.f_T, "T_undamped": m2c.T_undamped}]),
               "M2c forced example (undamped, f0 inferred)")
     for name, df in m4_tables(c).items():
-        show = name in ("pid_step", "m4_ultimate", "m4_zn_rules", "m4_force_sine")
+        show = name in ("pid_step", "m4_ultimate", "m4_zn_rules", "m4_force_sine",
+                        "m4_tracking", "m4_gain_scan")
         out.table(name, df, _M4_CAPTIONS[name], show=show)
     out.table("m5_cases", roller.case_table([c.m5_coded, *c.m5_cases, *c.m5_plausible]),
               "M5 roller mechanism: as coded, corrected (pulley-diameter sensitivity), "
@@ -245,11 +322,28 @@ def write_all(c: Computed, out) -> None:
              for x in [c.m5_coded, *c.m5_cases]]
     out.table("m5_step_time", thin_groups(pd.concat(steps), "variant", 1501), "M5 step responses",
               show=False)
-    out.table("ride_comfort", c.comfort, "ISO 8608 random road: ISO 2631-1 W_k r.m.s., "
-              "suspension travel and dynamic tyre load (PSD integration)")
+    out.table("ride_comfort", c.comfort, "ISO 8608 random road, with assumed inputs: ISO 2631-1 "
+              "W_k r.m.s. a_w, r.m.s. suspension travel and dynamic tyre load (M2b, M3), "
+              "front-axle deflection and axle force (M2a, which has no unsprung mass), the M2a "
+              "seat point a_v (W_k vertical, W_d fore-aft); integrated over a band from the "
+              "models' modes clipped to ISO 8608's spatial range, tyre envelopment applied; "
+              "not_converged names the values that depend on the band limits",
+              columns=["model", "road_class", "speed_km_h", "a_w_m_s2", "seat_a_v_m_s2",
+                       "travel_rms_m", "dyn_load_ratio", "axle_deflection_rms_m",
+                       "comfort_band", "band_lo_Hz", "band_hi_Hz", "not_converged"])
+    out.table("ride_convergence", c.convergence, "Band convergence of every ride r.m.s. value: "
+              "relative change when the lower limit is halved or the upper doubled (mode band "
+              "and ISO 8608 spatial limit together)", show=False)
     out.table("ride_realisation", ride.realisation_table(c.realisations),
-              "Time-domain realisation against the PSD integral")
-    out.table("payload", c.payload, "Payload sensitivity of natural frequencies and comfort")
+              "Time-domain realisation against the PSD integral (same band)")
+    out.table("ride_ratios", ride.ratio_table(c.realisations, inp.road.random.realisation_duration),
+              "ISO 2631-1 6.3.1 on the realisations: crest factor, MTVV/a_w (r.m.s. adequate "
+              "below 1.5) and VDV/(a_w T^1/4) (below 1.75)")
+    out.table("m2b_carpet", c.carpet, "M2b ride/handling carpet (k2 x c2; class and speed of "
+              "the payload sweep): W_k a_w, r.m.s. suspension travel and relative dynamic tyre "
+              "load sigma_F/F_static", show=False)
+    out.table("payload", c.payload, "Payload sensitivity of natural frequencies, comfort, "
+              "suspension travel and static sag (band derived per payload)")
     rr = inp.road.random
     out.table("m2a_wheelbase", ride.wheelbase_filter(inp, float(rr.realisation_speed_km_h)),
               "M2a wheelbase filtering: gains with and without the rear-wheel delay", show=False)
@@ -257,9 +351,16 @@ def write_all(c: Computed, out) -> None:
 
 _M4_CAPTIONS = {
     "pid_step": "Closed-loop step metrics (python-control step_info; final value by the "
-                "final-value theorem; NaN = unstable loop)",
+                "final-value theorem; NaN = unstable loop); first_local_max: the first local "
+                "maximum of the step; tracking over the test band and the sensitivity peak "
+                "M_s",
+    "m4_tracking": "Source loop: closed-loop |T(j w)| and phase at the listed frequencies (a "
+                   "rig must reproduce the commanded motion)",
+    "m4_gain_scan": "All three source gains scaled by one factor: worst tracking error and "
+                    "phase lag over the test band, and M_s, without and with the actuator lag",
     "m4_step_time": "Closed-loop step responses",
-    "m4_ultimate": "Ultimate gain and period (none without an actuator lag)",
+    "m4_ultimate": "Ultimate gain (in the mass-normalised loop's (N/kg)/m, and times m in "
+                   "N/m) and period (none without an actuator lag)",
     "m4_zn_rules": "Ziegler-Nichols ultimate-cycle gains on the plant with the actuator lag",
     "m4_loop_bode": "Open-loop L = C G of the source loop",
     "m4_force_time": "Ram force for the stroke step (derivative filter N)",
@@ -283,7 +384,30 @@ def results(c: Computed) -> dict[str, Any]:
     b2 = c.bumps["m2b"]
     corr = next(x for x in c.m5_cases if abs(x.d - inp.m5.d) < 1e-12) if any(
         abs(x.d - inp.m5.d) < 1e-12 for x in c.m5_cases) else c.m5_cases[0]
+    p4 = inp.m4
+    if p4.plant_form.value == "physical":
+        g_latex = (f"G_p = \\frac{{1}}{{{_num(p4.m)} s^2 + {_num(p4.c)} s + {_num(p4.k)}}}")
+        plant_words = "the physical plant"
+    else:
+        g_latex = (f"G = \\frac{{1}}{{s^2 + (c/m)s + k/m}} = \\frac{{1}}{{s^2 + "
+                   f"{_num(p4.c / p4.m)} s + {_num(p4.k / p4.m)}}}")
+        plant_words = "the mass-normalised plant (the source's code)"
+    model = {
+        "Y0_mm": 1e3 * inp.road.sine.amplitude, "wavelength": inp.road.sine.wavelength,
+        "source_rate": inp.road.sine.source_rate_constant,
+        "bump_h_cm": 100 * inp.road.bump.height, "bump_L": inp.road.bump.length,
+        "m4_G": g_latex, "m4_plant_words": plant_words,
+        "m4_T": (f"T(s) = \\frac{{{_num(p4.kd)} s^2 + {_num(p4.kp)} s + {_num(p4.ki)}}}"
+                 f"{{{_poly(np.asarray(c.m4_T.den[0][0], float))}}}"),
+        "classes": ", ".join(sorted(rr.classes, key="ABCDEFGH".index)),
+        "spatial": list(rr.spatial_band), "contact": rr.contact_length,
+        "margin": rr.mode_margin, "tol": rr.convergence_rel_tol,
+        "band_lo": float(c.convergence.band_lo_Hz.min()),
+        "band_hi": float(c.convergence.band_hi_Hz.max()),
+        "f_min": rr.f_min_Hz, "f_max": rr.f_max_Hz,
+    }
     return {
+        "model": model,
         "m1": {n: {"wn": x.wn, "f_n": x.wn / (2 * np.pi), "zeta": x.zeta, "wd": x.wd,
                    "overshoot": x.step["Overshoot"], "rise": x.step["RiseTime"],
                    "settling": x.step["SettlingTime"], "peak_time": x.step["PeakTime"],
