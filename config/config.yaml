@@ -523,7 +523,7 @@ nonlinear_transmissibility:
       - {m: 1.0, n: 1.0, damper: illustrative, P: [2060.0]}
       - {m: 3.0, n: 0.8, damper: source, P: [2060.0, 61665.72]}
       - {m: 1.0, n: 1.0, damper: source, P: [2060.0, 61665.72]}
-    omega: {start: 10.0, stop: 1200.0, num: 1200, spacing: log}   # rad/s
+    omega: {auto: [0.1435, 17.22], num: 1200, spacing: log}   # times w_n0 = sqrt(k_1/M): 10.0 ... 1199.8 rad/s for the source's vehicle
     criteria: [harmonic_balance, energy]
     root_scan: {decades_below_XD: 12.0, samples: 3000}
     max_root_evaluations: 3.0e+8                     # budget: cases x P x criteria x omega x samples

@@ -1473,6 +1473,22 @@ properties:
     required: [enabled, system, linearization, sweeps, forced_response, time_domain, multi_harmonic]
     $defs:
       power: {type: number, description: "a power of the spring (m) or damper (n), > 0"}
+      m: {type: number, minimum: 0.25, maximum: 5, description: "spring power m, 0.25 ... 5 (the documented range)"}
+      n: {type: number, minimum: 0.1, maximum: 2, description: "damper power n, 0.1 ... 2 (the documented range)"}
+      mlist: {type: array, items: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}}
+      nlist: {type: array, items: {$ref: "#/properties/nonlinear_transmissibility/$defs/n"}}
+      wgrid:
+        type: object
+        additionalProperties: false
+        required: [num]
+        oneOf: [{required: [start, stop]}, {required: [auto]}]
+        description: "frequency grid: start/stop in rad/s, or auto: [lo, hi] times the linear natural frequency w_n0 = sqrt(k_1/M)"
+        properties:
+          start: {type: number, description: "first frequency, rad/s"}
+          stop: {type: number, description: "last frequency, rad/s (> start)"}
+          auto: {type: array, items: {type: number}, minItems: 2, maxItems: 2, description: "[lo, hi] times w_n0"}
+          num: {type: integer, description: "number of points (>= 2)"}
+          spacing: {enum: [linear, log], description: "grid spacing"}
       grid:
         type: object
         additionalProperties: false
@@ -1489,8 +1505,8 @@ properties:
         additionalProperties: false
         required: [m, n]
         properties:
-          m: {type: number}
-          n: {type: number}
+          m: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}
+          n: {$ref: "#/properties/nonlinear_transmissibility/$defs/n"}
       numlist: {type: array, items: {type: number}}
     properties:
       enabled: {type: boolean, description: "run this study"}
@@ -1508,7 +1524,7 @@ properties:
               form: {const: sign_preserving, description: "F_s = k_m |x|^m sgn x"}
               ref_deflection: {type: number, description: "X_ref, m"}
               ref_force: {type: number, description: "spring force at X_ref for every m, N"}
-              design_power: {type: number, description: "m of the designed spring"}
+              design_power: {$ref: "#/properties/nonlinear_transmissibility/$defs/m", description: "m of the designed spring (0.25 ... 5)"}
           damper:
             type: object
             additionalProperties: false
@@ -1517,7 +1533,7 @@ properties:
               form: {const: sign_preserving, description: "F_d = c_n |v|^n sgn v"}
               ref_velocity: {type: number, description: "V_ref, m/s"}
               ref_force: {type: number, description: "damper force at V_ref for every n, N"}
-              design_power: {type: number, description: "n of the designed damper"}
+              design_power: {$ref: "#/properties/nonlinear_transmissibility/$defs/n", description: "n of the designed damper (0.1 ... 2)"}
       linearization:
         type: object
         additionalProperties: false
@@ -1537,31 +1553,31 @@ properties:
             additionalProperties: false
             required: [m, X]
             properties:
-              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/mlist"}
               X: {$ref: "#/properties/nonlinear_transmissibility/$defs/grid", description: "amplitude grid, m"}
           fig_3_10_tr_vs_r_m:
             type: object
             additionalProperties: false
             required: [n, m, X]
             properties:
-              n: {type: number}
-              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/n"}
+              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/mlist"}
               X: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist", description: "amplitudes, m"}
           fig_3_11_tr_vs_r_n:
             type: object
             additionalProperties: false
             required: [m, n, X]
             properties:
-              m: {type: number}
-              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}
+              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/nlist"}
               X: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist", description: "amplitudes, m"}
           fig_3_12_tr_vs_r_X:
             type: object
             additionalProperties: false
             required: [m, n, X]
             properties:
-              m: {type: number}
-              n: {type: number}
+              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}
+              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/n"}
               X: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist", description: "amplitudes, m"}
           fig_3_13_linear_vs_nonlinear:
             type: object
@@ -1591,11 +1607,11 @@ properties:
               additionalProperties: false
               required: [m, n, damper, P]
               properties:
-                m: {type: number}
-                n: {type: number}
+                m: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}
+                n: {$ref: "#/properties/nonlinear_transmissibility/$defs/n"}
                 damper: {$ref: "#/properties/nonlinear_transmissibility/$defs/damper"}
                 P: {oneOf: [{type: number}, {type: array, items: {type: number}}], description: "force amplitude(s), N"}
-          omega: {$ref: "#/properties/nonlinear_transmissibility/$defs/grid", description: "frequency grid, rad/s"}
+          omega: {$ref: "#/properties/nonlinear_transmissibility/$defs/wgrid"}
           criteria: {type: array, items: {$ref: "#/properties/nonlinear_transmissibility/$defs/criterion"}}
           root_scan:
             type: object
@@ -1626,8 +1642,8 @@ properties:
             additionalProperties: false
             required: [m, n, damper, P, omega, step, refine_step, refine_window, refine_near_folds]
             properties:
-              m: {type: number}
-              n: {type: number}
+              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}
+              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/n"}
               damper: {$ref: "#/properties/nonlinear_transmissibility/$defs/damper"}
               P: {type: number}
               omega: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
@@ -1642,8 +1658,8 @@ properties:
             required: [X, m, n, damper, r, criteria]
             properties:
               X: {type: number}
-              m: {type: number}
-              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}
+              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/nlist"}
               damper: {$ref: "#/properties/nonlinear_transmissibility/$defs/damper"}
               r: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
               criteria: {type: array, items: {$ref: "#/properties/nonlinear_transmissibility/$defs/criterion"}}
@@ -1673,8 +1689,8 @@ properties:
               additionalProperties: false
               required: [m, n, damper, P, omega]
               properties:
-                m: {type: number}
-                n: {type: number}
+                m: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}
+                n: {$ref: "#/properties/nonlinear_transmissibility/$defs/n"}
                 damper: {$ref: "#/properties/nonlinear_transmissibility/$defs/damper"}
                 P: {type: number}
                 omega: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}

@@ -30,7 +30,10 @@ CASES = [
     ("time_domain.prescribed_X_overlay.X", 0.0, "time_domain.prescribed_X_overlay.X"),
     ("forced_response.omega.num", 0, "forced_response.omega.num"),
     ("forced_response.omega.num", 1, "forced_response.omega.num"),
-    ("forced_response.omega.stop", 5.0, "forced_response.omega.stop"),
+    ("forced_response.omega.auto", [5.0, 1.0], "forced_response.omega.auto"),
+    ("forced_response.cases.0.n", 5.0, "forced_response.cases[0].n"),
+    ("forced_response.cases.0.m", 7.0, "forced_response.cases[0].m"),
+    ("system.spring.design_power", 0.1, "system.spring.design_power"),
     ("sweeps.r.stop", 0.05, "sweeps.r.stop"),
     ("time_domain.points.3.1", 0.0, "time_domain.points[3][1]"),
     ("time_domain.points.0.4", -70.0, "time_domain.points[0][4]"),
@@ -118,5 +121,5 @@ def test_parse_types(cfg):
     assert inp.k_m(1.0) == pytest.approx(1e6)
     assert inp.c_n(0.8) == pytest.approx(103555.16)
     assert inp.c_n(1.0, "illustrative") == pytest.approx(2870.54)
-    assert inp.forced_response.omega[0] == 10.0 and inp.forced_response.omega[-1] == pytest.approx(1200.0)
+    assert inp.forced_response.omega[0] == pytest.approx(0.1435 * inp.w_n0) and inp.forced_response.omega[-1] == pytest.approx(17.22 * inp.w_n0)
     assert inp.time_domain.sweep.max_points() >= len(inp.time_domain.sweep.coarse())

@@ -56,6 +56,8 @@ class Runs:
     periods: np.ndarray
     converged: np.ndarray
     steps: np.ndarray
+    #: the last Poincare change ``|dx|/X + |dv|/(w X)`` (what ``tol`` is compared with)
+    d_last: np.ndarray
 
 
 def forces(x, v, k, m, c, n, eps=0.0):
@@ -140,6 +142,7 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
             periods = 0
             steps = 0
             conv = 0.0
+            d = math.inf
             for _ in range(max_periods):
                 xs, vs = x, v
                 x, v, h, ns, xmax = _advance(x, v, 0.0, T, h, sx, sv, rtol, atol, atol * w[i],
@@ -199,6 +202,7 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
             out[i, 8] = conv
             out[i, 9] = steps
             out[i, 10] = 2.0 / samples * math.hypot(c2, s2)
+            out[i, 11] = d
 
 
 def simulate_lanes(lanes: list[list[dict]], *, rtol: float = 1e-9, atol: float = 1e-15,
@@ -215,7 +219,7 @@ def simulate_lanes(lanes: list[list[dict]], *, rtol: float = 1e-9, atol: float =
     def col(key, default=None):
         return np.array([float(r.get(key, default)) for r in rows], dtype=float)
 
-    out = np.zeros((len(rows), 11))
+    out = np.zeros((len(rows), 12))
     _kernel(start, 1.0 / col("M"), col("k"), col("m"), col("c"), col("n"), col("eps", 0.0),
             col("P"), col("w"), col("x0", np.nan), col("v0", np.nan), col("X"), float(rtol),
             float(atol), float(tol), int(max_periods), int(samples), out)
@@ -224,5 +228,6 @@ def simulate_lanes(lanes: list[list[dict]], *, rtol: float = 1e-9, atol: float =
         o = out[a:b]
         res.append(Runs(X_pp=o[:, 0], X_1=o[:, 1], X_3=o[:, 2], X_2=o[:, 10], TR_1=o[:, 3], TR_pk=o[:, 4],
                         x_end=o[:, 5], v_end=o[:, 6], periods=o[:, 7].astype(int),
-                        converged=o[:, 8] > 0.5, steps=o[:, 9].astype(np.int64)))
+                        converged=o[:, 8] > 0.5, steps=o[:, 9].astype(np.int64),
+                        d_last=o[:, 11]))
     return res

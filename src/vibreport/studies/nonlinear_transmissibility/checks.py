@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pandas as pd
 
 from vibreport.numerics import power_law as pl
 
@@ -76,6 +77,20 @@ PINNED = ["system", "linearization", "sweeps", "forced_response.illustrative_dam
           "time_domain.prescribed_X_overlay", "time_domain.reference", "multi_harmonic.cases"]
 
 
+def _first(sel, col) -> float:
+    """``sel[col]`` of the first row, nan without rows (a pinned check then does not apply)."""
+    return float(sel[col].iloc[0]) if len(sel) else math.nan
+
+
+def _oracle_dev(found, oracle) -> float:
+    """Largest relative distance of a found root from the nearest oracle root."""
+    if not len(found):
+        return 0.0
+    if not len(oracle):
+        return 1.0
+    return float(max(np.min(np.abs(np.asarray(oracle) / x - 1)) for x in found))
+
+
 def run_checks(out, inp: Inputs, ctx: dict) -> None:
     E, H = "energy", "harmonic_balance"
 
@@ -113,13 +128,19 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
                   rel=True)
     spec("6.3.w_n0", "w_n0 = sqrt(k_1/M)", 69.67330, inp.w_n0, 5e-6)
     td = ctx["td"]["time_domain"]
-    for cid, s, label in (("T1", lin_s, "source"), ("T9", lin_i, "illustrative")):
-        row = td[td.case == cid]
-        if len(row):
-            w, P = float(row.w_rad_s.iloc[0]), float(row.P_N.iloc[0])
-            exact = P / math.hypot(s.k_m - s.M * w * w, s.c_n * w)
-            out.check(f"6.3.td_linear_{label}", f"time domain at m = n = 1 ({cid}) vs the linear "
-                      "amplitude", exact, float(row.X_1_m.iloc[0]), 1e-6, rel=True)
+    tdi = inp.time_domain
+    for row in td[(td.m == 1.0) & (td.n == 1.0) & (td.steady_state == "periodic")].itertuples():
+        s = tm.system(inp, 1.0, 1.0, row.damper)
+        w, P = float(row.w_rad_s), float(row.P_N)
+        exact = P / math.hypot(s.k_m - s.M * w * w, s.c_n * w)
+        # transient left after the settling test: the Poincare change d < tol shrinks by
+        # rho = exp(-2 pi zeta) per period, so at most d rho/(1 - rho); plus the integrator
+        zeta = s.c_n / (2 * math.sqrt(s.k_m * s.M))
+        rho = math.exp(-2 * math.pi * min(zeta, 50.0))
+        tol = max(row.d_last, tdi.steady_state_tol) / max(1 - rho, 1e-12) + 100 * tdi.rtol
+        out.check(f"6.3.td_linear_{row.case}", f"time domain at m = n = 1 ({row.case}) vs the "
+                  "linear amplitude (tolerance: transient left + integrator)", exact,
+                  float(row.X_1_m), tol, rel=True)
     # 6.4 invariants
     for m, n, X in ((3.0, 0.8, 1e-2), (2.0, 0.2, 5e-3), (0.5, 2.0, 2e-2)):
         s = tm.system(inp, m, n)
@@ -165,9 +186,6 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         for i, (e, g) in enumerate(zip(exp, r.X * 1e3, strict=False)):
             spec(f"6.7.root{i}.{crit}.{w:g}", f"root {i} (mm) at {w:g} rad/s, {crit}", e, g,
                       5e-7)
-        oracle = pl.cubic_oracle_roots(ci, 2060.0, w, crit)
-        out.check(f"6.7.oracle.{crit}.{w:g}", "log-grid scan vs cubic oracle, max rel diff", 0.0,
-                  float(np.max(np.abs(r.X / oracle - 1))) if len(oracle) == len(r.X) else 1.0, 1e-9)
         if len(r.X) == 3:
             spec(f"6.7.stability.{crit}.{w:g}", "stable, unstable, stable (1 = pattern holds)",
                       1.0, float(list(r.stable) == [True, False, True]), 0)
@@ -179,22 +197,48 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
               float(r.X[0]) if len(r.X) else 0.0, 1e-6, rel=True)
     spec("6.7.endpoint.spec", "endpoint case X (spec, 4 digits)", 1.778e-11,
               float(r.X[0]) if len(r.X) else 0.0, 5e-4, rel=True)
-    # 6.8 folds and jumps
+    # 6.7 / 6.8 second methods for every m = 3, n = 1 case: the cubic in X^2 (roots) and
+    # its discriminant (folds); the root scan refines in ln X to 1e-15, fsolve to 1e-13
     fd = ctx["folds"]
+    f = inp.forced_response
+    for case in f.cases:
+        if (case.m, case.n) != (3.0, 1.0):
+            continue
+        s = tm.system(inp, 3.0, 1.0, case.damper)
+        for P in case.P:
+            for crit in f.criteria:
+                tag = f"{case.damper}.P{P:g}.{crit}"
+                ws = f.omega[:: max(1, len(f.omega) // 24)]
+                r = pl.forced_roots(s, P, ws, crit, decades=f.decades, samples=f.samples)
+                dev = max(_oracle_dev(r.X[r.index == i], pl.cubic_oracle_roots(s, P, w, crit))
+                          for i, w in enumerate(ws))
+                out.check(f"6.7.oracle.{tag}", f"root scan vs cubic oracle at {len(ws)} "
+                          "frequencies, max relative difference", 0.0, dev, 1e-9)
+                got = sorted(fd[(fd.criterion == str(crit)) & (fd.damper == str(case.damper))
+                                & (fd.m == 3.0) & (fd.n == 1.0) & (fd.P_N == P)].w_rad_s)
+                disc = pl.cubic_discriminant_folds(s, P, f.omega[0], f.omega[-1], crit)
+                for i, g in enumerate(got):
+                    near = float(disc[np.argmin(np.abs(disc - g))]) if len(disc) else math.nan
+                    out.check(f"6.8.fold{i}.{tag}.disc", "root-count fold vs cubic "
+                              "discriminant (rad/s)", near, g, 1e-7, rel=True)
+                # a fold pair the discriminant finds with a grid point inside is not missed
+                pairs = [(a, b) for a, b in zip(disc[0::2], disc[1::2], strict=False)
+                         if np.any((f.omega > a) & (f.omega < b))]
+                out.check(f"6.8.fold_count.{tag}", "folds found by the root count, against the "
+                          "discriminant's fold pairs with a grid point inside", 2 * len(pairs),
+                          len(got), 0)
     sel = fd[(fd.m == 3.0) & (fd.n == 1.0) & (fd.damper == "illustrative") & (fd.P_N == 2060.0)]
     for crit, exp in ((H, (115.5385, 208.1480)), (E, (107.9034, 188.0949))):
         got = sorted(sel[sel.criterion == crit].w_rad_s)
-        disc = pl.cubic_discriminant_folds(ci, 2060.0, 50.0, 300.0, crit)
         for i, e in enumerate(exp):
             g = got[i] if i < len(got) else math.nan
             spec(f"6.8.fold{i}.{crit}", f"fold frequency (rad/s), {crit}", e, g, 5e-5)
-            out.check(f"6.8.fold{i}.{crit}.disc", "root-count fold vs cubic discriminant", disc[i],
-                      g, 1e-7, rel=True)
     hb = sel[sel.criterion == H].sort_values("w_rad_s")
     for i, (ex, ej) in enumerate(((1.12e-3, 2.199e-3), (3.445e-3, 0.231e-3))):
-        spec(f"6.8.fold_X{i}", "fold amplitude (HB)", ex, float(hb.X_m.iloc[i]), 0.005e-3)
-        spec(f"6.8.jump_X{i}", "amplitude jumped to (HB)", ej, float(hb.X_jump_m.iloc[i]),
-                  0.0005e-3)
+        spec(f"6.8.fold_X{i}", "fold amplitude (HB)", ex,
+             float(hb.X_m.iloc[i]) if len(hb) > i else math.nan, 0.005e-3)
+        spec(f"6.8.jump_X{i}", "amplitude jumped to (HB)", ej,
+             float(hb.X_jump_m.iloc[i]) if len(hb) > i else math.nan, 0.0005e-3)
     jumps = {j["direction"]: j for j in tdm.jumps(ctx["td"]["td_sweep"])}
     ctx["jumps"] = list(jumps.values())
     for d, (wf, wt, xf, xt) in (("up", (208.75, 209.0, 3.375e-3, 0.229e-3)),
@@ -215,16 +259,13 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         ok = len(row) and row.lands_on.iloc[0] == land
         spec(f"6.8.unstable.{w:g}", f"start on the middle root at {w:g} rad/s lands on the "
                   f"{land} branch (1 = yes)", 1.0, float(bool(ok)), 0)
-        if len(row):
-            spec(f"6.8.unstable.{w:g}.X", "its X_1", x, float(row.X_1_m.iloc[0]), 0.005,
-                      rel=True)
+        spec(f"6.8.unstable.{w:g}.X", "its X_1", x, _first(row, "X_1_m"), 0.005, rel=True)
     sw = ctx["td"]["td_sweep"]
-    up = sw[(sw.direction == "up") & (sw.w_rad_s == 208.75)]
-    if len(up):
-        spec("P2.TR_1_208.75", "upper branch at 208.75 rad/s: TR_1", 14.72,
-                  float(up.TR_1.iloc[0]), 0.005, rel=True)
-        spec("P2.TR_pk_208.75", "upper branch at 208.75 rad/s: TR_pk", 21.44,
-                  float(up.TR_pk.iloc[0]), 0.005, rel=True)
+    up = sw[(sw.direction == "up") & (sw.w_rad_s == 208.75)] if len(sw) else sw
+    spec("P2.TR_1_208.75", "upper branch at 208.75 rad/s: TR_1", 14.72, _first(up, "TR_1"),
+         0.005, rel=True)
+    spec("P2.TR_pk_208.75", "upper branch at 208.75 rad/s: TR_pk", 21.44, _first(up, "TR_pk"),
+         0.005, rel=True)
     # 6.9
     for _, row in td.iterrows():
         if row.case not in TD69:
@@ -234,24 +275,29 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
                                   strict=True):
             spec(f"6.9.{row.case}.{name}", f"{row.case} {name} (time domain, spec 6.9)",
                       exp, got, 0.005, rel=True)
-        out.check(f"6.9.{row.case}.converged", f"{row.case} reached the steady state (1 = yes)",
-                  1.0, float(row.converged), 0)
+        spec(f"6.9.{row.case}.converged", f"{row.case} reached a periodic steady state "
+             "(1 = yes)", 1.0, float(row.steady_state == "periodic"), 0)
     ok = td[td.n >= 0.5]
     spec("6.9.hb_within_4pct", "harmonic balance within 4 % of X_1 for n >= 0.5 (max |err|)",
-              0.0, float(ok.err_hb.abs().max()), 0.04)
+              0.0, float(ok.err_hb.abs().max()) if len(ok) else math.nan, 0.04)
     spec("6.9.energy_max_err", "energy criterion: max error vs X_1 (spec: up to +24 %)",
-              0.238, float(ok.err_energy.max()), 0.005)
+              0.238, float(ok.err_energy.max()) if len(ok) else math.nan, 0.005)
     # 6.10
     ov = ctx["td"]["td_overlay"]
     for (n, crit, r), vals in TD610.items():
         row = ov[(ov.n == n) & (ov.criterion == crit) & (ov.r == r)]
         for name, exp in zip(("X_pp_over_X", "X_1_over_X", "TR_1", "TR_pk"), vals, strict=True):
             spec(f"6.10.n{n:g}.{crit}.r{r:g}.{name}", f"overlay n = {n:g}, {crit}, r = {r:g}: "
-                      f"{name}", exp, float(row[name].iloc[0]), 0.005, rel=True)
-    # 6.11 regularization
-    for _, row in td[td.n < 1].iterrows():
-        out.check(f"6.11.{row.case}", f"{row.case}: eps 1e-3 vs 1e-4 X w, |X_1 ratio - 1|", 0.0,
-                  abs(row.X_1_eps_check_m / row.X_1_m - 1), 2e-4)
+                      f"{name}", exp, _first(row, name), 0.005, rel=True)
+    # 6.11 regularization: the regularized damper differs from the power law only for
+    # |v| < eps, a fraction ~ eps/V of the cycle with a force ~ c eps^n: the dissipated
+    # energy, and so X_1, change by a relative ~ (eps/V)^(n+1) (the larger eps dominates)
+    e_chk = tdi.regularization_check_rel
+    for _, row in td[(td.n < 1) & (td.steady_state == "periodic")].iterrows():
+        tol = 2 * e_chk ** (row.n + 1) + 10 * tdi.steady_state_tol
+        out.check(f"6.11.{row.case}", f"{row.case}: eps {e_chk:g} vs "
+                  f"{tdi.regularization_rel:g} X w, |X_1 ratio - 1| (tolerance 2 (eps/V)^(n+1))",
+                  0.0, abs(row.X_1_eps_check_m / row.X_1_m - 1), tol)
     # accuracy of the compiled integrator vs solve_ivp
     ref = inp.time_domain.reference
     for cid in ref.cases:
@@ -265,10 +311,14 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         rs = tdm.reference_solve(run, rtol=ref.rtol, atol=ref.atol, method=ref.method,
                                  tol=inp.time_domain.steady_state_tol, max_periods=inp.time_domain.max_periods,
                                  samples=inp.time_domain.samples_per_period)
+        if row.steady_state.iloc[0] != "periodic":
+            continue
+        # both settle to tol per period; each integrates with its rtol over ~steps/period
+        tol = 100 * (inp.time_domain.rtol + inp.time_domain.steady_state_tol)
         out.check(f"acc.{cid}.X_1", f"{cid}: compiled integrator vs solve_ivp {ref.method} "
-                  f"(rtol {ref.rtol:g}), X_1", rs["X_1"], float(row.X_1_m.iloc[0]), 1e-6, rel=True)
+                  f"(rtol {ref.rtol:g}), X_1", rs["X_1"], float(row.X_1_m.iloc[0]), tol, rel=True)
         out.check(f"acc.{cid}.TR_pk", f"{cid}: compiled vs solve_ivp, TR_pk", rs["TR_pk"],
-                  float(row.TR_pk.iloc[0]), 1e-6, rel=True)
+                  float(row.TR_pk.iloc[0]), tol, rel=True)
     # F1, F2, F4, P4
     s3 = tm.system(inp, 3.0, 1.0)
     for X, e in ((1e-3, 49.27), (5e-3, 246.33), (1e-2, 492.66)):
@@ -283,12 +333,12 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         row = ts[(ts.figure == "fig_3_10") & (ts.criterion == E) & (ts.m == m) & (ts.X_m == 1e-2)]
         for name, exp in zip(("TR_max", "r_peak", "TR_2", "TR_3"), vals[:4], strict=True):
             spec(f"F2.m{m:g}.{name}", f"Fig. 3.10, X = 10 mm, m = {m:g}: {name}", exp,
-                      float(row[name].iloc[0]), 5e-5)
+                      _first(row, name), 5e-5)
     for X, (e_e, e_h) in F4.items():
         for crit, e in ((E, e_e), (H, e_h)):
             row = ts[(ts.figure == "fig_3_12") & (ts.criterion == crit) & np.isclose(ts.X_m, X)]
             spec(f"F4.{crit}.{X * 1e3:g}mm", f"Fig. 3.12 TR_max at {X * 1e3:g} mm, {crit}", e,
-                      float(row.TR_max.iloc[0]), 5e-5)
+                      _first(row, "TR_max"), 5e-5)
     for (m, n, P), vals in P4.items():
         t, _ = single_root_tr(inp, m, n, Damper.SOURCE, P, np.asarray(P4_W))
         for w, e, g in zip(P4_W, vals, t, strict=True):
@@ -309,21 +359,25 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         spec(f"MH.H{hmax}.fold{i}", f"{hmax}-harmonic fold inside the time-domain jump "
                   f"interval [{lo:g}, {hi:g}] (+/- 0.15 rad/s)", mid, g[-1] if g else math.nan,
                   0.5 * (hi - lo) + 0.15)
+    # every time-domain case on a continued path that is T-periodic and symmetric (odd
+    # harmonics can represent it): the highest harmonic count against the time domain, the
+    # tolerance the truncation estimate |X(H_max) - X(H_prev)| (twice) plus the settling
     mt = ctx["mh_td"]
-    mc = ctx["td"]["td_mh_check"]
-    for r in mc.itertuples():
-        symmetric = r.converged and r.X_2_m < 1e-3 * r.X_1_m
-        row = mt[(mt.case == r.case) & (mt.n_harmonics == hmax)]
-        if symmetric and len(row):
+    tdall = pd.concat([td, ctx["td"]["td_mh_check"]], ignore_index=True)
+    hs = sorted(inp.multi_harmonic.n_harmonics)
+    if len(mt):
+        for r in mt[mt.n_harmonics == hs[-1]].itertuples():
+            t = tdall[tdall.case == r.case]
+            if not len(t) or t.steady_state.iloc[0] != "periodic" \
+                    or t.X_2_m.iloc[0] > 1e-3 * t.X_1_m.iloc[0]:
+                continue
+            prev = mt[(mt.case == r.case) & (mt.n_harmonics == (hs[-2] if len(hs) > 1 else hs[-1]))]
             for name in ("X_1", "X_pp"):
+                h = float(getattr(r, f"{name}_m"))
+                trunc = abs(h - _first(prev, f"{name}_m")) / h if len(prev) and len(hs) > 1 \
+                    else 0.01
+                tol = 2 * trunc + 10 * inp.time_domain.steady_state_tol + 1e-6
                 out.check(f"MH.{r.case}.{name}", f"{r.case} (T-periodic, symmetric time domain): "
-                          f"{hmax}-harmonic balance vs time domain, {name}",
-                          float(row[f"{name}_td_m"].iloc[0]), float(row[f"{name}_m"].iloc[0]),
-                          0.01, rel=True)
-    for cid in ("T21", "T22"):
-        row = mt[(mt.case == cid) & (mt.n_harmonics == hmax)]
-        if len(row):
-            for name in ("X_1", "X_pp"):
-                out.check(f"MH.{cid}.{name}", f"{cid}: {hmax}-harmonic balance vs time domain, "
-                          f"{name}", float(row[f"{name}_td_m"].iloc[0]),
-                          float(row[f"{name}_m"].iloc[0]), 0.01, rel=True)
+                          f"{hs[-1]}-harmonic balance vs time domain, {name} (tolerance: twice "
+                          "the last harmonic increment)", float(getattr(r, f"{name}_td_m")), h,
+                          tol, rel=True)

@@ -88,6 +88,14 @@ def _times(x, k):
     return x * k
 
 
+def window(inp: Inputs, ctx, c, P) -> tuple[float, float]:
+    """The frequency window of P1/P2: around the case's folds, else around w_n0."""
+    fo = _select(ctx["folds"], "harmonic_balance", str(c.damper), c.m, c.n, P)
+    if len(fo):
+        return 0.43 * float(fo.w_rad_s.min()), 1.44 * float(fo.w_rad_s.max())
+    return 0.72 * inp.w_n0, 4.3 * inp.w_n0
+
+
 def fig_p1(out, inp: Inputs, ctx):
     cases = _illustrative_cases(inp)
     if not cases:
@@ -98,7 +106,11 @@ def fig_p1(out, inp: Inputs, ctx):
         P = c.P[0]
         _draw_response(ax, ctx, "illustrative", c.m, c.n, P, "X_m", inp.forced_response.criteria, 1e3)
         s = system(inp, c.m, c.n, c.damper)
-        X = np.linspace(0.05e-3, 4.5e-3, 300)
+        lo, hi = window(inp, ctx, c, P)
+        fr = _select(ctx["fr"], "harmonic_balance", "illustrative", c.m, c.n, P)
+        inside = fr[(fr.w_rad_s >= lo) & (fr.w_rad_s <= hi)]
+        xmax = 1.3e3 * float(inside.X_m.max()) if len(inside) else 4.5
+        X = np.linspace(0.01 * xmax, xmax, 300) * 1e-3
         for kind, style in (("energy", ":"), ("harmonic_balance", ":"), ("exact", "-.")):
             ax.plot(pl.backbone(s, X, kind), X * 1e3, style, color=COLORS[kind], lw=0.9,
                     label=f"backbone, {kind}")
@@ -116,8 +128,8 @@ def fig_p1(out, inp: Inputs, ctx):
                 g = sw[sw.direction == d]
                 ax.plot(g.w_rad_s, g.X_1_m * 1e3, mk, ms=3.5, mfc="none", color="black",
                         label=f"time domain, {d}-sweep")
-        ax.set_xlim(50, 300)
-        ax.set_ylim(0, 4.5)
+        ax.set_xlim(lo, hi)
+        ax.set_ylim(0, xmax)
         ax.set_xlabel("forcing frequency $\\omega$ (rad/s)")
         ax.set_ylabel("first-harmonic amplitude $X_1$ (mm)")
         ax.set_title(f"m = {c.m:g}, n = {c.n:g}, illustrative damper, P = {P:g} N")
@@ -148,7 +160,7 @@ def fig_p2(out, inp: Inputs, ctx):
                     label="time domain TR_1 (up)")
             ax.plot(g.w_rad_s, g.TR_pk, "x", ms=3, color="black", label="time domain TR_pk (up)")
         log_tr_axis(ax)
-        ax.set_xlim(50, 300)
+        ax.set_xlim(*window(inp, ctx, c, P))
         ax.set_xlabel("forcing frequency $\\omega$ (rad/s)")
         ax.set_ylabel("force transmissibility (-)")
         # module functions, not lambdas: the figure pickles, so a worker can save it
@@ -301,36 +313,50 @@ def fig_superharmonic(out, inp: Inputs, ctx):
         data=["multi_harmonic"])
 
 
+TRUST_TAGS = {"energy_ok": "ok", "use_harmonic_balance": "HB", "jump": "jump",
+              "low_n": "n<0.5", "identical": "same"}
+
+
 def fig_trust(out, ctx):
     tm = ctx["trust"]
     Ps = sorted(tm.P_N.unique())
-    fig, axes = new_figure(1, len(Ps), figsize=(4.0 * len(Ps), 3.6), squeeze=False)
-    tags = {"energy_ok": "ok", "use_harmonic_balance": "HB", "jump": "jump", "low_n": "n<0.5"}
+    fig, axes = new_figure(1, len(Ps), figsize=(4.0 * len(Ps) + 0.8, 3.8), squeeze=False)
+    im = None
     for ax, P in zip(axes[0], Ps, strict=True):
         g = tm[tm.P_N == P]
         ms, ns = sorted(g.m.unique()), sorted(g.n.unique())
         Z = np.full((len(ns), len(ms)), np.nan)
         for r in g.itertuples():
             Z[ns.index(r.n), ms.index(r.m)] = r.max_rel_diff_energy_vs_hb
-        ax.imshow(np.clip(Z * 100, 0, 40), origin="lower", aspect="auto", cmap="viridis",
-                  vmin=0, vmax=40, extent=(-0.5, len(ms) - 0.5, -0.5, len(ns) - 0.5))
+        im = ax.imshow(np.clip(Z * 100, 0, 40), origin="lower", aspect="auto", cmap="viridis",
+                       vmin=0, vmax=40, extent=(-0.5, len(ms) - 0.5, -0.5, len(ns) - 0.5))
         for r in g.itertuples():
+            e = r.max_rel_diff_energy_vs_hb
+            pct = "-" if not np.isfinite(e) else f"{100 * e:.0f}%"
             ax.text(ms.index(r.m), ns.index(r.n),
-                    f"{100 * r.max_rel_diff_energy_vs_hb:.0f}% {tags[r.verdict]}",
-                    ha="center", va="center", fontsize=6,
-                    color="white" if r.max_rel_diff_energy_vs_hb < 0.25 else "black")
+                    f"{pct} {TRUST_TAGS.get(r.verdict, r.verdict)}" + ("\n(jump)" if
+                                                                   r.multivalued and r.verdict != "jump" else ""),
+                    ha="center", va="center", fontsize=5.5,
+                    color="white" if (not np.isfinite(e) or e < 0.25) else "black")
         ax.set_xticks(range(len(ms)), [f"{m:g}" for m in ms])
         ax.set_yticks(range(len(ns)), [f"{n:g}" for n in ns])
         ax.grid(False)
         ax.set_xlabel("spring power m (-)")
         ax.set_ylabel("damper power n (-)")
         ax.set_title(f"P = {P:g} N", fontsize=9)
+    if im is not None:
+        cb = fig.colorbar(im, ax=list(axes[0]), shrink=0.9, pad=0.02)
+        cb.set_label("max |X_E/X_HB - 1| (%), clipped at 40")
+    n_multi = int(tm.multivalued.sum())
     out.figure("trust_map", fig, caption=(
         "Where the source's linearization can be trusted (illustrative damper): the largest "
         "difference |X_E/X_HB - 1| of the energy criterion from harmonic balance over the "
-        "frequencies where both have a single root, in % (colour from 0 to 40 %); 'ok': below 5 %; 'HB': use harmonic "
-        "balance; 'jump': multivalued response (time domain or continuation needed); 'n<0.5': one "
-        "harmonic is not enough, use the multi-harmonic balance."), data=["trust_map"])
+        "frequencies where both have a single root, in % (colour bar, 0 to 40 %). 'same': m = 1, "
+        "where the two criteria are identical by construction (no test of the energy "
+        "criterion); 'ok': below 5 %; 'HB': use harmonic balance; 'jump': multivalued response "
+        "(time domain or continuation needed); 'n<0.5': one harmonic is not enough, use the "
+        f"multi-harmonic balance; '(jump)' marks the other multivalued cells ({n_multi} of "
+        f"{len(tm)} cells are multivalued)."), data=["trust_map"])
 
 
 def draw_all(out, inp: Inputs, ctx, ls):

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pandas as pd
 
@@ -51,11 +53,32 @@ def single_root_tr(inp: Inputs, m, n, damper, P, w, criterion="harmonic_balance"
     return _tr(s, X, r.w[first], criterion) / P, X
 
 
-def design_comparison(inp: Inputs, w=(10.0, 30.0, 70.0, 150.0, 300.0, 600.0, 1200.0),
+#: w_n0 = sqrt(k_1/M) of the source's vehicle (1000 N at 1 mm, 206 kg), rad/s
+SOURCE_W_N0 = math.sqrt(1000.0 / 1e-3 / 206.0)
+#: the spec's P4 frequencies for the source's vehicle (rad/s); 600 rad/s judges isolation
+P4_W = (10.0, 30.0, 70.0, 150.0, 300.0, 600.0, 1200.0)
+W_ISOLATION_SOURCE = 600.0
+
+
+def design_frequencies(inp: Inputs) -> tuple[float, ...]:
+    """The P4 frequencies scaled with the linear natural frequency (the spec's for its vehicle)."""
+    f = inp.w_n0 / SOURCE_W_N0
+    return tuple(w * f for w in P4_W)
+
+
+def design_comparison(inp: Inputs, w=None,
                       candidates=((1.0, 1.0), (3.0, 0.8), (3.0, 1.0), (1.0, 0.8), (2.0, 1.0),
                                   (1.0, 0.5))) -> pd.DataFrame:
-    """``design_comparison.csv``: TR_1 (harmonic balance) of candidate (m, n), source damper."""
-    Ps = sorted({P for c in inp.forced_response.cases if c.damper is Damper.SOURCE for P in c.P})
+    """``design_comparison.csv``: TR_1 (harmonic balance) of candidate (m, n), source damper.
+
+    The forces: those of the source-damper cases (else of every case); the candidates
+    include the config's design (m, n).
+    """
+    Ps = sorted({P for c in inp.forced_response.cases if c.damper is Damper.SOURCE for P in c.P}
+                or {P for c in inp.forced_response.cases for P in c.P})
+    des = (inp.spring.design_power, inp.damper.design_power)
+    candidates = tuple(candidates) + (() if des in candidates else (des,))
+    w = design_frequencies(inp) if w is None else w
     rows = []
     for m, n in candidates:
         for P in Ps:
@@ -66,13 +89,22 @@ def design_comparison(inp: Inputs, w=(10.0, 30.0, 70.0, 150.0, 300.0, 600.0, 120
     return pd.DataFrame(rows)
 
 
+def trust_forces(inp: Inputs) -> tuple[float, ...]:
+    """The forces of the trust map: every case's force and ten times the smallest."""
+    Ps = {P for c in inp.forced_response.cases for P in c.P}
+    return tuple(sorted(Ps | {10 * min(Ps)}))
+
+
 def trust_map(inp: Inputs, ms=(0.5, 1.0, 1.5, 2.0, 2.5, 3.0), ns=(0.2, 0.5, 0.8, 1.0),
-              Ps=(2060.0, 20600.0, 61665.72), damper=Damper.ILLUSTRATIVE) -> pd.DataFrame:
+              Ps=None, damper=Damper.ILLUSTRATIVE) -> pd.DataFrame:
     """``trust_map.csv``: max over w of |X_E/X_HB - 1| where both have one root, and flags.
 
     Harmonic balance is the reference where the time domain confirms it (n >= 0.5,
-    section 6.9); below n = 0.5 a single harmonic is itself off (flag ``low_n``).
+    section 6.9); below n = 0.5 a single harmonic is itself off (flag ``low_n``). At m = 1
+    the two criteria are the same by construction (kappa_E(1) = kappa_HB(1) = 1): flag
+    ``identical``. ``multivalued`` (a jump somewhere) is reported for every cell.
     """
+    Ps = trust_forces(inp) if Ps is None else Ps
     w = np.geomspace(inp.forced_response.omega[0], inp.forced_response.omega[-1], 300)
     rows = []
     for m in ms:
@@ -89,7 +121,8 @@ def trust_map(inp: Inputs, ms=(0.5, 1.0, 1.5, 2.0, 2.5, 3.0), ns=(0.2, 0.5, 0.8,
                 ratio = res["energy"][0][single] / res["harmonic_balance"][0][single]
                 err = float(np.max(np.abs(ratio - 1))) if single.any() else float("nan")
                 multi = bool((~single).any())
-                verdict = ("low_n" if n < 0.5 else "jump" if multi else
+                verdict = ("identical" if m == 1.0 else "low_n" if n < 0.5 else
+                           "jump" if multi else
                            "energy_ok" if err < 0.05 else "use_harmonic_balance")
                 rows.append({"m": m, "n": n, "damper": str(damper), "P_N": P,
                              "max_rel_diff_energy_vs_hb": err, "multivalued": multi,

@@ -233,10 +233,30 @@ def _pos(cfg: dict, key: str) -> float:
     return float(v)
 
 
-def _power(value, key: str) -> float:
+#: the documented ranges of the powers (schema and parse): within them the study works
+M_RANGE = (0.25, 5.0)
+N_RANGE = (0.1, 2.0)
+
+
+def _power(value, key: str, kind: str | None = None) -> float:
+    """A spring (``kind = "m"``) or damper (``"n"``) power inside its documented range.
+
+    Without ``kind`` it is read from the key's last part (``.m``, ``.n``, ``[0]``/``[1]``
+    of a time-domain point, ``design_power`` under spring/damper).
+    """
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value) \
             or value <= 0:
         _err(key, value, "a power must be a finite number > 0")
+    if kind is None:
+        tail = key.split(".")[-1]
+        kind = ("m" if tail.startswith("m") or "spring" in key or tail.endswith("[0]") else
+                "n" if tail.startswith("n") or "damper" in key or tail.endswith("[1]") else None)
+    if kind is not None:
+        lo, hi = M_RANGE if kind == "m" else N_RANGE
+        if not lo <= value <= hi:
+            what = "spring power m" if kind == "m" else "damper power n"
+            _err(key, value, f"the {what} must lie in [{lo:g}, {hi:g}], the range the study is "
+                 "documented and tested for")
     return float(value)
 
 
@@ -274,6 +294,21 @@ def _grid(g: dict, key: str, *, allow_zero_start: bool = False, max_num: int = 1
     if spacing == "log":
         return np.geomspace(float(start), float(stop), num)
     return np.linspace(float(start), float(stop), num)
+
+
+def _wgrid(g: dict, key: str, w_n0: float) -> np.ndarray:
+    """A frequency grid: ``start``/``stop`` in rad/s, or ``auto: [lo, hi]`` times ``w_n0``."""
+    if "auto" in g:
+        a = g["auto"]
+        if not (isinstance(a, list) and len(a) == 2 and all(
+                isinstance(x, int | float) and not isinstance(x, bool) and x > 0 for x in a)
+                and a[1] > a[0]):
+            _err(f"{key}.auto", a, "must be [lo, hi] with hi > lo > 0 (multiples of w_n0)")
+        if "start" in g or "stop" in g:
+            _err(key, g, "give either start/stop (rad/s) or auto (multiples of w_n0), not both")
+        g = {**{k: v for k, v in g.items() if k != "auto"},
+             "start": float(a[0]) * w_n0, "stop": float(a[1]) * w_n0}
+    return _grid(g, key)
 
 
 def _damper(v, key: str) -> Damper:
@@ -314,9 +349,11 @@ def parse(cfg: dict) -> Inputs:
     damper_crit = _criteria([lin.get("damper", "energy")], "linearization.damper")[0]
     overlay = _criteria(lin["overlay"], "linearization.overlay") if lin.get("overlay") else ()
     sw = _parse_sweeps(cfg["sweeps"])
-    forced = _parse_forced(cfg["forced_response"])
+    w_n0 = math.sqrt(spring.ref_force / spring.ref_deflection / mass)
+    forced = _parse_forced(cfg["forced_response"], w_n0)
     mh = _parse_mh(cfg["multi_harmonic"])
-    td = _parse_td(cfg["time_domain"], extra_runs=len(mh.cases) * len(mh.td_check_omega))
+    n_dec = 2 * len({P for c in forced.cases for P in c.P})  # decision runs (design, linear)
+    td = _parse_td(cfg["time_domain"], extra_runs=len(mh.cases) * len(mh.td_check_omega) + n_dec)
     return Inputs(mass=mass, spring=spring, damper=damper,
                   linearization=Linearization(primary, damper_crit, overlay), sweeps=sw,
                   forced_response=forced, time_domain=td, multi_harmonic=mh)
@@ -326,18 +363,20 @@ def _parse_sweeps(c: dict) -> Sweeps:
     k = "sweeps"
     f9, f10, f11, f12, f13 = (c["fig_3_9_wn_vs_X"], c["fig_3_10_tr_vs_r_m"], c["fig_3_11_tr_vs_r_n"],
                               c["fig_3_12_tr_vs_r_X"], c["fig_3_13_linear_vs_nonlinear"])
-    powers = lambda v, key: tuple(_power(x, f"{key}[{i}]") for i, x in enumerate(v))
+    def powers(v, key, kind):
+        return tuple(_power(x, f"{key}[{i}]", kind) for i, x in enumerate(v))
+
     if not f9["m"]:
         _err(f"{k}.fig_3_9_wn_vs_X.m", f9["m"], "must be a non-empty list of powers > 0")
     return Sweeps(
         r=_grid(c["r"], f"{k}.r"),
-        fig39_m=powers(f9["m"], f"{k}.fig_3_9_wn_vs_X.m"),
+        fig39_m=powers(f9["m"], f"{k}.fig_3_9_wn_vs_X.m", "m"),
         fig39_X=_grid(f9["X"], f"{k}.fig_3_9_wn_vs_X.X"),
         fig310_n=_power(f10["n"], f"{k}.fig_3_10_tr_vs_r_m.n"),
-        fig310_m=powers(f10["m"], f"{k}.fig_3_10_tr_vs_r_m.m"),
+        fig310_m=powers(f10["m"], f"{k}.fig_3_10_tr_vs_r_m.m", "m"),
         fig310_X=_positives(f10["X"], f"{k}.fig_3_10_tr_vs_r_m.X"),
         fig311_m=_power(f11["m"], f"{k}.fig_3_11_tr_vs_r_n.m"),
-        fig311_n=powers(f11["n"], f"{k}.fig_3_11_tr_vs_r_n.n"),
+        fig311_n=powers(f11["n"], f"{k}.fig_3_11_tr_vs_r_n.n", "n"),
         fig311_X=_positives(f11["X"], f"{k}.fig_3_11_tr_vs_r_n.X"),
         fig312=MN(_power(f12["m"], f"{k}.fig_3_12_tr_vs_r_X.m"),
                   _power(f12["n"], f"{k}.fig_3_12_tr_vs_r_X.n")),
@@ -353,7 +392,7 @@ def _parse_sweeps(c: dict) -> Sweeps:
     )
 
 
-def _parse_forced(c: dict) -> Forced:
+def _parse_forced(c: dict, w_n0: float) -> Forced:
     k = "forced_response"
     _positives([c["illustrative_damper_ref_force"]], f"{k}.illustrative_damper_ref_force")
     cases = []
@@ -364,7 +403,7 @@ def _parse_forced(c: dict) -> Forced:
         Ps = cs["P"] if isinstance(cs["P"], list) else [cs["P"]]
         cases.append(ForcedCase(_power(cs["m"], f"{key}.m"), _power(cs["n"], f"{key}.n"),
                                 _damper(cs["damper"], f"{key}.damper"), _positives(Ps, f"{key}.P")))
-    omega = _grid(c["omega"], f"{k}.omega")
+    omega = _wgrid(c["omega"], f"{k}.omega", w_n0)
     crit = _criteria(c["criteria"], f"{k}.criteria")
     rs = c["root_scan"]
     decades = rs["decades_below_XD"]
@@ -422,7 +461,7 @@ def _parse_td(c: dict, extra_runs: int = 0) -> TimeDomain:
     o = c["prescribed_X_overlay"]
     overlay = Overlay(_positive(o["X"], f"{k}.prescribed_X_overlay.X"),
                       _power(o["m"], f"{k}.prescribed_X_overlay.m"),
-                      tuple(_power(x, f"{k}.prescribed_X_overlay.n[{i}]")
+                      tuple(_power(x, f"{k}.prescribed_X_overlay.n[{i}]", "n")
                             for i, x in enumerate(o["n"])),
                       _damper(o["damper"], f"{k}.prescribed_X_overlay.damper"),
                       _positives(o["r"], f"{k}.prescribed_X_overlay.r"),

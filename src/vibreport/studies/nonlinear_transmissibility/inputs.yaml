@@ -106,10 +106,10 @@
   origin: assumed
   note: "P = 2060 N (static load, 3.6) and 61665.72 N (bump force, 3.6.1) as force scales"
 - key: forced_response.omega
-  default: {num: 1200, spacing: log, start: 10.0, stop: 1200.0}
-  unit: "rad/s"
+  default: {auto: [0.1435, 17.22], num: 1200, spacing: log}
+  unit: "rad/s (start/stop) or multiples of w_n0 (auto)"
   origin: assumed
-  note: "frequency grid of the root scan"
+  note: "frequency grid of the root scan; auto: [lo, hi] times the linear natural frequency w_n0 = sqrt(k_1/M) (10.0 ... 1199.8 rad/s for the source's 206 kg vehicle), so it follows a heavier or stiffer system; start/stop give rad/s"
 - key: forced_response.criteria
   default: [harmonic_balance, energy]
   unit: "-"

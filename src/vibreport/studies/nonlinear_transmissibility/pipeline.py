@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import pandas as pd
 
-from . import checks, figures, forced, multi_harmonic, source, time_domain, transmissibility
+from . import checks, claims, figures, forced, multi_harmonic, source, time_domain, transmissibility
+from .headlines import headlines
 from .decision import decide
 from .inputs import Inputs
 
@@ -18,7 +19,8 @@ def execute(inp: Inputs, out) -> None:
     fr, folds = forced.roots_table(inp)
     plan = time_domain.plan(inp, time_domain.sweep_hb_folds(inp, folds))
     td = time_domain.tables(plan, time_domain.simulate_all(inp, plan,
-                                                           shards=getattr(out, "shards", None)))
+                                                           shards=getattr(out, "shards", None)),
+                            rtol=inp.time_domain.rtol)
     mh, mh_folds, solved = multi_harmonic.paths(inp)
     mh_td = multi_harmonic.at_points(solved, pd.concat([td["time_domain"], td["td_mh_check"]],
                                                        ignore_index=True))
@@ -59,6 +61,10 @@ def execute(inp: Inputs, out) -> None:
         "Time domain on the continuation paths below the primary resonance: X_2 (second "
         "harmonic) measures symmetry breaking, converged = False a response that is not "
         "T-periodic."), show=10)
+    out.table("td_decision", td["td_decision"], caption=(
+        "Time domain behind the force verdict: the design and the linear suspension with the "
+        "source damper at the isolation frequency, every force of the design comparison."),
+        show=10)
     out.table("mh_folds", mh_folds, caption="Folds of the multi-harmonic paths per harmonic count.",
               show=40)
     out.table("mh_vs_td", mh_td, caption=(
@@ -72,11 +78,13 @@ def execute(inp: Inputs, out) -> None:
         "criteria have a single root, illustrative damper; multivalued: a jump somewhere."), show=False)
 
     # ---- source comparison, checks, figures
-    ctx = {"tr_sum": tr_sum, "td": td, "folds": folds, "mh": mh, "mh_td": mh_td,
+    ctx = {"inp": inp, "tr_sum": tr_sum, "td": td, "folds": folds, "mh": mh, "mh_td": mh_td,
            "mh_folds": mh_folds, "design": design, "trust": trust, "fr": fr, "plan": plan,
            "decision": dec}
     source.compare_all(out, inp, ctx)
     checks.run_checks(out, inp, ctx)
+    ctx["headlines"] = headlines(ctx, inp.time_domain.prescribed_X_overlay.X)
+    claims.make_all(out, inp, ctx)
     figures.draw_all(out, inp, ctx)
     out.results.update(source.results(inp, ctx))
     out.results["decision"] = dec

@@ -31,11 +31,24 @@ def _f(x, d=4):
 
 
 def _sum(ctx, fig, crit, **kv):
+    """The regression row of ``fig`` at ``kv``; computed alone if the figure does not draw it.
+
+    A statement about, say, m = 3 at 10 mm is tested at m = 3 and 10 mm whatever powers
+    and amplitudes the user's sweeps draw.
+    """
+    import pandas as pd
+
     t = ctx["tr_sum"]
     sel = t[(t.figure == fig) & (t.criterion == crit)]
     for k, v in kv.items():
         sel = sel[np.isclose(sel[k], v)]
-    return sel.iloc[0]
+    if len(sel):
+        return sel.iloc[0]
+    inp = ctx["inp"]
+    sw = inp.sweeps
+    m, n = {"fig_3_10": (kv.get("m"), sw.fig310_n), "fig_3_11": (sw.fig311_m, kv.get("n")),
+            "fig_3_12": (sw.fig312.m, sw.fig312.n)}[fig]
+    return pd.Series({"m": m, "n": n, "X_m": kv["X_m"], **tm.summary(inp, m, n, kv["X_m"], crit)})
 
 
 def numbers(inp: Inputs, ctx: dict) -> dict:
@@ -44,8 +57,9 @@ def numbers(inp: Inputs, ctx: dict) -> dict:
     E, H = "energy", "harmonic_balance"
     r = {}
     # S12: TR_max at X = 10 mm and 1 mm for every m (n = 1)
-    r["s12_10mm"] = [float(_sum(ctx, "fig_3_10", E, m=m, X_m=1e-2).TR_max) for m in sw.fig310_m]
-    r["s12_1mm"] = [float(_sum(ctx, "fig_3_10", E, m=m, X_m=1e-3).TR_max) for m in sw.fig310_m]
+    r["s12_m"] = sorted({*sw.fig310_m, 1.0, 3.0})
+    r["s12_10mm"] = [float(_sum(ctx, "fig_3_10", E, m=m, X_m=1e-2).TR_max) for m in r["s12_m"]]
+    r["s12_1mm"] = [float(_sum(ctx, "fig_3_10", E, m=m, X_m=1e-3).TR_max) for m in r["s12_m"]]
     # S14: n = 0.2 vs n = 1 at 10 mm and 1 mm
     for X, tag in ((1e-2, "10"), (1e-3, "1")):
         a, b = _sum(ctx, "fig_3_11", E, n=0.2, X_m=X), _sum(ctx, "fig_3_11", E, n=1.0, X_m=X)
@@ -56,6 +70,7 @@ def numbers(inp: Inputs, ctx: dict) -> dict:
                         float(_sum(ctx, "fig_3_10", E, m=1.0, X_m=X).TR_3)) for X in (1e-2, 1e-3)}
     # S15: fig 3.12
     f12 = ctx["tr_sum"][(ctx["tr_sum"].figure == "fig_3_12") & (ctx["tr_sum"].criterion == E)]
+    f12 = f12.sort_values("X_m")
     r["s15_TR3"] = f12.TR_3.tolist()
     r["s15_TRmax"] = f12.TR_max.tolist()
     r["s15_X"] = f12.X_m.tolist()
@@ -154,9 +169,10 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         f"{inp.w_n0:.5g} rad/s for every X; for m > 1 w_n rises like X^((m-1)/2)."))
     ms = ", ".join(_f(x) for x in r["s12_10mm"])
     part = "not_reproducible"
-    st("S12", _frac(r["s12_10mm"][-1] == max(r["s12_10mm"]), r["s12_1mm"][-1] == max(r["s12_1mm"])),
+    i3 = r["s12_m"].index(3.0)
+    st("S12", _frac(r["s12_10mm"][i3] == max(r["s12_10mm"]), r["s12_1mm"][i3] == max(r["s12_1mm"])),
        part, note=(f"holds in part (fraction over X = 10 and 1 mm): the resonance part holds at X = 10 mm: TR_max = {ms} for m = "
-        f"{', '.join(f'{m:g}' for m in inp.sweeps.fig310_m)}; at X = 1 mm the order reverses "
+        f"{', '.join(f'{m:g}' for m in r['s12_m'])}; at X = 1 mm the order reverses "
         f"({_f(r['s12_1mm'][0])} falling to {_f(r['s12_1mm'][-1])}). 'Stable' does not hold: "
         "the linearized system is asymptotically stable for every m, n > 0."))
     st("S13", math.nan, "not_reproducible",

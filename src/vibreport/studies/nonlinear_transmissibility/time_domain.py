@@ -149,6 +149,14 @@ def plan(inp: Inputs, hb_folds: list[float]) -> Plan:
                                          "P_N": float(pa["P"]), "TR_lin": float(pa["TR"]),
                                          "X_hb_single_m": float(_roots(inp, so, float(pa["P"]),
                                                                        w, HB)[0][-1])}))
+    from .decision import decision_points
+
+    for m, n, P, w in decision_points(inp):
+        sd = system(inp, m, n, "source")
+        Xr, _ = _roots(inp, sd, P, w, HB)
+        lanes.append([_run(inp, sd, P, w, float(Xr[0]))])
+        tags.append(("decision", {"m": m, "n": n, "damper": "source", "P_N": P, "w_rad_s": w,
+                                  "X_hb_m": float(Xr[0]), "TR_hb": _tr(sd, float(Xr[0]), w, HB) / P}))
     return Plan(lanes, tags)
 
 
@@ -182,10 +190,28 @@ def simulate_all(inp: Inputs, p: Plan, shards: Path | None = None) -> list[pr.Ru
     return [r for k in range(k_all) for r in simulate(inp, p, lane_rows(p, k_all, k))]
 
 
-def tables(p: Plan, res) -> dict[str, pd.DataFrame]:
+PERIODIC, NOT_PERIODIC = "periodic", "no periodic steady state"
+
+
+def steady_states(r: pr.Runs, rtol: float) -> np.ndarray:
+    """``periodic`` where the Poincare map settled below its own error, else the budget ran out.
+
+    Settled: the settling test passed (``converged``), or the last change per period is
+    within what the integrator can resolve, ``rtol`` times the steps per period (the
+    local errors of one period add up to at most that: the map cannot settle further,
+    as T19 with a stronger damper shows, whose ``X_1`` then agrees with a 20000-period run
+    to 8 digits). Otherwise the run stopped at ``max_periods``: no periodic steady state.
+    """
+    per = r.steps / np.maximum(r.periods, 1)
+    ok = r.converged | (r.d_last <= rtol * per)
+    return np.where(ok, PERIODIC, NOT_PERIODIC)
+
+
+def tables(p: Plan, res, rtol: float = 1e-9) -> dict[str, pd.DataFrame]:
     """``time_domain.csv``, ``td_sweep.csv``, ``td_overlay.csv`` and the side results."""
-    cases, reg, sweep, unstable, overlay, mhc = [], {}, [], [], [], []
+    cases, reg, sweep, unstable, overlay, mhc, dec = [], {}, [], [], [], [], []
     for (kind, info), r in zip(p.tags, res, strict=True):
+        state = steady_states(r, rtol)
         if kind == "case":
             X1 = float(r.X_1[0])
             cases.append({**{k: info[k] for k in ("case", "m", "n", "damper", "P_N", "w_rad_s",
@@ -194,35 +220,64 @@ def tables(p: Plan, res) -> dict[str, pd.DataFrame]:
                           "TR_pk": float(r.TR_pk[0]), "X_hb_m": info["X_hb_m"],
                           "X_energy_m": info["X_energy_m"], "TR_hb": info["TR_hb"],
                           "TR_energy": info["TR_energy"], "err_hb": info["X_hb_m"] / X1 - 1,
-                          "err_energy": info["X_energy_m"] / X1 - 1, "X_3_m": float(r.X_3[0]),
+                          "err_energy": info["X_energy_m"] / X1 - 1, "X_2_m": float(r.X_2[0]),
+                          "X_3_m": float(r.X_3[0]),
                           "periods": int(r.periods[0]), "converged": bool(r.converged[0]),
+                          "steady_state": str(state[0]), "d_last": float(r.d_last[0]),
                           "x_end": float(r.x_end[0]), "v_end": float(r.v_end[0])})
         elif kind == "regularization":
             reg[info["case"]] = float(r.X_1[0])
         elif kind == "sweep":
-            for w, x1, xpp, t1, tp, cv in zip(info["w"], r.X_1, r.X_pp, r.TR_1, r.TR_pk,
-                                               r.converged, strict=True):
+            for w, x1, xpp, t1, tp, cv, st in zip(info["w"], r.X_1, r.X_pp, r.TR_1, r.TR_pk,
+                                                   r.converged, state, strict=True):
                 sweep.append({"direction": info["direction"], "w_rad_s": float(w), "X_1_m": x1,
-                              "X_pp_m": xpp, "TR_1": t1, "TR_pk": tp, "converged": bool(cv)})
+                              "X_pp_m": xpp, "TR_1": t1, "TR_pk": tp, "converged": bool(cv),
+                              "steady_state": str(st)})
         elif kind == "unstable":
             x1 = float(r.X_1[0])
             lands = "upper" if abs(math.log(x1 / info["X_upper_m"])) < abs(
                 math.log(x1 / info["X_lower_m"])) else "lower"
             unstable.append({**info, "X_1_m": x1, "lands_on": lands,
-                             "converged": bool(r.converged[0])})
+                             "converged": bool(r.converged[0]), "steady_state": str(state[0])})
         elif kind == "mh_check":
             mhc.append({**info, "X_pp_m": float(r.X_pp[0]), "X_1_m": float(r.X_1[0]),
                         "X_2_m": float(r.X_2[0]), "X_3_m": float(r.X_3[0]),
-                        "periods": int(r.periods[0]), "converged": bool(r.converged[0])})
+                        "periods": int(r.periods[0]), "converged": bool(r.converged[0]),
+                        "steady_state": str(state[0])})
+        elif kind == "decision":
+            dec.append({**info, "X_1_m": float(r.X_1[0]), "X_pp_m": float(r.X_pp[0]),
+                        "TR_1": float(r.TR_1[0]), "TR_pk": float(r.TR_pk[0]),
+                        "err_TR_hb": info["TR_hb"] / float(r.TR_1[0]) - 1,
+                        "steady_state": str(state[0])})
         elif kind == "overlay":
             overlay.append({**info, "X_pp_over_X": float(r.X_pp[0]) / _ov_X(p),
                             "X_1_over_X": float(r.X_1[0]) / _ov_X(p), "TR_1": float(r.TR_1[0]),
-                            "TR_pk": float(r.TR_pk[0]), "converged": bool(r.converged[0])})
-    cdf = pd.DataFrame(cases)
+                            "TR_pk": float(r.TR_pk[0]), "converged": bool(r.converged[0]),
+                            "steady_state": str(state[0])})
+    cdf = pd.DataFrame(cases, columns=TD_COLUMNS)
     cdf["X_1_eps_check_m"] = cdf["case"].map(reg)
-    return {"time_domain": cdf, "td_sweep": pd.DataFrame(sweep),
-            "td_unstable": pd.DataFrame(unstable), "td_overlay": pd.DataFrame(overlay),
-            "td_mh_check": pd.DataFrame(mhc)}
+    return {"time_domain": cdf,
+            "td_sweep": pd.DataFrame(sweep, columns=["direction", "w_rad_s", "X_1_m", "X_pp_m",
+                                                     "TR_1", "TR_pk", "converged",
+                                                     "steady_state"]),
+            "td_unstable": pd.DataFrame(unstable, columns=[
+                "w_rad_s", "X_lower_m", "X_middle_m", "X_upper_m", "X_1_m", "lands_on",
+                "converged", "steady_state"]),
+            "td_overlay": pd.DataFrame(overlay, columns=[
+                "n", "criterion", "r", "w_rad_s", "P_N", "TR_lin", "X_hb_single_m", "X_pp_over_X",
+                "X_1_over_X", "TR_1", "TR_pk", "converged", "steady_state"]),
+            "td_decision": pd.DataFrame(dec, columns=[
+                "m", "n", "damper", "P_N", "w_rad_s", "X_hb_m", "TR_hb", "X_1_m", "X_pp_m",
+                "TR_1", "TR_pk", "err_TR_hb", "steady_state"]),
+            "td_mh_check": pd.DataFrame(mhc, columns=[
+                "case", "m", "n", "damper", "P_N", "w_rad_s", "X_pp_m", "X_1_m", "X_2_m", "X_3_m",
+                "periods", "converged", "steady_state"])}
+
+
+TD_COLUMNS = ["case", "m", "n", "damper", "P_N", "w_rad_s", "branch", "X_pp_m", "X_1_m", "TR_1",
+              "TR_pk", "X_hb_m", "X_energy_m", "TR_hb", "TR_energy", "err_hb", "err_energy",
+              "X_2_m", "X_3_m", "periods", "converged", "steady_state", "d_last", "x_end",
+              "v_end"]
 
 
 def _ov_X(p: Plan) -> float:

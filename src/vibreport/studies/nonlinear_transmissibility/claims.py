@@ -1,0 +1,235 @@
+"""Every verdict on the page, computed for the inputs used (``out.claim``).
+
+The template renders these sentences; it holds no verdict word or input value. Each
+claim cites the tables and figures that show its numbers. Claims ``about="source"``
+are statements about the source document itself.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .frame import claim
+
+
+def _hz(w: float) -> str:
+    return f"{w / (2 * math.pi):.3g} Hz"
+
+
+def _w(w: float) -> str:
+    return f"{w:.4g} rad/s ({_hz(w)})"
+
+
+def _pct(x: float, d: int = 1) -> str:
+    return "n/a" if not np.isfinite(x) else f"{100 * x:+.{d}f} %"
+
+
+def _apct(x: float, d: int = 1) -> str:
+    return "n/a" if not np.isfinite(x) else f"{100 * abs(x):.{d}f} %"
+
+
+def _g(x: float, d: int = 4) -> str:
+    return "n/a" if x is None or not np.isfinite(x) else f"{x:.{d}g}"
+
+
+def _mn(m: float, n: float) -> str:
+    return f"$m = {m:g}$, $n = {n:g}$"
+
+
+def force_verdict(out, inp, ctx) -> None:
+    """The verdict under a force applied to the mass at the isolation frequency."""
+    d = ctx["decision"]
+    per = d["per_P"]
+    if not per:
+        claim(out, "answer_force", "No force case with the source's damper is configured, so "
+              "there is no verdict under a prescribed force.", verdict="not computed")
+        return
+    worse = [p for p in per if p["design_TR_1"] > p["linear_TR_1"]]
+    verdict = ("worse" if len(worse) == len(per) else "better" if not worse else "mixed")
+    parts = "; ".join(
+        f"$P$ = {p['P_N']:g} N: $TR_1$ = {p['design_TR_1']:.3f} for the design against "
+        f"{p['linear_TR_1']:.3f} for $m = n = 1$" for p in per)
+    where = _w(d["w_isolation_rad_s"])
+    claim(out, "answer_force", (
+        f"With a harmonic force applied to the mass at {where} (the isolation range, "
+        f"{d['w_isolation_rad_s'] / inp.w_n0:.3g} $\\omega_{{n0}}$), the source's design "
+        f"{_mn(d['design_m'], d['design_n'])} with the source's damper isolates **{verdict}** "
+        f"than the linear suspension ({parts})."), verdict=verdict,
+        value=per[0]["design_TR_1"] - per[0]["linear_TR_1"],
+        evidence=["table:design_comparison", "figure:source_damper_forced"])
+    best = "; ".join(f"at {p['P_N']:g} N {_mn(p['best_m'], p['best_n'])} ($TR_1$ = "
+                     f"{p['best_TR_1']:.3f}, largest $TR_1$ over the frequencies "
+                     f"{p['peak_best']:.3f})" for p in per)
+    claim(out, "best_force", f"The best candidate at {where}: {best}.",
+          verdict=f"m = {per[0]['best_m']:g}, n = {per[0]['best_n']:g}",
+          value=per[0]["best_TR_1"], evidence=["table:design_comparison"])
+    tdd = ctx["td"]["td_decision"]
+    ok = tdd[tdd.steady_state == "periodic"]
+    if len(ok):
+        worst = float(ok.err_TR_hb.abs().max())
+        runs = "; ".join(f"{_mn(r.m, r.n)}, {r.P_N:g} N: $TR_1$ = {r.TR_1:.4f} (harmonic "
+                         f"balance {r.TR_hb:.4f})" for r in ok.itertuples())
+        claim(out, "td_confirms", (
+            f"The time domain at {where}, run for exactly these cases, "
+            f"{'confirms' if worst < 0.01 else 'does not confirm'} the harmonic-balance values "
+            f"behind the verdict to {_apct(worst, 2)} ({runs})."),
+            verdict="confirms" if worst < 0.01 else "does not confirm", value=worst,
+            evidence=["table:td_decision"])
+    else:
+        claim(out, "td_confirms", "The time-domain runs behind the force verdict found no "
+              "periodic steady state.", verdict="not confirmed", evidence=["table:td_decision"])
+
+
+def accuracy(out, inp, ctx) -> None:
+    """Headlines: maxima over every case shown."""
+    h = ctx["headlines"]
+    hbx, hbt, enx, ent = h["hb_X"], h["hb_TR"], h["en_X"], h["en_TR"]
+    ev = ["table:time_domain", "table:td_overlay", "table:td_decision",
+          "figure:time_domain_parity"]
+    claim(out, "hb_error", (
+        f"Over the {hbx['count']} time-domain runs the page shows with $n \\ge 0.5$, harmonic "
+        f"balance is within {_apct(hbx['abs'])} of the first harmonic $X_1$ (largest at "
+        f"{hbx['label']}) and within {_apct(hbt['abs'])} in $TR_1$ (at {hbt['label']})."),
+        verdict=f"within {_apct(hbx['abs'])}", value=hbx["abs"], evidence=ev)
+    claim(out, "energy_error", (
+        f"The source's energy criterion errs by up to {_pct(enx['value'])} in $X_1$ (at "
+        f"{enx['label']}) and {_pct(ent['value'])} in $TR_1$ (at {ent['label']}), over the "
+        f"same runs."), verdict=f"up to {_pct(enx['value'])}", value=enx["value"], evidence=ev)
+    lo = h["low_n_hb_X"]
+    if lo["count"]:
+        claim(out, "low_n_error", (
+            f"For $n < 0.5$ a single harmonic errs by up to {_pct(lo['value'])} in $X_1$ (at "
+            f"{lo['label']}); the multi-harmonic balance is needed there."),
+            verdict=f"up to {_pct(lo['value'])}", value=lo["value"],
+            evidence=["table:time_domain", "table:mh_vs_td"])
+    t, x = h["trpk_tr1"], h["xpp_x1"]
+    claim(out, "peak_force", (
+        f"The peak transmitted force exceeds its first harmonic by up to "
+        f"{_apct(t['value'] - 1, 0)} ($TR_{{pk}}/TR_1$ = {_g(t['value'], 3)} at {t['label']}), "
+        f"and the half peak-to-peak travel exceeds $X_1$ by up to {_apct(x['value'] - 1, 0)} "
+        f"($X_{{pp}}/X_1$ = {_g(x['value'], 3)} at {x['label']}), over all "
+        f"{h['n_runs']} periodic runs shown."), verdict=f"up to {_g(t['value'], 3)} x",
+        value=t["value"], evidence=["table:time_domain", "table:td_overlay", "table:td_sweep",
+                                    "table:td_mh_check"])
+
+
+def folds(out, inp, ctx) -> None:
+    fd = ctx["folds"]
+    rows = []
+    for key, g in fd.groupby(["damper", "m", "n", "P_N"], sort=True):
+        hb = sorted(g[g.criterion == "harmonic_balance"].w_rad_s)
+        en = sorted(g[g.criterion == "energy"].w_rad_s)
+        if len(hb) == len(en) and hb:
+            rows.append((key, hb, [e / h - 1 for e, h in zip(en, hb, strict=True)]))
+    if not rows:
+        claim(out, "jumps", "No configured case has a jump (every response is single-valued on "
+              "the frequency grid).", verdict="no jumps", evidence=["table:folds"])
+        return
+    txt = "; ".join(f"{_mn(k[1], k[2])}, {k[0]} damper, {k[3]:g} N: harmonic balance folds at "
+                    + " and ".join(_w(w) for w in hb) + ", the energy criterion "
+                    + " and ".join(_pct(e) for e in err) for k, hb, err in rows)
+    allerr = [e for _, _, err in rows for e in err]
+    early = all(e < 0 for e in allerr)
+    claim(out, "jumps", f"Jumps: {txt}.",
+          verdict=(f"energy folds {_apct(min(allerr, key=abs), 0)} to "
+                   f"{_apct(max(allerr, key=abs), 0)} {'early' if early else 'off'}"),
+          value=max(allerr, key=abs), evidence=["table:folds", "figure:forced_response"])
+    jm = ctx.get("jumps", [])
+    if jm:
+        claim(out, "td_jumps", "In the time-domain sweeps " + ", ".join(
+            f"the {j['direction']}-sweep jumps between {j['w_from']:.5g} and {j['w_to']:.5g} "
+            f"rad/s ($X_1$ {j['X_from_m'] * 1e3:.4g} to {j['X_to_m'] * 1e3:.4g} mm)"
+            for j in jm) + ".", verdict=f"{len(jm)} jumps", value=len(jm),
+            evidence=["table:td_sweep", "figure:forced_response"])
+    else:
+        claim(out, "td_jumps", "The time-domain sweeps show no jump.", verdict="no jumps",
+              evidence=["table:td_sweep"])
+
+
+def trust(out, inp, ctx) -> None:
+    tm = ctx["trust"]
+    c = tm.verdict.value_counts()
+    nm = int(tm.multivalued.sum())
+    claim(out, "trust", (
+        f"Trust map ({len(tm)} cells of $m$, $n$, $P$): in {int(c.get('identical', 0))} cells "
+        f"($m = 1$) the two spring criteria are identical by construction; of the others the "
+        f"energy criterion is within 5 % of harmonic balance in {int(c.get('energy_ok', 0))}, "
+        f"off by more in {int(c.get('use_harmonic_balance', 0))}; {nm} cells are multivalued "
+        f"(a jump somewhere), and in {int(c.get('low_n', 0))} ($n < 0.5$) one harmonic is not "
+        f"enough."), verdict=f"{int(c.get('energy_ok', 0))} cells ok", value=int(
+            c.get("energy_ok", 0)), evidence=["table:trust_map", "figure:trust_map"])
+
+
+def linearization(out, inp, ctx) -> None:
+    r = ctx["numbers"]
+    claim(out, "softer_below", (
+        f"On the common axis $r_0 = \\omega/\\omega_{{n0}}$ the design spring is softer than the "
+        f"linear one only below $X$ = {r['x_wn_cross_energy'] * 1e3:.4g} mm, and its resonance "
+        f"peak is lower only below {r['x_peak_cross_energy'] * 1e3:.3g} mm (energy criterion; "
+        f"harmonic balance {r['x_wn_cross_harmonic_balance'] * 1e3:.4g} and "
+        f"{r['x_peak_cross_harmonic_balance'] * 1e3:.3g} mm). This holds for a spring without "
+        f"preload, measured from its unloaded length."), verdict=(
+            f"below {r['x_wn_cross_energy'] * 1e3:.4g} mm"), value=r["x_wn_cross_energy"],
+        unit="m", evidence=["figure:fig_3_13", "figure:fig_3_14"])
+
+
+def mh(out, inp, ctx) -> None:
+    mf = ctx["mh_folds"]
+    hs = sorted(inp.multi_harmonic.n_harmonics)
+    if not len(mf):
+        claim(out, "mh_folds", "The multi-harmonic paths have no fold.", verdict="no folds",
+              evidence=["table:mh_folds"])
+    else:
+        parts = []
+        for (m, n), g in mf.groupby(["m", "n"]):
+            top = g[g.n_harmonics == hs[-1]].sort_values("w_rad_s")
+            h1 = g[g.n_harmonics == hs[0]].sort_values("w_rad_s")
+            main = top[top.w_rad_s > 0.5 * inp.w_n0]
+            parts.append(f"{_mn(m, n)}: with {hs[-1]} harmonics the primary folds lie at "
+                         + ", ".join(f"{w:.6g}" for w in main.w_rad_s) + " rad/s (one harmonic "
+                         + ", ".join(f"{w:.6g}" for w in h1[h1.w_rad_s > 0.5 * inp.w_n0].w_rad_s)
+                         + f"), {len(top) - len(main)} more folds below belong to "
+                         "superharmonic resonances")
+        claim(out, "mh_folds", "; ".join(parts) + ". Every fold is located on the extended "
+              "system (or by bisection of the tangent's frequency component).",
+              verdict="located", evidence=["table:mh_folds", "figure:multi_harmonic_1"])
+    for c in ctx["td"]["td_mh_check"].itertuples():
+        if c.steady_state != "periodic":
+            v, t = "no periodic steady state", "the response is not $T$-periodic within the " \
+                "period budget"
+        elif c.X_2_m > 1e-3 * c.X_1_m:
+            v, t = "asymmetric", (f"the attractor breaks the symmetry ($X_2/X_1$ = "
+                                  f"{c.X_2_m / c.X_1_m:.3f}), which odd harmonics cannot represent")
+        else:
+            v, t = "symmetric", "the attractor is symmetric and $T$-periodic"
+        claim(out, f"mh_check_{c.case}", f"{_mn(c.m, c.n)} at {c.w_rad_s:g} rad/s ({c.case}): "
+              f"{t}.", verdict=v, evidence=["table:td_mh_check"])
+
+
+def source_claims(out, inp, ctx) -> None:
+    r = ctx["numbers"]
+    claim(out, "slip_omega", "The printed $\\omega$ in (3.9) and (3.17) is a slip (it makes "
+          "$k_1$ and $\\omega_n$ dimensionally wrong); the study uses the consistent reading "
+          "$\\omega\\gamma_m = 2/(m+1)$, which passes the source's own $m = 1$ check.",
+          verdict="slip", about="source", evidence=["table:backbone_accuracy"])
+    s20 = r["s20"]
+    holds = [d < lin for d, lin in s20.values()]
+    claim(out, "s20", "The source's \"non-linear suspension gives better results than the "
+          "linear\" (S20) " + ("holds" if all(holds) else "does not hold" if not any(holds)
+                              else "holds in part") + " under a prescribed force at the "
+          "isolation frequency (" + "; ".join(f"{P:g} N: {d:.3f} vs {lin:.3f}"
+                                              for P, (d, lin) in s20.items()) + ").",
+          verdict=("holds" if all(holds) else "does not hold" if not any(holds)
+                   else "holds in part"), about="source", evidence=["table:design_comparison"])
+
+
+def make_all(out, inp, ctx) -> None:
+    force_verdict(out, inp, ctx)
+    accuracy(out, inp, ctx)
+    folds(out, inp, ctx)
+    trust(out, inp, ctx)
+    linearization(out, inp, ctx)
+    mh(out, inp, ctx)
+    source_claims(out, inp, ctx)
