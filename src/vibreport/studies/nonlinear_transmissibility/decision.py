@@ -6,7 +6,7 @@ import math
 
 import pandas as pd
 
-from .forced import SOURCE_W_N0, W_ISOLATION_SOURCE
+from .forced import SOURCE_W_N0, W_ISOLATION_SOURCE, crossing, peak_tr
 from .inputs import Inputs
 
 
@@ -49,7 +49,10 @@ def decide(inp: Inputs, design: pd.DataFrame, td: pd.DataFrame, trust: pd.DataFr
         for tag, (m, n) in (("linear", lin), ("design", des)):
             sel = at[(at.m == m) & (at.n == n)]
             row[f"{tag}_TR_1"] = float(sel.TR_1.iloc[0]) if len(sel) else math.nan
-            row[f"{tag}_peak"] = float(peak.get((m, n), math.nan))
+            row[f"{tag}_peak"], row[f"{tag}_peak_w"] = peak_tr(inp, m, n, float(P))
+        # the best candidate's true maximum over frequency (not over the table's frequencies)
+        row["peak_best"], row["peak_best_w"] = peak_tr(inp, row["best_m"], row["best_n"], float(P))
+        row["crossing_w"] = crossing(inp, des, lin, float(P))
         per_P.append(row)
     # time-domain evidence: the runs of the design and the linear suspension with the source
     # damper at the isolation frequency (within 5 %)

@@ -104,12 +104,15 @@ def fig_tr_panels(out, inp, tr, ls, ctx, name, param, Xs, title):
         ax.set_title(f"X = {X * 1e3:g} mm")
         ax.legend(fontsize=6, ncol=2)
     fig.suptitle(f"{title}; solid: {LABEL[str(inp.linearization.spring)]}, dashed: other criterion")
+    ov = inp.time_domain.prescribed_X_overlay
+    marked = name == "fig_3_10" and any(math.isclose(X, ov.X) for X in Xs) and 1.0 in ov.n
     out.figure(name, fig, caption=(
         f"{title}, regenerated at X = " + ", ".join(f"{x * 1e3:g}" for x in Xs) +
         " mm (assumed; the source prints no amplitude). Solid: the source's energy criterion; "
-        "dashed: harmonic balance. Markers on the 10 mm panel: time-domain TR_1 at the force each "
-        "criterion implies (spec 6.10), annotated with X_1/X."), data=["transmissibility",
-                                                                       "td_overlay"])
+        "dashed: harmonic balance." + (
+            f" Markers on the {ov.X * 1e3:g} mm panel: time-domain TR_1 at the force each "
+            "criterion implies (spec 6.10), annotated with X_1/X." if marked else "")),
+        data=["transmissibility"] + (["td_overlay"] if marked else []))
 
 
 def fig_3_12(out, inp, tr, ls, ctx):
@@ -129,11 +132,19 @@ def fig_3_12(out, inp, tr, ls, ctx):
     ax.set_title(f"Fig. 3.12: m = {inp.sweeps.fig312.m:g}, n = {inp.sweeps.fig312.n:g}; solid "
                  "energy, dashed harmonic balance")
     ax.legend(fontsize=6, ncol=2)
+    f12 = ctx["tr_sum"]
+    f12 = f12[(f12.figure == "fig_3_12") & (f12.criterion == "energy")].sort_values("X_m")
+    rises = bool((np.diff(f12.TR_max) > 0).all()) if len(f12) > 1 else False
+    falls = bool((np.diff(f12.TR_3) < 0).all()) if len(f12) > 1 else False
+    marked = inp.sweeps.fig312.m == inp.time_domain.prescribed_X_overlay.m
     out.figure("fig_3_12", fig, caption=(
-        "Source Fig. 3.12 regenerated: TR vs r for several amplitudes (m = 3, n = 0.8, assumed "
-        "from the source's design). The peak rises with X while TR(3) falls: the source's 'low "
-        "amplitude, high TR' holds above sqrt(2) only. Markers: time-domain TR_1 at X = 10 mm."),
-        data=["transmissibility", "td_overlay"])
+        f"Source Fig. 3.12 regenerated: TR vs r for several amplitudes (m = "
+        f"{inp.sweeps.fig312.m:g}, n = {inp.sweeps.fig312.n:g}). With growing X the peak "
+        f"{'rises' if rises else 'does not rise monotonically'} while TR(3) "
+        f"{'falls' if falls else 'does not fall monotonically'} (energy criterion)."
+        + (f" Markers: time-domain TR_1 at X = {inp.time_domain.prescribed_X_overlay.X * 1e3:g} "
+           "mm." if marked else "")),
+        data=["transmissibility", "td_overlay"] if marked else ["transmissibility"])
 
 
 def fig_3_13(out, inp, tr, ls, name, log):
@@ -149,7 +160,8 @@ def fig_3_13(out, inp, tr, ls, name, log):
             ax.plot(r0, h.TR, style, color=COLORS[i], label=lab if style == "-" else None)
             if style == "-" and len(h):
                 j = int(np.argmax(h.TR.to_numpy()))
-                ax.plot(r0.iloc[j], h.TR.iloc[j], "v", color=COLORS[i], ms=6)
+                if 0 < j < len(h) - 1:  # a maximum inside the drawn range, not its edge
+                    ax.plot(r0.iloc[j], h.TR.iloc[j], "v", color=COLORS[i], ms=6)
                 r1 = math.sqrt(2) * float(h.w_rad_s.iloc[0] / h.r.iloc[0]) / inp.w_n0
                 ax.plot(r1, 1.0, "o", mfc="none", color=COLORS[i], ms=6)
     ax.plot([], [], "kv", label="peak (source criterion)")
@@ -164,9 +176,23 @@ def fig_3_13(out, inp, tr, ls, name, log):
     title = "Fig. 3.13: linear vs non-linear" if log else "Fig. 3.14: the same 'at beginning'"
     ax.set_title(f"{title} (m = {nl.m:g}, n = {nl.n:g})")
     ax.legend(fontsize=7)
+    from .transmissibility import common_axis
+
+    peaks = {X: common_axis(inp, nl.m, nl.n, X, "energy")["r0_peak"] for X in inp.sweeps.fig313_X}
+    left = [X for X, p in peaks.items()
+            if p < common_axis(inp, lin.m, lin.n, inp.sweeps.fig313_X[0], "energy")["r0_peak"]]
+    where = ("at " + ", ".join(f"{X * 1e3:g}" for X in left) + " mm only" if left
+             else "at none of the drawn amplitudes")
+    head = (f"Source Fig. 3.13 regenerated on the common axis r0 = w/w_n0 (w_n0 = "
+            f"{inp.w_n0:.5g} rad/s), log axes" if log else
+            f"Source Fig. 3.14 ('at beginning') regenerated: the same curves on a linear axis "
+            f"0 < r0 < {inp.sweeps.fig314_r0[-1]:g}")
+    outside = [f"{X * 1e3:g} mm at r0 = {p:.3g}" for X, p in peaks.items()
+               if p > inp.sweeps.fig314_r0[-1]]
     out.figure(name, fig, caption=(
-        f"Source {'Fig. 3.13' if log else 'Fig. 3.14'} regenerated on the common axis r0 = w/w_n0 "
-        f"(w_n0 = {inp.w_n0:.5g} rad/s): linear (m = n = 1) against the design (m = {nl.m:g}, "
-        f"n = {nl.n:g}) at " + ", ".join(f"{x * 1e3:g}" for x in inp.sweeps.fig313_X) +
-        " mm; solid energy, dashed harmonic balance. The 'resonance left of linear' of the source "
-        "holds at 1 mm only."), data=["transmissibility"])
+        f"{head}: linear (m = n = 1) against the design (m = {nl.m:g}, n = {nl.n:g}) at "
+        + ", ".join(f"{x * 1e3:g}" for x in inp.sweeps.fig313_X) + " mm; solid energy, dashed "
+        f"harmonic balance; peaks marked where they lie inside the drawn range. The source's "
+        f"'resonance left of linear' holds {where}."
+        + ("" if log or not outside else " Peaks outside this window: " + ", ".join(outside)
+           + ".")), data=["transmissibility"])

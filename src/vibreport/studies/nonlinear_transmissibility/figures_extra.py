@@ -134,11 +134,13 @@ def fig_p1(out, inp: Inputs, ctx):
         ax.set_ylabel("first-harmonic amplitude $X_1$ (mm)")
         ax.set_title(f"m = {c.m:g}, n = {c.n:g}, illustrative damper, P = {P:g} N")
         ax.legend(fontsize=6)
+    jm = out.results.get("claims", {}).get("jumps", {})
     out.figure("forced_response", fig, caption=(
         "Prescribed force (spec P1): every root of the first-harmonic amplitude equation, stable "
         "solid, unstable dashed, folds marked; backbones of both criteria and the exact one; "
-        "time-domain sweeps (triangles up/down) jump where harmonic balance folds, the energy "
-        "criterion folds 7-10 % too low."), data=["forced_response", "folds", "td_sweep"])
+        "time-domain sweeps (triangles up/down) where the sweep case is drawn. Folds: "
+        + (jm.get("verdict", "none") if jm else "none") + " (energy against harmonic balance)."),
+        data=["forced_response", "folds", "td_sweep"])
 
 
 def fig_p2(out, inp: Inputs, ctx):
@@ -169,10 +171,13 @@ def fig_p2(out, inp: Inputs, ctx):
         sec.set_xlabel("$r_0 = \\omega/\\omega_{n0}$ (-)")
         ax.set_title(f"m = {c.m:g}, n = {c.n:g}, P = {P:g} N", fontsize=9)
         ax.legend(fontsize=6)
+    up = sw[sw.direction == "up"] if len(sw) else sw
+    ratio = float((up.TR_pk / up.TR_1).max()) if len(up) else float("nan")
     out.figure("forced_transmissibility", fig, caption=(
         "Transmissibility under a fixed force (spec P2), every branch, both criteria, the linear "
-        "reference and the time-domain TR_1 and TR_pk: the peak force exceeds its first harmonic "
-        "by about 45 % on the resonant branch."), data=["forced_response", "td_sweep"])
+        "reference and the time-domain TR_1 and TR_pk of the up-sweep"
+        + (f": there the peak force exceeds its first harmonic by up to {ratio - 1:.0%}."
+           if np.isfinite(ratio) else ".")), data=["forced_response", "td_sweep"])
 
 
 def fig_p3(out):
@@ -186,10 +191,11 @@ def fig_p3(out):
     ax.set_ylabel("$\\omega_n / \\omega_{exact}$ (-)")
     ax.set_title("Backbone accuracy of the two spring criteria")
     ax.legend()
+    at3 = df.iloc[(df.m - 3.0).abs().argmin()]
     out.figure("backbone_accuracy", fig, caption=(
-        "Spec P3: natural frequency of each criterion over the exact backbone. The energy "
-        "criterion is 16.5 % low at m = 3, harmonic balance 2.2 % high."),
-        data=["backbone_accuracy"])
+        "Spec P3: natural frequency of each criterion over the exact backbone. At m = 3 the "
+        f"energy criterion is {1 - at3.wE_over_wexact:.1%} low, harmonic balance "
+        f"{at3.wHB_over_wexact - 1:.1%} high."), data=["backbone_accuracy"])
 
 
 def fig_p4(out, inp: Inputs, ctx):
@@ -214,10 +220,17 @@ def fig_p4(out, inp: Inputs, ctx):
     ax.set_ylabel("force transmissibility $TR_1$ (-)")
     ax.set_title("Source damper under a fixed force: linear vs design")
     ax.legend(fontsize=6)
+    dec = ctx["decision"]
+    cross = "; ".join(
+        (f"above {p['crossing_w']:.4g} rad/s ({p['crossing_w'] / (2 * np.pi):.3g} Hz) at "
+         f"{p['P_N']:g} N" if np.isfinite(p["crossing_w"]) else
+         f"nowhere in the window at {p['P_N']:g} N") for p in dec["per_P"])
+    zeta = inp.c_n(1.0) / (2 * np.sqrt(inp.k_m(1.0) * inp.mass))
     out.figure("source_damper_forced", fig, caption=(
-        "Spec P4: with the source's damper (zeta = 3.6 for m = n = 1) the suspension is nearly "
-        "rigid at service loads; the design m = 3, n = 0.8 transmits more than the linear one "
-        "above about 150 rad/s at both forces."), data=["forced_response"])
+        f"Spec P4: with the source's damper (zeta = {zeta:.2g} for m = n = 1) the suspension is "
+        f"nearly rigid at service loads; the design m = {dec['design_m']:g}, "
+        f"n = {dec['design_n']:g} transmits more than the linear one {cross} (harmonic "
+        "balance, force applied to the mass)."), data=["forced_response"])
 
 
 def fig_td_parity(out, ctx):
@@ -236,12 +249,16 @@ def fig_td_parity(out, ctx):
     ax.set_yscale("log")
     ax.set_xlabel("time-domain first harmonic $X_1$ (mm)")
     ax.set_ylabel("linearized amplitude (mm)")
-    ax.set_title("22 cases of spec table 6.9")
+    ax.set_title(f"{len(td)} time-domain cases (spec table 6.9)")
     ax.legend(fontsize=7)
+    ok = td[td.steady_state == "periodic"]
+    e_hb = (ok.X_hb_m / ok.X_1_m - 1)
+    e_en = (ok.X_energy_m / ok.X_1_m - 1)
+    worst_hb = ok.case.iloc[int(e_hb.abs().argmax())] if len(ok) else "-"
     out.figure("time_domain_parity", fig, caption=(
-        "Linearized amplitude against the time-domain first harmonic for the 22 cases: harmonic "
-        "balance on the line except n = 0.2 (T21, T22), the energy criterion up to 24 % high."),
-        data=["time_domain"])
+        f"Linearized amplitude against the time-domain first harmonic for the {len(td)} cases: "
+        f"harmonic balance within {e_hb.abs().max():.1%} (largest at {worst_hb}), the energy "
+        f"criterion from {e_en.min():+.1%} to {e_en.max():+.1%}."), data=["time_domain"])
 
 
 def fig_mh(out, inp: Inputs, ctx):
@@ -278,10 +295,15 @@ def fig_mh(out, inp: Inputs, ctx):
         fig.suptitle(f"Multi-harmonic balance, m = {case.m:g}, n = {case.n:g}, "
                      f"{case.damper} damper, P = {case.P:g} N (dashed: unstable)")
         name = f"multi_harmonic_{k + 1}"
+        mf = ctx["mh_folds"]
+        nf = len(mf[(mf.m == case.m) & (mf.n == case.n) & (mf.damper == str(case.damper))
+                    & (mf.n_harmonics == max(hs))])
+        folds_txt = (f"the {max(hs)}-harmonic path passes its {nf} folds without a jump"
+                     if nf else "the path has no fold (single-valued response)")
         out.figure(name, fig, caption=(
             f"Multi-harmonic balance with pseudo-arclength continuation, m = {case.m:g}, "
-            f"n = {case.n:g}: convergence in the number of odd harmonics; the path follows both "
-            "folds without a jump; time-domain cases marked."),
+            f"n = {case.n:g}: convergence in the number of odd harmonics; {folds_txt}; "
+            "dashed: unstable by the sign of det(dR/dq); time-domain cases marked."),
             data=["multi_harmonic", "time_domain", "td_sweep"])
 
 

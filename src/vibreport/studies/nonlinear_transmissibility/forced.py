@@ -9,6 +9,7 @@ import pandas as pd
 
 from vibreport.numerics import power_law as pl
 
+from .frame import progress
 from .inputs import Damper, Inputs
 from .transmissibility import system
 
@@ -23,7 +24,7 @@ def roots_table(inp: Inputs) -> tuple[pd.DataFrame, pd.DataFrame]:
     """``forced_response.csv`` (one row per root) and ``folds.csv``."""
     f = inp.forced_response
     rows, fold_rows = [], []
-    for case in f.cases:
+    for case in progress(f.cases, "prescribed-force roots", total=len(f.cases)):
         s = system(inp, case.m, case.n, case.damper)
         for P in case.P:
             for crit in f.criteria:
@@ -89,6 +90,55 @@ def design_comparison(inp: Inputs, w=None,
     return pd.DataFrame(rows)
 
 
+def peak_tr(inp: Inputs, m: float, n: float, P: float, damper=Damper.SOURCE,
+            num: int = 240) -> tuple[float, float]:
+    """``(TR_1 max, w at the max)`` of the lowest root over the forced-response window.
+
+    A log grid of ``num`` frequencies, then a bounded refinement around the best one (the
+    maximum of a smooth curve, not of a few frequencies).
+    """
+    from scipy import optimize
+
+    f = inp.forced_response
+    w = np.geomspace(f.omega[0], f.omega[-1], num)
+    t, _ = single_root_tr(inp, m, n, damper, P, w)
+    i = int(np.argmax(t))
+    if i in (0, len(w) - 1):
+        return float(t[i]), float(w[i])
+    res = optimize.minimize_scalar(
+        lambda lw: -float(single_root_tr(inp, m, n, damper, P, np.array([math.exp(lw)]))[0][0]),
+        bounds=(math.log(w[i - 1]), math.log(w[i + 1])), method="bounded",
+        options={"xatol": 1e-9})
+    return float(-res.fun), float(math.exp(res.x))
+
+
+def crossing(inp: Inputs, a: tuple[float, float], b: tuple[float, float], P: float,
+             num: int = 400) -> float:
+    """The lowest frequency above which candidate ``a`` transmits more than ``b`` (nan: never).
+
+    TR_1 (harmonic balance, source damper) on a log grid of the forced-response window;
+    the last sign change of ``TR_a - TR_b`` to positive is refined by ``brentq``.
+    """
+    from scipy import optimize
+
+    f = inp.forced_response
+    w = np.geomspace(f.omega[0], f.omega[-1], num)
+
+    def diff(x):
+        x = np.atleast_1d(x)
+        return (single_root_tr(inp, *a, Damper.SOURCE, P, x)[0]
+                - single_root_tr(inp, *b, Damper.SOURCE, P, x)[0])
+
+    d = diff(w)
+    if not d[-1] > 0:
+        return math.nan
+    neg = np.nonzero(d <= 0)[0]
+    if not len(neg):
+        return float(w[0])
+    i = int(neg[-1])
+    return float(optimize.brentq(lambda x: float(diff(x)[0]), w[i], w[i + 1], xtol=1e-10))
+
+
 def trust_forces(inp: Inputs) -> tuple[float, ...]:
     """The forces of the trust map: every case's force and ten times the smallest."""
     Ps = {P for c in inp.forced_response.cases for P in c.P}
@@ -107,24 +157,26 @@ def trust_map(inp: Inputs, ms=(0.5, 1.0, 1.5, 2.0, 2.5, 3.0), ns=(0.2, 0.5, 0.8,
     Ps = trust_forces(inp) if Ps is None else Ps
     w = np.geomspace(inp.forced_response.omega[0], inp.forced_response.omega[-1], 300)
     rows = []
-    for m in ms:
-        for n in ns:
-            s = system(inp, m, n, damper)
-            for P in Ps:
-                res = {}
-                for crit in ("energy", "harmonic_balance"):
-                    r = pl.forced_roots(s, P, w, crit, decades=inp.forced_response.decades, samples=600)
-                    first = np.r_[0, np.cumsum(r.count)[:-1]]
-                    res[crit] = (r.X[first], r.count)
-                # compare where both criteria have a single root (no branch ambiguity)
-                single = (res["energy"][1] == 1) & (res["harmonic_balance"][1] == 1)
-                ratio = res["energy"][0][single] / res["harmonic_balance"][0][single]
-                err = float(np.max(np.abs(ratio - 1))) if single.any() else float("nan")
-                multi = bool((~single).any())
-                verdict = ("identical" if m == 1.0 else "low_n" if n < 0.5 else
-                           "jump" if multi else
-                           "energy_ok" if err < 0.05 else "use_harmonic_balance")
-                rows.append({"m": m, "n": n, "damper": str(damper), "P_N": P,
-                             "max_rel_diff_energy_vs_hb": err, "multivalued": multi,
-                             "verdict": verdict})
+    cells = [(m, n) for m in ms for n in ns]
+    for m, n in progress(cells, "trust map", total=len(cells)):
+        s = system(inp, m, n, damper)
+        for P in Ps:
+            res = {}
+            for crit in ("energy", "harmonic_balance"):
+                r = pl.forced_roots(s, P, w, crit, decades=inp.forced_response.decades, samples=600)
+                first = np.r_[0, np.cumsum(r.count)[:-1]]
+                res[crit] = (r.X[first], r.count)
+            # compare where both criteria have a single root (no branch ambiguity)
+            single = (res["energy"][1] == 1) & (res["harmonic_balance"][1] == 1)
+            # (no frequency with one root each: the lowest roots everywhere)
+            pick = single if single.any() else np.ones(len(w), bool)
+            ratio = res["energy"][0][pick] / res["harmonic_balance"][0][pick]
+            err = float(np.max(np.abs(ratio - 1)))
+            multi = bool((~single).any())
+            verdict = ("identical" if m == 1.0 else "low_n" if n < 0.5 else
+                       "jump" if multi else
+                       "energy_ok" if err < 0.05 else "use_harmonic_balance")
+            rows.append({"m": m, "n": n, "damper": str(damper), "P_N": P,
+                         "max_rel_diff_energy_vs_hb": err, "multivalued": multi,
+                         "verdict": verdict})
     return pd.DataFrame(rows)

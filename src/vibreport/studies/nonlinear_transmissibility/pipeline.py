@@ -81,9 +81,9 @@ def execute(inp: Inputs, out) -> None:
     ctx = {"inp": inp, "tr_sum": tr_sum, "td": td, "folds": folds, "mh": mh, "mh_td": mh_td,
            "mh_folds": mh_folds, "design": design, "trust": trust, "fr": fr, "plan": plan,
            "decision": dec}
+    ctx["headlines"] = headlines(ctx, inp.time_domain.prescribed_X_overlay.X)
     source.compare_all(out, inp, ctx)
     checks.run_checks(out, inp, ctx)
-    ctx["headlines"] = headlines(ctx, inp.time_domain.prescribed_X_overlay.X)
     claims.make_all(out, inp, ctx)
     figures.draw_all(out, inp, ctx)
     out.results.update(source.results(inp, ctx))

@@ -35,7 +35,7 @@
   depends_on: [system.spring]
   note: "ours: (180.3 kN / k_3)^(1/3) with k_3 = 1000 N/mm^3."
 - id: p.integral_m1
-  kind: printed
+  kind: reconstructed
   quantity: "spring integral w gamma_m at m = 1 ('Integral ... = 1')"
   unit: "-"
   value: 1.0
@@ -55,7 +55,8 @@
   value: 2060.0
   where: "3.6"
   depends_on: []
-  note: "close: the source rounds (56.5 + 50) x 9.81 = 1044.8 N up to 1060 N before adding 981 N."
+  source_error: "an arithmetic slip: (56.5 + 50) x 9.81 = 1044.8 N is printed as 1060 N (not a rounding), and 1060 + 981 = 2041 N, not 2060 N; 2060 N is 206 kg at g = 10 m/s^2."
+  note: "the study uses 2060 N, as the source does, as a harmonic force amplitude (not as a static preload)."
 - id: p.P_bump
   kind: printed
   quantity: "gradual-bump force 206 x 289.35 + 2060 (used as force scale P)"

@@ -26,6 +26,30 @@ def _frac(*conditions) -> float:
     return float(np.mean([bool(c) for c in conditions]))
 
 
+#: the amplitudes at which a statement with an unstated amplitude is tested (log grid)
+X_TEST = np.geomspace(0.5e-3, 20e-3, 9)
+
+
+def _over_X(pred) -> tuple[float, str]:
+    """Fraction of :data:`X_TEST` where ``pred(X)`` holds, and where (text)."""
+    ok = np.array([bool(pred(X)) for X in X_TEST])
+    frac = float(ok.mean())
+    test = f"of the {len(X_TEST)} tested amplitudes {X_TEST[0] * 1e3:g}-{X_TEST[-1] * 1e3:g} mm"
+    if ok.all():
+        return frac, f"holds at all {len(X_TEST)} tested amplitudes ({test[7:]})"
+    if not ok.any():
+        return frac, f"holds at none {test}"
+    Xs = X_TEST[ok] * 1e3
+    return frac, (f"holds in part, at {ok.sum()} {test} (X = {Xs.min():.3g} to {Xs.max():.3g} "
+                  "mm)")
+
+
+def _status(frac: float) -> str | None:
+    """The one rule for statements: holds everywhere tested: the rule's own (reproduced);
+    otherwise not_reproducible (holds in part or nowhere; the note says where)."""
+    return None if frac == 1.0 else "not_reproducible"
+
+
 def _f(x, d=4):
     return f"{x:.{d}g}"
 
@@ -98,13 +122,14 @@ def numbers(inp: Inputs, ctx: dict) -> dict:
     r["s19_maxdiff"] = float(np.max(np.abs(a / b - 1)))
     # time domain
     td = ctx["td"]["time_domain"]
-    r["td_xpp_over_x1_max"] = float((td.X_pp_m / td.X_1_m).max())
-    r["td_trpk_over_tr1_max"] = float((td.TR_pk / td.TR_1).max())
-    ok = td[td.n >= 0.5]
-    r["td_err_energy_max"] = float(ok.err_energy.abs().max())
-    r["td_err_hb_max"] = float(ok.err_hb.abs().max())
-    r["td_trerr_energy_max"] = float((ok.TR_energy / ok.TR_1 - 1).abs().max())
-    r["td_trerr_hb_max"] = float((ok.TR_hb / ok.TR_1 - 1).abs().max())
+    # headlines: maxima over every run the page shows (headlines.py)
+    h = ctx["headlines"]
+    r["td_xpp_over_x1_max"] = h["xpp_x1"]["value"]
+    r["td_trpk_over_tr1_max"] = h["trpk_tr1"]["value"]
+    r["td_err_energy_max"] = h["en_X"]["abs"]
+    r["td_err_hb_max"] = h["hb_X"]["abs"]
+    r["td_trerr_energy_max"] = h["en_TR"]["abs"]
+    r["td_trerr_hb_max"] = h["hb_TR"]["abs"]
     low = td[td.n < 0.5]
     r["td_low_n_err"] = low.err_hb.tolist()
     r["kappa"] = {"E3": float(pl.kappa(3.0, E)), "H3": float(pl.kappa(3.0, H)),
@@ -137,6 +162,8 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
     r = numbers(inp, ctx)
     ctx["numbers"] = r
     holds = 1.0
+    sw = inp.sweeps
+    E = "energy"
 
     def st(sid, value, status=None, note=""):
         out.compare(sid, value, status=status, note=note)
@@ -147,9 +174,10 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         f"{_f(r['td_xpp_over_x1_max'])} and TR_pk/TR_1 reaches {_f(r['td_trpk_over_tr1_max'])}."))
     st("S3", holds, note=("gamma(n) = (2/sqrt(pi)) Gamma(n/2+1)/Gamma(n/2+3/2); identical to "
                           "harmonic balance of the damper."))
-    st("S4", 0.0, "source_error", note=("Source error: " 
-        "the printed k1 = k_m X^(m-1) w gamma_m carries a stray w (gamma_m garbled); the "
-        f"consistent value is k_eq = 2/(m+1) k_m X^(m-1) (kappa_E(3) = {r['kappa']['E3']:g})."))
+    st("S4", holds, note=(
+        "holds under the consistent reading the study adopts (ambiguities): w gamma_m = "
+        f"2/(m+1), so k_eq = 2/(m+1) k_m X^(m-1) (kappa_E(3) = {r['kappa']['E3']:g}); the "
+        "printed stray w is a slip (claim slip_omega)."))
     st("S5", holds, note=("holds qualitatively: " 
         "true for the quarter cycle aligned with the motion; with the printed fixed limits "
         "the integrals depend on phi; the result is unaffected."))
@@ -161,25 +189,27 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
     st("S9", holds, note=(
         f"a first-harmonic TR; against the time domain (n >= 0.5) the energy criterion errs by "
         f"up to {r['td_trerr_energy_max']:.1%} on TR_1, harmonic balance by {r['td_trerr_hb_max']:.1%}."))
-    st("S10", 0.0, "source_error", note=("Source error: " 
-        "the printed w_n = sqrt(k_m X^(m-1) w gamma_m/M) carries the stray w of (3.9); "
-        "corrected w_n = sqrt(2 k_m X^(m-1)/((m+1) M)), which for m = 3 is "
-        f"{1 - r['wE_over_wexact_3']:.1%} below the exact backbone."))
+    st("S10", holds, note=(
+        "holds under the consistent reading (ambiguities): w_n = sqrt(2 k_m X^(m-1)/((m+1) M)), "
+        f"which for m = 3 is {1 - r['wE_over_wexact_3']:.1%} below the exact backbone; the "
+        "printed stray w of (3.9) is a slip (claim slip_omega)."))
     st("S11", 1.0 if r["s11_spread"] < 1e-12 else 0.0, note=(
         f"{inp.w_n0:.5g} rad/s for every X; for m > 1 w_n rises like X^((m-1)/2)."))
     ms = ", ".join(_f(x) for x in r["s12_10mm"])
     part = "not_reproducible"
-    i3 = r["s12_m"].index(3.0)
-    st("S12", _frac(r["s12_10mm"][i3] == max(r["s12_10mm"]), r["s12_1mm"][i3] == max(r["s12_1mm"])),
-       part, note=(f"holds in part (fraction over X = 10 and 1 mm): the resonance part holds at X = 10 mm: TR_max = {ms} for m = "
+    fr, where = _over_X(lambda X: max(r["s12_m"], key=lambda m: tm.peak(
+        tm.system(inp, m, sw.fig310_n), X, E)[0]) == 3.0)
+    st("S12", fr, _status(fr), note=(f"{where} (the m = 3 peak the highest); at X = 10 mm: TR_max = {ms} for m = "
         f"{', '.join(f'{m:g}' for m in r['s12_m'])}; at X = 1 mm the order reverses "
         f"({_f(r['s12_1mm'][0])} falling to {_f(r['s12_1mm'][-1])}). 'Stable' does not hold: "
         "the linearized system is asymptotically stable for every m, n > 0."))
     st("S13", math.nan, "not_reproducible",
        note="not checked: spring manufacturability belongs to the sizing study.")
     a, b = r["s14_10"], r["s14_1"]
-    st("S14", _frac(a["TR3_02"] < a["TR3_1"], b["TR5_02"] < b["TR5_1"]), part, note=(
-        f"holds in part: at X = 10 mm (TR_max {_f(a['TRmax_02'])} vs {_f(a['TRmax_1'])}, TR(3) "
+    s02, s1 = tm.system(inp, sw.fig311_m, 0.2), tm.system(inp, sw.fig311_m, 1.0)
+    fr, where = _over_X(lambda X: tm.tr(s02, X, 5.0, E) < tm.tr(s1, X, 5.0, E))
+    st("S14", fr, _status(fr), note=(
+        f"{where} (TR(5) of n = 0.2 below n = 1): at X = 10 mm (TR_max {_f(a['TRmax_02'])} vs {_f(a['TRmax_1'])}, TR(3) "
         f"{_f(a['TR3_02'])} vs {_f(a['TR3_1'])}, TR(5) {_f(a['TR5_02'])} vs {_f(a['TR5_1'])}); "
         f"not at X = 1 mm, where n = 0.2 isolates worst (TR(5) {_f(b['TR5_02'])} vs "
         f"{_f(b['TR5_1'])})."))
@@ -189,8 +219,11 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         f"{', '.join(f'{x * 1e3:g}' for x in r['s15_X'])} mm, but TR_max = "
         f"{', '.join(_f(x) for x in r['s15_TRmax'])} (the opposite trend); not a proportionality."))
     n1, n10, ln = r["ca_nl_1"], r["ca_nl_10"], r["ca_lin"]
-    st("S16", _frac(n1["r0_peak"] < ln["r0_peak"], n10["r0_peak"] < ln["r0_peak"]), part, note=(
-        f"holds in part (fraction over X = 1 and 10 mm): on the common axis r0 = w/w_n0, holds up to about 1 mm: at 1 mm the non-linear peak is "
+    nl_ = sw.fig313_nonlinear
+    ca = {X: tm.common_axis(inp, nl_.m, nl_.n, X, E) for X in X_TEST}
+    fr, where = _over_X(lambda X: ca[X]["r0_peak"] < ln["r0_peak"])
+    st("S16", fr, _status(fr), note=(
+        f"{where}: on the common axis r0 = w/w_n0, holds up to about 1 mm: at 1 mm the non-linear peak is "
         f"at r0 = {_f(n1['r0_peak'])} (linear {_f(ln['r0_peak'])}), TR > 1 ends at "
         f"{_f(n1['r0_TR1'])} (linear {_f(ln['r0_TR1'])}); at 10 mm the peak is at r0 = "
         f"{_f(n10['r0_peak'])}. Peak location switches at X = "
@@ -198,26 +231,34 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         f"{r['x_wn_cross_energy'] * 1e3:.4g} mm (harmonic balance "
         f"{r['x_peakloc_cross_harmonic_balance'] * 1e3:.3g} and "
         f"{r['x_wn_cross_harmonic_balance'] * 1e3:.4g} mm)."))
-    st("S17", _frac(n1["wn_ratio"] < 1, n10["wn_ratio"] < 1), part, note=(
-        f"holds in part (X = 1 and 10 mm), as S16 and S18: the non-linear spring is softer than the linear one below X = "
+    fr, where = _over_X(lambda X: ca[X]["wn_ratio"] < 1)
+    st("S17", fr, _status(fr), note=(
+        f"{where}, as S16 and S18: the non-linear spring is softer than the linear one below X = "
         f"{r['x_wn_cross_energy'] * 1e3:.4g} mm (w_n/w_n0 = {_f(n1['wn_ratio'])} at 1 mm, "
         f"{_f(n10['wn_ratio'])} at 10 mm)."))
-    st("S18", _frac(n1["TR_max"] < ln["TR_max"], n10["TR_max"] < ln["TR_max"]), part, note=(
-        f"holds in part (X = 1 and 10 mm), for X < {r['x_peak_cross_energy'] * 1e3:.3g} mm (harmonic balance "
+    fr, where = _over_X(lambda X: ca[X]["TR_max"] < ln["TR_max"])
+    st("S18", fr, _status(fr), note=(
+        f"{where}, for X < {r['x_peak_cross_energy'] * 1e3:.3g} mm (harmonic balance "
         f"{r['x_peak_cross_harmonic_balance'] * 1e3:.3g} mm): TR_max {_f(n1['TR_max'])} vs "
         f"{_f(ln['TR_max'])} at 1 mm, {_f(n10['TR_max'])} at 10 mm."))
     st("S19", holds, note=("holds qualitatively: " 
         f"consistent with heavily damped curves: at X = 1 mm the two differ by at most "
         f"{r['s19_maxdiff']:.2%} for r0 < 1.5, so a zoom is needed."))
     s20 = "; ".join(f"P = {P:g} N: {d:.3f} vs linear {lin:.3f}" for P, (d, lin) in r["s20"].items())
-    st("S20", 0.0 if all(d > lin for d, lin in r["s20"].values()) else 1.0, "source_error",
-       note=("Source error: "
-        "does not hold in general. Prescribed X: better isolation above sqrt(2) at large X but "
-        "a higher peak. Prescribed force, source damper, harmonic balance, TR_1 at 600 rad/s of "
-        f"the design (m, n) = (3, 0.8): {s20}; the non-linear design isolates worse."))
-    st("S21", _frac(r["s21_TR3"][1e-2][0] < r["s21_TR3"][1e-2][1],
-                    r["s21_TR3"][1e-3][0] < r["s21_TR3"][1e-3][1]), part, note=(
-        f"holds in part: TR(3) of m = 3, n = 0.8 against m = n = 1 is "
+    s12d, s11l = tm.system(inp, sw.fig312.m, sw.fig312.n), tm.system(inp, 1.0, 1.0)
+    cond = [tm.tr(s12d, X, 3.0, E) < tm.tr(s11l, X, 3.0, E) for X in X_TEST]
+    cond += [d < lin for d, lin in r["s20"].values()]
+    fr = float(np.mean(cond))
+    w_iso = ctx["decision"]["w_isolation_rad_s"]
+    st("S20", fr, _status(fr), note=(
+        f"holds in {sum(cond)} of {len(cond)} tested conditions: prescribed X, TR(3) of the "
+        f"design below the linear one at {sum(cond[:len(X_TEST)])} of {len(X_TEST)} amplitudes "
+        f"{X_TEST[0] * 1e3:g}-{X_TEST[-1] * 1e3:g} mm (better isolation above sqrt(2), but a "
+        f"higher peak); prescribed force at {w_iso:.4g} rad/s (source damper, harmonic "
+        f"balance, TR_1): {s20}."))
+    fr, where = _over_X(lambda X: tm.tr(s12d, X, 3.0, E) < tm.tr(s11l, X, 3.0, E))
+    st("S21", fr, _status(fr), note=(
+        f"{where} (TR(3) below the linear one): TR(3) of m = 3, n = 0.8 against m = n = 1 is "
         f"{r['s21_TR3'][1e-2][0]:.3f} vs {r['s21_TR3'][1e-2][1]:.3f} at 10 mm but "
         f"{r['s21_TR3'][1e-3][0]:.3f} vs {r['s21_TR3'][1e-3][1]:.3f} at 1 mm; "
         "it holds at large amplitude (X of about 5 mm or more) in the isolation range only: both "
@@ -229,7 +270,7 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
     st("S23", holds, note=("holds qualitatively: " 
         f"first-harmonic (Fourier) balance gives kappa = {r['kappa']['H3']:g} instead of the "
         f"derivation's {r['kappa']['E3']:g} at m = 3: the derivation does not use it for the spring."))
-    st("S24", 0.0, "source_error", note=("Source error: " 
+    st("S24", 0.0, "not_reproducible", note=("does not hold: "
         "the linear limit cannot tell the two spring coefficients apart; the time domain can: "
         f"energy criterion off by up to {r['td_err_energy_max']:.1%} in X_1, harmonic balance by "
         f"{r['td_err_hb_max']:.1%} (n >= 0.5)."))

@@ -14,6 +14,7 @@ from vibreport.numerics import periodic_response as pr
 from vibreport.numerics import power_law as pl
 from vibreport.shards import weighted_rows
 
+from .frame import announce, progress
 from .inputs import Criterion, Inputs
 from .transmissibility import system
 
@@ -187,7 +188,12 @@ def simulate_all(inp: Inputs, p: Plan, shards: Path | None = None) -> list[pr.Ru
 
         return from_files(inp, p, Path(shards))
     k_all = inp.time_domain.n_shards
-    return [r for k in range(k_all) for r in simulate(inp, p, lane_rows(p, k_all, k))]
+    n_runs = sum(len(lane) for lane in p.lanes)
+    # about 20 ms per run on one core for the source's cases (a few hundred periods each)
+    announce(f"time domain: {n_runs} steady-state runs in {len(p.lanes)} lanes", 0.02 * n_runs,
+             key="nonlinear_transmissibility.time_domain.max_periods_budget")
+    return [r for k in progress(range(k_all), "time domain (shard batches)", total=k_all)
+            for r in simulate(inp, p, lane_rows(p, k_all, k))]
 
 
 PERIODIC, NOT_PERIODIC = "periodic", "no periodic steady state"
@@ -255,7 +261,8 @@ def tables(p: Plan, res, rtol: float = 1e-9) -> dict[str, pd.DataFrame]:
                             "TR_pk": float(r.TR_pk[0]), "converged": bool(r.converged[0]),
                             "steady_state": str(state[0])})
     cdf = pd.DataFrame(cases, columns=TD_COLUMNS)
-    cdf["X_1_eps_check_m"] = cdf["case"].map(reg)
+    # n >= 1 needs no regularization: the check value is the run itself
+    cdf["X_1_eps_check_m"] = cdf["case"].map(reg).fillna(cdf["X_1_m"])
     return {"time_domain": cdf,
             "td_sweep": pd.DataFrame(sweep, columns=["direction", "w_rad_s", "X_1_m", "X_pp_m",
                                                      "TR_1", "TR_pk", "converged",
