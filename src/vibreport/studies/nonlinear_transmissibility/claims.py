@@ -208,6 +208,27 @@ def mh(out, inp, ctx) -> None:
               f"{t}.", verdict=v, evidence=["table:td_mh_check"])
 
 
+def amplitude(out, inp, ctx) -> None:
+    """The source's claims rest on an unstated amplitude: which hold together where."""
+    from .source import X_TEST
+
+    sx = ctx.get("statement_X", {})
+    need = [k for k in ("S12", "S14", "S16", "S18") if k in sx]
+    if not need:
+        return
+    both = np.logical_and.reduce([sx[k] for k in need])
+    each = "; ".join(f"{k} at " + (", ".join(f"{x * 1e3:.3g}" for x in X_TEST[sx[k]]) or "none")
+                     for k in need)
+    claim(out, "amplitude", (
+        "The source's conclusions rest on an amplitude it does not state: over "
+        f"{len(X_TEST)} amplitudes {X_TEST[0] * 1e3:g}-{X_TEST[-1] * 1e3:g} mm, "
+        + (f"{', '.join(need)} hold together at {int(both.sum())} of them" if both.any() else
+           f"no single amplitude makes {', '.join(need)} hold together")
+        + f" (mm: {each})."), verdict=("no common amplitude" if not both.any()
+                                         else f"{int(both.sum())} common amplitudes"),
+        value=int(both.sum()), about="source", evidence=["table:tr_summary"])
+
+
 def source_claims(out, inp, ctx) -> None:
     r = ctx["numbers"]
     claim(out, "slip_omega", "The printed $\\omega$ in (3.9) and (3.17) is a slip (it makes "
@@ -225,6 +246,86 @@ def source_claims(out, inp, ctx) -> None:
                    else "holds in part"), about="source", evidence=["table:design_comparison"])
 
 
+G = 9.81  #: m/s^2, the operating point under the vehicle's own weight
+
+
+def framing(out, inp, ctx) -> None:
+    """The operating point, the force reading, the damper anchor and the decision lever."""
+    from vibreport.numerics import power_law as pl
+
+    des_m, des_n = inp.spring.design_power, inp.damper.design_power
+    Ps = sorted({P for c in inp.forced_response.cases for P in c.P})
+    claim(out, "force_reading", (
+        "The forces " + ", ".join(f"{P:g} N" for P in Ps) + " (the source's static wheel load "
+        "and bump force) are used, as the source uses them, as amplitudes of a harmonic force on "
+        "the mass: the static weight acts here as a vibration amplitude, not as a preload."),
+        verdict="harmonic amplitude", about="inputs", evidence=["table:forced_response"])
+    # static operating point of the design spring under the weight M g
+    k = inp.k_m(des_m)
+    W = inp.mass * G
+    x_s = (W / k) ** (1 / des_m)
+    k_t = des_m * k * x_s ** (des_m - 1)
+    f_t = math.sqrt(k_t / inp.mass) / (2 * math.pi)
+    f_0 = inp.w_n0 / (2 * math.pi)
+    stiffer = k_t > inp.k_m(1.0)
+    claim(out, "preload", (
+        f"Under the vehicle's weight ({inp.mass:g} kg x {G:g} m/s$^2$ = {W:.4g} N) the design "
+        f"spring ($m = {des_m:g}$) sits at $x_s$ = {x_s * 1e3:.3g} mm with tangent stiffness "
+        f"{k_t:.3g} N/m ({f_t:.3g} Hz, against {f_0:.3g} Hz for the linear spring): about its "
+        f"operating point it is {'stiffer' if stiffer else 'softer'} than the linear spring. "
+        "The 'softer at small amplitude' statements (S16-S18) and the superharmonic behaviour "
+        "belong to the spring without preload, as the source models it; the road-input answer "
+        "below is computed both ways."), verdict="stiffer" if stiffer else "softer",
+        value=f_t, unit="Hz", evidence=["table:ride_harmonic"] if ctx.get("base") else [])
+    # the damper anchor: every c_n gives ref_force at V_ref
+    tdd = ctx["td"]["td_decision"]
+    row = tdd[(tdd.m == des_m) & (tdd.n == des_n)]
+    if len(row) and des_n != 1.0:
+        V = float(row.X_1_m.iloc[0] * row.w_rad_s.iloc[0])
+        ratio = float(pl.gamma_factor(des_n)) * (V / inp.damper.ref_velocity) ** (des_n - 1)
+        claim(out, "anchor", (
+            f"Every damper power is anchored at the same force at $V_{{ref}}$ = "
+            f"{inp.damper.ref_velocity:g} m/s. At the design's velocity amplitude at the "
+            f"isolation frequency ({V:.3g} m/s, {row.P_N.iloc[0]:g} N) its equivalent "
+            f"coefficient $c_{{eq}} = \gamma(n) c_n V^{{n-1}}$ is {ratio:.3g} times the linear "
+            f"damper's: 'n < 1 stiffens the suspension' is this anchor's effect "
+            f"({'stiffer' if ratio > 1 else 'softer'} below $V_{{ref}}$), not a property of the power alone."),
+            verdict=f"{ratio:.3g} x the linear c", value=ratio,
+            evidence=["table:td_decision", "figure:source_damper_forced"])
+    # the lever: the damper coefficient
+    zeta_src = inp.c_n(1.0) / (2 * math.sqrt(inp.k_m(1.0) * inp.mass))
+    zeta_ill = inp.c_n(1.0, "illustrative") / (2 * math.sqrt(inp.k_m(1.0) * inp.mass))
+    f_lo, f_hi = zeta_src / 0.4, zeta_src / 0.2
+    d = ctx["decision"]
+    li, lr = d.get("light_isolation"), d.get("light_resonance")
+    txt = (f"The decision lever is the damper coefficient, not the powers: the source's damper "
+           f"gives $\zeta$ = {zeta_src:.2g} for $m = n = 1$ (no isolation anywhere); a ride "
+           f"damping of $\zeta$ = 0.2-0.4 needs a coefficient {f_lo:.3g}-{f_hi:.3g} times "
+           f"lower.")
+    if li and lr:
+        txt += (f" The illustrative damper ($\zeta$ = {zeta_ill:.2g}) isolates to $TR_1$ = "
+                f"{li['TR_1']:.3f} at {_w(li['w_rad_s'])} ({li['case']}) but on its resonant "
+                f"branch transmits $TR_1$ = {lr['TR_1']:.3g} with a peak force of "
+                f"{lr['TR_pk']:.3g} $P$ ({lr['case']}).")
+    claim(out, "lever", txt, verdict="damper coefficient", value=f_lo,
+          evidence=["table:time_domain", "table:design_comparison"])
+
+
+def summary(out, inp, ctx) -> None:
+    c = out.results.get("claims", {})
+    base = c.get("answer_base")
+    force = c.get("answer_force")
+    e = c.get("energy_error", {}).get("verdict", "n/a")
+    h = c.get("hb_error", {}).get("verdict", "n/a")
+    txt = (f"Power-law suspension: the source's energy linearization errs by {e} against the "
+           f"time domain (harmonic balance {h}); ")
+    if base:
+        txt += f"under road input in the ride band the design ranks {base['verdict']}; "
+    if force:
+        txt += f"under a force on the mass at {ctx['decision']['w_isolation_rad_s']:.3g} rad/s it isolates {force['verdict']} than a linear suspension."
+    claim(out, "summary", txt, verdict=(base or force or {"verdict": "computed"})["verdict"])
+
+
 def make_all(out, inp, ctx) -> None:
     force_verdict(out, inp, ctx)
     accuracy(out, inp, ctx)
@@ -233,3 +334,6 @@ def make_all(out, inp, ctx) -> None:
     linearization(out, inp, ctx)
     mh(out, inp, ctx)
     source_claims(out, inp, ctx)
+    framing(out, inp, ctx)
+    amplitude(out, inp, ctx)
+    summary(out, inp, ctx)

@@ -17,6 +17,10 @@ log = logging.getLogger("vibreport")
 def claim(out, cid: str, text: str, *, verdict: str, value=None, unit: str = "",
           evidence=(), about: str = "inputs") -> dict:
     """``out.claim(...)`` if the frame has it; always also kept in ``out.results['claims']``."""
+    import math
+
+    if value is not None and not math.isfinite(float(value)):
+        value = None  # the frame takes finite numbers only; the text says "n/a"
     rec = {"id": cid, "text": text, "verdict": verdict,
            "value": None if value is None else float(value), "unit": unit,
            "evidence": list(evidence), "about": about}

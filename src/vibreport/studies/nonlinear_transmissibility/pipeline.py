@@ -39,7 +39,7 @@ def execute(inp: Inputs, out) -> None:
     out.table("time_domain", td["time_domain"], caption=(
         "Time domain vs linearized amplitudes under prescribed P (spec 6.9): X_pp half the "
         "peak-to-peak, X_1 and TR_1 first harmonics, TR_pk peak transmitted force / P; "
-        "err = X_linearized/X_1 - 1."), show=30)
+        "err = X_linearized/X_1 - 1."), show=False)
     out.table("multi_harmonic", mh, caption=(
         "Multi-harmonic balance continuation paths (odd harmonics 1 ... 2 n_harmonics - 1, "
         "AFT), stability from the sign of det(dR/dq)."), show=False)
@@ -69,7 +69,7 @@ def execute(inp: Inputs, out) -> None:
               show=40)
     out.table("mh_vs_td", mh_td, caption=(
         "Multi-harmonic balance at the time-domain cases on its paths, per harmonic count."),
-        show=40)
+        show=False)
     out.table("design_comparison", design, caption=(
         "TR_1 (harmonic balance) of candidate (m, n) with the source damper under the source's "
         "forces."), show=False)
@@ -88,3 +88,5 @@ def execute(inp: Inputs, out) -> None:
     figures.draw_all(out, inp, ctx)
     out.results.update(source.results(inp, ctx))
     out.results["decision"] = dec
+    out.results["tr_summary"] = tr_sum[tr_sum.criterion == str(inp.linearization.spring)][
+        ["figure", "criterion", "m", "n", "X_m", "TR_max", "r_peak", "TR_3"]].to_dict("records")

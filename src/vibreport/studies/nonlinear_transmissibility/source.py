@@ -30,9 +30,12 @@ def _frac(*conditions) -> float:
 X_TEST = np.geomspace(0.5e-3, 20e-3, 9)
 
 
-def _over_X(pred) -> tuple[float, str]:
-    """Fraction of :data:`X_TEST` where ``pred(X)`` holds, and where (text)."""
+def _over_X(pred, store: dict | None = None, sid: str = "") -> tuple[float, str]:
+    """Fraction of :data:`X_TEST` where ``pred(X)`` holds, and where (text); the boolean
+    array goes into ``store[sid]``."""
     ok = np.array([bool(pred(X)) for X in X_TEST])
+    if store is not None:
+        store[sid] = ok
     frac = float(ok.mean())
     test = f"of the {len(X_TEST)} tested amplitudes {X_TEST[0] * 1e3:g}-{X_TEST[-1] * 1e3:g} mm"
     if ok.all():
@@ -162,6 +165,7 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
     r = numbers(inp, ctx)
     ctx["numbers"] = r
     holds = 1.0
+    ok_store = ctx.setdefault("statement_X", {})
     sw = inp.sweeps
     E = "energy"
 
@@ -198,7 +202,7 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
     ms = ", ".join(_f(x) for x in r["s12_10mm"])
     part = "not_reproducible"
     fr, where = _over_X(lambda X: max(r["s12_m"], key=lambda m: tm.peak(
-        tm.system(inp, m, sw.fig310_n), X, E)[0]) == 3.0)
+        tm.system(inp, m, sw.fig310_n), X, E)[0]) == 3.0, ok_store, "S12")
     st("S12", fr, _status(fr), note=(f"{where} (the m = 3 peak the highest); at X = 10 mm: TR_max = {ms} for m = "
         f"{', '.join(f'{m:g}' for m in r['s12_m'])}; at X = 1 mm the order reverses "
         f"({_f(r['s12_1mm'][0])} falling to {_f(r['s12_1mm'][-1])}). 'Stable' does not hold: "
@@ -207,7 +211,7 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
        note="not checked: spring manufacturability belongs to the sizing study.")
     a, b = r["s14_10"], r["s14_1"]
     s02, s1 = tm.system(inp, sw.fig311_m, 0.2), tm.system(inp, sw.fig311_m, 1.0)
-    fr, where = _over_X(lambda X: tm.tr(s02, X, 5.0, E) < tm.tr(s1, X, 5.0, E))
+    fr, where = _over_X(lambda X: tm.tr(s02, X, 5.0, E) < tm.tr(s1, X, 5.0, E), ok_store, "S14")
     st("S14", fr, _status(fr), note=(
         f"{where} (TR(5) of n = 0.2 below n = 1): at X = 10 mm (TR_max {_f(a['TRmax_02'])} vs {_f(a['TRmax_1'])}, TR(3) "
         f"{_f(a['TR3_02'])} vs {_f(a['TR3_1'])}, TR(5) {_f(a['TR5_02'])} vs {_f(a['TR5_1'])}); "
@@ -221,7 +225,7 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
     n1, n10, ln = r["ca_nl_1"], r["ca_nl_10"], r["ca_lin"]
     nl_ = sw.fig313_nonlinear
     ca = {X: tm.common_axis(inp, nl_.m, nl_.n, X, E) for X in X_TEST}
-    fr, where = _over_X(lambda X: ca[X]["r0_peak"] < ln["r0_peak"])
+    fr, where = _over_X(lambda X: ca[X]["r0_peak"] < ln["r0_peak"], ok_store, "S16")
     st("S16", fr, _status(fr), note=(
         f"{where}: on the common axis r0 = w/w_n0, holds up to about 1 mm: at 1 mm the non-linear peak is "
         f"at r0 = {_f(n1['r0_peak'])} (linear {_f(ln['r0_peak'])}), TR > 1 ends at "
@@ -231,12 +235,12 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         f"{r['x_wn_cross_energy'] * 1e3:.4g} mm (harmonic balance "
         f"{r['x_peakloc_cross_harmonic_balance'] * 1e3:.3g} and "
         f"{r['x_wn_cross_harmonic_balance'] * 1e3:.4g} mm)."))
-    fr, where = _over_X(lambda X: ca[X]["wn_ratio"] < 1)
+    fr, where = _over_X(lambda X: ca[X]["wn_ratio"] < 1, ok_store, "S17")
     st("S17", fr, _status(fr), note=(
         f"{where}, as S16 and S18: the non-linear spring is softer than the linear one below X = "
         f"{r['x_wn_cross_energy'] * 1e3:.4g} mm (w_n/w_n0 = {_f(n1['wn_ratio'])} at 1 mm, "
         f"{_f(n10['wn_ratio'])} at 10 mm)."))
-    fr, where = _over_X(lambda X: ca[X]["TR_max"] < ln["TR_max"])
+    fr, where = _over_X(lambda X: ca[X]["TR_max"] < ln["TR_max"], ok_store, "S18")
     st("S18", fr, _status(fr), note=(
         f"{where}, for X < {r['x_peak_cross_energy'] * 1e3:.3g} mm (harmonic balance "
         f"{r['x_peak_cross_harmonic_balance'] * 1e3:.3g} mm): TR_max {_f(n1['TR_max'])} vs "
@@ -256,7 +260,7 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         f"{X_TEST[0] * 1e3:g}-{X_TEST[-1] * 1e3:g} mm (better isolation above sqrt(2), but a "
         f"higher peak); prescribed force at {w_iso:.4g} rad/s (source damper, harmonic "
         f"balance, TR_1): {s20}."))
-    fr, where = _over_X(lambda X: tm.tr(s12d, X, 3.0, E) < tm.tr(s11l, X, 3.0, E))
+    fr, where = _over_X(lambda X: tm.tr(s12d, X, 3.0, E) < tm.tr(s11l, X, 3.0, E), ok_store, "S21")
     st("S21", fr, _status(fr), note=(
         f"{where} (TR(3) below the linear one): TR(3) of m = 3, n = 0.8 against m = n = 1 is "
         f"{r['s21_TR3'][1e-2][0]:.3f} vs {r['s21_TR3'][1e-2][1]:.3f} at 10 mm but "
