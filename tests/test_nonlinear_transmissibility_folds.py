@@ -1,0 +1,116 @@
+"""numerics.fold_continuation: folds by the extended system, and the cusp in (P, c).
+
+Pins issue 24: Table 6.16's lower folds for 2, 4 and 8 harmonics came from a quadratic fit
+through three path points; located by Newton on the minimally extended system the lower fold
+is 115.802 rad/s (X_1 = 1.107 mm) for every harmonic count from 2 up, independent of the path's
+sampling. Oracles: the single-harmonic folds 115.5385 / 208.1480 rad/s, and the closed-form
+single-harmonic cusp of the pure cubic oscillator, ``P_c = c^3 sqrt(32/(3 k M^3))`` at
+``w_c = sqrt(3) c/M`` (zero discriminant of the fold quadratic in ``X^2``).
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+
+import numpy as np
+import pytest
+
+from vibreport.numerics import fold_continuation as fc
+from vibreport.numerics import harmonic_balance as hb
+from vibreport.numerics import power_law as pl
+from vibreport.studies.nonlinear_transmissibility import inputs
+
+
+@pytest.fixture(scope="module")
+def case(default_config):
+    inp = inputs.parse(copy.deepcopy(default_config["nonlinear_transmissibility"]))
+    c = inp.multi_harmonic.cases[0]
+    return {"M": inp.mass, "k": inp.k_m(c.m), "m": c.m, "c": inp.c_n(c.n, c.damper), "n": c.n,
+            "P": c.P, "N": inp.multi_harmonic.aft_samples, "step": inp.multi_harmonic.step,
+            "H": inp.multi_harmonic.n_harmonics}
+
+
+def _path(cs, H, w0=100.0, w1=230.0, c=None, ds_max=0.2):
+    """Continuation over the jump band from below it (one root at ``w0``)."""
+    c = cs["c"] if c is None else c
+    prob = hb.power_law_problem(cs["M"], cs["k"], cs["m"], c, cs["n"], cs["P"], H, cs["N"])
+    s = pl.PowerLawSystem(M=cs["M"], k_m=cs["k"], m=cs["m"], c_n=c, n=cs["n"])
+    X = float(pl.forced_roots(s, cs["P"], [w0], "harmonic_balance").X[0])
+    S = s.k_eq(X, "harmonic_balance") * X - s.M * w0 * w0 * X
+    q1 = hb.first_harmonic_start(X, math.atan2(float(s.c_eq(X, w0) * w0 * X), float(S)))
+    path = hb.continue_path(prob, q1, w0, w1, q_scale=float(np.hypot(*q1)), ds=cs["step"],
+                            ds_max=ds_max)
+    assert path.complete
+    return prob, path
+
+
+def test_single_harmonic_folds(case):
+    prob, path = _path(case, 1)
+    f = fc.path_folds(prob, path)
+    assert f.converged.all()
+    assert sorted(f.w_rad_s) == pytest.approx([115.5385, 208.1480], abs=6e-5)
+    assert f.residual.max() < 1e-12
+    assert set(f.kind) == {"upper", "lower"}
+
+
+@pytest.mark.slow
+def test_lower_fold_same_for_every_harmonic_count(case):
+    """Issue 24 / Table 6.16: 115.802 rad/s, X_1 = 1.107 mm from 2 harmonics up; upper fold
+    208.763 rad/s from 4 harmonics up (208.770 with 2)."""
+    for H in [h for h in case["H"] if h >= 2]:
+        prob, path = _path(case, H)
+        f = fc.path_folds(prob, path)
+        assert f.converged.all(), H
+        lo = f[f.kind == "lower"].iloc[0]
+        up = f[f.kind == "upper"].iloc[0]
+        assert lo.w_rad_s == pytest.approx(115.802, abs=5e-4), H
+        assert lo.X_1_m == pytest.approx(1.107e-3, abs=5e-7), H
+        assert up.w_rad_s == pytest.approx(208.763 if H >= 4 else 208.770, abs=5e-4), H
+        assert lo.f_Hz == pytest.approx(lo.w_rad_s / (2 * math.pi))
+
+
+def test_fold_independent_of_path_sampling(case):
+    """A coarse and a fine path give the same fold to the Newton tolerance (a three-point fit
+    through the path's samples does not: it moves with the step)."""
+    H = 4
+    out = []
+    for ds_max in (0.05, 0.4):
+        prob, path = _path(case, H, ds_max=ds_max)
+        f = fc.path_folds(prob, path)
+        out.append(np.sort(f.w_rad_s.to_numpy()))
+    assert out[0] == pytest.approx(out[1], rel=1e-8)
+
+
+def test_cusp_closed_form_single_harmonic(case):
+    """Pure cubic spring, linear damper, one harmonic: the fold curve in P has its minimum (the
+    cusp) at the closed form; below it no frequency has a jump."""
+    prob, path = _path(case, 1)
+    f = fc.path_folds(prob, path)
+    i = int(f[f.kind == "upper"].iloc[0]["index"])
+    fp = fc.locate_fold(prob, path.q[i], float(path.w[i]))
+    curve, cusp = fc.fold_curve(prob, fp, P_min=1e-3 * case["P"])
+    M, k, c = case["M"], case["k"], case["c"]
+    assert cusp is not None
+    assert cusp["P_N"] == pytest.approx(c**3 * math.sqrt(32 / (3 * k * M**3)), rel=1e-7)
+    assert cusp["w_rad_s"] == pytest.approx(math.sqrt(3) * c / M, rel=1e-5)
+    assert curve.P_N.min() >= cusp["P_N"] * (1 - 1e-6)
+
+
+def test_cusp_scaling_in_damper_coefficient(case):
+    """The jump-free boundary in (P, c) is P_cusp ~ c^(-b), b = 2m/(n(1+m) - 2m) (= -3 here):
+    a cusp computed directly at twice the damper coefficient (4 harmonics) matches the scaled one."""
+    assert fc.cusp_exponent(3.0, 1.0) == -3.0
+    assert math.isinf(fc.cusp_exponent(1.0, 1.0))
+    cusps = {}
+    for c in (case["c"], 2 * case["c"]):
+        prob, path = _path(case, 4, c=c)
+        f = fc.path_folds(prob, path)
+        big = f[f.w_rad_s > 0.5 * f.w_rad_s.max()]
+        i = int(big[big.kind == "upper"].iloc[0]["index"])
+        fp = fc.locate_fold(prob, path.q[i], float(path.w[i]))
+        _, cusp = fc.fold_curve(prob, fp, P_min=1e-3 * case["P"])
+        assert cusp is not None
+        cusps[c] = cusp["P_N"]
+    pred = fc.cusp_scaling(cusps[case["c"]], case["c"], 2 * case["c"], 3.0, 1.0)
+    assert cusps[2 * case["c"]] == pytest.approx(float(pred), rel=1e-6)
