@@ -1,0 +1,104 @@
+"""nonlinear_transmissibility.base_excitation: road input, gravity preload, ISO 2631 on ISO 8608.
+
+Oracles: the linear suspension's closed-form transmissibility, the equation-of-motion
+identity (first harmonic of the body acceleration = w^2 x_1), the linearization about the
+static point for a small road amplitude, issue 24's static point of the cubic spring under
+2060 N (1.27 mm, 4.86e6 N/m, 24.4 Hz), and the exact spectral a_w of a linear suspension on the
+same periodic realisation as the time-domain run.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+
+import numpy as np
+import pytest
+
+from vibreport.studies.nonlinear_transmissibility import base_excitation as be
+from vibreport.studies.nonlinear_transmissibility import inputs
+from vibreport.studies.nonlinear_transmissibility.transmissibility import system
+
+
+@pytest.fixture(scope="module")
+def inp(default_config):
+    return inputs.parse(copy.deepcopy(default_config["nonlinear_transmissibility"]))
+
+
+ROAD = {"road_class": "C", "v": 20.0, "f_lo": 0.5, "f_hi": 40.0, "duration": 8.0, "fs": 512.0,
+        "seed": 3}
+
+
+def test_linear_suspension_closed_form(inp):
+    s = system(inp, 1.0, 1.0, "source")
+    h = be.harmonic_transmissibility(s, 1e-3, 0.1 * inp.w_n0, 10 * inp.w_n0, H=3)
+    assert h.complete.all()
+    ref = be.linear_transmissibility(s.M, s.k_m, s.c_n, h.w_rad_s)
+    assert h.T_disp_1.to_numpy() == pytest.approx(ref, rel=1e-10)
+    assert h.stable.all()
+    assert h.f_Hz.to_numpy() == pytest.approx(h.w_rad_s.to_numpy() / (2 * math.pi))
+
+
+@pytest.mark.parametrize("g", [None, 10.0])
+def test_acceleration_first_harmonic_identity(inp, g):
+    """M x'' = -(F_s + F_d): the first harmonic of the body acceleration is w^2 x_1 exactly
+    (to the Newton tolerance) for the source's design, with and without the weight."""
+    s = system(inp, 3.0, 0.8, "source")
+    h = be.harmonic_transmissibility(s, 1e-3, 0.1 * inp.w_n0, 10 * inp.w_n0, H=6, g=g)
+    assert h.complete.all()
+    assert h.T_acc_1.to_numpy() == pytest.approx(h.T_disp_1.to_numpy(), rel=1e-7)
+    # Parseval: the r.m.s. holds at least the first harmonic
+    assert np.all(h.T_acc_rms >= h.T_acc_1 * (1 - 1e-9))
+
+
+def test_static_point_issue24(inp):
+    """Cubic spring under the 2060 N weight (206 kg at g = 10): x_s = 1.27 mm, k_t = 4.86e6 N/m,
+    24.4 Hz (against 11.1 Hz for the linear spring)."""
+    s = system(inp, 3.0, 1.0, "source")
+    sp = be.static_point(s, 2060.0 / s.M)
+    assert sp["x_s_m"] == pytest.approx(1.27e-3, abs=5e-6)
+    assert sp["k_t_N_m"] == pytest.approx(4.86e6, rel=1e-3)
+    assert sp["f_t_Hz"] == pytest.approx(24.4, abs=0.05)
+    assert s.k_m * sp["x_s_m"] ** 3 == pytest.approx(2060.0)
+
+
+def test_preload_small_road_is_linear_about_static_point(inp):
+    """With the weight and a road amplitude 1e-4 x_s, the cubic spring with a linear damper
+    behaves as the linear suspension of tangent stiffness k_t (error O((Y/x_s)^2)... here the
+    first correction is O(T Y/x_s) = 1e-4)."""
+    s = system(inp, 3.0, 1.0, "illustrative")
+    g = 2060.0 / s.M
+    sp = be.static_point(s, g)
+    Y = 1e-4 * sp["x_s_m"]
+    h = be.harmonic_transmissibility(s, Y, 0.2 * sp["w_t_rad_s"], 5 * sp["w_t_rad_s"], H=4, g=g)
+    ref = be.linear_transmissibility(s.M, sp["k_t_N_m"], s.c_n, h.w_rad_s)
+    assert h.T_disp_1.to_numpy() == pytest.approx(ref, rel=2e-3)
+    # the mean deflection is second order in Y
+    assert np.max(np.abs(h.travel_mean_m)) < 1e-2 * Y
+
+
+def test_road_time_domain_matches_spectral_for_linear(inp):
+    """Linear suspension on one periodic ISO 8608 realisation: the RK4 run's a_w equals the
+    realisation's exact spectral sum within the integrator's error (halving the step
+    shrinks the difference)."""
+    s = system(inp, 1.0, 1.0, "source")
+    ref = be.linear_road_aw(s.M, s.k_m, s.c_n, **ROAD)
+    r1 = be.road_response(s, **ROAD)
+    r2 = be.road_response(s, h_max=0.25 / ROAD["fs"], **ROAD)
+    e1, e2 = abs(r1["a_w_m_s2"] / ref - 1), abs(r2["a_w_m_s2"] / ref - 1)
+    assert e2 < 2e-3
+    assert e2 <= e1 + 1e-12
+    assert r2["transient"] < 1e-2  # first pass (with the start) against the measured one
+    assert r1["comfort_band"] == be.iso2631.comfort_band(r1["a_w_m_s2"])
+
+
+def test_compare_designs_ranks_by_aw(inp):
+    systems = {"linear": system(inp, 1.0, 1.0, "source"),
+               "source design": system(inp, 3.0, 0.8, "source")}
+    harm, ride = be.compare_designs(systems, Y=1e-3, w_lo=0.1 * inp.w_n0, w_hi=10 * inp.w_n0,
+                                    road=ROAD, H=4)
+    assert set(harm.design) == set(systems)
+    assert sorted(ride["rank"]) == [1, 2]
+    best = ride.sort_values("a_w_m_s2").iloc[0]
+    assert best["rank"] == 1
+    assert np.all(np.isfinite(ride.select_dtypes("number").to_numpy()))
