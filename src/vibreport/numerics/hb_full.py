@@ -110,6 +110,7 @@ class FullPath:
     q: np.ndarray  #: (points, 2H + 1)
     complete: bool
     steps: int
+    closed: bool = False  #: the path came back to its start (a closed branch)
 
     def amplitude(self, k: int) -> np.ndarray:
         if k == 0:
@@ -157,7 +158,9 @@ def continue_full(prob: FullProblem, q0, w0: float, w_end: float, *, q_scale: fl
     if t[-1] * sgn < 0:
         t = -t
     ws_out, qs_out = [w0], [q.copy()]
-    steps, complete = 0, False
+    y_start = y.copy()
+    travelled = 0.0
+    steps, complete, closed = 0, False, False
     F = np.empty(n + 1)
     while steps < max_steps:
         steps += 1
@@ -181,6 +184,7 @@ def continue_full(prob: FullProblem, q0, w0: float, w_end: float, *, q_scale: fl
         t_new = tangent(A, t)
         if t_new @ t < 0:
             t_new = -t_new
+        travelled += float(np.linalg.norm(yc - y))
         y, t = yc, t_new
         ws_out.append(y[-1] * sc[-1])
         qs_out.append(y[:-1] * sc[:-1])
@@ -193,4 +197,8 @@ def continue_full(prob: FullProblem, q0, w0: float, w_end: float, *, q_scale: fl
             break
         if (y[-1] * sc[-1] - w0) * sgn < -0.5 * ws:
             break
-    return FullPath(w=np.array(ws_out), q=np.array(qs_out), complete=complete, steps=steps)
+        if travelled > 4 * ds_max and np.linalg.norm(y - y_start) < 1.5 * ds:
+            closed = True  # back at the start: a closed branch (an isola or a loop)
+            break
+    return FullPath(w=np.array(ws_out), q=np.array(qs_out), complete=complete, steps=steps,
+                    closed=closed)

@@ -1,0 +1,368 @@
+"""Floquet stability of the multi-harmonic paths, their bifurcations, the attractors the time
+domain finds, the asymmetric branch, a 1/3-subharmonic search and the AFT convergence.
+
+Consumes ``solved`` from :func:`.multi_harmonic.paths` (``{(m, n, damper, P, H): (problem,
+path)}``); every function is vectorized over a path's points and takes its sizes from its
+arguments.
+
+Stability method per path: Hill's method (:func:`vibreport.numerics.hill.floquet_from_coefficients`,
+even-harmonic block of the symmetric orbit) where its truncation is resolved
+(``partner_gap < gap_tol``), otherwise the exponential-midpoint monodromy along the same
+orbit (:func:`vibreport.numerics.hill.floquet_discrete`); both are computed, so their
+agreement is a column.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from vibreport.numerics import fold_continuation as fc
+from vibreport.numerics import harmonic_balance as hb
+from vibreport.numerics import hb_full, hill
+
+__all__ = ["aft_convergence", "asymmetric_branch", "attractors", "backbone_amplitude", "bifurcations",
+           "path_stability", "subharmonic_search"]
+
+
+def _discrete(prob, q, w, steps):
+    """Discrete-monodromy |mu|max and its error estimate (steps against steps/2, 2nd order)."""
+    a = np.max(np.abs(hill.floquet_discrete(prob.M, prob.force, q, prob.orders, w, steps=steps)), 1)
+    b = np.max(np.abs(hill.floquet_discrete(prob.M, prob.force, q, prob.orders, w,
+                                            steps=max(steps // 2, 2))), 1)
+    return a, np.abs(a - b) / 3.0
+
+
+def path_stability(solved: dict, *, gap_tol: float = 1e-6, factor: float = 2.0,
+                   discrete_steps: int = 256, hill_for=None) -> tuple[pd.DataFrame, dict]:
+    """Floquet stability at every point of every path.
+
+    Hill's method where it is run and resolved; elsewhere the discrete monodromy along the same
+    orbit (with its error estimate ``mu_err`` from ``discrete_steps`` against half as many).
+    ``hill_for``: the harmonic counts on which Hill's method runs (default: all). A path on
+    which Hill's truncation is unresolved at every one of four probe points (a spiky ``f_v``: a
+    damper power well below one) uses the discrete monodromy. The discrete monodromy is also
+    evaluated at the probe points of Hill paths (column ``mu_max_discrete``, else NaN): the
+    cross-check.
+    Returns the table (``n_harmonics, m, n, damper, P_N, w_rad_s, f_Hz, X_1_m, mu_max,
+    mu_max_hill, mu_max_discrete, mu_err, partner_gap, method, stable, stable_det`` (the
+    continuation's det-sign label)) and the Floquet objects by key (for :func:`bifurcations`).
+    Cost: Hill ``points x (2(2K+1))^3`` with ``K`` from the orbit; discrete ``1.5 points x steps``.
+    """
+    rows, fls = [], {}
+    for key, (prob, p) in solved.items():
+        m, n, damper, P, H = key
+        npt = len(p.w)
+        probe = np.unique(np.linspace(0, npt - 1, min(npt, 4)).astype(int))
+        mu_h = np.full(npt, np.nan)
+        gap = np.full(npt, np.inf)
+        if hill_for is None or H in hill_for:
+            fp = hill.floquet_from_coefficients(prob.M, prob.force, p.q[probe], prob.orders,
+                                                p.w[probe], N=prob.N, factor=factor)
+            if np.any(fp.partner_gap < gap_tol):
+                fl = hill.floquet_from_coefficients(prob.M, prob.force, p.q, prob.orders, p.w,
+                                                    N=prob.N, factor=factor)
+                mu_h, gap = fl.max_abs_multiplier, fl.partner_gap
+                fls[key] = fl
+        use_h = gap < gap_tol
+        mu_d = np.full(npt, np.nan)
+        err = np.zeros(npt)
+        need = np.nonzero(~use_h)[0]
+        check = np.union1d(need, probe)
+        if len(check):
+            d, e = _discrete(prob, p.q[check], p.w[check], discrete_steps)
+            mu_d[check], err[check] = d, e
+        err[use_h] = np.nan  # Hill: resolved (partner_gap); no step error
+        mu = np.where(use_h, mu_h, mu_d)
+        rows.append(pd.DataFrame({
+            "n_harmonics": H, "m": m, "n": n, "damper": damper, "P_N": P, "w_rad_s": p.w,
+            "f_Hz": p.w / (2 * math.pi), "X_1_m": p.amplitude(1), "mu_max": mu,
+            "mu_max_hill": mu_h, "mu_max_discrete": mu_d, "mu_err": err, "partner_gap": gap,
+            "method": np.where(use_h, "Hill", "discrete monodromy"), "stable": mu < 1.0,
+            "stable_det": p.stable}))
+    return pd.concat(rows, ignore_index=True), fls
+
+
+def _refine_crossing(prob, p, i, steps, factor):
+    """Bisection in ``w`` between path points ``i, i+1`` on the sign of Hill's largest real
+    part (Newton at fixed ``w`` from the nearer point); None if the bracket is not monotone
+    or a solve fails."""
+    lo, hi = float(p.w[i]), float(p.w[i + 1])
+    q_lo, q_hi = p.q[i], p.q[i + 1]
+
+    def sgn(q, w):
+        f = hill.floquet_from_coefficients(prob.M, prob.force, q[None], prob.orders, [w],
+                                           N=prob.N, factor=factor)
+        return np.sign(np.max(f.exponents.real))
+
+    s_lo = sgn(q_lo, lo)
+    for _ in range(steps):
+        mid = 0.5 * (lo + hi)
+        q, ok = hb.newton_fixed(prob, 0.5 * (q_lo + q_hi), mid)
+        if not ok:
+            return None
+        if sgn(q, mid) == s_lo:
+            lo, q_lo = mid, q
+        else:
+            hi, q_hi = mid, q
+    qm = 0.5 * (q_lo + q_hi)
+    return 0.5 * (lo + hi), float(np.hypot(qm[0], qm[1]))
+
+
+def bifurcations(solved: dict, fls: dict, stab: pd.DataFrame | None = None, *,
+                 refine_steps: int = 10, factor: float = 2.0) -> pd.DataFrame:
+    """Every change of stability on every path, named (fold, symmetry breaking, period
+    doubling, Neimark-Sacker). Folds are placed by :func:`fold_continuation.path_folds` (exact);
+    the other kinds by ``refine_steps`` bisections in ``w`` on the sign of Hill's largest real
+    part (bracket / 2^steps; 0: interpolation between the two path points, ``w_lo, w_hi``).
+    For paths without Hill data, crossings of ``mu_max`` through 1 from ``stab`` are listed with
+    kind ``unnamed (discrete monodromy)``."""
+    rows = []
+    for key, (prob, p) in solved.items():
+        m, n, damper, P, H = key
+        base = {"n_harmonics": H, "m": m, "n": n, "damper": damper, "P_N": P}
+        folds = None
+        if key in fls:
+            bif = hill.classify_path(fls[key], p.w)
+        else:
+            bif = []
+            if stab is not None:
+                s = stab[(stab.n_harmonics == H) & (stab.m == m) & (stab.n == n)
+                         & (stab.damper == damper) & (stab.P_N == P)]
+                st = s.stable.to_numpy()
+                for i in np.nonzero(st[:-1] != st[1:])[0]:
+                    bif.append({"kind": "unnamed (discrete monodromy)", "index": int(i),
+                                "w": float(0.5 * (p.w[i] + p.w[i + 1])), "multiplier": np.nan,
+                                "to_unstable": bool(st[i] and not st[i + 1])})
+        for b in bif:
+            i = b["index"]
+            w = b["w"]
+            X1 = float(np.interp(0.5, [0, 1], p.amplitude(1)[i:i + 2]))
+            method = "interpolated"
+            if b["kind"] == "fold":
+                if folds is None:
+                    folds = fc.path_folds(prob, p)
+                if len(folds):
+                    j = int(np.argmin(np.abs(folds["index"].to_numpy() - i)))
+                    w, X1 = float(folds.w_rad_s.iloc[j]), float(folds.X_1_m.iloc[j])
+                    method = "extended system" if folds.converged.iloc[j] else "path point"
+            elif key in fls and refine_steps > 0:
+                r = _refine_crossing(prob, p, i, refine_steps, factor)
+                if r is not None:
+                    w, X1 = r
+                    method = f"bisection ({refine_steps} steps)"
+            mu = b["multiplier"]
+            rows.append({**base, "kind": b["kind"], "w_rad_s": w, "f_Hz": w / (2 * math.pi),
+                         "X_1_m": X1, "w_lo": float(min(p.w[i], p.w[i + 1])),
+                         "w_hi": float(max(p.w[i], p.w[i + 1])),
+                         "multiplier_re": float(np.real(mu)), "multiplier_im": float(np.imag(mu)),
+                         "to_unstable": b["to_unstable"], "located_by": method})
+    return pd.DataFrame(rows, columns=["n_harmonics", "m", "n", "damper", "P_N", "kind", "w_rad_s",
+                                       "f_Hz", "X_1_m", "w_lo", "w_hi", "multiplier_re",
+                                       "multiplier_im", "to_unstable", "located_by"])
+
+
+def _state0(q, orders, w):
+    return float(q[0::2].sum()), float(w * (orders * q[1::2]).sum())
+
+
+def attractors(solved: dict, systems: dict, omegas, *, eps_rel: float, H=None,
+               max_periods: int = 3000, perturb: float = 1e-6, factor: float = 2.0,
+               gap_tol: float = 1e-6) -> pd.DataFrame:
+    """The time-domain attractor reached from the symmetric HB solution (perturbed) at each
+    ``w`` in ``omegas`` on each path of ``H`` harmonics (default: the largest per case).
+
+    ``systems``: ``{(m, n, damper): PowerLawSystem}`` (the elements for the compiled run);
+    ``eps_rel``: the time domain's damper regularization (``eps = eps_rel X_1 w`` for ``n < 1``).
+    Columns: the case, ``w_rad_s, f_Hz, X_1_hb_m``, Hill's ``mu_max`` and ``stable`` at that
+    point, and the attractor's ``kind, period, mean_offset_m, X_pp_m, growth, periods``.
+    Cost: at most ``max_periods`` compiled periods per point.
+    """
+    Hmax = {}
+    for (m, n, d, P, h) in solved:
+        Hmax[(m, n, d, P)] = max(Hmax.get((m, n, d, P), 0), h)
+    rows = []
+    for key, (prob, p) in solved.items():
+        m, n, d, P, h = key
+        if (H is None and h != Hmax[(m, n, d, P)]) or (H is not None and h != H):
+            continue
+        s = systems[(m, n, d)]
+        for w in omegas:
+            if not p.w.min() <= w <= p.w.max():
+                continue
+            i = int(np.argmin(np.abs(p.w - w)))
+            q, ok = hb.newton_fixed(prob, p.q[i], float(w))
+            if not ok:
+                continue
+            X1 = float(np.hypot(q[0], q[1]))
+            fl = hill.floquet_from_coefficients(prob.M, prob.force, q[None], prob.orders, [w],
+                                                N=prob.N, factor=factor)
+            mu_d = float(np.max(np.abs(hill.floquet_discrete(prob.M, prob.force, q[None],
+                                                             prob.orders, [w]))))
+            use_h = fl.partner_gap[0] < gap_tol
+            mu = float(fl.max_abs_multiplier[0]) if use_h else mu_d
+            x0, v0 = _state0(q, prob.orders, w)
+            a = hill.classify_attractor(s.M, s.k_m, s.m, s.c_n, s.n, P, float(w), x0, v0,
+                                        eps=eps_rel * X1 * w if s.n < 1 else 0.0, X_scale=X1,
+                                        perturb=perturb, max_periods=max_periods)
+            rows.append({"n_harmonics": h, "m": m, "n": n, "damper": d, "P_N": P,
+                         "w_rad_s": float(w), "f_Hz": w / (2 * math.pi), "X_1_hb_m": X1,
+                         "mu_max": mu, "stable": mu < 1.0,
+                         "method": "Hill" if use_h else "discrete monodromy", "attractor": a.kind, "period": a.period,
+                         "mean_offset_m": a.mean_offset, "X_pp_m": a.X_pp, "growth": a.growth,
+                         "periods": a.periods, "x_end": a.x0, "v_end": a.v0})
+    return pd.DataFrame(rows)
+
+
+def _full_problem(sys_, P, H, N, eps_v=0.0, base: int = 1):
+    """Full-harmonic problem of the power-law oscillator forced at harmonic ``base`` of the
+    fundamental (``base = 3``: a 1/3 subharmonic's fundamental)."""
+    k, m, c, n = sys_.k_m, sys_.m, sys_.c_n, sys_.n
+
+    def law(u, coef, p, eps):
+        if p == 1.0:
+            return coef * u, np.full_like(u, coef)
+        if eps > 0:
+            s = u * u + eps * eps
+            return coef * u * s ** ((p - 1) / 2), coef * s ** ((p - 3) / 2) * (p * u * u + eps * eps)
+        a = np.abs(u)
+        return coef * np.sign(u) * a**p, coef * p * a ** (p - 1)
+
+    def force(x, v):
+        fs, dfs = law(x, k, m, 0.0)
+        fd, dfd = law(v, c, n, eps_v)
+        return fs + fd, dfs, dfd
+
+    size = 2 * H + 1
+
+    def fext(w):
+        f = np.zeros(size)
+        f[2 * base] = P
+        return f
+
+    return hb_full.FullProblem(M=sys_.M, force=force, H=H, N=N, fext=fext,
+                               dfext=lambda w: np.zeros(size), scale=P)
+
+
+def _coefficients(x, H):
+    """``(a_0, a_1, b_1, ...)`` of one sampled period ``x`` (N samples)."""
+    N = len(x)
+    X = np.fft.rfft(x) / N
+    out = np.empty(2 * H + 1)
+    out[0] = X[0].real
+    out[1::2] = 2 * X[1:H + 1].real
+    out[2::2] = -2 * X[1:H + 1].imag
+    return out
+
+
+def asymmetric_branch(sys_, P: float, w_start: float, x0: float, v0: float, *, H: int, N: int,
+                      w_range: tuple[float, float], eps_v: float = 0.0, ds_max: float = 0.05,
+                      max_steps: int = 1500, factor: float = 2.0) -> pd.DataFrame:
+    """The asymmetric period-1 branch through the time-domain orbit at ``w_start``.
+
+    Branch switching through the attractor: the asymmetric orbit the time domain settled on
+    (state ``x0, v0`` at a period start, from :func:`attractors`) is sampled over one period,
+    its mean and ``H`` harmonics start a full-harmonic Newton, and the branch is continued
+    down to ``w_range[0]`` and up to ``w_range[1]`` (where it ends on the symmetric branch at
+    the symmetry-breaking points, its mean offset going to zero, or turns; a branch that closes
+    on itself stops there, ``closed``). Hill's method in the full basis gives its stability.
+    Columns ``w_rad_s, f_Hz, X_1_m, mean_m, X_2_m, mu_max, stable, direction, closed``.
+    """
+    sub = 4 * N
+    S = hill._periods(x0, v0, 1, sub, 1.0 / sys_.M, sys_.k_m, sys_.m, sys_.c_n, sys_.n, eps_v, P,
+                      w_start, 1e-10, 1e-15, max(abs(x0), 1e-300))
+    q0 = _coefficients(S[:-1, 0], H)
+    prob = _full_problem(sys_, P, H, N, eps_v)
+    q, ok = hb_full.newton_full(prob, q0, w_start)
+    if not ok:
+        return pd.DataFrame(columns=["w_rad_s", "f_Hz", "X_1_m", "mean_m", "X_2_m", "mu_max",
+                                     "stable", "direction", "closed"])
+    parts = []
+    for direction, w_end in (("down", w_range[0]), ("up", w_range[1])):
+        if parts and bool(parts[-1].closed.iloc[0]):
+            break  # a closed branch: one direction went round it
+        try:
+            p = hb_full.continue_full(prob, q, w_start, w_end, q_scale=float(np.hypot(q[1], q[2])),
+                                      ds_max=ds_max, max_steps=max_steps)
+        except RuntimeError:
+            continue
+        qi = hb_full.interleaved(p.q)
+        fl = hill.floquet_from_coefficients(sys_.M, prob.force, qi, np.arange(H + 1), p.w, N=N,
+                                            symmetric=False, factor=factor)
+        parts.append(pd.DataFrame({"w_rad_s": p.w, "f_Hz": p.w / (2 * math.pi),
+                                   "X_1_m": p.amplitude(1), "mean_m": p.mean,
+                                   "X_2_m": p.amplitude(2), "mu_max": fl.max_abs_multiplier,
+                                   "stable": fl.stable, "direction": direction,
+                                   "closed": p.closed}))
+    return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
+
+
+def backbone_amplitude(sys_, w_free: float) -> float:
+    """Amplitude at which the single-harmonic backbone frequency is ``w_free`` (rad/s), for a
+    starting guess of a free (subharmonic) oscillation; NaN for a linear spring."""
+    from vibreport.numerics import power_law as pl
+
+    if sys_.m == 1.0:
+        return math.nan
+    kap = float(pl.kappa(sys_.m, "harmonic_balance"))
+    return float((sys_.M * w_free**2 / (kap * sys_.k_m)) ** (1.0 / (sys_.m - 1.0)))
+
+
+def subharmonic_search(sys_, P: float, omegas, *, H: int, N: int, amplitudes,
+                       eps_v: float = 0.0, factor: float = 2.0) -> pd.DataFrame:
+    """Search for a 1/3 subharmonic: at each forcing frequency ``w`` in ``omegas``, Newton on the
+    full-harmonic balance with fundamental ``w/3`` (forcing at harmonic 3), started from a
+    subharmonic of each amplitude in ``amplitudes`` (m) on top of the forced response. A solution
+    is subharmonic if its ``w/3`` component exceeds 1e-6 of the forced one; its stability by
+    Hill (full basis, fundamental ``w/3``). Columns ``w_rad_s, f_Hz, start_amplitude_m, found,
+    X_sub_m, X_forced_m, mu_max, stable``. Cost: ``len(omegas) x len(amplitudes)`` Newton solves.
+    """
+    prob = _full_problem(sys_, P, H, N, eps_v, base=3)
+    rows = []
+    for w in omegas:
+        Om = w / 3.0
+        for A in amplitudes:
+            q0 = np.zeros(2 * H + 1)
+            q0[2] = A
+            q0[6] = -P / max(sys_.M * w * w, 1e-300)
+            q, ok = hb_full.newton_full(prob, q0, Om)
+            Xs = float(np.hypot(q[1], q[2])) if ok else math.nan
+            Xf = float(np.hypot(q[5], q[6])) if ok else math.nan
+            found = bool(ok and Xs > 1e-6 * max(Xf, 1e-300))
+            mu, st = math.nan, False
+            if found:
+                fl = hill.floquet_from_coefficients(sys_.M, prob.force, hb_full.interleaved(q),
+                                                    np.arange(H + 1), [Om], N=N, symmetric=False,
+                                                    factor=factor)
+                mu, st = float(fl.max_abs_multiplier[0]), bool(fl.stable[0])
+            rows.append({"w_rad_s": float(w), "f_Hz": w / (2 * math.pi), "start_amplitude_m": A,
+                         "found": found, "X_sub_m": Xs, "X_forced_m": Xf, "mu_max": mu,
+                         "stable": st})
+    return pd.DataFrame(rows)
+
+
+def aft_convergence(prob: hb.HBProblem, path: hb.HBPath, samples, *, points: int = 5) -> pd.DataFrame:
+    """X_1 and X_pp at ``points`` path points (evenly spread in the point index) for each AFT
+    sample count in ``samples``, relative to the largest count. Columns ``N, w_rad_s, X_1_m,
+    X_pp_m, err_X_1, err_X_pp, converged``. Cost: ``len(samples) x points`` Newton solves."""
+    idx = np.unique(np.linspace(0, len(path.w) - 1, points).astype(int))
+    ref_N = max(samples)
+    rows = []
+    for N in sorted(samples):
+        if N < 4 * (2 * prob.H - 1) + 2:
+            continue  # too few samples for the highest harmonic
+        pr_ = hb.HBProblem(M=prob.M, P=prob.P, force=prob.force, H=prob.H, N=int(N))
+        for i in idx:
+            q, ok = hb.newton_fixed(pr_, path.q[i], float(path.w[i]))
+            one = hb.HBPath(np.array([path.w[i]]), q[None, :], np.array([True]), np.array([1.0]),
+                            0, True)
+            rows.append({"N": int(N), "w_rad_s": float(path.w[i]),
+                         "X_1_m": float(one.amplitude(1)[0]),
+                         "X_pp_m": float(one.peak_to_peak()[0]), "converged": ok})
+    df = pd.DataFrame(rows)
+    ref = df[df.N == ref_N].set_index("w_rad_s")
+    df["err_X_1"] = df.X_1_m / df.w_rad_s.map(ref.X_1_m) - 1
+    df["err_X_pp"] = df.X_pp_m / df.w_rad_s.map(ref.X_pp_m) - 1
+    return df
