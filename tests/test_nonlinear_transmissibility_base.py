@@ -102,3 +102,21 @@ def test_compare_designs_ranks_by_aw(inp):
     best = ride.sort_values("a_w_m_s2").iloc[0]
     assert best["rank"] == 1
     assert np.all(np.isfinite(ride.select_dtypes("number").to_numpy()))
+
+
+def test_base_tables(inp):
+    """The page's tables: the linear design's time-domain a_w matches its spectral a_w, the
+    source's design and the linear suspension are always present, gravity adds the static table."""
+    kw = {"Y": 1e-3, "road_class": "C", "v": 15.0, "f_band": (0.5, 40.0), "duration": 4.0,
+          "seed": 2, "candidates": ((1.0, 1.0, 0.1),), "H": 4}
+    t = be.base_tables(inp, **kw)
+    assert {"linear", "source design", "linear, c x 0.1"} == set(t["base_ride"].design)
+    assert abs(t["base_ride_check"].rel_diff.iloc[0]) < 2e-3
+    assert t["base_static"].empty
+    tg = be.base_tables(inp, g=10.0, **kw)
+    st_ = tg["base_static"].set_index("design")
+    assert st_.loc["linear", "x_s_m"] == pytest.approx(inp.mass * 10.0 / inp.k_m(1.0))
+    # a linear spring with gravity moves about its static point exactly as without it
+    a0 = t["base_ride"].set_index("design").loc["linear", "a_w_m_s2"]
+    a1 = tg["base_ride"].set_index("design").loc["linear", "a_w_m_s2"]
+    assert a1 == pytest.approx(a0, rel=1e-9)

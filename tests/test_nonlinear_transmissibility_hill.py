@@ -155,7 +155,7 @@ def test_classify_path_names_symmetry_breaking_and_folds(duffing):
     dw = np.diff(p.w)
     for b in bif:
         i = b["index"]
-        turns = np.any(np.sign(dw[max(i - 1, 0):i + 2]) != np.sign(dw[max(i - 1, 0)]))
+        turns = np.any(np.sign(dw[max(i - 2, 0):i + 3]) != np.sign(dw[max(i - 2, 0)]))
         assert (b["kind"] == "fold") == bool(turns)
     # 30 and 45 rad/s lie inside unstable intervals
     for w in (30.0, 45.0):

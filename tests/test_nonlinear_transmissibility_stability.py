@@ -158,3 +158,16 @@ def test_aft_convergence(inp, solved):
         else:
             assert worst.loc[256].max() < 5e-3
             assert worst.loc[512].max() <= worst.loc[128].max()
+
+
+def test_discrete_naming_matches_hill(solved, stab):
+    """Without Hill (``hill_for=()``) the crossings named from the discrete monodromy's critical
+    multiplier are the same kinds at nearly the same frequencies."""
+    sol = {k: v for k, v in solved[0].items() if k[0] == 3.0}
+    df, fls = stab
+    ref = st.bifurcations(sol, {k: v for k, v in fls.items() if k in sol}, df, refine_steps=0)
+    d2, f2 = st.path_stability(sol, hill_for=())
+    assert not f2
+    got = st.bifurcations(sol, f2, d2)
+    assert list(got.kind) == list(ref.kind)
+    assert got.w_rad_s.to_numpy() == pytest.approx(ref.w_rad_s.to_numpy(), rel=2e-2)

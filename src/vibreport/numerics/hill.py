@@ -320,7 +320,7 @@ def classify_path(fl: Floquet, w_path=None) -> list[dict]:
 
     The crossing is placed by linear interpolation of the largest real part of the exponents;
     its kind is read from the critical exponent on the unstable side (see :func:`_kind_at`);
-    ``turning``: the path's frequency turns within a point of the crossing (``w_path``).
+    ``turning``: the path's frequency turns within two points of the crossing (``w_path``).
     Returns dicts ``kind, index (before the crossing), w, multiplier, to_unstable``.
     """
     re = fl.exponents.real
@@ -338,7 +338,7 @@ def classify_path(fl: Floquet, w_path=None) -> list[dict]:
         lam_c = fl.exponents[ic, j[ic]]
         turning = None
         if w_path is not None:
-            lo, hi = max(i - 1, 0), min(i + 1, len(dw) - 1)
+            lo, hi = max(i - 2, 0), min(i + 2, len(dw) - 1)
             turning = bool(np.any(np.sign(dw[lo:hi + 1]) != np.sign(dw[lo])))
         kind = _kind_at(lam_c, fl.w[ic], fl.symmetric, turning)
         mu = complex(fl.multipliers[ic, j[ic]])

@@ -36,7 +36,7 @@ from numba import njit
 from vibreport.numerics import hb_full, hill, iso2631, iso8608
 from vibreport.numerics import power_law as pl
 
-__all__ = ["base_problem", "compare_designs", "harmonic_transmissibility", "linear_road_aw",
+__all__ = ["base_problem", "base_tables", "compare_designs", "design_systems", "harmonic_transmissibility", "linear_road_aw",
            "linear_transmissibility", "road_response", "static_point"]
 
 
@@ -287,3 +287,53 @@ def compare_designs(systems: dict, *, Y: float, w_lo: float, w_hi: float, road: 
     rd = pd.DataFrame(ride)
     rd["rank"] = rd.a_w_m_s2.rank(method="min").astype(int)
     return pd.concat(harm, ignore_index=True), rd
+
+
+def design_systems(inp, candidates=((1.0, 1.0, 1.0), (3.0, 0.8, 1.0)), *, damper="source") -> dict:
+    """``{label: PowerLawSystem}`` for ``(m, n, c_scale)`` triples with the config's anchors;
+    ``c_scale`` multiplies the damper coefficient (the designer's lever). The source's design
+    ``(spring.design_power, damper.design_power, 1)`` and the linear suspension ``(1, 1, 1)``
+    are always included."""
+    from .transmissibility import system
+
+    want = [(1.0, 1.0, 1.0), (inp.spring.design_power, inp.damper.design_power, 1.0),
+            *candidates]
+    out = {}
+    for m, n, cs in want:
+        s = system(inp, m, n, damper)
+        if cs != 1.0:
+            s = pl.PowerLawSystem(M=s.M, k_m=s.k_m, m=s.m, c_n=s.c_n * cs, n=s.n)
+        tag = ("linear" if (m, n) == (1.0, 1.0) else
+               "source design" if (m, n) == (inp.spring.design_power, inp.damper.design_power)
+               else f"m = {m:g}, n = {n:g}")
+        label = tag if cs == 1.0 else f"{tag}, c x {cs:g}"
+        out.setdefault(label, s)
+    return out
+
+
+def base_tables(inp, *, Y: float, road_class: str, v: float, f_band=(0.5, 80.0),
+                duration: float, seed: int, g: float | None = None,
+                candidates=((1.0, 1.0, 1.0), (3.0, 0.8, 1.0)), w_factors=(0.1, 10.0),
+                H: int = 6, fs_factor: float = 16.0) -> dict[str, pd.DataFrame]:
+    """The base-excitation tables for the page: ``base_transmissibility`` (harmonic road of
+    amplitude ``Y`` over ``w_factors`` times the linear natural frequency), ``base_ride`` (ISO
+    2631 ``a_w`` on the ISO 8608 realisation, ranked; ``fs = fs_factor f_band[1]``),
+    ``base_static`` (the static point of every design under ``g``; empty without gravity) and,
+    where a linear design is present, ``base_ride_check`` (its time-domain ``a_w`` against the
+    spectral one). Cost: ~0.1 s harmonic + ``2 duration fs substeps`` RK4 steps per design."""
+    systems = design_systems(inp, candidates)
+    road = {"road_class": road_class, "v": v, "f_lo": f_band[0], "f_hi": f_band[1],
+            "duration": duration, "fs": fs_factor * f_band[1], "seed": seed}
+    harm, ride = compare_designs(systems, Y=Y, w_lo=w_factors[0] * inp.w_n0,
+                                 w_hi=w_factors[1] * inp.w_n0, road=road, g=g, H=H)
+    static = pd.DataFrame([{"design": k, **static_point(s, g)} for k, s in systems.items()]) \
+        if g else pd.DataFrame(columns=["design", "x_s_m", "k_t_N_m", "w_t_rad_s", "f_t_Hz"])
+    out = {"base_transmissibility": harm, "base_ride": ride, "base_static": static}
+    lin = [k for k, s in systems.items() if s.m == 1.0 and s.n == 1.0]
+    if lin and not g:
+        s = systems[lin[0]]
+        ref = linear_road_aw(s.M, s.k_m, s.c_n, **road)
+        td = float(ride.set_index("design").loc[lin[0], "a_w_m_s2"])
+        out["base_ride_check"] = pd.DataFrame([{"design": lin[0], "a_w_time_domain": td,
+                                                "a_w_spectral": ref, "rel_diff": td / ref - 1}])
+    return out

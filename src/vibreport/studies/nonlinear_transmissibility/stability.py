@@ -24,15 +24,19 @@ from vibreport.numerics import harmonic_balance as hb
 from vibreport.numerics import hb_full, hill
 
 __all__ = ["aft_convergence", "asymmetric_branch", "attractors", "backbone_amplitude", "bifurcations",
-           "path_stability", "subharmonic_search"]
+           "path_stability", "stability_tables", "subharmonic_search"]
 
 
 def _discrete(prob, q, w, steps):
-    """Discrete-monodromy |mu|max and its error estimate (steps against steps/2, 2nd order)."""
-    a = np.max(np.abs(hill.floquet_discrete(prob.M, prob.force, q, prob.orders, w, steps=steps)), 1)
+    """Discrete-monodromy |mu|max, its error estimate (steps against steps/2, 2nd order) and
+    the critical multiplier itself (complex)."""
+    mu = hill.floquet_discrete(prob.M, prob.force, q, prob.orders, w, steps=steps)
+    j = np.argmax(np.abs(mu), axis=1)
+    crit = mu[np.arange(len(mu)), j]
+    a = np.abs(crit)
     b = np.max(np.abs(hill.floquet_discrete(prob.M, prob.force, q, prob.orders, w,
                                             steps=max(steps // 2, 2))), 1)
-    return a, np.abs(a - b) / 3.0
+    return a, np.abs(a - b) / 3.0, crit
 
 
 def path_stability(solved: dict, *, gap_tol: float = 1e-6, factor: float = 2.0,
@@ -68,12 +72,13 @@ def path_stability(solved: dict, *, gap_tol: float = 1e-6, factor: float = 2.0,
                 fls[key] = fl
         use_h = gap < gap_tol
         mu_d = np.full(npt, np.nan)
+        crit = np.full(npt, np.nan + 0j)
         err = np.zeros(npt)
         need = np.nonzero(~use_h)[0]
         check = np.union1d(need, probe)
         if len(check):
-            d, e = _discrete(prob, p.q[check], p.w[check], discrete_steps)
-            mu_d[check], err[check] = d, e
+            d, e, cr = _discrete(prob, p.q[check], p.w[check], discrete_steps)
+            mu_d[check], err[check], crit[check] = d, e, cr
         err[use_h] = np.nan  # Hill: resolved (partner_gap); no step error
         mu = np.where(use_h, mu_h, mu_d)
         rows.append(pd.DataFrame({
@@ -81,7 +86,8 @@ def path_stability(solved: dict, *, gap_tol: float = 1e-6, factor: float = 2.0,
             "f_Hz": p.w / (2 * math.pi), "X_1_m": p.amplitude(1), "mu_max": mu,
             "mu_max_hill": mu_h, "mu_max_discrete": mu_d, "mu_err": err, "partner_gap": gap,
             "method": np.where(use_h, "Hill", "discrete monodromy"), "stable": mu < 1.0,
-            "stable_det": p.stable}))
+            "stable_det": p.stable, "mu_crit_re_discrete": crit.real,
+            "mu_crit_im_discrete": crit.imag}))
     return pd.concat(rows, ignore_index=True), fls
 
 
@@ -117,8 +123,9 @@ def bifurcations(solved: dict, fls: dict, stab: pd.DataFrame | None = None, *,
     doubling, Neimark-Sacker). Folds are placed by :func:`fold_continuation.path_folds` (exact);
     the other kinds by ``refine_steps`` bisections in ``w`` on the sign of Hill's largest real
     part (bracket / 2^steps; 0: interpolation between the two path points, ``w_lo, w_hi``).
-    For paths without Hill data, crossings of ``mu_max`` through 1 from ``stab`` are listed with
-    kind ``unnamed (discrete monodromy)``."""
+    For paths without Hill data the crossings of ``mu_max`` through 1 in ``stab`` are named from
+    the discrete monodromy's critical multiplier on the unstable side (real > 0: fold if the
+    path turns, else symmetry breaking; real < 0: period doubling; complex: Neimark-Sacker)."""
     rows = []
     for key, (prob, p) in solved.items():
         m, n, damper, P, H = key
@@ -132,9 +139,23 @@ def bifurcations(solved: dict, fls: dict, stab: pd.DataFrame | None = None, *,
                 s = stab[(stab.n_harmonics == H) & (stab.m == m) & (stab.n == n)
                          & (stab.damper == damper) & (stab.P_N == P)]
                 st = s.stable.to_numpy()
+                cr = s.mu_crit_re_discrete.to_numpy() + 1j * s.mu_crit_im_discrete.to_numpy()
+                dw = np.diff(p.w)
                 for i in np.nonzero(st[:-1] != st[1:])[0]:
-                    bif.append({"kind": "unnamed (discrete monodromy)", "index": int(i),
-                                "w": float(0.5 * (p.w[i] + p.w[i + 1])), "multiplier": np.nan,
+                    u = i if not st[i] else i + 1  # the unstable side's critical multiplier
+                    mu = cr[u]
+                    lo, hi = max(i - 2, 0), min(i + 2, len(dw) - 1)
+                    turning = bool(np.any(np.sign(dw[lo:hi + 1]) != np.sign(dw[lo])))
+                    if abs(mu.imag) > 1e-6 * abs(mu):
+                        kind = "Neimark-Sacker"
+                    elif mu.real < 0:
+                        kind = "period doubling"
+                    elif turning:
+                        kind = "fold"
+                    else:  # mu -> +1 without a turn, on a symmetric branch
+                        kind = "symmetry breaking"
+                    bif.append({"kind": kind, "index": int(i),
+                                "w": float(0.5 * (p.w[i] + p.w[i + 1])), "multiplier": mu,
                                 "to_unstable": bool(st[i] and not st[i + 1])})
         for b in bif:
             i = b["index"]
@@ -148,7 +169,7 @@ def bifurcations(solved: dict, fls: dict, stab: pd.DataFrame | None = None, *,
                     j = int(np.argmin(np.abs(folds["index"].to_numpy() - i)))
                     w, X1 = float(folds.w_rad_s.iloc[j]), float(folds.X_1_m.iloc[j])
                     method = "extended system" if folds.converged.iloc[j] else "path point"
-            elif key in fls and refine_steps > 0:
+            elif refine_steps > 0 and key in fls:
                 r = _refine_crossing(prob, p, i, refine_steps, factor)
                 if r is not None:
                     w, X1 = r
@@ -366,3 +387,71 @@ def aft_convergence(prob: hb.HBProblem, path: hb.HBPath, samples, *, points: int
     df["err_X_1"] = df.X_1_m / df.w_rad_s.map(ref.X_1_m) - 1
     df["err_X_pp"] = df.X_pp_m / df.w_rad_s.map(ref.X_pp_m) - 1
     return df
+
+
+def stability_tables(inp, solved: dict, *, hill_for=None, refine_steps: int = 10,
+                     sub_factors=(0.6, 0.8, 1.0, 1.2, 1.4), sub_H: int = 9, sub_N: int = 128,
+                     aft_samples=(128, 256, 512, 2048), branch: bool = True) -> dict:
+    """Every stability table for the page from the config and :func:`.multi_harmonic.paths`.
+
+    ``mh_stability`` (every path point), ``mh_bifurcations``, ``mh_attractors`` (at
+    ``multi_harmonic.td_check_omega``), ``mh_asymmetric_branch`` (through the first period-1
+    asymmetric attractor; empty if none), ``mh_subharmonic`` (forcing ``sub_factors`` times
+    ``3 w_n0``, starts from the backbone amplitude at ``w/3`` times 0.5, 1, 2; cubic-type springs
+    only) and ``aft_convergence`` (the largest harmonic count of each case).
+    """
+    from .transmissibility import system
+
+    stab, fls = path_stability(solved, hill_for=hill_for)
+    bif = bifurcations(solved, fls, stab, refine_steps=refine_steps)
+    systems = {(c.m, c.n, str(c.damper)): system(inp, c.m, c.n, c.damper)
+               for c in inp.multi_harmonic.cases}
+    att = attractors(solved, systems, inp.multi_harmonic.td_check_omega,
+                     eps_rel=inp.time_domain.regularization_rel)
+    out = {"mh_stability": stab, "mh_bifurcations": bif, "mh_attractors": att}
+    br = pd.DataFrame()
+    if branch and len(att):
+        asym = att[att.attractor == "period-1 asymmetric"]
+        if len(asym):
+            r = asym.iloc[0]
+            s = systems[(r.m, r.n, r.damper)]
+            case = next(c for c in inp.multi_harmonic.cases
+                        if (c.m, c.n, str(c.damper), c.P) == (r.m, r.n, r.damper, r.P_N))
+            eps_v = inp.time_domain.regularization_rel * r.X_1_hb_m * r.w_rad_s if s.n < 1 else 0.0
+            br = asymmetric_branch(s, r.P_N, r.w_rad_s, r.x_end, r.v_end, H=int(r.n_harmonics),
+                                   N=inp.multi_harmonic.aft_samples, w_range=case.omega,
+                                   eps_v=eps_v)
+            if len(br):
+                br.insert(0, "m", r.m)
+                br.insert(1, "n", r.n)
+                br.insert(2, "P_N", r.P_N)
+    out["mh_asymmetric_branch"] = br
+    subs = []
+    for c in inp.multi_harmonic.cases:
+        s = systems[(c.m, c.n, str(c.damper))]
+        if s.m == 1.0:
+            continue
+        for f in sub_factors:
+            w = 3 * f * inp.w_n0
+            A = backbone_amplitude(s, w / 3)
+            d = subharmonic_search(s, c.P, [w], H=sub_H, N=sub_N,
+                                   amplitudes=[0.5 * A, A, 2 * A])
+            d.insert(0, "m", c.m)
+            d.insert(1, "n", c.n)
+            d.insert(2, "P_N", c.P)
+            subs.append(d)
+    out["mh_subharmonic"] = pd.concat(subs, ignore_index=True) if subs else pd.DataFrame()
+    conv = []
+    Hmax = {}
+    for (m, n, d, P, h) in solved:
+        Hmax[(m, n, d, P)] = max(Hmax.get((m, n, d, P), 0), h)
+    for key, (prob, p) in solved.items():
+        if key[4] != Hmax[key[:4]]:
+            continue
+        df = aft_convergence(prob, p, aft_samples)
+        df.insert(0, "m", key[0])
+        df.insert(1, "n", key[1])
+        df.insert(2, "n_harmonics", key[4])
+        conv.append(df)
+    out["aft_convergence"] = pd.concat(conv, ignore_index=True) if conv else pd.DataFrame()
+    return out
