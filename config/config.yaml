@@ -563,6 +563,21 @@ nonlinear_transmissibility:
     reference: {method: DOP853, rtol: 1.0e-10, atol: 1.0e-15, cases: [T2, T12, T20]}
     max_periods_budget: 1.5e+6        # worst case: runs x max_periods
     n_shards: 1                       # shard jobs of the time-domain lanes (1: all in the study's job); results identical for any value
+  base_excitation:                            # road (base) input in the ride band (not in the source)
+    Y: 1.0e-3                                 # m, amplitude of the harmonic road input
+    w_factors: [0.1, 10.0]                    # harmonic road frequencies, times w_n0
+    road_class: C                             # ISO 8608 class of the random road
+    speed: 15.0                               # m/s
+    f_band_Hz: [0.5, 40.0]                    # band of the road realisation and of the ISO 2631 a_w
+    duration: 8.0                             # s, record length of the road realisation
+    seed: 1                                   # seed of the road realisation
+    gravity: 9.81                             # m/s^2, the operating point under M g (0: the source's reading, no preload)
+    ride_band_Hz: [0.5, 20.0]                 # the ride band in which the answer is given
+    harmonics: 6                              # harmonics of the full harmonic balance
+    candidates:                               # [m, n, c_scale]: c_scale multiplies the source damper coefficient
+      - [1.0, 1.0, 0.083]
+      - [3.0, 0.8, 0.083]
+      - [3.0, 1.0, 0.083]
   multi_harmonic:
     n_harmonics: [1, 2, 4, 8, 16]    # odd harmonics kept: 1, 3, ..., 2 n_h - 1 (strictly increasing)
     td_check_omega: [30.0, 45.0]     # rad/s: time-domain runs on every path below the primary resonance

@@ -1470,7 +1470,7 @@ properties:
     description: "Power-law (non-linear) suspension transmissibility (source 001)"
     type: object
     additionalProperties: false
-    required: [enabled, system, linearization, sweeps, forced_response, time_domain, multi_harmonic]
+    required: [enabled, system, linearization, sweeps, forced_response, time_domain, multi_harmonic, base_excitation]
     $defs:
       power: {type: number, description: "a power of the spring (m) or damper (n), > 0"}
       m: {type: number, minimum: 0.25, maximum: 5, description: "spring power m, 0.25 ... 5 (the documented range)"}
@@ -1674,6 +1674,26 @@ properties:
               cases: {type: array, items: {type: string, pattern: "^T[0-9]+$"}}
           max_periods_budget: {type: number, description: "budget: runs x max_periods"}
           n_shards: {type: integer, minimum: 1, description: "Shard jobs of the time-domain lanes (contiguous batches of about equal run count); results are identical for any value."}
+      base_excitation:
+        type: object
+        additionalProperties: false
+        description: "road (base) input in the ride band: harmonic transmissibility and the ISO 2631 weighted r.m.s. on an ISO 8608 road"
+        required: [Y, w_factors, road_class, speed, f_band_Hz, duration, seed, gravity, ride_band_Hz, harmonics, candidates]
+        properties:
+          Y: {type: number, exclusiveMinimum: 0, description: "harmonic road amplitude, m"}
+          w_factors: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2, description: "[lo, hi] harmonic road frequencies, times w_n0"}
+          road_class: {enum: [A, B, C, D, E, F, G, H], description: "ISO 8608 road class"}
+          speed: {type: number, exclusiveMinimum: 0, description: "vehicle speed, m/s"}
+          f_band_Hz: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2, description: "[lo, hi] band of the road and of a_w, Hz"}
+          duration: {type: number, exclusiveMinimum: 0, maximum: 120, description: "record length, s"}
+          seed: {type: integer, minimum: 0, description: "seed of the road realisation"}
+          gravity: {type: number, minimum: 0, description: "m/s^2: operating point under M g; 0: no preload (the source's reading)"}
+          ride_band_Hz: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2, description: "[lo, hi] ride band of the answer, Hz"}
+          harmonics: {type: integer, minimum: 1, maximum: 16, description: "harmonics of the full harmonic balance"}
+          candidates:
+            type: array
+            description: "[m, n, c_scale]: candidate designs; c_scale multiplies the source damper coefficient"
+            items: {type: array, minItems: 3, maxItems: 3, items: {type: number}}
       multi_harmonic:
         type: object
         additionalProperties: false

@@ -195,6 +195,8 @@ def mh(out, inp, ctx) -> None:
         claim(out, "mh_folds", "; ".join(parts) + ". Every fold is located on the extended "
               "system (or by bisection of the tangent's frequency component).",
               verdict="located", evidence=["table:mh_folds", "figure:multi_harmonic_1"])
+    if len(ctx.get("stab", {}).get("mh_attractors", ())):
+        return  # the attractors (a stability computation) are the verdicts on these points
     for c in ctx["td"]["td_mh_check"].itertuples():
         if c.steady_state != "periodic":
             v, t = "no periodic steady state", "the response is not $T$-periodic within the " \
@@ -276,7 +278,7 @@ def framing(out, inp, ctx) -> None:
         "The 'softer at small amplitude' statements (S16-S18) and the superharmonic behaviour "
         "belong to the spring without preload, as the source models it; the road-input answer "
         "below is computed both ways."), verdict="stiffer" if stiffer else "softer",
-        value=f_t, unit="Hz", evidence=["table:ride_harmonic"] if ctx.get("base") else [])
+        value=f_t, unit="Hz", evidence=["table:ride_static"] if ctx.get("base") else [])
     # the damper anchor: every c_n gives ref_force at V_ref
     tdd = ctx["td"]["td_decision"]
     row = tdd[(tdd.m == des_m) & (tdd.n == des_n)]
@@ -336,4 +338,8 @@ def make_all(out, inp, ctx) -> None:
     source_claims(out, inp, ctx)
     framing(out, inp, ctx)
     amplitude(out, inp, ctx)
+    from .ride import ride_claims, stability_claims
+
+    ride_claims(out, inp, ctx)
+    stability_claims(out, inp, ctx)
     summary(out, inp, ctx)

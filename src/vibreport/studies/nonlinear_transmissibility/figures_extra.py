@@ -293,7 +293,7 @@ def fig_mh(out, inp: Inputs, ctx):
         axes[0].set_ylabel("first harmonic $X_1$ (mm)")
         axes[1].set_ylabel("half peak-to-peak $X_{pp}$ (mm)")
         fig.suptitle(f"Multi-harmonic balance, m = {case.m:g}, n = {case.n:g}, "
-                     f"{case.damper} damper, P = {case.P:g} N (dashed: unstable)")
+                     f"{case.damper} damper, P = {case.P:g} N (dashed: unstable, Floquet)")
         name = f"multi_harmonic_{k + 1}"
         mf = ctx["mh_folds"]
         nf = len(mf[(mf.m == case.m) & (mf.n == case.n) & (mf.damper == str(case.damper))
@@ -303,7 +303,7 @@ def fig_mh(out, inp: Inputs, ctx):
         out.figure(name, fig, caption=(
             f"Multi-harmonic balance with pseudo-arclength continuation, m = {case.m:g}, "
             f"n = {case.n:g}: convergence in the number of odd harmonics; {folds_txt}; "
-            "dashed: unstable by the sign of det(dR/dq); time-domain cases marked."),
+            "dashed: unstable by Floquet (Hill's method); time-domain cases marked."),
             data=["multi_harmonic", "time_domain", "td_sweep"])
 
 

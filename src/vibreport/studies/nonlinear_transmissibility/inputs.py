@@ -195,6 +195,21 @@ class Forced:
 
 
 @dataclass(frozen=True)
+class BaseExcitation:
+    Y: float
+    w_factors: tuple[float, float]
+    road_class: str
+    speed: float
+    f_band_Hz: tuple[float, float]
+    duration: float
+    seed: int
+    gravity: float
+    ride_band_Hz: tuple[float, float]
+    harmonics: int
+    candidates: tuple[tuple[float, float, float], ...]
+
+
+@dataclass(frozen=True)
 class Inputs:
     mass: float
     spring: Spring
@@ -204,6 +219,7 @@ class Inputs:
     forced_response: Forced
     time_domain: TimeDomain
     multi_harmonic: MultiHarmonic
+    base_excitation: BaseExcitation
 
     def k_m(self, m: float) -> float:
         return self.spring.coefficient(m)
@@ -356,7 +372,46 @@ def parse(cfg: dict) -> Inputs:
     td = _parse_td(cfg["time_domain"], extra_runs=len(mh.cases) * len(mh.td_check_omega) + n_dec)
     return Inputs(mass=mass, spring=spring, damper=damper,
                   linearization=Linearization(primary, damper_crit, overlay), sweeps=sw,
-                  forced_response=forced, time_domain=td, multi_harmonic=mh)
+                  forced_response=forced, time_domain=td, multi_harmonic=mh,
+                  base_excitation=_parse_base(cfg["base_excitation"]))
+
+
+def _pair(v, key: str) -> tuple[float, float]:
+    if not (isinstance(v, list) and len(v) == 2 and all(
+            isinstance(x, int | float) and not isinstance(x, bool) and math.isfinite(x) and x > 0
+            for x in v) and v[1] > v[0]):
+        _err(key, v, "must be [lo, hi] with hi > lo > 0")
+    return float(v[0]), float(v[1])
+
+
+def _parse_base(c: dict) -> BaseExcitation:
+    k = "base_excitation"
+    cands = []
+    for i, t in enumerate(c["candidates"]):
+        if not isinstance(t, list) or len(t) != 3:
+            _err(f"{k}.candidates[{i}]", t, "must be [m, n, c_scale]")
+        cands.append((_power(t[0], f"{k}.candidates[{i}][0]", "m"),
+                      _power(t[1], f"{k}.candidates[{i}][1]", "n"),
+                      _positive(t[2], f"{k}.candidates[{i}][2]", "c_scale")))
+    band = _pair(c["f_band_Hz"], f"{k}.f_band_Hz")
+    ride = _pair(c["ride_band_Hz"], f"{k}.ride_band_Hz")
+    g = c["gravity"]
+    if isinstance(g, bool) or not isinstance(g, int | float) or not math.isfinite(g) or g < 0:
+        _err(f"{k}.gravity", g, "must be a number >= 0 (0: no preload)")
+    H = c["harmonics"]
+    if isinstance(H, bool) or not isinstance(H, int) or not 1 <= H <= 16:
+        _err(f"{k}.harmonics", H, "must be an integer 1 ... 16")
+    seed = c["seed"]
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        _err(f"{k}.seed", seed, "must be an integer >= 0")
+    dur = _positive(c["duration"], f"{k}.duration")
+    if dur > 120:
+        _err(f"{k}.duration", dur, "must be <= 120 s (the record costs 2 x duration x fs steps)")
+    if str(c["road_class"]) not in "ABCDEFGH" or len(str(c["road_class"])) != 1:
+        _err(f"{k}.road_class", c["road_class"], "must be an ISO 8608 class A ... H")
+    return BaseExcitation(_positive(c["Y"], f"{k}.Y"), _pair(c["w_factors"], f"{k}.w_factors"),
+                          str(c["road_class"]), _positive(c["speed"], f"{k}.speed"), band, dur,
+                          int(seed), float(g), ride, int(H), tuple(cands))
 
 
 def _parse_sweeps(c: dict) -> Sweeps:

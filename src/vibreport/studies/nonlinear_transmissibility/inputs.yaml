@@ -230,3 +230,58 @@
   unit: "-"
   origin: assumed
   note: "budget of the continuation"
+- key: base_excitation.Y
+  default: 1.0e-3
+  unit: "m"
+  origin: assumed
+  note: "amplitude of the harmonic road input (not in the source)"
+- key: base_excitation.w_factors
+  default: [0.1, 10.0]
+  unit: "times w_n0"
+  origin: assumed
+  note: "frequency window of the harmonic road input, multiples of the linear natural frequency"
+- key: base_excitation.road_class
+  default: C
+  unit: "-"
+  origin: assumed
+  note: "ISO 8608 road class of the random road (C: average)"
+- key: base_excitation.speed
+  default: 15.0
+  unit: "m/s"
+  origin: assumed
+  note: "vehicle speed on the random road"
+- key: base_excitation.f_band_Hz
+  default: [0.5, 40.0]
+  unit: "Hz"
+  origin: assumed
+  note: "band of the road realisation and of the ISO 2631 weighted acceleration"
+- key: base_excitation.duration
+  default: 8.0
+  unit: "s"
+  origin: assumed
+  note: "record length of the road realisation"
+- key: base_excitation.seed
+  default: 1
+  unit: "-"
+  origin: assumed
+  note: "seed of the road realisation (reruns byte-identical)"
+- key: base_excitation.gravity
+  default: 9.81
+  unit: "m/s^2"
+  origin: assumed
+  note: "operating point under the weight M g; 0 is the source's reading (no preload, the spring from its unloaded length); both are computed"
+- key: base_excitation.ride_band_Hz
+  default: [0.5, 20.0]
+  unit: "Hz"
+  origin: assumed
+  note: "the ride band in which the answer is given (body and wheel-hop modes)"
+- key: base_excitation.harmonics
+  default: 6
+  unit: "-"
+  origin: assumed
+  note: "harmonics (with the mean) of the full harmonic balance of the road response"
+- key: base_excitation.candidates
+  default: [[1.0, 1.0, 0.083], [3.0, 0.8, 0.083], [3.0, 1.0, 0.083]]
+  unit: "[-, -, -]"
+  origin: assumed
+  note: "candidate designs [m, n, c_scale]; c_scale multiplies the source damper coefficient (0.083: zeta 0.3 for m = n = 1); the source design and the linear suspension are always included"

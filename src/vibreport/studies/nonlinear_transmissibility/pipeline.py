@@ -2,12 +2,17 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
 
-from . import checks, claims, figures, forced, multi_harmonic, source, time_domain, transmissibility
+from . import (checks, claims, figures, forced, multi_harmonic, ride, source, stability,
+               time_domain, transmissibility)
 from .headlines import headlines
 from .decision import decide
 from .inputs import Inputs
+
+
+SHOW_STAB = {"mh_bifurcations": 30, "mh_attractors": 10}
 
 
 def execute(inp: Inputs, out) -> None:
@@ -24,6 +29,14 @@ def execute(inp: Inputs, out) -> None:
     mh, mh_folds, solved = multi_harmonic.paths(inp)
     mh_td = multi_harmonic.at_points(solved, pd.concat([td["time_domain"], td["td_mh_check"]],
                                                        ignore_index=True))
+    stab = stability.stability_tables(inp, solved, hill_for=(max(inp.multi_harmonic.n_harmonics),),
+                                      refine_steps=6)
+    base = ride.tables(inp)
+    ms = stab["mh_stability"]
+    if len(ms) == len(mh) and np.allclose(ms.w_rad_s.to_numpy(), mh.w_rad_s.to_numpy()):
+        # the Floquet label replaces the det(dR/dq) sign (which sees folds only)
+        mh = mh.assign(stable_det=mh.stable, stable=ms.stable.to_numpy(),
+                       mu_max=ms.mu_max.to_numpy())
     design = forced.design_comparison(inp)
     trust = forced.trust_map(inp)
     dec = decide(inp, design, td["time_domain"], trust)
@@ -42,7 +55,8 @@ def execute(inp: Inputs, out) -> None:
         "err = X_linearized/X_1 - 1."), show=False)
     out.table("multi_harmonic", mh, caption=(
         "Multi-harmonic balance continuation paths (odd harmonics 1 ... 2 n_harmonics - 1, "
-        "AFT), stability from the sign of det(dR/dq)."), show=False)
+        "AFT); stable: Floquet (Hill's method or the discrete monodromy, mu_max the largest "
+        "multiplier), stable_det the sign of det(dR/dq) it replaces."), show=False)
     out.table("tr_summary", tr_sum, caption="Regression values of Figs. 3.10-3.12 (spec F2-F4).",
               show=False)
     out.table("natural_frequency", wn, caption="w_n(X) per m: energy, harmonic balance, exact.",
@@ -77,8 +91,13 @@ def execute(inp: Inputs, out) -> None:
         "Where the energy linearization can be trusted: max over w of |X_E/X_HB - 1| where both "
         "criteria have a single root, illustrative damper; multivalued: a jump somewhere."), show=False)
 
+    for name, df in stab.items():
+        out.table(name, df, caption=ride.STAB_CAPTIONS.get(name, name), show=SHOW_STAB.get(name, False))
+    for name, df in base.items():
+        out.table(name, df, caption=ride.CAPTIONS.get(name, name), show=name == "ride_ranking" and 20)
+
     # ---- source comparison, checks, figures
-    ctx = {"inp": inp, "tr_sum": tr_sum, "td": td, "folds": folds, "mh": mh, "mh_td": mh_td,
+    ctx = {"inp": inp, "stab": stab, "base": base, "tr_sum": tr_sum, "td": td, "folds": folds, "mh": mh, "mh_td": mh_td,
            "mh_folds": mh_folds, "design": design, "trust": trust, "fr": fr, "plan": plan,
            "decision": dec}
     ctx["headlines"] = headlines(ctx, inp.time_domain.prescribed_X_overlay.X)
