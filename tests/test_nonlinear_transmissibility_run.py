@@ -20,21 +20,23 @@ def test_statements_and_printed_values(run):
     out, _ = run
     sc = pd.read_csv(out / "source_comparison.csv", keep_default_na=False).set_index("id")
     assert {f"S{i}" for i in range(1, 26)} <= set(sc.index)
-    expected = {"S4": "source_error", "S10": "source_error", "S20": "source_error",
-                "S24": "source_error", "S13": "not_reproducible", "S1": "reproduced",
-                "S11": "reproduced", "S25": "reproduced"}
+    # one rule for statements (source.py): reproduced only where a statement holds under every
+    # tested condition; a slip of the source's own derivation or arithmetic is source_error
+    expected = {"S4": "reproduced", "S10": "reproduced", "S20": "not_reproducible",
+                "S24": "not_reproducible", "S13": "not_reproducible", "S1": "reproduced",
+                "S11": "reproduced", "S25": "reproduced", "p.P_static": "source_error"}
     for sid, st in expected.items():
         assert sc.loc[sid, "status"] == st, sid
-    for sid in ("S12", "S14", "S15", "S16", "S17", "S18", "S21"):
+    for sid in ("S12", "S14", "S16", "S17", "S18", "S21"):
         assert sc.loc[sid, "status"] == "not_reproducible"
-        assert float(sc.loc[sid, "computed_value"]) == 0.5  # holds in one of two conditions
-        assert sc.loc[sid, "note"].startswith("holds in part")
+        frac = float(sc.loc[sid, "computed_value"])
+        assert 0 <= frac < 1 and abs(frac * 9 - round(frac * 9)) < 1e-9  # 9 tested amplitudes
+        assert sc.loc[sid, "note"].startswith(("holds in part", "holds at none")), sid
     for sid in ("S2", "S5", "S19", "S22", "S23"):
-        assert sc.loc[sid, "status"] == "reproduced"
-        assert sc.loc[sid, "note"].startswith("holds qualitatively")
-    for sid in ("S4", "S10", "S20", "S24"):
-        assert sc.loc[sid, "note"].startswith("Source error: ")
-    assert set(sc.kind) == {"printed", "statement"}
+        assert sc.loc[sid, "kind"] == "structural"
+    assert sc.loc["S24", "note"].startswith("does not hold")
+    assert sc.loc["p.integral_m1", "kind"] == "reconstructed"
+    assert set(sc.kind) == {"printed", "statement", "structural", "reconstructed"}
     assert sc.loc["p.Cd", "status"] == "reproduced"
     assert float(sc.loc["p.Cd", "computed_value"]) == pytest.approx(103555.16, abs=0.01)
     assert sc.loc["p.k", "status"] == "close"
@@ -50,6 +52,7 @@ def test_contract_tables_and_roots(run):
     assert set(sel.groupby("w_rad_s").size()) == {1, 3}
     td = pd.read_csv(out / "tables" / "time_domain.csv")
     assert len(td) == 22
+    assert (td.steady_state == "periodic").all()
     mh = pd.read_csv(out / "tables" / "multi_harmonic.csv")
     assert sorted(mh.n_harmonics.unique()) == [1, 2, 4, 8, 16]
     assert mh.complete.all()
@@ -66,3 +69,35 @@ def test_decision(run):
     p2060 = next(p for p in d["per_P"] if p["P_N"] == 2060.0)
     assert p2060["design_TR_1"] == pytest.approx(0.923, abs=5e-4)
     assert p2060["linear_TR_1"] == pytest.approx(0.647, abs=5e-4)
+    # issue 24: the (3, 1) peak is the true maximum, not the maximum over 7 frequencies
+    p61 = next(p for p in d["per_P"] if p["P_N"] == 61665.72)
+    assert (p2060["best_m"], p2060["best_n"]) == (3.0, 1.0)
+    assert p2060["peak_best"] == pytest.approx(1.0134, abs=2e-4)
+    assert p61["peak_best"] == pytest.approx(1.1318, abs=2e-4)
+    # Fig. P4: the design transmits more than the linear suspension above 105 / 34.6 rad/s
+    assert p2060["crossing_w"] == pytest.approx(105.0, rel=0.01)
+    assert p61["crossing_w"] == pytest.approx(34.6, rel=0.01)
+
+
+def test_headlines_are_maxima_over_every_shown_case(run):
+    """Issue 24: HB 11.4 % / 4.3 % (overlay n = 0.8, r = 0.5), TR_pk/TR_1 1.97, X_pp/X_1 1.26."""
+    out, _ = run
+    c = pd.read_csv(out / "claims.csv").set_index("id")
+    assert c.loc["hb_error", "value"] == pytest.approx(0.114, abs=1e-3)
+    assert "n = 0.8, r = 0.5" in c.loc["hb_error", "claim"]
+    assert "4.3 %" in c.loc["hb_error", "claim"]
+    assert c.loc["peak_force", "value"] == pytest.approx(1.97, abs=0.01)
+    assert "1.26" in c.loc["peak_force", "claim"]
+    assert c.loc["energy_error", "value"] < -0.40
+    assert "45 cells are multivalued" in c.loc["trust", "claim"]
+    assert "in 12 cells" in c.loc["trust", "claim"]
+    # stability: the 30 and 45 rad/s symmetric solutions are unstable, attractors named
+    att = pd.read_csv(out / "tables" / "mh_attractors.csv")
+    m1 = att[att.m == 3.0].set_index("w_rad_s")
+    assert not m1.loc[30.0, "stable"] and m1.loc[30.0, "attractor"] == "period-1 asymmetric"
+    assert not m1.loc[45.0, "stable"] and m1.loc[45.0, "attractor"] == "period-4"
+    mf = pd.read_csv(out / "tables" / "mh_folds.csv")
+    low = mf[(mf.m == 3.0) & (mf.w_rad_s > 100)].groupby("n_harmonics").w_rad_s.min()
+    for H in (2, 4, 8, 16):
+        assert low[H] == pytest.approx(115.802, abs=2e-3)
+    assert c.loc["answer_base", "verdict"] in ("better", "worse", "depends on the preload")

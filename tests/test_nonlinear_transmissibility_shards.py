@@ -111,7 +111,7 @@ def test_shard_of_another_config_refused(default_config, tmp_path):
 
 @pytest.mark.parametrize(("value", "allowed"), [
     (0, "must be an integer >= 1"), (2.5, "must be an integer >= 1"),
-    (True, "must be an integer >= 1"), (65, "must be at most 64, the most time-domain lanes"),
+    (True, "must be an integer >= 1"), (69, "must be at most 68, the most time-domain lanes"),
 ])
 def test_n_shards_refused(default_config, value, allowed):
     with pytest.raises(ConfigError, match="time_domain.n_shards") as e:

@@ -289,7 +289,7 @@ def framing(out, inp, ctx) -> None:
             f"Every damper power is anchored at the same force at $V_{{ref}}$ = "
             f"{inp.damper.ref_velocity:g} m/s. At the design's velocity amplitude at the "
             f"isolation frequency ({V:.3g} m/s, {row.P_N.iloc[0]:g} N) its equivalent "
-            f"coefficient $c_{{eq}} = \gamma(n) c_n V^{{n-1}}$ is {ratio:.3g} times the linear "
+            f"coefficient $c_{{eq}} = \\gamma(n) c_n V^{{n-1}}$ is {ratio:.3g} times the linear "
             f"damper's: 'n < 1 stiffens the suspension' is this anchor's effect "
             f"({'stiffer' if ratio > 1 else 'softer'} below $V_{{ref}}$), not a property of the power alone."),
             verdict=f"{ratio:.3g} x the linear c", value=ratio,
@@ -301,11 +301,11 @@ def framing(out, inp, ctx) -> None:
     d = ctx["decision"]
     li, lr = d.get("light_isolation"), d.get("light_resonance")
     txt = (f"The decision lever is the damper coefficient, not the powers: the source's damper "
-           f"gives $\zeta$ = {zeta_src:.2g} for $m = n = 1$ (no isolation anywhere); a ride "
-           f"damping of $\zeta$ = 0.2-0.4 needs a coefficient {f_lo:.3g}-{f_hi:.3g} times "
+           f"gives $\\zeta$ = {zeta_src:.2g} for $m = n = 1$ (no isolation anywhere); a ride "
+           f"damping of $\\zeta$ = 0.2-0.4 needs a coefficient {f_lo:.3g}-{f_hi:.3g} times "
            f"lower.")
     if li and lr:
-        txt += (f" The illustrative damper ($\zeta$ = {zeta_ill:.2g}) isolates to $TR_1$ = "
+        txt += (f" The illustrative damper ($\\zeta$ = {zeta_ill:.2g}) isolates to $TR_1$ = "
                 f"{li['TR_1']:.3f} at {_w(li['w_rad_s'])} ({li['case']}) but on its resonant "
                 f"branch transmits $TR_1$ = {lr['TR_1']:.3g} with a peak force of "
                 f"{lr['TR_pk']:.3g} $P$ ({lr['case']}).")

@@ -72,7 +72,7 @@
   where: "3.5.1, eq. (3.1)"
   depends_on: []
 - id: S2
-  kind: statement
+  kind: structural
   quantity: "harmonic steady state x = X sin(wt - phi)"
   unit: "1 = holds"
   value: 1.0
@@ -96,7 +96,7 @@
   where: "3.5.1, eq. (3.9)"
   depends_on: []
 - id: S5
-  kind: statement
+  kind: structural
   quantity: "the integrals do not depend on phi, so phi is omitted"
   unit: "1 = holds"
   value: 1.0
@@ -197,7 +197,7 @@
   where: "3.7.5"
   depends_on: [system, sweeps]
 - id: S19
-  kind: statement
+  kind: structural
   quantity: "Fig. 3.14, comparison at beginning"
   unit: "1 = holds"
   value: 1.0
@@ -218,14 +218,14 @@
   where: "ch. 4"
   depends_on: [system, sweeps]
 - id: S22
-  kind: statement
+  kind: structural
   quantity: "a compromise is needed: the parameters contradict each other and manufacturability"
   unit: "1 = holds"
   value: 1.0
   where: "ch. 4"
   depends_on: []
 - id: S23
-  kind: statement
+  kind: structural
   quantity: "Fourier functions can be used to solve such non-linear equations"
   unit: "1 = holds"
   value: 1.0

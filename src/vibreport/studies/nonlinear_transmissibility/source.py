@@ -173,7 +173,7 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         out.compare(sid, value, status=status, note=note)
 
     st("S1", holds, note="with sign-preserving powers |x|^m sgn x; c1, k1 of (3.1) mean c_n, k_m.")
-    st("S2", holds, note=("holds qualitatively: " 
+    st("S2", holds, note=("by construction of the model (kind structural, not a reproduction): "
         f"single-harmonic assumption; in the time domain X_pp/X_1 reaches "
         f"{_f(r['td_xpp_over_x1_max'])} and TR_pk/TR_1 reaches {_f(r['td_trpk_over_tr1_max'])}."))
     st("S3", holds, note=("gamma(n) = (2/sqrt(pi)) Gamma(n/2+1)/Gamma(n/2+3/2); identical to "
@@ -182,7 +182,7 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         "holds under the consistent reading the study adopts (ambiguities): w gamma_m = "
         f"2/(m+1), so k_eq = 2/(m+1) k_m X^(m-1) (kappa_E(3) = {r['kappa']['E3']:g}); the "
         "printed stray w is a slip (claim slip_omega)."))
-    st("S5", holds, note=("holds qualitatively: " 
+    st("S5", holds, note=("by construction of the model (kind structural, not a reproduction): "
         "true for the quarter cycle aligned with the motion; with the printed fixed limits "
         "the integrals depend on phi; the result is unaffected."))
     st("S6", holds, note=(
@@ -245,7 +245,7 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         f"{where}, for X < {r['x_peak_cross_energy'] * 1e3:.3g} mm (harmonic balance "
         f"{r['x_peak_cross_harmonic_balance'] * 1e3:.3g} mm): TR_max {_f(n1['TR_max'])} vs "
         f"{_f(ln['TR_max'])} at 1 mm, {_f(n10['TR_max'])} at 10 mm."))
-    st("S19", holds, note=("holds qualitatively: " 
+    st("S19", holds, note=("by construction of the model (kind structural, not a reproduction): "
         f"consistent with heavily damped curves: at X = 1 mm the two differ by at most "
         f"{r['s19_maxdiff']:.2%} for r0 < 1.5, so a zoom is needed."))
     s20 = "; ".join(f"P = {P:g} N: {d:.3f} vs linear {lin:.3f}" for P, (d, lin) in r["s20"].items())
@@ -268,10 +268,10 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         "it holds at large amplitude (X of about 5 mm or more) in the isolation range only: both "
         "changes lower zeta_eq, which improves TR above sqrt(2) and raises the peak; at small "
         "amplitude or force n < 1 stiffens the suspension."))
-    st("S22", holds, note=("holds qualitatively: " 
+    st("S22", holds, note=("by construction of the model (kind structural, not a reproduction): "
         "the trade-off is isolation (r > sqrt(2)) against the resonance peak; manufacturability "
         "not checked."))
-    st("S23", holds, note=("holds qualitatively: " 
+    st("S23", holds, note=("by construction of the model (kind structural, not a reproduction): "
         f"first-harmonic (Fourier) balance gives kappa = {r['kappa']['H3']:g} instead of the "
         f"derivation's {r['kappa']['E3']:g} at m = 3: the derivation does not use it for the spring."))
     st("S24", 0.0, "not_reproducible", note=("does not hold: "
