@@ -58,10 +58,11 @@ def test_costly_time_domain_is_refused_with_estimate_and_budget(cfg):
     with pytest.raises(ConfigError) as e:
         inputs.parse(cfg)
     msg = str(e.value)
-    assert f"{S}.time_domain.max_periods:" in msg
+    assert f"{S}.time_domain.points:" in msg
     assert f"{S}.time_domain.max_periods_budget = 1.5e+06" in msg
-    assert "use max_periods <= " in msg and "periods (worst case)" in msg
-    largest = int(msg.split("use max_periods <= ")[1].split(",")[0])
+    assert "time_domain.max_periods = 3000 (default): largest allowed value " in msg
+    largest = int(msg.split("time_domain.max_periods = 3000 (default): largest allowed value ")[1]
+                  .split(";")[0])
     cfg["time_domain"]["max_periods"] = largest
     inputs.parse(cfg)  # the value the message offers is accepted
 
