@@ -61,7 +61,7 @@ def fig_3_9(out, inp: Inputs, ls):
     ax.plot([], [], "k-", label=LABEL["energy"])
     ax.plot([], [], "k--", label=LABEL["harmonic_balance"])
     ax.plot([], [], "k:", label="exact backbone")
-    ax.set_yscale("log")
+    log_tr_axis(ax)
     ax.set_xlabel("amplitude X (mm)")
     ax.set_ylabel("natural frequency $\\omega_n$ (rad/s)")
     ax.set_title("Fig. 3.9: natural frequency vs amplitude")
@@ -75,13 +75,15 @@ def fig_3_9(out, inp: Inputs, ls):
 def _overlay_points(ax, ctx, n, ls):
     ov = ctx["td"]["td_overlay"]
     sel = ov[ov.n == n]
-    for crit, g in sel.groupby("criterion"):
+    for k, (crit, g) in enumerate(sel.groupby("criterion")):
         mk = "o" if ls.get(crit, "-") == "-" else "s"
         ax.plot(g.r, g.TR_1, mk, mfc="none", mec="black", ms=6, ls="none",
-                label=f"time domain TR_1 at the {crit} force")
+                label=f"time domain TR_1 at the {LABEL.get(crit, crit)} force")
+        # one criterion's labels above-left, the other's below-right: they never overlap
+        off, ha, va = ((-5, 6), "right", "bottom") if k == 0 else ((5, -7), "left", "top")
         for r in g.itertuples():
             ax.annotate(f"{r.X_1_over_X:.2f}", (r.r, r.TR_1), textcoords="offset points",
-                        xytext=(4, 4), fontsize=6)
+                        xytext=off, fontsize=6, ha=ha, va=va)
 
 
 def fig_tr_panels(out, inp, tr, ls, ctx, name, param, Xs, title):
@@ -94,10 +96,10 @@ def fig_tr_panels(out, inp, tr, ls, ctx, name, param, Xs, title):
                 h = g[(g[param] == v) & (g.criterion == crit)].iloc[::THIN]
                 ax.plot(h.r, h.TR, style, color=COLORS[i % len(COLORS)],
                         label=f"{param} = {v:g}" if style == "-" else None)
-        ax.plot([math.sqrt(2)], [1.0], "k+", ms=9, label="(sqrt 2, 1)")
+        ax.plot([math.sqrt(2)], [1.0], "k+", ms=9, label="TR = 1 at r = sqrt 2")
         if name == "fig_3_10" and math.isclose(X, inp.time_domain.prescribed_X_overlay.X):
             _overlay_points(ax, ctx, 1.0, ls)
-        ax.set_xscale("log")
+        log_tr_axis(ax, "x")
         log_tr_axis(ax)
         ax.set_xlabel("frequency ratio r = $\\omega/\\omega_n(X)$ (-)")
         ax.set_ylabel("force transmissibility TR (-)")
@@ -125,7 +127,7 @@ def fig_3_12(out, inp, tr, ls, ctx):
                     label=f"X = {X * 1e3:g} mm" if style == "-" else None)
     if inp.sweeps.fig312.m == inp.time_domain.prescribed_X_overlay.m:
         _overlay_points(ax, ctx, inp.sweeps.fig312.n, ls)
-    ax.set_xscale("log")
+    log_tr_axis(ax, "x")
     log_tr_axis(ax)
     ax.set_xlabel("frequency ratio r = $\\omega/\\omega_n(X)$ (-)")
     ax.set_ylabel("force transmissibility TR (-)")
@@ -167,7 +169,7 @@ def fig_3_13(out, inp, tr, ls, name, log):
     ax.plot([], [], "kv", label="peak (source criterion)")
     ax.plot([], [], "ko", mfc="none", label="TR = 1 (r = sqrt 2)")
     if log:
-        ax.set_xscale("log")
+        log_tr_axis(ax, "x")
         log_tr_axis(ax)
     else:
         ax.set_xlim(0, inp.sweeps.fig314_r0[-1])

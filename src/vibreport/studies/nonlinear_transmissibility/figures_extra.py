@@ -18,11 +18,17 @@ COLORS = {"energy": "#ff7f0e", "harmonic_balance": "#1f77b4", "exact": "#2ca02c"
 LABEL = {"energy": "energy (source)", "harmonic_balance": "harmonic balance"}
 
 
-def log_tr_axis(ax) -> None:
-    """Log TR axis with plain major labels and no minor labels (readable, cheaper to draw)."""
-    ax.set_yscale("log")
-    ax.yaxis.set_major_formatter(FormatStrFormatter("%g"))
-    ax.yaxis.set_minor_formatter(NullFormatter())
+def log_tr_axis(ax, axis: str = "y") -> None:
+    """Log axis labelled at 1, 2 and 5 of every decade (a TR axis often spans less than one
+    decade, where decade labels alone would leave only "1"); plain ``%g`` labels."""
+    from matplotlib.ticker import LogLocator
+
+    a = ax.yaxis if axis == "y" else ax.xaxis
+    (ax.set_yscale if axis == "y" else ax.set_xscale)("log")
+    a.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    a.set_major_formatter(FormatStrFormatter("%g"))
+    a.set_minor_locator(LogLocator(base=10, subs=(3.0, 4.0, 6.0, 7.0, 8.0, 9.0)))
+    a.set_minor_formatter(NullFormatter())
 
 
 def branches(fr: pd.DataFrame, folds: pd.DataFrame) -> list[pd.DataFrame]:
@@ -215,7 +221,7 @@ def fig_p4(out, inp: Inputs, ctx):
                        + f" ({crit})")
                 ax.plot(g.w_rad_s, g.TR, style, color=colors[i % 4], label=lab, lw=1.2)
             i += 1
-    ax.set_xscale("log")
+    log_tr_axis(ax, "x")
     ax.set_xlabel("forcing frequency $\\omega$ (rad/s)")
     ax.set_ylabel("force transmissibility $TR_1$ (-)")
     ax.set_title("Source damper under a fixed force: linear vs design")
@@ -245,8 +251,8 @@ def fig_td_parity(out, ctx):
     for r in td.itertuples():
         ax.annotate(r.case, (r.X_1_m * 1e3, r.X_energy_m * 1e3), fontsize=5,
                     textcoords="offset points", xytext=(3, -6))
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    log_tr_axis(ax, "x")
+    log_tr_axis(ax)
     ax.set_xlabel("time-domain first harmonic $X_1$ (mm)")
     ax.set_ylabel("linearized amplitude (mm)")
     ax.set_title(f"{len(td)} time-domain cases (spec table 6.9)")
