@@ -75,11 +75,14 @@ def locate(prob, p: hb.HBPath, f: dict) -> tuple[float, float, str]:
     on the sign of the tangent's frequency component between the neighbours
     (:func:`bisect_fold`).
     """
+    from vibreport.numerics import fold_continuation as fc
+
     i = f["index"]
-    lo, hi = sorted((p.w[i - 1], p.w[i + 1]))
-    lo, hi = min(lo, p.w[i]) - 1e-9 * p.w[i], max(hi, p.w[i]) + 1e-9 * p.w[i]
-    q, wf, ok = hb.locate_fold(prob, p.q[i], p.w[i])
     span = abs(p.w[i + 1] - p.w[i - 1]) + abs(p.w[i] - p.w[i - 1])
+    fp = fc.locate_fold(prob, p.q[i], float(p.w[i]))  # analytic bordered Jacobian (fast)
+    if fp.converged and abs(fp.w - p.w[i]) <= span:
+        return float(fp.w), fp.X_1, "extended system"
+    q, wf, ok = hb.locate_fold(prob, p.q[i], p.w[i])
     if ok and abs(wf - p.w[i]) <= span:
         return float(wf), float(np.hypot(q[0], q[1])), "extended system"
     w, X1 = bisect_fold(prob, p, i)

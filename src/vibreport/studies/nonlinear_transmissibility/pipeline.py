@@ -29,8 +29,11 @@ def execute(inp: Inputs, out) -> None:
     mh, mh_folds, solved = multi_harmonic.paths(inp)
     mh_td = multi_harmonic.at_points(solved, pd.concat([td["time_domain"], td["td_mh_check"]],
                                                        ignore_index=True))
+    # Hill on the largest harmonic count (the discrete monodromy labels the others); the
+    # 1/3-subharmonic search at 2.4 and 3 w_n0, the AFT convergence at 128, 256, 2048 samples
     stab = stability.stability_tables(inp, solved, hill_for=(max(inp.multi_harmonic.n_harmonics),),
-                                      refine_steps=6)
+                                      refine_steps=4, sub_factors=(0.8, 1.0),
+                                      aft_samples=(128, inp.multi_harmonic.aft_samples, 2048))
     base = ride.tables(inp)
     ms = stab["mh_stability"]
     if len(ms) == len(mh) and np.allclose(ms.w_rad_s.to_numpy(), mh.w_rad_s.to_numpy()):
