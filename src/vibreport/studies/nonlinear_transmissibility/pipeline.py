@@ -31,12 +31,13 @@ def execute(inp: Inputs, out) -> None:
                                                        ignore_index=True))
     # Hill on the largest harmonic count (the discrete monodromy labels the others); the
     # 1/3-subharmonic search at 2.4 and 3 w_n0, the AFT convergence at 128, 256, 2048 samples
-    stab = stability.stability_tables(inp, solved, hill_for=(max(inp.multi_harmonic.n_harmonics),),
-                                      refine_steps=4, sub_factors=(0.8, 1.0),
-                                      aft_samples=(128, inp.multi_harmonic.aft_samples, 2048))
-    base = ride.tables(inp)
+    stab = ride.guarded("stability of the multi-harmonic paths", lambda: stability.stability_tables(
+        inp, solved, hill_for=(max(inp.multi_harmonic.n_harmonics),), refine_steps=4,
+        sub_factors=(0.8, 1.0), aft_samples=(128, inp.multi_harmonic.aft_samples, 2048)),
+        ride.EMPTY_STAB, out)
+    base = ride.guarded("road input", lambda: ride.tables(inp), ride.EMPTY_BASE, out)
     ms = stab["mh_stability"]
-    if len(ms) == len(mh) and np.allclose(ms.w_rad_s.to_numpy(), mh.w_rad_s.to_numpy()):
+    if len(ms) and len(ms) == len(mh) and np.allclose(ms.w_rad_s.to_numpy(), mh.w_rad_s.to_numpy()):
         # the Floquet label replaces the det(dR/dq) sign (which sees folds only)
         mh = mh.assign(stable_det=mh.stable, stable=ms.stable.to_numpy(),
                        mu_max=ms.mu_max.to_numpy())
