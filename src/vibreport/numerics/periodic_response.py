@@ -126,7 +126,7 @@ def _advance(x, v, t0, t1, h, sx, sv, rtol, atol, atolv, Mi, k, m, c, n, eps, P,
 
 @njit(cache=True, parallel=True)
 def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, tol, max_periods,
-            samples, out):
+            samples, max_steps, out):
     n_lanes = len(lane_start) - 1
     for L in prange(n_lanes):
         kx = np.zeros(7)
@@ -155,6 +155,8 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
                 sv = w[i] * sx
                 if d < tol:
                     conv = 1.0
+                    break
+                if steps > max_steps:  # the per-run step budget (a stiff regularized damper)
                     break
             # sampled period
             dt = T / samples
@@ -206,12 +208,15 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
 
 
 def simulate_lanes(lanes: list[list[dict]], *, rtol: float = 1e-9, atol: float = 1e-15,
-                   tol: float = 1e-8, max_periods: int = 3000, samples: int = 4096) -> list[Runs]:
+                   tol: float = 1e-8, max_periods: int = 3000, samples: int = 4096,
+                   max_steps: int | None = None) -> list[Runs]:
     """Integrate every lane (a list of runs) to steady state; one :class:`Runs` per lane.
 
     Each run is a dict with ``M, k, m, c, n, P, w`` (SI), ``eps`` (damper regularization,
     m/s; 0 for none), ``X`` (amplitude scale, m) and, for the first run of a lane (optional
-    for later ones), the start state ``x0, v0``.
+    for later ones), the start state ``x0, v0``. ``max_steps``: the step budget of one run's
+    settling (default ``1000 max_periods``, four times the most any run of the source's
+    cases takes); a run that exhausts it or ``max_periods`` is not converged.
     """
     rows = [r for lane in lanes for r in lane]
     start = np.r_[0, np.cumsum([len(lane) for lane in lanes])].astype(np.int64)
@@ -222,7 +227,8 @@ def simulate_lanes(lanes: list[list[dict]], *, rtol: float = 1e-9, atol: float =
     out = np.zeros((len(rows), 12))
     _kernel(start, 1.0 / col("M"), col("k"), col("m"), col("c"), col("n"), col("eps", 0.0),
             col("P"), col("w"), col("x0", np.nan), col("v0", np.nan), col("X"), float(rtol),
-            float(atol), float(tol), int(max_periods), int(samples), out)
+            float(atol), float(tol), int(max_periods), int(samples),
+            int(1000 * max_periods if max_steps is None else max_steps), out)
     res = []
     for a, b in itertools.pairwise(start):
         o = out[a:b]
