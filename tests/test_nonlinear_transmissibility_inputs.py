@@ -170,3 +170,15 @@ def test_issue19_configs_build_with_every_check_passing(default_config, repo, tm
     assert checks.passed.all(), checks[~checks.passed].to_string()
     man = json.loads((tmp_path / S / "manifest.json").read_text())
     assert man["results"]["claims"]
+
+
+def test_a_run_stops_at_its_step_budget():
+    """A stiff regularized damper can need 1e5 steps per period: the run stops at its step
+    budget and reports no periodic steady state instead of running for minutes."""
+    run = {"M": 206.0, "k": 1e6, "m": 1.0, "c": 2870.54, "n": 1.0, "P": 2060.0, "w": 70.0,
+           "X": 1e-3, "x0": 0.0, "v0": 0.0, "eps": 0.0}
+    free = pr.simulate_lanes([[run]], max_periods=3000, samples=64)[0]
+    capped = pr.simulate_lanes([[run]], max_periods=3000, samples=64, max_steps=50)[0]
+    assert free.converged[0] and not capped.converged[0]
+    assert capped.periods[0] < free.periods[0]
+    assert list(steady_states(capped, 1e-9)) == [NOT_PERIODIC]

@@ -6,7 +6,8 @@ criterion at a prescribed amplitude and concludes that a stiffening spring with 
 sub-linear damper isolates better. This study regenerates its transmissibility
 figures with both linearization criteria, solves the prescribed-force response
 (all roots, stability, folds), validates against the time domain and a
-multi-harmonic balance, and draws a design conclusion for the 206 kg vehicle.
+multi-harmonic balance with Floquet (Hill) stability, and answers for road input in
+the ride band; every verdict is a computed claim.
 """
 
 from __future__ import annotations
@@ -21,10 +22,10 @@ STUDY = StudyInfo(
     source="001_c0ec95c2c784e3c3.txt",
     source_title=("M.E. thesis, Characteristic study of a non-linear vibration passive suspension "
                   "system, Anna University, 2018 (sections 3.5, 3.7, chapter 4)"),
-    summary=("Power-law suspension: the source's energy linearization errs by up to 24 % against "
-             "the time domain (harmonic balance within 3.6 %), its claims flip with the unstated "
-             "amplitude, and under a prescribed force its m = 3, n = 0.8 design isolates worse "
-             "than a linear suspension (TR 0.92 against 0.65 at 600 rad/s)."),
+    summary=("Power-law suspension: the source's energy linearization against harmonic balance "
+             "and the time domain, the prescribed-force response with its jumps, multi-harmonic "
+             "balance with Floquet stability, and the answer under road input in the ride band "
+             "(the computed verdicts are the summary claim)."),
 )
 
 
