@@ -102,12 +102,14 @@ def _step(x, v, t, h, Mi, k, m, c, n, eps, P, w, kx, kv):
 
 
 @njit(cache=True)
-def _advance(x, v, t0, t1, h, sx, sv, rtol, atol, atolv, Mi, k, m, c, n, eps, P, w, kx, kv):
-    """Adaptive integration from t0 to t1; returns x, v, last step, steps, max |x|."""
+def _advance(x, v, t0, t1, h, sx, sv, rtol, atol, atolv, Mi, k, m, c, n, eps, P, w, kx, kv,
+             cap=1 << 62):
+    """Adaptive integration from t0 to t1 (or ``cap`` accepted steps); returns x, v, last
+    step, steps, max |x|."""
     t = t0
     nsteps = 0
     xmax = abs(x)
-    while t1 - t > 1e-14 * t1:
+    while t1 - t > 1e-14 * t1 and nsteps < cap:
         hh = min(h, t1 - t)
         xn, vn, ex, ev = _step(x, v, t, hh, Mi, k, m, c, n, eps, P, w, kx, kv)
         err = max(abs(ex) / (atol + rtol * sx), abs(ev) / (atolv + rtol * sv))
@@ -145,10 +147,14 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
             d = math.inf
             for _ in range(max_periods):
                 xs, vs = x, v
+                left = max(max_steps - steps, 1)
                 x, v, h, ns, xmax = _advance(x, v, 0.0, T, h, sx, sv, rtol, atol, atol * w[i],
                                              Mi[i], k[i], m[i], c[i], n[i], eps[i], P[i], w[i],
-                                             kx, kv)
+                                             kx, kv, left)
                 steps += ns
+                if ns >= left:  # the step budget ran out inside this period: not settled
+                    steps = max_steps + 1
+                    break
                 periods += 1
                 d = abs(x - xs) / sx + abs(v - vs) / sv
                 sx = max(xmax, 1e-300)
@@ -158,7 +164,8 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
                     break
                 if steps > max_steps:  # the per-run step budget (a stiff regularized damper)
                     break
-            # sampled period
+            # sampled period (a run past its step budget: one step per sample, flagged)
+            cap = 1 << 62 if steps <= max_steps else 1
             dt = T / samples
             xmin, xmx, fpk = x, x, 0.0
             c1 = 0.0
@@ -174,7 +181,7 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
                 if j > 0:
                     x, v, h, ns, _ = _advance(x, v, (j - 1) * dt, tj, h, sx, sv, rtol, atol,
                                                atol * w[i], Mi[i], k[i], m[i], c[i], n[i],
-                                               eps[i], P[i], w[i], kx, kv)
+                                               eps[i], P[i], w[i], kx, kv, cap)
                     steps += ns
                 ft = _force(x, v, k[i], m[i], c[i], n[i], eps[i])
                 ph = w[i] * tj
@@ -191,7 +198,7 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
                 fpk = max(fpk, abs(ft))
             x, v, h, ns, _ = _advance(x, v, (samples - 1) * dt, T, h, sx, sv, rtol, atol,
                                        atol * w[i], Mi[i], k[i], m[i], c[i], n[i], eps[i], P[i],
-                                       w[i], kx, kv)
+                                       w[i], kx, kv, cap)
             steps += ns
             out[i, 0] = 0.5 * (xmx - xmin)
             out[i, 1] = 2.0 / samples * math.hypot(c1, s1)
@@ -204,7 +211,7 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
             out[i, 8] = conv
             out[i, 9] = steps
             out[i, 10] = 2.0 / samples * math.hypot(c2, s2)
-            out[i, 11] = d
+            out[i, 11] = d if d < 1.0 else 1.0  # 1: not one whole period settled
 
 
 def simulate_lanes(lanes: list[list[dict]], *, rtol: float = 1e-9, atol: float = 1e-15,
