@@ -338,8 +338,9 @@ def make_all(out, inp, ctx) -> None:
     source_claims(out, inp, ctx)
     framing(out, inp, ctx)
     amplitude(out, inp, ctx)
-    from .ride import ride_claims, stability_claims
+    from .ride import cusp_claims, ride_claims, stability_claims
 
+    cusp_claims(out, ctx)
     ride_claims(out, inp, ctx)
     stability_claims(out, inp, ctx)
     summary(out, inp, ctx)

@@ -36,6 +36,8 @@ def execute(inp: Inputs, out) -> None:
         sub_factors=(0.8, 1.0), aft_samples=(128, inp.multi_harmonic.aft_samples, 2048)),
         ride.EMPTY_STAB, out)
     base = ride.guarded("road input", lambda: ride.tables(inp), ride.EMPTY_BASE, out)
+    cusp = ride.guarded("fold continuation to the cusp", lambda: {"mh_cusp": ride.cusp_table(
+        inp, solved)}, {"mh_cusp": pd.DataFrame()}, out)["mh_cusp"]
     ms = stab["mh_stability"]
     if len(ms) and len(ms) == len(mh) and np.allclose(ms.w_rad_s.to_numpy(), mh.w_rad_s.to_numpy()):
         # the Floquet label replaces the det(dR/dq) sign (which sees folds only)
@@ -97,11 +99,15 @@ def execute(inp: Inputs, out) -> None:
 
     for name, df in stab.items():
         out.table(name, df, caption=ride.STAB_CAPTIONS.get(name, name), show=SHOW_STAB.get(name, False))
+    out.table("mh_cusp", cusp, caption=(
+        "Fold continuation in the force amplitude down to the cusp (where the two folds meet "
+        "and the jumps vanish), and the damper coefficient above which the case's force gives "
+        "no jump (exact power-law scaling P_cusp ~ c^(-b), b = 2m/(n(1+m) - 2m))."), show=10)
     for name, df in base.items():
         out.table(name, df, caption=ride.CAPTIONS.get(name, name), show=name == "ride_ranking" and 20)
 
     # ---- source comparison, checks, figures
-    ctx = {"inp": inp, "stab": stab, "base": base, "tr_sum": tr_sum, "td": td, "folds": folds, "mh": mh, "mh_td": mh_td,
+    ctx = {"inp": inp, "stab": stab, "base": base, "cusp": cusp, "tr_sum": tr_sum, "td": td, "folds": folds, "mh": mh, "mh_td": mh_td,
            "mh_folds": mh_folds, "design": design, "trust": trust, "fr": fr, "plan": plan,
            "decision": dec}
     ctx["headlines"] = headlines(ctx, inp.time_domain.prescribed_X_overlay.X)

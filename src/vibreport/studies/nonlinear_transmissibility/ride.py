@@ -199,3 +199,52 @@ def stability_claims(out, inp: Inputs, ctx) -> None:
                                f"multi-harmonic amplitudes are within {worst:.2%} of the largest "
                                "sample count."), verdict=f"within {worst:.2%}", value=worst,
                   evidence=["table:aft_convergence"])
+
+
+def cusp_table(inp: Inputs, solved: dict) -> pd.DataFrame:
+    """The fold curve in the force amplitude down to the cusp, for every continued case with
+    folds (4 harmonics at most: the cusp lies at small amplitude), and the jump-free damper
+    coefficient at the case's force from the exact power-law scaling."""
+    from vibreport.numerics import fold_continuation as fc
+
+    from .transmissibility import system
+
+    rows = []
+    for (m, n, damper, P, H), (prob, p) in solved.items():
+        hs = sorted(h for (m2, n2, d2, P2, h) in solved if (m2, n2, d2, P2) == (m, n, damper, P))
+        use = max([h for h in hs if h <= 4] or hs[:1])
+        if H != use or m == 1.0:
+            continue
+        folds = fc.path_folds(prob, p)
+        folds = folds[folds.converged] if len(folds) else folds
+        if not len(folds):
+            continue
+        f = folds.sort_values("w_rad_s").iloc[-1]  # the upper (primary) fold
+        fp = fc.locate_fold(prob, p.q[int(f["index"])], float(p.w[int(f["index"])]))
+        curve, cusp = fc.fold_curve(prob, fp, P_min=1e-4 * P)
+        if cusp is None:
+            continue
+        s = system(inp, m, n, damper)
+        b = fc.cusp_exponent(m, n)
+        c_free = s.c_n * (P / cusp["P_N"]) ** (-1.0 / b) if math.isfinite(b) else math.nan
+        rows.append({"m": m, "n": n, "damper": damper, "P_N": P, "n_harmonics": H,
+                     "P_cusp_N": cusp["P_N"], "w_cusp_rad_s": cusp["w_rad_s"],
+                     "f_cusp_Hz": cusp["f_Hz"], "c_n": s.c_n, "c_jump_free": c_free,
+                     "curve_points": len(curve)})
+    return pd.DataFrame(rows, columns=["m", "n", "damper", "P_N", "n_harmonics", "P_cusp_N",
+                                       "w_cusp_rad_s", "f_cusp_Hz", "c_n", "c_jump_free",
+                                       "curve_points"])
+
+
+def cusp_claims(out, ctx) -> None:
+    cu = ctx.get("cusp")
+    if cu is None or not len(cu):
+        return
+    parts = [f"$m = {r.m:g}$, $n = {r.n:g}$ ({r.damper} damper): the jumps vanish below "
+             f"$P$ = {r.P_cusp_N:.4g} N (cusp at {r.w_cusp_rad_s:.4g} rad/s, {r.f_cusp_Hz:.3g} Hz, "
+             f"{int(r.n_harmonics)} harmonics); at {r.P_N:g} N a damper coefficient above "
+             f"{r.c_jump_free:.4g} (now {r.c_n:.4g}) gives a jump-free suspension"
+             for r in cu.itertuples()]
+    claim(out, "cusp", "Fold continuation in the force amplitude: " + "; ".join(parts) + ".",
+          verdict="jump-free above c = " + f"{cu.c_jump_free.iloc[0]:.3g}",
+          value=float(cu.c_jump_free.iloc[0]), evidence=["table:mh_cusp"])
