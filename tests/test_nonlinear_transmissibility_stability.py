@@ -65,7 +65,8 @@ def test_det_sign_misses_superharmonic_instability(stab):
         assert not r.stable and r.mu_max > 1.2
         assert r.stable_det
     # Hill and the discrete monodromy agree at the probe points (second order in 1/steps)
-    chk = m1.dropna(subset=["mu_max_discrete"])
+    chk = st.stability_check(df)
+    chk = chk[chk.m == 3.0]
     assert len(chk) >= 3
     assert np.all(np.abs(chk.mu_max_hill / chk.mu_max_discrete - 1) < 0.05)
     assert np.array_equal(chk.mu_max_hill < 1, chk.mu_max_discrete < 1)
@@ -73,6 +74,7 @@ def test_det_sign_misses_superharmonic_instability(stab):
 
 def test_spiky_damper_uses_discrete_monodromy(stab):
     df, _ = stab
+    assert np.all(np.isfinite(df.select_dtypes("number").to_numpy()))
     m2 = df[df.n == 0.2]
     assert (m2.method == "discrete monodromy").all()
     assert m2.stable.all()

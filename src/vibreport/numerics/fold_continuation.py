@@ -101,14 +101,19 @@ def locate_fold(prob: hb.HBProblem, q0, w0: float, *, tol: float = 1e-9,
     n = len(q)
     it = 0
     for it in range(1, maxit + 1):  # noqa: B007
-        R, J, Jw, g, gq, gw = _g_and_grad(cache, q, w, b, c, qs)
-        A = np.zeros((n + 1, n + 1))
-        A[:n, :n], A[:n, n] = J / prob.P, Jw / prob.P
-        A[n, :n], A[n, n] = gq, gw
-        F = np.r_[R / prob.P, g]
-        # scale the unknowns (q by qs, w by w) for a well-conditioned solve
-        S = np.r_[np.full(n, qs), w]
-        dz = np.linalg.solve(A * S[None, :], -F) * S
+        try:
+            R, J, Jw, g, gq, gw = _g_and_grad(cache, q, w, b, c, qs)
+            A = np.zeros((n + 1, n + 1))
+            A[:n, :n], A[:n, n] = J / prob.P, Jw / prob.P
+            A[n, :n], A[n, n] = gq, gw
+            F = np.r_[R / prob.P, g]
+            # scale the unknowns (q by qs, w by w) for a well-conditioned solve
+            S = np.r_[np.full(n, qs), w]
+            dz = np.linalg.solve(A * S[None, :], -F) * S
+        except np.linalg.LinAlgError:
+            break
+        if not np.all(np.isfinite(dz)):
+            break
         q, w = q + dz[:n], w + dz[n]
         if np.linalg.norm(dz[:n]) <= tol * qs and abs(dz[n]) <= tol * w:
             R, _, _ = cache.residual(q, w)
@@ -208,13 +213,19 @@ def fold_curve(prob: hb.HBProblem, fold: FoldPoint, *, P_min: float, ds: float =
     steps = 0
     while steps < max_steps:
         steps += 1
-        y_new, A, ok, its = correct(y + ds * t, t)
+        try:
+            y_new, A, ok, its = correct(y + ds * t, t)
+        except np.linalg.LinAlgError:
+            ok = False
         if not ok:
             ds *= 0.5
             if ds < ds_min:
                 break
             continue
-        t_new = tangent(A, t)
+        try:
+            t_new = tangent(A, t)
+        except np.linalg.LinAlgError:
+            break
         if t_new @ t < 0:
             t_new = -t_new
         if cusp is None and t[-1] < 0 <= t_new[-1]:
@@ -242,10 +253,13 @@ def _bisect_cusp(correct, tangent, y0, t0, ds, tol):
     best = None
     for _ in range(60):
         s = 0.5 * (lo + hi)
-        y, A, ok, _ = correct(y0 + s * t0, t0)
-        if not ok:
+        try:
+            y, A, ok, _ = correct(y0 + s * t0, t0)
+            if not ok:
+                return best
+            t = tangent(A, t0)
+        except np.linalg.LinAlgError:
             return best
-        t = tangent(A, t0)
         if t @ t0 < 0:
             t = -t
         best = y

@@ -376,7 +376,10 @@ def shoot_orbit(M, P, w, force: Callable, y0, *, rtol=1e-11, atol=1e-16, tol=1e-
                                   rtol=rtol, atol=np.r_[atol, atol * w, np.full(4, 1e-13)])
         yT, Phi = sol.y[:2, -1], sol.y[2:, -1].reshape(2, 2)
         r = yT - y
-        dy = np.linalg.solve(Phi - np.eye(2), -r)
+        try:
+            dy = np.linalg.solve(Phi - np.eye(2), -r)
+        except np.linalg.LinAlgError:  # a multiplier exactly 1 (a fold): no Newton step
+            return y, Phi, False
         y = y + dy
         if np.all(np.abs(dy) <= tol * scale):
             return y, Phi, True
@@ -475,7 +478,7 @@ def classify_attractor(M, k, m, c, n, P, w, x0, v0, *, eps=0.0, X_scale, perturb
     lin = (d0 > 1e3 * rtol) & (d0 < 1e-2)
     ok = lin[1:-1] & lin[2:]
     ratios = (d0[2:] / np.maximum(d0[1:-1], 1e-300))[ok[: len(d0) - 2]][:20]
-    growth = float(np.median(ratios)) if len(ratios) else math.nan
+    growth = float(np.median(ratios)) if len(ratios) else 0.0  # 0: no measurable departure
     if per:
         xs = S[-per * sub - 1:-1, 0]
         mean = float(np.mean(xs))

@@ -263,21 +263,36 @@ def linear_road_aw(M: float, k: float, c: float, *, road_class: str, v: float, f
 
 
 def compare_designs(systems: dict, *, Y: float, w_lo: float, w_hi: float, road: dict,
-                    g: float | None = None, H: int = 8, N: int = 256,
-                    reg_rel: float = 1e-4) -> tuple[pd.DataFrame, pd.DataFrame]:
+                    g: float | None = None, H: int = 8, N: int = 256, reg_rel: float = 1e-4,
+                    stop_key: str = "nonlinear_transmissibility.base_excitation"
+                    ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Harmonic transmissibility and ride (``a_w``) of each named design ``{label: system}``.
 
     ``road``: keyword arguments of :func:`road_response` (``road_class, v, f_lo, f_hi,
     duration, fs, seed``). Returns ``(harmonic rows, ride rows)``; the ride table has one row per
     design with ``rank`` (1 = lowest ``a_w``), the peak ``T_disp_1`` over the harmonic path and
-    the frequency where it occurs (rad/s and Hz).
+    the frequency where it occurs (rad/s and Hz). A design whose harmonic balance has no
+    start or whose road run diverges stops the study with :class:`StudyStop` at
+    ``stop_key.Y`` / ``stop_key.duration``.
     """
+    from vibreport.config import StudyStop
+
     harm, ride = [], []
     for label, s in systems.items():
-        h = harmonic_transmissibility(s, Y, w_lo, w_hi, H=H, N=N, g=g, reg_rel=reg_rel,
-                                      label=label)
+        try:
+            h = harmonic_transmissibility(s, Y, w_lo, w_hi, H=H, N=N, g=g, reg_rel=reg_rel,
+                                          label=label)
+        except (RuntimeError, np.linalg.LinAlgError) as e:
+            raise StudyStop(f"{stop_key}.Y", Y, f"no harmonic-balance solution for the design "
+                            f"{label!r} at {w_lo:.4g} rad/s ({e}); change the road amplitude or "
+                            "the frequency range") from None
         harm.append(h)
-        r = road_response(s, g=g, reg_rel=reg_rel, **road)
+        try:
+            r = road_response(s, g=g, reg_rel=reg_rel, **road)
+        except FloatingPointError:
+            raise StudyStop(f"{stop_key}.duration", road["duration"],
+                            f"the road run of {label!r} diverged; shorten the record or lower "
+                            "the band's upper frequency") from None
         i = int(h.T_disp_1.idxmax())
         ride.append({"design": label, "m": s.m, "n": s.n, "c_n": s.c_n, "gravity": bool(g),
                      **r, "T_disp_1_peak": float(h.T_disp_1[i]),
@@ -314,7 +329,9 @@ def design_systems(inp, candidates=((1.0, 1.0, 1.0), (3.0, 0.8, 1.0)), *, damper
 def base_tables(inp, *, Y: float, road_class: str, v: float, f_band=(0.5, 80.0),
                 duration: float, seed: int, g: float | None = None,
                 candidates=((1.0, 1.0, 1.0), (3.0, 0.8, 1.0)), w_factors=(0.1, 10.0),
-                H: int = 6, fs_factor: float = 16.0) -> dict[str, pd.DataFrame]:
+                H: int = 6, fs_factor: float = 16.0,
+                stop_key: str = "nonlinear_transmissibility.base_excitation"
+                ) -> dict[str, pd.DataFrame]:
     """The base-excitation tables for the page: ``base_transmissibility`` (harmonic road of
     amplitude ``Y`` over ``w_factors`` times the linear natural frequency), ``base_ride`` (ISO
     2631 ``a_w`` on the ISO 8608 realisation, ranked; ``fs = fs_factor f_band[1]``),
@@ -325,7 +342,8 @@ def base_tables(inp, *, Y: float, road_class: str, v: float, f_band=(0.5, 80.0),
     road = {"road_class": road_class, "v": v, "f_lo": f_band[0], "f_hi": f_band[1],
             "duration": duration, "fs": fs_factor * f_band[1], "seed": seed}
     harm, ride = compare_designs(systems, Y=Y, w_lo=w_factors[0] * inp.w_n0,
-                                 w_hi=w_factors[1] * inp.w_n0, road=road, g=g, H=H)
+                                 w_hi=w_factors[1] * inp.w_n0, road=road, g=g, H=H,
+                                 stop_key=stop_key)
     static = pd.DataFrame([{"design": k, **static_point(s, g)} for k, s in systems.items()]) \
         if g else pd.DataFrame(columns=["design", "x_s_m", "k_t_N_m", "w_t_rad_s", "f_t_Hz"])
     out = {"base_transmissibility": harm, "base_ride": ride, "base_static": static}

@@ -24,7 +24,7 @@ from vibreport.numerics import harmonic_balance as hb
 from vibreport.numerics import hb_full, hill
 
 __all__ = ["aft_convergence", "asymmetric_branch", "attractors", "backbone_amplitude", "bifurcations",
-           "path_stability", "stability_tables", "subharmonic_search"]
+           "path_stability", "stability_check", "stability_tables", "subharmonic_search"]
 
 
 def _discrete(prob, q, w, steps):
@@ -50,12 +50,14 @@ def path_stability(solved: dict, *, gap_tol: float = 1e-6, factor: float = 2.0,
     damper power well below one) uses the discrete monodromy. The discrete monodromy is also
     evaluated at the probe points of Hill paths (column ``mu_max_discrete``, else NaN): the
     cross-check.
-    Returns the table (``n_harmonics, m, n, damper, P_N, w_rad_s, f_Hz, X_1_m, mu_max,
-    mu_max_hill, mu_max_discrete, mu_err, partner_gap, method, stable, stable_det`` (the
-    continuation's det-sign label)) and the Floquet objects by key (for :func:`bifurcations`).
+    Returns the table (``n_harmonics, m, n, damper, P_N, w_rad_s, f_Hz, X_1_m, mu_max, mu_err``
+    (discrete: the step-halving estimate; Hill: ``partner_gap x mu``), ``method, stable,
+    stable_det`` (the continuation's det-sign label), ``mu_crit_re/im_discrete`` (0 on Hill
+    points)), every value finite, with the probe cross-check in :func:`stability_check` (Hill
+    against discrete), and the Floquet objects by key (for :func:`bifurcations`).
     Cost: Hill ``points x (2(2K+1))^3`` with ``K`` from the orbit; discrete ``1.5 points x steps``.
     """
-    rows, fls = [], {}
+    rows, fls, checks = [], {}, []
     for key, (prob, p) in solved.items():
         m, n, damper, P, H = key
         npt = len(p.w)
@@ -79,16 +81,32 @@ def path_stability(solved: dict, *, gap_tol: float = 1e-6, factor: float = 2.0,
         if len(check):
             d, e, cr = _discrete(prob, p.q[check], p.w[check], discrete_steps)
             mu_d[check], err[check], crit[check] = d, e, cr
-        err[use_h] = np.nan  # Hill: resolved (partner_gap); no step error
         mu = np.where(use_h, mu_h, mu_d)
+        # error column: Richardson estimate (discrete) or the Hill truncation indicator
+        err = np.where(use_h, np.where(np.isfinite(gap), gap, 0.0) * mu, err)
+        for i in probe:
+            if use_h[i] and np.isfinite(mu_d[i]):
+                checks.append({"n_harmonics": H, "m": m, "n": n, "damper": damper, "P_N": P,
+                               "w_rad_s": float(p.w[i]), "mu_max_hill": float(mu_h[i]),
+                               "mu_max_discrete": float(mu_d[i]),
+                               "rel_diff": float(mu_h[i] / mu_d[i] - 1)})
+        crit = np.where(use_h, 0.0, np.nan_to_num(crit, nan=0.0))
         rows.append(pd.DataFrame({
             "n_harmonics": H, "m": m, "n": n, "damper": damper, "P_N": P, "w_rad_s": p.w,
-            "f_Hz": p.w / (2 * math.pi), "X_1_m": p.amplitude(1), "mu_max": mu,
-            "mu_max_hill": mu_h, "mu_max_discrete": mu_d, "mu_err": err, "partner_gap": gap,
+            "f_Hz": p.w / (2 * math.pi), "X_1_m": p.amplitude(1), "mu_max": mu, "mu_err": err,
             "method": np.where(use_h, "Hill", "discrete monodromy"), "stable": mu < 1.0,
             "stable_det": p.stable, "mu_crit_re_discrete": crit.real,
             "mu_crit_im_discrete": crit.imag}))
-    return pd.concat(rows, ignore_index=True), fls
+    df = pd.concat(rows, ignore_index=True)
+    df.attrs["check"] = checks  # plain rows (pandas copies attrs with every selection)
+    return df, fls
+
+
+def stability_check(stab: pd.DataFrame) -> pd.DataFrame:
+    """The probe cross-check of :func:`path_stability` (Hill against the discrete monodromy)."""
+    return pd.DataFrame(stab.attrs.get("check", []),
+                        columns=["n_harmonics", "m", "n", "damper", "P_N", "w_rad_s",
+                                 "mu_max_hill", "mu_max_discrete", "rel_diff"])
 
 
 def _refine_crossing(prob, p, i, steps, factor):
@@ -336,9 +354,10 @@ def subharmonic_search(sys_, P: float, omegas, *, H: int, N: int, amplitudes,
     """Search for a 1/3 subharmonic: at each forcing frequency ``w`` in ``omegas``, Newton on the
     full-harmonic balance with fundamental ``w/3`` (forcing at harmonic 3), started from a
     subharmonic of each amplitude in ``amplitudes`` (m) on top of the forced response. A solution
-    is subharmonic if its ``w/3`` component exceeds 1e-6 of the forced one; its stability by
-    Hill (full basis, fundamental ``w/3``). Columns ``w_rad_s, f_Hz, start_amplitude_m, found,
-    X_sub_m, X_forced_m, mu_max, stable``. Cost: ``len(omegas) x len(amplitudes)`` Newton solves.
+    is subharmonic (``found``) if its ``w/3`` component exceeds 1e-6 of the forced one; the
+    stability of every converged solution by Hill (full basis, fundamental ``w/3``, multiplier
+    per ``3T``). Starts without a converged solution give no row. Columns ``w_rad_s, f_Hz,
+    start_amplitude_m, found, X_sub_m, X_forced_m, mu_max, stable``. Cost: ``len(omegas) x len(amplitudes)`` Newton solves.
     """
     prob = _full_problem(sys_, P, H, N, eps_v, base=3)
     rows = []
@@ -348,20 +367,23 @@ def subharmonic_search(sys_, P: float, omegas, *, H: int, N: int, amplitudes,
             q0 = np.zeros(2 * H + 1)
             q0[2] = A
             q0[6] = -P / max(sys_.M * w * w, 1e-300)
-            q, ok = hb_full.newton_full(prob, q0, Om)
-            Xs = float(np.hypot(q[1], q[2])) if ok else math.nan
-            Xf = float(np.hypot(q[5], q[6])) if ok else math.nan
-            found = bool(ok and Xs > 1e-6 * max(Xf, 1e-300))
-            mu, st = math.nan, False
-            if found:
-                fl = hill.floquet_from_coefficients(sys_.M, prob.force, hb_full.interleaved(q),
-                                                    np.arange(H + 1), [Om], N=N, symmetric=False,
-                                                    factor=factor)
-                mu, st = float(fl.max_abs_multiplier[0]), bool(fl.stable[0])
+            try:
+                q, ok = hb_full.newton_full(prob, q0, Om)
+            except np.linalg.LinAlgError:
+                ok = False
+            if not ok or not np.all(np.isfinite(q)):
+                continue  # no solution from this start
+            Xs = float(np.hypot(q[1], q[2]))
+            Xf = float(np.hypot(q[5], q[6]))
+            found = bool(Xs > 1e-6 * max(Xf, 1e-300))
+            fl = hill.floquet_from_coefficients(sys_.M, prob.force, hb_full.interleaved(q),
+                                                np.arange(H + 1), [Om], N=N, symmetric=False,
+                                                factor=factor)
             rows.append({"w_rad_s": float(w), "f_Hz": w / (2 * math.pi), "start_amplitude_m": A,
-                         "found": found, "X_sub_m": Xs, "X_forced_m": Xf, "mu_max": mu,
-                         "stable": st})
-    return pd.DataFrame(rows)
+                         "found": found, "X_sub_m": Xs, "X_forced_m": Xf,
+                         "mu_max": float(fl.max_abs_multiplier[0]), "stable": bool(fl.stable[0])})
+    return pd.DataFrame(rows, columns=["w_rad_s", "f_Hz", "start_amplitude_m", "found", "X_sub_m",
+                                       "X_forced_m", "mu_max", "stable"])
 
 
 def aft_convergence(prob: hb.HBProblem, path: hb.HBPath, samples, *, points: int = 5) -> pd.DataFrame:
@@ -394,7 +416,8 @@ def stability_tables(inp, solved: dict, *, hill_for=None, refine_steps: int = 10
                      aft_samples=(128, 256, 512, 2048), branch: bool = True) -> dict:
     """Every stability table for the page from the config and :func:`.multi_harmonic.paths`.
 
-    ``mh_stability`` (every path point), ``mh_bifurcations``, ``mh_attractors`` (at
+    ``mh_stability`` (every path point), ``mh_stability_check`` (Hill against the discrete
+    monodromy at probe points), ``mh_bifurcations``, ``mh_attractors`` (at
     ``multi_harmonic.td_check_omega``), ``mh_asymmetric_branch`` (through the first period-1
     asymmetric attractor; empty if none), ``mh_subharmonic`` (forcing ``sub_factors`` times
     ``3 w_n0``, starts from the backbone amplitude at ``w/3`` times 0.5, 1, 2; cubic-type springs
@@ -408,7 +431,8 @@ def stability_tables(inp, solved: dict, *, hill_for=None, refine_steps: int = 10
                for c in inp.multi_harmonic.cases}
     att = attractors(solved, systems, inp.multi_harmonic.td_check_omega,
                      eps_rel=inp.time_domain.regularization_rel)
-    out = {"mh_stability": stab, "mh_bifurcations": bif, "mh_attractors": att}
+    out = {"mh_stability": stab, "mh_stability_check": stability_check(stab),
+           "mh_bifurcations": bif, "mh_attractors": att}
     br = pd.DataFrame()
     if branch and len(att):
         asym = att[att.attractor == "period-1 asymmetric"]
@@ -418,9 +442,12 @@ def stability_tables(inp, solved: dict, *, hill_for=None, refine_steps: int = 10
             case = next(c for c in inp.multi_harmonic.cases
                         if (c.m, c.n, str(c.damper), c.P) == (r.m, r.n, r.damper, r.P_N))
             eps_v = inp.time_domain.regularization_rel * r.X_1_hb_m * r.w_rad_s if s.n < 1 else 0.0
-            br = asymmetric_branch(s, r.P_N, r.w_rad_s, r.x_end, r.v_end, H=int(r.n_harmonics),
-                                   N=inp.multi_harmonic.aft_samples, w_range=case.omega,
-                                   eps_v=eps_v)
+            try:
+                br = asymmetric_branch(s, r.P_N, r.w_rad_s, r.x_end, r.v_end,
+                                       H=int(r.n_harmonics), N=inp.multi_harmonic.aft_samples,
+                                       w_range=case.omega, eps_v=eps_v)
+            except (np.linalg.LinAlgError, RuntimeError):
+                br = pd.DataFrame()  # no branch from this orbit: the table stays empty
             if len(br):
                 br.insert(0, "m", r.m)
                 br.insert(1, "n", r.n)
