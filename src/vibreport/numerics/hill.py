@@ -239,19 +239,28 @@ def floquet_from_coefficients(M, force, q, orders, w, *, N: int = 256, K=None,
 
 
 def _expm2(A, h):
-    """``expm(A h)`` for a stack of 2x2 real matrices (closed form)."""
+    """``expm(A h)`` for a stack of 2x2 real matrices (closed form, overflow-free).
+
+    With ``A = t I + B``, ``B^2 = s^2 I``: ``expm(A h) = c0 I + c1 B``, ``c0 = (e^((t+s)h) +
+    e^((t-s)h))/2``, ``c1 = (e^((t+s)h) - e^((t-s)h))/(2 s)``; the exponents are the eigenvalues
+    of ``A h`` (real parts <= 0 for the variational matrix of positive f_x, f_v), so nothing
+    overflows however stiff the damper.
+    """
     t = 0.5 * (A[..., 0, 0] + A[..., 1, 1])
     B = A.copy()
     B[..., 0, 0] -= t
     B[..., 1, 1] -= t
     s2 = (B[..., 0, 0] ** 2 + B[..., 0, 1] * B[..., 1, 0]).astype(complex)  # B^2 = s2 I
-    s = np.sqrt(s2) * h
-    small = np.abs(s) < 1e-8
-    sh = np.where(small, 1.0 + s * s / 6, np.sinh(np.where(small, 1.0, s)) / np.where(small, 1.0, s))
-    ch = np.cosh(s)
-    e = np.exp(t * h)
-    out = (ch[..., None, None] * np.eye(2) + (sh * h)[..., None, None] * B).real
-    return e[..., None, None] * out
+    s = np.sqrt(s2)
+    h = np.asarray(h, float)
+    ep, em = np.exp((t + s) * h), np.exp((t - s) * h)
+    sh = s * h
+    small = np.abs(sh) < 1e-6
+    c0 = 0.5 * (ep + em)
+    c1 = np.where(small, np.exp(t * h) * h * (1 + sh * sh / 6),
+                  (ep - em) / (2 * np.where(small, 1.0, s)))
+    out = c0.real[..., None, None] * np.eye(2) + c1.real[..., None, None] * B
+    return out
 
 
 def floquet_discrete(M, force, q, orders, w, *, steps: int = 1024) -> np.ndarray:
