@@ -174,3 +174,18 @@ def test_attractor_of_stable_orbit_is_period1_symmetric(duffing):
                                 X_scale=float(np.hypot(*p.q[0, :2])))
     assert a.kind == "period-1 symmetric"
     assert a.growth < 1
+
+
+def test_expm2_matches_scipy_and_stays_finite_for_stiff_dampers():
+    """The closed-form 2x2 exponential of the discrete monodromy equals scipy's expm, also for a
+    damper rate far beyond 1/h (it gave inf * 0 = NaN before: a random-input probe with
+    n = 0.2 found it)."""
+    from scipy.linalg import expm
+
+    mats = [np.array([[0.0, 1.0], [-a, -b]]) for a, b in
+            ((4e4, 10.0), (1e4, 1e7), (0.0, 3e5), (2.5e5, 1e3), (1.0, 2.0))]
+    for h in (1e-4, 1e-2):
+        got = hill._expm2(np.array(mats), h)
+        for A, g in zip(mats, got, strict=True):
+            assert np.all(np.isfinite(g))
+            assert g == pytest.approx(expm(A * h), rel=1e-9, abs=1e-12)

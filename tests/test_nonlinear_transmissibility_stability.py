@@ -173,3 +173,24 @@ def test_discrete_naming_matches_hill(solved, stab):
     got = st.bifurcations(sol, f2, d2)
     assert list(got.kind) == list(ref.kind)
     assert got.w_rad_s.to_numpy() == pytest.approx(ref.w_rad_s.to_numpy(), rel=2e-2)
+
+
+@pytest.mark.slow
+def test_period_doubling_on_asymmetric_branch(inp, solved):
+    """Branch switching at the 38.2-66.0 rad/s symmetry breaking: the asymmetric branch through
+    the 50 rad/s period-1 asymmetric attractor loses stability by period doubling (a multiplier
+    through -1) between about 39.3 and 48.2 rad/s, the band where the time domain shows the
+    period-4 orbit at 45 rad/s."""
+    sol, systems = solved
+    key = next(k for k in sol if k[0] == 3.0)
+    prob, p = sol[key]
+    s = systems[key[:3]]
+    one = st._branch_from_probe(inp, prob, p, s, key[3], key[4], 50.0, (15.0, 70.0), [])
+    assert one is not None and one.closed.iloc[0]
+    pd_ = [b for b in one.attrs["bifurcations"] if b["kind"] == "period doubling"]
+    assert len(pd_) >= 2
+    for b in pd_:
+        assert b["multiplier_re"] < -0.9 and abs(b["multiplier_im"]) < 1e-3
+    ws = sorted(b["w_rad_s"] for b in pd_)
+    assert ws[0] == pytest.approx(39.3, abs=0.2) and ws[-1] == pytest.approx(48.2, abs=0.2)
+    assert ws[0] < 45.0 < ws[-1]

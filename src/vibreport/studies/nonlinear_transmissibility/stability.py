@@ -306,8 +306,10 @@ def asymmetric_branch(sys_, P: float, w_start: float, x0: float, v0: float, *, H
     its mean and ``H`` harmonics start a full-harmonic Newton, and the branch is continued
     down to ``w_range[0]`` and up to ``w_range[1]`` (where it ends on the symmetric branch at
     the symmetry-breaking points, its mean offset going to zero, or turns; a branch that closes
-    on itself stops there, ``closed``). Hill's method in the full basis gives its stability.
-    Columns ``w_rad_s, f_Hz, X_1_m, mean_m, X_2_m, mu_max, stable, direction, closed``.
+    on itself stops there, ``closed``). Hill's method in the full basis gives its stability and
+    its bifurcations (``out.attrs["bifurcations"]``: period doubling where a multiplier leaves
+    through -1, folds). Columns ``w_rad_s, f_Hz, X_1_m, mean_m, X_2_m, mu_max, stable,
+    direction, closed``.
     """
     sub = 4 * N
     S = hill._periods(x0, v0, 1, sub, 1.0 / sys_.M, sys_.k_m, sys_.m, sys_.c_n, sys_.n, eps_v, P,
@@ -318,7 +320,7 @@ def asymmetric_branch(sys_, P: float, w_start: float, x0: float, v0: float, *, H
     if not ok:
         return pd.DataFrame(columns=["w_rad_s", "f_Hz", "X_1_m", "mean_m", "X_2_m", "mu_max",
                                      "stable", "direction", "closed"])
-    parts = []
+    parts, bifs = [], []
     for direction, w_end in (("down", w_range[0]), ("up", w_range[1])):
         if parts and bool(parts[-1].closed.iloc[0]):
             break  # a closed branch: one direction went round it
@@ -330,12 +332,23 @@ def asymmetric_branch(sys_, P: float, w_start: float, x0: float, v0: float, *, H
         qi = hb_full.interleaved(p.q)
         fl = hill.floquet_from_coefficients(sys_.M, prob.force, qi, np.arange(H + 1), p.w, N=N,
                                             symmetric=False, factor=factor)
+        for b in hill.classify_path(fl, p.w):
+            i = b["index"]
+            bifs.append({"kind": b["kind"], "w_rad_s": b["w"], "f_Hz": b["w"] / (2 * math.pi),
+                         "X_1_m": float(p.amplitude(1)[i]), "mean_m": float(p.mean[i]),
+                         "multiplier_re": float(np.real(b["multiplier"])),
+                         "multiplier_im": float(np.imag(b["multiplier"])),
+                         "to_unstable": b["to_unstable"], "direction": direction})
         parts.append(pd.DataFrame({"w_rad_s": p.w, "f_Hz": p.w / (2 * math.pi),
                                    "X_1_m": p.amplitude(1), "mean_m": p.mean,
                                    "X_2_m": p.amplitude(2), "mu_max": fl.max_abs_multiplier,
                                    "stable": fl.stable, "direction": direction,
                                    "closed": p.closed}))
-    return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
+    out = pd.concat(parts, ignore_index=True) if parts else pd.DataFrame(
+        columns=["w_rad_s", "f_Hz", "X_1_m", "mean_m", "X_2_m", "mu_max", "stable", "direction",
+                 "closed"])
+    out.attrs["bifurcations"] = bifs  # plain rows: period doubling etc. on the branch
+    return out
 
 
 def backbone_amplitude(sys_, w_free: float) -> float:
@@ -411,15 +424,59 @@ def aft_convergence(prob: hb.HBProblem, path: hb.HBPath, samples, *, points: int
     return df
 
 
+def _on_branches(branches, w, X1, mean, rel=1e-4):
+    """Whether ``(w, X_1, mean)`` lies on one of the computed branches (same state there)."""
+    for b in branches:
+        if not len(b) or not b.w_rad_s.min() <= w <= b.w_rad_s.max():
+            continue
+        d = np.abs(b.w_rad_s.to_numpy() - w) / w + np.abs(b.X_1_m.to_numpy() / X1 - 1) \
+            + np.abs(b.mean_m.to_numpy() - mean) / X1
+        if np.min(d) < 50 * rel:
+            return True
+    return False
+
+
+def _branch_from_probe(inp, prob, p, s, P, h, w_probe, w_range, known):
+    """The asymmetric branch through the period-1 asymmetric attractor at ``w_probe`` (time
+    domain from the perturbed symmetric solution), None if the attractor is of another kind,
+    the branch is already among ``known``, or nothing converges."""
+    i = int(np.argmin(np.abs(p.w - w_probe)))
+    q, ok = hb.newton_fixed(prob, p.q[i], w_probe)
+    if not ok:
+        return None
+    X1 = float(np.hypot(q[0], q[1]))
+    x0, v0 = _state0(q, prob.orders, w_probe)
+    eps_v = inp.time_domain.regularization_rel * X1 * w_probe if s.n < 1 else 0.0
+    a = hill.classify_attractor(s.M, s.k_m, s.m, s.c_n, s.n, P, w_probe, x0, v0, eps=eps_v,
+                                X_scale=X1)
+    if a.kind != "period-1 asymmetric":
+        return None
+    xs = hill._periods(a.x0, a.v0, 1, 4 * prob.N, 1.0 / s.M, s.k_m, s.m, s.c_n, s.n, eps_v, P,
+                       w_probe, 1e-10, 1e-15, X1)[:-1, 0]
+    c1 = 2 * np.mean(xs * np.exp(-2j * np.pi * np.arange(len(xs)) / len(xs)))
+    if _on_branches(known, w_probe, abs(c1), float(np.mean(xs))):
+        return None
+    try:
+        one = asymmetric_branch(s, P, w_probe, a.x0, a.v0, H=h, N=inp.multi_harmonic.aft_samples,
+                                w_range=w_range, eps_v=eps_v)
+    except (np.linalg.LinAlgError, RuntimeError):
+        return None
+    return one if len(one) else None
+
+
 def stability_tables(inp, solved: dict, *, hill_for=None, refine_steps: int = 10,
                      sub_factors=(0.6, 0.8, 1.0, 1.2, 1.4), sub_H: int = 9, sub_N: int = 128,
-                     aft_samples=(128, 256, 512, 2048), branch: bool = True) -> dict:
+                     aft_samples=(128, 256, 512, 2048), branch: bool = True,
+                     branch_probe=(0.05, 0.95)) -> dict:
     """Every stability table for the page from the config and :func:`.multi_harmonic.paths`.
 
     ``mh_stability`` (every path point), ``mh_stability_check`` (Hill against the discrete
     monodromy at probe points), ``mh_bifurcations``, ``mh_attractors`` (at
-    ``multi_harmonic.td_check_omega``), ``mh_asymmetric_branch`` (through the first period-1
-    asymmetric attractor; empty if none), ``mh_subharmonic`` (forcing ``sub_factors`` times
+    ``multi_harmonic.td_check_omega``), ``mh_asymmetric_branch`` (branch switching at every
+    symmetry breaking toward instability on the largest harmonic count: the time domain from the
+    symmetric solution at the fractions ``branch_probe`` of the unstable interval; where it settles on
+    a period-1 asymmetric orbit, that branch is continued), ``mh_asymmetric_bifurcations``
+    (period doubling, folds on those branches), ``mh_subharmonic`` (forcing ``sub_factors`` times
     ``3 w_n0``, starts from the backbone amplitude at ``w/3`` times 0.5, 1, 2; cubic-type springs
     only) and ``aft_convergence`` (the largest harmonic count of each case).
     """
@@ -433,25 +490,32 @@ def stability_tables(inp, solved: dict, *, hill_for=None, refine_steps: int = 10
                      eps_rel=inp.time_domain.regularization_rel)
     out = {"mh_stability": stab, "mh_stability_check": stability_check(stab),
            "mh_bifurcations": bif, "mh_attractors": att}
-    br = pd.DataFrame()
-    if branch and len(att):
-        asym = att[att.attractor == "period-1 asymmetric"]
-        if len(asym):
-            r = asym.iloc[0]
-            s = systems[(r.m, r.n, r.damper)]
+    br, brb = [], []
+    if branch:
+        for key, (prob, p) in solved.items():
+            m, n, d, P, h = key
+            if key not in fls or h != max(k[4] for k in solved if k[:4] == key[:4]):
+                continue
+            s = systems[(m, n, d)]
             case = next(c for c in inp.multi_harmonic.cases
-                        if (c.m, c.n, str(c.damper), c.P) == (r.m, r.n, r.damper, r.P_N))
-            eps_v = inp.time_domain.regularization_rel * r.X_1_hb_m * r.w_rad_s if s.n < 1 else 0.0
-            try:
-                br = asymmetric_branch(s, r.P_N, r.w_rad_s, r.x_end, r.v_end,
-                                       H=int(r.n_harmonics), N=inp.multi_harmonic.aft_samples,
-                                       w_range=case.omega, eps_v=eps_v)
-            except (np.linalg.LinAlgError, RuntimeError):
-                br = pd.DataFrame()  # no branch from this orbit: the table stays empty
-            if len(br):
-                br.insert(0, "m", r.m)
-                br.insert(1, "n", r.n)
-                br.insert(2, "P_N", r.P_N)
+                        if (c.m, c.n, str(c.damper), c.P) == (m, n, d, P))
+            b = bif[(bif.m == m) & (bif.n == n) & (bif.damper == d) & (bif.P_N == P)
+                    & (bif.n_harmonics == h)].reset_index(drop=True)
+            for j in np.nonzero((b.kind == "symmetry breaking") & b.to_unstable)[0]:
+                w_sb = float(b.w_rad_s[j])
+                nxt = float(b.w_rad_s[j + 1]) if j + 1 < len(b) else float(case.omega[1])
+                for frac in np.atleast_1d(branch_probe):
+                    w_probe = w_sb + float(frac) * (nxt - w_sb)
+                    one = _branch_from_probe(inp, prob, p, s, P, h, w_probe, case.omega, br)
+                    if one is None:
+                        continue
+                    tag = {"m": m, "n": n, "P_N": P, "n_harmonics": h, "w_start_rad_s": w_probe}
+                    brb += [{**tag, **r} for r in one.attrs.get("bifurcations", [])]
+                    for k_, v_ in reversed(tag.items()):
+                        one.insert(0, k_, v_)
+                    br.append(one)
+    br = pd.concat(br, ignore_index=True) if br else pd.DataFrame()
+    out["mh_asymmetric_bifurcations"] = pd.DataFrame(brb)
     out["mh_asymmetric_branch"] = br
     subs = []
     for c in inp.multi_harmonic.cases:
