@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from vibreport.numerics import harmonic_balance as hb
+from vibreport.numerics import fold_continuation as fc
 from vibreport.numerics import hb_full, hill
 from vibreport.numerics import power_law as pl
 from vibreport.studies.nonlinear_transmissibility import inputs
@@ -194,3 +195,20 @@ def test_period_doubling_on_asymmetric_branch(inp, solved):
     ws = sorted(b["w_rad_s"] for b in pd_)
     assert ws[0] == pytest.approx(39.3, abs=0.2) and ws[-1] == pytest.approx(48.2, abs=0.2)
     assert ws[0] < 45.0 < ws[-1]
+
+
+def test_cusp_tables_superharmonic_jumps(solved):
+    """Each superharmonic jump of the 16-harmonic path has its own cusp below the case's force;
+    the fold curve's lowest force is that cusp, and the jump-free damper coefficient brings the
+    case's force down to the cusp by the power-law scaling."""
+    sol, _ = solved
+    sub = {k: v for k, v in sol.items() if k[0] == 3.0}
+    C = st.cusp_tables(sub)
+    cu = C["cusp"]
+    assert sorted(cu.fold_w_rad_s.round(2)) == pytest.approx([23.43, 38.43], abs=0.01)
+    for _, r in cu.iterrows():
+        assert r.cusp_P_N < r.P_N
+        curve = C["fold_curve"][C["fold_curve"].fold_w_rad_s == r.fold_w_rad_s]
+        assert curve.P_N.min() >= r.cusp_P_N * (1 - 1e-6)
+        P_at = fc.cusp_scaling(r.cusp_P_N, r.c_n, r.c_jump_free, r.m, r.n)
+        assert float(P_at) == pytest.approx(r.P_N, rel=1e-9)

@@ -23,7 +23,7 @@ from vibreport.numerics import fold_continuation as fc
 from vibreport.numerics import harmonic_balance as hb
 from vibreport.numerics import hb_full, hill
 
-__all__ = ["aft_convergence", "asymmetric_branch", "attractors", "backbone_amplitude", "bifurcations",
+__all__ = ["aft_convergence", "asymmetric_branch", "attractors", "backbone_amplitude", "bifurcations", "cusp_tables",
            "path_stability", "stability_check", "stability_tables", "subharmonic_search"]
 
 
@@ -546,3 +546,55 @@ def stability_tables(inp, solved: dict, *, hill_for=None, refine_steps: int = 10
         conv.append(df)
     out["aft_convergence"] = pd.concat(conv, ignore_index=True) if conv else pd.DataFrame()
     return out
+
+
+def cusp_tables(solved: dict, *, H=None, c_factors=(0.25, 0.5, 1.0, 2.0, 4.0, 8.0),
+                P_min_rel: float = 1e-3) -> dict:
+    """The fold curve in (w, P) down to the cusp and the jump-free boundary in (P, c).
+
+    For each case with folds on its ``H``-harmonic path (default: the largest), every upper fold
+    (one per jump: the primary resonance and each superharmonic one) is continued in ``P``
+    (:func:`fold_continuation.fold_curve`) through its cusp and back along the other fold
+    (``fold_w_rad_s`` names the jump). ``cusp_boundary``: ``P_cusp`` at ``c_factors`` times the
+    case's damper coefficient by the exact power-law scaling (one computed cusp per jump);
+    ``cusp.c_jump_free``: the damper coefficient above which the case's own force has that jump
+    no more (the largest over the jumps frees the whole path). Returns ``fold_curve``
+    (``m, n, P_N, w_rad_s, f_Hz, X_1_m``), ``cusp`` (one row per case) and ``cusp_boundary``.
+    Cost: ~25 curve points x ~4 Newton iterations x 6 AFT Jacobians per jump.
+    """
+    curves, cusps, bounds = [], [], []
+    Hmax = {}
+    for k in solved:
+        Hmax[k[:4]] = max(Hmax.get(k[:4], 0), k[4])
+    for key, (prob, p) in solved.items():
+        m, n, d, P, h = key
+        if h != (Hmax[key[:4]] if H is None else H):
+            continue
+        f = fc.path_folds(prob, p)
+        f = f[f.converged]
+        if not len(f):
+            continue  # no fold: no jump at this force, nothing to continue
+        # the damper coefficient of the case, from its force law: f at unit velocity
+        f1, _, _ = prob.force(np.zeros(1), np.ones(1))
+        c_n = float(np.ravel(f1)[0])
+        b = fc.cusp_exponent(m, n)
+        for _, row in f[f.kind == "upper"].iterrows():  # one jump (resonance) per upper fold
+            i = int(row["index"])
+            fp = fc.locate_fold(prob, p.q[i], float(p.w[i]))
+            if not fp.converged:
+                continue
+            curve, cusp = fc.fold_curve(prob, fp, P_min=P_min_rel * P)
+            tag = {"m": m, "n": n, "damper": d, "n_harmonics": h, "fold_w_rad_s": fp.w}
+            curves.append(curve.assign(**tag))
+            if cusp is None:
+                continue
+            c_free = (c_n * (P / cusp["P_N"]) ** (1.0 / -b) if math.isfinite(b) and b != 0
+                      else math.nan)
+            cusps.append({**tag, "P_N": P, **{f"cusp_{k_}": v for k_, v in cusp.items()},
+                          "c_n": c_n, "exponent_b": b, "c_jump_free": c_free})
+            for cf in c_factors:
+                bounds.append({**tag, "c_n": c_n * cf, "c_factor": cf,
+                               "P_cusp_N": float(fc.cusp_scaling(cusp["P_N"], c_n, c_n * cf,
+                                                                 m, n))})
+    return {"fold_curve": pd.concat(curves, ignore_index=True) if curves else pd.DataFrame(),
+            "cusp": pd.DataFrame(cusps), "cusp_boundary": pd.DataFrame(bounds)}
