@@ -9,8 +9,8 @@ import math
 import numpy as np
 import pytest
 
-from vibreport.numerics import harmonic_balance as hb
 from vibreport.numerics import fold_continuation as fc
+from vibreport.numerics import harmonic_balance as hb
 from vibreport.numerics import hb_full, hill
 from vibreport.numerics import power_law as pl
 from vibreport.studies.nonlinear_transmissibility import inputs
@@ -141,7 +141,7 @@ def test_one_third_subharmonic(inp):
     prob = st._full_problem(s, c.P, 9, 128, base=3)
     q0 = np.zeros(19)
     q0[2], q0[6] = A, -c.P / (s.M * w * w)
-    q, ok = hb_full.newton_full(prob, q0, w / 3)
+    q, _ok = hb_full.newton_full(prob, q0, w / 3)
     qi = hb_full.interleaved(q)[0]
     x0, v0 = qi[0::2].sum(), w / 3 * (np.arange(10) * qi[1::2]).sum()
     att = hill.classify_attractor(s.M, s.k_m, s.m, s.c_n, s.n, c.P, w, x0, v0,

@@ -100,7 +100,7 @@ def locate_fold(prob: hb.HBProblem, q0, w0: float, *, tol: float = 1e-9,
     b, c = _border_vectors(J)
     n = len(q)
     it = 0
-    for it in range(1, maxit + 1):  # noqa: B007
+    for it in range(1, maxit + 1):
         try:
             R, J, Jw, g, gq, gw = _g_and_grad(cache, q, w, b, c, qs)
             A = np.zeros((n + 1, n + 1))
@@ -164,7 +164,6 @@ def fold_curve(prob: hb.HBProblem, fold: FoldPoint, *, P_min: float, ds: float =
     P0 = prob.P
     n = len(fold.q)
     qs, ws = max(np.linalg.norm(fold.q), 1e-300), fold.w
-    sc = np.r_[np.full(n, qs), ws, P0]
     e1 = np.zeros(n)
     e1[1] = 1.0  # the forcing's column (sin of the first harmonic)
     _, J, _ = cache.residual(fold.q, fold.w)

@@ -166,9 +166,9 @@ def floquet(M: float, force: Callable, x, v, w, *, K: int, symmetric: bool = Fal
     """
     x, v = np.atleast_2d(x), np.atleast_2d(v)
     w = np.atleast_1d(np.asarray(w, float))
-    Pn, N = x.shape
+    _Pn, N = x.shape
     ks = np.arange(-2 * K, 2 * K + 1, 2) if symmetric else np.arange(-K, K + 1)
-    if N <= 2 * (ks.max() - ks.min()):
+    if 2 * (ks.max() - ks.min()) >= N:
         raise ValueError(f"{N} samples alias the Hill matrix of harmonics {ks.min()}..{ks.max()}")
     _, fx, fv = force(x, v)
     fx = np.broadcast_to(fx, x.shape)
@@ -184,8 +184,9 @@ def floquet(M: float, force: Callable, x, v, w, *, K: int, symmetric: bool = Fal
     fv0 = Fv[:, 0].real
     lam, cen, gap = _eig_select(A0, A1, M, ks, w, base, fv0)
     T = 2 * np.pi / w
-    mu = np.exp(lam * T[:, None])
-    nu = np.exp(lam * T[:, None] / 2) if symmetric else None
+    with np.errstate(over="ignore", under="ignore"):  # |mu| of a far-unstable orbit: inf is honest
+        mu = np.exp(lam * T[:, None])
+        nu = np.exp(lam * T[:, None] / 2) if symmetric else None
     return Floquet(w=w, exponents=lam, multipliers=mu, half_multipliers=nu, centroid=cen,
                    partner_gap=gap, K=np.full(len(w), K), symmetric=symmetric)
 
@@ -233,9 +234,11 @@ def floquet_from_coefficients(M, force, q, orders, w, *, N: int = 256, K=None,
         f = floquet(M, force, x[sel], v[sel], w[sel], K=int(k), symmetric=symmetric)
         lam[sel], cen[sel], gap[sel] = f.exponents, f.centroid, f.partner_gap
     T = 2 * np.pi / w
-    return Floquet(w=w, exponents=lam, multipliers=np.exp(lam * T[:, None]),
-                   half_multipliers=np.exp(lam * T[:, None] / 2) if symmetric else None,
-                   centroid=cen, partner_gap=gap, K=Ks, symmetric=symmetric)
+    with np.errstate(over="ignore", under="ignore"):
+        mu = np.exp(lam * T[:, None])
+        nu = np.exp(lam * T[:, None] / 2) if symmetric else None
+    return Floquet(w=w, exponents=lam, multipliers=mu, half_multipliers=nu, centroid=cen,
+                   partner_gap=gap, K=Ks, symmetric=symmetric)
 
 
 def _expm2(A, h):
@@ -253,14 +256,14 @@ def _expm2(A, h):
     s2 = (B[..., 0, 0] ** 2 + B[..., 0, 1] * B[..., 1, 0]).astype(complex)  # B^2 = s2 I
     s = np.sqrt(s2)
     h = np.asarray(h, float)
-    ep, em = np.exp((t + s) * h), np.exp((t - s) * h)
+    with np.errstate(under="ignore"):
+        ep, em = np.exp((t + s) * h), np.exp((t - s) * h)
     sh = s * h
     small = np.abs(sh) < 1e-6
     c0 = 0.5 * (ep + em)
     c1 = np.where(small, np.exp(t * h) * h * (1 + sh * sh / 6),
                   (ep - em) / (2 * np.where(small, 1.0, s)))
-    out = c0.real[..., None, None] * np.eye(2) + c1.real[..., None, None] * B
-    return out
+    return c0.real[..., None, None] * np.eye(2) + c1.real[..., None, None] * B
 
 
 def floquet_discrete(M, force, q, orders, w, *, steps: int = 1024) -> np.ndarray:
@@ -421,7 +424,7 @@ def _periods(x, v, n_periods, sub, Mi, k, m, c, n, eps, P, w, rtol, atol, xscale
     r = 1
     for _ in range(n_periods):
         for j in range(sub):
-            x, v, h, _, xmax = pr._advance(x, v, j * dt, (j + 1) * dt, h, sx, sv, rtol, atol,
+            x, v, h, _, _xmax = pr._advance(x, v, j * dt, (j + 1) * dt, h, sx, sv, rtol, atol,
                                            atol * w, Mi, k, m, c, n, eps, P, w, kx, kv)
             out[r, 0], out[r, 1] = x, v
             r += 1

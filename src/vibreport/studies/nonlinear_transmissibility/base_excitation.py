@@ -217,7 +217,7 @@ def road_response(sys: pl.PowerLawSystem, *, road_class: str, v: float, f_lo: fl
     change of ``a_w`` between the two passes: the transient and period-to-period drift left),
     ``substeps``. Cost: ``2 duration fs substeps`` compiled RK4 steps.
     """
-    t, fk, wk, y, yd = _road(road_class, v, f_lo, f_hi, duration, fs, seed)
+    _t, _fk, _wk, y, yd = _road(road_class, v, f_lo, f_hi, duration, fs, seed)
     xs = static_point(sys, g)["x_s_m"] if g else 0.0
     Mg = sys.M * g if g else 0.0
     # rates: damper c n eps^(n-1)/M (regularized) or c/M; spring from a deflection bound
@@ -253,7 +253,7 @@ def linear_road_aw(M: float, k: float, c: float, *, road_class: str, v: float, f
                    f_hi: float, duration: float, fs: float, seed: int) -> float:
     """``a_w`` of a linear suspension on the same realisation, from its spectrum (exact for the
     periodic record): ``sum_k |W_k(f_k) (2 pi f_k)^2 T(f_k)|^2 A_k^2 / 2``."""
-    t, fk, wk, y, yd = _road(road_class, v, f_lo, f_hi, duration, fs, seed)
+    _t, _fk, _wk, y, _yd = _road(road_class, v, f_lo, f_hi, duration, fs, seed)
     Y = np.fft.rfft(y) / len(y) * 2
     f = np.fft.rfftfreq(len(y), 1.0 / fs)
     w = 2 * np.pi * f

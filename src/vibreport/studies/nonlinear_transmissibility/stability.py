@@ -50,8 +50,10 @@ def path_stability(solved: dict, *, gap_tol: float = 1e-6, factor: float = 2.0,
     damper power well below one) uses the discrete monodromy. The discrete monodromy is also
     evaluated at the probe points of Hill paths (column ``mu_max_discrete``, else NaN): the
     cross-check.
-    Returns the table (``n_harmonics, m, n, damper, P_N, w_rad_s, f_Hz, X_1_m, mu_max, mu_err``
-    (discrete: the step-halving estimate; Hill: ``partner_gap x mu``), ``method, stable,
+    Returns the table (``n_harmonics, m, n, damper, P_N, w_rad_s, f_Hz, X_1_m, mu_max`` (clipped
+    to [1e-300, 1e300]), ``mu_err`` (discrete: the step-halving estimate; Hill: ``partner_gap x
+    mu``), ``growth_rate_per_s`` (``ln(mu_max)/T``: the largest Floquet exponent's real part),
+    ``method, stable,
     stable_det`` (the continuation's det-sign label), ``mu_crit_re/im_discrete`` (0 on Hill
     points)), every value finite, with the probe cross-check in :func:`stability_check` (Hill
     against discrete), and the Floquet objects by key (for :func:`bifurcations`).
@@ -81,7 +83,7 @@ def path_stability(solved: dict, *, gap_tol: float = 1e-6, factor: float = 2.0,
         if len(check):
             d, e, cr = _discrete(prob, p.q[check], p.w[check], discrete_steps)
             mu_d[check], err[check], crit[check] = d, e, cr
-        mu = np.where(use_h, mu_h, mu_d)
+        mu = np.clip(np.where(use_h, mu_h, mu_d), 1e-300, 1e300)  # finite for the CSV
         # error column: Richardson estimate (discrete) or the Hill truncation indicator
         err = np.where(use_h, np.where(np.isfinite(gap), gap, 0.0) * mu, err)
         for i in probe:
@@ -94,6 +96,7 @@ def path_stability(solved: dict, *, gap_tol: float = 1e-6, factor: float = 2.0,
         rows.append(pd.DataFrame({
             "n_harmonics": H, "m": m, "n": n, "damper": damper, "P_N": P, "w_rad_s": p.w,
             "f_Hz": p.w / (2 * math.pi), "X_1_m": p.amplitude(1), "mu_max": mu, "mu_err": err,
+            "growth_rate_per_s": np.log(mu) * p.w / (2 * math.pi),
             "method": np.where(use_h, "Hill", "discrete monodromy"), "stable": mu < 1.0,
             "stable_det": p.stable, "mu_crit_re_discrete": crit.real,
             "mu_crit_im_discrete": crit.imag}))
@@ -418,7 +421,7 @@ def aft_convergence(prob: hb.HBProblem, path: hb.HBPath, samples, *, points: int
                          "X_1_m": float(one.amplitude(1)[0]),
                          "X_pp_m": float(one.peak_to_peak()[0]), "converged": ok})
     df = pd.DataFrame(rows)
-    ref = df[df.N == ref_N].set_index("w_rad_s")
+    ref = df[ref_N == df.N].set_index("w_rad_s")
     df["err_X_1"] = df.X_1_m / df.w_rad_s.map(ref.X_1_m) - 1
     df["err_X_pp"] = df.X_pp_m / df.w_rad_s.map(ref.X_pp_m) - 1
     return df
