@@ -189,3 +189,49 @@ def test_expm2_matches_scipy_and_stays_finite_for_stiff_dampers():
         for A, g in zip(mats, got, strict=True):
             assert np.all(np.isfinite(g))
             assert g == pytest.approx(expm(A * h), rel=1e-9, abs=1e-12)
+
+
+def test_nlvib_duffing_stability_changes_only_at_folds():
+    """NLvib's Duffing example (x'' + 0.05 x' + x + 0.1 x^3 = 0.18 cos, harmonics to 7, N = 64):
+    the classical result is a stable response except the middle branch between the two folds.
+    Hill's method agrees (two real multipliers through +1, both at turning points), the
+    single-harmonic upper fold equals the maximum of the closed-form branch
+    Omega_+^2 = 1 - c^2/2 + 3/4 g a^2 + sqrt(P^2/a^2 + c^4/4 - c^2 - 3/4 c^2 g a^2)."""
+    from scipy import optimize
+
+    from vibreport.numerics import fold_continuation as fc
+
+    c, k, g, P = 0.05, 1.0, 0.1, 0.18
+
+    def force(x, v):
+        return c * v + k * x + g * x**3, k + 3 * g * x * x, np.full_like(v, c)
+
+    prob = hb.HBProblem(M=1.0, P=P, force=force, H=4, N=64)
+    q0, ok = hb.newton_fixed(prob, [0.0, P / (k - 0.25)], 0.5)
+    assert ok
+    p = hb.continue_path(prob, q0, 0.5, 1.6, q_scale=1.0)
+    assert p.complete
+    f = hill.floquet_from_coefficients(1.0, force, p.q, prob.orders, p.w, N=64)
+    assert np.max(f.partner_gap) < 1e-10
+    bif = hill.classify_path(f, p.w)
+    assert [b["kind"] for b in bif] == ["fold", "fold"]
+    folds = fc.path_folds(prob, p)
+    for b in bif:  # the crossing brackets a located fold
+        i = b["index"]
+        assert np.any(np.abs(folds["index"] - i) <= 2)
+    # single harmonic: the upper fold is the closed form's turning point
+    p1 = hb.HBProblem(M=1.0, P=P, force=force, H=1, N=64)
+    path1 = hb.continue_path(p1, q0[:2], 0.5, 1.6, q_scale=1.0)
+    up = fc.path_folds(p1, path1).sort_values("w_rad_s").iloc[-1]
+
+    def disc(a):
+        return P**2 / a**2 + c**4 / 4 - c**2 - 0.75 * c**2 * g * a * a
+
+    def om_plus(a):
+        return math.sqrt(1 - c**2 / 2 + 0.75 * g * a * a + math.sqrt(max(disc(a), 0.0)))
+
+    a_top = optimize.brentq(disc, 1.0, 10.0, xtol=1e-14)  # the two branches meet
+    r = optimize.minimize_scalar(lambda a: -om_plus(a), bounds=(1.0, a_top), method="bounded",
+                                 options={"xatol": 1e-12})
+    assert up.w_rad_s == pytest.approx(om_plus(r.x), rel=1e-9)
+    assert up.X_1_m == pytest.approx(r.x, rel=1e-5)
