@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pytest
 
+from vibreport.numerics import fold_continuation as fc
 from vibreport.numerics import harmonic_balance as hb
 from vibreport.numerics import hb_full, hill
 from vibreport.numerics import power_law as pl
@@ -65,7 +66,8 @@ def test_det_sign_misses_superharmonic_instability(stab):
         assert not r.stable and r.mu_max > 1.2
         assert r.stable_det
     # Hill and the discrete monodromy agree at the probe points (second order in 1/steps)
-    chk = m1.dropna(subset=["mu_max_discrete"])
+    chk = st.stability_check(df)
+    chk = chk[chk.m == 3.0]
     assert len(chk) >= 3
     assert np.all(np.abs(chk.mu_max_hill / chk.mu_max_discrete - 1) < 0.05)
     assert np.array_equal(chk.mu_max_hill < 1, chk.mu_max_discrete < 1)
@@ -73,6 +75,7 @@ def test_det_sign_misses_superharmonic_instability(stab):
 
 def test_spiky_damper_uses_discrete_monodromy(stab):
     df, _ = stab
+    assert np.all(np.isfinite(df.select_dtypes("number").to_numpy()))
     m2 = df[df.n == 0.2]
     assert (m2.method == "discrete monodromy").all()
     assert m2.stable.all()
@@ -138,7 +141,7 @@ def test_one_third_subharmonic(inp):
     prob = st._full_problem(s, c.P, 9, 128, base=3)
     q0 = np.zeros(19)
     q0[2], q0[6] = A, -c.P / (s.M * w * w)
-    q, ok = hb_full.newton_full(prob, q0, w / 3)
+    q, _ok = hb_full.newton_full(prob, q0, w / 3)
     qi = hb_full.interleaved(q)[0]
     x0, v0 = qi[0::2].sum(), w / 3 * (np.arange(10) * qi[1::2]).sum()
     att = hill.classify_attractor(s.M, s.k_m, s.m, s.c_n, s.n, c.P, w, x0, v0,
@@ -171,3 +174,41 @@ def test_discrete_naming_matches_hill(solved, stab):
     got = st.bifurcations(sol, f2, d2)
     assert list(got.kind) == list(ref.kind)
     assert got.w_rad_s.to_numpy() == pytest.approx(ref.w_rad_s.to_numpy(), rel=2e-2)
+
+
+@pytest.mark.slow
+def test_period_doubling_on_asymmetric_branch(inp, solved):
+    """Branch switching at the 38.2-66.0 rad/s symmetry breaking: the asymmetric branch through
+    the 50 rad/s period-1 asymmetric attractor loses stability by period doubling (a multiplier
+    through -1) between about 39.3 and 48.2 rad/s, the band where the time domain shows the
+    period-4 orbit at 45 rad/s."""
+    sol, systems = solved
+    key = next(k for k in sol if k[0] == 3.0)
+    prob, p = sol[key]
+    s = systems[key[:3]]
+    one = st._branch_from_probe(inp, prob, p, s, key[3], key[4], 50.0, (15.0, 70.0), [])
+    assert one is not None and one.closed.iloc[0]
+    pd_ = [b for b in one.attrs["bifurcations"] if b["kind"] == "period doubling"]
+    assert len(pd_) >= 2
+    for b in pd_:
+        assert b["multiplier_re"] < -0.9 and abs(b["multiplier_im"]) < 1e-3
+    ws = sorted(b["w_rad_s"] for b in pd_)
+    assert ws[0] == pytest.approx(39.3, abs=0.2) and ws[-1] == pytest.approx(48.2, abs=0.2)
+    assert ws[0] < 45.0 < ws[-1]
+
+
+def test_cusp_tables_superharmonic_jumps(solved):
+    """Each superharmonic jump of the 16-harmonic path has its own cusp below the case's force;
+    the fold curve's lowest force is that cusp, and the jump-free damper coefficient brings the
+    case's force down to the cusp by the power-law scaling."""
+    sol, _ = solved
+    sub = {k: v for k, v in sol.items() if k[0] == 3.0}
+    C = st.cusp_tables(sub)
+    cu = C["cusp"]
+    assert sorted(cu.fold_w_rad_s.round(2)) == pytest.approx([23.43, 38.43], abs=0.01)
+    for _, r in cu.iterrows():
+        assert r.cusp_P_N < r.P_N
+        curve = C["fold_curve"][C["fold_curve"].fold_w_rad_s == r.fold_w_rad_s]
+        assert curve.P_N.min() >= r.cusp_P_N * (1 - 1e-6)
+        P_at = fc.cusp_scaling(r.cusp_P_N, r.c_n, r.c_jump_free, r.m, r.n)
+        assert float(P_at) == pytest.approx(r.P_N, rel=1e-9)

@@ -166,9 +166,9 @@ def floquet(M: float, force: Callable, x, v, w, *, K: int, symmetric: bool = Fal
     """
     x, v = np.atleast_2d(x), np.atleast_2d(v)
     w = np.atleast_1d(np.asarray(w, float))
-    Pn, N = x.shape
+    _Pn, N = x.shape
     ks = np.arange(-2 * K, 2 * K + 1, 2) if symmetric else np.arange(-K, K + 1)
-    if N <= 2 * (ks.max() - ks.min()):
+    if 2 * (ks.max() - ks.min()) >= N:
         raise ValueError(f"{N} samples alias the Hill matrix of harmonics {ks.min()}..{ks.max()}")
     _, fx, fv = force(x, v)
     fx = np.broadcast_to(fx, x.shape)
@@ -184,8 +184,9 @@ def floquet(M: float, force: Callable, x, v, w, *, K: int, symmetric: bool = Fal
     fv0 = Fv[:, 0].real
     lam, cen, gap = _eig_select(A0, A1, M, ks, w, base, fv0)
     T = 2 * np.pi / w
-    mu = np.exp(lam * T[:, None])
-    nu = np.exp(lam * T[:, None] / 2) if symmetric else None
+    with np.errstate(over="ignore", under="ignore"):  # |mu| of a far-unstable orbit: inf is honest
+        mu = np.exp(lam * T[:, None])
+        nu = np.exp(lam * T[:, None] / 2) if symmetric else None
     return Floquet(w=w, exponents=lam, multipliers=mu, half_multipliers=nu, centroid=cen,
                    partner_gap=gap, K=np.full(len(w), K), symmetric=symmetric)
 
@@ -233,25 +234,36 @@ def floquet_from_coefficients(M, force, q, orders, w, *, N: int = 256, K=None,
         f = floquet(M, force, x[sel], v[sel], w[sel], K=int(k), symmetric=symmetric)
         lam[sel], cen[sel], gap[sel] = f.exponents, f.centroid, f.partner_gap
     T = 2 * np.pi / w
-    return Floquet(w=w, exponents=lam, multipliers=np.exp(lam * T[:, None]),
-                   half_multipliers=np.exp(lam * T[:, None] / 2) if symmetric else None,
-                   centroid=cen, partner_gap=gap, K=Ks, symmetric=symmetric)
+    with np.errstate(over="ignore", under="ignore"):
+        mu = np.exp(lam * T[:, None])
+        nu = np.exp(lam * T[:, None] / 2) if symmetric else None
+    return Floquet(w=w, exponents=lam, multipliers=mu, half_multipliers=nu, centroid=cen,
+                   partner_gap=gap, K=Ks, symmetric=symmetric)
 
 
 def _expm2(A, h):
-    """``expm(A h)`` for a stack of 2x2 real matrices (closed form)."""
+    """``expm(A h)`` for a stack of 2x2 real matrices (closed form, overflow-free).
+
+    With ``A = t I + B``, ``B^2 = s^2 I``: ``expm(A h) = c0 I + c1 B``, ``c0 = (e^((t+s)h) +
+    e^((t-s)h))/2``, ``c1 = (e^((t+s)h) - e^((t-s)h))/(2 s)``; the exponents are the eigenvalues
+    of ``A h`` (real parts <= 0 for the variational matrix of positive f_x, f_v), so nothing
+    overflows however stiff the damper.
+    """
     t = 0.5 * (A[..., 0, 0] + A[..., 1, 1])
     B = A.copy()
     B[..., 0, 0] -= t
     B[..., 1, 1] -= t
     s2 = (B[..., 0, 0] ** 2 + B[..., 0, 1] * B[..., 1, 0]).astype(complex)  # B^2 = s2 I
-    s = np.sqrt(s2) * h
-    small = np.abs(s) < 1e-8
-    sh = np.where(small, 1.0 + s * s / 6, np.sinh(np.where(small, 1.0, s)) / np.where(small, 1.0, s))
-    ch = np.cosh(s)
-    e = np.exp(t * h)
-    out = (ch[..., None, None] * np.eye(2) + (sh * h)[..., None, None] * B).real
-    return e[..., None, None] * out
+    s = np.sqrt(s2)
+    h = np.asarray(h, float)
+    with np.errstate(under="ignore"):
+        ep, em = np.exp((t + s) * h), np.exp((t - s) * h)
+    sh = s * h
+    small = np.abs(sh) < 1e-6
+    c0 = 0.5 * (ep + em)
+    c1 = np.where(small, np.exp(t * h) * h * (1 + sh * sh / 6),
+                  (ep - em) / (2 * np.where(small, 1.0, s)))
+    return c0.real[..., None, None] * np.eye(2) + c1.real[..., None, None] * B
 
 
 def floquet_discrete(M, force, q, orders, w, *, steps: int = 1024) -> np.ndarray:
@@ -376,7 +388,10 @@ def shoot_orbit(M, P, w, force: Callable, y0, *, rtol=1e-11, atol=1e-16, tol=1e-
                                   rtol=rtol, atol=np.r_[atol, atol * w, np.full(4, 1e-13)])
         yT, Phi = sol.y[:2, -1], sol.y[2:, -1].reshape(2, 2)
         r = yT - y
-        dy = np.linalg.solve(Phi - np.eye(2), -r)
+        try:
+            dy = np.linalg.solve(Phi - np.eye(2), -r)
+        except np.linalg.LinAlgError:  # a multiplier exactly 1 (a fold): no Newton step
+            return y, Phi, False
         y = y + dy
         if np.all(np.abs(dy) <= tol * scale):
             return y, Phi, True
@@ -409,7 +424,7 @@ def _periods(x, v, n_periods, sub, Mi, k, m, c, n, eps, P, w, rtol, atol, xscale
     r = 1
     for _ in range(n_periods):
         for j in range(sub):
-            x, v, h, _, xmax = pr._advance(x, v, j * dt, (j + 1) * dt, h, sx, sv, rtol, atol,
+            x, v, h, _, _xmax = pr._advance(x, v, j * dt, (j + 1) * dt, h, sx, sv, rtol, atol,
                                            atol * w, Mi, k, m, c, n, eps, P, w, kx, kv)
             out[r, 0], out[r, 1] = x, v
             r += 1
@@ -475,7 +490,7 @@ def classify_attractor(M, k, m, c, n, P, w, x0, v0, *, eps=0.0, X_scale, perturb
     lin = (d0 > 1e3 * rtol) & (d0 < 1e-2)
     ok = lin[1:-1] & lin[2:]
     ratios = (d0[2:] / np.maximum(d0[1:-1], 1e-300))[ok[: len(d0) - 2]][:20]
-    growth = float(np.median(ratios)) if len(ratios) else math.nan
+    growth = float(np.median(ratios)) if len(ratios) else 0.0  # 0: no measurable departure
     if per:
         xs = S[-per * sub - 1:-1, 0]
         mean = float(np.mean(xs))

@@ -23,8 +23,8 @@ from vibreport.numerics import fold_continuation as fc
 from vibreport.numerics import harmonic_balance as hb
 from vibreport.numerics import hb_full, hill
 
-__all__ = ["aft_convergence", "asymmetric_branch", "attractors", "backbone_amplitude", "bifurcations",
-           "path_stability", "stability_tables", "subharmonic_search"]
+__all__ = ["aft_convergence", "asymmetric_branch", "attractors", "backbone_amplitude", "bifurcations", "cusp_tables",
+           "path_stability", "stability_check", "stability_tables", "subharmonic_search"]
 
 
 def _discrete(prob, q, w, steps):
@@ -50,12 +50,16 @@ def path_stability(solved: dict, *, gap_tol: float = 1e-6, factor: float = 2.0,
     damper power well below one) uses the discrete monodromy. The discrete monodromy is also
     evaluated at the probe points of Hill paths (column ``mu_max_discrete``, else NaN): the
     cross-check.
-    Returns the table (``n_harmonics, m, n, damper, P_N, w_rad_s, f_Hz, X_1_m, mu_max,
-    mu_max_hill, mu_max_discrete, mu_err, partner_gap, method, stable, stable_det`` (the
-    continuation's det-sign label)) and the Floquet objects by key (for :func:`bifurcations`).
+    Returns the table (``n_harmonics, m, n, damper, P_N, w_rad_s, f_Hz, X_1_m, mu_max`` (clipped
+    to [1e-300, 1e300]), ``mu_err`` (discrete: the step-halving estimate; Hill: ``partner_gap x
+    mu``), ``growth_rate_per_s`` (``ln(mu_max)/T``: the largest Floquet exponent's real part),
+    ``method, stable,
+    stable_det`` (the continuation's det-sign label), ``mu_crit_re/im_discrete`` (0 on Hill
+    points)), every value finite, with the probe cross-check in :func:`stability_check` (Hill
+    against discrete), and the Floquet objects by key (for :func:`bifurcations`).
     Cost: Hill ``points x (2(2K+1))^3`` with ``K`` from the orbit; discrete ``1.5 points x steps``.
     """
-    rows, fls = [], {}
+    rows, fls, checks = [], {}, []
     for key, (prob, p) in solved.items():
         m, n, damper, P, H = key
         npt = len(p.w)
@@ -79,16 +83,33 @@ def path_stability(solved: dict, *, gap_tol: float = 1e-6, factor: float = 2.0,
         if len(check):
             d, e, cr = _discrete(prob, p.q[check], p.w[check], discrete_steps)
             mu_d[check], err[check], crit[check] = d, e, cr
-        err[use_h] = np.nan  # Hill: resolved (partner_gap); no step error
-        mu = np.where(use_h, mu_h, mu_d)
+        mu = np.clip(np.where(use_h, mu_h, mu_d), 1e-300, 1e300)  # finite for the CSV
+        # error column: Richardson estimate (discrete) or the Hill truncation indicator
+        err = np.where(use_h, np.where(np.isfinite(gap), gap, 0.0) * mu, err)
+        for i in probe:
+            if use_h[i] and np.isfinite(mu_d[i]):
+                checks.append({"n_harmonics": H, "m": m, "n": n, "damper": damper, "P_N": P,
+                               "w_rad_s": float(p.w[i]), "mu_max_hill": float(mu_h[i]),
+                               "mu_max_discrete": float(mu_d[i]),
+                               "rel_diff": float(mu_h[i] / mu_d[i] - 1)})
+        crit = np.where(use_h, 0.0, np.nan_to_num(crit, nan=0.0))
         rows.append(pd.DataFrame({
             "n_harmonics": H, "m": m, "n": n, "damper": damper, "P_N": P, "w_rad_s": p.w,
-            "f_Hz": p.w / (2 * math.pi), "X_1_m": p.amplitude(1), "mu_max": mu,
-            "mu_max_hill": mu_h, "mu_max_discrete": mu_d, "mu_err": err, "partner_gap": gap,
+            "f_Hz": p.w / (2 * math.pi), "X_1_m": p.amplitude(1), "mu_max": mu, "mu_err": err,
+            "growth_rate_per_s": np.log(mu) * p.w / (2 * math.pi),
             "method": np.where(use_h, "Hill", "discrete monodromy"), "stable": mu < 1.0,
             "stable_det": p.stable, "mu_crit_re_discrete": crit.real,
             "mu_crit_im_discrete": crit.imag}))
-    return pd.concat(rows, ignore_index=True), fls
+    df = pd.concat(rows, ignore_index=True)
+    df.attrs["check"] = checks  # plain rows (pandas copies attrs with every selection)
+    return df, fls
+
+
+def stability_check(stab: pd.DataFrame) -> pd.DataFrame:
+    """The probe cross-check of :func:`path_stability` (Hill against the discrete monodromy)."""
+    return pd.DataFrame(stab.attrs.get("check", []),
+                        columns=["n_harmonics", "m", "n", "damper", "P_N", "w_rad_s",
+                                 "mu_max_hill", "mu_max_discrete", "rel_diff"])
 
 
 def _refine_crossing(prob, p, i, steps, factor):
@@ -288,8 +309,10 @@ def asymmetric_branch(sys_, P: float, w_start: float, x0: float, v0: float, *, H
     its mean and ``H`` harmonics start a full-harmonic Newton, and the branch is continued
     down to ``w_range[0]`` and up to ``w_range[1]`` (where it ends on the symmetric branch at
     the symmetry-breaking points, its mean offset going to zero, or turns; a branch that closes
-    on itself stops there, ``closed``). Hill's method in the full basis gives its stability.
-    Columns ``w_rad_s, f_Hz, X_1_m, mean_m, X_2_m, mu_max, stable, direction, closed``.
+    on itself stops there, ``closed``). Hill's method in the full basis gives its stability and
+    its bifurcations (``out.attrs["bifurcations"]``: period doubling where a multiplier leaves
+    through -1, folds). Columns ``w_rad_s, f_Hz, X_1_m, mean_m, X_2_m, mu_max, stable,
+    direction, closed``.
     """
     sub = 4 * N
     S = hill._periods(x0, v0, 1, sub, 1.0 / sys_.M, sys_.k_m, sys_.m, sys_.c_n, sys_.n, eps_v, P,
@@ -300,7 +323,7 @@ def asymmetric_branch(sys_, P: float, w_start: float, x0: float, v0: float, *, H
     if not ok:
         return pd.DataFrame(columns=["w_rad_s", "f_Hz", "X_1_m", "mean_m", "X_2_m", "mu_max",
                                      "stable", "direction", "closed"])
-    parts = []
+    parts, bifs = [], []
     for direction, w_end in (("down", w_range[0]), ("up", w_range[1])):
         if parts and bool(parts[-1].closed.iloc[0]):
             break  # a closed branch: one direction went round it
@@ -312,12 +335,23 @@ def asymmetric_branch(sys_, P: float, w_start: float, x0: float, v0: float, *, H
         qi = hb_full.interleaved(p.q)
         fl = hill.floquet_from_coefficients(sys_.M, prob.force, qi, np.arange(H + 1), p.w, N=N,
                                             symmetric=False, factor=factor)
+        for b in hill.classify_path(fl, p.w):
+            i = b["index"]
+            bifs.append({"kind": b["kind"], "w_rad_s": b["w"], "f_Hz": b["w"] / (2 * math.pi),
+                         "X_1_m": float(p.amplitude(1)[i]), "mean_m": float(p.mean[i]),
+                         "multiplier_re": float(np.real(b["multiplier"])),
+                         "multiplier_im": float(np.imag(b["multiplier"])),
+                         "to_unstable": b["to_unstable"], "direction": direction})
         parts.append(pd.DataFrame({"w_rad_s": p.w, "f_Hz": p.w / (2 * math.pi),
                                    "X_1_m": p.amplitude(1), "mean_m": p.mean,
                                    "X_2_m": p.amplitude(2), "mu_max": fl.max_abs_multiplier,
                                    "stable": fl.stable, "direction": direction,
                                    "closed": p.closed}))
-    return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
+    out = pd.concat(parts, ignore_index=True) if parts else pd.DataFrame(
+        columns=["w_rad_s", "f_Hz", "X_1_m", "mean_m", "X_2_m", "mu_max", "stable", "direction",
+                 "closed"])
+    out.attrs["bifurcations"] = bifs  # plain rows: period doubling etc. on the branch
+    return out
 
 
 def backbone_amplitude(sys_, w_free: float) -> float:
@@ -336,9 +370,10 @@ def subharmonic_search(sys_, P: float, omegas, *, H: int, N: int, amplitudes,
     """Search for a 1/3 subharmonic: at each forcing frequency ``w`` in ``omegas``, Newton on the
     full-harmonic balance with fundamental ``w/3`` (forcing at harmonic 3), started from a
     subharmonic of each amplitude in ``amplitudes`` (m) on top of the forced response. A solution
-    is subharmonic if its ``w/3`` component exceeds 1e-6 of the forced one; its stability by
-    Hill (full basis, fundamental ``w/3``). Columns ``w_rad_s, f_Hz, start_amplitude_m, found,
-    X_sub_m, X_forced_m, mu_max, stable``. Cost: ``len(omegas) x len(amplitudes)`` Newton solves.
+    is subharmonic (``found``) if its ``w/3`` component exceeds 1e-6 of the forced one; the
+    stability of every converged solution by Hill (full basis, fundamental ``w/3``, multiplier
+    per ``3T``). Starts without a converged solution give no row. Columns ``w_rad_s, f_Hz,
+    start_amplitude_m, found, X_sub_m, X_forced_m, mu_max, stable``. Cost: ``len(omegas) x len(amplitudes)`` Newton solves.
     """
     prob = _full_problem(sys_, P, H, N, eps_v, base=3)
     rows = []
@@ -348,20 +383,23 @@ def subharmonic_search(sys_, P: float, omegas, *, H: int, N: int, amplitudes,
             q0 = np.zeros(2 * H + 1)
             q0[2] = A
             q0[6] = -P / max(sys_.M * w * w, 1e-300)
-            q, ok = hb_full.newton_full(prob, q0, Om)
-            Xs = float(np.hypot(q[1], q[2])) if ok else math.nan
-            Xf = float(np.hypot(q[5], q[6])) if ok else math.nan
-            found = bool(ok and Xs > 1e-6 * max(Xf, 1e-300))
-            mu, st = math.nan, False
-            if found:
-                fl = hill.floquet_from_coefficients(sys_.M, prob.force, hb_full.interleaved(q),
-                                                    np.arange(H + 1), [Om], N=N, symmetric=False,
-                                                    factor=factor)
-                mu, st = float(fl.max_abs_multiplier[0]), bool(fl.stable[0])
+            try:
+                q, ok = hb_full.newton_full(prob, q0, Om)
+            except np.linalg.LinAlgError:
+                ok = False
+            if not ok or not np.all(np.isfinite(q)):
+                continue  # no solution from this start
+            Xs = float(np.hypot(q[1], q[2]))
+            Xf = float(np.hypot(q[5], q[6]))
+            found = bool(Xs > 1e-6 * max(Xf, 1e-300))
+            fl = hill.floquet_from_coefficients(sys_.M, prob.force, hb_full.interleaved(q),
+                                                np.arange(H + 1), [Om], N=N, symmetric=False,
+                                                factor=factor)
             rows.append({"w_rad_s": float(w), "f_Hz": w / (2 * math.pi), "start_amplitude_m": A,
-                         "found": found, "X_sub_m": Xs, "X_forced_m": Xf, "mu_max": mu,
-                         "stable": st})
-    return pd.DataFrame(rows)
+                         "found": found, "X_sub_m": Xs, "X_forced_m": Xf,
+                         "mu_max": float(fl.max_abs_multiplier[0]), "stable": bool(fl.stable[0])})
+    return pd.DataFrame(rows, columns=["w_rad_s", "f_Hz", "start_amplitude_m", "found", "X_sub_m",
+                                       "X_forced_m", "mu_max", "stable"])
 
 
 def aft_convergence(prob: hb.HBProblem, path: hb.HBPath, samples, *, points: int = 5) -> pd.DataFrame:
@@ -383,20 +421,65 @@ def aft_convergence(prob: hb.HBProblem, path: hb.HBPath, samples, *, points: int
                          "X_1_m": float(one.amplitude(1)[0]),
                          "X_pp_m": float(one.peak_to_peak()[0]), "converged": ok})
     df = pd.DataFrame(rows)
-    ref = df[df.N == ref_N].set_index("w_rad_s")
+    ref = df[ref_N == df.N].set_index("w_rad_s")
     df["err_X_1"] = df.X_1_m / df.w_rad_s.map(ref.X_1_m) - 1
     df["err_X_pp"] = df.X_pp_m / df.w_rad_s.map(ref.X_pp_m) - 1
     return df
 
 
+def _on_branches(branches, w, X1, mean, rel=1e-4):
+    """Whether ``(w, X_1, mean)`` lies on one of the computed branches (same state there)."""
+    for b in branches:
+        if not len(b) or not b.w_rad_s.min() <= w <= b.w_rad_s.max():
+            continue
+        d = np.abs(b.w_rad_s.to_numpy() - w) / w + np.abs(b.X_1_m.to_numpy() / X1 - 1) \
+            + np.abs(b.mean_m.to_numpy() - mean) / X1
+        if np.min(d) < 50 * rel:
+            return True
+    return False
+
+
+def _branch_from_probe(inp, prob, p, s, P, h, w_probe, w_range, known):
+    """The asymmetric branch through the period-1 asymmetric attractor at ``w_probe`` (time
+    domain from the perturbed symmetric solution), None if the attractor is of another kind,
+    the branch is already among ``known``, or nothing converges."""
+    i = int(np.argmin(np.abs(p.w - w_probe)))
+    q, ok = hb.newton_fixed(prob, p.q[i], w_probe)
+    if not ok:
+        return None
+    X1 = float(np.hypot(q[0], q[1]))
+    x0, v0 = _state0(q, prob.orders, w_probe)
+    eps_v = inp.time_domain.regularization_rel * X1 * w_probe if s.n < 1 else 0.0
+    a = hill.classify_attractor(s.M, s.k_m, s.m, s.c_n, s.n, P, w_probe, x0, v0, eps=eps_v,
+                                X_scale=X1)
+    if a.kind != "period-1 asymmetric":
+        return None
+    xs = hill._periods(a.x0, a.v0, 1, 4 * prob.N, 1.0 / s.M, s.k_m, s.m, s.c_n, s.n, eps_v, P,
+                       w_probe, 1e-10, 1e-15, X1)[:-1, 0]
+    c1 = 2 * np.mean(xs * np.exp(-2j * np.pi * np.arange(len(xs)) / len(xs)))
+    if _on_branches(known, w_probe, abs(c1), float(np.mean(xs))):
+        return None
+    try:
+        one = asymmetric_branch(s, P, w_probe, a.x0, a.v0, H=h, N=inp.multi_harmonic.aft_samples,
+                                w_range=w_range, eps_v=eps_v)
+    except (np.linalg.LinAlgError, RuntimeError):
+        return None
+    return one if len(one) else None
+
+
 def stability_tables(inp, solved: dict, *, hill_for=None, refine_steps: int = 10,
                      sub_factors=(0.6, 0.8, 1.0, 1.2, 1.4), sub_H: int = 9, sub_N: int = 128,
-                     aft_samples=(128, 256, 512, 2048), branch: bool = True) -> dict:
+                     aft_samples=(128, 256, 512, 2048), branch: bool = True,
+                     branch_probe=(0.05, 0.95)) -> dict:
     """Every stability table for the page from the config and :func:`.multi_harmonic.paths`.
 
-    ``mh_stability`` (every path point), ``mh_bifurcations``, ``mh_attractors`` (at
-    ``multi_harmonic.td_check_omega``), ``mh_asymmetric_branch`` (through the first period-1
-    asymmetric attractor; empty if none), ``mh_subharmonic`` (forcing ``sub_factors`` times
+    ``mh_stability`` (every path point), ``mh_stability_check`` (Hill against the discrete
+    monodromy at probe points), ``mh_bifurcations``, ``mh_attractors`` (at
+    ``multi_harmonic.td_check_omega``), ``mh_asymmetric_branch`` (branch switching at every
+    symmetry breaking toward instability on the largest harmonic count: the time domain from the
+    symmetric solution at the fractions ``branch_probe`` of the unstable interval; where it settles on
+    a period-1 asymmetric orbit, that branch is continued), ``mh_asymmetric_bifurcations``
+    (period doubling, folds on those branches), ``mh_subharmonic`` (forcing ``sub_factors`` times
     ``3 w_n0``, starts from the backbone amplitude at ``w/3`` times 0.5, 1, 2; cubic-type springs
     only) and ``aft_convergence`` (the largest harmonic count of each case).
     """
@@ -408,23 +491,34 @@ def stability_tables(inp, solved: dict, *, hill_for=None, refine_steps: int = 10
                for c in inp.multi_harmonic.cases}
     att = attractors(solved, systems, inp.multi_harmonic.td_check_omega,
                      eps_rel=inp.time_domain.regularization_rel)
-    out = {"mh_stability": stab, "mh_bifurcations": bif, "mh_attractors": att}
-    br = pd.DataFrame()
-    if branch and len(att):
-        asym = att[att.attractor == "period-1 asymmetric"]
-        if len(asym):
-            r = asym.iloc[0]
-            s = systems[(r.m, r.n, r.damper)]
+    out = {"mh_stability": stab, "mh_stability_check": stability_check(stab),
+           "mh_bifurcations": bif, "mh_attractors": att}
+    br, brb = [], []
+    if branch:
+        for key, (prob, p) in solved.items():
+            m, n, d, P, h = key
+            if key not in fls or h != max(k[4] for k in solved if k[:4] == key[:4]):
+                continue
+            s = systems[(m, n, d)]
             case = next(c for c in inp.multi_harmonic.cases
-                        if (c.m, c.n, str(c.damper), c.P) == (r.m, r.n, r.damper, r.P_N))
-            eps_v = inp.time_domain.regularization_rel * r.X_1_hb_m * r.w_rad_s if s.n < 1 else 0.0
-            br = asymmetric_branch(s, r.P_N, r.w_rad_s, r.x_end, r.v_end, H=int(r.n_harmonics),
-                                   N=inp.multi_harmonic.aft_samples, w_range=case.omega,
-                                   eps_v=eps_v)
-            if len(br):
-                br.insert(0, "m", r.m)
-                br.insert(1, "n", r.n)
-                br.insert(2, "P_N", r.P_N)
+                        if (c.m, c.n, str(c.damper), c.P) == (m, n, d, P))
+            b = bif[(bif.m == m) & (bif.n == n) & (bif.damper == d) & (bif.P_N == P)
+                    & (bif.n_harmonics == h)].reset_index(drop=True)
+            for j in np.nonzero((b.kind == "symmetry breaking") & b.to_unstable)[0]:
+                w_sb = float(b.w_rad_s[j])
+                nxt = float(b.w_rad_s[j + 1]) if j + 1 < len(b) else float(case.omega[1])
+                for frac in np.atleast_1d(branch_probe):
+                    w_probe = w_sb + float(frac) * (nxt - w_sb)
+                    one = _branch_from_probe(inp, prob, p, s, P, h, w_probe, case.omega, br)
+                    if one is None:
+                        continue
+                    tag = {"m": m, "n": n, "P_N": P, "n_harmonics": h, "w_start_rad_s": w_probe}
+                    brb += [{**tag, **r} for r in one.attrs.get("bifurcations", [])]
+                    for k_, v_ in reversed(tag.items()):
+                        one.insert(0, k_, v_)
+                    br.append(one)
+    br = pd.concat(br, ignore_index=True) if br else pd.DataFrame()
+    out["mh_asymmetric_bifurcations"] = pd.DataFrame(brb)
     out["mh_asymmetric_branch"] = br
     subs = []
     for c in inp.multi_harmonic.cases:
@@ -455,3 +549,55 @@ def stability_tables(inp, solved: dict, *, hill_for=None, refine_steps: int = 10
         conv.append(df)
     out["aft_convergence"] = pd.concat(conv, ignore_index=True) if conv else pd.DataFrame()
     return out
+
+
+def cusp_tables(solved: dict, *, H=None, c_factors=(0.25, 0.5, 1.0, 2.0, 4.0, 8.0),
+                P_min_rel: float = 1e-3) -> dict:
+    """The fold curve in (w, P) down to the cusp and the jump-free boundary in (P, c).
+
+    For each case with folds on its ``H``-harmonic path (default: the largest), every upper fold
+    (one per jump: the primary resonance and each superharmonic one) is continued in ``P``
+    (:func:`fold_continuation.fold_curve`) through its cusp and back along the other fold
+    (``fold_w_rad_s`` names the jump). ``cusp_boundary``: ``P_cusp`` at ``c_factors`` times the
+    case's damper coefficient by the exact power-law scaling (one computed cusp per jump);
+    ``cusp.c_jump_free``: the damper coefficient above which the case's own force has that jump
+    no more (the largest over the jumps frees the whole path). Returns ``fold_curve``
+    (``m, n, P_N, w_rad_s, f_Hz, X_1_m``), ``cusp`` (one row per case) and ``cusp_boundary``.
+    Cost: ~25 curve points x ~4 Newton iterations x 6 AFT Jacobians per jump.
+    """
+    curves, cusps, bounds = [], [], []
+    Hmax = {}
+    for k in solved:
+        Hmax[k[:4]] = max(Hmax.get(k[:4], 0), k[4])
+    for key, (prob, p) in solved.items():
+        m, n, d, P, h = key
+        if h != (Hmax[key[:4]] if H is None else H):
+            continue
+        f = fc.path_folds(prob, p)
+        f = f[f.converged]
+        if not len(f):
+            continue  # no fold: no jump at this force, nothing to continue
+        # the damper coefficient of the case, from its force law: f at unit velocity
+        f1, _, _ = prob.force(np.zeros(1), np.ones(1))
+        c_n = float(np.ravel(f1)[0])
+        b = fc.cusp_exponent(m, n)
+        for _, row in f[f.kind == "upper"].iterrows():  # one jump (resonance) per upper fold
+            i = int(row["index"])
+            fp = fc.locate_fold(prob, p.q[i], float(p.w[i]))
+            if not fp.converged:
+                continue
+            curve, cusp = fc.fold_curve(prob, fp, P_min=P_min_rel * P)
+            tag = {"m": m, "n": n, "damper": d, "n_harmonics": h, "fold_w_rad_s": fp.w}
+            curves.append(curve.assign(**tag))
+            if cusp is None:
+                continue
+            c_free = (c_n * (P / cusp["P_N"]) ** (1.0 / -b) if math.isfinite(b) and b != 0
+                      else math.nan)
+            cusps.append({**tag, "P_N": P, **{f"cusp_{k_}": v for k_, v in cusp.items()},
+                          "c_n": c_n, "exponent_b": b, "c_jump_free": c_free})
+            for cf in c_factors:
+                bounds.append({**tag, "c_n": c_n * cf, "c_factor": cf,
+                               "P_cusp_N": float(fc.cusp_scaling(cusp["P_N"], c_n, c_n * cf,
+                                                                 m, n))})
+    return {"fold_curve": pd.concat(curves, ignore_index=True) if curves else pd.DataFrame(),
+            "cusp": pd.DataFrame(cusps), "cusp_boundary": pd.DataFrame(bounds)}
