@@ -33,7 +33,8 @@ def execute(inp: Inputs, out) -> None:
     # 1/3-subharmonic search at 2.4 and 3 w_n0, the AFT convergence at 128, 256, 2048 samples
     stab = ride.guarded("stability of the multi-harmonic paths", lambda: stability.stability_tables(
         inp, solved, hill_for=(max(inp.multi_harmonic.n_harmonics),), refine_steps=4,
-        sub_factors=(0.8, 1.0), aft_samples=(128, inp.multi_harmonic.aft_samples, 2048)),
+        sub_factors=(0.8, 1.0), aft_samples=(128, inp.multi_harmonic.aft_samples, 2048),
+        branch_probe=(0.05,)),
         ride.EMPTY_STAB, out)
     base = ride.guarded("road input", lambda: ride.tables(inp), ride.EMPTY_BASE, out)
     cusp = ride.guarded("fold continuation to the cusp", lambda: {"mh_cusp": ride.cusp_table(

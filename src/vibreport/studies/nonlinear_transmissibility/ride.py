@@ -30,6 +30,9 @@ STAB_CAPTIONS = {
     "mh_asymmetric_branch": ("The asymmetric branch (mean term and even harmonics) continued "
                              "through the first period-1 asymmetric attractor (branch switching)."),
     "mh_subharmonic": "Search for the 1/3 subharmonic near w = 3 w_n0.",
+    "mh_stability_check": ("Second method: Hill's method against the discrete monodromy at probe "
+                           "points of each path."),
+    "mh_asymmetric_bifurcations": "Bifurcations on the asymmetric branches (period doubling).",
     "aft_convergence": "Convergence of the multi-harmonic amplitudes in the AFT sample count.",
 }
 
