@@ -1,0 +1,21 @@
+"""nonlinear_transmissibility: failures found by random draws of ranges.yaml, kept as examples.
+
+EXAMPLES[0] (local draw 3): a design damper n = 0.225 with a lighter vehicle; its time-domain
+run at the isolation frequency took 1.8e8 steps in its first period (the regularized damper
+is stiff) and the build ran for more than 15 minutes; fixed by the per-run step budget of
+numerics/periodic_response.py (the run is then "no periodic steady state"). The same draw
+overflowed the discrete monodromy of the stability analysis (fixed in numerics/hill.py).
+EXAMPLES[1] (local draw 2): a heavy, stiff, lightly damped system with m = 3.43, n = 0.685
+on every forced case; it failed on a name error of the statement tests (fixed).
+"""
+
+EXAMPLES = [
+    {"system.mass": 106.9, "system.spring.ref_force": 1050.0,
+     "system.damper.ref_force": 56896.0, "forced_response.illustrative_damper_ref_force": 7158.0,
+     "system.spring.design_power": 3.222, "system.damper.design_power": 0.225,
+     "forced_response.cases[*].m": 0.313, "forced_response.cases[*].n": 1.691},
+    {"system.mass": 558.5, "system.spring.ref_force": 2660.4,
+     "system.damper.ref_force": 13431.0, "forced_response.illustrative_damper_ref_force": 1159.7,
+     "system.spring.design_power": 4.219, "system.damper.design_power": 1.498,
+     "forced_response.cases[*].m": 3.431, "forced_response.cases[*].n": 0.685},
+]
