@@ -291,13 +291,21 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
                       f"{name}", exp, _first(row, name), 0.005, rel=True)
     # 6.11 regularization: the regularized damper differs from the power law only for
     # |v| < eps, a fraction ~ eps/V of the cycle with a force ~ c eps^n: the dissipated
-    # energy, and so X_1, change by a relative ~ (eps/V)^(n+1) (the larger eps dominates)
+    # energy, and so X_1, change by a relative ~ (eps/V)^(n+1) (the larger eps dominates).
+    # Below n = 0.5 the damper is close to dry friction: the motion can dwell near v = 0
+    # (stick phases), where the estimate does not hold; there the check is the spec's
+    # number for the defaults (pinned) and the table shows the difference for any input.
     e_chk = tdi.regularization_check_rel
     for _, row in td[(td.n < 1) & (td.steady_state == "periodic")].iterrows():
-        tol = 2 * e_chk ** (row.n + 1) + 10 * tdi.steady_state_tol
-        out.check(f"6.11.{row.case}", f"{row.case}: eps {e_chk:g} vs "
-                  f"{tdi.regularization_rel:g} X w, |X_1 ratio - 1| (tolerance 2 (eps/V)^(n+1))",
-                  0.0, abs(row.X_1_eps_check_m / row.X_1_m - 1), tol)
+        diff = abs(row.X_1_eps_check_m / row.X_1_m - 1)
+        what = (f"{row.case}: eps {e_chk:g} vs {tdi.regularization_rel:g} X w, "
+                "|X_1 ratio - 1|")
+        if row.n >= 0.5:
+            tol = 2 * e_chk ** (row.n + 1) + 10 * tdi.steady_state_tol
+            out.check(f"6.11.{row.case}", what + " (tolerance 2 (eps/V)^(n+1))", 0.0, diff, tol)
+        else:
+            spec(f"6.11.{row.case}", what + " (n < 0.5: the spec's bound for the defaults)",
+                 0.0, diff, 2e-4)
     # accuracy of the compiled integrator vs solve_ivp
     ref = inp.time_domain.reference
     for cid in ref.cases:
