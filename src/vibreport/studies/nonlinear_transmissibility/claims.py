@@ -278,7 +278,8 @@ def framing(out, inp, ctx) -> None:
         "The 'softer at small amplitude' statements (S16-S18) and the superharmonic behaviour "
         "belong to the spring without preload, as the source models it; the road-input answer "
         "below is computed both ways."), verdict="stiffer" if stiffer else "softer",
-        value=f_t, unit="Hz", evidence=["table:ride_static"] if ctx.get("base") else [])
+        value=f_t, unit="Hz",
+        evidence=["table:ride_static"] if len(ctx["base"]["ride_static"]) else [])
     # the damper anchor: every c_n gives ref_force at V_ref
     tdd = ctx["td"]["td_decision"]
     row = tdd[(tdd.m == des_m) & (tdd.n == des_n)]

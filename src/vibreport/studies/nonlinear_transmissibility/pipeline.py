@@ -98,14 +98,20 @@ def execute(inp: Inputs, out) -> None:
         "Where the energy linearization can be trusted: max over w of |X_E/X_HB - 1| where both "
         "criteria have a single root, illustrative damper; multivalued: a jump somewhere."), show=False)
 
+    # a table without columns (an analysis that found nothing, or was not computed) is left out
     for name, df in stab.items():
-        out.table(name, df, caption=ride.STAB_CAPTIONS.get(name, name), show=SHOW_STAB.get(name, False))
-    out.table("mh_cusp", cusp, caption=(
-        "Fold continuation in the force amplitude down to the cusp (where the two folds meet "
-        "and the jumps vanish), and the damper coefficient above which the case's force gives "
-        "no jump (exact power-law scaling P_cusp ~ c^(-b), b = 2m/(n(1+m) - 2m))."), show=10)
+        if len(df.columns):
+            out.table(name, df, caption=ride.STAB_CAPTIONS.get(name, name),
+                      show=SHOW_STAB.get(name, False))
+    if len(cusp.columns):
+        out.table("mh_cusp", cusp, caption=(
+            "Fold continuation in the force amplitude down to the cusp (where the two folds meet "
+            "and the jumps vanish), and the damper coefficient above which the case's force gives "
+            "no jump (exact power-law scaling P_cusp ~ c^(-b), b = 2m/(n(1+m) - 2m))."), show=10)
     for name, df in base.items():
-        out.table(name, df, caption=ride.CAPTIONS.get(name, name), show=name == "ride_ranking" and 20)
+        if len(df.columns):
+            out.table(name, df, caption=ride.CAPTIONS.get(name, name),
+                      show=name == "ride_ranking" and 20)
 
     # ---- source comparison, checks, figures
     ctx = {"inp": inp, "stab": stab, "base": base, "cusp": cusp, "tr_sum": tr_sum, "td": td, "folds": folds, "mh": mh, "mh_td": mh_td,
