@@ -186,10 +186,10 @@ def mh(out, inp, ctx) -> None:
         for (m, n), g in mf.groupby(["m", "n"]):
             top = g[g.n_harmonics == hs[-1]].sort_values("w_rad_s")
             h1 = g[g.n_harmonics == hs[0]].sort_values("w_rad_s")
-            main = top[top.w_rad_s > 0.5 * inp.w_n0]
+            main = top.iloc[-2:]  # the highest fold pair: the primary resonance
             parts.append(f"{_mn(m, n)}: with {hs[-1]} harmonics the primary folds lie at "
                          + ", ".join(f"{w:.6g}" for w in main.w_rad_s) + " rad/s (one harmonic "
-                         + ", ".join(f"{w:.6g}" for w in h1[h1.w_rad_s > 0.5 * inp.w_n0].w_rad_s)
+                         + ", ".join(f"{w:.6g}" for w in h1.iloc[-2:].w_rad_s)
                          + f"), {len(top) - len(main)} more folds below belong to "
                          "superharmonic resonances")
         claim(out, "mh_folds", "; ".join(parts) + ". Every fold is located on the extended "
