@@ -212,7 +212,7 @@ def continue_path(prob: HBProblem, q0, w0: float, w_end: float, *, q_scale: floa
 
     R, A, Jq = aug(y, e_last)
     t = tangent(A)
-    ws_out, qs_out, dets = [w0], [q.copy()], [np.sign(np.linalg.det(Jq))]
+    ws_out, qs_out, dets = [w0], [q.copy()], [np.linalg.slogdet(Jq)[0]]
     steps, complete = 0, False
     F = np.empty(nq + 1)
     while steps < max_steps:
@@ -238,7 +238,7 @@ def continue_path(prob: HBProblem, q0, w0: float, w_end: float, *, q_scale: floa
         y, t = yc, t_new
         ws_out.append(y[-1] * sc[-1])
         qs_out.append(y[:-1] * sc[:-1])
-        dets.append(np.sign(np.linalg.det(Jq)))
+        dets.append(np.linalg.slogdet(Jq)[0])  # the sign without overflow
         if its <= 3:
             ds = min(ds * 1.5, ds_max)
         elif its > 6:

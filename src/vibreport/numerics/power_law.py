@@ -200,14 +200,25 @@ def forced_roots(sys: PowerLawSystem, P: float, w, criterion: str, *,
                  decades: float = 12.0, samples: int = 3000) -> ForcedRoots:
     """Every positive root of ``G(X; w) = 0`` at each frequency of ``w`` (rad/s).
 
-    Log grid from ``X_D 10^-decades`` to ``X_D e^0.01`` (``samples`` points), sign changes
+    Log grid from ``X_D 10^-decades`` (or lower: one decade below the smallest amplitude a
+    root can have, so that a root is never below the grid) to ``X_D e^0.01`` (``samples``
+    points), sign changes
     refined in ``ln X``; tangency guard at sampled local minima of ``G/P^2`` in (0, 1e-2).
     """
     w = np.atleast_1d(np.asarray(w, dtype=float))
     kap = float(kappa(sys.m, criterion))
     gam = float(gamma_factor(sys.n))
     lnXD = np.log(P / (gam * sys.c_n * w**sys.n)) / sys.n
-    base = np.linspace(-decades * np.log(10.0), 0.01, samples)
+    # every root lies above X_low, where kappa k X^m + M w^2 X + gamma c w^n X^n = P (that sum
+    # bounds sqrt(S^2 + D^2) from above and grows with X): the grid reaches one decade below it
+    lo, hi = lnXD - 200.0, lnXD.copy()
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        Xm = np.exp(mid)
+        over = kap * sys.k_m * Xm**sys.m + sys.M * w**2 * Xm + gam * sys.c_n * w**sys.n * Xm**sys.n > P
+        hi, lo = np.where(over, mid, hi), np.where(over, lo, mid)
+    need = float(np.max(lnXD - lo)) / np.log(10.0) + 1.0
+    base = np.linspace(-max(decades, need) * np.log(10.0), 0.01, samples)
     s = lnXD[:, None] + base[None, :]
     # G/P^2 - 1 on the grid (compiled scan): X^p = X_D^p e^(p base), no powers on the 2-D grid
     a = kap * sys.k_m * np.exp(sys.m * lnXD) / P
