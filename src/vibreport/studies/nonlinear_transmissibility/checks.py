@@ -222,11 +222,19 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
                     out.check(f"6.8.fold{i}.{tag}.disc", "root-count fold vs cubic "
                               "discriminant (rad/s)", near, g, 1e-7, rel=True)
                 # a fold pair the discriminant finds with a grid point inside is not missed
-                pairs = [(a, b) for a, b in zip(disc[0::2], disc[1::2], strict=False)
-                         if np.any((f.omega > a) & (f.omega < b))]
+                # the discriminant's folds inside the grid, less the pairs of a band so
+                # narrow that no grid point lies inside it (the root count cannot see them)
+                inside = [d for d in disc if f.omega[0] < d < f.omega[-1]]
+                seen, i = 0, 0
+                while i < len(inside):
+                    if i + 1 < len(inside) and not np.any((f.omega > inside[i])
+                                                          & (f.omega < inside[i + 1])):
+                        i += 2
+                        continue
+                    seen, i = seen + 1, i + 1
                 out.check(f"6.8.fold_count.{tag}", "folds found by the root count, against the "
-                          "discriminant's fold pairs with a grid point inside", 2 * len(pairs),
-                          len(got), 0)
+                          "discriminant's folds inside the grid (less bands narrower than the "
+                          "grid spacing)", seen, len(got), 0)
     sel = fd[(fd.m == 3.0) & (fd.n == 1.0) & (fd.damper == "illustrative") & (fd.P_N == 2060.0)]
     for crit, exp in ((H, (115.5385, 208.1480)), (E, (107.9034, 188.0949))):
         got = sorted(sel[sel.criterion == crit].w_rad_s)
@@ -384,7 +392,13 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
                 h = float(getattr(r, f"{name}_m"))
                 trunc = abs(h - _first(prev, f"{name}_m")) / h if len(prev) and len(hs) > 1 \
                     else 0.01
-                tol = 2 * trunc + 10 * inp.time_domain.steady_state_tol + 1e-6
+                # plus the AFT sampling error (the AFT convergence table, else its bound 2e-3)
+                aft = ctx.get("stab", {}).get("aft_convergence")
+                sel = aft[(aft.m == r.m) & (aft.n == r.n) & (aft.N == inp.multi_harmonic.aft_samples)] \
+                    if aft is not None and len(aft) and "N" in aft else None
+                e_aft = float(np.nanmax(np.abs(np.r_[sel.err_X_1, sel.err_X_pp]))) \
+                    if sel is not None and len(sel) else 2e-3
+                tol = 2 * trunc + 2 * e_aft + 10 * inp.time_domain.steady_state_tol + 1e-6
                 out.check(f"MH.{r.case}.{name}", f"{r.case} (T-periodic, symmetric time domain): "
                           f"{hs[-1]}-harmonic balance vs time domain, {name} (tolerance: twice "
                           "the last harmonic increment)", float(getattr(r, f"{name}_td_m")), h,
