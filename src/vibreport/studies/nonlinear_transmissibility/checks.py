@@ -398,6 +398,8 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
                     if aft is not None and len(aft) and "N" in aft else None
                 e_aft = float(np.nanmax(np.abs(np.r_[sel.err_X_1, sel.err_X_pp]))) \
                     if sel is not None and len(sel) else 2e-3
+                if r.n < 0.5:  # near dry friction: the AFT study's bound (0.17 % at n = 0.2)
+                    e_aft = max(e_aft, 2e-3)
                 tol = 2 * trunc + 2 * e_aft + 10 * inp.time_domain.steady_state_tol + 1e-6
                 out.check(f"MH.{r.case}.{name}", f"{r.case} (T-periodic, symmetric time domain): "
                           f"{hs[-1]}-harmonic balance vs time domain, {name} (tolerance: twice "
