@@ -546,7 +546,7 @@ nonlinear_transmissibility:
       - {m: 1.0, n: 1.0, damper: illustrative, P: [2060.0]}
       - {m: 3.0, n: 0.8, damper: source, P: [2060.0, 61665.72]}
       - {m: 1.0, n: 1.0, damper: source, P: [2060.0, 61665.72]}
-    omega: {start: 10.0, stop: 1200.0, num: 1200, spacing: log}   # rad/s
+    omega: {auto: [0.1435, 17.22], num: 1200, spacing: log}   # times w_n0 = sqrt(k_1/M): 10.0 ... 1199.8 rad/s for the source's vehicle
     criteria: [harmonic_balance, energy]
     root_scan: {decades_below_XD: 12.0, samples: 3000}
     max_root_evaluations: 3.0e+8                     # budget: cases x P x criteria x omega x samples
@@ -586,6 +586,21 @@ nonlinear_transmissibility:
     reference: {method: DOP853, rtol: 1.0e-10, atol: 1.0e-15, cases: [T2, T12, T20]}
     max_periods_budget: 1.5e+6        # worst case: runs x max_periods
     n_shards: 1                       # shard jobs of the time-domain lanes (1: all in the study's job); results identical for any value
+  base_excitation:                            # road (base) input in the ride band (not in the source)
+    Y: 1.0e-3                                 # m, amplitude of the harmonic road input
+    w_factors: [0.1, 10.0]                    # harmonic road frequencies, times w_n0
+    road_class: C                             # ISO 8608 class of the random road
+    speed: 15.0                               # m/s
+    f_band_Hz: [0.5, 40.0]                    # band of the road realisation and of the ISO 2631 a_w
+    duration: 8.0                             # s, record length of the road realisation
+    seed: 1                                   # seed of the road realisation
+    gravity: 9.81                             # m/s^2, the operating point under M g (0: the source's reading, no preload)
+    ride_band_Hz: [0.5, 20.0]                 # the ride band in which the answer is given
+    harmonics: 6                              # harmonics of the full harmonic balance
+    candidates:                               # [m, n, c_scale]: c_scale multiplies the source damper coefficient
+      - [1.0, 1.0, 0.083]
+      - [3.0, 0.8, 0.083]
+      - [3.0, 1.0, 0.083]
   multi_harmonic:
     n_harmonics: [1, 2, 4, 8, 16]    # odd harmonics kept: 1, 3, ..., 2 n_h - 1 (strictly increasing)
     td_check_omega: [30.0, 45.0]     # rad/s: time-domain runs on every path below the primary resonance

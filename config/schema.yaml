@@ -1573,9 +1573,25 @@ properties:
     description: "Power-law (non-linear) suspension transmissibility (source 001)"
     type: object
     additionalProperties: false
-    required: [enabled, system, linearization, sweeps, forced_response, time_domain, multi_harmonic]
+    required: [enabled, system, linearization, sweeps, forced_response, time_domain, multi_harmonic, base_excitation]
     $defs:
       power: {type: number, description: "a power of the spring (m) or damper (n), > 0"}
+      m: {type: number, minimum: 0.25, maximum: 5, description: "spring power m, 0.25 ... 5 (the documented range)"}
+      n: {type: number, minimum: 0.1, maximum: 2, description: "damper power n, 0.1 ... 2 (the documented range)"}
+      mlist: {type: array, items: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}}
+      nlist: {type: array, items: {$ref: "#/properties/nonlinear_transmissibility/$defs/n"}}
+      wgrid:
+        type: object
+        additionalProperties: false
+        required: [num]
+        oneOf: [{required: [start, stop]}, {required: [auto]}]
+        description: "frequency grid: start/stop in rad/s, or auto: [lo, hi] times the linear natural frequency w_n0 = sqrt(k_1/M)"
+        properties:
+          start: {type: number, description: "first frequency, rad/s"}
+          stop: {type: number, description: "last frequency, rad/s (> start)"}
+          auto: {type: array, items: {type: number}, minItems: 2, maxItems: 2, description: "[lo, hi] times w_n0"}
+          num: {type: integer, description: "number of points (>= 2)"}
+          spacing: {enum: [linear, log], description: "grid spacing"}
       grid:
         type: object
         additionalProperties: false
@@ -1592,8 +1608,8 @@ properties:
         additionalProperties: false
         required: [m, n]
         properties:
-          m: {type: number}
-          n: {type: number}
+          m: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}
+          n: {$ref: "#/properties/nonlinear_transmissibility/$defs/n"}
       numlist: {type: array, items: {type: number}}
     properties:
       enabled: {type: boolean, description: "run this study"}
@@ -1611,7 +1627,7 @@ properties:
               form: {const: sign_preserving, description: "F_s = k_m |x|^m sgn x"}
               ref_deflection: {type: number, description: "X_ref, m"}
               ref_force: {type: number, description: "spring force at X_ref for every m, N"}
-              design_power: {type: number, description: "m of the designed spring"}
+              design_power: {$ref: "#/properties/nonlinear_transmissibility/$defs/m", description: "m of the designed spring (0.25 ... 5)"}
           damper:
             type: object
             additionalProperties: false
@@ -1620,7 +1636,7 @@ properties:
               form: {const: sign_preserving, description: "F_d = c_n |v|^n sgn v"}
               ref_velocity: {type: number, description: "V_ref, m/s"}
               ref_force: {type: number, description: "damper force at V_ref for every n, N"}
-              design_power: {type: number, description: "n of the designed damper"}
+              design_power: {$ref: "#/properties/nonlinear_transmissibility/$defs/n", description: "n of the designed damper (0.1 ... 2)"}
       linearization:
         type: object
         additionalProperties: false
@@ -1640,31 +1656,31 @@ properties:
             additionalProperties: false
             required: [m, X]
             properties:
-              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/mlist"}
               X: {$ref: "#/properties/nonlinear_transmissibility/$defs/grid", description: "amplitude grid, m"}
           fig_3_10_tr_vs_r_m:
             type: object
             additionalProperties: false
             required: [n, m, X]
             properties:
-              n: {type: number}
-              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/n"}
+              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/mlist"}
               X: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist", description: "amplitudes, m"}
           fig_3_11_tr_vs_r_n:
             type: object
             additionalProperties: false
             required: [m, n, X]
             properties:
-              m: {type: number}
-              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}
+              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/nlist"}
               X: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist", description: "amplitudes, m"}
           fig_3_12_tr_vs_r_X:
             type: object
             additionalProperties: false
             required: [m, n, X]
             properties:
-              m: {type: number}
-              n: {type: number}
+              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}
+              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/n"}
               X: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist", description: "amplitudes, m"}
           fig_3_13_linear_vs_nonlinear:
             type: object
@@ -1694,11 +1710,11 @@ properties:
               additionalProperties: false
               required: [m, n, damper, P]
               properties:
-                m: {type: number}
-                n: {type: number}
+                m: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}
+                n: {$ref: "#/properties/nonlinear_transmissibility/$defs/n"}
                 damper: {$ref: "#/properties/nonlinear_transmissibility/$defs/damper"}
                 P: {oneOf: [{type: number}, {type: array, items: {type: number}}], description: "force amplitude(s), N"}
-          omega: {$ref: "#/properties/nonlinear_transmissibility/$defs/grid", description: "frequency grid, rad/s"}
+          omega: {$ref: "#/properties/nonlinear_transmissibility/$defs/wgrid"}
           criteria: {type: array, items: {$ref: "#/properties/nonlinear_transmissibility/$defs/criterion"}}
           root_scan:
             type: object
@@ -1729,8 +1745,8 @@ properties:
             additionalProperties: false
             required: [m, n, damper, P, omega, step, refine_step, refine_window, refine_near_folds]
             properties:
-              m: {type: number}
-              n: {type: number}
+              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}
+              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/n"}
               damper: {$ref: "#/properties/nonlinear_transmissibility/$defs/damper"}
               P: {type: number}
               omega: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
@@ -1745,8 +1761,8 @@ properties:
             required: [X, m, n, damper, r, criteria]
             properties:
               X: {type: number}
-              m: {type: number}
-              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
+              m: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}
+              n: {$ref: "#/properties/nonlinear_transmissibility/$defs/nlist"}
               damper: {$ref: "#/properties/nonlinear_transmissibility/$defs/damper"}
               r: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}
               criteria: {type: array, items: {$ref: "#/properties/nonlinear_transmissibility/$defs/criterion"}}
@@ -1761,6 +1777,26 @@ properties:
               cases: {type: array, items: {type: string, pattern: "^T[0-9]+$"}}
           max_periods_budget: {type: number, description: "budget: runs x max_periods"}
           n_shards: {type: integer, minimum: 1, description: "Shard jobs of the time-domain lanes (contiguous batches of about equal run count); results are identical for any value."}
+      base_excitation:
+        type: object
+        additionalProperties: false
+        description: "road (base) input in the ride band: harmonic transmissibility and the ISO 2631 weighted r.m.s. on an ISO 8608 road"
+        required: [Y, w_factors, road_class, speed, f_band_Hz, duration, seed, gravity, ride_band_Hz, harmonics, candidates]
+        properties:
+          Y: {type: number, exclusiveMinimum: 0, description: "harmonic road amplitude, m"}
+          w_factors: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2, description: "[lo, hi] harmonic road frequencies, times w_n0"}
+          road_class: {enum: [A, B, C, D, E, F, G, H], description: "ISO 8608 road class"}
+          speed: {type: number, exclusiveMinimum: 0, description: "vehicle speed, m/s"}
+          f_band_Hz: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2, description: "[lo, hi] band of the road and of a_w, Hz"}
+          duration: {type: number, exclusiveMinimum: 0, maximum: 120, description: "record length, s"}
+          seed: {type: integer, minimum: 0, description: "seed of the road realisation"}
+          gravity: {type: number, minimum: 0, description: "m/s^2: operating point under M g; 0: no preload (the source's reading)"}
+          ride_band_Hz: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2, description: "[lo, hi] ride band of the answer, Hz"}
+          harmonics: {type: integer, minimum: 1, maximum: 16, description: "harmonics of the full harmonic balance"}
+          candidates:
+            type: array
+            description: "[m, n, c_scale]: candidate designs; c_scale multiplies the source damper coefficient"
+            items: {type: array, minItems: 3, maxItems: 3, items: {type: number}}
       multi_harmonic:
         type: object
         additionalProperties: false
@@ -1776,8 +1812,8 @@ properties:
               additionalProperties: false
               required: [m, n, damper, P, omega]
               properties:
-                m: {type: number}
-                n: {type: number}
+                m: {$ref: "#/properties/nonlinear_transmissibility/$defs/m"}
+                n: {$ref: "#/properties/nonlinear_transmissibility/$defs/n"}
                 damper: {$ref: "#/properties/nonlinear_transmissibility/$defs/damper"}
                 P: {type: number}
                 omega: {$ref: "#/properties/nonlinear_transmissibility/$defs/numlist"}

@@ -30,7 +30,10 @@ CASES = [
     ("time_domain.prescribed_X_overlay.X", 0.0, "time_domain.prescribed_X_overlay.X"),
     ("forced_response.omega.num", 0, "forced_response.omega.num"),
     ("forced_response.omega.num", 1, "forced_response.omega.num"),
-    ("forced_response.omega.stop", 5.0, "forced_response.omega.stop"),
+    ("forced_response.omega.auto", [5.0, 1.0], "forced_response.omega.auto"),
+    ("forced_response.cases.0.n", 5.0, "forced_response.cases[0].n"),
+    ("forced_response.cases.0.m", 7.0, "forced_response.cases[0].m"),
+    ("system.spring.design_power", 0.1, "system.spring.design_power"),
     ("sweeps.r.stop", 0.05, "sweeps.r.stop"),
     ("time_domain.points.3.1", 0.0, "time_domain.points[3][1]"),
     ("time_domain.points.0.4", -70.0, "time_domain.points[0][4]"),
@@ -55,10 +58,11 @@ def test_costly_time_domain_is_refused_with_estimate_and_budget(cfg):
     with pytest.raises(ConfigError) as e:
         inputs.parse(cfg)
     msg = str(e.value)
-    assert f"{S}.time_domain.max_periods:" in msg
+    assert f"{S}.time_domain.points:" in msg
     assert f"{S}.time_domain.max_periods_budget = 1.5e+06" in msg
-    assert "use max_periods <= " in msg and "periods (worst case)" in msg
-    largest = int(msg.split("use max_periods <= ")[1].split(",")[0])
+    assert "time_domain.max_periods = 3000 (default): largest allowed value " in msg
+    largest = int(msg.split("time_domain.max_periods = 3000 (default): largest allowed value ")[1]
+                  .split(";")[0])
     cfg["time_domain"]["max_periods"] = largest
     inputs.parse(cfg)  # the value the message offers is accepted
 
@@ -118,5 +122,5 @@ def test_parse_types(cfg):
     assert inp.k_m(1.0) == pytest.approx(1e6)
     assert inp.c_n(0.8) == pytest.approx(103555.16)
     assert inp.c_n(1.0, "illustrative") == pytest.approx(2870.54)
-    assert inp.forced_response.omega[0] == 10.0 and inp.forced_response.omega[-1] == pytest.approx(1200.0)
+    assert inp.forced_response.omega[0] == pytest.approx(0.1435 * inp.w_n0) and inp.forced_response.omega[-1] == pytest.approx(17.22 * inp.w_n0)
     assert inp.time_domain.sweep.max_points() >= len(inp.time_domain.sweep.coarse())

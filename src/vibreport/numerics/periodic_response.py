@@ -56,6 +56,8 @@ class Runs:
     periods: np.ndarray
     converged: np.ndarray
     steps: np.ndarray
+    #: the last Poincare change ``|dx|/X + |dv|/(w X)`` (what ``tol`` is compared with)
+    d_last: np.ndarray
 
 
 def forces(x, v, k, m, c, n, eps=0.0):
@@ -100,12 +102,14 @@ def _step(x, v, t, h, Mi, k, m, c, n, eps, P, w, kx, kv):
 
 
 @njit(cache=True)
-def _advance(x, v, t0, t1, h, sx, sv, rtol, atol, atolv, Mi, k, m, c, n, eps, P, w, kx, kv):
-    """Adaptive integration from t0 to t1; returns x, v, last step, steps, max |x|."""
+def _advance(x, v, t0, t1, h, sx, sv, rtol, atol, atolv, Mi, k, m, c, n, eps, P, w, kx, kv,
+             cap=1 << 62):
+    """Adaptive integration from t0 to t1 (or ``cap`` accepted steps); returns x, v, last
+    step, steps, max |x|."""
     t = t0
     nsteps = 0
     xmax = abs(x)
-    while t1 - t > 1e-14 * t1:
+    while t1 - t > 1e-14 * t1 and nsteps < cap:
         hh = min(h, t1 - t)
         xn, vn, ex, ev = _step(x, v, t, hh, Mi, k, m, c, n, eps, P, w, kx, kv)
         err = max(abs(ex) / (atol + rtol * sx), abs(ev) / (atolv + rtol * sv))
@@ -124,7 +128,7 @@ def _advance(x, v, t0, t1, h, sx, sv, rtol, atol, atolv, Mi, k, m, c, n, eps, P,
 
 @njit(cache=True, parallel=True)
 def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, tol, max_periods,
-            samples, out):
+            samples, max_steps, out):
     n_lanes = len(lane_start) - 1
     for L in prange(n_lanes):
         kx = np.zeros(7)
@@ -140,12 +144,17 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
             periods = 0
             steps = 0
             conv = 0.0
+            d = math.inf
             for _ in range(max_periods):
                 xs, vs = x, v
+                left = max(max_steps - steps, 1)
                 x, v, h, ns, xmax = _advance(x, v, 0.0, T, h, sx, sv, rtol, atol, atol * w[i],
                                              Mi[i], k[i], m[i], c[i], n[i], eps[i], P[i], w[i],
-                                             kx, kv)
+                                             kx, kv, left)
                 steps += ns
+                if ns >= left:  # the step budget ran out inside this period: not settled
+                    steps = max_steps + 1
+                    break
                 periods += 1
                 d = abs(x - xs) / sx + abs(v - vs) / sv
                 sx = max(xmax, 1e-300)
@@ -153,7 +162,10 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
                 if d < tol:
                     conv = 1.0
                     break
-            # sampled period
+                if steps > max_steps:  # the per-run step budget (a stiff regularized damper)
+                    break
+            # sampled period (a run past its step budget: one step per sample, flagged)
+            cap = 1 << 62 if steps <= max_steps else 1
             dt = T / samples
             xmin, xmx, fpk = x, x, 0.0
             c1 = 0.0
@@ -169,7 +181,7 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
                 if j > 0:
                     x, v, h, ns, _ = _advance(x, v, (j - 1) * dt, tj, h, sx, sv, rtol, atol,
                                                atol * w[i], Mi[i], k[i], m[i], c[i], n[i],
-                                               eps[i], P[i], w[i], kx, kv)
+                                               eps[i], P[i], w[i], kx, kv, cap)
                     steps += ns
                 ft = _force(x, v, k[i], m[i], c[i], n[i], eps[i])
                 ph = w[i] * tj
@@ -186,7 +198,7 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
                 fpk = max(fpk, abs(ft))
             x, v, h, ns, _ = _advance(x, v, (samples - 1) * dt, T, h, sx, sv, rtol, atol,
                                        atol * w[i], Mi[i], k[i], m[i], c[i], n[i], eps[i], P[i],
-                                       w[i], kx, kv)
+                                       w[i], kx, kv, cap)
             steps += ns
             out[i, 0] = 0.5 * (xmx - xmin)
             out[i, 1] = 2.0 / samples * math.hypot(c1, s1)
@@ -199,15 +211,19 @@ def _kernel(lane_start, Mi, k, m, c, n, eps, P, w, x0, v0, xscale, rtol, atol, t
             out[i, 8] = conv
             out[i, 9] = steps
             out[i, 10] = 2.0 / samples * math.hypot(c2, s2)
+            out[i, 11] = d if d < 1.0 else 1.0  # 1: not one whole period settled
 
 
 def simulate_lanes(lanes: list[list[dict]], *, rtol: float = 1e-9, atol: float = 1e-15,
-                   tol: float = 1e-8, max_periods: int = 3000, samples: int = 4096) -> list[Runs]:
+                   tol: float = 1e-8, max_periods: int = 3000, samples: int = 4096,
+                   max_steps: int | None = None) -> list[Runs]:
     """Integrate every lane (a list of runs) to steady state; one :class:`Runs` per lane.
 
     Each run is a dict with ``M, k, m, c, n, P, w`` (SI), ``eps`` (damper regularization,
     m/s; 0 for none), ``X`` (amplitude scale, m) and, for the first run of a lane (optional
-    for later ones), the start state ``x0, v0``.
+    for later ones), the start state ``x0, v0``. ``max_steps``: the step budget of one run's
+    settling (default ``1000 max_periods``, four times the most any run of the source's
+    cases takes); a run that exhausts it or ``max_periods`` is not converged.
     """
     rows = [r for lane in lanes for r in lane]
     start = np.r_[0, np.cumsum([len(lane) for lane in lanes])].astype(np.int64)
@@ -215,14 +231,16 @@ def simulate_lanes(lanes: list[list[dict]], *, rtol: float = 1e-9, atol: float =
     def col(key, default=None):
         return np.array([float(r.get(key, default)) for r in rows], dtype=float)
 
-    out = np.zeros((len(rows), 11))
+    out = np.zeros((len(rows), 12))
     _kernel(start, 1.0 / col("M"), col("k"), col("m"), col("c"), col("n"), col("eps", 0.0),
             col("P"), col("w"), col("x0", np.nan), col("v0", np.nan), col("X"), float(rtol),
-            float(atol), float(tol), int(max_periods), int(samples), out)
+            float(atol), float(tol), int(max_periods), int(samples),
+            int(1000 * max_periods if max_steps is None else max_steps), out)
     res = []
     for a, b in itertools.pairwise(start):
         o = out[a:b]
         res.append(Runs(X_pp=o[:, 0], X_1=o[:, 1], X_3=o[:, 2], X_2=o[:, 10], TR_1=o[:, 3], TR_pk=o[:, 4],
                         x_end=o[:, 5], v_end=o[:, 6], periods=o[:, 7].astype(int),
-                        converged=o[:, 8] > 0.5, steps=o[:, 9].astype(np.int64)))
+                        converged=o[:, 8] > 0.5, steps=o[:, 9].astype(np.int64),
+                        d_last=o[:, 11]))
     return res

@@ -18,11 +18,17 @@ COLORS = {"energy": "#ff7f0e", "harmonic_balance": "#1f77b4", "exact": "#2ca02c"
 LABEL = {"energy": "energy (source)", "harmonic_balance": "harmonic balance"}
 
 
-def log_tr_axis(ax) -> None:
-    """Log TR axis with plain major labels and no minor labels (readable, cheaper to draw)."""
-    ax.set_yscale("log")
-    ax.yaxis.set_major_formatter(FormatStrFormatter("%g"))
-    ax.yaxis.set_minor_formatter(NullFormatter())
+def log_tr_axis(ax, axis: str = "y") -> None:
+    """Log axis labelled at 1, 2 and 5 of every decade (a TR axis often spans less than one
+    decade, where decade labels alone would leave only "1"); plain ``%g`` labels."""
+    from matplotlib.ticker import LogLocator
+
+    a = ax.yaxis if axis == "y" else ax.xaxis
+    (ax.set_yscale if axis == "y" else ax.set_xscale)("log")
+    a.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    a.set_major_formatter(FormatStrFormatter("%g"))
+    a.set_minor_locator(LogLocator(base=10, subs=(3.0, 4.0, 6.0, 7.0, 8.0, 9.0)))
+    a.set_minor_formatter(NullFormatter())
 
 
 def branches(fr: pd.DataFrame, folds: pd.DataFrame) -> list[pd.DataFrame]:
@@ -88,6 +94,14 @@ def _times(x, k):
     return x * k
 
 
+def window(inp: Inputs, ctx, c, P) -> tuple[float, float]:
+    """The frequency window of P1/P2: around the case's folds, else around w_n0."""
+    fo = _select(ctx["folds"], "harmonic_balance", str(c.damper), c.m, c.n, P)
+    if len(fo):
+        return 0.43 * float(fo.w_rad_s.min()), 1.44 * float(fo.w_rad_s.max())
+    return 0.72 * inp.w_n0, 4.3 * inp.w_n0
+
+
 def fig_p1(out, inp: Inputs, ctx):
     cases = _illustrative_cases(inp)
     if not cases:
@@ -98,7 +112,11 @@ def fig_p1(out, inp: Inputs, ctx):
         P = c.P[0]
         _draw_response(ax, ctx, "illustrative", c.m, c.n, P, "X_m", inp.forced_response.criteria, 1e3)
         s = system(inp, c.m, c.n, c.damper)
-        X = np.linspace(0.05e-3, 4.5e-3, 300)
+        lo, hi = window(inp, ctx, c, P)
+        fr = _select(ctx["fr"], "harmonic_balance", "illustrative", c.m, c.n, P)
+        inside = fr[(fr.w_rad_s >= lo) & (fr.w_rad_s <= hi)]
+        xmax = 1.3e3 * float(inside.X_m.max()) if len(inside) else 4.5
+        X = np.linspace(0.01 * xmax, xmax, 300) * 1e-3
         for kind, style in (("energy", ":"), ("harmonic_balance", ":"), ("exact", "-.")):
             ax.plot(pl.backbone(s, X, kind), X * 1e3, style, color=COLORS[kind], lw=0.9,
                     label=f"backbone, {kind}")
@@ -116,17 +134,19 @@ def fig_p1(out, inp: Inputs, ctx):
                 g = sw[sw.direction == d]
                 ax.plot(g.w_rad_s, g.X_1_m * 1e3, mk, ms=3.5, mfc="none", color="black",
                         label=f"time domain, {d}-sweep")
-        ax.set_xlim(50, 300)
-        ax.set_ylim(0, 4.5)
+        ax.set_xlim(lo, hi)
+        ax.set_ylim(0, xmax)
         ax.set_xlabel("forcing frequency $\\omega$ (rad/s)")
         ax.set_ylabel("first-harmonic amplitude $X_1$ (mm)")
         ax.set_title(f"m = {c.m:g}, n = {c.n:g}, illustrative damper, P = {P:g} N")
         ax.legend(fontsize=6)
+    jm = out.results.get("claims", {}).get("jumps", {})
     out.figure("forced_response", fig, caption=(
         "Prescribed force (spec P1): every root of the first-harmonic amplitude equation, stable "
         "solid, unstable dashed, folds marked; backbones of both criteria and the exact one; "
-        "time-domain sweeps (triangles up/down) jump where harmonic balance folds, the energy "
-        "criterion folds 7-10 % too low."), data=["forced_response", "folds", "td_sweep"])
+        "time-domain sweeps (triangles up/down) where the sweep case is drawn. Folds: "
+        + (jm.get("verdict", "none") if jm else "none") + " (energy against harmonic balance)."),
+        data=["forced_response", "folds", "td_sweep"])
 
 
 def fig_p2(out, inp: Inputs, ctx):
@@ -148,7 +168,7 @@ def fig_p2(out, inp: Inputs, ctx):
                     label="time domain TR_1 (up)")
             ax.plot(g.w_rad_s, g.TR_pk, "x", ms=3, color="black", label="time domain TR_pk (up)")
         log_tr_axis(ax)
-        ax.set_xlim(50, 300)
+        ax.set_xlim(*window(inp, ctx, c, P))
         ax.set_xlabel("forcing frequency $\\omega$ (rad/s)")
         ax.set_ylabel("force transmissibility (-)")
         # module functions, not lambdas: the figure pickles, so a worker can save it
@@ -157,10 +177,13 @@ def fig_p2(out, inp: Inputs, ctx):
         sec.set_xlabel("$r_0 = \\omega/\\omega_{n0}$ (-)")
         ax.set_title(f"m = {c.m:g}, n = {c.n:g}, P = {P:g} N", fontsize=9)
         ax.legend(fontsize=6)
+    up = sw[sw.direction == "up"] if len(sw) else sw
+    ratio = float((up.TR_pk / up.TR_1).max()) if len(up) else float("nan")
     out.figure("forced_transmissibility", fig, caption=(
         "Transmissibility under a fixed force (spec P2), every branch, both criteria, the linear "
-        "reference and the time-domain TR_1 and TR_pk: the peak force exceeds its first harmonic "
-        "by about 45 % on the resonant branch."), data=["forced_response", "td_sweep"])
+        "reference and the time-domain TR_1 and TR_pk of the up-sweep"
+        + (f": there the peak force exceeds its first harmonic by up to {ratio - 1:.0%}."
+           if np.isfinite(ratio) else ".")), data=["forced_response", "td_sweep"])
 
 
 def fig_p3(out):
@@ -174,10 +197,11 @@ def fig_p3(out):
     ax.set_ylabel("$\\omega_n / \\omega_{exact}$ (-)")
     ax.set_title("Backbone accuracy of the two spring criteria")
     ax.legend()
+    at3 = df.iloc[(df.m - 3.0).abs().argmin()]
     out.figure("backbone_accuracy", fig, caption=(
-        "Spec P3: natural frequency of each criterion over the exact backbone. The energy "
-        "criterion is 16.5 % low at m = 3, harmonic balance 2.2 % high."),
-        data=["backbone_accuracy"])
+        "Spec P3: natural frequency of each criterion over the exact backbone. At m = 3 the "
+        f"energy criterion is {1 - at3.wE_over_wexact:.1%} low, harmonic balance "
+        f"{at3.wHB_over_wexact - 1:.1%} high."), data=["backbone_accuracy"])
 
 
 def fig_p4(out, inp: Inputs, ctx):
@@ -197,15 +221,22 @@ def fig_p4(out, inp: Inputs, ctx):
                        + f" ({crit})")
                 ax.plot(g.w_rad_s, g.TR, style, color=colors[i % 4], label=lab, lw=1.2)
             i += 1
-    ax.set_xscale("log")
+    log_tr_axis(ax, "x")
     ax.set_xlabel("forcing frequency $\\omega$ (rad/s)")
     ax.set_ylabel("force transmissibility $TR_1$ (-)")
     ax.set_title("Source damper under a fixed force: linear vs design")
     ax.legend(fontsize=6)
+    dec = ctx["decision"]
+    cross = "; ".join(
+        (f"above {p['crossing_w']:.4g} rad/s ({p['crossing_w'] / (2 * np.pi):.3g} Hz) at "
+         f"{p['P_N']:g} N" if np.isfinite(p["crossing_w"]) else
+         f"nowhere in the window at {p['P_N']:g} N") for p in dec["per_P"])
+    zeta = inp.c_n(1.0) / (2 * np.sqrt(inp.k_m(1.0) * inp.mass))
     out.figure("source_damper_forced", fig, caption=(
-        "Spec P4: with the source's damper (zeta = 3.6 for m = n = 1) the suspension is nearly "
-        "rigid at service loads; the design m = 3, n = 0.8 transmits more than the linear one "
-        "above about 150 rad/s at both forces."), data=["forced_response"])
+        f"Spec P4: with the source's damper (zeta = {zeta:.2g} for m = n = 1) the suspension is "
+        f"nearly rigid at service loads; the design m = {dec['design_m']:g}, "
+        f"n = {dec['design_n']:g} transmits more than the linear one {cross} (harmonic "
+        "balance, force applied to the mass)."), data=["forced_response"])
 
 
 def fig_td_parity(out, ctx):
@@ -220,16 +251,20 @@ def fig_td_parity(out, ctx):
     for r in td.itertuples():
         ax.annotate(r.case, (r.X_1_m * 1e3, r.X_energy_m * 1e3), fontsize=5,
                     textcoords="offset points", xytext=(3, -6))
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    log_tr_axis(ax, "x")
+    log_tr_axis(ax)
     ax.set_xlabel("time-domain first harmonic $X_1$ (mm)")
     ax.set_ylabel("linearized amplitude (mm)")
-    ax.set_title("22 cases of spec table 6.9")
+    ax.set_title(f"{len(td)} time-domain cases (spec table 6.9)")
     ax.legend(fontsize=7)
+    ok = td[td.steady_state == "periodic"]
+    e_hb = (ok.X_hb_m / ok.X_1_m - 1)
+    e_en = (ok.X_energy_m / ok.X_1_m - 1)
+    worst_hb = ok.case.iloc[int(e_hb.abs().argmax())] if len(ok) else "-"
     out.figure("time_domain_parity", fig, caption=(
-        "Linearized amplitude against the time-domain first harmonic for the 22 cases: harmonic "
-        "balance on the line except n = 0.2 (T21, T22), the energy criterion up to 24 % high."),
-        data=["time_domain"])
+        f"Linearized amplitude against the time-domain first harmonic for the {len(td)} cases: "
+        f"harmonic balance within {e_hb.abs().max():.1%} (largest at {worst_hb}), the energy "
+        f"criterion from {e_en.min():+.1%} to {e_en.max():+.1%}."), data=["time_domain"])
 
 
 def fig_mh(out, inp: Inputs, ctx):
@@ -264,12 +299,17 @@ def fig_mh(out, inp: Inputs, ctx):
         axes[0].set_ylabel("first harmonic $X_1$ (mm)")
         axes[1].set_ylabel("half peak-to-peak $X_{pp}$ (mm)")
         fig.suptitle(f"Multi-harmonic balance, m = {case.m:g}, n = {case.n:g}, "
-                     f"{case.damper} damper, P = {case.P:g} N (dashed: unstable)")
+                     f"{case.damper} damper, P = {case.P:g} N (dashed: unstable, Floquet)")
         name = f"multi_harmonic_{k + 1}"
+        mf = ctx["mh_folds"]
+        nf = len(mf[(mf.m == case.m) & (mf.n == case.n) & (mf.damper == str(case.damper))
+                    & (mf.n_harmonics == max(hs))])
+        folds_txt = (f"the {max(hs)}-harmonic path passes its {nf} folds without a jump"
+                     if nf else "the path has no fold (single-valued response)")
         out.figure(name, fig, caption=(
             f"Multi-harmonic balance with pseudo-arclength continuation, m = {case.m:g}, "
-            f"n = {case.n:g}: convergence in the number of odd harmonics; the path follows both "
-            "folds without a jump; time-domain cases marked."),
+            f"n = {case.n:g}: convergence in the number of odd harmonics; {folds_txt}; "
+            "dashed: unstable by Floquet (Hill's method); time-domain cases marked."),
             data=["multi_harmonic", "time_domain", "td_sweep"])
 
 
@@ -301,36 +341,50 @@ def fig_superharmonic(out, inp: Inputs, ctx):
         data=["multi_harmonic"])
 
 
+TRUST_TAGS = {"energy_ok": "ok", "use_harmonic_balance": "HB", "jump": "jump",
+              "low_n": "n<0.5", "identical": "same"}
+
+
 def fig_trust(out, ctx):
     tm = ctx["trust"]
     Ps = sorted(tm.P_N.unique())
-    fig, axes = new_figure(1, len(Ps), figsize=(4.0 * len(Ps), 3.6), squeeze=False)
-    tags = {"energy_ok": "ok", "use_harmonic_balance": "HB", "jump": "jump", "low_n": "n<0.5"}
+    fig, axes = new_figure(1, len(Ps), figsize=(4.0 * len(Ps) + 0.8, 3.8), squeeze=False)
+    im = None
     for ax, P in zip(axes[0], Ps, strict=True):
         g = tm[tm.P_N == P]
         ms, ns = sorted(g.m.unique()), sorted(g.n.unique())
         Z = np.full((len(ns), len(ms)), np.nan)
         for r in g.itertuples():
             Z[ns.index(r.n), ms.index(r.m)] = r.max_rel_diff_energy_vs_hb
-        ax.imshow(np.clip(Z * 100, 0, 40), origin="lower", aspect="auto", cmap="viridis",
-                  vmin=0, vmax=40, extent=(-0.5, len(ms) - 0.5, -0.5, len(ns) - 0.5))
+        im = ax.imshow(np.clip(Z * 100, 0, 40), origin="lower", aspect="auto", cmap="viridis",
+                       vmin=0, vmax=40, extent=(-0.5, len(ms) - 0.5, -0.5, len(ns) - 0.5))
         for r in g.itertuples():
+            e = r.max_rel_diff_energy_vs_hb
+            pct = "-" if not np.isfinite(e) else f"{100 * e:.0f}%"
             ax.text(ms.index(r.m), ns.index(r.n),
-                    f"{100 * r.max_rel_diff_energy_vs_hb:.0f}% {tags[r.verdict]}",
-                    ha="center", va="center", fontsize=6,
-                    color="white" if r.max_rel_diff_energy_vs_hb < 0.25 else "black")
+                    f"{pct} {TRUST_TAGS.get(r.verdict, r.verdict)}" + ("\n(jump)" if
+                                                                   r.multivalued and r.verdict != "jump" else ""),
+                    ha="center", va="center", fontsize=5.5,
+                    color="white" if (not np.isfinite(e) or e < 0.25) else "black")
         ax.set_xticks(range(len(ms)), [f"{m:g}" for m in ms])
         ax.set_yticks(range(len(ns)), [f"{n:g}" for n in ns])
         ax.grid(False)
         ax.set_xlabel("spring power m (-)")
         ax.set_ylabel("damper power n (-)")
         ax.set_title(f"P = {P:g} N", fontsize=9)
+    if im is not None:
+        cb = fig.colorbar(im, ax=list(axes[0]), shrink=0.9, pad=0.02)
+        cb.set_label("max |X_E/X_HB - 1| (%), clipped at 40")
+    n_multi = int(tm.multivalued.sum())
     out.figure("trust_map", fig, caption=(
         "Where the source's linearization can be trusted (illustrative damper): the largest "
         "difference |X_E/X_HB - 1| of the energy criterion from harmonic balance over the "
-        "frequencies where both have a single root, in % (colour from 0 to 40 %); 'ok': below 5 %; 'HB': use harmonic "
-        "balance; 'jump': multivalued response (time domain or continuation needed); 'n<0.5': one "
-        "harmonic is not enough, use the multi-harmonic balance."), data=["trust_map"])
+        "frequencies where both have a single root, in % (colour bar, 0 to 40 %). 'same': m = 1, "
+        "where the two criteria are identical by construction (no test of the energy "
+        "criterion); 'ok': below 5 %; 'HB': use harmonic balance; 'jump': multivalued response "
+        "(time domain or continuation needed); 'n<0.5': one harmonic is not enough, use the "
+        f"multi-harmonic balance; '(jump)' marks the other multivalued cells ({n_multi} of "
+        f"{len(tm)} cells are multivalued)."), data=["trust_map"])
 
 
 def draw_all(out, inp: Inputs, ctx, ls):

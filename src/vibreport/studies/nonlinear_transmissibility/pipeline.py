@@ -2,11 +2,17 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
 
-from . import checks, figures, forced, multi_harmonic, source, time_domain, transmissibility
+from . import (checks, claims, figures, forced, multi_harmonic, ride, source, stability,
+               time_domain, transmissibility)
+from .headlines import headlines
 from .decision import decide
 from .inputs import Inputs
+
+
+SHOW_STAB = {"mh_bifurcations": 30, "mh_attractors": 10}
 
 
 def execute(inp: Inputs, out) -> None:
@@ -18,10 +24,26 @@ def execute(inp: Inputs, out) -> None:
     fr, folds = forced.roots_table(inp)
     plan = time_domain.plan(inp, time_domain.sweep_hb_folds(inp, folds))
     td = time_domain.tables(plan, time_domain.simulate_all(inp, plan,
-                                                           shards=getattr(out, "shards", None)))
+                                                           shards=getattr(out, "shards", None)),
+                            rtol=inp.time_domain.rtol)
     mh, mh_folds, solved = multi_harmonic.paths(inp)
     mh_td = multi_harmonic.at_points(solved, pd.concat([td["time_domain"], td["td_mh_check"]],
                                                        ignore_index=True))
+    # Hill on the largest harmonic count (the discrete monodromy labels the others); the
+    # 1/3-subharmonic search at 2.4 and 3 w_n0, the AFT convergence at 128, 256, 2048 samples
+    stab = ride.guarded("stability of the multi-harmonic paths", lambda: stability.stability_tables(
+        inp, solved, hill_for=(max(inp.multi_harmonic.n_harmonics),), refine_steps=4,
+        sub_factors=(0.8, 1.0), aft_samples=(128, inp.multi_harmonic.aft_samples, 2048),
+        branch_probe=(0.05,)),
+        ride.EMPTY_STAB, out)
+    base = ride.guarded("road input", lambda: ride.tables(inp), ride.EMPTY_BASE, out)
+    cusp = ride.guarded("fold continuation to the cusp", lambda: {"mh_cusp": ride.cusp_table(
+        inp, solved)}, {"mh_cusp": pd.DataFrame()}, out)["mh_cusp"]
+    ms = stab["mh_stability"]
+    if len(ms) and len(ms) == len(mh) and np.allclose(ms.w_rad_s.to_numpy(), mh.w_rad_s.to_numpy()):
+        # the Floquet label replaces the det(dR/dq) sign (which sees folds only)
+        mh = mh.assign(stable_det=mh.stable, stable=ms.stable.to_numpy(),
+                       mu_max=ms.mu_max.to_numpy())
     design = forced.design_comparison(inp)
     trust = forced.trust_map(inp)
     dec = decide(inp, design, td["time_domain"], trust)
@@ -37,10 +59,11 @@ def execute(inp: Inputs, out) -> None:
     out.table("time_domain", td["time_domain"], caption=(
         "Time domain vs linearized amplitudes under prescribed P (spec 6.9): X_pp half the "
         "peak-to-peak, X_1 and TR_1 first harmonics, TR_pk peak transmitted force / P; "
-        "err = X_linearized/X_1 - 1."), show=30)
+        "err = X_linearized/X_1 - 1."), show=False)
     out.table("multi_harmonic", mh, caption=(
         "Multi-harmonic balance continuation paths (odd harmonics 1 ... 2 n_harmonics - 1, "
-        "AFT), stability from the sign of det(dR/dq)."), show=False)
+        "AFT); stable: Floquet (Hill's method or the discrete monodromy, mu_max the largest "
+        "multiplier), stable_det the sign of det(dR/dq) it replaces."), show=False)
     out.table("tr_summary", tr_sum, caption="Regression values of Figs. 3.10-3.12 (spec F2-F4).",
               show=False)
     out.table("natural_frequency", wn, caption="w_n(X) per m: energy, harmonic balance, exact.",
@@ -59,11 +82,15 @@ def execute(inp: Inputs, out) -> None:
         "Time domain on the continuation paths below the primary resonance: X_2 (second "
         "harmonic) measures symmetry breaking, converged = False a response that is not "
         "T-periodic."), show=10)
+    out.table("td_decision", td["td_decision"], caption=(
+        "Time domain behind the force verdict: the design and the linear suspension with the "
+        "source damper at the isolation frequency, every force of the design comparison."),
+        show=10)
     out.table("mh_folds", mh_folds, caption="Folds of the multi-harmonic paths per harmonic count.",
               show=40)
     out.table("mh_vs_td", mh_td, caption=(
         "Multi-harmonic balance at the time-domain cases on its paths, per harmonic count."),
-        show=40)
+        show=False)
     out.table("design_comparison", design, caption=(
         "TR_1 (harmonic balance) of candidate (m, n) with the source damper under the source's "
         "forces."), show=False)
@@ -71,12 +98,31 @@ def execute(inp: Inputs, out) -> None:
         "Where the energy linearization can be trusted: max over w of |X_E/X_HB - 1| where both "
         "criteria have a single root, illustrative damper; multivalued: a jump somewhere."), show=False)
 
+    # a table without columns (an analysis that found nothing, or was not computed) is left out
+    for name, df in stab.items():
+        if len(df.columns):
+            out.table(name, df, caption=ride.STAB_CAPTIONS.get(name, name),
+                      show=SHOW_STAB.get(name, False))
+    if len(cusp.columns):
+        out.table("mh_cusp", cusp, caption=(
+            "Fold continuation in the force amplitude down to the cusp (where the two folds meet "
+            "and the jumps vanish), and the damper coefficient above which the case's force gives "
+            "no jump (exact power-law scaling P_cusp ~ c^(-b), b = 2m/(n(1+m) - 2m))."), show=10)
+    for name, df in base.items():
+        if len(df.columns):
+            out.table(name, df, caption=ride.CAPTIONS.get(name, name),
+                      show=name == "ride_ranking" and 20)
+
     # ---- source comparison, checks, figures
-    ctx = {"tr_sum": tr_sum, "td": td, "folds": folds, "mh": mh, "mh_td": mh_td,
+    ctx = {"inp": inp, "stab": stab, "base": base, "cusp": cusp, "tr_sum": tr_sum, "td": td, "folds": folds, "mh": mh, "mh_td": mh_td,
            "mh_folds": mh_folds, "design": design, "trust": trust, "fr": fr, "plan": plan,
            "decision": dec}
+    ctx["headlines"] = headlines(ctx, inp.time_domain.prescribed_X_overlay.X)
     source.compare_all(out, inp, ctx)
     checks.run_checks(out, inp, ctx)
+    claims.make_all(out, inp, ctx)
     figures.draw_all(out, inp, ctx)
     out.results.update(source.results(inp, ctx))
     out.results["decision"] = dec
+    out.results["tr_summary"] = tr_sum[tr_sum.criterion == str(inp.linearization.spring)][
+        ["figure", "criterion", "m", "n", "X_m", "TR_max", "r_peak", "TR_3"]].to_dict("records")
