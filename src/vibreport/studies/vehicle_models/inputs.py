@@ -638,11 +638,15 @@ def _check_budget(inp: Inputs) -> None:
               "m1_sdof.step.n_points": 2, "m1_sdof.bode.n_points": 2,
               "m1_sdof.ratio_plots.n_points": 2, "m4_rig.long_n_points": 100,
               "m5_roller.step_n_points": 100,
-              # with an auto band (None) parse accepts any positive value
-              "road.random.realisation.duration": (10 / rd.random.f_min_Hz
-                                                   if rd.random.f_min_Hz is not None else None),
-              "road.random.realisation.fs_Hz": (2 * rd.random.f_max_Hz
-                                                if rd.random.f_max_Hz is not None else None)}
+              # with an auto band the record must still hold 10 cycles below the band's
+              # highest possible edge, ISO 8608's largest spatial frequency at the speed
+              "road.random.realisation.duration": (
+                  10 / rd.random.f_min_Hz if rd.random.f_min_Hz is not None
+                  else 10 / (rd.random.spatial_band[1] * rd.random.realisation_speed_km_h / 3.6)),
+              # with an auto band, fs/2.5 must not cut the band below ISO 8608's range
+              "road.random.realisation.fs_Hz": (
+                  2 * rd.random.f_max_Hz if rd.random.f_max_Hz is not None
+                  else 2.5 * rd.random.spatial_band[1] * rd.random.realisation_speed_km_h / 3.6)}
     highest = {"road.sine.time_history_dt": rd.sine.time_history_t_end,
                "road.bump.dt": rd.bump.t_end}
     for bkey, terms in cost_estimates(inp).items():

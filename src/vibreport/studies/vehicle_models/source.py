@@ -29,7 +29,8 @@ def compare_all(c: Computed, out) -> None:
     out.compare("q1.k_c", [src.k, src.c])
     out.compare("q1.damp", [c.m1["source"].wn, c.m1["source"].zeta])
     out.compare("q1.damped_free_formula", NAN, status="source_error")
-    out.compare("q1.fourth_power_law", NAN, status="not_applicable")
+    out.compare("q1.fourth_power_law", NAN, status="not_reproducible",
+                note="not checked: a statement of the source that this study does not compute")
     # Q2
     out.compare("q2.eigen_value", c.m2b_cf.source_det,
                 note=f"Our det(K - w^2 M) at the natural frequencies, relative to k1 k2: "
@@ -77,7 +78,8 @@ def compare_all(c: Computed, out) -> None:
     out.compare("q5.Wn", corr.wn, status="source_error",
                 note=f"Computed value = the corrected w_n for d = {corr.d:g} m; the code's "
                      f"formula gives {c.m5_coded.wn:.6g} rad/s (m5_cases.csv).")
-    out.compare("q5.pendulum", NAN, status="not_applicable")
+    out.compare("q5.pendulum", NAN, status="not_reproducible",
+                note="not checked: a statement of the source that this study does not compute")
 
 
 def _det_note(c: Computed) -> str:
