@@ -400,7 +400,12 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
                     if sel is not None and len(sel) else 2e-3
                 if r.n < 0.5:  # near dry friction: the AFT study's bound (0.17 % at n = 0.2)
                     e_aft = max(e_aft, 2e-3)
-                tol = 2 * trunc + 2 * e_aft + 10 * inp.time_domain.steady_state_tol + 1e-6
+                # X_pp is the maximum of a sampled orbit (AFT samples, time-domain samples per
+                # period): a sampled peak is low by up to 1 - cos(pi/N) ~ (pi/N)^2/2
+                n_s = min(inp.multi_harmonic.aft_samples, inp.time_domain.samples_per_period)
+                e_peak = (math.pi / n_s) ** 2 / 2 if name == "X_pp" else 0.0
+                tol = 2 * trunc + 2 * e_aft + e_peak + 10 * inp.time_domain.steady_state_tol \
+                    + 1e-6
                 out.check(f"MH.{r.case}.{name}", f"{r.case} (T-periodic, symmetric time domain): "
                           f"{hs[-1]}-harmonic balance vs time domain, {name} (tolerance: twice "
                           "the last harmonic increment)", float(getattr(r, f"{name}_td_m")), h,
