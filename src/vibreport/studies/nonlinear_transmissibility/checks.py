@@ -385,7 +385,8 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         for r in mt[mt.n_harmonics == hs[-1]].itertuples():
             t = tdall[tdall.case == r.case]
             if not len(t) or t.steady_state.iloc[0] != "periodic" \
-                    or t.X_2_m.iloc[0] > 1e-3 * t.X_1_m.iloc[0]:
+                    or t.X_2_m.iloc[0] > 1e-3 * t.X_1_m.iloc[0] \
+                    or not getattr(r, "converged", True) or not getattr(r, "on_path", True):
                 continue
             prev = mt[(mt.case == r.case) & (mt.n_harmonics == (hs[-2] if len(hs) > 1 else hs[-1]))]
             for name in ("X_1", "X_pp"):

@@ -191,5 +191,8 @@ def at_points(solved: dict, td: pd.DataFrame) -> pd.DataFrame:
                          "P_N": P, "w_rad_s": c.w_rad_s, "X_1_m": X1, "X_pp_m": Xpp,
                          "X_1_td_m": c.X_1_m, "X_pp_td_m": c.X_pp_m,
                          "err_X_1": X1 / c.X_1_m - 1, "err_X_pp": Xpp / c.X_pp_m - 1,
-                         "converged": ok})
+                         "converged": ok,
+                         # the time domain's orbit lies on the continued path (a coexisting
+                         # orbit of another branch is not comparable with it)
+                         "on_path": bool(near[j] < 0.1)})
     return pd.DataFrame(rows)
