@@ -589,10 +589,12 @@ def cusp_tables(solved: dict, *, H=None, c_factors=(0.25, 0.5, 1.0, 2.0, 4.0, 8.
             curve, cusp = fc.fold_curve(prob, fp, P_min=P_min_rel * P)
             tag = {"m": m, "n": n, "damper": d, "n_harmonics": h, "fold_w_rad_s": fp.w}
             curves.append(curve.assign(**tag))
-            if cusp is None:
-                continue
+            if cusp is None or not (math.isfinite(cusp["P_N"]) and cusp["P_N"] > 0):
+                continue  # no cusp at a positive force on this fold curve
             c_free = (c_n * (P / cusp["P_N"]) ** (1.0 / -b) if math.isfinite(b) and b != 0
                       else math.nan)
+            if not (isinstance(c_free, float) and math.isfinite(c_free)):
+                continue
             cusps.append({**tag, "P_N": P, **{f"cusp_{k_}": v for k_, v in cusp.items()},
                           "c_n": c_n, "exponent_b": b, "c_jump_free": c_free})
             for cf in c_factors:
