@@ -133,7 +133,10 @@ def ride_claims(out, inp: Inputs, ctx) -> None:
         f"{b.road_class} at {b.speed:g} m/s, ISO 2631 weighted r.m.s. acceleration, "
         f"{b.f_band_Hz[0]:g}-{b.f_band_Hz[1]:g} Hz; ride band {b.ride_band_Hz[0]:g}-"
         f"{b.ride_band_Hz[1]:g} Hz): the source's design rides **{verdict}** than the linear "
-        "suspension with the source's damper; " + "; ".join(parts) + ". The verdict at "
+        "suspension with the source's damper; " + "; ".join(parts) + ". The model is the "
+        "source's single mass on the suspension, without a tyre or a seat, and with the "
+        "source's very stiff damper the body follows the road: these a_w values rank the "
+        "designs against each other and are not comfort levels of a real vehicle. The verdict at "
         f"{ctx['decision']['w_isolation_rad_s']:.3g} rad/s below applies to a harmonic force on "
         "the mass above the ride band, not to road input."), verdict=verdict,
         value=float(rk[rk.design == "source design"].a_w_m_s2.iloc[-1]), unit="m/s^2",
