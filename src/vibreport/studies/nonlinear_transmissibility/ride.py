@@ -228,11 +228,15 @@ def cusp_table(inp: Inputs, solved: dict) -> pd.DataFrame:
         f = folds.sort_values("w_rad_s").iloc[-1]  # the upper (primary) fold
         fp = fc.locate_fold(prob, p.q[int(f["index"])], float(p.w[int(f["index"])]))
         curve, cusp = fc.fold_curve(prob, fp, P_min=1e-4 * P)
-        if cusp is None:
-            continue
+        if cusp is None or not (math.isfinite(cusp["P_N"]) and cusp["P_N"] > 0):
+            continue  # no cusp at a positive force on this fold curve
         s = system(inp, m, n, damper)
         b = fc.cusp_exponent(m, n)
-        c_free = s.c_n * (P / cusp["P_N"]) ** (-1.0 / b) if math.isfinite(b) else math.nan
+        if not (math.isfinite(b) and b != 0):
+            continue
+        c_free = s.c_n * (P / cusp["P_N"]) ** (-1.0 / b)
+        if isinstance(c_free, complex) or not math.isfinite(c_free) or not c_free > 0:
+            continue
         rows.append({"m": m, "n": n, "damper": damper, "P_N": P, "n_harmonics": H,
                      "P_cusp_N": cusp["P_N"], "w_cusp_rad_s": cusp["w_rad_s"],
                      "f_cusp_Hz": cusp["f_Hz"], "c_n": s.c_n, "c_jump_free": c_free,
