@@ -10,6 +10,11 @@ on every forced case; it failed on a name error of the statement tests (fixed).
 """
 
 EXAMPLES = [
+    # ci-profile draw: a stiffer spring and a 3x stiffer damper; the linear ride check's
+    # fixed 2e-3 did not hold (0.35 %), now pinned to the defaults
+    {"system.spring.ref_force": 3000.0, "system.damper.ref_force": 325650.0,
+     "system.damper.design_power": 1.02563,
+     "forced_response.illustrative_damper_ref_force": 2870.54},
     {"system.mass": 106.9, "system.spring.ref_force": 1050.0,
      "system.damper.ref_force": 56896.0, "forced_response.illustrative_damper_ref_force": 7158.0,
      "system.spring.design_power": 3.222, "system.damper.design_power": 0.225,

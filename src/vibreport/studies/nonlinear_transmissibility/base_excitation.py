@@ -352,6 +352,10 @@ def base_tables(inp, *, Y: float, road_class: str, v: float, f_band=(0.5, 80.0),
         s = systems[lin[0]]
         ref = linear_road_aw(s.M, s.k_m, s.c_n, **road)
         td = float(ride.set_index("design").loc[lin[0], "a_w_m_s2"])
-        out["base_ride_check"] = pd.DataFrame([{"design": lin[0], "a_w_time_domain": td,
-                                                "a_w_spectral": ref, "rel_diff": td / ref - 1}])
+        left = ride.set_index("design").loc[lin[0]].get("transient", 0.0)
+        out["base_ride_check"] = pd.DataFrame([{
+            "design": lin[0], "a_w_time_domain": td, "a_w_spectral": ref,
+            "rel_diff": td / ref - 1,
+            # the run's own estimate of the transient left (change between its two passes)
+            "transient": float(left) if left == left else 0.0}])
     return out

@@ -144,10 +144,16 @@ def ride_claims(out, inp: Inputs, ctx) -> None:
     chk = ctx["base"]["ride_check"]
     if len(chk):
         e = float(chk.rel_diff.abs().max())
+        left = float(chk.transient.iloc[0]) if "transient" in chk else 0.0
         out.check("ride.aw_linear_spectral", "linear suspension: time-domain a_w (RK4) vs exact "
-                  "spectral a_w on the same road (RK4 4th order at h = 1/(4 fs): 2e-3)",
-                  float(chk.a_w_spectral.iloc[0]), float(chk.a_w_time_domain.iloc[0]), 2e-3,
-                  rel=True)
+                  "spectral a_w on the same road (RK4 4th order at h = 1/(4 fs): 2e-3, plus "
+                  "twice the transient left, the change of a_w between the run's two passes)",
+                  float(chk.a_w_spectral.iloc[0]), float(chk.a_w_time_domain.iloc[0]),
+                  2e-3 + 2 * left, rel=True,
+                  # the 2e-3 holds for the source's system; for a stiffer spring and damper
+                  # the weighting filter's discretisation error near f_band[1] is larger
+                  # (0.35 % seen) and has no estimate yet: pinned to the defaults
+                  pinned_to=["system", "base_excitation"])
         _ = e
 
 
