@@ -93,6 +93,18 @@ class _Cache:
         return R, Jq, Jw
 
 
+def power_law_force(u, coef, p, eps):
+    """``coef sign(u)|u|^p`` and its derivative; ``eps > 0`` regularizes it near ``u = 0``
+    as ``coef u (u^2 + eps^2)^((p-1)/2)`` (a power below one has an infinite slope there)."""
+    if p == 1.0:
+        return coef * u, np.full_like(u, coef)
+    if eps > 0:
+        s = u * u + eps * eps
+        return coef * u * s ** ((p - 1) / 2), coef * s ** ((p - 3) / 2) * (p * u * u + eps * eps)
+    a = np.abs(u)
+    return coef * np.sign(u) * a**p, coef * p * a ** (p - 1)
+
+
 def power_law_problem(M, k, m, c, n, P, H, N, reg_rel=1e-4) -> HBProblem:
     """The power-law system; powers below one are regularized as in the time domain.
 
@@ -103,18 +115,9 @@ def power_law_problem(M, k, m, c, n, P, H, N, reg_rel=1e-4) -> HBProblem:
     ex = reg_rel * (P / k) ** (1 / m) if m < 1 else 0.0
     ev = reg_rel * (P / c) ** (1 / n) if n < 1 else 0.0
 
-    def law(u, coef, p, eps):
-        if p == 1.0:
-            return coef * u, np.full_like(u, coef)
-        if eps > 0:
-            s = u * u + eps * eps
-            return coef * u * s ** ((p - 1) / 2), coef * s ** ((p - 3) / 2) * (p * u * u + eps * eps)
-        a = np.abs(u)
-        return coef * np.sign(u) * a**p, coef * p * a ** (p - 1)
-
     def force(x, v):
-        fs, dfs = law(x, k, m, ex)
-        fd, dfd = law(v, c, n, ev)
+        fs, dfs = power_law_force(x, k, m, ex)
+        fd, dfd = power_law_force(v, c, n, ev)
         return fs + fd, dfs, dfd
 
     return HBProblem(M=M, P=P, force=force, H=H, N=N)

@@ -35,6 +35,7 @@ from numba import njit
 
 from vibreport.numerics import hb_full, hill, iso2631, iso8608
 from vibreport.numerics import power_law as pl
+from vibreport.numerics.harmonic_balance import power_law_force
 
 __all__ = ["base_problem", "base_tables", "compare_designs", "design_systems", "harmonic_transmissibility", "linear_road_aw",
            "linear_transmissibility", "road_response", "static_point"]
@@ -51,18 +52,9 @@ def static_point(sys: pl.PowerLawSystem, g: float) -> dict:
 def _laws(sys, eps_x, eps_v, x_s, Mg):
     k, m, c, n = sys.k_m, sys.m, sys.c_n, sys.n
 
-    def law(u, coef, p, eps):
-        if p == 1.0:
-            return coef * u, np.full_like(u, coef)
-        if eps > 0:
-            s = u * u + eps * eps
-            return coef * u * s ** ((p - 1) / 2), coef * s ** ((p - 3) / 2) * (p * u * u + eps * eps)
-        a = np.abs(u)
-        return coef * np.sign(u) * a**p, coef * p * a ** (p - 1)
-
     def force(u, v):
-        fs, dfs = law(u - x_s, k, m, eps_x)
-        fd, dfd = law(v, c, n, eps_v)
+        fs, dfs = power_law_force(u - x_s, k, m, eps_x)
+        fd, dfd = power_law_force(v, c, n, eps_v)
         return fs + Mg + fd, dfs, dfd
 
     return force

@@ -263,18 +263,9 @@ def _full_problem(sys_, P, H, N, eps_v=0.0, base: int = 1):
     fundamental (``base = 3``: a 1/3 subharmonic's fundamental)."""
     k, m, c, n = sys_.k_m, sys_.m, sys_.c_n, sys_.n
 
-    def law(u, coef, p, eps):
-        if p == 1.0:
-            return coef * u, np.full_like(u, coef)
-        if eps > 0:
-            s = u * u + eps * eps
-            return coef * u * s ** ((p - 1) / 2), coef * s ** ((p - 3) / 2) * (p * u * u + eps * eps)
-        a = np.abs(u)
-        return coef * np.sign(u) * a**p, coef * p * a ** (p - 1)
-
     def force(x, v):
-        fs, dfs = law(x, k, m, 0.0)
-        fd, dfd = law(v, c, n, eps_v)
+        fs, dfs = hb.power_law_force(x, k, m, 0.0)
+        fd, dfd = hb.power_law_force(v, c, n, eps_v)
         return fs + fd, dfs, dfd
 
     size = 2 * H + 1
