@@ -145,3 +145,59 @@ def test_log_axes_label_decades_in_plain_text():
     assert type(log_ax.xaxis.get_major_formatter()) is DecadeFormatter
     assert type(log_ax.yaxis.get_minor_formatter()) is DecadeFormatter
     assert type(fig.axes[0].xaxis.get_major_formatter()) is not DecadeFormatter  # linear axis
+
+
+def _pid_and_square(x):
+    import logging
+    import os
+
+    logging.getLogger("vibreport").info("task in the worker: %s", x)
+    return os.getpid(), x * x
+
+
+def _fails():
+    raise ZeroDivisionError("on purpose")
+
+
+def test_call_runs_in_the_worker_and_gives_the_same_value(tmp_path, caplog):
+    """A task runs in the worker while this process goes on; its log line reaches this
+    process's logger; with no worker it runs when its result is asked for."""
+    import logging
+    import os
+
+    with caplog.at_level(logging.INFO, logger="vibreport"), FigureSaver(1) as saver:
+        task = saver.call(_pid_and_square, 7)
+        saver.submit(_figure(), tmp_path / "w", ("svg",))
+        pid, value = task.result()
+    assert value == 49 and pid != os.getpid()
+    assert any("task in the worker: 7" in r.getMessage() for r in caplog.records)
+    assert (tmp_path / "w.svg").stat().st_size > 1000
+    with FigureSaver(0) as saver:
+        task = saver.call(_pid_and_square, 7)
+        assert task.result() == (os.getpid(), 49)
+
+
+def test_a_task_error_is_raised_by_its_result():
+    for workers in (0, 1):
+        with FigureSaver(workers) as saver:
+            task = saver.call(_fails)
+            with pytest.raises(ZeroDivisionError, match="on purpose"):
+                task.result()
+
+
+def test_while_waiting_this_process_saves_the_newest_figures(tmp_path):
+    """The worker is busy with a task: the figures queued after it are saved here, newest
+    first, instead of waiting for the worker."""
+    import time
+
+    with FigureSaver(1) as saver:
+        task = saver.call(time.sleep, 3.0)
+        time.sleep(0.5)  # the worker has taken the task
+        for k in range(2):
+            saver.submit(_figure(), tmp_path / f"f{k}", ("svg",))
+        t0 = time.perf_counter()
+        task.result()
+        waited = time.perf_counter() - t0
+        done = [(tmp_path / f"f{k}.svg").exists() for k in range(2)]
+    assert done == [True, True], "both figures were saved while the task ran"
+    assert waited > 1.0  # (the task was still running when they were done)

@@ -9,10 +9,13 @@ saves a study's figures in worker processes while the study goes on computing.
 
 from __future__ import annotations
 
+import collections
 import gc
+import logging
 import os
 import pickle
 import re
+import threading
 import time
 import types
 import weakref
@@ -25,7 +28,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import LogFormatterSciNotation
 
-__all__ = ["STYLE", "FigureSaver", "figure_workers", "mark_source_value", "new_figure",
+__all__ = ["STYLE", "FigureSaver", "Task", "figure_workers", "mark_source_value", "new_figure",
            "save_figure", "style_context"]
 
 STYLE = str(Path(__file__).with_name("vibreport.mplstyle"))
@@ -176,9 +179,18 @@ def _rekey_parents(node) -> None:
     node._parents = links
 
 
-def _warm() -> None:
-    """Worker initialiser: the first figure should not pay for the imports."""
+def _warm(records=None) -> None:
+    """Worker initialiser: the first figure should not pay for the imports; the worker's
+    ``vibreport`` log records go to ``records`` (read by the parent's listener)."""
     from matplotlib.backends import backend_agg, backend_svg  # noqa: F401
+
+    if records is not None:
+        import logging.handlers
+
+        logger = logging.getLogger("vibreport")
+        logger.handlers[:] = [logging.handlers.QueueHandler(records)]
+        logger.setLevel(logging.INFO)
+        logger.propagate = False
 
 
 def figure_workers() -> int:
@@ -221,33 +233,81 @@ def _runnable_elsewhere(samples: int = 5, interval: float = 0.01) -> float | Non
     return sum(counts) / len(counts)
 
 
-class FigureSaver:
-    """Save figures in worker processes while the caller goes on.
+class _Item:
+    """One piece of work of a :class:`FigureSaver`: ``fn(*args)``, done by a worker or here."""
 
-    :meth:`submit` pickles the figure at once (later changes to it do not
-    count) and hands it to a worker; :meth:`close` saves any figure no worker
-    has started in this process, waits for the rest and re-raises a worker's
-    error. Every figure is saved from its unpickled copy, with or without
-    workers, so the bytes do not depend on the number of workers. A figure that
-    cannot be pickled (say, a lambda formatter) is saved at once in this process.
-    The workers are spawned (not forked: the caller may run numba threads).
+    __slots__ = ("fn", "args", "name", "state", "value", "error", "done")
+
+    def __init__(self, fn, args, name: str) -> None:
+        self.fn, self.args, self.name = fn, args, name
+        self.state = "pending"  # pending -> running -> done
+        self.value = self.error = None
+        self.done = threading.Event()
+
+
+class Task:
+    """A computation handed to :meth:`FigureSaver.call`; :meth:`result` returns its value."""
+
+    def __init__(self, saver: FigureSaver, item: _Item) -> None:
+        self._saver, self._item = saver, item
+
+    def result(self):
+        """The value of ``fn(*args)`` (its exception re-raised). If no worker has taken it,
+        it runs here now; while a worker runs it, this process saves queued figures."""
+        item = self._item
+        self._saver._await(item)
+        if item.error is not None:
+            raise item.error
+        return item.value
+
+
+class FigureSaver:
+    """Save figures (and run other work) in worker processes while the caller goes on.
+
+    :meth:`submit` pickles the figure at once (later changes to it do not count)
+    and queues it; :meth:`call` queues a computation and returns a :class:`Task`.
+    The queue has two ends: the workers take the oldest item, and this process,
+    whenever it waits (:meth:`Task.result`, :meth:`close`), takes the newest one
+    itself, so neither sits idle while work is queued. An item is handed to a worker
+    only when that worker is free (a process pool's own queue would commit items to a
+    busy worker). :meth:`close` saves whatever is left, waits for the rest and
+    re-raises a worker's error. Every figure is saved from its unpickled copy, with
+    or without workers, so the bytes do not depend on the number of workers (nor does
+    a computation's value: the same code on the same inputs). A figure that cannot be
+    pickled (say, a lambda formatter) is saved at once in this process. The workers are
+    spawned (not forked: the caller may run numba threads); their log records reach
+    this process's ``vibreport`` logger.
     """
 
     def __init__(self, workers: int | None = None) -> None:
         self.workers = figure_workers() if workers is None else int(workers)
         self.cpu_seconds = 0.0  #: CPU time spent saving, summed over the processes
         self.count = 0
-        self._pending: list[tuple[object, bytes, str, tuple[str, ...]]] = []
+        self._items: list[_Item] = []  # every item, in submission order
+        self._queue: collections.deque[_Item] = collections.deque()  # the pending ones
+        self._cond = threading.Condition()
+        self._closing = False
         self._pool = None
+        self._feeders: list[threading.Thread] = []
+        self._listener = None
         if self.workers > 0:
+            import logging.handlers
             import multiprocessing
             from concurrent.futures import ProcessPoolExecutor
 
-            self._pool = ProcessPoolExecutor(
-                self.workers, mp_context=multiprocessing.get_context("spawn"),
-                initializer=_warm)
-            self._pool.submit(_warm)  # start the workers now, while the study computes
+            ctx = multiprocessing.get_context("spawn")
+            records = ctx.Queue()
+            self._listener = logging.handlers.QueueListener(records, _Forward())
+            self._listener.start()
+            self._pool = ProcessPoolExecutor(self.workers, mp_context=ctx, initializer=_warm,
+                                             initargs=(records,))
+            self._pool.submit(_noop)  # start the workers now, while the study computes
+            for _ in range(self.workers):
+                t = threading.Thread(target=self._feed, daemon=True)
+                t.start()
+                self._feeders.append(t)
 
+    # -- queueing -----------------------------------------------------------
     def submit(self, fig: Figure, stem: str | Path, formats: tuple[str, ...]) -> None:
         self.count += 1
         stem, formats = str(stem), tuple(formats)
@@ -256,35 +316,105 @@ class FigureSaver:
         except (pickle.PicklingError, TypeError, AttributeError):
             self.cpu_seconds += _save_timed(fig, stem, formats)
             return
-        future = None if self._pool is None else self._pool.submit(_save_pickled, blob,
-                                                                   stem, formats)
-        self._pending.append((future, blob, stem, formats))
+        self._put(_Item(_save_pickled, (blob, stem, formats), stem))
+
+    def call(self, fn, *args) -> Task:
+        """Queue ``fn(*args)`` (``fn`` importable, ``args`` picklable); returns its :class:`Task`."""
+        item = _Item(fn, args, getattr(fn, "__qualname__", repr(fn)))
+        self._put(item)
+        return Task(self, item)
+
+    def _put(self, item: _Item) -> None:
+        with self._cond:
+            self._items.append(item)
+            self._queue.append(item)
+            self._cond.notify()
+
+    # -- doing the work -------------------------------------------------------
+    def _feed(self) -> None:
+        """Feeder thread (one per worker): hand the oldest pending item to a free worker."""
+        while True:
+            with self._cond:
+                while not self._queue and not self._closing:
+                    self._cond.wait()
+                if not self._queue:
+                    return
+                item = self._queue.popleft()
+                item.state = "running"
+            try:
+                item.value = self._pool.submit(item.fn, *item.args).result()
+            except BaseException as err:  # noqa: BLE001 - handed to whoever waits for it
+                item.error = err
+            self._finish(item)
+
+    def _run_here(self, item: _Item) -> None:
+        try:
+            item.value = item.fn(*item.args)
+        except Exception as err:  # noqa: BLE001 - handed to whoever waits for it
+            item.error = err
+        self._finish(item)
+
+    def _finish(self, item: _Item) -> None:
+        with self._cond:
+            item.state = "done"
+            item.done.set()
+            self._cond.notify_all()
+
+    def _take(self, item: _Item | None = None) -> _Item | None:
+        """``item`` if it is still pending, else the newest pending item; None if none."""
+        with self._cond:
+            if item is not None and item.state == "pending":
+                self._queue.remove(item)
+            elif self._queue:
+                item = self._queue.pop()
+            else:
+                return None
+            item.state = "running"
+            return item
+
+    def _await(self, item: _Item) -> None:
+        while not item.done.is_set():
+            mine = self._take(item)
+            if mine is None:
+                with self._cond:
+                    self._cond.wait_for(lambda: item.done.is_set() or bool(self._queue))
+                continue
+            self._run_here(mine)
 
     def close(self) -> None:
-        """Save what is left, wait for the workers, shut them down."""
+        """Save what is left, wait for the workers, shut them down; re-raise the first error."""
         try:
-            # newest first: a worker takes the oldest, this process the newest
-            for future, blob, stem, formats in reversed(self._pending):
-                if future is None or future.cancel():
-                    self._add(stem, _save_pickled, blob, stem, formats)
-            for future, _, stem, _ in self._pending:
-                if future is not None and not future.cancelled():
-                    self._add(stem, future.result)
+            while (mine := self._take()) is not None:
+                self._run_here(mine)
+            for item in self._items:
+                item.done.wait()
+            for item in self._items:
+                if item.fn is _save_pickled:
+                    self._add(item)
         finally:
             self._shutdown()
 
-    def _add(self, stem: str, save, *args) -> None:
-        """Count the CPU seconds ``save(*args)`` reports; its error names the figure."""
-        try:
-            self.cpu_seconds += save(*args)
-        except Exception as err:
-            raise RuntimeError(f"saving figure {stem} failed: {err}") from err
+    def _add(self, item: _Item) -> None:
+        """Count the CPU seconds a figure's save reports; its error names the figure."""
+        if item.error is not None:
+            raise RuntimeError(f"saving figure {item.name} failed: {item.error}") from item.error
+        self.cpu_seconds += item.value
 
     def _shutdown(self) -> None:
-        self._pending.clear()
+        with self._cond:
+            self._closing = True
+            self._queue.clear()
+            self._cond.notify_all()
+        for t in self._feeders:
+            t.join()
+        self._feeders.clear()
         if self._pool is not None:
             self._pool.shutdown(wait=True, cancel_futures=True)
             self._pool = None
+        if self._listener is not None:
+            self._listener.stop()
+            self._listener = None
+        self._items.clear()
 
     def __enter__(self) -> Self:
         return self
@@ -294,6 +424,17 @@ class FigureSaver:
             self.close()
         else:  # the study failed: drop what is queued
             self._shutdown()
+
+
+class _Forward(logging.Handler):
+    """Hand a worker's log record to this process's logger of the same name."""
+
+    def emit(self, record: logging.LogRecord) -> None:
+        logging.getLogger(record.name).handle(record)
+
+
+def _noop() -> None:
+    return None
 
 
 def _save_timed(fig: Figure, stem: str, formats: tuple[str, ...]) -> float:

@@ -512,6 +512,19 @@ class StudyOutput:
                               "png": None if self.is_quick else f"figures/{name}.png",
                               "data": [f"tables/{d}.csv" for d in (data or [])]})
 
+    def background(self, fn, *args):
+        """Start ``fn(*args)`` in the figure saver's worker process if there is one (else
+        it runs when its result is asked for); returns a :class:`vibreport.plotting.Task`
+        whose ``result()`` gives the value. ``fn`` must be importable and ``args``
+        picklable; the value must not depend on the process (it is the same code).
+        While this process waits for a task, it saves queued figures itself.
+        """
+        if self.saver is None:
+            from vibreport.plotting import FigureSaver
+
+            self.saver = FigureSaver(workers=0)
+        return self.saver.call(fn, *args)
+
     # -- commit ---------------------------------------------------------------
     def finish(self, code: str = "") -> dict[str, Any]:
         import pandas as pd

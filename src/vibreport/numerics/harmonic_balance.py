@@ -114,13 +114,26 @@ def power_law_problem(M, k, m, c, n, P, H, N, reg_rel=1e-4) -> HBProblem:
     """
     ex = reg_rel * (P / k) ** (1 / m) if m < 1 else 0.0
     ev = reg_rel * (P / c) ** (1 / n) if n < 1 else 0.0
+    return HBProblem(M=M, P=P, force=PowerLawPair(k, m, ex, c, n, ev), H=H, N=N)
 
-    def force(x, v):
-        fs, dfs = power_law_force(x, k, m, ex)
-        fd, dfd = power_law_force(v, c, n, ev)
+
+@dataclass(frozen=True)
+class PowerLawPair:
+    """``f(x, v)`` of a power-law spring and damper (:func:`power_law_force` each) with its
+    derivatives: the ``force`` of :func:`power_law_problem`, a class so that a problem can be
+    pickled (sent to a worker process)."""
+
+    k: float
+    m: float
+    eps_x: float
+    c: float
+    n: float
+    eps_v: float
+
+    def __call__(self, x, v):
+        fs, dfs = power_law_force(x, self.k, self.m, self.eps_x)
+        fd, dfd = power_law_force(v, self.c, self.n, self.eps_v)
         return fs + fd, dfs, dfd
-
-    return HBProblem(M=M, P=P, force=force, H=H, N=N)
 
 
 def newton_fixed(prob: HBProblem, q0, w, tol=1e-10, maxit=50):

@@ -28,9 +28,16 @@ def styles(inp: Inputs) -> dict[str, str]:
 
 
 def draw_all(out, inp: Inputs, ctx: dict) -> None:
-    tr = out_table(out, "transmissibility")
+    draw_early(out, inp, ctx)
+    draw_late(out, inp, ctx)
+
+
+def draw_early(out, inp: Inputs, ctx: dict) -> None:
+    """The figures of the first-harmonic analyses and the time domain (not the
+    multi-harmonic paths): drawn, and saved by a worker, while those paths are computed."""
+    tr = out_table(out, "transmissibility", ctx)
     ls = styles(inp)
-    fig_3_9(out, inp, ls)
+    fig_3_9(out, inp, ls, ctx)
     fig_tr_panels(out, inp, tr, ls, ctx, "fig_3_10", "m", inp.sweeps.fig310_X,
                   "Fig. 3.10: TR vs r for several m (n = 1)")
     fig_tr_panels(out, inp, tr, ls, ctx, "fig_3_11", "n", inp.sweeps.fig311_X,
@@ -38,17 +45,25 @@ def draw_all(out, inp: Inputs, ctx: dict) -> None:
     fig_3_12(out, inp, tr, ls, ctx)
     fig_3_13(out, inp, tr, ls, "fig_3_13", log=True)
     fig_3_13(out, inp, tr, ls, "fig_3_14", log=False)
-    figures_extra.draw_all(out, inp, ctx, ls)
+    figures_extra.draw_early(out, inp, ctx, ls)
 
 
-def out_table(out, name):
+def draw_late(out, inp: Inputs, ctx: dict) -> None:
+    """The figures of the multi-harmonic paths, then the trust map (the page's last)."""
+    figures_extra.draw_late(out, inp, ctx, styles(inp))
+
+
+def out_table(out, name, ctx=None):
+    """A table the study wrote: from ``ctx["tables"]`` (not yet written) or its CSV."""
     import pandas as pd
 
+    if ctx is not None and name in ctx.get("tables", {}):
+        return ctx["tables"][name]
     return pd.read_csv(out.root / "tables" / f"{name}.csv")
 
 
-def fig_3_9(out, inp: Inputs, ls):
-    df = out_table(out, "natural_frequency")
+def fig_3_9(out, inp: Inputs, ls, ctx=None):
+    df = out_table(out, "natural_frequency", ctx)
     fig, ax = new_figure(figsize=(7, 4.6))
     for i, m in enumerate(inp.sweeps.fig39_m):
         g = df[df.m == m]

@@ -186,8 +186,10 @@ def fig_p2(out, inp: Inputs, ctx):
            if np.isfinite(ratio) else ".")), data=["forced_response", "td_sweep"])
 
 
-def fig_p3(out):
-    df = pd.read_csv(out.root / "tables" / "backbone_accuracy.csv")
+def fig_p3(out, ctx=None):
+    df = (ctx or {}).get("tables", {}).get("backbone_accuracy")
+    if df is None:
+        df = pd.read_csv(out.root / "tables" / "backbone_accuracy.csv")
     fig, ax = new_figure(figsize=(6.4, 4))
     ax.plot(df.m, df.wE_over_wexact, "-", color=COLORS["energy"], label=LABEL["energy"])
     ax.plot(df.m, df.wHB_over_wexact, "--", color=COLORS["harmonic_balance"],
@@ -388,11 +390,19 @@ def fig_trust(out, ctx):
 
 
 def draw_all(out, inp: Inputs, ctx, ls):
+    draw_early(out, inp, ctx, ls)
+    draw_late(out, inp, ctx, ls)
+
+
+def draw_early(out, inp: Inputs, ctx, ls):
     fig_p1(out, inp, ctx)
     fig_p2(out, inp, ctx)
-    fig_p3(out)
+    fig_p3(out, ctx)
     fig_p4(out, inp, ctx)
     fig_td_parity(out, ctx)
+
+
+def draw_late(out, inp: Inputs, ctx, ls):
     fig_mh(out, inp, ctx)
     fig_superharmonic(out, inp, ctx)
     fig_trust(out, ctx)

@@ -15,8 +15,33 @@ from .inputs import Inputs
 SHOW_STAB = {"mh_bifurcations": 30, "mh_attractors": 10}
 
 
+def multi_harmonic_lane(inp: Inputs) -> tuple:
+    """The multi-harmonic continuation paths, their stability and the fold continuation.
+
+    One task (:meth:`vibreport.study.StudyOutput.background`): with a free CPU a worker
+    process runs it while the job computes the first-harmonic analyses and the time
+    domain. The stability and the cusp come back as :func:`.ride.attempt` pairs.
+    """
+    mh, mh_folds, solved = multi_harmonic.paths(inp)
+    # Hill on the largest harmonic count (the discrete monodromy labels the others); the
+    # 1/3-subharmonic search at 2.4 and 3 w_n0, the AFT convergence at 128, 256, 2048 samples
+    stab = ride.attempt(lambda: stability.stability_tables(
+        inp, solved, hill_for=(max(inp.multi_harmonic.n_harmonics),), refine_steps=4,
+        sub_factors=(0.8, 1.0), aft_samples=(128, inp.multi_harmonic.aft_samples, 2048),
+        branch_probe=(0.05,)))
+    cusp = ride.attempt(lambda: {"mh_cusp": ride.cusp_table(inp, solved)})
+    return mh, mh_folds, solved, stab, cusp
+
+
+def road_lane(inp: Inputs) -> tuple:
+    """The road-input (base excitation) tables, as a :func:`.ride.attempt` pair (a task)."""
+    return ride.attempt(lambda: ride.tables(inp))
+
+
 def execute(inp: Inputs, out) -> None:
-    # ---- compute
+    # ---- compute: the multi-harmonic lane and the road input start in a worker (if any)
+    mh_task = out.background(multi_harmonic_lane, inp)
+    road_task = out.background(road_lane, inp)
     tr = transmissibility.table(inp)
     tr_sum = transmissibility.summaries(inp)
     wn = transmissibility.fig39_table(inp)
@@ -26,27 +51,28 @@ def execute(inp: Inputs, out) -> None:
     td = time_domain.tables(plan, time_domain.simulate_all(inp, plan,
                                                            shards=getattr(out, "shards", None)),
                             rtol=inp.time_domain.rtol)
-    mh, mh_folds, solved = multi_harmonic.paths(inp)
+    design = forced.design_comparison(inp)
+    trust = forced.trust_map(inp)
+    dec = decide(inp, design, td["time_domain"], trust)
+    ctx = {"inp": inp, "tr_sum": tr_sum, "td": td, "folds": folds, "design": design,
+           "trust": trust, "fr": fr, "plan": plan, "decision": dec,
+           "tables": {"transmissibility": tr, "natural_frequency": wn, "backbone_accuracy": bb}}
+    # the figures that need no multi-harmonic result are saved while that lane runs
+    figures.draw_early(out, inp, ctx)
+    road = road_task.result()
+    mh, mh_folds, solved, stab_try, cusp_try = mh_task.result()
     mh_td = multi_harmonic.at_points(solved, pd.concat([td["time_domain"], td["td_mh_check"]],
                                                        ignore_index=True))
-    # Hill on the largest harmonic count (the discrete monodromy labels the others); the
-    # 1/3-subharmonic search at 2.4 and 3 w_n0, the AFT convergence at 128, 256, 2048 samples
-    stab = ride.guarded("stability of the multi-harmonic paths", lambda: stability.stability_tables(
-        inp, solved, hill_for=(max(inp.multi_harmonic.n_harmonics),), refine_steps=4,
-        sub_factors=(0.8, 1.0), aft_samples=(128, inp.multi_harmonic.aft_samples, 2048),
-        branch_probe=(0.05,)),
-        ride.EMPTY_STAB, out)
-    base = ride.guarded("road input", lambda: ride.tables(inp), ride.EMPTY_BASE, out)
-    cusp = ride.guarded("fold continuation to the cusp", lambda: {"mh_cusp": ride.cusp_table(
-        inp, solved)}, {"mh_cusp": pd.DataFrame()}, out)["mh_cusp"]
+    stab = ride.guarded("stability of the multi-harmonic paths", None, ride.EMPTY_STAB, out,
+                        attempted=stab_try)
+    base = ride.guarded("road input", None, ride.EMPTY_BASE, out, attempted=road)
+    cusp = ride.guarded("fold continuation to the cusp", None, {"mh_cusp": pd.DataFrame()}, out,
+                        attempted=cusp_try)["mh_cusp"]
     ms = stab["mh_stability"]
     if len(ms) and len(ms) == len(mh) and np.allclose(ms.w_rad_s.to_numpy(), mh.w_rad_s.to_numpy()):
         # the Floquet label replaces the det(dR/dq) sign (which sees folds only)
         mh = mh.assign(stable_det=mh.stable, stable=ms.stable.to_numpy(),
                        mu_max=ms.mu_max.to_numpy())
-    design = forced.design_comparison(inp)
-    trust = forced.trust_map(inp)
-    dec = decide(inp, design, td["time_domain"], trust)
 
     # ---- tables (contract names first)
     out.table("transmissibility", tr, caption=(
@@ -114,14 +140,13 @@ def execute(inp: Inputs, out) -> None:
                       show=name == "ride_ranking" and 20)
 
     # ---- source comparison, checks, figures
-    ctx = {"inp": inp, "stab": stab, "base": base, "cusp": cusp, "tr_sum": tr_sum, "td": td, "folds": folds, "mh": mh, "mh_td": mh_td,
-           "mh_folds": mh_folds, "design": design, "trust": trust, "fr": fr, "plan": plan,
-           "decision": dec}
+    ctx.update({"stab": stab, "base": base, "cusp": cusp, "mh": mh, "mh_td": mh_td,
+                "mh_folds": mh_folds})
     ctx["headlines"] = headlines(ctx, inp.time_domain.prescribed_X_overlay.X)
     source.compare_all(out, inp, ctx)
     checks.run_checks(out, inp, ctx)
     claims.make_all(out, inp, ctx)
-    figures.draw_all(out, inp, ctx)
+    figures.draw_late(out, inp, ctx)
     out.results.update(source.results(inp, ctx))
     out.results["decision"] = dec
     out.results["tr_summary"] = tr_sum[tr_sum.criterion == str(inp.linearization.spring)][

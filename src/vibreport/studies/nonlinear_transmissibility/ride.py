@@ -54,23 +54,36 @@ EMPTY_STAB = {k: pd.DataFrame() for k in STAB_CAPTIONS}
 EMPTY_BASE = {k: pd.DataFrame() for k in CAPTIONS}
 
 
-def guarded(stage: str, fn, empty: dict, out) -> dict:
+#: the errors of a numerical method that fails for an input (not a defect of the code path)
+METHOD_ERRORS = (ArithmeticError, ValueError, np.linalg.LinAlgError, RuntimeError, KeyError,
+                 IndexError)
+
+
+def attempt(fn) -> tuple:
+    """``(fn(), None)``, or ``(None, error)`` if the method fails (:data:`METHOD_ERRORS`)."""
+    try:
+        with np.errstate(all="ignore"):
+            return fn(), None
+    except METHOD_ERRORS as err:
+        return None, err
+
+
+def guarded(stage: str, fn, empty: dict, out, *, attempted: tuple | None = None) -> dict:
     """``fn()``, or ``empty`` tables and a claim naming the failure if the method fails.
 
     A numerical method that fails for an input (an overflow of a monodromy, a singular
     Jacobian) must not stop the study: the page then says that this analysis is not
-    available for these inputs, and why, and the rest stands.
+    available for these inputs, and why, and the rest stands. ``attempted``: the
+    :func:`attempt` of ``fn`` already made (in a worker process); ``fn`` is then not run.
     """
-    try:
-        with np.errstate(all="ignore"):
-            return fn()
-    except (ArithmeticError, ValueError, np.linalg.LinAlgError, RuntimeError, KeyError,
-            IndexError) as err:
-        key = "failed_" + "_".join(stage.split()[:2])
-        claim(out, key, f"The {stage} could not be computed for these inputs "
-              f"({type(err).__name__}: {str(err).splitlines()[0][:160]}); the page omits it.",
-              verdict="not computed")
-        return {k: v.copy() for k, v in empty.items()}
+    value, err = attempt(fn) if attempted is None else attempted
+    if err is None:
+        return value
+    key = "failed_" + "_".join(stage.split()[:2])
+    claim(out, key, f"The {stage} could not be computed for these inputs "
+          f"({type(err).__name__}: {str(err).splitlines()[0][:160]}); the page omits it.",
+          verdict="not computed")
+    return {k: v.copy() for k, v in empty.items()}
 
 
 def tables(inp: Inputs) -> dict[str, pd.DataFrame]:
