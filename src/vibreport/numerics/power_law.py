@@ -219,18 +219,18 @@ def forced_roots(sys: PowerLawSystem, P: float, w, criterion: str, *,
         hi, lo = np.where(over, mid, hi), np.where(over, lo, mid)
     need = float(np.max(lnXD - lo)) / np.log(10.0) + 1.0
     base = np.linspace(-max(decades, need) * np.log(10.0), 0.01, samples)
-    s = lnXD[:, None] + base[None, :]
+    # ln X on the grid is lnXD[i] + base[j] (never formed: rows x samples doubles per call)
     # G/P^2 - 1 on the grid (compiled scan): X^p = X_D^p e^(p base), no powers on the 2-D grid
     a = kap * sys.k_m * np.exp(sys.m * lnXD) / P
     b = sys.M * w**2 * np.exp(lnXD) / P
     d = gam * sys.c_n * w**sys.n * np.exp(sys.n * lnXD) / P
     iw, js, tw, tj, zw, zj = _scan(a, b, d, np.exp(sys.m * base), np.exp(base),
                                    np.exp(sys.n * base))
-    brackets = [(iw, s[iw, js], s[iw, js + 1])]
+    brackets = [(iw, lnXD[iw] + base[js], lnXD[iw] + base[js + 1])]
     iz, jz = zw, zj
     # tangency guard: a dip below zero between samples
     for i, j in zip(tw, tj, strict=True):
-        lo, hi = s[i, j], s[i, j + 2]
+        lo, hi = lnXD[i] + base[j], lnXD[i] + base[j + 2]
         fun = lambda t, i=i: _G(sys, kap, gam, P, math.exp(t), w[i]) / P**2
         res = optimize.minimize_scalar(fun, bounds=(lo, hi), method="bounded",
                                        options={"xatol": 1e-14})
@@ -245,7 +245,7 @@ def forced_roots(sys: PowerLawSystem, P: float, w, criterion: str, *,
 
     roots = _illinois(f, a, b, f(a), f(b)) if len(ii) else np.zeros(0)
     ii = np.concatenate([ii, iz])
-    roots = np.concatenate([roots, s[iz, jz]])
+    roots = np.concatenate([roots, lnXD[iz] + base[jz]])
     order = np.lexsort((roots, ii))
     ii, X = ii[order], np.exp(roots[order])
     stable = _dG(sys, kap, gam, P, X, w[ii]) > 0

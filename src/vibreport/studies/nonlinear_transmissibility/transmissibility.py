@@ -116,9 +116,11 @@ def common_axis(inp: Inputs, m: float, n: float, X: float, criterion: str) -> di
             "wn_ratio": wn / inp.w_n0}
 
 
-def crossover(f, lo: float, hi: float) -> float:
-    """Root of ``f`` on a log-bracket ``[lo, hi]`` (nan if none)."""
-    xs = np.geomspace(lo, hi, 200)
+def crossover(f, lo: float, hi: float, points: int = 50) -> float:
+    """Root of ``f`` on a log-bracket ``[lo, hi]`` (nan if none): the first sign change on
+    ``points`` log-spaced samples (18 per decade over the source's 1e-4 ... 5e-2 m), refined
+    by Brent's method."""
+    xs = np.geomspace(lo, hi, points)
     v = np.array([f(x) for x in xs])
     idx = np.nonzero(np.sign(v[:-1]) * np.sign(v[1:]) < 0)[0]
     if not len(idx):
