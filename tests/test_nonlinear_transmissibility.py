@@ -399,3 +399,19 @@ def test_superharmonic_range_breaks_symmetry_in_the_time_domain(td_tables):
         one = hb.HBPath(np.array([w]), q[None, :], np.array([True]), np.array([1.0]), 0, True)
         assert ok
         assert float(one.peak_to_peak()[0]) == pytest.approx(row.X_pp_m, rel=0.01)
+
+
+@pytest.mark.parametrize("zeta", [0.02, 0.1, 0.5, 2.14, 21.4, 80.0])
+def test_peak_location_tolerance_bounds_the_peak_finder(zeta):
+    """The closed-form check's tolerance comes from the flatness of the maximum: it bounds
+    the peak finder's actual error for light and heavy dampers (a draw with zeta = 21 was
+    1.2e-6 off, over the fixed 1e-6 the check had), and is not loose by orders of magnitude
+    where the peak is flat."""
+    M, k = 206.0, 1.0e6
+    s = pl.PowerLawSystem(M=M, k_m=k, m=1.0, c_n=2 * zeta * math.sqrt(k * M), n=1.0)
+    _, rp = tm.peak(s, 1e-3, "energy")
+    err = abs(rp / ck.classical_peak(zeta)[0] - 1)
+    tol = ck.peak_location_tolerance(zeta)
+    assert err <= tol
+    if zeta > 1:
+        assert tol < 1e3 * max(err, 1e-9)

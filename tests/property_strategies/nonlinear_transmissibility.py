@@ -10,6 +10,10 @@ on every forced case; it failed on a name error of the statement tests (fixed).
 """
 
 EXAMPLES = [
+    # local draw (session 2026-12-20): a 10x source damper (zeta 21 at m = n = 1); the
+    # closed-form peak check's fixed 1e-6 did not hold for that flat maximum (1.2e-6), now
+    # the tolerance comes from the peak's curvature (checks.peak_location_tolerance)
+    {"system.damper.ref_force": 614575.0},
     # ci-profile draw: a stiffer spring and a 3x stiffer damper; the linear ride check's
     # fixed 2e-3 did not hold (0.35 %), now pinned to the defaults
     {"system.spring.ref_force": 3000.0, "system.damper.ref_force": 325650.0,

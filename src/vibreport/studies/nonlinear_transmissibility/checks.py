@@ -68,6 +68,22 @@ def classical_peak(zeta):
     return rp, classical_tr(zeta, rp)
 
 
+def peak_location_tolerance(zeta: float) -> float:
+    """Relative accuracy of a maximum of TR(r) located from function values (tm.peak).
+
+    Near the peak TR(s) = TR_p + TR''(s - s_p)^2 / 2 (s = ln r), so values within the
+    rounding of TR (taken as 8 machine epsilons of it) leave the location uncertain by
+    sqrt(2 * 8 eps TR_p / |TR''|); a heavy damper's flat peak (zeta = 21: 7e-6) needs that
+    much, the lightly damped one 3e-9. Floor 1e-8 (the bounded optimizer's sqrt(eps) term).
+    """
+    rp, tp = classical_peak(zeta)
+    h = 1e-3
+    f = lambda s: classical_tr(zeta, math.exp(s))  # noqa: E731
+    s0 = math.log(rp)
+    d2 = abs(f(s0 + h) - 2 * f(s0) + f(s0 - h)) / (h * h)
+    return max(1e-8, 2 * math.sqrt(2 * 8 * np.finfo(float).eps * tp / max(d2, 1e-300)))
+
+
 #: the inputs the spec's numbers in the tables above (and the literal expected values
 #: below) were computed for; a check against one of them applies only while these are
 #: the defaults (StudyOutput.check(pinned_to)); sizes, tolerances and shards are not here
@@ -123,9 +139,9 @@ def run_checks(out, inp: Inputs, ctx: dict) -> None:
         for name, exp, g in zip(("TR1", "r_p", "TR_max", "TR3"), vals, got, strict=True):
             spec(f"6.3.{tag}.{name}", f"linear limit {name}, zeta = {zeta:.6g}", exp, g, 5e-6)
         rp_c, _ = classical_peak(zeta)
-        # the peak finder locates a flat maximum: 1e-8 held at the defaults only
-        out.check(f"6.3.{tag}.closed_form", "peak vs classical closed form r_p", rp_c, rp, 1e-6,
-                  rel=True)
+        out.check(f"6.3.{tag}.closed_form", "peak vs classical closed form r_p (tolerance: "
+                  "the flatness of the maximum, from its curvature)", rp_c, rp,
+                  peak_location_tolerance(zeta), rel=True)
     spec("6.3.w_n0", "w_n0 = sqrt(k_1/M)", 69.67330, inp.w_n0, 5e-6)
     td = ctx["td"]["time_domain"]
     tdi = inp.time_domain
