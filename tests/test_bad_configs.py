@@ -155,7 +155,8 @@ def _edit(cfg: dict, dotted: str, value) -> dict:
 
 def _case_id(case) -> str:
     key, value, _ = case
-    return f"{key}={value!r}"[:60]
+    # a stable id (no object address), so that pytest-xdist workers collect the same tests
+    return f"{key} deleted" if value is DELETE else f"{key}={value!r}"[:60]
 
 
 @pytest.mark.parametrize(("key", "value", "fragment"), CASES, ids=[_case_id(c) for c in CASES])
