@@ -11,7 +11,11 @@ no-op ``snakemake --cores 2`` in the same tree (median of ``--reps``).
 
 Target (issue 15): < 15 s for every study but the TMD Monte Carlo.
 
-    python benchmarks/bench_rerun.py [--tree DIR] [--reps 3]
+``--forcerun STUDY`` measures instead ``snakemake --cores 2 --forcerun STUDY`` (no
+edit: the study and the report rerun; issue 24's figure for nonlinear_transmissibility),
+``--reps`` times, with the study job's own time from its ``.tsv`` (median of each).
+
+    python benchmarks/bench_rerun.py [--tree DIR] [--reps 3] [--forcerun STUDY]
 """
 
 from __future__ import annotations
@@ -79,6 +83,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--tree", type=Path, default=None, help="a built tree (default: build one)")
     ap.add_argument("--reps", type=int, default=3, help="repetitions of the no-op baseline")
+    ap.add_argument("--forcerun", default=None, metavar="STUDY",
+                    help="time `snakemake --cores 2 --forcerun STUDY` instead of the edits")
     args = ap.parse_args(argv)
     with tempfile.TemporaryDirectory(prefix="vibreport-bench-") as tmp:
         tree = args.tree
@@ -87,6 +93,8 @@ def main(argv: list[str] | None = None) -> int:
             b.run([*b.SNAKEMAKE, "--cores", "2", "--quiet"], tree)
         cmd = [*b.SNAKEMAKE, "--cores", "2", "--quiet"]
         noop = b.median(b.run(cmd, tree)["wall_s"] for _ in range(args.reps))
+        if args.forcerun:
+            return forcerun(tree, args.forcerun, args.reps, noop)
         rows = []
         for study in b.studies(tree):
             key = edit_one_input(tree, study)
@@ -107,6 +115,29 @@ def main(argv: list[str] | None = None) -> int:
         print(f"| `{r['study']}.{r['key']}` | {r['wall_s']:.1f} s | {noop:.2f} s | "
               f"{r['wall_s'] / noop:.1f} | {', '.join(r['ran'])} | < 15 s: {verdict} |")
     b.save("rerun", {"noop_s": noop, "rows": rows})
+    return 0
+
+
+def forcerun(tree: Path, study: str, reps: int, noop: float) -> int:
+    """``snakemake --cores 2 --forcerun study``, ``reps`` times: wall, CPU, the job's time."""
+    cmd = [*b.SNAKEMAKE, "--cores", "2", "--quiet", "--forcerun", study]
+    walls, cpus, jobs = [], [], []
+    for _ in range(reps):
+        r = b.run(cmd, tree)
+        job = b.rule_benchmarks(tree).get(study, {})
+        walls.append(r["wall_s"])
+        cpus.append(r["cpu_s"])
+        jobs.append(float(job.get("s", float("nan"))))
+        print(f"--forcerun {study}: {r['wall_s']:.1f} s wall (CPU {r['cpu_s']:.1f} s), "
+              f"the job {jobs[-1]:.1f} s", flush=True)
+    wall = b.median(walls)
+    print("\n| measured | median (runs) | baseline: no-op run | ratio | target |")
+    print("|---|---|---|---|---|")
+    print(f"| `snakemake --cores 2 --forcerun {study}` | {wall:.1f} s "
+          f"({', '.join(f'{w:.1f}' for w in walls)}) | {noop:.2f} s | {wall / noop:.1f} | "
+          f"< 15 s: {'met' if wall < 15 else 'missed'} |")
+    print(f"| its `{study}` job (`.tsv`) | {b.median(jobs):.1f} s | | | |")
+    b.save(f"forcerun_{study}", {"noop_s": noop, "wall_s": walls, "cpu_s": cpus, "job_s": jobs})
     return 0
 
 

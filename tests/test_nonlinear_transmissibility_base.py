@@ -120,3 +120,44 @@ def test_base_tables(inp):
     a0 = t["base_ride"].set_index("design").loc["linear", "a_w_m_s2"]
     a1 = tg["base_ride"].set_index("design").loc["linear", "a_w_m_s2"]
     assert a1 == pytest.approx(a0, rel=1e-9)
+
+
+def _road_time_domain(s, w, Y, g):
+    """T_disp and travel of the unregularized power law under the road Y sin(w t) (DOP853,
+    80 periods to settle, then one period sampled 4096 times)."""
+    from scipy.integrate import solve_ivp
+
+    xs = (s.M * g / s.k_m) ** (1 / s.m) if g else 0.0
+    Mg = s.M * g if g else 0.0
+
+    def f(t, u):
+        z, v = u
+        spring = s.k_m * np.sign(xs + z) * np.abs(xs + z) ** s.m - Mg
+        return [v, (s.M * Y * w * w * np.sin(w * t) - s.c_n * np.sign(v) * np.abs(v) ** s.n
+                    - spring) / s.M]
+
+    T = 2 * np.pi / w
+    u = solve_ivp(f, (0, 80 * T), [0.0, 0.0], method="DOP853", rtol=1e-10, atol=1e-15).y[:, -1]
+    tt = 80 * T + np.linspace(0, T, 4097)[:-1]
+    z = solve_ivp(f, (tt[0], tt[0] + T), u, method="DOP853", rtol=1e-10, atol=1e-15,
+                  t_eval=tt).y[0]
+    x = z + Y * np.sin(w * tt)
+    return 2 * abs(np.mean(x * np.exp(-1j * w * tt))) / Y, 0.5 * (z.max() - z.min())
+
+
+@pytest.mark.parametrize("g", [9.81, None])
+def test_design_road_response_matches_the_time_domain_of_the_true_power_law(inp, g):
+    """Issue 24 review: the damper's regularization velocity was reg_rel Y sqrt(k_m/M), 7 mm/s
+    for the cubic spring (sqrt(k_3/M) is not a frequency), above the ride-band velocities, so
+    the n = 0.8 damper acted almost linearly (T_disp 1.00967 at 31.4 rad/s with gravity against
+    1.00331 from the time domain). Now the secant frequency at Y sets it: harmonic balance
+    (6 harmonics) against DOP853 on the unregularized law, T_disp to 5e-4, travel to 5e-3."""
+    s = system(inp, 3.0, 0.8)
+    h = be.harmonic_transmissibility(s, 1e-3, 0.1 * inp.w_n0, 10 * inp.w_n0, H=6, g=g)
+    for w in (33.3, 64.0):
+        i = int(np.argmin(np.abs(h.w_rad_s.to_numpy() - w)))
+        T, travel = _road_time_domain(s, float(h.w_rad_s[i]), 1e-3, g)
+        assert h.T_disp_1[i] == pytest.approx(T, rel=5e-4)
+        assert h.travel_m[i] == pytest.approx(travel, rel=5e-3)
+        # the regularization velocity is far below the orbit's velocity amplitude
+        assert be.secant_frequency(s, 1e-3) * 1e-4 * 1e-3 < 0.05 * w * travel

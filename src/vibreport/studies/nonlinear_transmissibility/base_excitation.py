@@ -37,8 +37,9 @@ from vibreport.numerics import hb_full, hill, iso2631, iso8608
 from vibreport.numerics import power_law as pl
 from vibreport.numerics.harmonic_balance import power_law_force
 
-__all__ = ["base_problem", "base_tables", "compare_designs", "design_systems", "harmonic_transmissibility", "linear_road_aw",
-           "linear_transmissibility", "road_response", "static_point"]
+__all__ = ["base_problem", "base_tables", "compare_designs", "design_systems",
+           "harmonic_transmissibility", "linear_road_aw", "linear_transmissibility",
+           "road_response", "secant_frequency", "static_point"]
 
 
 def static_point(sys: pl.PowerLawSystem, g: float) -> dict:
@@ -47,6 +48,11 @@ def static_point(sys: pl.PowerLawSystem, g: float) -> dict:
     kt = sys.m * sys.k_m * xs ** (sys.m - 1)
     wt = math.sqrt(kt / sys.M)
     return {"x_s_m": xs, "k_t_N_m": kt, "w_t_rad_s": wt, "f_t_Hz": wt / (2 * math.pi)}
+
+
+def secant_frequency(sys: pl.PowerLawSystem, X: float) -> float:
+    """``sqrt(k_m X^(m-1)/M)`` (rad/s): the frequency of the spring's secant stiffness at ``X``."""
+    return math.sqrt(sys.k_m * max(X, 1e-300) ** (sys.m - 1) / sys.M)
 
 
 def _laws(sys, eps_x, eps_v, x_s, Mg):
@@ -65,12 +71,14 @@ def base_problem(sys: pl.PowerLawSystem, Y: float, H: int, N: int, *, g: float |
     """The full-harmonic problem of the deflection about rest for the road ``Y sin(w t)``.
 
     Powers below one are regularized as in the study's time domain: ``eps_v = reg_rel Y w_ref``
-    (``w_ref``: the linear natural frequency ``sqrt(k_m/M)`` if not given), ``eps_x = reg_rel Y``.
-    Returns ``(problem, x_s)`` (``x_s = 0`` without gravity).
+    (``w_ref``: if not given, the secant natural frequency at the road amplitude,
+    ``sqrt(k_m Y^(m-1)/M)``, a frequency for every power ``m``; ``sqrt(k_m/M)`` is one only
+    for ``m = 1``, and for the cubic design it made ``eps_v`` 7 mm/s, above the ride-band
+    velocities), ``eps_x = reg_rel Y``. Returns ``(problem, x_s)`` (``x_s = 0`` without gravity).
     """
     xs = static_point(sys, g)["x_s_m"] if g else 0.0
     Mg = sys.M * g if g else 0.0
-    wr = math.sqrt(sys.k_m / sys.M) if w_ref is None else w_ref
+    wr = secant_frequency(sys, Y) if w_ref is None else w_ref
     force = _laws(sys, reg_rel * Y if sys.m < 1 else 0.0, reg_rel * Y * wr if sys.n < 1 else 0.0,
                   xs, Mg)
     size = 2 * H + 1
