@@ -80,14 +80,27 @@ def test_decision(run):
 
 
 def test_headlines_are_maxima_over_every_shown_case(run):
-    """Issue 24: HB 11.4 % / 4.3 % (overlay n = 0.8, r = 0.5), TR_pk/TR_1 1.97, X_pp/X_1 1.26."""
+    """Issue 24: HB 11.4 % / 4.3 % (overlay n = 0.8, r = 0.5); TR_pk/TR_1 and X_pp/X_1 over
+    every run and attractor shown."""
     out, _ = run
     c = pd.read_csv(out / "claims.csv").set_index("id")
     assert c.loc["hb_error", "value"] == pytest.approx(0.114, abs=1e-3)
     assert "n = 0.8, r = 0.5" in c.loc["hb_error", "claim"]
     assert "4.3 %" in c.loc["hb_error", "claim"]
-    assert c.loc["peak_force", "value"] == pytest.approx(1.97, abs=0.01)
-    assert "1.26" in c.loc["peak_force", "claim"]
+    # second review: the maximum includes M1.30 (2.83 / 1.123 = 2.52) and the period-4
+    # attractor at 45 rad/s (TR_pk 3.89 P, TR_1 1.246 over its 4 periods: 3.12; an
+    # independent DOP853 run gave 3.12), not only the runs with a linearized prediction (1.97)
+    assert c.loc["peak_force", "value"] == pytest.approx(3.12, abs=0.01)
+    assert "period-4 attractor at 45 rad/s" in c.loc["peak_force", "claim"]
+    assert "1.52" in c.loc["peak_force", "claim"]
+    att = pd.read_csv(out / "tables" / "mh_attractors.csv").set_index(["m", "w_rad_s"])
+    assert att.loc[(3.0, 30.0), "TR_pk"] == pytest.approx(2.829, abs=2e-3)
+    assert att.loc[(3.0, 30.0), "X_pp_m"] == pytest.approx(1.6829e-3, rel=2e-4)  # was 1.674
+    assert att.loc[(3.0, 45.0), "TR_pk"] == pytest.approx(3.888, abs=2e-3)
+    assert att.loc[(3.0, 45.0), "X_pp_m"] == pytest.approx(1.8783e-3, rel=2e-4)  # was 1.873
+    mhc = pd.read_csv(out / "tables" / "td_mh_check.csv").set_index("case")
+    assert mhc.loc["M1.30", "TR_pk"] == pytest.approx(2.829, abs=2e-3)
+    assert mhc.loc["M1.45", "attractor"] == "period-4"  # not T-periodic: the same state
     assert c.loc["energy_error", "value"] < -0.40
     assert "45 cells are multivalued" in c.loc["trust", "claim"]
     assert "in 12 cells" in c.loc["trust", "claim"]

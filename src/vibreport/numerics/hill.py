@@ -442,11 +442,14 @@ class Attractor:
     growth: float  #: median per-period factor of the Poincare steps (linear regime)
     x0: float  #: final state
     v0: float
+    X_1: float = math.nan  #: m, first harmonic (at w) of x over the attractor's k periods (or 4)
+    TR_1: float = math.nan  #: first harmonic of the transmitted force over those periods, / P
+    TR_pk: float = math.nan  #: peak transmitted force |f_s + f_d| over those periods, / P
 
 
 def classify_attractor(M, k, m, c, n, P, w, x0, v0, *, eps=0.0, X_scale, perturb=1e-6,
                        max_periods=3000, chunk=100, k_max=8, tol=1e-6, sub=64, rtol=1e-10,
-                       atol=1e-15, sym_tol=1e-4) -> Attractor:
+                       atol=1e-15, sym_tol=1e-4, fine_sub=2048) -> Attractor:
     """Integrate ``M x'' + c|x'|^n sgn + k|x|^m sgn = P sin(w t)`` from a perturbed start and name
     the steady state.
 
@@ -456,7 +459,9 @@ def classify_attractor(M, k, m, c, n, P, w, x0, v0, *, eps=0.0, X_scale, perturb
     mean of ``x`` over those ``k`` periods decides period-1 symmetric (``|mean| < sym_tol X_pp``)
     or asymmetric. ``growth``: the median ratio of successive Poincare steps ``|y_(j+1) - y_j|``
     while they lie between ``1e3 rtol`` and ``1e-2`` (scaled; the linear regime): about
-    ``|mu|_max`` of the start orbit, stable or not.
+    ``|mu|_max`` of the start orbit, stable or not. A periodic attractor's ``k`` periods are
+    integrated once more at ``fine_sub`` samples per period for ``X_pp`` (64 samples miss the
+    peak: 1.674 instead of 1.683 mm at 30 rad/s), ``X_1``, ``TR_1`` and ``TR_pk``.
     Cost: ``max_periods x sub`` compiled steps at most.
     """
     Mi = 1.0 / M
@@ -491,8 +496,16 @@ def classify_attractor(M, k, m, c, n, P, w, x0, v0, *, eps=0.0, X_scale, perturb
     ok = lin[1:-1] & lin[2:]
     ratios = (d0[2:] / np.maximum(d0[1:-1], 1e-300))[ok[: len(d0) - 2]][:20]
     growth = float(np.median(ratios)) if len(ratios) else 0.0  # 0: no measurable departure
+    # the k periods (no period found: the next 4) again from the final state, finely
+    # sampled: X_pp, X_1 and the transmitted force
+    F = _periods(x, v, per or 4, fine_sub, Mi, k, m, c, n, eps, P, w, rtol, atol, X_scale)[:-1]
+    fs, fd = pr.forces(F[:, 0], F[:, 1], k, m, c, n, eps)
+    e = np.exp(-2j * np.pi * np.arange(len(F)) / fine_sub)  # e^(-i w t), t = j T/fine_sub
+    fine = {"X_1": float(abs(2 * np.mean(F[:, 0] * e))),
+            "TR_1": float(abs(2 * np.mean((fs + fd) * e)) / P),
+            "TR_pk": float(np.max(np.abs(fs + fd)) / P)}
     if per:
-        xs = S[-per * sub - 1:-1, 0]
+        xs = F[:, 0]
         mean = float(np.mean(xs))
         xpp = float(0.5 * (xs.max() - xs.min()))
         if per == 1:
@@ -504,4 +517,4 @@ def classify_attractor(M, k, m, c, n, P, w, x0, v0, *, eps=0.0, X_scale, perturb
         xs = S[:-1, 0]
         mean, xpp = float(np.mean(xs)), float(0.5 * (xs.max() - xs.min()))
     return Attractor(kind=kind, period=per, mean_offset=mean, X_pp=xpp, poincare_spread=float(spread),
-                     periods=done, growth=growth, x0=float(x), v0=float(v))
+                     periods=done, growth=growth, x0=float(x), v0=float(v), **fine)

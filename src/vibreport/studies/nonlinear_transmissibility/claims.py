@@ -104,15 +104,16 @@ def accuracy(out, inp, ctx) -> None:
             f"{lo['label']}); the multi-harmonic balance is needed there."),
             verdict=f"up to {_pct(lo['value'])}", value=lo["value"],
             evidence=["table:time_domain", "table:mh_vs_td"])
-    t, x = h["trpk_tr1"], h["xpp_x1"]
+    t, x, pk = h["trpk_tr1"], h["xpp_x1"], h["trpk"]
     claim(out, "peak_force", (
         f"The peak transmitted force exceeds its first harmonic by up to "
         f"{_apct(t['value'] - 1, 0)} ($TR_{{pk}}/TR_1$ = {_g(t['value'], 3)} at {t['label']}), "
         f"and the half peak-to-peak travel exceeds $X_1$ by up to {_apct(x['value'] - 1, 0)} "
         f"($X_{{pp}}/X_1$ = {_g(x['value'], 3)} at {x['label']}), over all "
-        f"{h['n_runs']} periodic runs shown."), verdict=f"up to {_g(t['value'], 3)} x",
-        value=t["value"], evidence=["table:time_domain", "table:td_overlay", "table:td_sweep",
-                                    "table:td_mh_check"])
+        f"{h['n_runs']} periodic runs and attractors shown. The largest peak force of them is "
+        f"{_g(pk['value'], 3)} $P$ ({pk['label']}): a design load taken from the first harmonic "
+        f"would miss it."), verdict=f"up to {_g(t['value'], 3)} x",
+        value=t["value"], evidence=[f"table:{name}" for name in h["tables"]])
 
 
 def folds(out, inp, ctx) -> None:

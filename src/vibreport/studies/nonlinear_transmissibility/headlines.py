@@ -2,7 +2,8 @@
 
 The time-domain cases the page shows are the rows of ``time_domain`` (T1 ...), of
 ``td_overlay`` (at the force each criterion implies for the prescribed amplitude), of
-``td_mh_check`` and of ``td_sweep``. :func:`shown_runs` puts them in one frame with the
+``td_mh_check``, ``td_decision``, ``td_sweep`` and the periodic attractors of
+``mh_attractors`` (a period-k orbit over its k periods). :func:`shown_runs` puts them in one frame with the
 linearized predictions where a table has them; :func:`headlines` takes the maxima and
 names the case where each occurs.
 """
@@ -36,10 +37,21 @@ def shown_runs(ctx: dict, X_overlay: float) -> pd.DataFrame:
                      "TR_hb": r.TR_lin if hb else math.nan, "TR_en": math.nan if hb else r.TR_lin,
                      "state": r.steady_state})
     for r in td["td_mh_check"].itertuples():
-        rows.append({"label": r.case, "table": "td_mh_check", "n": r.n, "X_1": r.X_1_m,
-                     "X_pp": r.X_pp_m, "TR_1": math.nan, "TR_pk": math.nan, "X_hb": math.nan,
+        rows.append({"label": f"{r.case} (m = {r.m:g}, n = {r.n:g}, {r.w_rad_s:g} rad/s)",
+                     "table": "td_mh_check", "n": r.n, "X_1": r.X_1_m,
+                     "X_pp": r.X_pp_m, "TR_1": r.TR_1, "TR_pk": r.TR_pk, "X_hb": math.nan,
                      "X_en": math.nan, "TR_hb": math.nan, "TR_en": math.nan,
                      "state": r.steady_state})
+    # the attractors the stability section names (a period-k orbit is periodic with kT)
+    att = ctx.get("stab", {}).get("mh_attractors", pd.DataFrame())
+    if len(att) and "TR_pk" in att.columns:
+        for r in att.itertuples():
+            rows.append({"label": f"the {r.attractor} attractor at {r.w_rad_s:g} rad/s "
+                                  f"(m = {r.m:g}, n = {r.n:g})",
+                         "table": "mh_attractors", "n": r.n, "X_1": r.X_1_m, "X_pp": r.X_pp_m,
+                         "TR_1": r.TR_1, "TR_pk": r.TR_pk, "X_hb": math.nan, "X_en": math.nan,
+                         "TR_hb": math.nan, "TR_en": math.nan,
+                         "state": PERIODIC if str(r.attractor).startswith("period-") else "none"})
     for r in td["td_decision"].itertuples():
         rows.append({"label": f"m = {r.m:g}, n = {r.n:g}, {r.P_N:g} N at {r.w_rad_s:.4g} rad/s",
                      "table": "td_decision", "n": r.n, "X_1": r.X_1_m, "X_pp": r.X_pp_m,
@@ -82,5 +94,7 @@ def headlines(ctx: dict, X_overlay: float, n_min: float = 0.5) -> dict:
         out[f"{tag}en_TR"] = _extreme(part.TR_en / part.TR_1 - 1, part.label, part.table)
     out["trpk_tr1"] = _extreme(d.TR_pk / d.TR_1, d.label, d.table)
     out["xpp_x1"] = _extreme(d.X_pp / d.X_1, d.label, d.table)
+    out["trpk"] = _extreme(d.TR_pk, d.label, d.table)
     out["n_runs"] = len(d)
+    out["tables"] = sorted(set(d.table))
     return out

@@ -38,6 +38,16 @@ def road_lane(inp: Inputs) -> tuple:
     return ride.attempt(lambda: ride.tables(inp))
 
 
+def _with_attractors(mhc: pd.DataFrame, att: pd.DataFrame) -> pd.DataFrame:
+    """``td_mh_check`` with the attractor the stability section names at the same point: a
+    run that is not T-periodic there may be period-4 (the same state, two tables)."""
+    if not len(mhc) or not len(att) or "attractor" not in att.columns:
+        return mhc
+    key = ["m", "n", "damper", "P_N", "w_rad_s"]
+    a = att.sort_values("n_harmonics").drop_duplicates(key, keep="last")[[*key, "attractor"]]
+    return mhc.merge(a, on=key, how="left")
+
+
 def execute(inp: Inputs, out) -> None:
     # ---- compute: the multi-harmonic lane and the road input start in a worker (if any)
     mh_task = out.background(multi_harmonic_lane, inp)
@@ -68,6 +78,7 @@ def execute(inp: Inputs, out) -> None:
     base = ride.guarded("road input", None, ride.EMPTY_BASE, out, attempted=road)
     cusp = ride.guarded("fold continuation to the cusp", None, {"mh_cusp": pd.DataFrame()}, out,
                         attempted=cusp_try)["mh_cusp"]
+    td["td_mh_check"] = _with_attractors(td["td_mh_check"], stab["mh_attractors"])
     ms = stab["mh_stability"]
     if len(ms) and len(ms) == len(mh) and np.allclose(ms.w_rad_s.to_numpy(), mh.w_rad_s.to_numpy()):
         # the Floquet label replaces the det(dR/dq) sign (which sees folds only)
@@ -107,7 +118,8 @@ def execute(inp: Inputs, out) -> None:
     out.table("td_mh_check", td["td_mh_check"], caption=(
         "Time domain on the continuation paths below the primary resonance: X_2 (second "
         "harmonic) measures symmetry breaking, converged = False a response that is not "
-        "T-periodic."), show=10)
+        "T-periodic; attractor: what the stability section's run from the perturbed symmetric "
+        "solution settles on at the same point (a period-k orbit is not T-periodic)."), show=10)
     out.table("td_decision", td["td_decision"], caption=(
         "Time domain behind the force verdict: the design and the linear suspension with the "
         "source damper at the isolation frequency, every force of the design comparison."),

@@ -219,7 +219,8 @@ def attractors(solved: dict, systems: dict, omegas, *, eps_rel: float, H=None,
     ``systems``: ``{(m, n, damper): PowerLawSystem}`` (the elements for the compiled run);
     ``eps_rel``: the time domain's damper regularization (``eps = eps_rel X_1 w`` for ``n < 1``).
     Columns: the case, ``w_rad_s, f_Hz, X_1_hb_m``, Hill's ``mu_max`` and ``stable`` at that
-    point, and the attractor's ``kind, period, mean_offset_m, X_pp_m, growth, periods``.
+    point, and the attractor's ``kind, period, mean_offset_m, X_pp_m, X_1_m, TR_1, TR_pk,
+    growth, periods`` (X_1 and TR_1: first harmonics at ``w`` over the attractor's periods).
     Cost: at most ``max_periods`` compiled periods per point.
     """
     Hmax = {}
@@ -253,7 +254,8 @@ def attractors(solved: dict, systems: dict, omegas, *, eps_rel: float, H=None,
                          "w_rad_s": float(w), "f_Hz": w / (2 * math.pi), "X_1_hb_m": X1,
                          "mu_max": mu, "stable": mu < 1.0,
                          "method": "Hill" if use_h else "discrete monodromy", "attractor": a.kind, "period": a.period,
-                         "mean_offset_m": a.mean_offset, "X_pp_m": a.X_pp, "growth": a.growth,
+                         "mean_offset_m": a.mean_offset, "X_pp_m": a.X_pp, "X_1_m": a.X_1,
+                         "TR_1": a.TR_1, "TR_pk": a.TR_pk, "growth": a.growth,
                          "periods": a.periods, "x_end": a.x0, "v_end": a.v0})
     return pd.DataFrame(rows)
 

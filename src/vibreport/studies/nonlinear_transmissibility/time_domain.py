@@ -248,6 +248,7 @@ def tables(p: Plan, res, rtol: float = 1e-9) -> dict[str, pd.DataFrame]:
         elif kind == "mh_check":
             mhc.append({**info, "X_pp_m": float(r.X_pp[0]), "X_1_m": float(r.X_1[0]),
                         "X_2_m": float(r.X_2[0]), "X_3_m": float(r.X_3[0]),
+                        "TR_1": float(r.TR_1[0]), "TR_pk": float(r.TR_pk[0]),
                         "periods": int(r.periods[0]), "converged": bool(r.converged[0]),
                         "steady_state": str(state[0])})
         elif kind == "decision":
@@ -278,7 +279,7 @@ def tables(p: Plan, res, rtol: float = 1e-9) -> dict[str, pd.DataFrame]:
                 "TR_1", "TR_pk", "err_TR_hb", "steady_state"]),
             "td_mh_check": pd.DataFrame(mhc, columns=[
                 "case", "m", "n", "damper", "P_N", "w_rad_s", "X_pp_m", "X_1_m", "X_2_m", "X_3_m",
-                "periods", "converged", "steady_state"])}
+                "TR_1", "TR_pk", "periods", "converged", "steady_state"])}
 
 
 TD_COLUMNS = ["case", "m", "n", "damper", "P_N", "w_rad_s", "branch", "X_pp_m", "X_1_m", "TR_1",
