@@ -415,3 +415,17 @@ def test_peak_location_tolerance_bounds_the_peak_finder(zeta):
     assert err <= tol
     if zeta > 1:
         assert tol < 1e3 * max(err, 1e-9)
+
+
+@pytest.mark.parametrize(("lo", "hi", "expect"), [
+    (0.05, 5.0, [0.05, 0.1, 0.2, 0.5, 1, 2, 5]),
+    (0.17, 2.6, [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 2]),
+    (0.83, 1.02, [0.84, 0.88, 0.92, 0.96, 1.0]),
+])
+def test_log_tr_axis_labels_its_span(lo, hi, expect):
+    """Second review: Figs 6.2/6.3 (X = 1 mm, TR 0.83 ... 1.02) were labelled only at 1."""
+    from vibreport.studies.nonlinear_transmissibility.figures_extra import SpanLogLocator
+
+    t = SpanLogLocator().tick_values(lo, hi)
+    inside = [float(f"{v:.6g}") for v in t if lo <= v <= hi]
+    assert inside == pytest.approx(expect)

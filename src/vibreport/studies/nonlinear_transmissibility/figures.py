@@ -27,6 +27,12 @@ def styles(inp: Inputs) -> dict[str, str]:
     return {c: ("-" if i == 0 else "--") for i, c in enumerate(crits)}
 
 
+def style_phrase(ls: dict[str, str]) -> str:
+    """``solid: energy (source), dashed: harmonic balance`` from the styles in use."""
+    name = {"-": "solid", "--": "dashed"}
+    return ", ".join(f"{name.get(st, st)}: {LABEL.get(c, c)}" for c, st in ls.items())
+
+
 def draw_all(out, inp: Inputs, ctx: dict) -> None:
     draw_early(out, inp, ctx)
     draw_late(out, inp, ctx)
@@ -82,8 +88,8 @@ def fig_3_9(out, inp: Inputs, ls, ctx=None):
     ax.set_title("Fig. 3.9: natural frequency vs amplitude")
     ax.legend(ncol=3, fontsize=7)
     out.figure("fig_3_9", fig, caption=(
-        "Source Fig. 3.9 regenerated: w_n(X) for several m; energy criterion (source) solid, "
-        "harmonic balance dashed, exact backbone dotted. m = 1 is flat at "
+        f"Source Fig. 3.9 regenerated: w_n(X) for several m; {style_phrase(ls)}, exact backbone "
+        "dotted. m = 1 is flat at "
         f"{inp.w_n0:.5g} rad/s. X range assumed."), data=["natural_frequency"])
 
 
@@ -120,13 +126,12 @@ def fig_tr_panels(out, inp, tr, ls, ctx, name, param, Xs, title):
         ax.set_ylabel("force transmissibility TR (-)")
         ax.set_title(f"X = {X * 1e3:g} mm")
         ax.legend(fontsize=6, ncol=2)
-    fig.suptitle(f"{title}; solid: {LABEL[str(inp.linearization.spring)]}, dashed: other criterion")
+    fig.suptitle(f"{title}; {style_phrase(ls)}")
     ov = inp.time_domain.prescribed_X_overlay
     marked = name == "fig_3_10" and any(math.isclose(X, ov.X) for X in Xs) and 1.0 in ov.n
     out.figure(name, fig, caption=(
         f"{title}, regenerated at X = " + ", ".join(f"{x * 1e3:g}" for x in Xs) +
-        " mm (assumed; the source prints no amplitude). Solid: the source's energy criterion; "
-        "dashed: harmonic balance." + (
+        f" mm (assumed; the source prints no amplitude). {style_phrase(ls).capitalize()}." + (
             f" Markers on the {ov.X * 1e3:g} mm panel: time-domain TR_1 at the force each "
             "criterion implies (spec 6.10), annotated with X_1/X." if marked else "")),
         data=["transmissibility"] + (["td_overlay"] if marked else []))
@@ -146,8 +151,8 @@ def fig_3_12(out, inp, tr, ls, ctx):
     log_tr_axis(ax)
     ax.set_xlabel("frequency ratio r = $\\omega/\\omega_n(X)$ (-)")
     ax.set_ylabel("force transmissibility TR (-)")
-    ax.set_title(f"Fig. 3.12: m = {inp.sweeps.fig312.m:g}, n = {inp.sweeps.fig312.n:g}; solid "
-                 "energy, dashed harmonic balance")
+    ax.set_title(f"Fig. 3.12: m = {inp.sweeps.fig312.m:g}, n = {inp.sweeps.fig312.n:g}; "
+                 f"{style_phrase(ls)}")
     ax.legend(fontsize=6, ncol=2)
     f12 = ctx["tr_sum"]
     f12 = f12[(f12.figure == "fig_3_12") & (f12.criterion == "energy")].sort_values("X_m")
@@ -208,8 +213,8 @@ def fig_3_13(out, inp, tr, ls, name, log):
                if p > inp.sweeps.fig314_r0[-1]]
     out.figure(name, fig, caption=(
         f"{head}: linear (m = n = 1) against the design (m = {nl.m:g}, n = {nl.n:g}) at "
-        + ", ".join(f"{x * 1e3:g}" for x in inp.sweeps.fig313_X) + " mm; solid energy, dashed "
-        f"harmonic balance; peaks marked where they lie inside the drawn range. The source's "
+        + ", ".join(f"{x * 1e3:g}" for x in inp.sweeps.fig313_X) + f" mm; {style_phrase(ls)}; "
+        f"peaks marked where they lie inside the drawn range. The source's "
         f"'resonance left of linear' holds {where}."
         + ("" if log or not outside else " Peaks outside this window: " + ", ".join(outside)
            + ".")), data=["transmissibility"])

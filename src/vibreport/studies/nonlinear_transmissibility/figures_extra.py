@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import math
 from functools import partial
 
 import numpy as np
 import pandas as pd
-from matplotlib.ticker import FormatStrFormatter, NullFormatter
+from matplotlib.ticker import FormatStrFormatter, LogLocator, MaxNLocator, NullFormatter
 
 from vibreport.numerics import power_law as pl
 from vibreport.plotting import mark_source_value, new_figure
@@ -18,14 +19,33 @@ COLORS = {"energy": "#ff7f0e", "harmonic_balance": "#1f77b4", "exact": "#2ca02c"
 LABEL = {"energy": "energy (source)", "harmonic_balance": "harmonic balance"}
 
 
-def log_tr_axis(ax, axis: str = "y") -> None:
-    """Log axis labelled at 1, 2 and 5 of every decade (a TR axis often spans less than one
-    decade, where decade labels alone would leave only "1"); plain ``%g`` labels."""
-    from matplotlib.ticker import LogLocator
+class SpanLogLocator(LogLocator):
+    """Major ticks of a log TR axis chosen for the view: 1, 2 and 5 of every decade over more
+    than about a decade, every integer multiple over less, and five even steps where even
+    those leave fewer than three labels (a TR axis from 0.9 to 1.2 would show only "1")."""
 
+    def __init__(self) -> None:
+        super().__init__(base=10, subs=(1.0, 2.0, 5.0))
+
+    def tick_values(self, vmin, vmax):
+        lo, hi = sorted((vmin, vmax))
+        if not (lo > 0 and math.isfinite(hi)):
+            return super().tick_values(vmin, vmax)
+        span = math.log10(hi / lo)
+        self.set_params(subs=(1.0, 2.0, 5.0) if span > 1.2 else tuple(float(k) for k in range(1, 10)))
+        ticks = super().tick_values(vmin, vmax)
+        if np.count_nonzero((ticks >= lo) & (ticks <= hi)) >= 3:
+            return ticks
+        lin = MaxNLocator(5).tick_values(lo, hi)
+        return lin[lin > 0]
+
+
+def log_tr_axis(ax, axis: str = "y") -> None:
+    """Log axis labelled for its span (:class:`SpanLogLocator`: 1, 2, 5 of every decade, or
+    denser where the axis spans less than a decade); plain ``%g`` labels."""
     a = ax.yaxis if axis == "y" else ax.xaxis
     (ax.set_yscale if axis == "y" else ax.set_xscale)("log")
-    a.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    a.set_major_locator(SpanLogLocator())
     a.set_major_formatter(FormatStrFormatter("%g"))
     a.set_minor_locator(LogLocator(base=10, subs=(3.0, 4.0, 6.0, 7.0, 8.0, 9.0)))
     a.set_minor_formatter(NullFormatter())
