@@ -32,8 +32,11 @@ def test_statements_and_printed_values(run):
         frac = float(sc.loc[sid, "computed_value"])
         assert 0 <= frac < 1 and abs(frac * 9 - round(frac * 9)) < 1e-9  # 9 tested amplitudes
         assert sc.loc[sid, "note"].startswith(("holds in part", "holds at none")), sid
-    for sid in ("S2", "S5", "S19", "S22", "S23"):
+    for sid in ("S2", "S5"):
         assert sc.loc[sid, "kind"] == "structural"
+    # second review: S19, S22, S23 are claims of the source, not identities of the model
+    for sid, st in (("S19", "reproduced"), ("S22", "not_reproducible"), ("S23", "reproduced")):
+        assert (sc.loc[sid, "kind"], sc.loc[sid, "status"]) == ("statement", st), sid
     assert sc.loc["S24", "note"].startswith("does not hold")
     assert sc.loc["p.integral_m1", "kind"] == "reconstructed"
     assert set(sc.kind) == {"printed", "statement", "structural", "reconstructed"}

@@ -366,7 +366,8 @@ def _comparison_view(comparison: pd.DataFrame) -> dict[str, Any]:
     Status counts are over ``kind == printed`` rows only; the other kinds are counted
     apart. Every row that is not reproduced, or reproduced only to the printed digits
     (deviation over 0.5 %), is shown (any kind); the other reproduced rows are
-    summarised (count by kind, largest deviation) and stay in the CSV.
+    summarised (count by kind, largest deviation; the rows without a numeric deviation, such
+    as statements that hold, counted apart) and stay in the CSV.
     """
     df = comparison.copy()
     if "kind" not in df.columns:
@@ -381,7 +382,11 @@ def _comparison_view(comparison: pd.DataFrame) -> dict[str, Any]:
     attention = df[show]
     rest = df[~show]
     rel = dev[~show]
-    by_kind = Counter(rest["kind"])
+    # a hidden row without a numeric deviation (a statement that holds, a structural row) is
+    # not "reproduced within 0.5 %": counted apart
+    numeric = rel.notna()
+    by_kind = Counter(rest.loc[numeric, "kind"])
+    by_kind_other = Counter(rest.loc[~numeric, "kind"])
     return {
         "counts": {s: counts.get(s, 0) for s in STATUSES}, "n_compared": len(printed),
         "other_kinds": {k: other_kinds[k] for k in KINDS if other_kinds.get(k)},
@@ -392,7 +397,10 @@ def _comparison_view(comparison: pd.DataFrame) -> dict[str, Any]:
         "rows": _collapse_notes(_rows(attention[SHOWN_COMPARISON[:7] + ["note", "kind"]]),
                                 with_kind=True),
         "n_hidden": len(rest),
+        "n_hidden_numeric": int(numeric.sum()),
         "hidden_by_kind": {k: by_kind[k] for k in KINDS if by_kind.get(k)},
+        "n_hidden_other": int((~numeric).sum()),
+        "hidden_other_by_kind": {k: by_kind_other[k] for k in KINDS if by_kind_other.get(k)},
         "hidden_max_rel": float(rel.max()) if rel.notna().any() else 0.0,
     }
 

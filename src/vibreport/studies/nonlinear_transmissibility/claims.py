@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pandas as pd
 
 from .frame import claim
 
@@ -59,14 +60,26 @@ def force_verdict(out, inp, ctx) -> None:
         f"than the linear suspension ({parts})."), verdict=verdict,
         value=per[0]["design_TR_1"] - per[0]["linear_TR_1"],
         evidence=["table:design_comparison", "figure:source_damper_forced"])
-    best = "; ".join(f"at {p['P_N']:g} N {_mn(p['best_m'], p['best_n'])} ($TR_1$ = "
-                     f"{p['best_TR_1']:.3f}, largest $TR_1$ over the frequencies "
-                     f"{p['peak_best']:.3f})" for p in per)
-    claim(out, "best_force", f"The best candidate at {where}: {best}.",
-          verdict=f"m = {per[0]['best_m']:g}, n = {per[0]['best_n']:g}",
-          value=per[0]["best_TR_1"], evidence=["table:design_comparison"])
     tdd = ctx["td"]["td_decision"]
     ok = tdd[tdd.steady_state == "periodic"]
+    # candidates closer to the best than harmonic balance is to the time domain are a tie
+    tol = float(ok.err_TR_hb.abs().max()) if len(ok) else 1e-3
+    texts = []
+    for p in per:
+        tied = [(m, n, t) for m, n, t in p["ranking"] if t <= p["best_TR_1"] * (1 + tol)]
+        if len(tied) > 1:
+            names = " and ".join(f"{_mn(m, n)} ($TR_1$ = {t:.4f})" for m, n, t in tied)
+            texts.append(f"at {p['P_N']:g} N a tie between {names}, closer than harmonic "
+                         f"balance is to the time domain ({_apct(tol, 2)})")
+        else:
+            texts.append(f"at {p['P_N']:g} N {_mn(p['best_m'], p['best_n'])} ($TR_1$ = "
+                         f"{p['best_TR_1']:.3f}, largest $TR_1$ over the frequencies "
+                         f"{p['peak_best']:.3f})")
+    claim(out, "best_force", f"The best candidate at {where}: {'; '.join(texts)}.",
+          verdict=("tie" if len(per[0]["ranking"]) > 1 and per[0]["ranking"][1][2]
+                   <= per[0]["best_TR_1"] * (1 + tol)
+                   else f"m = {per[0]['best_m']:g}, n = {per[0]['best_n']:g}"),
+          value=per[0]["best_TR_1"], evidence=["table:design_comparison"])
     if len(ok):
         worst = float(ok.err_TR_hb.abs().max())
         runs = "; ".join(f"{_mn(r.m, r.n)}, {r.P_N:g} N: $TR_1$ = {r.TR_1:.4f} (harmonic "
@@ -133,10 +146,25 @@ def folds(out, inp, ctx) -> None:
                     + " and ".join(_pct(e) for e in err) for k, hb, err in rows)
     allerr = [e for _, _, err in rows for e in err]
     early = all(e < 0 for e in allerr)
+    # the converged jump band: the two highest folds of each multi-harmonic path at its
+    # largest harmonic count (the primary resonance; superharmonic folds lie below)
+    mf, bands, ev_mh = ctx.get("mh_folds", pd.DataFrame()), [], []
+    if len(mf):
+        for (m, n, d, P), g in mf.groupby(["m", "n", "damper", "P_N"], sort=True):
+            g = g[g.n_harmonics == g.n_harmonics.max()].sort_values("w_rad_s")
+            if len(g) >= 2:
+                lo, hi = float(g.w_rad_s.iloc[-2]), float(g.w_rad_s.iloc[-1])
+                bands.append(f"{_mn(m, n)}, {d} damper, {P:g} N: {lo:.4g}-{hi:.4g} rad/s "
+                             f"({lo / (2 * math.pi):.3g}-{hi / (2 * math.pi):.3g} Hz) with "
+                             f"{int(g.n_harmonics.iloc[0])} harmonics")
+        ev_mh = ["table:mh_folds"] if bands else []
+    if bands:
+        txt += ". Converged jump band (multi-harmonic balance): " + "; ".join(bands)
     claim(out, "jumps", f"Jumps: {txt}.",
           verdict=(f"energy folds {_apct(min(allerr, key=abs), 0)} to "
                    f"{_apct(max(allerr, key=abs), 0)} {'early' if early else 'off'}"),
-          value=max(allerr, key=abs), evidence=["table:folds", "figure:forced_response"])
+          value=max(allerr, key=abs),
+          evidence=["table:folds", "figure:forced_response", *ev_mh])
     jm = ctx.get("jumps", [])
     if jm:
         claim(out, "td_jumps", "In the time-domain sweeps " + ", ".join(
@@ -153,13 +181,17 @@ def trust(out, inp, ctx) -> None:
     tm = ctx["trust"]
     c = tm.verdict.value_counts()
     nm = int(tm.multivalued.sum())
+    k = {v: int(c.get(v, 0)) for v in ("identical", "low_n", "jump", "energy_ok",
+                                       "use_harmonic_balance")}
     claim(out, "trust", (
-        f"Trust map ({len(tm)} cells of $m$, $n$, $P$): in {int(c.get('identical', 0))} cells "
-        f"($m = 1$) the two spring criteria are identical by construction; of the others the "
-        f"energy criterion is within 5 % of harmonic balance in {int(c.get('energy_ok', 0))}, "
-        f"off by more in {int(c.get('use_harmonic_balance', 0))}; {nm} cells are multivalued "
-        f"(a jump somewhere), and in {int(c.get('low_n', 0))} ($n < 0.5$) one harmonic is not "
-        f"enough."), verdict=f"{int(c.get('energy_ok', 0))} cells ok", value=int(
+        f"Trust map ({len(tm)} cells of $m$, $n$, $P$, each in one class): in {k['identical']} "
+        f"cells ($m = 1$) the two spring criteria are identical by construction; in "
+        f"{k['low_n']} ($n < 0.5$) one harmonic is not enough; {k['jump']} more have a jump "
+        f"(multivalued, the time domain or continuation is needed); of the remaining "
+        f"{k['energy_ok'] + k['use_harmonic_balance']} the energy criterion is within 5 % of "
+        f"harmonic balance in {k['energy_ok']} and off by more in {k['use_harmonic_balance']}. "
+        f"Counted over every class, {nm} cells are multivalued."),
+        verdict=f"{int(c.get('energy_ok', 0))} cells ok", value=int(
             c.get("energy_ok", 0)), evidence=["table:trust_map", "figure:trust_map"])
 
 
@@ -302,17 +334,60 @@ def framing(out, inp, ctx) -> None:
     f_lo, f_hi = zeta_src / 0.4, zeta_src / 0.2
     d = ctx["decision"]
     li, lr = d.get("light_isolation"), d.get("light_resonance")
-    txt = (f"The decision lever is the damper coefficient, not the powers: the source's damper "
-           f"gives $\\zeta$ = {zeta_src:.2g} for $m = n = 1$ (no isolation anywhere); a ride "
-           f"damping of $\\zeta$ = 0.2-0.4 needs a coefficient {f_lo:.3g}-{f_hi:.3g} times "
-           f"lower.")
+    txt = (f"The source's damper gives $\\zeta$ = {zeta_src:.2g} for $m = n = 1$ (no isolation "
+           f"anywhere); a ride damping of $\\zeta$ = 0.2-0.4 needs a coefficient "
+           f"{f_lo:.3g}-{f_hi:.3g} times lower.")
+    verdict = "damper coefficient"
+    rd = _reduced_coefficient_ride(ctx)
+    if rd:
+        lin, others = rd["linear"], rd["others"]
+        worst = max(o.a_w_m_s2 for o in others) if others else math.nan
+        best = min(o.a_w_m_s2 for o in others) if others else math.nan
+        powers_matter = bool(others) and best > 1.1 * lin.a_w_m_s2
+        verdict = ("damper coefficient, with a linear spring" if powers_matter
+                   else "damper coefficient")
+        txt += (f" On the road, lowering the coefficient {rd['scale_text']} takes the linear "
+                f"suspension from $a_w$ = {rd['linear_src'].a_w_m_s2:.3g} to "
+                f"{lin.a_w_m_s2:.3g} m/s$^2$, at a price: suspension travel up to "
+                f"{lin.travel_max_m * 1e3:.3g} mm (against {rd['linear_src'].travel_max_m * 1e3:.3g}"
+                f" mm) and a ride-band displacement transmissibility of "
+                f"{lin.T_disp_1_ride_band_max:.3g} (resonance at {lin.f_peak_Hz:.3g} Hz).")
+        if others:
+            txt += (f" The powers matter too: with the same lower coefficient the power-law "
+                    f"designs give $a_w$ = {best:.3g}-{worst:.3g} m/s$^2$, "
+                    f"{best / lin.a_w_m_s2:.2g}-{worst / lin.a_w_m_s2:.2g} times the linear "
+                    f"suspension's" if powers_matter else
+                    f" With the same lower coefficient the power-law designs give $a_w$ = "
+                    f"{best:.3g}-{worst:.3g} m/s$^2$, within 10 % of the linear suspension")
+            txt += "."
     if li and lr:
         txt += (f" The illustrative damper ($\\zeta$ = {zeta_ill:.2g}) isolates to $TR_1$ = "
                 f"{li['TR_1']:.3f} at {_w(li['w_rad_s'])} ({li['case']}) but on its resonant "
                 f"branch transmits $TR_1$ = {lr['TR_1']:.3g} with a peak force of "
                 f"{lr['TR_pk']:.3g} $P$ ({lr['case']}).")
-    claim(out, "lever", txt, verdict="damper coefficient", value=f_lo,
-          evidence=["table:time_domain", "table:design_comparison"])
+    claim(out, "lever", txt, verdict=verdict, value=f_lo,
+          evidence=["table:time_domain", "table:design_comparison"]
+          + (["table:ride_ranking"] if rd else []))
+
+
+def _reduced_coefficient_ride(ctx) -> dict | None:
+    """The ride ranking's rows at the lowest candidate damper coefficient (the setting with
+    gravity if there is one): the linear suspension there and at the source's coefficient,
+    and the power-law designs at that coefficient."""
+    rk = ctx["base"]["ride_ranking"]
+    if not len(rk):
+        return None
+    rk = rk[rk.gravity == rk.gravity.max()]
+    src = rk[rk.design == "linear"]
+    c_lo = float(rk.c_n.min())
+    low = rk[np.isclose(rk.c_n, c_lo)]
+    lin = low[(low.m == 1.0) & (low.n == 1.0)]
+    if not len(src) or not len(lin) or c_lo >= float(src.c_n.iloc[0]):
+        return None
+    others = [r for r in low.itertuples() if not (r.m == 1.0 and r.n == 1.0)]
+    return {"linear": next(lin.itertuples()), "linear_src": next(src.itertuples()),
+            "others": others,
+            "scale_text": f"to {c_lo / float(src.c_n.iloc[0]):.2g} times the source's"}
 
 
 def summary(out, inp, ctx) -> None:

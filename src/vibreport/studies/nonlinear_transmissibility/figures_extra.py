@@ -372,14 +372,17 @@ def fig_trust(out, ctx):
     Ps = sorted(tm.P_N.unique())
     fig, axes = new_figure(1, len(Ps), figsize=(4.0 * len(Ps) + 0.8, 3.8), squeeze=False)
     im = None
+    e_all = tm.max_rel_diff_energy_vs_hb.to_numpy(float) * 100
+    top = float(np.nanmax(e_all)) if np.isfinite(e_all).any() else 40.0
+    vmax = max(10.0, 10.0 * math.ceil(top / 10.0))  # the colour bar covers every cell
     for ax, P in zip(axes[0], Ps, strict=True):
         g = tm[tm.P_N == P]
         ms, ns = sorted(g.m.unique()), sorted(g.n.unique())
         Z = np.full((len(ns), len(ms)), np.nan)
         for r in g.itertuples():
             Z[ns.index(r.n), ms.index(r.m)] = r.max_rel_diff_energy_vs_hb
-        im = ax.imshow(np.clip(Z * 100, 0, 40), origin="lower", aspect="auto", cmap="viridis",
-                       vmin=0, vmax=40, extent=(-0.5, len(ms) - 0.5, -0.5, len(ns) - 0.5))
+        im = ax.imshow(Z * 100, origin="lower", aspect="auto", cmap="viridis",
+                       vmin=0, vmax=vmax, extent=(-0.5, len(ms) - 0.5, -0.5, len(ns) - 0.5))
         for r in g.itertuples():
             e = r.max_rel_diff_energy_vs_hb
             pct = "-" if not np.isfinite(e) else f"{100 * e:.0f}%"
@@ -387,7 +390,7 @@ def fig_trust(out, ctx):
                     f"{pct} {TRUST_TAGS.get(r.verdict, r.verdict)}" + ("\n(jump)" if
                                                                    r.multivalued and r.verdict != "jump" else ""),
                     ha="center", va="center", fontsize=5.5,
-                    color="white" if (not np.isfinite(e) or e < 0.25) else "black")
+                    color="white" if (not np.isfinite(e) or 100 * e < 0.6 * vmax) else "black")
         ax.set_xticks(range(len(ms)), [f"{m:g}" for m in ms])
         ax.set_yticks(range(len(ns)), [f"{n:g}" for n in ns])
         ax.grid(False)
@@ -396,12 +399,12 @@ def fig_trust(out, ctx):
         ax.set_title(f"P = {P:g} N", fontsize=9)
     if im is not None:
         cb = fig.colorbar(im, ax=list(axes[0]), shrink=0.9, pad=0.02)
-        cb.set_label("max |X_E/X_HB - 1| (%), clipped at 40")
+        cb.set_label("max |X_E/X_HB - 1| (%)")
     n_multi = int(tm.multivalued.sum())
     out.figure("trust_map", fig, caption=(
         "Where the source's linearization can be trusted (illustrative damper): the largest "
         "difference |X_E/X_HB - 1| of the energy criterion from harmonic balance over the "
-        "frequencies where both have a single root, in % (colour bar, 0 to 40 %). 'same': m = 1, "
+        f"frequencies where both have a single root, in % (colour bar, 0 to {vmax:g} %). 'same': m = 1, "
         "where the two criteria are identical by construction (no test of the energy "
         "criterion); 'ok': below 5 %; 'HB': use harmonic balance; 'jump': multivalued response "
         "(time domain or continuation needed); 'n<0.5': one harmonic is not enough, use the "

@@ -138,6 +138,9 @@ def execute(inp: Inputs, out) -> None:
 
     # a table without columns (an analysis that found nothing, or was not computed) is left out
     for name, df in stab.items():
+        if name == "mh_bifurcations" and len(df) and "n_harmonics" in df.columns:
+            # the converged (largest) harmonic count first: the rows shown are those
+            df = df.sort_values("n_harmonics", ascending=False, kind="stable")
         if len(df.columns):
             out.table(name, df, caption=ride.STAB_CAPTIONS.get(name, name),
                       show=SHOW_STAB.get(name, False))

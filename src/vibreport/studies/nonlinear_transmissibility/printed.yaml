@@ -197,7 +197,7 @@
   where: "3.7.5"
   depends_on: [system, sweeps]
 - id: S19
-  kind: structural
+  kind: statement
   quantity: "Fig. 3.14, comparison at beginning"
   unit: "1 = holds"
   value: 1.0
@@ -218,14 +218,14 @@
   where: "ch. 4"
   depends_on: [system, sweeps]
 - id: S22
-  kind: structural
+  kind: statement
   quantity: "a compromise is needed: the parameters contradict each other and manufacturability"
   unit: "1 = holds"
   value: 1.0
   where: "ch. 4"
   depends_on: []
 - id: S23
-  kind: structural
+  kind: statement
   quantity: "Fourier functions can be used to solve such non-linear equations"
   unit: "1 = holds"
   value: 1.0

@@ -24,9 +24,13 @@ STAB_CAPTIONS = {
                      "det(dR/dq) label it replaces."),
     "mh_bifurcations": ("Bifurcations on the multi-harmonic paths: folds, symmetry breaking (a real "
                         "multiplier through +1 on the symmetric branch), period doubling (-1), "
-                        "Neimark-Sacker (a complex pair), located between path points."),
+                        "Neimark-Sacker (a complex pair), located between path points; the "
+                        "largest harmonic count (the converged orbit) first: a row of fewer "
+                        "harmonics describes that truncation's own orbit (a 1-harmonic "
+                        "'symmetry breaking' need not exist in the true system)."),
     "mh_attractors": ("Time-domain attractors started (perturbed) on the symmetric multi-harmonic "
-                      "solution at the check frequencies: type, period, mean offset."),
+                      "solution at the check frequencies: type, period, mean offset; X_pp, "
+                      "X_1, TR_1 and TR_pk over the attractor's periods (2048 samples each)."),
     "mh_asymmetric_branch": ("The asymmetric branch (mean term and even harmonics) continued "
                              "through the first period-1 asymmetric attractor (branch switching)."),
     "mh_subharmonic": "Search for the 1/3 subharmonic near w = 3 w_n0.",
@@ -43,7 +47,10 @@ CAPTIONS = {
                       "with the gravity preload."),
     "ride_ranking": ("ISO 2631 weighted r.m.s. body acceleration a_w on one seeded ISO 8608 road "
                      "realisation (compiled RK4), ranked per preload setting; travel r.m.s. and "
-                     "maximum, and the ride-band peak of the harmonic transmissibility."),
+                     "maximum, and the ride-band peak of the harmonic transmissibility; "
+                     "T_disp_1_peak is the largest over the harmonic window, and where "
+                     "peak_at_window_edge is True it lies at the window's top (a lower bound: "
+                     "that design's resonance is above the window)."),
     "ride_static": "Static operating point of each design under the weight M g.",
     "ride_check": ("Second method: time-domain a_w of the linear suspension against the exact "
                    "spectral a_w on the same road realisation."),

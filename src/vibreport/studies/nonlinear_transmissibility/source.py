@@ -245,9 +245,9 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         f"{where}, for X < {r['x_peak_cross_energy'] * 1e3:.3g} mm (harmonic balance "
         f"{r['x_peak_cross_harmonic_balance'] * 1e3:.3g} mm): TR_max {_f(n1['TR_max'])} vs "
         f"{_f(ln['TR_max'])} at 1 mm, {_f(n10['TR_max'])} at 10 mm."))
-    st("S19", holds, note=("by construction of the model (kind structural, not a reproduction): "
-        f"consistent with heavily damped curves: at X = 1 mm the two differ by at most "
-        f"{r['s19_maxdiff']:.2%} for r0 < 1.5, so a zoom is needed."))
+    st("S19", holds, note=("holds: the source's Fig. 3.14 zooms on the beginning because the "
+        f"heavily damped curves coincide there: at X = 1 mm the two differ by at most "
+        f"{r['s19_maxdiff']:.2%} for r0 < 1.5."))
     s20 = "; ".join(f"P = {P:g} N: {d:.3f} vs linear {lin:.3f}" for P, (d, lin) in r["s20"].items())
     s12d, s11l = tm.system(inp, sw.fig312.m, sw.fig312.n), tm.system(inp, 1.0, 1.0)
     cond = [tm.tr(s12d, X, 3.0, E) < tm.tr(s11l, X, 3.0, E) for X in X_TEST]
@@ -268,12 +268,13 @@ def compare_all(out, inp: Inputs, ctx: dict) -> None:
         "it holds at large amplitude (X of about 5 mm or more) in the isolation range only: both "
         "changes lower zeta_eq, which improves TR above sqrt(2) and raises the peak; at small "
         "amplitude or force n < 1 stiffens the suspension."))
-    st("S22", holds, note=("by construction of the model (kind structural, not a reproduction): "
-        "the trade-off is isolation (r > sqrt(2)) against the resonance peak; manufacturability "
-        "not checked."))
-    st("S23", holds, note=("by construction of the model (kind structural, not a reproduction): "
-        f"first-harmonic (Fourier) balance gives kappa = {r['kappa']['H3']:g} instead of the "
-        f"derivation's {r['kappa']['E3']:g} at m = 3: the derivation does not use it for the spring."))
+    st("S22", 0.0, "not_reproducible", note=("a design judgement, not a number: the page "
+        "shows the trade-off it names (isolation above sqrt(2) w_n against the resonance peak, "
+        "Table design_comparison); manufacturability is outside the model."))
+    st("S23", holds, note=("holds as a statement: harmonic (Fourier) balance solves these "
+        f"equations (the multi-harmonic section); but the source's own derivation does not use "
+        f"it for the spring: first-harmonic balance gives kappa = {r['kappa']['H3']:g} instead of "
+        f"the derivation's {r['kappa']['E3']:g} at m = 3."))
     st("S24", 0.0, "not_reproducible", note=("does not hold: "
         "the linear limit cannot tell the two spring coefficients apart; the time domain can: "
         f"energy criterion off by up to {r['td_err_energy_max']:.1%} in X_1, harmonic balance by "
