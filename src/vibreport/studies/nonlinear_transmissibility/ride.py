@@ -201,7 +201,12 @@ def stability_claims(out, inp: Inputs, ctx) -> None:
             f"$n = {a.n:g}$) the symmetric {int(a.n_harmonics)}-harmonic solution ($X_1$ = "
             f"{a.X_1_hb_m * 1e3:.4g} mm) is {sym} (largest multiplier {a.mu_max:.4g}); started "
             f"on it, the time domain settles on a {a.attractor} orbit ({off}, $X_{{pp}}$ = "
-            f"{a.X_pp_m * 1e3:.4g} mm)."),
+            f"{a.X_pp_m * 1e3:.4g} mm" + (
+                f", peak transmitted force {a.TR_pk:.3g} $P$ against a first harmonic of "
+                f"{a.TR_1:.3g} $P$" if "TR_pk" in att.columns and np.isfinite(a.TR_pk) else "")
+            + ")" + (". The route to this period (a period-doubling cascade or another "
+                     "bifurcation of the asymmetric branch) is not located"
+                     if a.period > 2 else "") + "."),
             verdict=str(a.attractor), value=float(a.mu_max),
             evidence=["table:mh_attractors", "table:mh_stability"])
     br = st.get("mh_asymmetric_branch")
