@@ -176,6 +176,23 @@ def test_attractor_of_stable_orbit_is_period1_symmetric(duffing):
     assert a.growth < 1
 
 
+def test_attractor_probe_keeps_to_its_step_budget(duffing):
+    """A draw with a stiff regularized damper ran the probe for 246 s; with a step budget the
+    run ends as 'none within the step budget', its values finite, from the samples reached;
+    a budget that suffices gives the same attractor as no budget."""
+    d = duffing
+    p, prob, case = d["path"], d["prob"], d["case"]
+    args = (d["M"], d["k"], case.m, d["c"], case.n, case.P, float(p.w[0]),
+            *_start_state(p.q[0], prob.orders, p.w[0]))
+    X = float(np.hypot(*p.q[0, :2]))
+    a = hill.classify_attractor(*args, X_scale=X, max_steps=500)
+    assert a.kind == "none within the step budget" and a.period == 0
+    assert np.isfinite([a.X_pp, a.X_1, a.TR_1, a.TR_pk, a.mean_offset]).all()
+    free = hill.classify_attractor(*args, X_scale=X)
+    capped = hill.classify_attractor(*args, X_scale=X, max_steps=10**7)
+    assert (capped.kind, capped.X_pp, capped.TR_pk) == (free.kind, free.X_pp, free.TR_pk)
+
+
 def test_expm2_matches_scipy_and_stays_finite_for_stiff_dampers():
     """The closed-form 2x2 exponential of the discrete monodromy equals scipy's expm, also for a
     damper rate far beyond 1/h (it gave inf * 0 = NaN before: a random-input probe with

@@ -10,6 +10,14 @@ on every forced case; it failed on a name error of the statement tests (fixed).
 """
 
 EXAMPLES = [
+    # local draw (session 2026-12-20): n = 0.73 design, a 6x illustrative damper and the
+    # check frequencies at 35 and 53 rad/s; the attractor runs of the n = 0.2 path took 246 s
+    # (the regularized damper's tiny steps; now a step budget, as the time domain's), and the
+    # road input's harmonic balance found no start at 0.1 w_n0 (now a homotopy in eps_v, and
+    # Newton accepts a residual at the rounding of the force scale)
+    {"system.damper.design_power": 0.729965,
+     "forced_response.illustrative_damper_ref_force": 17673.6,
+     "multi_harmonic.td_check_omega": [35.4545, 53.1817]},
     # local draw (session 2026-12-20): a 10x source damper (zeta 21 at m = n = 1); the
     # closed-form peak check's fixed 1e-6 did not hold for that flat maximum (1.2e-6), now
     # the tolerance comes from the peak's curvature (checks.peak_location_tolerance)

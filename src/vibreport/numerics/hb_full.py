@@ -101,7 +101,10 @@ def newton_full(prob: FullProblem, q0, w: float, *, tol: float = 1e-10, maxit: i
         q, R, J = qn, Rn, Jn
         if np.linalg.norm(dq) <= tol * max(np.linalg.norm(q), 1e-300):
             return q, True
-    return q, False
+    # the step test can stall on rounding in a coefficient that is zero (a mean term of
+    # 1e-15 m beside 1e-6 m harmonics); a residual at the rounding of the problem's force
+    # scale is solved all the same
+    return q, bool(np.linalg.norm(R) <= 1e-13 * prob.scale)
 
 
 @dataclass(frozen=True)

@@ -410,30 +410,45 @@ def monodromy(M, P, w, force, y0, **kw) -> np.ndarray:
 
 
 @njit(cache=True)
-def _periods(x, v, n_periods, sub, Mi, k, m, c, n, eps, P, w, rtol, atol, xscale):
-    """``sub`` samples per period for ``n_periods`` periods (row j: the state at t = j T/sub)."""
+def _periods_capped(x, v, n_periods, sub, Mi, k, m, c, n, eps, P, w, rtol, atol, xscale, cap):
+    """``sub`` samples per period for ``n_periods`` periods (row j: the state at t = j T/sub),
+    and the accepted steps taken; at most ``cap`` steps: the rows after the budget ran out are
+    NaN (a stiff regularized damper needs tiny steps)."""
     T = 2.0 * math.pi / w
     kx = np.zeros(7)
     kv = np.zeros(7)
-    out = np.empty((n_periods * sub + 1, 2))
+    out = np.full((n_periods * sub + 1, 2), np.nan)
     out[0, 0], out[0, 1] = x, v
     h = T / 200.0
     sx = max(xscale, 1e-300)
     sv = w * sx
     dt = T / sub
     r = 1
+    steps = 0
     for _ in range(n_periods):
         for j in range(sub):
-            x, v, h, _, _xmax = pr._advance(x, v, j * dt, (j + 1) * dt, h, sx, sv, rtol, atol,
-                                           atol * w, Mi, k, m, c, n, eps, P, w, kx, kv)
+            x, v, h, ns, _xmax = pr._advance(x, v, j * dt, (j + 1) * dt, h, sx, sv, rtol, atol,
+                                            atol * w, Mi, k, m, c, n, eps, P, w, kx, kv,
+                                            max(cap - steps, 1))
+            steps += ns
+            if steps >= cap:
+                return out, steps
             out[r, 0], out[r, 1] = x, v
             r += 1
-    return out
+    return out, steps
+
+
+@njit(cache=True)
+def _periods(x, v, n_periods, sub, Mi, k, m, c, n, eps, P, w, rtol, atol, xscale):
+    """``sub`` samples per period for ``n_periods`` periods (row j: the state at t = j T/sub)."""
+    return _periods_capped(x, v, n_periods, sub, Mi, k, m, c, n, eps, P, w, rtol, atol, xscale,
+                           1 << 62)[0]
 
 
 @dataclass(frozen=True)
 class Attractor:
     kind: str  #: "period-1 symmetric", "period-1 asymmetric", "period-k", "none within budget"
+    #: (or "none within the step budget")
     period: int  #: k (0 if none)
     mean_offset: float  #: m, mean of x over k periods
     X_pp: float  #: m, half the peak-to-peak of x over the last k periods
@@ -449,7 +464,8 @@ class Attractor:
 
 def classify_attractor(M, k, m, c, n, P, w, x0, v0, *, eps=0.0, X_scale, perturb=1e-6,
                        max_periods=3000, chunk=100, k_max=8, tol=1e-6, sub=64, rtol=1e-10,
-                       atol=1e-15, sym_tol=1e-4, fine_sub=2048) -> Attractor:
+                       atol=1e-15, sym_tol=1e-4, fine_sub=2048,
+                       max_steps: int | None = None) -> Attractor:
     """Integrate ``M x'' + c|x'|^n sgn + k|x|^m sgn = P sin(w t)`` from a perturbed start and name
     the steady state.
 
@@ -462,17 +478,30 @@ def classify_attractor(M, k, m, c, n, P, w, x0, v0, *, eps=0.0, X_scale, perturb
     ``|mu|_max`` of the start orbit, stable or not. A periodic attractor's ``k`` periods are
     integrated once more at ``fine_sub`` samples per period for ``X_pp`` (64 samples miss the
     peak: 1.674 instead of 1.683 mm at 30 rad/s), ``X_1``, ``TR_1`` and ``TR_pk``.
-    Cost: ``max_periods x sub`` compiled steps at most.
+    Cost: at most ``max_steps`` adaptive steps (default ``1000 max_periods``, the time
+    domain's per-run budget): a stiff regularized damper that needs more ends the run as
+    "none within the step budget" (the values then come from the samples reached).
     """
     Mi = 1.0 / M
     x, v = x0 * (1 + perturb), v0
     hist = []
-    done = 0
+    done = used = 0
+    budget = int(1000 * max_periods if max_steps is None else max_steps)
     kind, per, spread = "none within budget", 0, math.inf
     S = np.empty((0, 2))
     while done < max_periods:
         nper = min(chunk, max_periods - done)
-        S = _periods(x, v, nper, sub, Mi, k, m, c, n, eps, P, w, rtol, atol, X_scale)
+        S, ns = _periods_capped(x, v, nper, sub, Mi, k, m, c, n, eps, P, w, rtol, atol, X_scale,
+                                max(budget - used, 1))
+        used += ns
+        if used >= budget:  # the step budget ran out: keep the samples reached
+            S = S[np.isfinite(S[:, 0])]
+            reached = (len(S) - 1) // sub
+            hist.append(S[: reached * sub + 1: sub][1 if done else 0:])
+            x, v = S[-1]
+            done += reached
+            kind = "none within the step budget"
+            break
         hist.append(S[::sub][1:] if done else S[::sub])
         x, v = S[-1]
         done += nper
@@ -497,10 +526,16 @@ def classify_attractor(M, k, m, c, n, P, w, x0, v0, *, eps=0.0, X_scale, perturb
     ratios = (d0[2:] / np.maximum(d0[1:-1], 1e-300))[ok[: len(d0) - 2]][:20]
     growth = float(np.median(ratios)) if len(ratios) else 0.0  # 0: no measurable departure
     # the k periods (no period found: the next 4) again from the final state, finely
-    # sampled: X_pp, X_1 and the transmitted force
-    F = _periods(x, v, per or 4, fine_sub, Mi, k, m, c, n, eps, P, w, rtol, atol, X_scale)[:-1]
+    # sampled: X_pp, X_1 and the transmitted force (within what is left of the step budget;
+    # past it, the coarse samples of the last chunk)
+    F, ns = _periods_capped(x, v, per or 4, fine_sub, Mi, k, m, c, n, eps, P, w, rtol, atol,
+                            X_scale, max(budget - used, 1))
+    sub_f = fine_sub
+    if used + ns >= budget:
+        F, sub_f = S[np.isfinite(S[:, 0])], sub
+    F = F[:-1] if len(F) > 1 else F
     fs, fd = pr.forces(F[:, 0], F[:, 1], k, m, c, n, eps)
-    e = np.exp(-2j * np.pi * np.arange(len(F)) / fine_sub)  # e^(-i w t), t = j T/fine_sub
+    e = np.exp(-2j * np.pi * np.arange(len(F)) / sub_f)  # e^(-i w t), t = j T/sub_f
     fine = {"X_1": float(abs(2 * np.mean(F[:, 0] * e))),
             "TR_1": float(abs(2 * np.mean((fs + fd) * e)) / P),
             "TR_pk": float(np.max(np.abs(fs + fd)) / P)}
@@ -514,7 +549,8 @@ def classify_attractor(M, k, m, c, n, P, w, x0, v0, *, eps=0.0, X_scale, perturb
         else:
             kind = f"period-{per}"
     else:
-        xs = S[:-1, 0]
+        xs = S[np.isfinite(S[:, 0]), 0]
+        xs = xs[:-1] if len(xs) > 1 else xs
         mean, xpp = float(np.mean(xs)), float(0.5 * (xs.max() - xs.min()))
     return Attractor(kind=kind, period=per, mean_offset=mean, X_pp=xpp, poincare_spread=float(spread),
                      periods=done, growth=growth, x0=float(x), v0=float(v), **fine)

@@ -39,7 +39,7 @@ from vibreport.numerics.harmonic_balance import power_law_force
 
 __all__ = ["base_problem", "base_tables", "compare_designs", "design_systems",
            "harmonic_transmissibility", "linear_road_aw", "linear_transmissibility",
-           "road_response", "secant_frequency", "static_point"]
+           "road_response", "secant_frequency", "start_solution", "static_point"]
 
 
 def static_point(sys: pl.PowerLawSystem, g: float) -> dict:
@@ -67,20 +67,21 @@ def _laws(sys, eps_x, eps_v, x_s, Mg):
 
 
 def base_problem(sys: pl.PowerLawSystem, Y: float, H: int, N: int, *, g: float | None = None,
-                 reg_rel: float = 1e-4, w_ref: float | None = None):
+                 reg_rel: float = 1e-4, w_ref: float | None = None, eps_factor: float = 1.0):
     """The full-harmonic problem of the deflection about rest for the road ``Y sin(w t)``.
 
     Powers below one are regularized as in the study's time domain: ``eps_v = reg_rel Y w_ref``
     (``w_ref``: if not given, the secant natural frequency at the road amplitude,
     ``sqrt(k_m Y^(m-1)/M)``, a frequency for every power ``m``; ``sqrt(k_m/M)`` is one only
     for ``m = 1``, and for the cubic design it made ``eps_v`` 7 mm/s, above the ride-band
-    velocities), ``eps_x = reg_rel Y``. Returns ``(problem, x_s)`` (``x_s = 0`` without gravity).
+    velocities), ``eps_x = reg_rel Y``; ``eps_factor`` scales ``eps_v`` (the homotopy of
+    :func:`start_solution`). Returns ``(problem, x_s)`` (``x_s = 0`` without gravity).
     """
     xs = static_point(sys, g)["x_s_m"] if g else 0.0
     Mg = sys.M * g if g else 0.0
     wr = secant_frequency(sys, Y) if w_ref is None else w_ref
-    force = _laws(sys, reg_rel * Y if sys.m < 1 else 0.0, reg_rel * Y * wr if sys.n < 1 else 0.0,
-                  xs, Mg)
+    force = _laws(sys, reg_rel * Y if sys.m < 1 else 0.0,
+                  eps_factor * reg_rel * Y * wr if sys.n < 1 else 0.0, xs, Mg)
     size = 2 * H + 1
 
     def fext(w):
@@ -95,6 +96,33 @@ def base_problem(sys: pl.PowerLawSystem, Y: float, H: int, N: int, *, g: float |
 
     return hb_full.FullProblem(M=sys.M, force=force, H=H, N=N, fext=fext, dfext=dfext,
                                scale=max(sys.M * wr * wr * Y, 1e-300)), xs
+
+
+def start_solution(sys: pl.PowerLawSystem, prob, Y: float, H: int, N: int, w: float, *,
+                   g: float | None, reg_rel: float):
+    """The harmonic-balance solution at ``w`` that starts the road continuation.
+
+    Newton from rest; if that fails (a damper power below one is stiff near zero velocity,
+    and at a low road frequency the relative velocity is of the order of ``eps_v``), by a
+    homotopy in the regularization: solved with ``eps_v`` 10^4, 10^3, ... 10 times larger,
+    each from the last, then at the problem's own. ``RuntimeError`` if no step converges.
+    """
+    q, ok = hb_full.newton_full(prob, np.zeros(prob.size), w)
+    if ok or sys.n >= 1:
+        if not ok:
+            raise RuntimeError(f"no harmonic-balance solution at the start w = {w}")
+        return q
+    q = np.zeros(prob.size)
+    for f in (1e4, 1e3, 1e2, 1e1):
+        step, _ = base_problem(sys, Y, H, N, g=g, reg_rel=reg_rel, eps_factor=f)
+        q, ok = hb_full.newton_full(step, q, w)
+        if not ok:
+            raise RuntimeError(f"no harmonic-balance solution at the start w = {w} "
+                               f"(regularization homotopy, eps_v x {f:g})")
+    q, ok = hb_full.newton_full(prob, q, w)
+    if not ok:
+        raise RuntimeError(f"no harmonic-balance solution at the start w = {w}")
+    return q
 
 
 def linear_transmissibility(M: float, k: float, c: float, w) -> np.ndarray:
@@ -120,7 +148,8 @@ def harmonic_transmissibility(sys: pl.PowerLawSystem, Y: float, w_lo: float, w_h
     2x2 products.
     """
     prob, xs = base_problem(sys, Y, H, N, g=g, reg_rel=reg_rel)
-    p = hb_full.continue_full(prob, np.zeros(prob.size), w_lo, w_hi, q_scale=max(Y, 1e-300),
+    q0 = start_solution(sys, prob, Y, H, N, w_lo, g=g, reg_rel=reg_rel)
+    p = hb_full.continue_full(prob, q0, w_lo, w_hi, q_scale=max(Y, 1e-300),
                               ds=ds, ds_max=ds_max, max_steps=max_steps)
     qi = hb_full.interleaved(p.q)
     orders = np.arange(H + 1)

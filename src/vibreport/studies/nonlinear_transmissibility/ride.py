@@ -200,7 +200,11 @@ def stability_claims(out, inp: Inputs, ctx) -> None:
             f"At {a.w_rad_s:g} rad/s ({a.w_rad_s / (2 * math.pi):.3g} Hz; $m = {a.m:g}$, "
             f"$n = {a.n:g}$) the symmetric {int(a.n_harmonics)}-harmonic solution ($X_1$ = "
             f"{a.X_1_hb_m * 1e3:.4g} mm) is {sym} (largest multiplier {a.mu_max:.4g}); started "
-            f"on it, the time domain settles on a {a.attractor} orbit ({off}, $X_{{pp}}$ = "
+            + (f"on it, the time domain settles on a {a.attractor} orbit ("
+               if not str(a.attractor).startswith("none") else
+               f"on it, the time domain finds no periodic orbit ({a.attractor}; over the "
+               f"periods reached: ")
+            + f"{off}, $X_{{pp}}$ = "
             f"{a.X_pp_m * 1e3:.4g} mm" + (
                 f", peak transmitted force {a.TR_pk:.3g} $P$ against a first harmonic of "
                 f"{a.TR_1:.3g} $P$" if "TR_pk" in att.columns and np.isfinite(a.TR_pk) else "")
