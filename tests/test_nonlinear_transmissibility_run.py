@@ -117,3 +117,28 @@ def test_headlines_are_maxima_over_every_shown_case(run):
     for H in (2, 4, 8, 16):
         assert low[H] == pytest.approx(115.802, abs=2e-3)
     assert c.loc["answer_base", "verdict"] in ("better", "worse", "depends on the preload")
+
+
+def test_decision_claims_agree_with_the_ride_ranking(run):
+    """Second review: the lever is not 'the coefficient, not the powers' when the ride
+    ranking has the power-law designs at the lower coefficient at 2.7-2.9 x the linear a_w;
+    the linear candidate's travel and ride-band resonance are given; a 0.014 % gap at
+    600 rad/s (below harmonic balance's 0.21 % from the time domain) is a tie; window-edge
+    peaks are flagged; the jump band is given with 16 harmonics in Hz."""
+    out, _ = run
+    c = pd.read_csv(out / "claims.csv").set_index("id")
+    rk = pd.read_csv(out / "tables" / "ride_ranking.csv")
+    low = rk[rk.gravity & (rk.c_n == rk.c_n.min())]
+    lin = low[(low.m == 1) & (low.n == 1)].iloc[0]
+    others = low[~((low.m == 1) & (low.n == 1))]
+    assert others.a_w_m_s2.min() > 2.5 * lin.a_w_m_s2
+    assert c.loc["lever", "verdict"] == "damper coefficient, with a linear spring"
+    assert "The powers matter too" in c.loc["lever", "claim"]
+    assert f"{lin.travel_max_m * 1e3:.3g} mm" in c.loc["lever", "claim"]  # 9.22 mm
+    assert f"{lin.f_peak_Hz:.3g} Hz" in c.loc["lever", "claim"]  # 10.3 Hz
+    assert c.loc["best_force", "verdict"] == "tie"
+    assert rk.loc[rk.w_peak_rad_s > 690, "peak_at_window_edge"].all()
+    assert not rk.loc[rk.w_peak_rad_s < 600, "peak_at_window_edge"].any()
+    assert "115.8-208.8 rad/s (18.4-33.2 Hz) with 16 harmonics" in c.loc["jumps", "claim"]
+    bif = pd.read_csv(out / "tables" / "mh_bifurcations.csv")
+    assert bif.n_harmonics.iloc[0] == bif.n_harmonics.max()  # the rows the page shows
