@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -116,7 +117,8 @@ def test_headlines_are_maxima_over_every_shown_case(run):
     low = mf[(mf.m == 3.0) & (mf.w_rad_s > 100)].groupby("n_harmonics").w_rad_s.min()
     for H in (2, 4, 8, 16):
         assert low[H] == pytest.approx(115.802, abs=2e-3)
-    assert c.loc["answer_base", "verdict"] in ("better", "worse", "depends on the preload")
+    assert c.loc["answer_base", "verdict"] in ("better", "worse", "slightly better",
+                                               "slightly worse", "depends on the preload")
 
 
 def test_decision_claims_agree_with_the_ride_ranking(run):
@@ -137,8 +139,11 @@ def test_decision_claims_agree_with_the_ride_ranking(run):
     assert f"{lin.travel_max_m * 1e3:.3g} mm" in c.loc["lever", "claim"]  # 9.22 mm
     assert f"{lin.f_peak_Hz:.3g} Hz" in c.loc["lever", "claim"]  # 10.3 Hz
     assert c.loc["best_force", "verdict"] == "tie"
-    assert rk.loc[rk.w_peak_rad_s > 690, "peak_at_window_edge"].all()
-    assert not rk.loc[rk.w_peak_rad_s < 600, "peak_at_window_edge"].any()
+    h = pd.read_csv(out / "tables" / "ride_harmonic.csv")
+    ends = h.groupby(["design", "gravity"]).w_rad_s.agg(["min", "max"])
+    e = ends.loc[list(zip(rk.design, rk.gravity, strict=True))].to_numpy()
+    at_edge = np.isclose(rk.w_peak_rad_s, e[:, 0]) | (rk.w_peak_rad_s > 0.99 * e[:, 1])
+    assert (rk.peak_at_window_edge == at_edge).all() and at_edge.sum() >= 4
     assert "115.8-208.8 rad/s (18.4-33.2 Hz) with 16 harmonics" in c.loc["jumps", "claim"]
     bif = pd.read_csv(out / "tables" / "mh_bifurcations.csv")
     assert bif.n_harmonics.iloc[0] == bif.n_harmonics.max()  # the rows the page shows

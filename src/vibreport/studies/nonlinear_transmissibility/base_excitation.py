@@ -301,7 +301,8 @@ def compare_designs(systems: dict, *, Y: float, w_lo: float, w_hi: float, road: 
     duration, fs, seed``). Returns ``(harmonic rows, ride rows)``; the ride table has one row per
     design with ``rank`` (1 = lowest ``a_w``), the peak ``T_disp_1`` over the harmonic path and
     the frequency where it occurs (rad/s and Hz); ``peak_at_window_edge``: that maximum is the
-    path's last point (``w_hi``), a lower bound of a resonance above the window. A design whose harmonic balance has no
+    path's first or last point (the quasi-static limit, or a branch still rising at ``w_hi``),
+    not a located peak. A design whose harmonic balance has no
     start or whose road run diverges stops the study with :class:`StudyStop` at
     ``stop_key.Y`` / ``stop_key.duration``.
     """
@@ -324,8 +325,8 @@ def compare_designs(systems: dict, *, Y: float, w_lo: float, w_hi: float, road: 
                             f"the road run of {label!r} diverged; shorten the record or lower "
                             "the band's upper frequency") from None
         i = int(h.T_disp_1.idxmax())
-        # a maximum at the last path point is not a located peak: the resonance lies above
-        edge = bool(h.w_rad_s[i] >= h.w_rad_s.max() * (1 - 1e-9) and i == len(h) - 1)
+        # a maximum at the first or last path point is not a located peak
+        edge = bool(i in (0, len(h) - 1))
         ride.append({"design": label, "m": s.m, "n": s.n, "c_n": s.c_n, "gravity": bool(g),
                      **r, "T_disp_1_peak": float(h.T_disp_1[i]),
                      "w_peak_rad_s": float(h.w_rad_s[i]), "f_peak_Hz": float(h.f_Hz[i]),

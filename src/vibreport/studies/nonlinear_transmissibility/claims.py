@@ -274,8 +274,9 @@ def source_claims(out, inp, ctx) -> None:
     holds = [d < lin for d, lin in s20.values()]
     claim(out, "s20", "The source's \"non-linear suspension gives better results than the "
           "linear\" (S20) " + ("holds" if all(holds) else "does not hold" if not any(holds)
-                              else "holds in part") + " under a prescribed force at the "
-          "isolation frequency (" + "; ".join(f"{P:g} N: {d:.3f} vs {lin:.3f}"
+                              else "holds in part") + " for the source's design "
+          f"($m = {inp.spring.design_power:g}$, $n = {inp.damper.design_power:g}$, the source's "
+          "damper) under a prescribed force at the isolation frequency (" + "; ".join(f"{P:g} N: {d:.3f} vs {lin:.3f}"
                                               for P, (d, lin) in s20.items()) + ").",
           verdict=("holds" if all(holds) else "does not hold" if not any(holds)
                    else "holds in part"), about="source", evidence=["table:design_comparison"])

@@ -119,7 +119,10 @@ def execute(inp: Inputs, out) -> None:
         "Time domain on the continuation paths below the primary resonance: X_2 (second "
         "harmonic) measures symmetry breaking, converged = False a response that is not "
         "T-periodic; attractor: what the stability section's run from the perturbed symmetric "
-        "solution settles on at the same point (a period-k orbit is not T-periodic)."), show=10)
+        "solution settles on at the same point (a period-k orbit is not T-periodic). A run "
+        "that is not T-periodic reports its last forcing period after max_periods, so its "
+        "X_pp, X_1, TR_1 and TR_pk differ from the attractor's over its k periods "
+        "(mh_attractors)."), show=10)
     out.table("td_decision", td["td_decision"], caption=(
         "Time domain behind the force verdict: the design and the linear suspension with the "
         "source damper at the isolation frequency, every force of the design comparison."),

@@ -48,9 +48,12 @@ CAPTIONS = {
     "ride_ranking": ("ISO 2631 weighted r.m.s. body acceleration a_w on one seeded ISO 8608 road "
                      "realisation (compiled RK4), ranked per preload setting; travel r.m.s. and "
                      "maximum, and the ride-band peak of the harmonic transmissibility; "
-                     "T_disp_1_peak is the largest over the harmonic window, and where "
-                     "peak_at_window_edge is True it lies at the window's top (a lower bound: "
-                     "that design's resonance is above the window)."),
+                     "T_disp_1_peak is the largest over the harmonic window; where "
+                     "peak_at_window_edge is True it lies at an edge of the window and is no "
+                     "located peak: at the bottom the quasi-static limit, at the top a branch "
+                     "still rising (a resonance above the window, or none: with the lower "
+                     "coefficient the power-law damper does not bound the resonant branch, "
+                     "whose amplitude grows with the frequency; see ride_harmonic)."),
     "ride_static": "Static operating point of each design under the weight M g.",
     "ride_check": ("Second method: time-domain a_w of the linear suspension against the exact "
                    "spectral a_w on the same road realisation."),
@@ -135,6 +138,8 @@ def ride_claims(out, inp: Inputs, ctx) -> None:
         d, lin = g.loc["source design"], g.loc["linear"]
         best = g.sort_values("rank").index[0]
         v = "better" if d.a_w_m_s2 < lin.a_w_m_s2 else "worse"
+        # one seeded road, paired: a gap below 5 % ranks the designs but is small
+        v = f"slightly {v}" if abs(d.a_w_m_s2 / lin.a_w_m_s2 - 1) < 0.05 else v
         verdicts.append(v)
         setting = (f"about the static point under $M g$ ($g$ = {b.gravity:g} m/s$^2$)" if grav
                    else "without preload (the source's reading)")
@@ -147,7 +152,9 @@ def ride_claims(out, inp: Inputs, ctx) -> None:
             f"{d.travel_max_m * 1e3:.3g} mm (design) and {lin.travel_max_m * 1e3:.3g} mm (linear)")
     if not parts:
         return
-    verdict = verdicts[-1] if len(set(verdicts)) == 1 else "depends on the preload"
+    base = {v.replace("slightly ", "") for v in verdicts}
+    verdict = ("depends on the preload" if len(base) > 1 else
+               verdicts[-1] if len(set(verdicts)) == 1 else f"slightly {base.pop()}")
     claim(out, "answer_base", (
         f"Answer for the {inp.mass:g} kg vehicle under road input (ISO 8608 class "
         f"{b.road_class} at {b.speed:g} m/s, ISO 2631 weighted r.m.s. acceleration, "
