@@ -50,13 +50,12 @@ def _rerun_and_compare(wd, expected):
     assert planned_rules(wd) == set()
 
 
-@pytest.mark.parametrize(("study", "sig"), [
-    ("tuned_mass_dampers", signal.SIGKILL),
-    ("feeder_bowl", signal.SIGINT),
-])
-def test_interrupted_forced_rebuild_is_rebuilt_byte_identical(reference, tmp_path, study, sig):
-    built, expected = reference
-    wd = _copy_built(built, tmp_path)
+def _interrupt(built, wd, study, sig):
+    """Copy the built tree to ``wd``, force ``study`` and send ``sig`` once it writes; True if
+    the signal came in time (the job had not committed its output yet)."""
+    if wd.exists():
+        shutil.rmtree(wd)
+    shutil.copytree(built, wd, symlinks=True)
     partial = wd / "results" / f".{study}.partial"
     proc = subprocess.Popen([*SNAKEMAKE, "--cores", "2", "--forcerun", study], cwd=wd,
                             start_new_session=True, stdout=subprocess.DEVNULL,
@@ -70,7 +69,26 @@ def test_interrupted_forced_rebuild_is_rebuilt_byte_identical(reference, tmp_pat
         os.killpg(proc.pid, sig)
     finally:
         proc.wait(timeout=120)
-    assert not (wd / "results" / study).exists()  # Snakemake removed the old output
+    # Snakemake removed the old output before the job; the output exists again only if the
+    # job committed it before the signal arrived (a fast study on a loaded machine)
+    return not (wd / "results" / study).exists()
+
+
+@pytest.mark.parametrize(("study", "sig"), [
+    ("tuned_mass_dampers", signal.SIGKILL),
+    ("feeder_bowl", signal.SIGINT),
+])
+def test_interrupted_forced_rebuild_is_rebuilt_byte_identical(reference, tmp_path, study, sig):
+    built, expected = reference
+    wd = tmp_path / "wd"
+    in_time = False
+    for _ in range(3):  # a signal that came after the job's commit interrupted nothing: again
+        in_time = _interrupt(built, wd, study, sig)
+        if in_time:
+            break
+        if sig == signal.SIGKILL:
+            smk(wd, "--unlock")
+    assert in_time, "three runs committed their output before the signal arrived"
     if sig == signal.SIGKILL:
         smk(wd, "--unlock")
     assert {study, "report", "checks", "all"} <= planned_rules(wd)
