@@ -50,6 +50,14 @@ def _rerun_and_compare(wd, expected):
     assert planned_rules(wd) == set()
 
 
+def _default_sigint() -> None:
+    """In the child before exec: SIGINT as a terminal gives it. A shell that starts the test
+    run in the background (``cmd &`` without job control) ignores SIGINT, and an ignored
+    signal is inherited: Snakemake and its job would then never see the user's Ctrl-C."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
 def _interrupt(built, wd, study, sig):
     """Copy the built tree to ``wd``, force ``study`` and send ``sig`` once it writes; True if
     the signal came in time (the job had not committed its output yet)."""
@@ -59,7 +67,7 @@ def _interrupt(built, wd, study, sig):
     partial = wd / "results" / f".{study}.partial"
     proc = subprocess.Popen([*SNAKEMAKE, "--cores", "2", "--forcerun", study], cwd=wd,
                             start_new_session=True, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
+                            stderr=subprocess.DEVNULL, preexec_fn=_default_sigint)
     try:
         deadline = time.monotonic() + 300
         while not (partial / "tables").exists():  # the study has started writing
