@@ -33,11 +33,6 @@ def style_phrase(ls: dict[str, str]) -> str:
     return ", ".join(f"{name.get(st, st)}: {LABEL.get(c, c)}" for c, st in ls.items())
 
 
-def draw_all(out, inp: Inputs, ctx: dict) -> None:
-    draw_early(out, inp, ctx)
-    draw_late(out, inp, ctx)
-
-
 def draw_early(out, inp: Inputs, ctx: dict) -> None:
     """The figures of the first-harmonic analyses and the time domain (not the
     multi-harmonic paths): drawn, and saved by a worker, while those paths are computed."""
@@ -59,16 +54,13 @@ def draw_late(out, inp: Inputs, ctx: dict) -> None:
     figures_extra.draw_late(out, inp, ctx, styles(inp))
 
 
-def out_table(out, name, ctx=None):
-    """A table the study wrote: from ``ctx["tables"]`` (not yet written) or its CSV."""
-    import pandas as pd
-
-    if ctx is not None and name in ctx.get("tables", {}):
-        return ctx["tables"][name]
-    return pd.read_csv(out.root / "tables" / f"{name}.csv")
+def out_table(out, name, ctx):
+    """A table of the first-harmonic analyses, from ``ctx["tables"]`` (written after the
+    figures that use it are drawn)."""
+    return ctx["tables"][name]
 
 
-def fig_3_9(out, inp: Inputs, ls, ctx=None):
+def fig_3_9(out, inp: Inputs, ls, ctx):
     df = out_table(out, "natural_frequency", ctx)
     fig, ax = new_figure(figsize=(7, 4.6))
     for i, m in enumerate(inp.sweeps.fig39_m):

@@ -206,10 +206,8 @@ def fig_p2(out, inp: Inputs, ctx):
            if np.isfinite(ratio) else ".")), data=["forced_response", "td_sweep"])
 
 
-def fig_p3(out, ctx=None):
-    df = (ctx or {}).get("tables", {}).get("backbone_accuracy")
-    if df is None:
-        df = pd.read_csv(out.root / "tables" / "backbone_accuracy.csv")
+def fig_p3(out, ctx):
+    df = ctx["tables"]["backbone_accuracy"]
     fig, ax = new_figure(figsize=(6.4, 4))
     ax.plot(df.m, df.wE_over_wexact, "-", color=COLORS["energy"], label=LABEL["energy"])
     ax.plot(df.m, df.wHB_over_wexact, "--", color=COLORS["harmonic_balance"],
@@ -410,11 +408,6 @@ def fig_trust(out, ctx):
         "(time domain or continuation needed); 'n<0.5': one harmonic is not enough, use the "
         f"multi-harmonic balance; '(jump)' marks the other multivalued cells ({n_multi} of "
         f"{len(tm)} cells are multivalued)."), data=["trust_map"])
-
-
-def draw_all(out, inp: Inputs, ctx, ls):
-    draw_early(out, inp, ctx, ls)
-    draw_late(out, inp, ctx, ls)
 
 
 def draw_early(out, inp: Inputs, ctx, ls):
