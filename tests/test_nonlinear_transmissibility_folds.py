@@ -114,3 +114,26 @@ def test_cusp_scaling_in_damper_coefficient(case):
         cusps[c] = cusp["P_N"]
     pred = fc.cusp_scaling(cusps[case["c"]], case["c"], 2 * case["c"], 3.0, 1.0)
     assert cusps[2 * case["c"]] == pytest.approx(float(pred), rel=1e-6)
+
+
+@pytest.mark.parametrize("m, n, eps_x, eps_v, x_s, f_0", [
+    (3.0, 0.8, 0.0, 1e-5, 0.0, 0.0),      # the source's design, regularized damper
+    (0.5, 1.0, 2e-6, 0.0, 0.0, 0.0),      # a softening spring, regularized
+    (1.0, 2.0, 0.0, 0.0, 0.0, 0.0),       # linear spring, quadratic damper (no regularization)
+    (3.0, 0.2, 0.0, 3e-6, -1.27e-3, 2020.9),  # preloaded about the static point (road input)
+])
+@pytest.mark.parametrize("H", [1, 4, 16])
+def test_compiled_aft_equals_numpy(m, n, eps_x, eps_v, x_s, f_0, H):
+    """The compiled AFT of a PowerLawPair and the generic numpy AFT of the same force agree
+    to rounding (relative 1e-12) in the residual and both Jacobian blocks."""
+    force = hb.PowerLawPair(1.2e9, m, eps_x, 2.0e3, n, eps_v, x_s=x_s, f_0=f_0)
+    prob = hb.HBProblem(M=206.0, P=2060.0, force=force, H=H, N=256)
+    cache = hb._Cache(prob)
+    E, dE, proj = cache.E, cache.dE, cache.proj
+    generic = hb.aft_projections(lambda x, v: force(x, v), E, dE, proj)
+    rng = np.random.default_rng(H)
+    for _ in range(3):
+        q = rng.normal(size=2 * H) * 1e-3 / np.arange(1, 2 * H + 1)
+        w = float(rng.uniform(20.0, 300.0))
+        for a, b in zip(cache.aft(q, w), generic(q, w), strict=True):
+            assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(b))

@@ -28,6 +28,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 __all__ = ["HBPath", "HBProblem", "continue_path", "first_harmonic_start", "locate_fold",
            "newton_fixed", "power_law_problem"]
@@ -79,18 +80,80 @@ class _Cache:
         self.E, self.dE = prob.basis()
         self.k2 = prob.k2()
         self.f = prob.fext()
-        self.proj = 2.0 / prob.N * self.E.T  #: forward DFT onto the kept harmonics
+        #: forward DFT onto the kept harmonics
+        self.proj = np.ascontiguousarray(2.0 / prob.N * self.E.T)
         self.K2 = np.diag(self.k2)
+        self.aft = aft_projections(prob.force, self.E, self.dE, self.proj)
 
     def residual(self, q, w):
-        p, proj = self.p, self.proj
-        dq = self.dE @ q
-        x, v = self.E @ q, w * dq
-        f, fx, fv = p.force(x, v)
-        R = -p.M * w * w * self.k2 * q + proj @ f - self.f
-        Jq = -p.M * w * w * self.K2 + proj @ (fx[:, None] * self.E + w * fv[:, None] * self.dE)
-        Jw = -2 * p.M * w * self.k2 * q + proj @ (fv * dq)
+        p = self.p
+        Fq, FJ, Fw = self.aft(q, w)
+        R = -p.M * w * w * self.k2 * q + Fq - self.f
+        Jq = -p.M * w * w * self.K2 + FJ
+        Jw = -2 * p.M * w * self.k2 * q + Fw
         return R, Jq, Jw
+
+
+def aft_projections(force, E, dE, proj):
+    """``(q, w) -> (proj f, proj (f_x E + w f_v dE), proj (f_v dq))``: the force's part of a
+    harmonic-balance residual and its Jacobian (AFT: ``x = E q``, ``v = w dE q``).
+
+    A :class:`PowerLawPair` force goes through one compiled kernel (a continuation makes
+    about 10^4 of these calls, and with numpy each cost 60-90 us of call overhead at any
+    harmonic count); any other vectorized ``force(x, v)`` through numpy.
+    """
+    if isinstance(force, PowerLawPair):
+        E, dE, proj = (np.ascontiguousarray(a, dtype=float) for a in (E, dE, proj))
+        args = (float(force.k), float(force.m), float(force.eps_x), float(force.x_s),
+                float(force.f_0), float(force.c), float(force.n), float(force.eps_v))
+
+        def compiled(q, w):
+            return _aft_power_law(E, dE, proj, np.ascontiguousarray(q, dtype=float),
+                                  float(w), *args)
+
+        return compiled
+
+    def generic(q, w):
+        dq = dE @ q
+        x, v = E @ q, w * dq
+        f, fx, fv = force(x, v)
+        fx = np.broadcast_to(fx, x.shape)
+        fv = np.broadcast_to(fv, x.shape)
+        return proj @ f, proj @ (fx[:, None] * E + w * fv[:, None] * dE), proj @ (fv * dq)
+
+    return generic
+
+
+@njit(cache=True, inline="always")
+def _power_law_scalar(u, coef, p, eps):
+    """:func:`power_law_force` of one value."""
+    if p == 1.0:
+        return coef * u, coef
+    if eps > 0:
+        s = u * u + eps * eps
+        return coef * u * s ** ((p - 1) / 2), coef * s ** ((p - 3) / 2) * (p * u * u + eps * eps)
+    a = abs(u)
+    sg = 1.0 if u > 0 else (-1.0 if u < 0 else 0.0)
+    return coef * sg * a**p, coef * p * a ** (p - 1)
+
+
+@njit(cache=True)
+def _aft_power_law(E, dE, proj, q, w, k, m, eps_x, x_s, f_0, c, n, eps_v):
+    x = E @ q
+    dq = dE @ q
+    N, nq = E.shape
+    f = np.empty(N)
+    fvdq = np.empty(N)
+    W = np.empty((N, nq))
+    for i in range(N):
+        fs, dfs = _power_law_scalar(x[i] - x_s, k, m, eps_x)
+        fd, dfd = _power_law_scalar(w * dq[i], c, n, eps_v)
+        f[i] = fs + f_0 + fd
+        fvdq[i] = dfd * dq[i]
+        wd = w * dfd
+        for j in range(nq):
+            W[i, j] = dfs * E[i, j] + wd * dE[i, j]
+    return proj @ f, proj @ W, proj @ fvdq
 
 
 def power_law_force(u, coef, p, eps):
@@ -119,9 +182,10 @@ def power_law_problem(M, k, m, c, n, P, H, N, reg_rel=1e-4) -> HBProblem:
 
 @dataclass(frozen=True)
 class PowerLawPair:
-    """``f(x, v)`` of a power-law spring and damper (:func:`power_law_force` each) with its
+    """``f(x, v) = k_m s(x - x_s) + f_0 + c_n s(v)`` of a power-law spring (about ``x_s``, with
+    a constant ``f_0``: a preload) and damper (:func:`power_law_force` each) with its
     derivatives: the ``force`` of :func:`power_law_problem`, a class so that a problem can be
-    pickled (sent to a worker process)."""
+    pickled (sent to a worker process) and its AFT compiled (:func:`aft_projections`)."""
 
     k: float
     m: float
@@ -129,11 +193,13 @@ class PowerLawPair:
     c: float
     n: float
     eps_v: float
+    x_s: float = 0.0
+    f_0: float = 0.0
 
     def __call__(self, x, v):
-        fs, dfs = power_law_force(x, self.k, self.m, self.eps_x)
+        fs, dfs = power_law_force(x - self.x_s if self.x_s else x, self.k, self.m, self.eps_x)
         fd, dfd = power_law_force(v, self.c, self.n, self.eps_v)
-        return fs + fd, dfs, dfd
+        return fs + self.f_0 + fd if self.f_0 else fs + fd, dfs, dfd
 
 
 def newton_fixed(prob: HBProblem, q0, w, tol=1e-10, maxit=50):

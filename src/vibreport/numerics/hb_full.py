@@ -23,6 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from vibreport.numerics.harmonic_balance import aft_projections
+
 __all__ = ["FullPath", "FullProblem", "continue_full", "interleaved", "newton_full"]
 
 
@@ -62,17 +64,15 @@ class _Cache:
         w[0] = 1.0 / p.N
         self.proj = w[:, None] * E.T
 
+        self.aft = aft_projections(p.force, E, dE, self.proj)
+        self.D2 = np.diag(self.k2)
+
     def residual(self, q, w):
         p = self.p
-        dq = self.dE @ q
-        x, v = self.E @ q, w * dq
-        f, fx, fv = p.force(x, v)
-        fx = np.broadcast_to(fx, x.shape)
-        fv = np.broadcast_to(fv, x.shape)
-        R = -p.M * w * w * self.k2 * q + self.proj @ f - p.fext(w)
-        Jq = -p.M * w * w * np.diag(self.k2) + self.proj @ (fx[:, None] * self.E
-                                                             + w * fv[:, None] * self.dE)
-        Jw = -2 * p.M * w * self.k2 * q + self.proj @ (fv * dq) - p.dfext(w)
+        Fq, FJ, Fw = self.aft(q, w)
+        R = -p.M * w * w * self.k2 * q + Fq - p.fext(w)
+        Jq = -p.M * w * w * self.D2 + FJ
+        Jw = -2 * p.M * w * self.k2 * q + Fw - p.dfext(w)
         return R, Jq, Jw
 
 

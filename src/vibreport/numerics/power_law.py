@@ -22,7 +22,7 @@ Elements (sign preserving, powers ``m, n > 0``)::
 **Prescribed force** ``P``: every positive root of the first-harmonic amplitude equation
 ``G(X) = S^2 + D^2 - P^2``, ``S = kappa k_m X^m - M w^2 X``, ``D = gamma(n) c_n w^n X^n``.
 All roots lie in ``(0, X_D]``, ``X_D = (P/(gamma(n) c_n w^n))^(1/n)``; they are bracketed
-on a log grid (with a tangency guard) and refined by a vectorized Illinois (bracketed
+on a log grid (with a tangency guard) and refined by a compiled Illinois (bracketed
 secant) iteration. A root is stable iff ``G'(X) > 0`` (slow flow of the averaged
 equations); folds are ``G = G' = 0``.
 """
@@ -176,26 +176,6 @@ def _dG(sys, kap, gam, P, X, w):
     return 2 * S * (sys.m * kap * sys.k_m * X ** (sys.m - 1) - sys.M * w**2) + 2 * D * sys.n * D / X
 
 
-def _illinois(f, a, b, fa, fb, iters: int = 200, rtol: float = 1e-15):
-    """Vectorized Illinois (bracketed secant) on brackets ``[a, b]`` with ``fa fb <= 0``."""
-    side = np.zeros(a.shape, dtype=int)
-    for _ in range(iters):
-        denom = fb - fa
-        c = np.where(denom != 0, b - fb * (b - a) / np.where(denom != 0, denom, 1.0), 0.5 * (a + b))
-        c = np.clip(c, np.minimum(a, b), np.maximum(a, b))
-        fc = f(c)
-        left = np.sign(fc) == np.sign(fa)  # root in [c, b]
-        a, fa, b, fb = (np.where(left, c, a), np.where(left, fc, fa),
-                        np.where(left, b, c), np.where(left, fb, fc))
-        # Illinois: halve the stale end's value when the same side is kept twice
-        fb = np.where(left & (side == 1), fb * 0.5, fb)
-        fa = np.where(~left & (side == -1), fa * 0.5, fa)
-        side = np.where(left, 1, -1)
-        if np.all((np.abs(b - a) <= rtol * np.maximum(np.abs(a), 1.0)) | (fc == 0)):
-            break
-    return np.where(np.abs(fa) < np.abs(fb), a, b)
-
-
 def forced_roots(sys: PowerLawSystem, P: float, w, criterion: str, *,
                  decades: float = 12.0, samples: int = 3000) -> ForcedRoots:
     """Every positive root of ``G(X; w) = 0`` at each frequency of ``w`` (rad/s).
@@ -211,12 +191,8 @@ def forced_roots(sys: PowerLawSystem, P: float, w, criterion: str, *,
     lnXD = np.log(P / (gam * sys.c_n * w**sys.n)) / sys.n
     # every root lies above X_low, where kappa k X^m + M w^2 X + gamma c w^n X^n = P (that sum
     # bounds sqrt(S^2 + D^2) from above and grows with X): the grid reaches one decade below it
-    lo, hi = lnXD - 200.0, lnXD.copy()
-    for _ in range(80):
-        mid = 0.5 * (lo + hi)
-        Xm = np.exp(mid)
-        over = kap * sys.k_m * Xm**sys.m + sys.M * w**2 * Xm + gam * sys.c_n * w**sys.n * Xm**sys.n > P
-        hi, lo = np.where(over, mid, hi), np.where(over, lo, mid)
+    lo = _lower_bound(lnXD, kap * sys.k_m, sys.m, sys.M * w**2, gam * sys.c_n * w**sys.n, sys.n,
+                      float(P))
     need = float(np.max(lnXD - lo)) / np.log(10.0) + 1.0
     base = np.linspace(-max(decades, need) * np.log(10.0), 0.01, samples)
     # ln X on the grid is lnXD[i] + base[j] (never formed: rows x samples doubles per call)
@@ -240,10 +216,8 @@ def forced_roots(sys: PowerLawSystem, P: float, w, criterion: str, *,
     a = np.concatenate([b[1] for b in brackets])
     b = np.concatenate([b[2] for b in brackets])
 
-    def f(t):
-        return _G(sys, kap, gam, P, np.exp(t), w[ii]) / P**2
-
-    roots = _illinois(f, a, b, f(a), f(b)) if len(ii) else np.zeros(0)
+    roots = _illinois_G(a, b, kap * sys.k_m, sys.m, sys.M * w[ii] ** 2, gam * sys.c_n * w[ii] ** sys.n,
+                        sys.n, float(P))
     ii = np.concatenate([ii, iz])
     roots = np.concatenate([roots, lnXD[iz] + base[jz]])
     order = np.lexsort((roots, ii))
@@ -251,6 +225,66 @@ def forced_roots(sys: PowerLawSystem, P: float, w, criterion: str, *,
     stable = _dG(sys, kap, gam, P, X, w[ii]) > 0
     count = np.bincount(ii, minlength=len(w))
     return ForcedRoots(w=w[ii], X=X, stable=stable, index=ii, count=count)
+
+
+@njit(cache=True)
+def _lower_bound(lnXD, ak, m, Mw2, dc, n, P):
+    """Per row, ``ln X`` (80 bisections in ``[ln X_D - 200, ln X_D]``) just below where
+    ``ak X^m + Mw2 X + dc X^n`` reaches ``P``: every root of ``G`` lies above it."""
+    out = np.empty(len(lnXD))
+    for i in range(len(lnXD)):
+        lo, hi = lnXD[i] - 200.0, lnXD[i]
+        for _ in range(80):
+            mid = 0.5 * (lo + hi)
+            Xm = math.exp(mid)
+            if ak * Xm**m + Mw2[i] * Xm + dc[i] * Xm**n > P:
+                hi = mid
+            else:
+                lo = mid
+        out[i] = lo
+    return out
+
+
+@njit(cache=True, inline="always")
+def _g_ln(t, ak, m, Mw2, dc, n, P):
+    """``G(e^t)/P^2`` (as :func:`_G`)."""
+    X = math.exp(t)
+    S = ak * X**m - Mw2 * X
+    D = dc * X**n
+    return (S * S + D * D - P * P) / P**2
+
+
+@njit(cache=True)
+def _illinois_G(a, b, ak, m, Mw2, dc, n, P, iters=200, rtol=1e-15):
+    """The root in ``ln X`` of ``G/P^2`` in each bracket ``[a_i, b_i]`` by Illinois (bracketed
+    secant with the stale end's value halved when the same side is kept twice), one bracket
+    at a time, each stopping when its own bracket is below ``rtol``."""
+    out = np.empty(len(a))
+    for i in range(len(a)):
+        lo, hi = a[i], b[i]
+        fa = _g_ln(lo, ak, m, Mw2[i], dc[i], n, P)
+        fb = _g_ln(hi, ak, m, Mw2[i], dc[i], n, P)
+        side = 0
+        for _ in range(iters):
+            denom = fb - fa
+            c = hi - fb * (hi - lo) / denom if denom != 0 else 0.5 * (lo + hi)
+            c = min(max(c, min(lo, hi)), max(lo, hi))
+            fc = _g_ln(c, ak, m, Mw2[i], dc[i], n, P)
+            left = np.sign(fc) == np.sign(fa)  # root in [c, hi]
+            if left:
+                lo, fa = c, fc
+                if side == 1:
+                    fb *= 0.5
+                side = 1
+            else:
+                hi, fb = c, fc
+                if side == -1:
+                    fa *= 0.5
+                side = -1
+            if abs(hi - lo) <= rtol * max(abs(lo), 1.0) or fc == 0:
+                break
+        out[i] = lo if abs(fa) < abs(fb) else hi
+    return out
 
 
 @njit(cache=True)

@@ -35,7 +35,7 @@ from numba import njit
 
 from vibreport.numerics import hb_full, hill, iso2631, iso8608
 from vibreport.numerics import power_law as pl
-from vibreport.numerics.harmonic_balance import power_law_force
+from vibreport.numerics.harmonic_balance import PowerLawPair
 
 __all__ = ["base_problem", "base_tables", "compare_designs", "design_systems",
            "harmonic_transmissibility", "linear_road_aw", "linear_transmissibility",
@@ -55,15 +55,9 @@ def secant_frequency(sys: pl.PowerLawSystem, X: float) -> float:
     return math.sqrt(sys.k_m * max(X, 1e-300) ** (sys.m - 1) / sys.M)
 
 
-def _laws(sys, eps_x, eps_v, x_s, Mg):
-    k, m, c, n = sys.k_m, sys.m, sys.c_n, sys.n
-
-    def force(u, v):
-        fs, dfs = power_law_force(u - x_s, k, m, eps_x)
-        fd, dfd = power_law_force(v, c, n, eps_v)
-        return fs + Mg + fd, dfs, dfd
-
-    return force
+def _laws(sys, eps_x, eps_v, x_s, Mg) -> PowerLawPair:
+    """The spring about the static point ``x_s`` with the preload ``M g``, and the damper."""
+    return PowerLawPair(sys.k_m, sys.m, eps_x, sys.c_n, sys.n, eps_v, x_s=x_s, f_0=Mg)
 
 
 def base_problem(sys: pl.PowerLawSystem, Y: float, H: int, N: int, *, g: float | None = None,

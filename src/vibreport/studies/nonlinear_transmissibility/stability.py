@@ -265,10 +265,7 @@ def _full_problem(sys_, P, H, N, eps_v=0.0, base: int = 1):
     fundamental (``base = 3``: a 1/3 subharmonic's fundamental)."""
     k, m, c, n = sys_.k_m, sys_.m, sys_.c_n, sys_.n
 
-    def force(x, v):
-        fs, dfs = hb.power_law_force(x, k, m, 0.0)
-        fd, dfd = hb.power_law_force(v, c, n, eps_v)
-        return fs + fd, dfs, dfd
+    force = hb.PowerLawPair(k, m, 0.0, c, n, eps_v)
 
     size = 2 * H + 1
 
