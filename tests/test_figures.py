@@ -201,3 +201,46 @@ def test_while_waiting_this_process_saves_the_newest_figures(tmp_path):
         done = [(tmp_path / f"f{k}.svg").exists() for k in range(2)]
     assert done == [True, True], "both figures were saved while the task ran"
     assert waited > 1.0  # (the task was still running when they were done)
+
+
+@pytest.mark.parametrize("method", ["fork", "spawn"])
+def test_forked_and_spawned_workers_save_the_same_bytes(tmp_path, monkeypatch, method):
+    """A forked worker starts with this process's modules and rcParams, a spawned one
+    imports them again: the figures are the same bytes as saved here, and the worker's
+    log line reaches this process either way."""
+    import os
+
+    import vibreport.plotting as plotting
+
+    monkeypatch.setattr(plotting, "_start_method", lambda: method)
+    with FigureSaver(0) as saver:
+        saver.submit(_figure(), tmp_path / "here" / "f", ("svg", "png"))
+    with FigureSaver(1) as saver:
+        assert saver.start_method == method
+        task = saver.call(_pid_and_square, 3)  # the worker takes it while a figure is drawn
+        saver.submit(_figure(), tmp_path / "worker" / "f", ("svg", "png"))
+        pid, value = task.result()
+    assert pid != os.getpid() and value == 9
+    assert _digests(tmp_path / "worker") == _digests(tmp_path / "here")
+
+
+def test_workers_are_forked_only_from_a_single_thread():
+    """A lock another thread holds at the fork stays locked in the child: with a second
+    thread alive the workers are spawned."""
+    import sys
+    import threading
+
+    import vibreport.plotting as plotting
+
+    stop = threading.Event()
+    t = threading.Thread(target=stop.wait)
+    t.start()
+    try:
+        assert plotting._start_method() == "spawn"
+    finally:
+        stop.set()
+        t.join()
+    if sys.platform.startswith("linux") and threading.active_count() == 1:
+        parallel = sys.modules.get("numba.np.ufunc.parallel")
+        started = parallel is not None and parallel._is_initialized
+        assert plotting._start_method() == ("spawn" if started else "fork")

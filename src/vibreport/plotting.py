@@ -187,6 +187,7 @@ def _warm(records=None) -> None:
     if records is not None:
         import logging.handlers
 
+        logging.getLogger().handlers[:] = []  # a forked worker's copies of the job's handlers
         logger = logging.getLogger("vibreport")
         logger.handlers[:] = [logging.handlers.QueueHandler(records)]
         logger.setLevel(logging.INFO)
@@ -275,12 +276,13 @@ class FigureSaver:
     or without workers, so the bytes do not depend on the number of workers (nor does
     a computation's value: the same code on the same inputs). A figure that cannot be
     pickled (say, a lambda formatter) is saved at once in this process. The workers are
-    spawned (not forked: the caller may run numba threads); their log records reach
-    this process's ``vibreport`` logger.
+    forked where that is safe, else spawned (:func:`_start_method`); their log records
+    reach this process's ``vibreport`` logger.
     """
 
     def __init__(self, workers: int | None = None) -> None:
         self.workers = figure_workers() if workers is None else int(workers)
+        self.start_method = None  #: "fork" or "spawn": how the workers were started
         self.cpu_seconds = 0.0  #: CPU time spent saving, summed over the processes
         self.count = 0
         self._items: list[_Item] = []  # every item, in submission order
@@ -295,13 +297,16 @@ class FigureSaver:
             import multiprocessing
             from concurrent.futures import ProcessPoolExecutor
 
-            ctx = multiprocessing.get_context("spawn")
+            self.start_method = _start_method()
+            ctx = multiprocessing.get_context(self.start_method)
             records = ctx.Queue()
-            self._listener = logging.handlers.QueueListener(records, _Forward())
-            self._listener.start()
             self._pool = ProcessPoolExecutor(self.workers, mp_context=ctx, initializer=_warm,
                                              initargs=(records,))
-            self._pool.submit(_noop)  # start the workers now, while the study computes
+            # start the workers now, while the study computes (forked: before this process
+            # has a second thread)
+            self._pool.submit(_noop)
+            self._listener = logging.handlers.QueueListener(records, _Forward())
+            self._listener.start()
             for _ in range(self.workers):
                 t = threading.Thread(target=self._feed, daemon=True)
                 t.start()
@@ -435,6 +440,28 @@ class _Forward(logging.Handler):
 
 def _noop() -> None:
     return None
+
+
+def _start_method() -> str:
+    """``fork`` where that is safe, else ``spawn``.
+
+    A forked worker starts with every module the study has imported (numpy, scipy,
+    matplotlib, the study's code and its compiled kernels), where a spawned one imports
+    them again: about 1.5 s of CPU time on the critical path of a one-study rerun on two
+    cores. Forking is safe only from a process with one thread: on Linux, with no other
+    Python thread and numba's thread pool not started (a lock held by another thread at
+    the fork stays locked in the child). Otherwise (a test run that has run a parallel
+    kernel, macOS, Windows) the workers are spawned. The bytes do not depend on it.
+    """
+    import sys
+    import threading
+
+    if not sys.platform.startswith("linux") or threading.active_count() > 1:
+        return "spawn"
+    parallel = sys.modules.get("numba.np.ufunc.parallel")
+    if parallel is not None and getattr(parallel, "_is_initialized", True):
+        return "spawn"
+    return "fork"
 
 
 def _save_timed(fig: Figure, stem: str, formats: tuple[str, ...]) -> float:

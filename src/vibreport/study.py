@@ -709,9 +709,10 @@ def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path,
             t_wait = time.perf_counter() - t_wait
         # benchmarks/bench_study_compute.py reads this line from logs/<study>.log
         log.info("timing %s: %.3f s total, %.3f s saving %d figures (%s), CPU time in %d "
-                 "worker process(es) and this one; %.3f s finishing", study_id,
+                 "worker process(es)%s and this one; %.3f s finishing", study_id,
                  time.perf_counter() - t_start, saver.cpu_seconds, saver.count,
-                 "SVG" if out.is_quick else "SVG+PNG", saver.workers, t_wait)
+                 "SVG" if out.is_quick else "SVG+PNG", saver.workers,
+                 f" ({saver.start_method})" if saver.start_method else "", t_wait)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
