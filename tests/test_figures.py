@@ -93,19 +93,40 @@ def test_worker_error_names_the_figure(tmp_path):
         saver.close()
 
 
-def test_one_layout_pass_keeps_the_tight_bounding_box():
-    """The frozen layout and one bounding box give the image savefig's tight bbox gives."""
+def test_constrained_figure_is_saved_whole_with_nothing_outside(tmp_path):
+    """A constrained figure is saved whole, not cropped: its layout put every decoration
+    (tick labels, axis labels, titles, legends) inside the figure, so the tight bounding
+    box after the layout lies within the figure, and the PNG is the figure's size."""
     from PIL import Image
 
-    old = io.BytesIO()
-    _figure().savefig(old, format="png", bbox_inches="tight")
     fig = _figure()
-    new = io.BytesIO()
-    fig.draw_without_rendering()
+    fig.get_layout_engine().execute(fig)
     fig.set_layout_engine(None)
+    tight = fig.get_tightbbox()
+    w, h = fig.get_size_inches()
+    assert tight.x0 >= 0 and tight.y0 >= 0 and tight.x1 <= w and tight.y1 <= h
+    assert tight.width > 0.9 * w and tight.height > 0.9 * h  # and fills it
+    save_figure(_figure(), tmp_path / "whole", ("png",))
+    with Image.open(tmp_path / "whole.png") as im:
+        assert im.size == (round(6.4 * 150), round(3.0 * 150))
+
+
+def test_figure_without_a_layout_engine_is_cropped_to_its_tight_box():
+    """The tight bounding box computed once gives the image savefig's tight bbox gives."""
+    from PIL import Image
+
+    def plain():
+        fig = _figure()
+        fig.set_layout_engine(None)
+        return fig
+
+    old = io.BytesIO()
+    plain().savefig(old, format="png", bbox_inches="tight")
+    path = io.BytesIO()
+    fig = plain()
     bbox = fig.get_tightbbox().padded(0.1)
-    fig.savefig(new, format="png", bbox_inches=bbox)
-    (w0, h0), (w1, h1) = Image.open(old).size, Image.open(new).size
+    fig.savefig(path, format="png", bbox_inches=bbox)
+    (w0, h0), (w1, h1) = Image.open(old).size, Image.open(path).size
     assert abs(w1 - w0) <= 2 and abs(h1 - h0) <= 2  # pixels at 150 dpi
 
 

@@ -26,7 +26,9 @@ import matplotlib as mpl
 import matplotlib.style
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.layout_engine import ConstrainedLayoutEngine
 from matplotlib.ticker import LogFormatterSciNotation
+from matplotlib.transforms import Bbox
 
 __all__ = ["STYLE", "FigureSaver", "Task", "figure_workers", "mark_source_value", "new_figure",
            "save_figure", "style_context"]
@@ -59,14 +61,17 @@ def save_figure(fig: Figure, stem: str | Path, formats: tuple[str, ...] = ("svg"
     """Save ``stem.svg`` and ``stem.png`` (or only the ``formats`` given) deterministically.
 
     The layout is computed once: the figure's layout engine (constrained layout)
-    runs by itself, without a draw of every artist, the layout is then frozen and
-    the tight bounding box computed once, and each format is rendered in one
-    pass. ``savefig`` with a layout engine and ``bbox_inches="tight"`` would lay
-    out and draw every format twice. Measured on the 21 figures of vehicle_models
-    (CPU time, same run): the layout pass 2.0 s instead of 3.4 s with a draw, SVG
-    and PNG together 6.8 s instead of 8.3 s; every PNG of the six studies is the
-    same to the pixel as with a full draw before the layout is frozen. The
-    figure's layout engine is removed (it is saved, not shown again).
+    runs by itself, without a draw of every artist, the layout is then frozen, and
+    each format is rendered in one pass. ``savefig`` with a layout engine and
+    ``bbox_inches="tight"`` would lay out and draw every format twice. Measured on
+    the 21 figures of vehicle_models (CPU time, same run): the layout pass 2.0 s
+    instead of 3.4 s with a draw, SVG and PNG together 6.8 s instead of 8.3 s. A
+    constrained layout fits every decoration inside the figure, so the figure is
+    saved whole, not cropped to a tight bounding box, which would take one more
+    pass over every text (on the 15 figures of nonlinear_transmissibility, 20 % of
+    the saving time); a figure without a layout engine is cropped to its tight
+    bounding box. The figure's layout engine is removed (it is saved, not shown
+    again).
     """
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
@@ -76,7 +81,12 @@ def save_figure(fig: Figure, stem: str | Path, formats: tuple[str, ...] = ("svg"
         if engine is not None:
             engine.execute(fig)
             fig.set_layout_engine(None)
-        bbox = fig.get_tightbbox().padded(mpl.rcParams["savefig.pad_inches"])
+        if isinstance(engine, ConstrainedLayoutEngine):
+            # the layout has fitted every decoration inside the figure (with its own pads):
+            # the figure is its bounding box, and no second pass over every text is needed
+            bbox = Bbox.from_bounds(0, 0, *fig.get_size_inches())
+        else:
+            bbox = fig.get_tightbbox().padded(mpl.rcParams["savefig.pad_inches"])
         if "svg" in formats:
             fig.savefig(stem.with_suffix(".svg"), format="svg", bbox_inches=bbox,
                         metadata={"Date": None})
