@@ -124,16 +124,23 @@ def test_cusp_scaling_in_damper_coefficient(case):
 ])
 @pytest.mark.parametrize("H", [1, 4, 16])
 def test_compiled_aft_equals_numpy(m, n, eps_x, eps_v, x_s, f_0, H):
-    """The compiled AFT of a PowerLawPair and the generic numpy AFT of the same force agree
-    to rounding (relative 1e-12) in the residual and both Jacobian blocks."""
+    """The compiled AFT of a PowerLawPair (its Jacobian formed from the Fourier coefficients
+    of f_x and f_v) and the generic numpy AFT of the same force agree to rounding (relative
+    1e-12) in the residual and both Jacobian blocks, for the odd and the full balance."""
+    from vibreport.numerics import hb_full
+
     force = hb.PowerLawPair(1.2e9, m, eps_x, 2.0e3, n, eps_v, x_s=x_s, f_0=f_0)
-    prob = hb.HBProblem(M=206.0, P=2060.0, force=force, H=H, N=256)
-    cache = hb._Cache(prob)
-    E, dE, proj = cache.E, cache.dE, cache.proj
-    generic = hb.aft_projections(lambda x, v: force(x, v), E, dE, proj)
+    odd = hb._Cache(hb.HBProblem(M=206.0, P=2060.0, force=force, H=H, N=256))
+    zero = lambda w: np.zeros(2 * H + 1)  # noqa: E731
+    full = hb_full._Cache(hb_full.FullProblem(M=206.0, force=force, H=H, N=256, fext=zero,
+                                              dfext=zero, scale=2060.0))
     rng = np.random.default_rng(H)
-    for _ in range(3):
-        q = rng.normal(size=2 * H) * 1e-3 / np.arange(1, 2 * H + 1)
-        w = float(rng.uniform(20.0, 300.0))
-        for a, b in zip(cache.aft(q, w), generic(q, w), strict=True):
-            assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(b))
+    for cache in (odd, full):  # odd harmonics; the mean and every harmonic
+        generic = hb.aft_projections(lambda x, v: force(x, v), cache.E, cache.dE, cache.proj)
+        nq = cache.E.shape[1]
+        for _ in range(3):
+            q = rng.normal(size=nq) * 1e-3 / np.arange(1, nq + 1)
+            w = float(rng.uniform(20.0, 300.0))
+            for a, b in zip(cache.aft(q, w), generic(q, w), strict=True):
+                assert a.shape == b.shape
+                assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(b))

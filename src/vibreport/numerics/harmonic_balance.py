@@ -83,7 +83,10 @@ class _Cache:
         #: forward DFT onto the kept harmonics
         self.proj = np.ascontiguousarray(2.0 / prob.N * self.E.T)
         self.K2 = np.diag(self.k2)
-        self.aft = aft_projections(prob.force, self.E, self.dE, self.proj)
+        k = np.repeat(prob.orders, 2)
+        sin = np.tile([False, True], prob.H)
+        self.aft = aft_projections(prob.force, self.E, self.dE, self.proj,
+                                   basis=(k, sin, np.full(2 * prob.H, 2.0 / prob.N)))
 
     def residual(self, q, w):
         p = self.p
@@ -94,22 +97,34 @@ class _Cache:
         return R, Jq, Jw
 
 
-def aft_projections(force, E, dE, proj):
+def aft_projections(force, E, dE, proj, basis=None):
     """``(q, w) -> (proj f, proj (f_x E + w f_v dE), proj (f_v dq))``: the force's part of a
     harmonic-balance residual and its Jacobian (AFT: ``x = E q``, ``v = w dE q``).
 
-    A :class:`PowerLawPair` force goes through one compiled kernel (a continuation makes
-    about 10^4 of these calls, and with numpy each cost 60-90 us of call overhead at any
-    harmonic count); any other vectorized ``force(x, v)`` through numpy.
+    A :class:`PowerLawPair` force, with ``basis = (orders, is_sin, weights)`` (per
+    coefficient: its harmonic order, whether it multiplies ``sin``, its row weight in
+    ``proj``: ``2/N``, or ``1/N`` for the mean), goes through one compiled kernel that
+    forms the Jacobian from the Fourier coefficients of ``f_x`` and ``f_v`` up to twice the
+    highest order (``cos a cos b = (cos(a-b) + cos(a+b))/2``...) instead of two
+    ``(2H x N) (N x 2H)`` products: a continuation makes about 10^4 of these calls, and
+    with numpy each cost 60-120 us. Any other force goes through numpy.
     """
-    if isinstance(force, PowerLawPair):
-        E, dE, proj = (np.ascontiguousarray(a, dtype=float) for a in (E, dE, proj))
-        args = (float(force.k), float(force.m), float(force.eps_x), float(force.x_s),
-                float(force.f_0), float(force.c), float(force.n), float(force.eps_v))
+    if isinstance(force, PowerLawPair) and basis is not None:
+        orders, is_sin, weights = (np.asarray(a) for a in basis)
+        N = E.shape[0]
+        L = 2 * int(orders.max()) if len(orders) else 0
+        tau = 2 * np.pi * np.arange(N) / N
+        lt = np.outer(np.arange(L + 1), tau)
+        trig = np.ascontiguousarray(np.stack([np.cos(lt), np.sin(lt)]))
+        EdE = np.ascontiguousarray(np.stack([E, dE]), dtype=float)
+        proj = np.ascontiguousarray(proj, dtype=float)
+        layout = np.ascontiguousarray(np.stack([orders, is_sin, weights]), dtype=float)
+        params = np.array([force.k, force.m, force.eps_x, force.x_s, force.f_0, force.c,
+                           force.n, force.eps_v], dtype=float)
 
-        def compiled(q, w):
-            return _aft_power_law(E, dE, proj, np.ascontiguousarray(q, dtype=float),
-                                  float(w), *args)
+        def compiled(q, w):  # few arguments: numba's dispatch costs about 1 us per argument
+            return _aft_power_law(EdE, proj, trig, layout, params,
+                                  np.ascontiguousarray(q, dtype=float), float(w))
 
         return compiled
 
@@ -126,34 +141,68 @@ def aft_projections(force, E, dE, proj):
 
 @njit(cache=True, inline="always")
 def _power_law_scalar(u, coef, p, eps):
-    """:func:`power_law_force` of one value."""
+    """:func:`power_law_force` of one value (one power, not two: the derivative's is the
+    force's over its base)."""
     if p == 1.0:
         return coef * u, coef
     if eps > 0:
         s = u * u + eps * eps
-        return coef * u * s ** ((p - 1) / 2), coef * s ** ((p - 3) / 2) * (p * u * u + eps * eps)
+        t = s ** ((p - 1) / 2)
+        return coef * u * t, coef * (t / s) * (p * u * u + eps * eps)
     a = abs(u)
-    sg = 1.0 if u > 0 else (-1.0 if u < 0 else 0.0)
-    return coef * sg * a**p, coef * p * a ** (p - 1)
+    if a == 0.0:
+        return 0.0, coef * p * a ** (p - 1)
+    ap = a**p
+    return (coef * ap if u > 0 else -coef * ap), coef * p * (ap / a)
+
+
+@njit(cache=True, inline="always")
+def _trig_product(C, S, a, sa, b, sb):
+    """``sum_n g_n t_a(tau_n) t_b(tau_n)`` from ``C_l = sum g cos(l tau)``, ``S_l = sum g
+    sin(l tau)`` (``t = sin`` where ``sa``/``sb``, else ``cos``)."""
+    d = a - b
+    dm = -d if d < 0 else d
+    Sd = S[dm] if d >= 0 else -S[dm]  # S_(a-b), odd in its index
+    if not sa and not sb:
+        return 0.5 * (C[dm] + C[a + b])
+    if not sa and sb:
+        return 0.5 * (S[a + b] - Sd)
+    if sa and not sb:
+        return 0.5 * (S[a + b] + Sd)
+    return 0.5 * (C[dm] - C[a + b])
 
 
 @njit(cache=True)
-def _aft_power_law(E, dE, proj, q, w, k, m, eps_x, x_s, f_0, c, n, eps_v):
+def _aft_power_law(EdE, proj, trig, layout, params, q, w):
+    E, dE = EdE[0], EdE[1]
+    CS, SN = trig[0], trig[1]
+    k, m, eps_x, x_s, f_0, c, n, eps_v = (params[0], params[1], params[2], params[3],
+                                           params[4], params[5], params[6], params[7])
     x = E @ q
     dq = dE @ q
     N, nq = E.shape
     f = np.empty(N)
+    g = np.empty(N)  # df/dx
+    h = np.empty(N)  # w df/dv
     fvdq = np.empty(N)
-    W = np.empty((N, nq))
     for i in range(N):
         fs, dfs = _power_law_scalar(x[i] - x_s, k, m, eps_x)
         fd, dfd = _power_law_scalar(w * dq[i], c, n, eps_v)
         f[i] = fs + f_0 + fd
+        g[i] = dfs
+        h[i] = w * dfd
         fvdq[i] = dfd * dq[i]
-        wd = w * dfd
+    Cg, Sg, Ch, Sh = CS @ g, SN @ g, CS @ h, SN @ h
+    J = np.empty((nq, nq))
+    for i in range(nq):
+        a, sa, wi = int(layout[0, i]), layout[1, i] != 0.0, layout[2, i]
         for j in range(nq):
-            W[i, j] = dfs * E[i, j] + wd * dE[i, j]
-    return proj @ f, proj @ W, proj @ fvdq
+            b, sb = int(layout[0, j]), layout[1, j] != 0.0
+            v = _trig_product(Cg, Sg, a, sa, b, sb)
+            if b > 0:  # d/dtau of cos(b tau) is -b sin(b tau), of sin(b tau) b cos(b tau)
+                v += (b if sb else -b) * _trig_product(Ch, Sh, a, sa, b, not sb)
+            J[i, j] = wi * v
+    return proj @ f, J, proj @ fvdq
 
 
 def power_law_force(u, coef, p, eps):

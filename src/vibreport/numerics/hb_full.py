@@ -64,7 +64,9 @@ class _Cache:
         w[0] = 1.0 / p.N
         self.proj = w[:, None] * E.T
 
-        self.aft = aft_projections(p.force, E, dE, self.proj)
+        self.aft = aft_projections(p.force, E, dE, self.proj,
+                                   basis=(np.r_[0, np.repeat(k, 2)],
+                                          np.r_[False, np.tile([False, True], p.H)], w))
         self.D2 = np.diag(self.k2)
 
     def residual(self, q, w):

@@ -229,12 +229,13 @@ def forced_roots(sys: PowerLawSystem, P: float, w, criterion: str, *,
 
 @njit(cache=True)
 def _lower_bound(lnXD, ak, m, Mw2, dc, n, P):
-    """Per row, ``ln X`` (80 bisections in ``[ln X_D - 200, ln X_D]``) just below where
-    ``ak X^m + Mw2 X + dc X^n`` reaches ``P``: every root of ``G`` lies above it."""
+    """Per row, ``ln X`` (48 bisections in ``[ln X_D - 200, ln X_D]``: to 1e-12) just below
+    where ``ak X^m + Mw2 X + dc X^n`` reaches ``P``: every root of ``G`` lies above it (the
+    bound only sets how many decades the root scan's grid spans, plus one)."""
     out = np.empty(len(lnXD))
     for i in range(len(lnXD)):
         lo, hi = lnXD[i] - 200.0, lnXD[i]
-        for _ in range(80):
+        for _ in range(48):
             mid = 0.5 * (lo + hi)
             Xm = math.exp(mid)
             if ak * Xm**m + Mw2[i] * Xm + dc[i] * Xm**n > P:
