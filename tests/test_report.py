@@ -93,6 +93,29 @@ def test_report_is_byte_identical_on_rebuild(toy_report):
     assert first == second
 
 
+def test_compiled_template_cache_gives_the_same_pages_and_sees_edits(toy_report, tmp_path, repo):
+    """Jinja's bytecode cache (the workflow's .snakemake/vibreport/jinja) changes no byte,
+    and an edited template is compiled again (the cache is keyed by its source)."""
+    results, build = toy_report
+    plain = {p.name: p.read_bytes() for p in build()}
+    cache = tmp_path / "jinja"
+    templates = tmp_path / "templates"
+
+    def cached():
+        return build_report(studies=["toy"], results_dir=results, out_dir=results / "report",
+                            template_dir=templates, config={"toy": {"enabled": True,
+                                                                   "label": "<script>alert(1)</script>"}},
+                            repo=repo, bytecode_cache=cache)
+
+    for _ in range(2):  # compiled into the cache, then read from it
+        assert {p.name: p.read_bytes() for p in cached()} == plain
+    assert len(list(cache.iterdir())) >= 4  # the page templates and the study's section
+    section = templates / "studies" / "toy.md.j2"
+    section.write_text(section.read_text().replace("The value is", "Edited: the value is"))
+    cached()
+    assert "Edited: the value is 0.123 s." in (results / "report" / "toy.html").read_text()
+
+
 def test_unknown_figure_reference_fails(toy_report, tmp_path):
     _, build = toy_report
     section = tmp_path / "templates" / "studies" / "toy.md.j2"

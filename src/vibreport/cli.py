@@ -134,6 +134,7 @@ def report_from_snakemake(smk) -> None:
             out_dir=out_dir,
             template_dir=Path(smk.input.templates[0]).parent,
             config=dict(smk.config),
+            bytecode_cache=Path(".snakemake") / "vibreport" / "jinja",
         )
 
 

@@ -19,6 +19,7 @@ results give identical bytes.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import re
@@ -233,7 +234,10 @@ class _Prose:
         return self._md.render(text)
 
 
+@functools.lru_cache(maxsize=4096)
 def _mathml(latex: str, display: bool) -> str:
+    """MathML of a TeX formula (memoized: a report converts the same symbols hundreds of
+    times)."""
     mathml = latex_to_mathml(latex.strip(), display="block" if display else "inline")
     # the TeX source as the accessible text of the formula
     alt = html_escape(" ".join(latex.split()), quote=True)
@@ -302,9 +306,21 @@ def gfm_math(text: str) -> str:
     return "".join(out)
 
 
-def _prose_env(template_dir: Path) -> jinja2.Environment:
+def _bytecode_cache(folder: Path | None) -> jinja2.BytecodeCache | None:
+    """Jinja's on-disk cache of compiled templates (keyed by each template's source
+    checksum: an edited template is compiled again), or None. Compiling the report's
+    templates was a third of a report build."""
+    if folder is None:
+        return None
+    folder.mkdir(parents=True, exist_ok=True)
+    return jinja2.FileSystemBytecodeCache(str(folder))
+
+
+def _prose_env(template_dir: Path, cache: jinja2.BytecodeCache | None = None
+               ) -> jinja2.Environment:
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(template_dir), autoescape=False,
-                             undefined=jinja2.StrictUndefined, keep_trailing_newline=True)
+                             undefined=jinja2.StrictUndefined, keep_trailing_newline=True,
+                             bytecode_cache=cache)
     env.filters.update(sig=_sig, fixed=_fixed, pct=_pct, signed_pct=_signed_pct)
     return env
 
@@ -450,7 +466,8 @@ def _svg_size(path: Path) -> dict[str, int]:
 
 
 def study_context(study_id: str, study_no: int, results_dir: Path,
-                  template_dir: Path) -> dict[str, Any]:
+                  template_dir: Path, cache: jinja2.BytecodeCache | None = None
+                  ) -> dict[str, Any]:
     """Everything one study's page and Markdown section show, read once for both.
 
     Keys: ``id, no, title, source, source_title, summary, code, config_digest,
@@ -519,7 +536,7 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
 
     claims = {c["id"]: c for c in manifest.get("claims") or []}
     prose_ctx = {"r": manifest["results"], "inputs": inputs, "manifest": manifest}
-    env = _prose_env(template_dir)
+    env = _prose_env(template_dir, cache)
     section = f"studies/{study_id}.md.j2"
     html_prose = _Prose(env, "html", num, claims)
     md_prose = _Prose(env, "md", num, claims)
@@ -567,10 +584,12 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
 # ----------------------------------------------------------------------------- build
 
 
-def _page_env(template_dir: Path, autoescape: bool) -> jinja2.Environment:
+def _page_env(template_dir: Path, autoescape: bool,
+              cache: jinja2.BytecodeCache | None = None) -> jinja2.Environment:
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(template_dir),
                              autoescape=autoescape, undefined=jinja2.StrictUndefined,
-                             trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True)
+                             trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
+                             bytecode_cache=cache)
     env.filters.update(num=fmt_number, sig=_sig, pct=_pct, md_cell=_md_cell,
                        anchor_id=lambda no, kind: anchor(kind, no))
     return env
@@ -610,7 +629,7 @@ def _md_study(c: dict[str, Any]) -> dict[str, Any]:
 
 def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, template_dir: Path,
                  config: dict[str, Any], repo: Path | None = None,
-                 missing: str = "error") -> list[Path]:
+                 missing: str = "error", bytecode_cache: Path | None = None) -> list[Path]:
     """Render ``index.html``, one ``<study>.html`` per study and ``report.md`` into ``out_dir``.
 
     Links to figures and CSV files are relative (``../<study>/...``), so the whole
@@ -621,6 +640,10 @@ def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, templa
     ``missing="card"`` (``vibreport report``) the reports show what exists and
     the index has a "not built" card for the rest. Studies keep their number
     in ``studies`` either way.
+
+    ``bytecode_cache``: a folder for Jinja's compiled templates (the workflow's is
+    ``.snakemake/vibreport/jinja``), None to compile them in every build; the pages are
+    the same bytes either way.
     """
     from vibreport.integrity import prune_pages
 
@@ -641,9 +664,10 @@ def build_report(*, studies: list[str], results_dir: Path, out_dir: Path, templa
         "config_digest": config_digest(config),
     }
     written = []
-    html_env = _page_env(template_dir, autoescape=True)
-    md_env = _page_env(template_dir, autoescape=False)
-    contexts = [study_context(s, numbers[s], results_dir, template_dir) for s in studies]
+    cache = _bytecode_cache(bytecode_cache)
+    html_env = _page_env(template_dir, autoescape=True, cache=cache)
+    md_env = _page_env(template_dir, autoescape=False, cache=cache)
+    contexts = [study_context(s, numbers[s], results_dir, template_dir, cache) for s in studies]
     html_ctx = [{**c, "prose": c["prose"]["html"], "claims": c["claims"]["html"],
                  "summary": c["summary"]["html"]} for c in contexts]
     md_ctx = [_md_study(c) for c in contexts]
