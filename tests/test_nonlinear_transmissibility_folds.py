@@ -144,3 +144,25 @@ def test_compiled_aft_equals_numpy(m, n, eps_x, eps_v, x_s, f_0, H):
             for a, b in zip(cache.aft(q, w), generic(q, w), strict=True):
                 assert a.shape == b.shape
                 assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(b))
+
+
+@pytest.mark.parametrize("H", [1, 4])
+def test_compiled_corrector_follows_the_numpy_path(H):
+    """Continuation with the compiled corrector (PowerLawPair) and with the numpy one (the
+    same force as a plain function) give the same path: the same steps, points within
+    1e-8 of the path's scale, and the same folds to 1e-6 rad/s."""
+    force = hb.PowerLawPair(2.0e9, 3.0, 0.0, 2.0e3, 1.0, 0.0)
+    plain = lambda x, v: force(x, v)  # noqa: E731
+    paths = []
+    for f in (force, plain):
+        prob = hb.HBProblem(M=206.0, P=2060.0, force=f, H=H, N=64)
+        q0 = hb.first_harmonic_start(1e-3, 0.0)
+        paths.append(hb.continue_path(prob, q0, 10.0, 250.0, q_scale=1e-3, ds=0.02))
+    a, b = paths
+    assert a.steps == b.steps and len(a.w) == len(b.w) and a.complete and b.complete
+    assert np.max(np.abs(a.w - b.w)) <= 1e-8 * 250.0
+    assert np.max(np.abs(a.q - b.q)) <= 1e-8 * np.max(np.abs(b.q))
+    fa, fb = a.folds(), b.folds()
+    assert len(fa) == len(fb) >= 2
+    for x, y in zip(fa, fb, strict=True):
+        assert abs(x["w"] - y["w"]) < 1e-6

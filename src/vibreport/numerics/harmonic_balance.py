@@ -96,6 +96,38 @@ class _Cache:
         Jw = -2 * p.M * w * self.k2 * q + Fw
         return R, Jq, Jw
 
+    def bordered(self, y, t_row, scq, sw):
+        """At the scaled point ``y = (q/q_s, w/w_s)``: ``R/P``, the bordered Jacobian
+        ``[dR/dy / P; t_row]`` and ``dR/dq``."""
+        R, Jq, Jw = self.residual(y[:-1] * scq, y[-1] * sw)
+        nq = len(scq)
+        A = np.empty((nq + 1, nq + 1))
+        A[:-1, :-1] = Jq * scq[None, :]
+        A[:-1, -1] = Jw * sw
+        A[:-1] /= self.p.P
+        A[-1] = t_row
+        return R / self.p.P, A, Jq
+
+    def correct(self, yp, t, scq, sw, tol, newton_max):
+        """Newton on ``R(y) = 0, t . (y - y_p) = 0`` from the predictor ``y_p``:
+        ``(y, converged, iterations)``. A compiled AFT takes the whole loop compiled."""
+        kernel = getattr(self.aft, "kernel_args", None)
+        if kernel is not None:
+            y, conv, its = _correct_power_law(*kernel, float(self.p.M), float(self.p.P),
+                                              self.k2, self.f, scq, float(sw), yp, t,
+                                              float(tol), int(newton_max))
+            return y, bool(conv), int(its)
+        yc, F = yp.copy(), np.empty(len(yp))
+        for its in range(1, newton_max + 1):
+            R, A, _ = self.bordered(yc, t, scq, sw)
+            F[:-1] = R
+            F[-1] = t @ (yc - yp)
+            dy = np.linalg.solve(A, -F)
+            yc = yc + dy
+            if np.linalg.norm(dy) < tol * max(1.0, np.linalg.norm(yc)):
+                return yc, True, its
+        return yc, False, newton_max
+
 
 def aft_projections(force, E, dE, proj, basis=None):
     """``(q, w) -> (proj f, proj (f_x E + w f_v dE), proj (f_v dq))``: the force's part of a
@@ -126,6 +158,7 @@ def aft_projections(force, E, dE, proj, basis=None):
             return _aft_power_law(EdE, proj, trig, layout, params,
                                   np.ascontiguousarray(q, dtype=float), float(w))
 
+        compiled.kernel_args = (EdE, proj, trig, layout, params)
         return compiled
 
     def generic(q, w):
@@ -203,6 +236,39 @@ def _aft_power_law(EdE, proj, trig, layout, params, q, w):
                 v += (b if sb else -b) * _trig_product(Ch, Sh, a, sa, b, not sb)
             J[i, j] = wi * v
     return proj @ f, J, proj @ fvdq
+
+
+@njit(cache=True)
+def _correct_power_law(EdE, proj, trig, layout, params, M, P, k2, fext, scq, sw, yp, t, tol,
+                       newton_max):
+    """:meth:`_Cache.correct` compiled: the same Newton iteration on the same bordered
+    system, for a :class:`PowerLawPair` force."""
+    nq = len(scq)
+    yc = yp.copy()
+    A = np.empty((nq + 1, nq + 1))
+    F = np.empty(nq + 1)
+    for its in range(1, newton_max + 1):
+        q = yc[:-1] * scq
+        w = yc[-1] * sw
+        Fq, FJ, Fw = _aft_power_law(EdE, proj, trig, layout, params, q, w)
+        for i in range(nq):
+            for j in range(nq):
+                A[i, j] = FJ[i, j] * scq[j]
+            A[i, i] = (-M * w * w * k2[i] + FJ[i, i]) * scq[i]
+            A[i, nq] = (-2 * M * w * k2[i] * q[i] + Fw[i]) * sw
+            for j in range(nq + 1):
+                A[i, j] /= P
+            F[i] = (-M * w * w * k2[i] * q[i] + Fq[i] - fext[i]) / P
+        d = 0.0
+        for j in range(nq + 1):
+            A[nq, j] = t[j]
+            d += t[j] * (yc[j] - yp[j])
+        F[nq] = d
+        dy = np.linalg.solve(A, -F)
+        yc = yc + dy
+        if np.sqrt(np.sum(dy * dy)) < tol * max(1.0, np.sqrt(np.sum(yc * yc))):
+            return yc, True, its
+    return yc, False, newton_max
 
 
 def power_law_force(u, coef, p, eps):
@@ -327,44 +393,24 @@ def continue_path(prob: HBProblem, q0, w0: float, w_end: float, *, q_scale: floa
     e_last = np.zeros(nq + 1)
     e_last[-1] = 1.0
 
-    def aug(yv, t_row):
-        """``R/P`` and the bordered Jacobian ``[dR/dy / P; t_row]`` (one array, no copies)."""
-        R, Jq, Jw = cache.residual(yv[:-1] * scq, yv[-1] * sw)
-        A = np.empty((nq + 1, nq + 1))
-        A[:-1, :-1] = Jq * scq[None, :]
-        A[:-1, -1] = Jw * sw
-        A[:-1] /= prob.P
-        A[-1] = t_row
-        return R / prob.P, A, Jq
-
     def tangent(A):
         t = np.linalg.solve(A, e_last)
         return t / np.linalg.norm(t)
 
-    R, A, Jq = aug(y, e_last)
+    R, A, Jq = cache.bordered(y, e_last, scq, sw)
     t = tangent(A)
     ws_out, qs_out, dets = [w0], [q.copy()], [np.linalg.slogdet(Jq)[0]]
     steps, complete = 0, False
-    F = np.empty(nq + 1)
     while steps < max_steps:
         steps += 1
         yp = y + ds * t
-        yc, conv, its = yp.copy(), False, 0
-        for its in range(1, newton_max + 1):  # noqa: B007
-            R, A, Jq = aug(yc, t)
-            F[:-1] = R
-            F[-1] = t @ (yc - yp)
-            dy = np.linalg.solve(A, -F)
-            yc = yc + dy
-            if np.linalg.norm(dy) < tol * max(1.0, np.linalg.norm(yc)):
-                conv = True
-                break
+        yc, conv, its = cache.correct(yp, t, scq, sw, tol, newton_max)
         if not conv:
             ds *= 0.5
             if ds < ds_min:
                 break
             continue
-        R, A, Jq = aug(yc, t)
+        R, A, Jq = cache.bordered(yc, t, scq, sw)
         t_new = tangent(A)
         y, t = yc, t_new
         ws_out.append(y[-1] * sc[-1])
