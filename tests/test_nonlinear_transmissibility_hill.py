@@ -199,13 +199,20 @@ def test_expm2_matches_scipy_and_stays_finite_for_stiff_dampers():
     n = 0.2 found it)."""
     from scipy.linalg import expm
 
-    mats = [np.array([[0.0, 1.0], [-a, -b]]) for a, b in
-            ((4e4, 10.0), (1e4, 1e7), (0.0, 3e5), (2.5e5, 1e3), (1.0, 2.0))]
+    ab = ((4e4, 10.0), (1e4, 1e7), (0.0, 3e5), (2.5e5, 1e3), (1.0, 2.0), (1e6, 0.0), (1e-9, 1e-9))
+    fx = np.array([[a] for a, _ in ab])  # one step per row, M = 1: the chain is one expm
+    fv = np.array([[b] for _, b in ab])
     for h in (1e-4, 1e-2):
-        got = hill._expm2(np.array(mats), h)
-        for A, g in zip(mats, got, strict=True):
+        got = hill._exp_chain(fx, fv, 1.0, np.full(len(ab), h))
+        for (a, b), g in zip(ab, got, strict=True):
             assert np.all(np.isfinite(g))
-            assert g == pytest.approx(expm(A * h), rel=1e-9, abs=1e-12)
+            assert g == pytest.approx(expm(np.array([[0.0, 1.0], [-a, -b]]) * h), rel=1e-9,
+                                      abs=1e-12)
+    # a chain is the product, later steps on the left
+    two = hill._exp_chain(np.array([[4e4, 1.0]]), np.array([[10.0, 3.0]]), 1.0, np.array([1e-2]))
+    ref = expm(np.array([[0.0, 1.0], [-1.0, -3.0]]) * 1e-2) @ expm(
+        np.array([[0.0, 1.0], [-4e4, -10.0]]) * 1e-2)
+    assert two[0] == pytest.approx(ref, rel=1e-9, abs=1e-12)
 
 
 def test_nlvib_duffing_stability_changes_only_at_folds():

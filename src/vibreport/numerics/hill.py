@@ -241,29 +241,44 @@ def floquet_from_coefficients(M, force, q, orders, w, *, N: int = 256, K=None,
                    partner_gap=gap, K=Ks, symmetric=symmetric)
 
 
-def _expm2(A, h):
-    """``expm(A h)`` for a stack of 2x2 real matrices (closed form, overflow-free).
+@njit(cache=True)
+def _exp_chain(fx, fv, M, h):
+    """Per row ``p``: ``prod_j expm(A_pj h_p)`` (later steps on the left) of the variational
+    matrices ``A = [[0, 1], [-f_x/M, -f_v/M]]``, each exponential in closed form.
 
     With ``A = t I + B``, ``B^2 = s^2 I``: ``expm(A h) = c0 I + c1 B``, ``c0 = (e^((t+s)h) +
-    e^((t-s)h))/2``, ``c1 = (e^((t+s)h) - e^((t-s)h))/(2 s)``; the exponents are the eigenvalues
-    of ``A h`` (real parts <= 0 for the variational matrix of positive f_x, f_v), so nothing
-    overflows however stiff the damper.
+    e^((t-s)h))/2``, ``c1 = (e^((t+s)h) - e^((t-s)h))/(2 s)`` (for ``s^2 < 0``: ``e^(th)
+    cos(|s| h)`` and ``e^(th) sin(|s| h)/|s|``); the exponents are the eigenvalues of ``A h``
+    (real parts <= 0 for positive f_x, f_v), so nothing overflows however stiff the damper.
     """
-    t = 0.5 * (A[..., 0, 0] + A[..., 1, 1])
-    B = A.copy()
-    B[..., 0, 0] -= t
-    B[..., 1, 1] -= t
-    s2 = (B[..., 0, 0] ** 2 + B[..., 0, 1] * B[..., 1, 0]).astype(complex)  # B^2 = s2 I
-    s = np.sqrt(s2)
-    h = np.asarray(h, float)
-    with np.errstate(under="ignore"):
-        ep, em = np.exp((t + s) * h), np.exp((t - s) * h)
-    sh = s * h
-    small = np.abs(sh) < 1e-6
-    c0 = 0.5 * (ep + em)
-    c1 = np.where(small, np.exp(t * h) * h * (1 + sh * sh / 6),
-                  (ep - em) / (2 * np.where(small, 1.0, s)))
-    return c0.real[..., None, None] * np.eye(2) + c1.real[..., None, None] * B
+    P, S = fx.shape
+    out = np.empty((P, 2, 2))
+    for p in range(P):
+        hp = h[p]
+        m00, m01, m10, m11 = 1.0, 0.0, 0.0, 1.0
+        for j in range(S):
+            a10, a11 = -fx[p, j] / M, -fv[p, j] / M
+            t = 0.5 * a11  # (a00 + a11)/2 with a00 = 0
+            b00, b01, b10, b11 = -t, 1.0, a10, a11 - t
+            s2 = b00 * b00 + b01 * b10
+            th = t * hp
+            if abs(s2) * hp * hp < 1e-12:  # |s h| < 1e-6
+                c0 = math.exp(th) * (1.0 + 0.5 * s2 * hp * hp)
+                c1 = math.exp(th) * hp * (1.0 + s2 * hp * hp / 6.0)
+            elif s2 > 0:
+                sr = math.sqrt(s2)
+                ep, em = math.exp(th + sr * hp), math.exp(th - sr * hp)
+                c0, c1 = 0.5 * (ep + em), (ep - em) / (2.0 * sr)
+            else:
+                si = math.sqrt(-s2)
+                e = math.exp(th)
+                c0, c1 = e * math.cos(si * hp), e * math.sin(si * hp) / si
+            e00, e01 = c0 + c1 * b00, c1 * b01
+            e10, e11 = c1 * b10, c0 + c1 * b11
+            m00, m01, m10, m11 = (e00 * m00 + e01 * m10, e00 * m01 + e01 * m11,
+                                  e10 * m00 + e11 * m10, e10 * m01 + e11 * m11)
+        out[p, 0, 0], out[p, 0, 1], out[p, 1, 0], out[p, 1, 1] = m00, m01, m10, m11
+    return out
 
 
 def floquet_discrete(M, force, q, orders, w, *, steps: int = 1024) -> np.ndarray:
@@ -282,20 +297,10 @@ def floquet_discrete(M, force, q, orders, w, *, steps: int = 1024) -> np.ndarray
     x = a @ c.T + b @ s_.T
     v = w[:, None] * ((-a * k) @ s_.T + (b * k) @ c.T)
     _, fx, fv = force(x, v)
-    fx = np.broadcast_to(fx, x.shape)
-    fv = np.broadcast_to(fv, x.shape)
-    h = 2 * np.pi / w / steps
-    A = np.zeros(x.shape + (2, 2))
-    A[..., 0, 1] = 1.0
-    A[..., 1, 0] = -fx / M
-    A[..., 1, 1] = -fv / M
-    E = _expm2(A, h[:, None])
-    while E.shape[1] > 1:  # pairwise products, later steps on the left (log2(steps) levels)
-        if E.shape[1] % 2:
-            E = np.concatenate([E[:, :-2], (E[:, -1] @ E[:, -2])[:, None]], axis=1)
-            continue
-        E = E[:, 1::2] @ E[:, 0::2]
-    return np.linalg.eigvals(E[:, 0])
+    fx = np.ascontiguousarray(np.broadcast_to(fx, x.shape), dtype=float)
+    fv = np.ascontiguousarray(np.broadcast_to(fv, x.shape), dtype=float)
+    h = np.ascontiguousarray(2 * np.pi / w / steps)
+    return np.linalg.eigvals(_exp_chain(fx, fv, float(M), h))
 
 
 # --------------------------------------------------------------------------- bifurcations
