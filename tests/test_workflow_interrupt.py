@@ -62,8 +62,8 @@ def _interrupt(built, wd, study, sig):
     """Copy the built tree to ``wd``, force ``study`` and send ``sig`` once it writes; True if
     the signal came in time (the job had not committed its output yet)."""
     if wd.exists():
-        shutil.rmtree(wd)
-    shutil.copytree(built, wd, symlinks=True)
+        shutil.rmtree(wd)  # a tree an earlier try left (its lock goes with it)
+    wd = _copy_built(built, wd.parent)
     partial = wd / "results" / f".{study}.partial"
     proc = subprocess.Popen([*SNAKEMAKE, "--cores", "2", "--forcerun", study], cwd=wd,
                             start_new_session=True, stdout=subprocess.DEVNULL,
@@ -94,8 +94,6 @@ def test_interrupted_forced_rebuild_is_rebuilt_byte_identical(reference, tmp_pat
         in_time = _interrupt(built, wd, study, sig)
         if in_time:
             break
-        if sig == signal.SIGKILL:
-            smk(wd, "--unlock")
     assert in_time, "three runs committed their output before the signal arrived"
     if sig == signal.SIGKILL:
         smk(wd, "--unlock")

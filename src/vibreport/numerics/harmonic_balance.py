@@ -312,9 +312,9 @@ class PowerLawPair:
     f_0: float = 0.0
 
     def __call__(self, x, v):
-        fs, dfs = power_law_force(x - self.x_s if self.x_s else x, self.k, self.m, self.eps_x)
+        fs, dfs = power_law_force(x - self.x_s, self.k, self.m, self.eps_x)
         fd, dfd = power_law_force(v, self.c, self.n, self.eps_v)
-        return fs + self.f_0 + fd if self.f_0 else fs + fd, dfs, dfd
+        return fs + self.f_0 + fd, dfs, dfd  # as the compiled kernel (_aft_power_law)
 
 
 def newton_fixed(prob: HBProblem, q0, w, tol=1e-10, maxit=50):

@@ -55,11 +55,6 @@ def secant_frequency(sys: pl.PowerLawSystem, X: float) -> float:
     return math.sqrt(sys.k_m * max(X, 1e-300) ** (sys.m - 1) / sys.M)
 
 
-def _laws(sys, eps_x, eps_v, x_s, Mg) -> PowerLawPair:
-    """The spring about the static point ``x_s`` with the preload ``M g``, and the damper."""
-    return PowerLawPair(sys.k_m, sys.m, eps_x, sys.c_n, sys.n, eps_v, x_s=x_s, f_0=Mg)
-
-
 def base_problem(sys: pl.PowerLawSystem, Y: float, H: int, N: int, *, g: float | None = None,
                  reg_rel: float = 1e-4, w_ref: float | None = None, eps_factor: float = 1.0):
     """The full-harmonic problem of the deflection about rest for the road ``Y sin(w t)``.
@@ -74,8 +69,9 @@ def base_problem(sys: pl.PowerLawSystem, Y: float, H: int, N: int, *, g: float |
     xs = static_point(sys, g)["x_s_m"] if g else 0.0
     Mg = sys.M * g if g else 0.0
     wr = secant_frequency(sys, Y) if w_ref is None else w_ref
-    force = _laws(sys, reg_rel * Y if sys.m < 1 else 0.0,
-                  eps_factor * reg_rel * Y * wr if sys.n < 1 else 0.0, xs, Mg)
+    # the spring about the static point x_s with the preload M g, and the damper
+    force = PowerLawPair(sys.k_m, sys.m, reg_rel * Y if sys.m < 1 else 0.0, sys.c_n, sys.n,
+                         eps_factor * reg_rel * Y * wr if sys.n < 1 else 0.0, x_s=xs, f_0=Mg)
     size = 2 * H + 1
 
     def fext(w):

@@ -263,10 +263,7 @@ def attractors(solved: dict, systems: dict, omegas, *, eps_rel: float, H=None,
 def _full_problem(sys_, P, H, N, eps_v=0.0, base: int = 1):
     """Full-harmonic problem of the power-law oscillator forced at harmonic ``base`` of the
     fundamental (``base = 3``: a 1/3 subharmonic's fundamental)."""
-    k, m, c, n = sys_.k_m, sys_.m, sys_.c_n, sys_.n
-
-    force = hb.PowerLawPair(k, m, 0.0, c, n, eps_v)
-
+    force = hb.PowerLawPair(sys_.k_m, sys_.m, 0.0, sys_.c_n, sys_.n, eps_v)
     size = 2 * H + 1
 
     def fext(w):
