@@ -1,5 +1,6 @@
 # The build's verdict on the independent checks, and the workflow's hooks that
-# keep results/ consistent after failed or interrupted runs (vibreport.integrity).
+# keep results/ consistent after failed or interrupted runs (vibreport.integrity)
+# and let Snakemake exit as soon as its last job is done (vibreport.hooks).
 #
 # REQUIRED INPUTS: results/<study>/checks.csv of every enabled study; the reports.
 # OUTPUTS: results/checks_passed.txt (one line per study). A failed check fails
@@ -32,10 +33,19 @@ onstart:
     clean_partials("results")
 
 
+onsuccess:
+    # the scheduler's idle wake-up timers would hold the exit for a second (vibreport.hooks)
+    from vibreport.hooks import cancel_reschedule_timers
+
+    cancel_reschedule_timers()
+
+
 onerror:
+    from vibreport.hooks import cancel_reschedule_timers
     from vibreport.integrity import withdraw_stale_report
 
     for _path in withdraw_stale_report("results", ENABLED):
         print(
             f"vibreport: removed {_path}: it links to results of a study that failed"
         )
+    cancel_reschedule_timers()
