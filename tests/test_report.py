@@ -160,3 +160,70 @@ def test_prose_number_filters_fail_loudly(bad):
 
     with pytest.raises(ValueError, match="guard missing values"):
         _sig(bad)
+
+
+# ----------------------------------------------------------------------------- CSV reading
+# The report reads its tables without pandas (the import was a third of the report job);
+# its typing must give the cells pandas.read_csv(keep_default_na=False, na_values=[""])
+# gave, as the pages show them.
+
+
+def _pandas_cells(path: Path) -> tuple[list[str], list[list[str]]]:
+    try:
+        df = pd.read_csv(path, keep_default_na=False, na_values=[""])
+    except pd.errors.EmptyDataError:
+        return [], []
+    return list(df.columns), [[fmt_number(v.item() if hasattr(v, "item") else v)
+                               for v in row] for row in df.itertuples(index=False)]
+
+
+def _own_cells(path: Path) -> tuple[list[str], list[list[str]]]:
+    from vibreport.report import _read_csv, _rows
+
+    table = _read_csv(path)
+    return table.columns, _rows(table)
+
+
+EDGE_CSVS = {
+    "ints_with_gap": "a,b\n1,x\n,y\n3,z\n",  # an int column with an empty cell is float
+    "big_ints": "n\n12345678901234567\n3\n",
+    "big_int_and_float": "n\n12345678901234567\n0.5\n",
+    "floats": "x,y\n1e-05,inf\n-2.5,-inf\n.5,1.\n3,\n",
+    "bools": "p,q,r\nTrue,true,True\nFalse,FALSE,x\n",
+    "bool_gap": "p\nTrue\n\nFalse\n",  # a single column: the empty line is skipped
+    "text_and_numbers": "s\nabc\n1.50000\n\n2\n",
+    "numeric_text": "v\n1.50000\n2\n",
+    "duplicate_names": "a,a,b,a\n1,2,3,4\n",
+    "header_only": "a,b\n",
+    "empty": "",
+    "quoted": 'q,n\n"a, b",1\n"line\nbreak",2\n"",3\n',
+    "zero_padded": "z\n007\n-0\n",
+}
+
+
+@pytest.mark.parametrize("name", sorted(EDGE_CSVS))
+def test_csv_cells_as_pandas_reads_them_edge_cases(tmp_path, name):
+    path = tmp_path / f"{name}.csv"
+    path.write_text(EDGE_CSVS[name], encoding="utf-8")
+    assert _own_cells(path) == _pandas_cells(path)
+
+
+@pytest.mark.parametrize("study", ["central_difference", "feeder_bowl", "tuned_mass_dampers",
+                                   "vehicle_models", "nonlinear_transmissibility"])
+def test_csv_cells_as_pandas_reads_them_in_every_table(default_results, study):
+    paths = sorted(default_results(study).rglob("*.csv"))
+    assert len(paths) >= 5
+    for path in paths:
+        assert _own_cells(path) == _pandas_cells(path), path.name
+
+
+def test_report_job_imports_neither_numpy_nor_pandas():
+    import subprocess
+    import sys
+
+    code = ("import sys; import vibreport.cli, vibreport.report; "
+            "print(','.join(m for m in ('numpy', 'pandas', 'scipy', 'matplotlib', 'numba') "
+            "if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    assert out.stdout.strip() == ""

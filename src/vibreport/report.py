@@ -19,6 +19,7 @@ results give identical bytes.
 
 from __future__ import annotations
 
+import csv
 import functools
 import json
 import math
@@ -31,7 +32,6 @@ from pathlib import Path
 from typing import Any
 
 import jinja2
-import pandas as pd
 from latex2mathml.converter import convert as latex_to_mathml
 from markdown_it import MarkdownIt
 from markupsafe import Markup
@@ -328,17 +328,108 @@ def _prose_env(template_dir: Path, cache: jinja2.BytecodeCache | None = None
 # ----------------------------------------------------------------------------- context
 
 
-def _read_csv(path: Path) -> pd.DataFrame:
-    try:
-        return pd.read_csv(path, keep_default_na=False, na_values=[""])
-    except pd.errors.EmptyDataError:  # a table with no columns (nothing found)
-        return pd.DataFrame()
+@dataclass(frozen=True)
+class _Csv:
+    """A CSV table as the pages read it: the header and typed cells, row by row.
+
+    :func:`_read_csv` types every column as ``pandas.read_csv(keep_default_na=False,
+    na_values=[""])`` would (the report's reader before; importing pandas was a third of
+    the report job): int if every cell is an integer, float if every cell is a number (an
+    empty cell is NaN), bool if every cell is ``True`` or ``False`` (also ``TRUE``,
+    ``true`` ...), else text (an empty cell is NaN). Tests compare the cells as the pages
+    show them with pandas' on edge cases and on every CSV of five studies' default runs.
+    """
+
+    columns: list[str]
+    rows: list[list[Any]]
+
+    def __len__(self) -> int:
+        return len(self.rows)
+
+    def column(self, name: str) -> list[Any]:
+        j = self.columns.index(name)
+        return [row[j] for row in self.rows]
+
+    def select(self, names: list[str]) -> _Csv:
+        """Only the columns ``names``, in that order (a missing one is a KeyError)."""
+        missing = [n for n in names if n not in self.columns]
+        if missing:
+            raise KeyError(f"no column {missing} in the table")
+        js = [self.columns.index(n) for n in names]
+        return _Csv(list(names), [[row[j] for j in js] for row in self.rows])
+
+    def where(self, keep: list[bool]) -> _Csv:
+        return _Csv(self.columns, [row for row, k in zip(self.rows, keep, strict=True) if k])
+
+    def with_column(self, name: str, values: list[Any]) -> _Csv:
+        """The table with column ``name`` set to ``values`` (added last if new)."""
+        if name in self.columns:
+            j = self.columns.index(name)
+            rows = [[*r[:j], v, *r[j + 1:]] for r, v in zip(self.rows, values, strict=True)]
+            return _Csv(self.columns, rows)
+        return _Csv([*self.columns, name],
+                    [[*r, v] for r, v in zip(self.rows, values, strict=True)])
 
 
-def _rows(df: pd.DataFrame, limit: int | None = None) -> list[list[str]]:
-    sub = df if limit is None else df.head(limit)
-    return [[fmt_number(v.item() if hasattr(v, "item") else v) for v in row]
-            for row in sub.itertuples(index=False)]
+_INT_CELL = re.compile(r"[+-]?\d+\Z")
+_FLOAT_CELL = re.compile(r"[+-]?(?:(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|inf|infinity)\Z",
+                         re.IGNORECASE)
+_TRUE_CELLS = frozenset({"True", "TRUE", "true"})
+_BOOL_CELLS = _TRUE_CELLS | {"False", "FALSE", "false"}
+
+
+def _typed(cells: list[str]) -> list[Any]:
+    """One column's cells typed as pandas types them (see :class:`_Csv`)."""
+    present = [c for c in cells if c != ""]
+    complete = len(present) == len(cells)
+    if present and all(_INT_CELL.match(c) for c in present):
+        return [int(c) for c in cells] if complete else [float(c) if c else math.nan
+                                                          for c in cells]
+    if present and all(_FLOAT_CELL.match(c) for c in present):
+        return [float(c) if c else math.nan for c in cells]
+    if present and all(c in _BOOL_CELLS for c in present):
+        return [(c in _TRUE_CELLS) if c else math.nan for c in cells]
+    return [c if c else math.nan for c in cells]
+
+
+def _read_csv(path: Path) -> _Csv:
+    """``path`` as a :class:`_Csv`: blank lines skipped, a repeated column name gets
+    ``.1``, ``.2`` ... (as pandas names them); an empty file is a table without columns."""
+    with path.open(newline="", encoding="utf-8") as fh:
+        lines = [row for row in csv.reader(fh) if row]
+    if not lines:
+        return _Csv([], [])
+    header, body = lines[0], lines[1:]
+    seen: Counter[str] = Counter()
+    columns = []
+    for name in header:
+        columns.append(f"{name}.{seen[name]}" if seen[name] else name)
+        seen[name] += 1
+    width = len(columns)
+    body = [(row + [""] * (width - len(row)))[:width] for row in body]
+    typed = [_typed([row[j] for row in body]) for j in range(width)]
+    return _Csv(columns, [list(cells) for cells in zip(*typed, strict=True)] if body else [])
+
+
+def _rows(table: _Csv, limit: int | None = None) -> list[list[str]]:
+    rows = table.rows if limit is None else table.rows[:limit]
+    return [[fmt_number(v) for v in row] for row in rows]
+
+
+def _is_nan(x: Any) -> bool:
+    return isinstance(x, float) and math.isnan(x)
+
+
+def _numeric(x: Any, *, coerce: bool) -> float:
+    """A cell as a float (``pandas.to_numeric``): text that is no number is NaN with
+    ``coerce``, else a ValueError."""
+    if isinstance(x, bool | int | float):
+        return float(x)
+    if isinstance(x, str) and _FLOAT_CELL.match(x.strip()):
+        return float(x)
+    if coerce:
+        return math.nan
+    raise ValueError(f"not a number: {x!r}")
 
 
 def _collapse_notes(rows: list[list[str]], with_kind: bool = False) -> list[list[str]]:
@@ -376,7 +467,7 @@ SHOWN_COMPARISON = ["id", "quantity", "unit", "source_value", "computed_value",
                     "rel_deviation", "status", "kind", "note"]
 
 
-def _comparison_view(comparison: pd.DataFrame) -> dict[str, Any]:
+def _comparison_view(comparison: _Csv) -> dict[str, Any]:
     """What the pages show of a source comparison: counts, the rows that need attention.
 
     Status counts are over ``kind == printed`` rows only; the other kinds are counted
@@ -385,59 +476,66 @@ def _comparison_view(comparison: pd.DataFrame) -> dict[str, Any]:
     summarised (count by kind, largest deviation; the rows without a numeric deviation, such
     as statements that hold, counted apart) and stay in the CSV.
     """
-    df = comparison.copy()
-    if "kind" not in df.columns:
-        df["kind"] = "printed"
-    df["kind"] = df["kind"].fillna("printed")
-    printed = df[df["kind"] == "printed"]
-    counts = Counter(printed["status"])
-    other_kinds = Counter(df.loc[df["kind"] != "printed", "kind"])
-    dev = pd.to_numeric(df["rel_deviation"], errors="coerce").abs()
+    kinds = (comparison.column("kind") if "kind" in comparison.columns
+             else ["printed"] * len(comparison))
+    kinds = ["printed" if _is_nan(k) else k for k in kinds]
+    df = comparison.with_column("kind", kinds)
+    status = df.column("status")
+    counts = Counter(s for s, k in zip(status, kinds, strict=True) if k == "printed")
+    other_kinds = Counter(k for k in kinds if k != "printed")
+    dev = [abs(_numeric(v, coerce=True)) for v in df.column("rel_deviation")]
     # shown: every row not reproduced, and the rows reproduced only to the printed digits
-    show = (df["status"] != "reproduced") | (dev > 0.005)
-    attention = df[show]
-    rest = df[~show]
-    rel = dev[~show]
+    show = [s != "reproduced" or d > 0.005 for s, d in zip(status, dev, strict=True)]
+    rest = [i for i, shown in enumerate(show) if not shown]
     # a hidden row without a numeric deviation (a statement that holds, a structural row) is
     # not "reproduced within 0.5 %": counted apart
-    numeric = rel.notna()
-    by_kind = Counter(rest.loc[numeric, "kind"])
-    by_kind_other = Counter(rest.loc[~numeric, "kind"])
+    numeric = [i for i in rest if not math.isnan(dev[i])]
+    other = [i for i in rest if math.isnan(dev[i])]
+    by_kind = Counter(kinds[i] for i in numeric)
+    by_kind_other = Counter(kinds[i] for i in other)
     return {
-        "counts": {s: counts.get(s, 0) for s in STATUSES}, "n_compared": len(printed),
+        "counts": {s: counts.get(s, 0) for s in STATUSES}, "n_compared": kinds.count("printed"),
         "other_kinds": {k: other_kinds[k] for k in KINDS if other_kinds.get(k)},
-        "other_counts": {s: int(((df["kind"] != "printed") & (df["status"] == s)).sum())
+        "other_counts": {s: sum(k != "printed" and t == s for k, t in zip(kinds, status, strict=True))
                          for s in STATUSES},
         "n_rows": len(df),
         "header": SHOWN_COMPARISON,
-        "rows": _collapse_notes(_rows(attention[SHOWN_COMPARISON[:7] + ["note", "kind"]]),
-                                with_kind=True),
+        "rows": _collapse_notes(
+            _rows(df.where(show).select(SHOWN_COMPARISON[:7] + ["note", "kind"])), with_kind=True),
         "n_hidden": len(rest),
-        "n_hidden_numeric": int(numeric.sum()),
+        "n_hidden_numeric": len(numeric),
         "hidden_by_kind": {k: by_kind[k] for k in KINDS if by_kind.get(k)},
-        "n_hidden_other": int((~numeric).sum()),
+        "n_hidden_other": len(other),
         "hidden_other_by_kind": {k: by_kind_other[k] for k in KINDS if by_kind_other.get(k)},
-        "hidden_max_rel": float(rel.max()) if rel.notna().any() else 0.0,
+        "hidden_max_rel": max((dev[i] for i in numeric), default=0.0),
     }
 
 
-def _checks_view(checks: pd.DataFrame) -> dict[str, Any]:
+def _passed(checks: _Csv) -> list[bool]:
+    return [str(v) == "True" for v in checks.column("passed")]
+
+
+def _checks_view(checks: _Csv) -> dict[str, Any]:
     """What the pages show of the checks: every failed one, and the tightest passed one."""
     if not len(checks):
         return {"rows": [], "n_hidden": 0, "tightest": None}
-    passed = checks["passed"].astype(str).eq("True")
-    diff = (pd.to_numeric(checks["computed"]) - pd.to_numeric(checks["expected"])).abs()
-    tol = pd.to_numeric(checks["tolerance"])
-    rel_tol = checks["description"].str.endswith("[relative tolerance]")
-    bound = tol.where(~rel_tol, tol * pd.to_numeric(checks["expected"]).abs())
-    use = (bound > 0) & passed
-    ratio = (diff[use] / bound[use]) if use.any() else pd.Series(dtype=float)
-    tightest = None
-    if len(ratio) and ratio.max() >= 0.01:  # worth naming only if it uses its tolerance
-        i = ratio.idxmax()
-        tightest = {"id": checks.loc[i, "id"], "description": checks.loc[i, "description"],
-                    "share": float(ratio[i])}
-    return {"rows": _rows(checks[~passed]), "n_hidden": int(passed.sum()),
+    passed = _passed(checks)
+    tightest, share = None, -math.inf
+    for i, row in enumerate(checks.select(["id", "description", "computed", "expected",
+                                           "tolerance"]).rows):
+        ident, description, computed, expected, tol = row
+        computed, expected = _numeric(computed, coerce=False), _numeric(expected, coerce=False)
+        bound = _numeric(tol, coerce=False)
+        if isinstance(description, str) and description.endswith("[relative tolerance]"):
+            bound *= abs(expected)
+        if not (bound > 0 and passed[i]):
+            continue
+        ratio = abs(computed - expected) / bound
+        if ratio > share:  # the first of equal maxima; NaN never counts
+            tightest, share = {"id": ident, "description": description, "share": ratio}, ratio
+    if share < 0.01:  # worth naming only if it uses its tolerance
+        tightest = None
+    return {"rows": _rows(checks.where([not p for p in passed])), "n_hidden": sum(passed),
             "tightest": tightest}
 
 
@@ -509,7 +607,7 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
     for t in manifest["tables"]:
         df = _read_csv(root / t["file"])
         n_columns = len(df.columns)
-        df = df[t.get("shown_columns") or list(df.columns)]
+        df = df.select(t.get("shown_columns") or list(df.columns))
         limit = min(t["show"], MAX_ROWS) if t["show"] else 0
         tables.append({**t, "number": num.tables[t["name"]], "path": prefix + t["file"],
                        "header": list(df.columns), "rows": _rows(df, limit) if limit else [],
@@ -530,8 +628,8 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
     quick = None
     if "quick" in manifest:  # a quick build: what was reduced, which source values it touches
         quick = {"reduced": [i for i in inputs if i.get("reduced")],
-                 "not_applicable": int(comparison["note"].astype(str)
-                                       .str.startswith("quick build").sum())
+                 "not_applicable": sum(str(v).startswith("quick build")
+                                       for v in comparison.column("note"))
                  if len(comparison) else 0}
 
     claims = {c["id"]: c for c in manifest.get("claims") or []}
@@ -574,7 +672,7 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
         "checks_header": list(checks.columns), "checks": _checks_view(checks)["rows"],
         "checks_view": _checks_view(checks),
         "checks_number": num.tables["checks"], "checks_path": prefix + "checks.csv",
-        "checks_passed": int(checks["passed"].astype(str).eq("True").sum()) if len(checks) else 0,
+        "checks_passed": sum(_passed(checks)) if len(checks) else 0,
         "n_checks": len(checks), "fixed_captions": fixed_tables,
         "checks_not_applicable": _not_applicable_checks(manifest),
         "figures": figures, "tables": tables, "prose": prose, "quick": quick,

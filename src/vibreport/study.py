@@ -42,7 +42,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-import numpy as np
 import yaml
 
 from vibreport.config import config_digest, set_integers, validate_schema
@@ -265,6 +264,8 @@ def agrees_to_digits(printed: float, computed: float, digits: int) -> bool:
 
 
 def _flat(value: Any) -> list[tuple[str, float]]:
+    import numpy as np
+
     arr = np.asarray(value, dtype=float)
     if arr.ndim == 0:
         return [("", float(arr))]
@@ -629,6 +630,8 @@ def _leaf_keys(cfg: dict[str, Any], prefix: str = "") -> list[str]:
 
 def _plain(obj: Any) -> Any:
     """numpy scalars/arrays to JSON-ready Python objects; NaN/inf to None."""
+    import numpy as np  # here, not at the top: the report job imports this module, not numpy
+
     if isinstance(obj, dict):
         return {str(k): _plain(v) for k, v in obj.items()}
     if isinstance(obj, list | tuple):
