@@ -178,9 +178,10 @@ def _pandas_cells(path: Path) -> tuple[list[str], list[list[str]]]:
 
 
 def _own_cells(path: Path) -> tuple[list[str], list[list[str]]]:
-    from vibreport.report import _read_csv, _rows
+    from vibreport.report import _csv_shape, _read_csv, _rows
 
     table = _read_csv(path)
+    assert _csv_shape(path) == (table.columns, len(table))  # a linked table's shape
     return table.columns, _rows(table)
 
 
@@ -198,6 +199,8 @@ EDGE_CSVS = {
     "empty": "",
     "quoted": 'q,n\n"a, b",1\n"line\nbreak",2\n"",3\n',
     "zero_padded": "z\n007\n-0\n",
+    "crlf": "a,b\r\n1,x\r\n\r\n2,y\r\n",
+    "other_digits": "d\n\u0663\n1\n",  # an Arabic-Indic three is text, as for pandas
 }
 
 

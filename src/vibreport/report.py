@@ -371,9 +371,9 @@ class _Csv:
                     [[*r, v] for r, v in zip(self.rows, values, strict=True)])
 
 
-_INT_CELL = re.compile(r"[+-]?\d+\Z")
-_FLOAT_CELL = re.compile(r"[+-]?(?:(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|inf|infinity)\Z",
-                         re.IGNORECASE)
+_INT_CELL = re.compile(r"[+-]?[0-9]+\Z")
+_FLOAT_CELL = re.compile(
+    r"[+-]?(?:(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?|inf|infinity)\Z", re.IGNORECASE)
 _TRUE_CELLS = frozenset({"True", "TRUE", "true"})
 _BOOL_CELLS = _TRUE_CELLS | {"False", "FALSE", "false"}
 
@@ -392,19 +392,39 @@ def _typed(cells: list[str]) -> list[Any]:
     return [c if c else math.nan for c in cells]
 
 
-def _read_csv(path: Path) -> _Csv:
-    """``path`` as a :class:`_Csv`: blank lines skipped, a repeated column name gets
-    ``.1``, ``.2`` ... (as pandas names them); an empty file is a table without columns."""
-    with path.open(newline="", encoding="utf-8") as fh:
-        lines = [row for row in csv.reader(fh) if row]
-    if not lines:
-        return _Csv([], [])
-    header, body = lines[0], lines[1:]
+def _column_names(header: list[str]) -> list[str]:
+    """A repeated column name gets ``.1``, ``.2`` ... (as pandas names them)."""
     seen: Counter[str] = Counter()
     columns = []
     for name in header:
         columns.append(f"{name}.{seen[name]}" if seen[name] else name)
         seen[name] += 1
+    return columns
+
+
+def _csv_shape(path: Path) -> tuple[list[str], int]:
+    """The column names and the row count of ``path``, without typing a cell (the long
+    tables are linked, not shown)."""
+    data = path.read_bytes()
+    if b'"' not in data and b"\r" not in data:  # no quoted field, one line per row
+        lines = [line for line in data.split(b"\n") if line]
+        if not lines:
+            return [], 0
+        return _column_names(lines[0].decode("utf-8").split(",")), len(lines) - 1
+    with path.open(newline="", encoding="utf-8") as fh:
+        rows = (row for row in csv.reader(fh) if row)
+        header = next(rows, None)
+        return ([], 0) if header is None else (_column_names(header), sum(1 for _ in rows))
+
+
+def _read_csv(path: Path) -> _Csv:
+    """``path`` as a :class:`_Csv`: blank lines skipped, repeated column names numbered
+    (:func:`_column_names`); an empty file is a table without columns."""
+    with path.open(newline="", encoding="utf-8") as fh:
+        lines = [row for row in csv.reader(fh) if row]
+    if not lines:
+        return _Csv([], [])
+    columns, body = _column_names(lines[0]), lines[1:]
     width = len(columns)
     body = [(row + [""] * (width - len(row)))[:width] for row in body]
     typed = [_typed([row[j] for row in body]) for j in range(width)]
@@ -605,14 +625,19 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
     prefix = f"{study_id}/"
     tables = []
     for t in manifest["tables"]:
-        df = _read_csv(root / t["file"])
-        n_columns = len(df.columns)
-        df = df.select(t.get("shown_columns") or list(df.columns))
         limit = min(t["show"], MAX_ROWS) if t["show"] else 0
+        if limit:
+            df = _read_csv(root / t["file"])
+            columns, n_rows = df.columns, len(df)
+            rows = _rows(df.select(t.get("shown_columns") or columns), limit)
+        else:  # linked only: its shape is enough
+            (columns, n_rows), rows = _csv_shape(root / t["file"]), []
+        header = list(t.get("shown_columns") or columns)
+        if set(header) - set(columns):
+            raise KeyError(f"{t['file']}: no column {sorted(set(header) - set(columns))}")
         tables.append({**t, "number": num.tables[t["name"]], "path": prefix + t["file"],
-                       "header": list(df.columns), "rows": _rows(df, limit) if limit else [],
-                       "n_rows": len(df), "truncated": limit < len(df),
-                       "n_columns": n_columns})
+                       "header": header, "rows": rows, "n_rows": n_rows,
+                       "truncated": limit < n_rows, "n_columns": len(columns)})
     figures = [{**f, "number": num.figures[f["name"]],
                 "svg": prefix + f["svg"] if f.get("svg") else None,
                 "png": prefix + f["png"] if f.get("png") else None,
