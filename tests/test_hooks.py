@@ -47,3 +47,28 @@ def test_snakemake_still_arms_them_in_that_method():
 
     source = inspect.getsource(JobScheduler._schedule_reevalutation)
     assert "threading.Timer(" in source
+
+
+def test_skip_final_collections_freezes_the_heap_and_keeps_collecting_new_garbage():
+    """In a fresh interpreter (this one's heap stays as it is): every object alive at the
+    call is frozen, later cyclic garbage is still collected, and the process exits 0."""
+    import subprocess
+    import sys
+
+    code = """
+import gc
+from vibreport.hooks import skip_final_collections
+alive = [[] for _ in range(1000)]
+skip_final_collections()
+frozen = gc.get_freeze_count()
+class Node:
+    pass
+for _ in range(100):
+    a, b = Node(), Node()
+    a.other, b.other = b, a
+del a, b
+print(frozen >= 1000, gc.collect() >= 200)
+"""
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    assert out.stdout.split() == ["True", "True"]

@@ -97,6 +97,15 @@ def run_from_snakemake(smk) -> None:
     except ConfigError as err:  # StudyStop: one line on the terminal, no traceback
         print(f"vibreport: {smk.rule}: {err}", file=sys.stderr)
         sys.exit(2)
+    _job_done()
+
+
+def _job_done() -> None:
+    """A Snakemake job's work is written: its process exits next, without the shutdown's
+    garbage collections (about 0.5 s for a study job; :mod:`vibreport.hooks`)."""
+    from vibreport.hooks import skip_final_collections
+
+    skip_final_collections()
 
 
 def shard_from_snakemake(smk) -> None:
@@ -116,6 +125,7 @@ def shard_from_snakemake(smk) -> None:
                  smk.wildcards.shard, smk.params.code)
         shards.run_shard(inputs.parse(dict(smk.params.cfg)), smk.wildcards.task,
                          int(smk.wildcards.shard), Path(smk.params.folder))
+    _job_done()
 
 
 def report_from_snakemake(smk) -> None:
@@ -136,6 +146,7 @@ def report_from_snakemake(smk) -> None:
             config=dict(smk.config),
             bytecode_cache=Path(".snakemake") / "vibreport" / "jinja",
         )
+    _job_done()
 
 
 def checks_from_snakemake(smk) -> None:

@@ -34,14 +34,16 @@ onstart:
 
 
 onsuccess:
-    # the scheduler's idle wake-up timers would hold the exit for a second (vibreport.hooks)
-    from vibreport.hooks import cancel_reschedule_timers
+    # the scheduler's idle wake-up timers would hold the exit for a second, the shutdown's
+    # garbage collections for a few tenths (vibreport.hooks)
+    from vibreport.hooks import cancel_reschedule_timers, skip_final_collections
 
     cancel_reschedule_timers()
+    skip_final_collections()
 
 
 onerror:
-    from vibreport.hooks import cancel_reschedule_timers
+    from vibreport.hooks import cancel_reschedule_timers, skip_final_collections
     from vibreport.integrity import withdraw_stale_report
 
     for _path in withdraw_stale_report("results", ENABLED):
@@ -49,3 +51,4 @@ onerror:
             f"vibreport: removed {_path}: it links to results of a study that failed"
         )
     cancel_reschedule_timers()
+    skip_final_collections()
