@@ -222,3 +222,32 @@ def test_a_check_pinned_to_the_specs_number_does_not_apply_to_changed_inputs(tmp
     quick = out_for({"simulation.n_samples": 10}, quick=["simulation.n_samples"])
     quick.check("pin", "a spec number", 6.71, 6.70, 0.005, pinned_to=["simulation"])
     assert [c["id"] for c in quick._checks] == ["pin"]
+
+
+def test_the_figure_workers_start_after_the_study_pipeline_is_imported(tmp_path, repo):
+    """A forked figure worker inherits the modules loaded when the saver starts it: the study's
+    pipeline (and what it imports) must be loaded by then, or the worker imports it itself when
+    its first task arrives. Checked in a fresh interpreter, where nothing is loaded yet."""
+    import subprocess
+    import sys
+
+    code = f"""
+import copy, sys
+from pathlib import Path
+import vibreport.plotting as plotting
+import vibreport.study as st
+from vibreport.config import load_yaml
+
+def started(self, *args, **kwargs):
+    print("pipeline loaded:", "vibreport.studies.central_difference.pipeline" in sys.modules)
+    raise SystemExit(0)
+
+plotting.FigureSaver.__init__ = started
+assert "vibreport.studies.central_difference.pipeline" not in sys.modules
+cfg = load_yaml(Path("config/config.yaml"))["central_difference"]
+st.run_study("central_difference", copy.deepcopy(cfg), Path({str(tmp_path / "out")!r}))
+"""
+    out = subprocess.run([sys.executable, "-c", code], cwd=repo, capture_output=True,
+                         text=True, check=True)
+    assert out.stdout.strip() == "pipeline loaded: True"
+    assert not (tmp_path / "out").exists() and not (tmp_path / ".out.partial").exists()

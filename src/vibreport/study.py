@@ -693,6 +693,7 @@ def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path,
     t_start = time.perf_counter()
     module = load_study(study_id)
     module.validate(cfg)
+    _import_pipeline(module)
     outdir = Path(outdir)
     tmp = outdir.with_name(f".{outdir.name}.partial")
     if tmp.exists():
@@ -723,6 +724,19 @@ def run_study(study_id: str, cfg: dict[str, Any], outdir: str | Path,
         shutil.rmtree(outdir)
     tmp.replace(outdir)
     return manifest
+
+
+def _import_pipeline(module) -> None:
+    """Import the study's ``pipeline`` (its ``run`` imports it only when called, so that
+    validating a config stays light) before the figure saver starts its workers: a forked
+    worker then starts with every module the study uses, instead of importing them itself
+    when its first task arrives (about 1 s of the worker's CPU time in a one-study rerun of
+    nonlinear_transmissibility). A study without a ``pipeline`` module is left as it is."""
+    import importlib.util
+
+    name = f"{module.__name__}.pipeline"
+    if importlib.util.find_spec(name) is not None:
+        importlib.import_module(name)
 
 
 def validate_config_cached(config: Mapping[str, Any], schema: str | Path,
