@@ -206,9 +206,9 @@ def test_a_task_error_is_raised_by_its_result():
                 task.result()
 
 
-def test_while_waiting_this_process_saves_the_newest_figures(tmp_path):
-    """The worker is busy with a task: the figures queued after it are saved here, newest
-    first, instead of waiting for the worker."""
+def test_while_waiting_this_process_saves_the_queued_figures(tmp_path):
+    """The worker is busy with a task: the figures queued after it are saved here instead
+    of waiting for the worker."""
     import time
 
     with FigureSaver(1) as saver:
@@ -265,3 +265,39 @@ def test_workers_are_forked_only_from_a_single_thread():
         parallel = sys.modules.get("numba.np.ufunc.parallel")
         started = parallel is not None and parallel._is_initialized
         assert plotting._start_method() == ("spawn" if started else "fork")
+
+
+def test_the_costliest_pending_figure_is_saved_first(tmp_path, monkeypatch):
+    """Longest processing time first: computations, then figures by expected cost (axes,
+    legend entries, annotations), so the cheapest figures come last and the processes end
+    close together; equal costs keep their order."""
+    import vibreport.plotting as plotting
+    from vibreport.plotting import _save_cost, new_figure
+
+    order = []
+    save = plotting._save_pickled
+
+    def recording(blob, stem, formats):
+        order.append(stem.rsplit("/", 1)[-1])
+        return save(blob, stem, formats)
+
+    monkeypatch.setattr(plotting, "_save_pickled", recording)
+
+    def fig(n_axes, legend):
+        f, axes = new_figure(1, n_axes)
+        for ax in np.atleast_1d(axes):
+            for k in range(legend):
+                ax.plot([0, 1], [k, k + 1], label=f"line {k}")
+            if legend:
+                ax.legend()
+        return f
+
+    figs = {"one": fig(1, 0), "two_legends": fig(2, 5), "four": fig(4, 0), "one_again": fig(1, 0)}
+    costs = {k: _save_cost(f) for k, f in figs.items()}
+    assert costs["one"] == costs["one_again"] < costs["four"] < costs["two_legends"]
+    with FigureSaver(0) as saver:
+        for name, f in figs.items():
+            saver.submit(f, tmp_path / name, ("svg",))
+        task = saver.call(_pid_and_square, 2)
+    assert task.result()[1] == 4
+    assert order == ["two_legends", "four", "one", "one_again"]

@@ -12,6 +12,7 @@ from __future__ import annotations
 import collections
 import gc
 import logging
+import math
 import os
 import pickle
 import re
@@ -247,10 +248,11 @@ def _runnable_elsewhere(samples: int = 5, interval: float = 0.01) -> float | Non
 class _Item:
     """One piece of work of a :class:`FigureSaver`: ``fn(*args)``, done by a worker or here."""
 
-    __slots__ = ("fn", "args", "name", "state", "value", "error", "done")
+    __slots__ = ("fn", "args", "name", "weight", "state", "value", "error", "done")
 
-    def __init__(self, fn, args, name: str) -> None:
+    def __init__(self, fn, args, name: str, weight: float = math.inf) -> None:
         self.fn, self.args, self.name = fn, args, name
+        self.weight = weight  #: the expected cost: the costliest pending item goes first
         self.state = "pending"  # pending -> running -> done
         self.value = self.error = None
         self.done = threading.Event()
@@ -277,9 +279,11 @@ class FigureSaver:
 
     :meth:`submit` pickles the figure at once (later changes to it do not count)
     and queues it; :meth:`call` queues a computation and returns a :class:`Task`.
-    The queue has two ends: the workers take the oldest item, and this process,
-    whenever it waits (:meth:`Task.result`, :meth:`close`), takes the newest one
-    itself, so neither sits idle while work is queued. An item is handed to a worker
+    The workers, and this process whenever it waits (:meth:`Task.result`, :meth:`close`),
+    take the costliest pending item, so neither sits idle while work is queued and the
+    cheapest figures come last (longest processing time first: the two processes end
+    close together). A computation counts as the costliest (its result is waited for),
+    a figure by :func:`_save_cost`. An item is handed to a worker
     only when that worker is free (a process pool's own queue would commit items to a
     busy worker). :meth:`close` saves whatever is left, waits for the rest and
     re-raises a worker's error. Every figure is saved from its unpickled copy, with
@@ -331,7 +335,7 @@ class FigureSaver:
         except (pickle.PicklingError, TypeError, AttributeError):
             self.cpu_seconds += _save_timed(fig, stem, formats)
             return
-        self._put(_Item(_save_pickled, (blob, stem, formats), stem))
+        self._put(_Item(_save_pickled, (blob, stem, formats), stem, _save_cost(fig)))
 
     def call(self, fn, *args) -> Task:
         """Queue ``fn(*args)`` (``fn`` importable, ``args`` picklable); returns its :class:`Task`."""
@@ -347,14 +351,14 @@ class FigureSaver:
 
     # -- doing the work -------------------------------------------------------
     def _feed(self) -> None:
-        """Feeder thread (one per worker): hand the oldest pending item to a free worker."""
+        """Feeder thread (one per worker): hand the costliest pending item to a free worker."""
         while True:
             with self._cond:
                 while not self._queue and not self._closing:
                     self._cond.wait()
                 if not self._queue:
                     return
-                item = self._queue.popleft()
+                item = self._costliest()
                 item.state = "running"
             try:
                 item.value = self._pool.submit(item.fn, *item.args).result()
@@ -376,16 +380,23 @@ class FigureSaver:
             self._cond.notify_all()
 
     def _take(self, item: _Item | None = None) -> _Item | None:
-        """``item`` if it is still pending, else the newest pending item; None if none."""
+        """``item`` if it is still pending, else the costliest pending item; None if none."""
         with self._cond:
             if item is not None and item.state == "pending":
                 self._queue.remove(item)
             elif self._queue:
-                item = self._queue.pop()
+                item = self._costliest()
             else:
                 return None
             item.state = "running"
             return item
+
+    def _costliest(self) -> _Item:
+        """Remove and return the pending item of the largest weight (the oldest of equals);
+        called with the lock held."""
+        item = max(self._queue, key=lambda it: it.weight)  # max keeps the first of equals
+        self._queue.remove(item)
+        return item
 
     def _await(self, item: _Item) -> None:
         while not item.done.is_set():
@@ -472,6 +483,22 @@ def _start_method() -> str:
     if parallel is not None and getattr(parallel, "_is_initialized", True):
         return "spawn"
     return "fork"
+
+
+def _save_cost(fig: Figure) -> float:
+    """The expected CPU seconds of saving ``fig`` (SVG and PNG), for the saver's order.
+
+    A least-squares fit on the 15 figures of nonlinear_transmissibility (CPU time, best
+    of 3): axes, legend entries and annotations follow the cost at a correlation of 0.76
+    (the pickle's size: 0.56), and counting them takes under 0.1 ms (a walk over every
+    artist, which follows it at 0.86, 15-125 ms).
+    """
+    entries = texts = 0
+    for ax in fig.axes:
+        legend = ax.get_legend()
+        entries += len(legend.texts) if legend is not None else 0
+        texts += len(ax.texts)
+    return 0.218 + 0.0857 * len(fig.axes) + 0.0245 * entries + 0.0023 * texts
 
 
 def _save_timed(fig: Figure, stem: str, formats: tuple[str, ...]) -> float:
