@@ -731,9 +731,12 @@ def _import_pipeline(module) -> None:
     validating a config stays light) before the figure saver starts its workers: a forked
     worker then starts with every module the study uses, instead of importing them itself
     when its first task arrives (about 1 s of the worker's CPU time in a one-study rerun of
-    nonlinear_transmissibility). A study without a ``pipeline`` module is left as it is."""
+    nonlinear_transmissibility). A study without a ``pipeline`` module, or a stand-in that
+    is no package (a test's), is left as it is."""
     import importlib.util
 
+    if not hasattr(module, "__path__"):
+        return
     name = f"{module.__name__}.pipeline"
     if importlib.util.find_spec(name) is not None:
         importlib.import_module(name)
