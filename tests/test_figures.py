@@ -271,7 +271,7 @@ def test_the_costliest_pending_figure_is_saved_first(tmp_path, monkeypatch):
     """Longest processing time first: computations, then figures by expected cost (axes,
     legend entries, annotations), so the cheapest figures come last and the processes end
     close together; equal costs keep their order."""
-    import vibreport.plotting as plotting
+    from vibreport import plotting
     from vibreport.plotting import _save_cost, new_figure
 
     order = []
