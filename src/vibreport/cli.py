@@ -30,6 +30,7 @@ import sys
 from pathlib import Path
 
 from vibreport.config import ConfigError, load_config, load_yaml, quick_keys
+from vibreport.hooks import skip_final_collections
 
 __all__ = ["main", "report_from_snakemake", "run_from_snakemake", "shard_from_snakemake"]
 
@@ -97,15 +98,7 @@ def run_from_snakemake(smk) -> None:
     except ConfigError as err:  # StudyStop: one line on the terminal, no traceback
         print(f"vibreport: {smk.rule}: {err}", file=sys.stderr)
         sys.exit(2)
-    _job_done()
-
-
-def _job_done() -> None:
-    """A Snakemake job's work is written: its process exits next, without the shutdown's
-    garbage collections (about 0.5 s for a study job; :mod:`vibreport.hooks`)."""
-    from vibreport.hooks import skip_final_collections
-
-    skip_final_collections()
+    skip_final_collections()  # the job's process exits next (vibreport.hooks)
 
 
 def shard_from_snakemake(smk) -> None:
@@ -125,7 +118,7 @@ def shard_from_snakemake(smk) -> None:
                  smk.wildcards.shard, smk.params.code)
         shards.run_shard(inputs.parse(dict(smk.params.cfg)), smk.wildcards.task,
                          int(smk.wildcards.shard), Path(smk.params.folder))
-    _job_done()
+    skip_final_collections()
 
 
 def report_from_snakemake(smk) -> None:
@@ -146,7 +139,7 @@ def report_from_snakemake(smk) -> None:
             config=dict(smk.config),
             bytecode_cache=Path(".snakemake") / "vibreport" / "jinja",
         )
-    _job_done()
+    skip_final_collections()
 
 
 def checks_from_snakemake(smk) -> None:

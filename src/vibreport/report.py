@@ -411,17 +411,20 @@ def _csv_shape(path: Path) -> tuple[list[str], int]:
         if not lines:
             return [], 0
         return _column_names(lines[0].decode("utf-8").split(",")), len(lines) - 1
+    lines = _csv_lines(path)
+    return (_column_names(lines[0]), len(lines) - 1) if lines else ([], 0)
+
+
+def _csv_lines(path: Path) -> list[list[str]]:
+    """The rows of ``path`` as the csv module reads them, blank lines skipped (as pandas)."""
     with path.open(newline="", encoding="utf-8") as fh:
-        rows = (row for row in csv.reader(fh) if row)
-        header = next(rows, None)
-        return ([], 0) if header is None else (_column_names(header), sum(1 for _ in rows))
+        return [row for row in csv.reader(fh) if row]
 
 
 def _read_csv(path: Path) -> _Csv:
     """``path`` as a :class:`_Csv`: blank lines skipped, repeated column names numbered
     (:func:`_column_names`); an empty file is a table without columns."""
-    with path.open(newline="", encoding="utf-8") as fh:
-        lines = [row for row in csv.reader(fh) if row]
+    lines = _csv_lines(path)
     if not lines:
         return _Csv([], [])
     columns, body = _column_names(lines[0]), lines[1:]
@@ -645,6 +648,7 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
                 **(_svg_size(root / f["svg"]) if f.get("svg") else {"width": 0, "height": 0})}
                for f in manifest["figures"]]
     view = _comparison_view(comparison)
+    checks_view = _checks_view(checks)
     inputs = [{**i, "value_text": fmt_number(i["value"]),
                "default_text": fmt_number(i["default"])} for i in manifest["inputs"]]
     for i in inputs:
@@ -694,8 +698,8 @@ def study_context(study_id: str, study_no: int, results_dir: Path,
         "comparison_number": num.tables["source_comparison"],
         "comparison_path": prefix + "source_comparison.csv",
         "counts": view["counts"], "n_compared": view["n_compared"],
-        "checks_header": list(checks.columns), "checks": _checks_view(checks)["rows"],
-        "checks_view": _checks_view(checks),
+        "checks_header": list(checks.columns), "checks": checks_view["rows"],
+        "checks_view": checks_view,
         "checks_number": num.tables["checks"], "checks_path": prefix + "checks.csv",
         "checks_passed": sum(_passed(checks)) if len(checks) else 0,
         "n_checks": len(checks), "fixed_captions": fixed_tables,
